@@ -1,0 +1,433 @@
+"""Mesa as an engine: an OSMesa or EGL-surfaceless context driven through PyOpenGL.
+
+    from reference.mesa import configure, MesaEngine
+    configure("llvmpipe", "osmesa")          # before anything imports OpenGL
+    engine = MesaEngine(64, 64)              # current on return
+    engine.gl.glClear(engine.gl.GL_COLOR_BUFFER_BIT)
+    engine.close()
+
+One process hosts one (driver, platform): PyOpenGL picks its platform (OSMesa or EGL) when
+OpenGL.platform is first imported, its error checking is frozen when OpenGL._configflags is first
+imported, and Mesa reads GALLIUM_DRIVER once, when it creates its screen. `configure` sets all
+three up front and refuses to change them later.
+
+Every context has an RGBA8 colour buffer, a 24-bit depth buffer and an 8-bit stencil buffer, and
+no multisampling. The depth buffer is not optional: without one llvmpipe switches to its "linear"
+rasterizer, which interpolates differently (see shared/MESA_RULES.md).
+
+PyOpenGL runs with OpenGL.ERROR_CHECKING = False, so a GL error never raises: it stays pending in
+the driver until the trace's own glGetError call reads it, exactly as in C.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+import re
+import sys
+from pathlib import Path
+
+# Debian (bookworm) packages the reference needs at run time:
+#   libosmesa6      OSMesa (removed from Mesa in 25.1: the EGL path is the way forward)
+#   libegl1         libglvnd's EGL loader;  libegl-mesa0: Mesa's EGL vendor (surfaceless platform)
+#   libgl1-mesa-dri the Gallium software drivers llvmpipe and softpipe (swrast_dri.so)
+#   libopengl0      libglvnd's libOpenGL.so.0, the GL entry points PyOpenGL uses with EGL
+#   libgl1          libGL.so.1, which freeglut links against
+#   libglu1-mesa    libGLU (gluPerspective, gluLookAt, quadrics, tessellators)
+#   libglut3.12     freeglut, for glutSolid*/glutWire* geometry on the reference side
+DEBIAN_PACKAGES = (
+    "libosmesa6",
+    "libegl1",
+    "libegl-mesa0",
+    "libgl1-mesa-dri",
+    "libopengl0",
+    "libgl1",
+    "libglu1-mesa",
+    "libglut3.12",
+)
+
+DRIVERS = ("llvmpipe", "softpipe")
+PLATFORMS = ("osmesa", "egl")
+
+DEPTH_BITS = 24
+STENCIL_BITS = 8
+
+# GL enums used here (PyOpenGL's constants are not importable before configure()).
+_GL_UNSIGNED_BYTE = 0x1401
+_GL_RENDERER = 0x1F01
+_GL_VERSION = 0x1F02
+_GL_STENCIL_BITS = 0x0D57
+_GL_DEPTH_BITS = 0x0D56
+_GL_SAMPLE_BUFFERS = 0x80A8
+
+# EGL enums.
+_EGL_PLATFORM_SURFACELESS_MESA = 0x31DD
+_EGL_CONTEXT_OPENGL_PROFILE_MASK = 0x30FD
+_EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT = 0x2
+
+_MESA_EGL_VENDOR = Path("/usr/share/glvnd/egl_vendor.d/50_mesa.json")
+
+
+class ReferenceSetupError(RuntimeError):
+    """The reference context cannot be set up as conformance needs it."""
+
+
+_configured: tuple[str, str] | None = None
+
+
+def configured() -> tuple[str, str] | None:
+    """The (driver, platform) this process was configured for, or None."""
+    return _configured
+
+
+def configure(driver: str = "llvmpipe", platform: str = "osmesa") -> None:
+    """Choose the Gallium driver and PyOpenGL platform for this process, then import OpenGL.
+
+    Must run before anything else imports OpenGL (OpenGL.GL, OpenGL.GLU, ...). Calling it again
+    with the same arguments does nothing; with different ones it raises ReferenceSetupError.
+    """
+    global _configured
+    if driver not in DRIVERS:
+        raise ValueError(f"unknown Mesa driver {driver!r}; choose from {', '.join(DRIVERS)}")
+    if platform not in PLATFORMS:
+        raise ValueError(f"unknown platform {platform!r}; choose from {', '.join(PLATFORMS)}")
+    wanted = (driver, platform)
+    if _configured is not None:
+        if _configured != wanted:
+            raise ReferenceSetupError(
+                f"this process already hosts Mesa {_configured[0]} via {_configured[1]}; it cannot "
+                f"switch to {driver} via {platform} (one driver and platform per process: use "
+                f"another worker process)")
+        return
+
+    if "OpenGL._configflags" in sys.modules or "OpenGL.platform" in sys.modules:
+        _check_early_import(driver, platform)
+    else:
+        os.environ["PYOPENGL_PLATFORM"] = platform
+        os.environ["GALLIUM_DRIVER"] = driver
+        # Never a hardware driver, even where a render node exists.
+        os.environ["LIBGL_ALWAYS_SOFTWARE"] = "1"
+        if platform == "egl" and _MESA_EGL_VENDOR.exists():
+            # libglvnd would otherwise offer the display to any vendor installed (e.g. NVIDIA's).
+            os.environ.setdefault("__EGL_VENDOR_LIBRARY_FILENAMES", str(_MESA_EGL_VENDOR))
+        import OpenGL
+        OpenGL.ERROR_CHECKING = False
+
+    if platform == "egl":
+        _patch_egl_error_module()
+    else:
+        _patch_osmesa_context_pointer()
+    import OpenGL.GL  # noqa: F401  (loads the driver library and freezes the configuration)
+    _configured = wanted
+
+
+def _check_early_import(driver: str, platform: str) -> None:
+    """OpenGL was imported before configure(): accept it only if it is already set up our way."""
+    from OpenGL import _configflags
+    problems = []
+    if _configflags.ERROR_CHECKING:
+        problems.append("OpenGL.ERROR_CHECKING was True at import (errors would raise instead of "
+                        "reaching the trace's glGetError calls)")
+    current = os.environ.get("PYOPENGL_PLATFORM", "")
+    if "OpenGL.platform" in sys.modules:
+        from OpenGL import platform as gl_platform
+        current = type(gl_platform.PLATFORM).__name__.lower().replace("platform", "")
+    if current != platform:
+        problems.append(f"its platform is {current or 'the default'!r}, not {platform!r}")
+    if os.environ.get("GALLIUM_DRIVER") != driver:
+        problems.append(f"GALLIUM_DRIVER is {os.environ.get('GALLIUM_DRIVER')!r}, not {driver!r}")
+    if problems:
+        raise ReferenceSetupError(
+            "OpenGL was imported before reference.mesa.configure() and cannot be reconfigured: "
+            + "; ".join(problems)
+            + ". Call configure() first, before anything imports OpenGL.")
+
+
+def _patch_osmesa_context_pointer() -> None:
+    """Make OSMesa context pointers compare by address (PyOpenGL 3.1.10 bug).
+
+    OSMesaGetCurrentContext returns a new pointer object on each call. PyOpenGL keys the select and
+    feedback buffers it keeps per context by that object; the objects hash by address but compare
+    by identity, so the lookup in glRenderMode(GL_RENDER) never finds the buffer and falls into a
+    code path that raises AttributeError (ctypes.voidp).
+    """
+    from OpenGL.raw.osmesa import _types
+
+    cls = _types.OSMesaContext
+    if getattr(cls, "_compares_by_address", False):
+        return
+
+    def address(pointer) -> int:
+        return ctypes.cast(pointer, ctypes.c_void_p).value or 0
+
+    def __eq__(self, other):
+        if isinstance(other, ctypes._Pointer):
+            return address(self) == address(other)
+        return NotImplemented
+
+    def __ne__(self, other):
+        result = __eq__(self, other)
+        return result if result is NotImplemented else not result
+
+    def __hash__(self):
+        return address(self)
+
+    cls.__eq__, cls.__ne__, cls.__hash__ = __eq__, __ne__, __hash__
+    cls._compares_by_address = True
+
+
+def _patch_egl_error_module() -> None:
+    """PyOpenGL 3.1.10's OpenGL.raw.EGL._errors defines no `_error_checker` when ERROR_CHECKING is
+    off (its else branch assigns the wrong name), so `import OpenGL.EGL` fails. Supply it."""
+    from OpenGL.raw.EGL import _errors
+    if not hasattr(_errors, "_error_checker"):
+        _errors._error_checker = None
+
+
+def _enable_glut_geometry(glut_module) -> bool:
+    """Let freeglut's geometry calls (glutSolidSphere, glutWireTeapot, ...) run without glutInit.
+
+    freeglut refuses every call, geometry included, until glutInit has run, and then exits the
+    process; glutInit needs an X display, which a headless reference does not have. The geometry
+    itself needs no window: it draws with client vertex arrays into the current context. So set
+    freeglut's "initialised" flag directly, after checking that its state structure looks as
+    freeglut 3.x lays it out (Position {-1,-1,false}, Size {300,300,true}, DisplayMode, Initialised).
+    Returns whether the flag is set.
+    """
+    from OpenGL import platform as gl_platform
+    library = getattr(gl_platform.PLATFORM, "GLUT", None)
+    if library is None or glut_module is None:
+        return False
+    try:
+        words = (ctypes.c_int32 * 8).in_dll(library, "fgState")
+    except (ValueError, AttributeError):
+        return False
+    raw = (ctypes.c_uint8 * 32).from_address(ctypes.addressof(words))
+    if list(words[:2]) != [-1, -1] or list(words[3:5]) != [300, 300] or raw[28] not in (0, 1):
+        return False
+    raw[28] = 1
+    return True
+
+
+def _mesa_version(version: str) -> str:
+    match = re.search(r"Mesa (\d+\.\d+(?:\.\d+)?)", version)
+    return match.group(1) if match else ""
+
+
+class _EGLDisplay:
+    """The process's one surfaceless EGL display, initialised on first use and kept."""
+
+    _display = None
+
+    @classmethod
+    def get(cls):
+        if cls._display is None:
+            from OpenGL import EGL
+            from OpenGL.EGL.EXT.platform_base import eglGetPlatformDisplayEXT
+            display = eglGetPlatformDisplayEXT(_EGL_PLATFORM_SURFACELESS_MESA, None, None)
+            if not display:
+                raise ReferenceSetupError(
+                    "eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA) gave no display: is "
+                    "Mesa's EGL (libegl-mesa0) installed?")
+            major, minor = EGL.EGLint(), EGL.EGLint()
+            if not EGL.eglInitialize(display, ctypes.pointer(major), ctypes.pointer(minor)):
+                raise ReferenceSetupError(
+                    f"eglInitialize failed on the surfaceless display (EGL error "
+                    f"0x{EGL.eglGetError():04x})")
+            cls._display = display
+        return cls._display
+
+
+class MesaEngine:
+    """A Mesa context of a fixed size, current after construction.
+
+    Attributes: name ("llvmpipe", "softpipe-egl", ...), width, height, driver, platform, and the
+    PyOpenGL modules gl (OpenGL.GL), glu (OpenGL.GLU) and glut (OpenGL.GLUT, or None).
+    """
+
+    def __init__(self, width: int, height: int, driver: str = "llvmpipe", platform: str = "osmesa"):
+        configure(driver, platform)
+        if not (isinstance(width, int) and isinstance(height, int) and width > 0 and height > 0):
+            raise ValueError(f"framebuffer size must be positive integers, not {width}x{height}")
+        from OpenGL import GL, GLU
+        try:
+            from OpenGL import GLUT
+        except Exception:   # PyOpenGL without a usable freeglut
+            GLUT = None
+        if GLUT is not None:
+            _enable_glut_geometry(GLUT)
+        self.gl, self.glu, self.glut = GL, GLU, GLUT
+        self.driver, self.platform = driver, platform
+        self.name = driver if platform == "osmesa" else f"{driver}-{platform}"
+        self.width, self.height = width, height
+        self._closed = False
+        self._info = None
+        if platform == "osmesa":
+            self._open_osmesa()
+        else:
+            self._open_egl()
+        try:
+            self._verify()
+        except BaseException:
+            self.close()
+            raise
+
+    # -- OSMesa ----------------------------------------------------------------------------------
+
+    def _open_osmesa(self):
+        import numpy as np
+        from OpenGL import osmesa
+        self._context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, DEPTH_BITS,
+                                                      STENCIL_BITS, 0, None)
+        if not self._context:
+            raise ReferenceSetupError(
+                f"OSMesaCreateContextExt(RGBA, depth {DEPTH_BITS}, stencil {STENCIL_BITS}) failed "
+                f"for GALLIUM_DRIVER={self.driver}")
+        # OSMesa renders into memory we own; it must live as long as the context.
+        self._buffer = np.zeros((self.height, self.width, 4), dtype=np.uint8)
+        self.make_current()
+
+    # -- EGL -------------------------------------------------------------------------------------
+
+    def _open_egl(self):
+        from OpenGL import EGL
+        display = _EGLDisplay.get()
+        attributes = [
+            EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
+            EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
+            EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8, EGL.EGL_ALPHA_SIZE, 8,
+            EGL.EGL_DEPTH_SIZE, DEPTH_BITS, EGL.EGL_STENCIL_SIZE, STENCIL_BITS,
+            EGL.EGL_SAMPLE_BUFFERS, 0,
+            EGL.EGL_NONE,
+        ]
+        configs = (EGL.EGLConfig * 32)()
+        count = EGL.EGLint()
+        if not EGL.eglChooseConfig(display, (EGL.EGLint * len(attributes))(*attributes),
+                                   configs, len(configs), ctypes.pointer(count)):
+            raise ReferenceSetupError(f"eglChooseConfig failed (EGL error 0x{EGL.eglGetError():04x})")
+        config = self._pick_egl_config(display, configs[: count.value])
+        if config is None:
+            raise ReferenceSetupError(
+                "no EGL config with RGBA8, depth 24, stencil 8, pbuffer and desktop OpenGL support "
+                "on the surfaceless display")
+        if not EGL.eglBindAPI(EGL.EGL_OPENGL_API):
+            raise ReferenceSetupError("eglBindAPI(EGL_OPENGL_API) failed: Mesa's EGL has no desktop GL")
+        size = (EGL.EGLint * 5)(EGL.EGL_WIDTH, self.width, EGL.EGL_HEIGHT, self.height, EGL.EGL_NONE)
+        self._display = display
+        self._surface = EGL.eglCreatePbufferSurface(display, config, size)
+        if not self._surface:
+            raise ReferenceSetupError(
+                f"eglCreatePbufferSurface {self.width}x{self.height} failed "
+                f"(EGL error 0x{EGL.eglGetError():04x})")
+        context_attributes = (EGL.EGLint * 3)(
+            _EGL_CONTEXT_OPENGL_PROFILE_MASK, _EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+            EGL.EGL_NONE)
+        self._context = EGL.eglCreateContext(display, config, EGL.EGL_NO_CONTEXT, context_attributes)
+        if not self._context:
+            error = EGL.eglGetError()
+            EGL.eglDestroySurface(display, self._surface)
+            self._surface = None
+            raise ReferenceSetupError(
+                f"eglCreateContext (compatibility profile) failed (EGL error 0x{error:04x})")
+        self.make_current()
+
+    @staticmethod
+    def _pick_egl_config(display, configs):
+        from OpenGL import EGL
+        wanted = {EGL.EGL_RED_SIZE: 8, EGL.EGL_GREEN_SIZE: 8, EGL.EGL_BLUE_SIZE: 8,
+                  EGL.EGL_ALPHA_SIZE: 8, EGL.EGL_DEPTH_SIZE: DEPTH_BITS,
+                  EGL.EGL_STENCIL_SIZE: STENCIL_BITS, EGL.EGL_SAMPLES: 0}
+        value = EGL.EGLint()
+        for config in configs:
+            if all(EGL.eglGetConfigAttrib(display, config, key, ctypes.pointer(value))
+                   and value.value == expected for key, expected in wanted.items()):
+                return config
+        return None
+
+    # -- common ----------------------------------------------------------------------------------
+
+    def _verify(self):
+        gl = self.gl
+        renderer = gl.glGetString(_GL_RENDERER).decode("ascii", "replace")
+        version = gl.glGetString(_GL_VERSION).decode("ascii", "replace")
+        if self.driver not in renderer.lower():
+            raise ReferenceSetupError(
+                f"asked Mesa for {self.driver} via {self.platform} but GL_RENDERER is "
+                f"{renderer!r}; GALLIUM_DRIVER={os.environ.get('GALLIUM_DRIVER')!r}")
+        depth_bits = int(gl.glGetIntegerv(_GL_DEPTH_BITS))
+        stencil_bits = int(gl.glGetIntegerv(_GL_STENCIL_BITS))
+        sample_buffers = int(gl.glGetIntegerv(_GL_SAMPLE_BUFFERS))
+        if depth_bits != DEPTH_BITS or stencil_bits != STENCIL_BITS or sample_buffers:
+            raise ReferenceSetupError(
+                f"{self.name} context has {depth_bits} depth bits, {stencil_bits} stencil bits and "
+                f"{sample_buffers} sample buffers; the reference needs {DEPTH_BITS}, {STENCIL_BITS} "
+                f"and none (without a 24-bit depth buffer llvmpipe rasterizes differently)")
+        # Start the trace with no error pending.
+        for _ in range(8):
+            if not gl.glGetError():
+                break
+        self._info = {"renderer": renderer, "version": version, "mesa": _mesa_version(version),
+                      "platform": self.platform}
+
+    def info(self) -> dict:
+        return dict(self._info)
+
+    def make_current(self) -> None:
+        if self._closed:
+            raise ReferenceSetupError(f"{self.name} context is closed")
+        if self.platform == "osmesa":
+            from OpenGL import osmesa
+            pointer = self._buffer.ctypes.data_as(ctypes.c_void_p)
+            if not osmesa.OSMesaMakeCurrent(self._context, pointer, _GL_UNSIGNED_BYTE,
+                                            self.width, self.height):
+                raise ReferenceSetupError(
+                    f"OSMesaMakeCurrent {self.width}x{self.height} failed")
+        else:
+            from OpenGL import EGL
+            if not EGL.eglMakeCurrent(self._display, self._surface, self._surface, self._context):
+                raise ReferenceSetupError(
+                    f"eglMakeCurrent failed (EGL error 0x{EGL.eglGetError():04x})")
+
+    def close(self) -> None:
+        """Destroy the context (and surface); the engine is unusable afterwards. Idempotent."""
+        if self._closed:
+            return
+        self._closed = True
+        from OpenGL import contextdata
+        from OpenGL import platform as gl_platform
+        if self.platform == "osmesa":
+            from OpenGL import osmesa
+            if not getattr(self, "_context", None):
+                return
+            key = self._context
+            self._forget_pyopengl_storage(contextdata, key)
+            if gl_platform.GetCurrentContext() == self._context:
+                osmesa.OSMesaMakeCurrent(None, None, _GL_UNSIGNED_BYTE, 0, 0)
+            osmesa.OSMesaDestroyContext(self._context)
+            self._context = None
+        else:
+            from OpenGL import EGL
+            context = getattr(self, "_context", None)
+            if context:
+                self._forget_pyopengl_storage(contextdata, ctypes.cast(context, ctypes.c_void_p).value)
+                EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
+                                   EGL.EGL_NO_CONTEXT)
+                EGL.eglDestroyContext(self._display, context)
+            if getattr(self, "_surface", None):
+                EGL.eglDestroySurface(self._display, self._surface)
+            self._context = self._surface = None
+
+    @staticmethod
+    def _forget_pyopengl_storage(contextdata, key) -> None:
+        # PyOpenGL keeps arrays handed to GL (select/feedback buffers, client vertex arrays) per
+        # context; drop them so a later context at the same address does not inherit them.
+        for storage in contextdata.STORAGES:
+            storage.pop(key, None)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __repr__(self):
+        return f"MesaEngine({self.width}x{self.height}, {self.name})"
