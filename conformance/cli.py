@@ -1,0 +1,166 @@
+"""Command line: ``python -m conformance run | replay | bench | list``.
+
+Exit status: 0 success; 1 a scene failed (run) or the engine failed (replay); 2 bad usage or a
+damaged trace file.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from . import runner
+
+ENGINE_CHOICES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
+
+
+class UsageError(Exception):
+    """A problem with what was asked for, reported in one line with exit status 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m conformance",
+                                     description="softrender against Mesa llvmpipe, scene by scene.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    run = sub.add_parser("run", help="run the conformance matrix and write the HTML report")
+    run.add_argument("--feature", action="extend", nargs="+", default=[], metavar="F",
+                     help="only scenes of these features")
+    run.add_argument("--scene", action="extend", nargs="+", default=[], metavar="S",
+                     help="only these scenes")
+    run.add_argument("--out", default="report", help="report directory (default: ./report)")
+    run.add_argument("--repeat", type=int, default=3,
+                     help="timed replays per scene and engine after the compared one (default 3)")
+    run.add_argument("--timeout", type=float, default=runner.DEFAULT_TIMEOUT_S,
+                     help="seconds one render may take before its worker is stopped")
+    run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
+                     help="engine under test (default softrender; softpipe checks the harness alone)")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    replay = sub.add_parser("replay", help="replay one trace on one engine and write a PNG")
+    replay.add_argument("trace", help="a .jsonl trace file")
+    replay.add_argument("--engine", default="softrender", choices=ENGINE_CHOICES)
+    replay.add_argument("--out", required=True, help="PNG file to write (upright)")
+    replay.add_argument("--scale", type=int, default=1, help="enlarge by this whole factor (nearest)")
+    replay.add_argument("--outputs", action="store_true",
+                        help="print the query results and errors as JSON lines")
+    replay.add_argument("--timeout", type=float, default=runner.DEFAULT_TIMEOUT_S)
+
+    bench = sub.add_parser("bench", help="time steady-state frames of softrender, llvmpipe, softpipe")
+    bench.add_argument("--out", default="report", help="directory for bench.json (default: ./report)")
+    bench.add_argument("--case", action="extend", nargs="+", default=[], metavar="NAME",
+                       help="only these bench cases")
+    bench.add_argument("--repeat", type=int, default=None,
+                       help="timed frames per engine (default: each case's own, 15 for Mesa)")
+    bench.add_argument("--no-startup", action="store_true",
+                       help="skip timing a new process's import and first frame")
+    bench.add_argument("--timeout", type=float, default=900.0)
+
+    sub.add_parser("list", help="list the scenes by feature")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "run":
+            return cmd_run(args)
+        if args.command == "replay":
+            return cmd_replay(args)
+        if args.command == "bench":
+            from . import bench
+            return bench.main(args)
+        if args.command == "list":
+            return cmd_list(args)
+    except UsageError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    parser.error(f"unknown command {args.command}")
+    return 2
+
+
+def select_scenes(features: list[str], names: list[str]):
+    from .scenes import all_scenes, select
+
+    everything = all_scenes()
+    known_features = sorted({s.feature for s in everything})
+    known_names = {s.name for s in everything}
+    unknown = [f for f in features if f not in known_features]
+    if unknown:
+        raise UsageError(f"unknown feature(s) {', '.join(unknown)}; known: {', '.join(known_features) or 'none'}")
+    unknown = [n for n in names if n not in known_names]
+    if unknown:
+        raise UsageError(f"unknown scene(s) {', '.join(unknown)}; `python -m conformance list` shows them")
+    chosen = select(features or None, names or None)
+    if not chosen:
+        raise UsageError("no scenes selected" if everything else "no scenes are registered")
+    return chosen
+
+
+def cmd_run(args) -> int:
+    from . import report
+
+    scenes = select_scenes(args.feature, args.scene)
+    test_engine = args.engine or runner.test_engine_from_env()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    engines = runner.pool_engines(test_engine)
+    print(f"{len(scenes)} scenes on {', '.join(engines)} -> {out}/index.html", file=sys.stderr)
+    with runner.open_pool(engines, args.timeout) as pool:
+        results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
+                                    progress=not args.no_progress)
+    elapsed = time.perf_counter() - started
+    data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1),
+                                              "command": " ".join(["python -m conformance"] + sys.argv[1:])})
+    mesa = data["mesa"]
+    print(f"reference: {mesa.get('renderer')}, Mesa {mesa.get('version')}")
+    print(report.table(results))
+    print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s)")
+    return 0 if all(r.passed for r in results) else 1
+
+
+def cmd_replay(args) -> int:
+    from . import report
+    from .trace import TraceError, load
+
+    try:
+        trace = load(args.trace)
+    except TraceError as exc:
+        raise UsageError(str(exc)) from None
+    if args.scale < 1:
+        raise UsageError("--scale must be a whole number of at least 1")
+    with tempfile.TemporaryDirectory(prefix="conformance-replay-") as tmp:
+        npz = Path(tmp) / "replay.npz"
+        with runner.open_pool([args.engine], args.timeout) as pool:
+            run = runner.render(pool, args.engine, Path(args.trace).resolve(), npz, 0)
+    if not run.ok:
+        print(f"error: {args.engine} failed on {args.trace}: {run.error}", file=sys.stderr)
+        return 1
+    report.save_png(run.color, args.out, args.scale)
+    if args.outputs:
+        for record in run.outputs:
+            print(json.dumps(record))
+    print(f"{args.out}: {trace.width}x{trace.height} from {args.engine}, {len(trace.calls)} calls, "
+          f"{len(run.outputs)} outputs")
+    return 0
+
+
+def cmd_list(args) -> int:
+    from .scenes import all_scenes
+
+    by_feature: dict[str, list] = {}
+    for s in all_scenes():
+        by_feature.setdefault(s.feature, []).append(s)
+    for feature in sorted(by_feature):
+        print(f"{feature}:")
+        for s in by_feature[feature]:
+            print(f"  {s.name}  {s.width}x{s.height}  {s.description.splitlines()[0] if s.description else ''}".rstrip())
+    return 0

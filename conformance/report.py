@@ -1,0 +1,458 @@
+"""The matrix's results as one HTML page, a summary.json for tools, and a table for the terminal.
+
+Layout of a report directory:
+
+    index.html                 summary by feature (worst first), then every scene (worst first)
+    summary.json               the numbers, in the shape documented in README.md
+    img/<scene>.<kind>.png     softrender, llvmpipe, softpipe, diff (heat map), flip (FLIP map)
+    traces/<scene>.jsonl       the recorded trace (written by the runner)
+    raw/<scene>.<engine>.npz   the read-back colour and depth (written by the workers)
+
+Images are stored upright (GL's row 0 is the bottom row) and enlarged with nearest-neighbour
+sampling to at least IMAGE_MIN_PX, so a 64x64 framebuffer is big enough to see single pixels.
+"""
+from __future__ import annotations
+
+import datetime as _dt
+import html
+import json
+import math
+import platform
+from pathlib import Path
+from typing import Any, Iterable
+
+import numpy as np
+
+from . import metrics
+from .runner import SceneResult, mesa_info
+
+IMAGE_MIN_PX = 256
+DIFF_TICKS = (0, 1, 2, 4, 8, 16, 32, 64, 128, 255)
+
+
+# ---------------------------------------------------------------------------------------------
+# images
+
+def scale_factor(height: int, width: int, min_px: int = IMAGE_MIN_PX) -> int:
+    """Whole-number enlargement that brings the larger side to at least `min_px`."""
+    return max(1, math.ceil(min_px / max(1, height, width)))
+
+
+def upright(image: np.ndarray) -> np.ndarray:
+    """GL reads rows bottom-up; image files list them top-down."""
+    return np.ascontiguousarray(image[::-1])
+
+
+def enlarge(image: np.ndarray, factor: int) -> np.ndarray:
+    if factor <= 1:
+        return image
+    return np.repeat(np.repeat(image, factor, axis=0), factor, axis=1)
+
+
+def save_png(image: np.ndarray, path: str | Path, factor: int = 1, flip_rows: bool = True) -> Path:
+    """Write an (H, W, 3|4) uint8 GL-order image as an upright RGB PNG."""
+    from PIL import Image
+
+    image = np.asarray(image)
+    if image.ndim == 2:
+        image = np.repeat(image[..., None], 3, axis=-1)
+    image = image[..., :3].astype(np.uint8)
+    if flip_rows:
+        image = upright(image)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(np.ascontiguousarray(enlarge(image, factor)), "RGB").save(path)
+    return path
+
+
+def _colormap(name: str, values: np.ndarray) -> np.ndarray:
+    from matplotlib import colormaps
+
+    rgba = colormaps[name](np.clip(values, 0.0, 1.0))
+    return (rgba[..., :3] * 255.0 + 0.5).astype(np.uint8)
+
+
+def diff_level(diff: np.ndarray | int) -> np.ndarray:
+    """Heat-map position of a channel difference: logarithmic, so 1 and 2 stand out from 0."""
+    return np.log2(1.0 + np.asarray(diff, dtype=np.float64)) / 8.0
+
+
+def diff_heatmap(diff: np.ndarray) -> np.ndarray:
+    """(H, W) channel differences -> (H, W, 3) inferno colours; exactly equal pixels are black."""
+    out = _colormap("inferno", diff_level(diff))
+    out[diff == 0] = 0
+    return out
+
+
+def flip_heatmap(flip_map: np.ndarray) -> np.ndarray:
+    return _colormap("magma", flip_map)
+
+
+def diff_colour_hex(value: int) -> str:
+    if value == 0:
+        return "#000000"
+    r, g, b = _colormap("inferno", diff_level(np.array([value])))[0]
+    return f"#{r:02x}{g:02x}{b:02x}"
+
+
+def write_images(result: SceneResult, img_dir: Path) -> dict[str, str]:
+    """Write the scene's PNGs; returns kind -> path relative to the report directory."""
+    written: dict[str, str] = {}
+    runs = result.runs
+    shapes = [r.color.shape for r in runs.values() if r.ok and r.color is not None]
+    if not shapes:
+        return written
+    factor = scale_factor(shapes[0][0], shapes[0][1])
+    order = [result.test_engine, result.reference, result.second]
+    for engine in dict.fromkeys(order):
+        run = runs.get(engine)
+        if run is not None and run.ok and run.color is not None:
+            name = f"{result.name}.{engine}.png"
+            save_png(run.color, img_dir / name, factor)
+            written[engine] = f"img/{name}"
+    if result.comparison is not None:
+        save_png(diff_heatmap(result.comparison.diff), img_dir / f"{result.name}.diff.png", factor)
+        written["diff"] = f"img/{result.name}.diff.png"
+        save_png(flip_heatmap(result.comparison.flip_map), img_dir / f"{result.name}.flip.png", factor)
+        written["flip"] = f"img/{result.name}.flip.png"
+    return written
+
+
+# ---------------------------------------------------------------------------------------------
+# summary.json
+
+def _num(value: Any) -> Any:
+    if isinstance(value, (np.integer,)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        return value if math.isfinite(value) else None
+    return value
+
+
+def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> dict:
+    m = result.comparison.metrics if result.comparison else {}
+    s = result.spread.metrics if result.spread else {}
+    test, ref, second = (result.runs.get(e) for e in (result.test_engine, result.reference, result.second))
+    errors = {}
+    if result.error:
+        errors["record"] = result.error
+    for run in result.runs.values():
+        if not run.ok:
+            errors[run.engine] = run.error
+    return {
+        "scene": result.name,
+        "feature": result.feature,
+        "pass": bool(result.passed),
+        "ssim": _num(m.get("ssim")),
+        "flip": _num(m.get("flip")),
+        "frac_gt1": _num(m.get("frac_gt1")),
+        "frac_gt8": _num(m.get("frac_gt8")),
+        "max_diff": _num(m.get("max_diff")),
+        "alpha_max_diff": _num(m.get("alpha_max_diff")),
+        "depth_max_diff": _num(m.get("depth_max_diff")) if result.scene.compare_depth else None,
+        "depth_covered": _num(m.get("depth_covered")),
+        "spread": {"ssim": _num(s.get("ssim")), "frac_gt1": _num(s.get("frac_gt1")),
+                   "frac_gt8": _num(s.get("frac_gt8")), "max_diff": _num(s.get("max_diff")),
+                   "depth_max_diff": _num(s.get("depth_max_diff"))},
+        "softrender_ms": test.median_ms if test else None,
+        "llvmpipe_ms": ref.median_ms if ref else None,
+        "softpipe_ms": second.median_ms if second else None,
+        "outputs_match": result.outputs_match,
+        "rule": dict(result.scene.rule),
+        "compare_depth": result.scene.compare_depth,
+        "rule_reason": result.scene.reason or None,
+        "reasons": list(result.reasons),
+        "errors": errors,
+        "size": [result.scene.width, result.scene.height],
+        "trace": f"traces/{result.name}.jsonl" if result.trace_path else None,
+        "images": images or {},
+    }
+
+
+def summary(results: list[SceneResult], extra: dict | None = None,
+            images: dict[str, dict] | None = None) -> dict:
+    images = images or {}
+    first = results[0] if results else None
+    out = {
+        "mesa": mesa_info(results),
+        "test_engine": first.test_engine if first else None,
+        "reference": first.reference if first else None,
+        "second": first.second if first else None,
+        "generated": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "host": {"python": platform.python_version(), "machine": platform.machine(),
+                 "system": platform.platform()},
+        "totals": {"scenes": len(results), "passed": sum(r.passed for r in results),
+                   "failed": sum(not r.passed for r in results)},
+        "scenes": [scene_summary(r, images.get(r.name)) for r in results],
+    }
+    test_infos = [r.runs[r.test_engine].info for r in results
+                  if r.test_engine in r.runs and r.runs[r.test_engine].info]
+    if test_infos:
+        out["test_engine_info"] = test_infos[0]
+    out.update(extra or {})
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# by feature
+
+def features(results: Iterable[SceneResult]) -> list[dict]:
+    """One row per feature, worst first: most failures, then the largest frac_gt1."""
+    groups: dict[str, list[SceneResult]] = {}
+    for r in results:
+        groups.setdefault(r.feature, []).append(r)
+    rows = []
+    for feature, group in groups.items():
+        worst = min(group, key=SceneResult.severity)
+        fracs = [r.metric("frac_gt1") for r in group if r.metric("frac_gt1") is not None]
+        diffs = [r.metric("max_diff") for r in group if r.metric("max_diff") is not None]
+        spreads = [r.spread.metrics["frac_gt1"] for r in group if r.spread is not None]
+        rows.append({"feature": feature, "scenes": len(group), "passed": sum(r.passed for r in group),
+                     "worst_frac_gt1": max(fracs) if fracs else None,
+                     "worst_max_diff": max(diffs) if diffs else None,
+                     "worst_spread_frac_gt1": max(spreads) if spreads else None,
+                     "worst_scene": worst.name, "complete": len(fracs) == len(group)})
+    rows.sort(key=lambda r: (-(r["scenes"] - r["passed"]), -(r["worst_frac_gt1"] or 0.0), r["feature"]))
+    return rows
+
+
+def table(results: list[SceneResult]) -> str:
+    """The summary table printed at the end of a run."""
+    header = ("feature", "scenes", "passed", "worst frac_gt1", "worst max_diff", "spread frac_gt1",
+              "worst scene")
+    lines = [header]
+    for row in features(results):
+        lines.append((row["feature"], str(row["scenes"]), str(row["passed"]),
+                      metrics.format_value(row["worst_frac_gt1"]),
+                      metrics.format_value(row["worst_max_diff"]),
+                      metrics.format_value(row["worst_spread_frac_gt1"]), row["worst_scene"]))
+    passed = sum(r.passed for r in results)
+    lines.append(("total", str(len(results)), str(passed), "", "", "", ""))
+    widths = [max(len(line[i]) for line in lines) for i in range(len(header))]
+    numeric = {1, 2, 3, 4, 5}
+
+    def fmt(line):
+        return "  ".join(cell.rjust(widths[i]) if i in numeric else cell.ljust(widths[i])
+                         for i, cell in enumerate(line)).rstrip()
+    out = [fmt(lines[0]), "  ".join("-" * w for w in widths)]
+    out += [fmt(line) for line in lines[1:-1]]
+    out += ["  ".join("-" * w for w in widths), fmt(lines[-1])]
+    failed = [r for r in results if not r.passed]
+    if failed:
+        out.append("")
+        out.append(f"{len(failed)} scene(s) failed:")
+        for r in failed:
+            reason = "; ".join(r.reasons) or "failed"
+            out.append(f"  {r.name} [{r.feature}]: {_shorten(reason, 160)}")
+    return "\n".join(out)
+
+
+def _shorten(text: str, limit: int) -> str:
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+# ---------------------------------------------------------------------------------------------
+# index.html
+
+CSS = """
+body { font: 14px/1.4 system-ui, sans-serif; margin: 1.5em; color: #222; }
+h1 { margin: 0 0 .3em; } h2 { margin: 0; font-size: 1.15em; }
+table { border-collapse: collapse; margin: .4em 0; }
+th, td { border: 1px solid #ccc; padding: 2px 8px; text-align: right; }
+th:first-child, td:first-child { text-align: left; }
+td.l, th.l { text-align: left; }
+.pass { color: #176317; font-weight: bold; } .fail { color: #b00020; font-weight: bold; }
+tr.bad td { background: #fde8ea; }
+section.scene { border-top: 2px solid #999; padding: .8em 0; }
+.images { display: flex; flex-wrap: wrap; gap: 10px; margin: .5em 0; }
+figure { margin: 0; } figcaption { font-size: 12px; color: #555; }
+img.px { image-rendering: pixelated; border: 1px solid #888; background: #777; }
+.reasons { color: #b00020; } pre { background: #f4f4f4; padding: .4em; white-space: pre-wrap; }
+.legend span { display: inline-block; min-width: 2.2em; text-align: center; color: #fff;
+               font-size: 11px; padding: 1px 2px; }
+.meta td { text-align: left; } .muted { color: #666; }
+tr.mismatch td { background: #fde8ea; }
+"""
+
+# Marks the page once every image has loaded, so a headless browser can check that they render.
+IMAGE_CHECK_JS = """
+window.addEventListener('load', function () {
+  var bad = [];
+  for (var i = 0; i < document.images.length; i++) {
+    var im = document.images[i];
+    if (!im.complete || im.naturalWidth === 0) bad.push(im.getAttribute('src'));
+  }
+  document.body.setAttribute('data-images', String(document.images.length));
+  document.body.setAttribute('data-broken-images', bad.join(' '));
+  document.body.setAttribute('data-images-checked', bad.length ? 'broken' : 'ok');
+});
+"""
+
+
+def _e(value: Any) -> str:
+    return html.escape(str(value), quote=True)
+
+
+def _fmt(value: Any) -> str:
+    return _e(metrics.format_value(value))
+
+
+METRIC_ROWS = ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_diff", "depth_max_diff",
+               "depth_covered", "depth_coverage_mismatch")
+
+
+def _scene_html(result: SceneResult, images: dict[str, str]) -> str:
+    scene = result.scene
+    status = '<span class="pass">PASS</span>' if result.passed else '<span class="fail">FAIL</span>'
+    parts = [f'<section class="scene" id="{_e(result.name)}">',
+             f'<h2>{status} {_e(result.name)} <span class="muted">[{_e(result.feature)}, '
+             f'{scene.width}x{scene.height}]</span></h2>']
+    if scene.description:
+        parts.append(f"<p>{_e(scene.description)}</p>")
+    if result.reasons:
+        parts.append('<ul class="reasons">' + "".join(f"<li>{_e(r)}</li>" for r in result.reasons) + "</ul>")
+
+    captions = {result.test_engine: result.test_engine, result.reference: result.reference,
+                "diff": "difference (largest channel, log scale)", "flip": "FLIP error map",
+                result.second: f"{result.second} (spread)"}
+    figures = []
+    for kind in dict.fromkeys([result.test_engine, result.reference, "diff", "flip", result.second]):
+        if kind in images:
+            figures.append(f'<figure><img class="px" src="{_e(images[kind])}" alt="{_e(kind)}">'
+                           f"<figcaption>{_e(captions[kind])}</figcaption></figure>")
+    if figures:
+        parts.append('<div class="images">' + "".join(figures) + "</div>")
+
+    test_m = result.comparison.metrics if result.comparison else {}
+    spread_m = result.spread.metrics if result.spread else {}
+    rows = [f'<tr><th>metric</th><th>{_e(result.test_engine)} vs {_e(result.reference)}</th>'
+            f'<th>{_e(result.second)} vs {_e(result.reference)}</th><th class="l">rule</th></tr>']
+    for key in METRIC_ROWS:
+        limit = scene.rule.get(key)
+        rule = ""
+        if limit is not None and not (key.startswith("depth") and not scene.compare_depth):
+            rule = f"{'&ge;' if key in metrics.LOWER_BOUND else '&le;'} {_fmt(limit)}"
+        elif key == "depth_max_diff" and not scene.compare_depth:
+            rule = "not compared"
+        rows.append(f'<tr><td>{key}</td><td>{_fmt(test_m.get(key))}</td><td>{_fmt(spread_m.get(key))}</td>'
+                    f'<td class="l">{rule}</td></tr>')
+    for engine in dict.fromkeys([result.test_engine, result.reference, result.second]):
+        run = result.runs.get(engine)
+        ms = run.median_ms if run else None
+        rows.append(f"<tr><td>{_e(engine)} ms (median of {len(run.ms) if run else 0})</td>"
+                    f"<td>{_e('-' if ms is None else f'{ms:.2f}')}</td><td></td><td></td></tr>")
+    parts.append("<table>" + "".join(rows) + "</table>")
+
+    rule_line = f"Pass rule: {_e(metrics.rule_text(scene.rule))}"
+    if not scene.compare_depth:
+        rule_line += " (depth not compared)"
+    rule_line += f"; outputs must equal {_e(result.reference)}'s."
+    parts.append(f"<p>{rule_line}</p>")
+    if scene.reason:
+        parts.append(f"<p><b>Why the rule is loosened:</b> {_e(scene.reason)}</p>")
+    if result.trace_path:
+        parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
+                     f' (replay: <code>python -m conformance replay report/traces/{_e(result.name)}.jsonl'
+                     f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
+    parts.append(_outputs_html(result))
+    for run in result.runs.values():
+        if not run.ok:
+            parts.append(f"<p><b>{_e(run.engine)} failed:</b></p><pre>{_e(run.error)}</pre>")
+    if result.error:
+        parts.append(f"<pre>{_e(result.error)}</pre>")
+    parts.append("</section>")
+    return "\n".join(parts)
+
+
+def _outputs_html(result: SceneResult) -> str:
+    test, ref = result.runs.get(result.test_engine), result.runs.get(result.reference)
+    if test is None or ref is None or not (test.outputs or ref.outputs):
+        return ""
+    rows = metrics.output_rows(test.outputs, ref.outputs)
+    if result.outputs_match:
+        return f"<p>Outputs: {len(rows)} query results and errors, all equal to {_e(ref.engine)}'s.</p>"
+    lines = [f'<table><tr><th>call #</th><th class="l">call</th><th class="l">{_e(test.engine)}</th>'
+             f'<th class="l">{_e(ref.engine)}</th></tr>']
+    for row in rows:
+        cls = "" if row["match"] else ' class="mismatch"'
+        lines.append(f"<tr{cls}><td>{_e(row['index'])}</td><td class=\"l\">{_e(row['call'])}</td>"
+                     f"<td class=\"l\">{_e(metrics.describe_output(row['test']))}</td>"
+                     f"<td class=\"l\">{_e(metrics.describe_output(row['ref']))}</td></tr>")
+    lines.append("</table>")
+    return "<p><b>Outputs differ</b> (query results and glGetError values, side by side):</p>" + "".join(lines)
+
+
+def _engine_info_text(engine_info: dict | None) -> str:
+    if not engine_info:
+        return ""
+    return " (" + _e(", ".join(f"{k}: {v}" for k, v in engine_info.items())) + ")"
+
+
+def index_html(results: list[SceneResult], images: dict[str, dict], info: dict) -> str:
+    mesa = info.get("mesa") or {}
+    totals = info.get("totals") or {}
+    first = results[0] if results else None
+    head = [
+        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+        "<title>softrender conformance report</title>",
+        f"<style>{CSS}</style>", f"<script>{IMAGE_CHECK_JS}</script>", "</head><body>",
+        "<h1>softrender conformance report</h1>",
+        '<table class="meta">',
+        f"<tr><th>reference</th><td>{_e(first.reference if first else '')}: "
+        f"{_e(mesa.get('renderer') or 'unknown renderer')}, Mesa {_e(mesa.get('version') or 'unknown')}</td></tr>",
+        f"<tr><th>engine under test</th><td>{_e(first.test_engine if first else '')}"
+        f"{_engine_info_text(info.get('test_engine_info'))}</td></tr>",
+        f"<tr><th>second implementation</th><td>{_e(first.second if first else '')} "
+        "(spread between two real implementations; not a target)</td></tr>",
+        f"<tr><th>generated</th><td>{_e(info.get('generated', ''))} on {_e((info.get('host') or {}).get('system', ''))}</td></tr>",
+        f"<tr><th>result</th><td>{totals.get('passed', 0)} of {totals.get('scenes', 0)} scenes pass</td></tr>",
+        "</table>",
+        "<p>Default pass rule: fraction of pixels whose largest channel difference exceeds 1 at most 0.001, "
+        "exceeds 8 at most 0.0001, depth within 2 units (24-bit) where both engines drew, and every query "
+        "result and glGetError value equal to the reference's. A scene may tighten the rule; a looser rule "
+        "states its measured reason.</p>",
+        '<p class="legend">Difference heat map: ' + "".join(
+            f'<span style="background:{diff_colour_hex(v)};color:{"#000" if v >= 64 else "#fff"}">{v}</span>'
+            for v in DIFF_TICKS)
+        + " (largest channel difference; black: equal)</p>",
+    ]
+    feature_rows = ['<h2>By feature (worst first)</h2><table><tr><th>feature</th><th>scenes</th><th>passed</th>'
+                    '<th>worst frac_gt1</th><th>worst max_diff</th><th>spread frac_gt1</th>'
+                    '<th class="l">worst scene</th></tr>']
+    for row in features(results):
+        cls = ' class="bad"' if row["passed"] < row["scenes"] else ""
+        feature_rows.append(
+            f"<tr{cls}><td>{_e(row['feature'])}</td><td>{row['scenes']}</td><td>{row['passed']}</td>"
+            f"<td>{_fmt(row['worst_frac_gt1'])}</td><td>{_fmt(row['worst_max_diff'])}</td>"
+            f"<td>{_fmt(row['worst_spread_frac_gt1'])}</td>"
+            f'<td class="l"><a href="#{_e(row["worst_scene"])}">{_e(row["worst_scene"])}</a></td></tr>')
+    feature_rows.append("</table>")
+    scene_rows = ['<h2>Scenes (worst first)</h2><table><tr><th>scene</th><th class="l">feature</th>'
+                  '<th class="l">result</th><th>frac_gt1</th><th>frac_gt8</th><th>max_diff</th>'
+                  '<th>depth_max_diff</th><th>ssim</th><th>flip</th></tr>']
+    for r in results:
+        cls = ' class="bad"' if not r.passed else ""
+        scene_rows.append(
+            f'<tr{cls}><td><a href="#{_e(r.name)}">{_e(r.name)}</a></td><td class="l">{_e(r.feature)}</td>'
+            f'<td class="l">{"pass" if r.passed else "FAIL"}</td><td>{_fmt(r.metric("frac_gt1"))}</td>'
+            f'<td>{_fmt(r.metric("frac_gt8"))}</td><td>{_fmt(r.metric("max_diff"))}</td>'
+            f'<td>{_fmt(r.metric("depth_max_diff"))}</td><td>{_fmt(r.metric("ssim"))}</td>'
+            f'<td>{_fmt(r.metric("flip"))}</td></tr>')
+    scene_rows.append("</table>")
+    body = [_scene_html(r, images.get(r.name, {})) for r in results]
+    return "\n".join(head + feature_rows + scene_rows + body + ["</body></html>"]) + "\n"
+
+
+def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | None = None) -> dict:
+    """Write index.html, summary.json and the images; returns the summary."""
+    out_dir = Path(out_dir)
+    img_dir = out_dir / "img"
+    img_dir.mkdir(parents=True, exist_ok=True)
+    results = sorted(results, key=SceneResult.severity)
+    images = {r.name: write_images(r, img_dir) for r in results}
+    data = summary(results, extra, images)
+    (out_dir / "summary.json").write_text(json.dumps(data, indent=1, allow_nan=False) + "\n")
+    (out_dir / "index.html").write_text(index_html(results, images, data))
+    return data

@@ -1,0 +1,284 @@
+"""Running the conformance matrix: record each scene, replay it on every engine, compare.
+
+The engines live in worker processes (conformance.pool.EnginePool: one per engine, so Mesa's
+driver choice and PyOpenGL's platform stay inside their own process). One single-thread executor
+per engine feeds its worker the scenes in order, so all workers stay busy at once and no worker is
+ever asked for two renders together. Comparison happens here, in the parent, as soon as the three
+renders of a scene are in.
+"""
+from __future__ import annotations
+
+import math
+import os
+import statistics
+import threading
+import traceback
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+from . import metrics
+from .scenes import Scene
+from .trace import Trace, record
+
+TEST_ENGINE = "softrender"     # the engine under test
+REFERENCE = "llvmpipe"         # the target
+SECOND = "softpipe"            # a second real implementation: measures the spread, never the target
+
+DEFAULT_TIMEOUT_S = 300.0
+
+
+def test_engine_from_env() -> str:
+    """The engine under test; CONFORMANCE_TEST_ENGINE=softpipe exercises the harness with Mesa alone."""
+    return os.environ.get("CONFORMANCE_TEST_ENGINE", TEST_ENGINE)
+
+
+@dataclass
+class EngineRun:
+    """One engine's replay of one trace, as the pool reported it."""
+    engine: str
+    ok: bool
+    error: str | None = None
+    outputs: list = field(default_factory=list)
+    ms: list = field(default_factory=list)
+    info: dict = field(default_factory=dict)
+    color: np.ndarray | None = None
+    depth: np.ndarray | None = None
+
+    @property
+    def median_ms(self) -> float | None:
+        return float(statistics.median(self.ms)) if self.ms else None
+
+
+@dataclass
+class SceneResult:
+    scene: Scene
+    trace_path: Path | None
+    test_engine: str = TEST_ENGINE
+    reference: str = REFERENCE
+    second: str = SECOND
+    runs: dict[str, EngineRun] = field(default_factory=dict)
+    comparison: metrics.Comparison | None = None    # test engine against the reference
+    spread: metrics.Comparison | None = None        # second implementation against the reference
+    outputs_match: bool | None = None
+    clear_depth: float = 1.0
+    passed: bool = False
+    reasons: list[str] = field(default_factory=list)
+    error: str | None = None                        # the scene could not be recorded
+
+    @property
+    def name(self) -> str:
+        return self.scene.name
+
+    @property
+    def feature(self) -> str:
+        return self.scene.feature
+
+    def metric(self, key: str) -> Any:
+        return self.comparison.metrics.get(key) if self.comparison else None
+
+    def severity(self) -> tuple:
+        """Sort key, worst first: failures, then the largest fraction of differing pixels."""
+        def neg(value):
+            return -value if isinstance(value, (int, float)) and not math.isnan(value) else -math.inf
+        return (self.passed, self.comparison is not None, neg(self.metric("frac_gt1")),
+                neg(self.metric("max_diff")), self.name)
+
+
+# ---------------------------------------------------------------------------------------------
+
+def pool_engines(test_engine: str = TEST_ENGINE) -> list[str]:
+    return list(dict.fromkeys([test_engine, REFERENCE, SECOND]))
+
+
+def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S):
+    from .pool import EnginePool
+    return EnginePool(list(engines), timeout_s=timeout_s)
+
+
+def record_scene(scene: Scene) -> Trace:
+    return record(scene.func, scene.name, scene.feature, scene.width, scene.height)
+
+
+def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0) -> EngineRun:
+    """One pool render, with whatever went wrong turned into a failed EngineRun."""
+    try:
+        reply = pool.render(engine, str(trace_path), str(out_npz), repeat)
+    except Exception as exc:                       # the pool itself broke: report, don't crash the run
+        return EngineRun(engine, False, f"{type(exc).__name__}: {exc}")
+    return engine_run(engine, reply, out_npz)
+
+
+def engine_run(engine: str, reply: dict, out_npz: Path | None = None) -> EngineRun:
+    reply = reply or {}
+    color, depth = reply.get("color"), reply.get("depth")
+    if reply.get("ok") and (color is None or depth is None) and out_npz and Path(out_npz).exists():
+        with np.load(out_npz) as data:
+            color = data["color"] if color is None and "color" in data else color
+            depth = data["depth"] if depth is None and "depth" in data else depth
+    run = EngineRun(engine, bool(reply.get("ok")), reply.get("error"), list(reply.get("outputs") or []),
+                    [float(t) for t in reply.get("ms") or []], dict(reply.get("info") or {}),
+                    None if color is None else np.asarray(color, dtype=np.uint8),
+                    None if depth is None else np.asarray(depth, dtype=np.uint32))
+    if run.ok and run.color is None:
+        run.ok, run.error = False, run.error or "the engine returned no colour buffer"
+    if not run.ok and not run.error:
+        run.error = "the engine failed without a message"
+    return run
+
+
+def evaluate(result: SceneResult, trace: Trace | None) -> SceneResult:
+    """Fill in the comparisons and the verdict of a scene whose renders are all in."""
+    scene = result.scene
+    reasons = result.reasons
+    if trace is not None:
+        result.clear_depth = metrics.clear_depth_value(trace.calls)
+    test, ref = result.runs.get(result.test_engine), result.runs.get(result.reference)
+    second = result.runs.get(result.second)
+    if result.error:
+        reasons.append(result.error)
+    for run, role in ((test, "engine under test"), (ref, "reference")):
+        if run is not None and not run.ok:
+            reasons.append(f"{run.engine} ({role}) failed: {run.error}")
+    if test is not None and ref is not None and test.ok and ref.ok:
+        if test.color.shape != ref.color.shape:
+            reasons.append(f"{test.engine} read back {test.color.shape}, {ref.engine} {ref.color.shape}")
+        else:
+            try:
+                result.comparison = metrics.compare(test.color, ref.color, test.depth, ref.depth,
+                                                    result.clear_depth)
+            except Exception as exc:
+                reasons.append(f"comparison failed: {type(exc).__name__}: {exc}")
+            result.outputs_match = metrics.outputs_match(test.outputs, ref.outputs)
+            if not result.outputs_match:
+                rows = metrics.output_rows(test.outputs, ref.outputs)
+                bad = sum(1 for r in rows if not r["match"])
+                reasons.append(f"outputs differ from {ref.engine}: {bad} of {len(rows)} records")
+            if result.comparison is not None:
+                reasons.extend(metrics.check_rule(result.comparison.metrics, scene.rule,
+                                                  scene.compare_depth))
+    if second is not None and ref is not None and second.ok and ref.ok and second is not test:
+        if second.color.shape == ref.color.shape:
+            result.spread = metrics.compare(second.color, ref.color, second.depth, ref.depth,
+                                            result.clear_depth, with_flip=False)
+    elif second is not None and second is test:
+        result.spread = result.comparison
+    result.passed = not reasons and result.comparison is not None
+    if not result.passed and not reasons:
+        reasons.append("no comparison could be made")
+    return result
+
+
+# ---------------------------------------------------------------------------------------------
+
+def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str = TEST_ENGINE,
+               repeat: int = 1, progress: bool = True,
+               on_result: Callable[[SceneResult], None] | None = None) -> list[SceneResult]:
+    """Record every scene into out_dir/traces, render it on all engines, return results worst first.
+
+    `repeat` timed replays follow the compared one on each engine (0: no timings).
+    """
+    out_dir = Path(out_dir)
+    (out_dir / "traces").mkdir(parents=True, exist_ok=True)
+    (out_dir / "raw").mkdir(parents=True, exist_ok=True)
+    engines = pool_engines(test_engine)
+    results: dict[str, SceneResult] = {}
+    traces: dict[str, Trace | None] = {}
+    for scene in scenes:
+        result = SceneResult(scene, None, test_engine=test_engine)
+        results[scene.name] = result
+        try:
+            trace = record_scene(scene)
+            path = out_dir / "traces" / f"{scene.name}.jsonl"
+            trace.save(path)
+            result.trace_path = path
+            traces[scene.name] = trace
+        except Exception as exc:
+            where = traceback.extract_tb(exc.__traceback__)[-1]
+            result.error = (f"recording failed: {type(exc).__name__}: {exc} "
+                            f"({Path(where.filename).name}:{where.lineno})")
+            traces[scene.name] = None
+
+    to_render = [s for s in scenes if traces[s.name] is not None]
+    total = len(to_render) * len(engines)
+    bar = _progress(total, progress)
+    lock = threading.Lock()
+    pending = {s.name: len(engines) for s in to_render}
+    done: list[str] = []
+
+    def finished(scene_name: str, run: EngineRun) -> None:
+        with lock:
+            result = results[scene_name]
+            result.runs[run.engine] = run
+            pending[scene_name] -= 1
+            ready = pending[scene_name] == 0
+            bar.update(1)
+        if ready:
+            try:
+                evaluate(result, traces[scene_name])
+            except Exception as exc:                # a bug here must not hide the other scenes
+                result.passed = False
+                result.reasons.append(f"evaluation failed: {type(exc).__name__}: {exc}")
+            with lock:
+                done.append(scene_name)
+                failed = sum(1 for n in done if not results[n].passed)
+                bar.set_postfix_str(f"{len(done)} scenes, {failed} failed", refresh=False)
+            if on_result:
+                on_result(result)
+
+    executors = {e: ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"render-{e}") for e in engines}
+    futures: list[Future] = []
+    try:
+        for scene in to_render:
+            path = results[scene.name].trace_path
+            for engine in engines:
+                npz = out_dir / "raw" / f"{scene.name}.{engine}.npz"
+
+                def job(scene_name=scene.name, engine=engine, path=path, npz=npz):
+                    finished(scene_name, render(pool, engine, path, npz, repeat))
+                futures.append(executors[engine].submit(job))
+        for future in futures:
+            future.result()
+    finally:
+        for executor in executors.values():
+            executor.shutdown(wait=True, cancel_futures=True)
+        bar.close()
+    for scene in scenes:
+        if traces[scene.name] is None:
+            evaluate(results[scene.name], None)
+    return sorted(results.values(), key=SceneResult.severity)
+
+
+def mesa_info(results: Iterable[SceneResult], reference: str = REFERENCE) -> dict:
+    """Mesa's version and renderer string, as the reference worker reported them."""
+    for result in results:
+        run = result.runs.get(reference)
+        if run is not None and run.info:
+            return describe_mesa(run.info)
+    return {"version": None, "renderer": None}
+
+
+def describe_mesa(info: dict) -> dict:
+    import re
+    version = str(info.get("mesa_version") or info.get("version") or "") or None
+    match = re.search(r"Mesa\s+(\S+)", version or "")
+    out = {"version": match.group(1) if match else version, "renderer": info.get("renderer")}
+    if version and match and version != out["version"]:
+        out["gl_version"] = version
+    return out
+
+
+class _NoBar:
+    def update(self, n=1): pass
+    def set_postfix_str(self, s="", refresh=True): pass
+    def close(self): pass
+
+
+def _progress(total: int, enabled: bool):
+    if not enabled or total == 0:
+        return _NoBar()
+    from tqdm import tqdm
+    return tqdm(total=total, desc="rendering", unit="render", dynamic_ncols=True)
