@@ -1,0 +1,323 @@
+"""Worker processes for every engine, kept alive between traces and replaced when they fail.
+
+    with EnginePool(["softrender", "llvmpipe", "softpipe"]) as pool:
+        answer = pool.render("llvmpipe", "out/traces/fog.jsonl", "out/fog-llvmpipe.npz", repeat=5)
+        if answer["ok"]:
+            color, depth = answer["color"], answer["depth"]
+
+        futures = [pool.submit(engine, trace, out) for engine, trace, out in jobs]
+
+A worker (conformance/worker.py) hosts one engine. A request that crashes it (a driver segfault)
+or runs past the timeout does not take the run down: the worker is killed, the request answers
+{"ok": false, "error": "llvmpipe worker crashed (signal 11) while replaying ..."} and the next
+request starts a fresh worker. `render` may be called from many threads at once: each worker
+serves one request at a time, and requests for an engine wait for the next idle worker.
+"""
+from __future__ import annotations
+
+import collections
+import json
+import os
+import queue
+import select
+import signal
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import Future, ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent   # the directory holding conformance/ and reference/
+ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
+
+
+class WorkerFailure(Exception):
+    """The worker process died, hung or broke the protocol; its message is the answer's error."""
+
+
+def _signal_name(number: int) -> str:
+    try:
+        return f"signal {number}, {signal.Signals(number).name}"
+    except ValueError:
+        return f"signal {number}"
+
+
+class _Worker:
+    """One worker process and the pipe protocol to it. Not thread-safe: the pool hands a worker
+    to one thread at a time."""
+
+    def __init__(self, engine: str, startup_timeout_s: float, env: dict):
+        self.engine = engine
+        self.startup_timeout_s = startup_timeout_s
+        self.env = env
+        self.proc: subprocess.Popen | None = None
+        self._buffer = b""
+        self._stderr_tail: collections.deque[str] = collections.deque(maxlen=20)
+        self._ready = False
+        self.requests = 0
+
+    @property
+    def pid(self) -> int | None:
+        return self.proc.pid if self.proc is not None else None
+
+    # -- process -------------------------------------------------------------------------------
+
+    def start(self) -> None:
+        self._buffer = b""
+        self._ready = False
+        self._stderr_tail = collections.deque(maxlen=20)
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "conformance.worker", self.engine],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+            env=self.env, cwd=str(ROOT), start_new_session=True)
+        # Drain stderr continuously (a full pipe would block the worker) and keep its tail for
+        # error messages.
+        threading.Thread(target=self._drain_stderr, args=(self.proc, self._stderr_tail),
+                         name=f"{self.engine}-stderr", daemon=True).start()
+
+    @staticmethod
+    def _drain_stderr(proc: subprocess.Popen, tail: collections.deque) -> None:
+        for raw in iter(proc.stderr.readline, b""):
+            line = raw.decode("utf-8", "replace").rstrip()
+            if line:
+                tail.append(line)
+        proc.stderr.close()
+
+    def alive(self) -> bool:
+        return self.proc is not None and self.proc.poll() is None
+
+    def kill(self) -> None:
+        proc, self.proc = self.proc, None
+        if proc is None:
+            return
+        if proc.poll() is None:
+            proc.kill()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            pass
+        for stream in (proc.stdin, proc.stdout):
+            try:
+                stream.close()
+            except OSError:
+                pass
+
+    def stop(self, grace_s: float = 5.0) -> None:
+        """End the worker politely (end of input), then by force."""
+        proc = self.proc
+        if proc is None:
+            return
+        try:
+            proc.stdin.close()
+            proc.wait(timeout=grace_s)
+        except (OSError, subprocess.TimeoutExpired):
+            pass
+        self.kill()
+
+    def stderr_tail(self, lines: int = 3) -> str:
+        tail = list(self._stderr_tail)[-lines:]
+        return " | ".join(tail)
+
+    # -- protocol ------------------------------------------------------------------------------
+
+    def _read_line(self, deadline: float) -> dict:
+        fd = self.proc.stdout.fileno()
+        while b"\n" not in self._buffer:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                raise TimeoutError
+            readable, _, _ = select.select([fd], [], [], remaining)
+            if not readable:
+                continue
+            chunk = os.read(fd, 1 << 16)
+            if not chunk:
+                raise EOFError
+            self._buffer += chunk
+        line, _, self._buffer = self._buffer.partition(b"\n")
+        try:
+            message = json.loads(line)
+        except json.JSONDecodeError:
+            raise WorkerFailure(f"{self.engine} worker broke the protocol with {line[:120]!r}") from None
+        if not isinstance(message, dict):
+            raise WorkerFailure(f"{self.engine} worker broke the protocol with {line[:120]!r}")
+        return message
+
+    def _death(self, doing: str) -> WorkerFailure:
+        """Describe why the worker is gone (waiting briefly for its exit status), then reap it."""
+        proc = self.proc
+        try:
+            code = proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            code = None
+        if code is None:
+            how = "closed its output"
+        elif code < 0:
+            how = f"crashed ({_signal_name(-code)})"
+        else:
+            how = f"exited with status {code}"
+        time.sleep(0.05)   # let the stderr thread catch the last words
+        tail = self.stderr_tail()
+        self.kill()
+        return WorkerFailure(f"{self.engine} worker {how} while {doing}"
+                             + (f"; its stderr ended: {tail}" if tail else ""))
+
+    def _ensure_started(self) -> None:
+        if self.alive() and self._ready:
+            return
+        if self.proc is not None:
+            self.kill()
+        self.start()
+        try:
+            hello = self._read_line(time.monotonic() + self.startup_timeout_s)
+        except TimeoutError:
+            self.kill()
+            raise WorkerFailure(f"{self.engine} worker did not start within "
+                                f"{self.startup_timeout_s:g} s") from None
+        except EOFError:
+            raise self._death("starting") from None
+        if not hello.get("ready"):
+            self.kill()
+            raise WorkerFailure(hello.get("error") or f"{self.engine} worker refused to start")
+        self._ready = True
+
+    def request(self, message: dict, timeout_s: float, doing: str) -> dict:
+        self._ensure_started()
+        self.requests += 1
+        try:
+            self.proc.stdin.write((json.dumps(message) + "\n").encode("utf-8"))
+            self.proc.stdin.flush()
+        except (BrokenPipeError, OSError):
+            raise self._death(doing) from None
+        try:
+            return self._read_line(time.monotonic() + timeout_s)
+        except TimeoutError:
+            self.kill()
+            raise WorkerFailure(f"{self.engine} worker timed out after {timeout_s:g} s while "
+                                f"{doing}; killed it") from None
+        except EOFError:
+            raise self._death(doing) from None
+        except WorkerFailure:
+            self.kill()
+            raise
+
+
+class EnginePool:
+    """Worker processes for `engines`, `workers_per_engine` of each, started on entry.
+
+    render() blocks until an idle worker of that engine takes the request; it is safe to call
+    from several threads. submit() does the same on the pool's own thread pool and returns a
+    Future. Leaving the `with` block ends every worker.
+    """
+
+    def __init__(self, engines, timeout_s: float = 60, workers_per_engine: int = 1,
+                 startup_timeout_s: float = 60, env: dict | None = None):
+        engines = list(dict.fromkeys(engines))
+        for name in engines:
+            if name not in ENGINES:
+                raise ValueError(f"unknown engine {name!r}; choose from {', '.join(ENGINES)}")
+        if workers_per_engine < 1:
+            raise ValueError("workers_per_engine must be at least 1")
+        self.engines = engines
+        self.timeout_s = timeout_s
+        self.workers_per_engine = workers_per_engine
+        worker_env = dict(os.environ if env is None else env)
+        # The worker runs with -m from the project root whatever the caller's directory.
+        path = worker_env.get("PYTHONPATH", "")
+        worker_env["PYTHONPATH"] = str(ROOT) + (os.pathsep + path if path else "")
+        worker_env.setdefault("PYTHONUNBUFFERED", "1")
+        self._workers = {name: [_Worker(name, startup_timeout_s, worker_env)
+                                for _ in range(workers_per_engine)] for name in engines}
+        self._idle: dict[str, queue.Queue] = {}
+        for name, workers in self._workers.items():
+            self._idle[name] = queue.Queue()
+            for worker in workers:
+                self._idle[name].put(worker)
+        self._executors: dict[str, ThreadPoolExecutor] = {}
+        self._lock = threading.Lock()
+        self._closed = False
+
+    # -- lifetime --------------------------------------------------------------------------------
+
+    def start(self) -> "EnginePool":
+        """Start every worker process now (they load their engines in parallel)."""
+        for workers in self._workers.values():
+            for worker in workers:
+                if worker.proc is None:
+                    worker.start()
+        return self
+
+    def close(self) -> None:
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+            executors, self._executors = self._executors, {}
+        for executor in executors.values():
+            executor.shutdown(wait=True, cancel_futures=True)
+        for workers in self._workers.values():
+            for worker in workers:
+                worker.stop()
+
+    def __enter__(self) -> "EnginePool":
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def pids(self, engine: str) -> list[int | None]:
+        """Process ids of the engine's workers (None for one not running)."""
+        return [worker.pid for worker in self._workers[engine]]
+
+    # -- requests --------------------------------------------------------------------------------
+
+    def render(self, engine: str, trace_path, out_npz, repeat: int = 0,
+               timeout_s: float | None = None) -> dict:
+        """Replay `trace_path` on `engine`, save colour and depth to `out_npz`, return the answer.
+
+        The answer is the worker's (ok, out, outputs, ms, info, or ok:false with error) with
+        `color` and `depth` arrays added when ok, and `engine` and `trace` always.
+        """
+        if self._closed:
+            raise RuntimeError("EnginePool is closed")
+        if engine not in self._idle:
+            raise ValueError(f"engine {engine!r} is not in this pool ({', '.join(self.engines)})")
+        trace_path, out_npz = os.path.abspath(trace_path), os.path.abspath(out_npz)
+        timeout = self.timeout_s if timeout_s is None else timeout_s
+        doing = f"replaying {trace_path}"
+        request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat)}
+        idle = self._idle[engine]
+        worker = idle.get()
+        try:
+            answer = worker.request(request, timeout, doing)
+        except WorkerFailure as exc:
+            answer = {"ok": False, "error": str(exc)}
+        finally:
+            idle.put(worker)
+        answer["engine"] = engine
+        answer["trace"] = trace_path
+        if answer.get("ok"):
+            try:
+                with np.load(answer.get("out", out_npz)) as data:
+                    answer["color"], answer["depth"] = data["color"], data["depth"]
+            except (OSError, KeyError, ValueError) as exc:
+                answer = {"ok": False, "engine": engine, "trace": trace_path,
+                          "error": f"{engine} worker answered ok but {out_npz} cannot be read: {exc}"}
+        return answer
+
+    def submit(self, engine: str, trace_path, out_npz, repeat: int = 0,
+               timeout_s: float | None = None) -> Future:
+        """render() on a thread of the engine's own thread pool (one thread per worker, so a
+        queue of one engine's jobs never holds up another's); returns a Future."""
+        if engine not in self._idle:
+            raise ValueError(f"engine {engine!r} is not in this pool ({', '.join(self.engines)})")
+        with self._lock:
+            if self._closed:
+                raise RuntimeError("EnginePool is closed")
+            executor = self._executors.get(engine)
+            if executor is None:
+                executor = self._executors[engine] = ThreadPoolExecutor(
+                    max_workers=self.workers_per_engine, thread_name_prefix=f"{engine}-job")
+        return executor.submit(self.render, engine, trace_path, out_npz, repeat, timeout_s)
