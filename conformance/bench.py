@@ -1,0 +1,282 @@
+"""Timings: softrender against llvmpipe and softpipe on the same programs, in the same run.
+
+    python -m conformance bench [--out DIR] [--case NAME ...] [--repeat N]
+
+Each case is a program recorded once as a trace, then replayed by each engine in turn (never two
+at once, so they do not disturb each other's timings). An engine's first replay is untimed: it
+absorbs llvmpipe's per-state JIT compilation and numba's kernel compilation or cache load. The
+`repeat` replays after it are timed (calls + glFinish) and their median is reported.
+
+Also timed: a new process that imports softrender, makes a 640x480 context, draws one small scene
+and reads it back, with a warm numba cache (one untimed run first warms it), median of 3.
+
+To add a case, append to CASES: a TraceCase names a registered scene (or gives any function of
+(gl, glu, glut) with a size); another kind of measurement subclasses Case and fills in `measure`
+(for example "PyOpenGL immediate mode on llvmpipe running the same program").
+"""
+from __future__ import annotations
+
+import json
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import textwrap
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from . import metrics, runner
+from .scenes import Scene, all_scenes
+from .trace import Trace, record
+
+ENGINES = ("softrender", "llvmpipe", "softpipe")
+MESA_REPEAT = 15
+SOFTRENDER_REPEAT = 15
+STARTUP_RUNS = 3
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@dataclass
+class CaseResult:
+    name: str
+    description: str
+    samples: dict[str, list[float]] = field(default_factory=dict)   # engine -> ms per frame
+    errors: dict[str, str] = field(default_factory=dict)
+    extra: dict = field(default_factory=dict)
+
+    def median(self, engine: str) -> float | None:
+        values = self.samples.get(engine)
+        return float(statistics.median(values)) if values else None
+
+    def ratio(self, engine: str, other: str) -> float | None:
+        a, b = self.median(engine), self.median(other)
+        return a / b if a is not None and b else None
+
+    def to_json(self) -> dict:
+        return {"name": self.name, "description": self.description,
+                "ms": {e: self.median(e) for e in self.samples},
+                "samples_ms": self.samples,
+                "ratios": {"softrender/llvmpipe": self.ratio("softrender", "llvmpipe"),
+                           "softrender/softpipe": self.ratio("softrender", "softpipe")},
+                "errors": self.errors, **self.extra}
+
+
+@dataclass
+class Case:
+    name: str
+    description: str
+
+    def measure(self, pool, work_dir: Path, repeat: int | None) -> CaseResult:
+        raise NotImplementedError
+
+
+@dataclass
+class TraceCase(Case):
+    """A program recorded once, replayed by each engine: `scene` is a registered scene's name, or a
+    keyword matched against the names of the stress scenes; or `func` with `width` x `height`."""
+    scene: str | None = None
+    func: Callable | None = None
+    width: int = 640
+    height: int = 480
+    engines: tuple[str, ...] = ENGINES
+    repeat: dict[str, int] = field(default_factory=lambda: {"softrender": SOFTRENDER_REPEAT})
+
+    def trace(self) -> Trace:
+        if self.func is not None:
+            return record(self.func, self.name, "bench", self.width, self.height)
+        return runner.record_scene(find_scene(self.scene))
+
+    def measure(self, pool, work_dir: Path, repeat: int | None) -> CaseResult:
+        result = CaseResult(self.name, self.description)
+        trace = self.trace()
+        path = work_dir / f"{self.name}.jsonl"
+        trace.save(path)
+        result.extra["size"] = [trace.width, trace.height]
+        result.extra["calls"] = len(trace.calls)
+        colors = {}
+        for engine in self.engines:               # one after another, never side by side
+            n = repeat if repeat is not None else self.repeat.get(engine, MESA_REPEAT)
+            run = runner.render(pool, engine, path, work_dir / f"{self.name}.{engine}.npz", n)
+            if not run.ok:
+                result.errors[engine] = run.error
+                continue
+            result.samples[engine] = run.ms
+            colors[engine] = run.color
+            if engine == "llvmpipe" and run.info:
+                result.extra["mesa"] = runner.describe_mesa(run.info)
+        # The same picture? A timing means little if the work differs.
+        if "llvmpipe" in colors:
+            for engine in ("softrender", "softpipe"):
+                if engine in colors and colors[engine].shape == colors["llvmpipe"].shape:
+                    m = metrics.compare(colors[engine], colors["llvmpipe"], with_flip=False).metrics
+                    result.extra.setdefault("frac_gt1_vs_llvmpipe", {})[engine] = m["frac_gt1"]
+        return result
+
+
+def stress_scenes() -> list[Scene]:
+    return [s for s in all_scenes() if s.func.__module__.endswith(".stress")]
+
+
+def find_scene(key: str) -> Scene:
+    """A scene by exact name, else the one stress scene whose name contains `key`."""
+    everything = all_scenes()
+    for s in everything:
+        if s.name == key:
+            return s
+    matches = [s for s in stress_scenes() if key in s.name]
+    if len(matches) == 1:
+        return matches[0]
+    names = ", ".join(s.name for s in stress_scenes()) or "none"
+    raise LookupError(f"no single stress scene matches {key!r} (stress scenes: {names})")
+
+
+CASES: list[Case] = [
+    TraceCase("small_triangles", "10,000 small random triangles, per-vertex colour, depth test, "
+              "vertex arrays, 640x480", scene="small"),
+    TraceCase("large_triangles", "200 large overlapping triangles (about 15 M fragments), 640x480",
+              scene="large"),
+]
+
+
+# ---------------------------------------------------------------------------------------------
+# a new process: import, context, first frame
+
+STARTUP_PROGRAM = textwrap.dedent("""
+    import time
+    start = time.perf_counter()
+    import softrender
+    from softrender import GL
+    ctx = softrender.Context(640, 480)
+    ctx.make_current()
+    GL.glViewport(0, 0, 640, 480)
+    GL.glClearColor(0.1, 0.1, 0.1, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glShadeModel(GL.GL_SMOOTH)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for i in range(8):
+        x = -0.9 + 0.22 * i
+        GL.glColor3f(1.0, 0.1 * i, 0.0); GL.glVertex3f(x, -0.5, 0.1 * i - 0.4)
+        GL.glColor3f(0.0, 1.0, 0.1 * i); GL.glVertex3f(x + 0.3, -0.4, 0.2)
+        GL.glColor3f(0.1 * i, 0.0, 1.0); GL.glVertex3f(x + 0.1, 0.6, -0.3)
+    GL.glEnd()
+    pixels = GL.glReadPixels(0, 0, 640, 480, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    assert len(bytes(pixels)) == 640 * 480 * 4
+    print(time.perf_counter() - start)
+""")
+
+
+def measure_startup(runs: int = STARTUP_RUNS) -> dict:
+    """Wall time of `python -c STARTUP_PROGRAM` (interpreter start included), warm numba cache."""
+    import time
+
+    def once():
+        start = time.perf_counter()
+        done = subprocess.run([sys.executable, "-c", STARTUP_PROGRAM], cwd=ROOT, capture_output=True,
+                              text=True, timeout=900)
+        wall = time.perf_counter() - start
+        if done.returncode != 0:
+            raise RuntimeError(done.stderr.strip().splitlines()[-1] if done.stderr.strip() else
+                               f"exit status {done.returncode}")
+        return wall, float(done.stdout.strip().splitlines()[-1])
+
+    try:
+        once()                                   # warms numba's on-disk cache
+        samples = [once() for _ in range(runs)]
+    except Exception as exc:
+        return {"error": f"{type(exc).__name__}: {exc}"}
+    return {"description": "new process: import softrender, 640x480 context, one small scene drawn "
+                           "and read back, warm numba cache",
+            "median_s": statistics.median(s[0] for s in samples),
+            "in_process_median_s": statistics.median(s[1] for s in samples),
+            "samples_s": [s[0] for s in samples]}
+
+
+# ---------------------------------------------------------------------------------------------
+
+def _fmt_ms(value):
+    return "-" if value is None else f"{value:.1f}"
+
+
+def _fmt_ratio(value):
+    return "-" if value is None else f"{value:.2f}x"
+
+
+def table(results: list[CaseResult], startup: dict | None) -> str:
+    header = ("case", "softrender ms", "llvmpipe ms", "softpipe ms", "sr/llvmpipe", "sr/softpipe")
+    rows = [header]
+    for r in results:
+        rows.append((r.name, _fmt_ms(r.median("softrender")), _fmt_ms(r.median("llvmpipe")),
+                     _fmt_ms(r.median("softpipe")), _fmt_ratio(r.ratio("softrender", "llvmpipe")),
+                     _fmt_ratio(r.ratio("softrender", "softpipe"))))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
+    lines = ["  ".join(c.ljust(widths[i]) if i == 0 else c.rjust(widths[i]) for i, c in enumerate(row))
+             for row in rows]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    for r in results:
+        for engine, error in r.errors.items():
+            lines.append(f"  {r.name}: {engine} failed: {' '.join(str(error).split())[:200]}")
+    if startup:
+        if "error" in startup:
+            lines.append(f"new process, import + first frame: failed: {startup['error']}")
+        else:
+            lines.append(f"new process, import + first frame (warm numba cache): "
+                         f"{startup['median_s']:.2f} s median of {len(startup['samples_s'])} "
+                         f"({startup['in_process_median_s']:.2f} s after interpreter start)")
+    return "\n".join(lines)
+
+
+def run_bench(cases: list[Case], out_dir: Path, repeat: int | None = None, startup: bool = True,
+              timeout_s: float = 900.0, progress: Callable[[str], None] | None = None) -> dict:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results: list[CaseResult] = []
+    with tempfile.TemporaryDirectory(prefix="conformance-bench-") as tmp:
+        with runner.open_pool(ENGINES, timeout_s) as pool:
+            for case in cases:
+                if progress:
+                    progress(f"bench: {case.name}")
+                try:
+                    results.append(case.measure(pool, Path(tmp), repeat))
+                except Exception as exc:
+                    failed = CaseResult(case.name, case.description)
+                    failed.errors["case"] = f"{type(exc).__name__}: {exc}"
+                    results.append(failed)
+    startup_result = None
+    if startup:
+        if progress:
+            progress("bench: new process, import + first frame")
+        startup_result = measure_startup()
+    mesa = next((r.extra["mesa"] for r in results if "mesa" in r.extra), {"version": None, "renderer": None})
+    data = {"mesa": mesa,
+            "host": {"python": platform.python_version(), "machine": platform.machine(),
+                     "system": platform.platform(), "processor": platform.processor()},
+            "method": "median of timed replays after one untimed warm-up replay; engines one after another",
+            "cases": [r.to_json() for r in results],
+            "startup": startup_result}
+    (out_dir / "bench.json").write_text(json.dumps(data, indent=1) + "\n")
+    data["_table"] = table(results, startup_result)
+    return data
+
+
+def main(args) -> int:
+    cases = CASES
+    if args.case:
+        known = {c.name for c in CASES}
+        unknown = [c for c in args.case if c not in known]
+        if unknown:
+            from .cli import UsageError
+            raise UsageError(f"unknown bench case(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
+        cases = [c for c in CASES if c.name in args.case]
+    out = Path(args.out)
+    data = run_bench(cases, out, args.repeat, not args.no_startup, args.timeout,
+                     progress=lambda text: print(text, file=sys.stderr, flush=True))
+    mesa = data["mesa"]
+    print(f"reference: {mesa.get('renderer')}, Mesa {mesa.get('version')}")
+    print(data.pop("_table"))
+    print(f"\nwrote {out / 'bench.json'}")
+    failed = any(c["errors"] for c in data["cases"]) or (data["startup"] or {}).get("error")
+    return 1 if failed else 0
