@@ -53,6 +53,7 @@ STENCIL_BITS = 8
 
 # GL enums used here (PyOpenGL's constants are not importable before configure()).
 _GL_UNSIGNED_BYTE = 0x1401
+_GL_FRONT = 0x0404
 _GL_RENDERER = 0x1F01
 _GL_VERSION = 0x1F02
 _GL_STENCIL_BITS = 0x0D57
@@ -208,6 +209,57 @@ def _enable_glut_geometry(glut_module) -> bool:
     return True
 
 
+# GLUT fonts are pointers into freeglut, meaningless in a trace. A trace names a font by its
+# constant's name ("GLUT_BITMAP_8_BY_13") or by the small integer GLUT uses for it on Windows.
+_GLUT_FONT_IDS = {
+    0: "GLUT_STROKE_ROMAN", 1: "GLUT_STROKE_MONO_ROMAN", 2: "GLUT_BITMAP_9_BY_15",
+    3: "GLUT_BITMAP_8_BY_13", 4: "GLUT_BITMAP_TIMES_ROMAN_10", 5: "GLUT_BITMAP_TIMES_ROMAN_24",
+    6: "GLUT_BITMAP_HELVETICA_10", 7: "GLUT_BITMAP_HELVETICA_12", 8: "GLUT_BITMAP_HELVETICA_18",
+}
+_GLUT_FONT_CALLS = ("glutBitmap", "glutStroke")
+_GLUT_DRAWING_CALLS = ("glutSolid", "glutWire") + _GLUT_FONT_CALLS
+
+
+class HeadlessGlut:
+    """PyOpenGL's GLUT limited to what draws into the current context without a window.
+
+    Constants pass through. glutSolid*/glutWire* and the font calls go to freeglut (font arguments
+    given by name or Windows-style number are translated to freeglut's pointers). Every other
+    call (glutInit, windows, callbacks, glutSwapBuffers, ...) raises NotImplementedError instead of
+    letting freeglut end the process for want of a display.
+    """
+
+    def __init__(self, glut_module):
+        self._glut = glut_module
+
+    def _font(self, font):
+        if isinstance(font, bool):
+            return font
+        if isinstance(font, int) and int(font) in _GLUT_FONT_IDS:
+            return getattr(self._glut, _GLUT_FONT_IDS[int(font)])
+        if isinstance(font, str) and font.startswith("GLUT_") and hasattr(self._glut, font):
+            return getattr(self._glut, font)
+        return font
+
+    def __getattr__(self, name: str):
+        value = getattr(self._glut, name)
+        if not name.startswith("glut") or not callable(value):
+            return value
+        if not name.startswith(_GLUT_DRAWING_CALLS):
+            def refused(*args, **kwargs):
+                raise NotImplementedError(
+                    f"{name} needs a window or display; the headless reference draws only GLUT "
+                    f"geometry and fonts")
+            refused.__name__ = name
+            return refused
+        if name.startswith(_GLUT_FONT_CALLS):
+            def with_font(font, *args):
+                return value(self._font(font), *args)
+            with_font.__name__ = name
+            return with_font
+        return value
+
+
 def _mesa_version(version: str) -> str:
     match = re.search(r"Mesa (\d+\.\d+(?:\.\d+)?)", version)
     return match.group(1) if match else ""
@@ -241,7 +293,8 @@ class MesaEngine:
     """A Mesa context of a fixed size, current after construction.
 
     Attributes: name ("llvmpipe", "softpipe-egl", ...), width, height, driver, platform, and the
-    PyOpenGL modules gl (OpenGL.GL), glu (OpenGL.GLU) and glut (OpenGL.GLUT, or None).
+    PyOpenGL modules gl (OpenGL.GL), glu (OpenGL.GLU) and glut (OpenGL.GLUT seen through
+    HeadlessGlut, or None where freeglut is missing).
     """
 
     def __init__(self, width: int, height: int, driver: str = "llvmpipe", platform: str = "osmesa"):
@@ -254,7 +307,8 @@ class MesaEngine:
         except Exception:   # PyOpenGL without a usable freeglut
             GLUT = None
         if GLUT is not None:
-            _enable_glut_geometry(GLUT)
+            # Without glutInit freeglut would exit the process on the first geometry call.
+            GLUT = HeadlessGlut(GLUT) if _enable_glut_geometry(GLUT) else None
         self.gl, self.glu, self.glut = GL, GLU, GLUT
         self.driver, self.platform = driver, platform
         self.name = driver if platform == "osmesa" else f"{driver}-{platform}"
@@ -329,6 +383,9 @@ class MesaEngine:
             raise ReferenceSetupError(
                 f"eglCreateContext (compatibility profile) failed (EGL error 0x{error:04x})")
         self.make_current()
+        # Mesa starts an EGL pbuffer context drawing to GL_BACK, an OSMesa one to GL_FRONT; both
+        # name the same single buffer. Start from OSMesa's state so queries agree across platforms.
+        self.gl.glDrawBuffer(_GL_FRONT)
 
     @staticmethod
     def _pick_egl_config(display, configs):

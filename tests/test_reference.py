@@ -64,6 +64,8 @@ def probe(name: str) -> dict:
     found["info"] = engine.info()
     found["depth_bits"] = int(gl.glGetIntegerv(GL_DEPTH_BITS))
     found["stencil_bits"] = int(gl.glGetIntegerv(GL_STENCIL_BITS))
+    found["buffers"] = [int(gl.glGetIntegerv(0x0C01)), int(gl.glGetIntegerv(0x0C02)),   # draw, read
+                        int(gl.glGetBooleanv(0x0C32))]                              # doublebuffer
 
     result = engines.render(engine, _scene_trace(), repeat=2)
     found["color"] = result.color.tolist()
@@ -105,6 +107,13 @@ def probe(name: str) -> dict:
         glut.glutSolidSphere(0.8, 12, 8)
         color, _ = engines.read_back(engine)
         found["glut_pixels"] = int((color[..., 1] < 64).sum())   # red on grey
+        found["glut_font_widths"] = [int(glut.glutBitmapWidth("GLUT_BITMAP_8_BY_13", ord("H"))),
+                                     int(glut.glutBitmapWidth(3, ord("H")))]
+        try:
+            glut.glutSwapBuffers()
+            found["glut_window_call"] = "accepted"
+        except NotImplementedError as exc:
+            found["glut_window_call"] = str(exc)
     found["error_at_end"] = int(gl.glGetError())
     engine.close()
 
@@ -178,6 +187,10 @@ def test_context_has_24_bit_depth_and_the_asked_driver(found):
     assert f"Mesa {info['mesa']}" in info["version"]
 
 
+def test_single_front_buffer_on_every_platform(found):
+    assert found["buffers"] == [0x0404, 0x0404, 0]     # GL_FRONT, GL_FRONT, not double-buffered
+
+
 def test_clear_colour_and_row_zero_at_the_bottom(found):
     color = found["color"]
     assert found["color_dtype"] == "uint8"
@@ -218,6 +231,8 @@ def test_glu_and_glut_work_on_the_reference(found):
     assert perspective[2][3] == pytest.approx(-1.0)       # GL column-major, read row by row
     assert perspective[3][2] == pytest.approx(-3.0)       # -2 f n / (f - n)
     assert found.get("glut_pixels", 0) > 20               # a sphere of radius 0.8 drew
+    assert found["glut_font_widths"] == [8, 8]             # fonts by name or Windows-style id
+    assert "needs a window" in found["glut_window_call"]   # refused, not a process exit
 
 
 def test_fresh_context_and_one_driver_per_process(found):
