@@ -133,12 +133,10 @@ def test_threads_keep_several_engines_busy(traces, tmp_path):
     with EnginePool(engines, timeout_s=30, workers_per_engine=2) as pool:
         futures = [(engine, name, pool.submit(engine, traces[name], tmp_path / f"{engine}-{name}-{i}.npz"))
                    for i in range(3) for engine in engines for name in ("simple", "dark")]
-        pids = {engine: set() for engine in engines}
         for engine, name, future in futures:
             answer = future.result(timeout=60)
             _check_simple(answer, grey=128 if name == "simple" else 51)
             assert answer["engine"] == engine
-            pids[engine].update(pool.pids(engine))
         for engine in engines:
             assert len(pool.pids(engine)) == 2 and None not in pool.pids(engine)
         assert "softpipe" == pool.render("softpipe", traces["simple"],
