@@ -1,0 +1,103 @@
+"""The one interface through which conformance sees every implementation.
+
+An engine context owns a framebuffer of a given size and exposes PyOpenGL-shaped ``gl``, ``glu``
+and ``glut`` namespaces. ``render`` replays a trace into it and reads the framebuffer back through
+the engine's own glReadPixels, so softrender's read-back is exercised exactly as Mesa's is.
+
+Engine names: ``softrender``; ``llvmpipe`` and ``softpipe`` (Mesa through OSMesa);
+``llvmpipe-egl`` and ``softpipe-egl`` (Mesa through EGL surfaceless). A Mesa engine must be
+opened in a process of its own: the Gallium driver and PyOpenGL's platform are chosen at import
+time (see conformance/worker.py).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .trace import Trace, bind, run_bound, to_jsonable
+
+ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
+MESA_ENGINES = ENGINES[1:]
+
+GL_RGBA = 0x1908
+GL_UNSIGNED_BYTE = 0x1401
+GL_UNSIGNED_INT = 0x1405
+GL_DEPTH_COMPONENT = 0x1902
+
+
+@dataclass
+class EngineResult:
+    color: np.ndarray            # (H, W, 4) uint8, row 0 at the bottom as GL reads it
+    depth: np.ndarray            # (H, W) uint32 in 24-bit depth units
+    outputs: list                # query results and exceptions, see trace.run_bound
+    ms: list[float]              # wall time of each timed replay (calls + glFinish)
+    info: dict = field(default_factory=dict)   # renderer, version
+
+
+class SoftrenderEngine:
+    name = "softrender"
+
+    def __init__(self, width: int, height: int):
+        import softrender
+        from softrender import GL, GLU, GLUT
+        softrender.ERROR_CHECKING = False   # errors go to the trace's glGetError calls
+        self.width, self.height = width, height
+        self.context = softrender.Context(width, height)
+        self.context.make_current()
+        self.gl, self.glu, self.glut = GL, GLU, GLUT
+
+    def info(self) -> dict:
+        import softrender
+        return {"renderer": self.gl.glGetString(self.gl.GL_RENDERER).decode(),
+                "version": softrender.__version__}
+
+    def make_current(self):
+        self.context.make_current()
+
+    def close(self):
+        pass
+
+
+def open_engine(name: str, width: int, height: int):
+    if name == "softrender":
+        return SoftrenderEngine(width, height)
+    if name in MESA_ENGINES:
+        from reference.mesa import MesaEngine
+        driver, _, platform = name.partition("-")
+        return MesaEngine(width, height, driver=driver, platform=platform or "osmesa")
+    raise ValueError(f"unknown engine {name!r}; choose from {', '.join(ENGINES)}")
+
+
+def read_back(engine) -> tuple[np.ndarray, np.ndarray]:
+    gl, w, h = engine.gl, engine.width, engine.height
+    color = np.frombuffer(bytes(gl.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)),
+                          dtype=np.uint8).reshape(h, w, 4).copy()
+    raw = gl.glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT)
+    depth = np.asarray(raw, dtype=np.uint32).reshape(-1)[: w * h].reshape(h, w) >> 8
+    return color, depth
+
+
+def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
+    """Replay `trace` on a fresh context, read it back, then time `repeat` further replays.
+
+    The compared image and outputs come from the first replay; the timed replays run on the same
+    context after it, so JIT compilation (llvmpipe, numba) is out of the figures.
+    """
+    engine.make_current()
+    bound = bind(trace, engine.gl, engine.glu, engine.glut)
+    outputs = run_bound(bound)
+    final_error = engine.gl.glGetError()
+    if final_error:
+        outputs.append({"index": len(trace.calls), "call": "glGetError", "value": to_jsonable(final_error)})
+    engine.gl.glFinish()
+    color, depth = read_back(engine)
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        run_bound(bound)
+        engine.gl.glFinish()
+        times.append((time.perf_counter() - start) * 1000.0)
+        engine.gl.glGetError()
+    return EngineResult(color, depth, outputs, times, engine.info())

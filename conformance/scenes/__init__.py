@@ -1,0 +1,65 @@
+"""The conformance scenes: one module per feature, each scene code written once against a GL namespace.
+
+A scene is ``def name(gl, glu, glut)`` registered with ``@scene(...)``; the declaration beside it gives
+its feature, framebuffer size and pass rule. A rule may be tightened freely; loosening one needs a
+measured reason, which the report shows.
+"""
+from __future__ import annotations
+
+import importlib
+import pkgutil
+from dataclasses import dataclass, field
+from typing import Callable
+
+# The default pass rule (issue 2): fractions of pixels whose largest channel difference exceeds
+# 1 and 8, and the largest depth difference in 24-bit units where both engines drew.
+DEFAULT_RULE = {"frac_gt1": 0.001, "frac_gt8": 0.0001, "depth_max_diff": 2}
+
+
+@dataclass
+class Scene:
+    name: str
+    feature: str
+    func: Callable
+    width: int = 64
+    height: int = 64
+    rule: dict = field(default_factory=lambda: dict(DEFAULT_RULE))
+    reason: str = ""        # why a rule is looser than the default, with the measurement behind it
+    compare_depth: bool = True
+    description: str = ""
+
+
+_REGISTRY: dict[str, Scene] = {}
+
+
+def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = None,
+          reason: str = "", compare_depth: bool = True):
+    """Register a scene function under its own name."""
+    def register(func):
+        merged = dict(DEFAULT_RULE)
+        merged.update(rule or {})
+        loosened = [k for k in merged if merged[k] > DEFAULT_RULE.get(k, merged[k])]
+        if loosened and not reason:
+            raise ValueError(f"scene {func.__name__} loosens {loosened} without a measured reason")
+        if func.__name__ in _REGISTRY:
+            raise ValueError(f"scene {func.__name__} registered twice")
+        _REGISTRY[func.__name__] = Scene(func.__name__, feature, func, width, height, merged, reason,
+                                         compare_depth, (func.__doc__ or "").strip())
+        return func
+    return register
+
+
+def all_scenes() -> list[Scene]:
+    """Import every scene module once and return the scenes in registration order."""
+    for info in pkgutil.iter_modules(__path__):
+        importlib.import_module(f"{__name__}.{info.name}")
+    return list(_REGISTRY.values())
+
+
+def select(features: list[str] | None = None, names: list[str] | None = None) -> list[Scene]:
+    chosen = all_scenes()
+    if features:
+        chosen = [s for s in chosen if s.feature in features]
+    if names:
+        chosen = [s for s in chosen if s.name in names]
+    return chosen

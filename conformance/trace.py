@@ -1,0 +1,219 @@
+"""Traces: a scene's GL calls written down once, replayed into any engine.
+
+A trace is a JSON-lines file a person can read:
+
+    {"format": "softrender-trace", "version": 1, "scene": "...", "feature": "...", "width": 64, "height": 64}
+    {"call": "glClearColor", "args": [0.0, 0.0, 0.0, 1.0]}
+    {"call": "glVertexPointer", "args": [3, 5126, 0, {"ndarray": {"dtype": "float32", "shape": [3, 3], "data": [...]}}]}
+
+Arguments are JSON numbers, strings, lists, or one of three tagged objects:
+``{"ndarray": {dtype, shape, data}}`` for numpy arrays, ``{"bytes": base64}`` for byte strings and
+``{"float": "nan" | "inf" | "-inf"}`` for the floats JSON cannot spell.
+
+Recording runs the scene against a namespace that writes each call down and executes nothing, so a
+scene must not depend on what a call returns. Queries (glGet*, glGetError, glIsEnabled, ...) are
+recorded like any call; on replay their results are collected as the trace's *outputs*, which is how
+error sequences and state queries are compared between engines.
+"""
+from __future__ import annotations
+
+import base64
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+FORMAT = "softrender-trace"
+VERSION = 1
+
+
+class TraceError(ValueError):
+    """A trace file that cannot be read: the message names the file and the problem."""
+
+
+@dataclass
+class Trace:
+    scene: str
+    feature: str
+    width: int
+    height: int
+    calls: list[tuple[str, tuple]] = field(default_factory=list)
+
+    def save(self, path: str | Path) -> None:
+        header = {"format": FORMAT, "version": VERSION, "scene": self.scene,
+                  "feature": self.feature, "width": self.width, "height": self.height}
+        with open(path, "w") as f:
+            f.write(json.dumps(header) + "\n")
+            for name, args in self.calls:
+                f.write(json.dumps({"call": name, "args": [encode_arg(a) for a in args]},
+                                   allow_nan=False) + "\n")
+
+
+# ---------------------------------------------------------------------------------------------
+# argument encoding
+
+def encode_arg(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        data = [encode_arg(float(v)) if value.dtype.kind == "f" else v.item()
+                for v in value.reshape(-1)]
+        return {"ndarray": {"dtype": value.dtype.name, "shape": list(value.shape), "data": data}}
+    if isinstance(value, np.generic):
+        return encode_arg(value.item())
+    if isinstance(value, (bytes, bytearray, memoryview)):
+        return {"bytes": base64.b64encode(bytes(value)).decode("ascii")}
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return value
+    if isinstance(value, int):
+        return int(value)  # GL constants may be int subclasses
+    if isinstance(value, float):
+        if math.isnan(value):
+            return {"float": "nan"}
+        if math.isinf(value):
+            return {"float": "inf" if value > 0 else "-inf"}
+        return value
+    if isinstance(value, (list, tuple)):
+        return [encode_arg(v) for v in value]
+    raise TypeError(f"cannot record an argument of type {type(value).__name__}")
+
+
+def decode_arg(value: Any) -> Any:
+    if isinstance(value, list):
+        return [decode_arg(v) for v in value]
+    if isinstance(value, dict):
+        if "ndarray" in value:
+            spec = value["ndarray"]
+            data = [decode_arg(v) for v in spec["data"]]
+            return np.array(data, dtype=np.dtype(spec["dtype"])).reshape(spec["shape"])
+        if "bytes" in value:
+            return base64.b64decode(value["bytes"])
+        if "float" in value:
+            return float(value["float"])
+        raise ValueError(f"unknown tagged argument {sorted(value)}")
+    return value
+
+
+def load(path: str | Path) -> Trace:
+    """Read a trace file; a damaged file raises TraceError naming the file, line and problem."""
+    path = Path(path)
+    try:
+        lines = path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise TraceError(f"{path}: cannot read trace: {exc}") from None
+    if not lines:
+        raise TraceError(f"{path}: empty file, expected a {FORMAT} header line")
+    try:
+        header = json.loads(lines[0])
+    except json.JSONDecodeError as exc:
+        raise TraceError(f"{path}:1: header is not JSON: {exc.msg}") from None
+    if not isinstance(header, dict) or header.get("format") != FORMAT:
+        raise TraceError(f"{path}:1: not a {FORMAT} file (header {lines[0][:80]!r})")
+    if header.get("version") != VERSION:
+        raise TraceError(f"{path}:1: unsupported trace version {header.get('version')!r}")
+    try:
+        width, height = int(header["width"]), int(header["height"])
+    except (KeyError, TypeError, ValueError):
+        raise TraceError(f"{path}:1: header needs integer width and height") from None
+    if not (0 < width <= 4096 and 0 < height <= 4096):
+        raise TraceError(f"{path}:1: framebuffer size {width}x{height} out of range 1..4096")
+    trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height)
+    for number, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        try:
+            record = json.loads(line)
+            name = record["call"]
+            args = tuple(decode_arg(a) for a in record.get("args", []))
+        except json.JSONDecodeError as exc:
+            raise TraceError(f"{path}:{number}: not JSON: {exc.msg}") from None
+        except (KeyError, TypeError, ValueError) as exc:
+            raise TraceError(f"{path}:{number}: bad call record: {exc}") from None
+        if not isinstance(name, str) or not name.isidentifier():
+            raise TraceError(f"{path}:{number}: call name {name!r} is not an identifier")
+        trace.calls.append((name, args))
+    return trace
+
+
+# ---------------------------------------------------------------------------------------------
+# recording
+
+class _RecordingNamespace:
+    """Stands in for a GL/GLU/GLUT module: constants come from `constants`, calls are written down."""
+
+    def __init__(self, trace: Trace, constants: Any):
+        self._trace = trace
+        self._constants = constants
+
+    def __getattr__(self, name: str) -> Any:
+        if name[:1].isupper() or name.startswith("GL"):
+            return getattr(self._constants, name)
+        calls = self._trace.calls
+
+        def record(*args):
+            calls.append((name, args))
+
+        record.__name__ = name
+        return record
+
+
+def record(scene_func: Callable, scene: str, feature: str, width: int, height: int) -> Trace:
+    """Run `scene_func(gl, glu, glut)` against recording namespaces and return its trace."""
+    from softrender import GL, GLU, GLUT
+
+    trace = Trace(scene, feature, width, height)
+    scene_func(_RecordingNamespace(trace, GL), _RecordingNamespace(trace, GLU),
+               _RecordingNamespace(trace, GLUT))
+    # Round-trip through the file encoding so every engine replays exactly what a file would hold.
+    trace.calls = [(name, tuple(decode_arg(encode_arg(a)) for a in args)) for name, args in trace.calls]
+    return trace
+
+
+# ---------------------------------------------------------------------------------------------
+# replay
+
+def bind(trace: Trace, gl: Any, glu: Any, glut: Any = None) -> list[tuple[int, str, Callable | None, tuple]]:
+    """Resolve each call to a function of the engine's namespaces (None where it has none)."""
+    bound = []
+    for index, (name, args) in enumerate(trace.calls):
+        namespace = glut if name.startswith("glut") else glu if name.startswith("glu") else gl
+        bound.append((index, name, getattr(namespace, name, None), args))
+    return bound
+
+
+def to_jsonable(value: Any) -> Any:
+    """Normalise a query result so that two engines' answers compare with ==."""
+    if isinstance(value, np.ndarray):
+        return [to_jsonable(v) for v in value.tolist()] if value.ndim else to_jsonable(value.item())
+    if isinstance(value, np.generic):
+        return to_jsonable(value.item())
+    if isinstance(value, (bytes, bytearray)):
+        return list(bytes(value))
+    if isinstance(value, (list, tuple)):
+        return [to_jsonable(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return repr(value)
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, (int, float, str)) or value is None:
+        return value if not isinstance(value, int) else int(value)
+    return repr(value)
+
+
+def run_bound(bound) -> list[dict]:
+    """Execute bound calls; every non-None result and every exception becomes an output record."""
+    outputs = []
+    for index, name, func, args in bound:
+        if func is None:
+            outputs.append({"index": index, "call": name, "raised": "missing"})
+            continue
+        try:
+            result = func(*args)
+        except Exception as exc:  # an engine's exception is a result to compare, not a crash
+            outputs.append({"index": index, "call": name, "raised": type(exc).__name__,
+                            "message": str(exc)[:200]})
+            continue
+        if result is not None:
+            outputs.append({"index": index, "call": name, "value": to_jsonable(result)})
+    return outputs

@@ -1,0 +1,660 @@
+"""softrender.GL: OpenGL 1.x calls with PyOpenGL's names, argument conventions and return types.
+
+This module parses arguments and validates them (GL errors as Mesa raises them); the work happens in
+the context (context.py) and the pipeline stages (pipeline/). With softrender.ERROR_CHECKING true, a
+call that sets an error raises GLError at once, or at glEnd for calls inside glBegin/glEnd.
+"""
+import math
+
+import numpy as np
+
+import softrender as _softrender
+
+from . import context as _context
+from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
+from . import constants as C
+from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
+                     GL_STACK_UNDERFLOW, GLError)
+from .pipeline.assemble import PRIMITIVE_MODES
+from .state import transform
+from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS
+
+DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
+CLEAR_BITS = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
+INDEX_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uint16, C.GL_UNSIGNED_INT: np.uint32}
+MAX_VIEWPORT = 16384
+
+
+class NoContextError(RuntimeError):
+    pass
+
+
+def _ctx():
+    ctx = _context._current
+    if ctx is None:
+        raise NoContextError("softrender: no current context; create softrender.Context(width, height) "
+                             "and call its make_current()")
+    return ctx
+
+
+def _error(ctx, code, func, args):
+    """Record GL error `code` for `func(*args)`; raise it now when error checking is on."""
+    ctx.set_error(code)
+    if _softrender.ERROR_CHECKING and ctx.begin_mode is None:
+        raise GLError(ctx.take_error(), None, args, func)
+
+
+def _outside(ctx, func, args):
+    """The common prologue of state-changing calls: not allowed between glBegin and glEnd.
+
+    Returns True (after recording GL_INVALID_OPERATION) when inside; else flushes pending vertices,
+    because the change must not affect what was given before it.
+    """
+    if ctx.begin_mode is not None:
+        _error(ctx, GL_INVALID_OPERATION, func, args)
+        return True
+    ctx.flush()
+    return False
+
+
+def _finite(*values):
+    return all(math.isfinite(v) for v in values)
+
+
+# ---------------------------------------------------------------------------------------------
+# errors, strings, synchronisation
+
+def glGetError():
+    ctx = _ctx()
+    if ctx.begin_mode is not None:
+        # GL_INVALID_OPERATION itself, as Mesa: glGetError is not allowed inside glBegin/glEnd.
+        ctx.set_error(GL_INVALID_OPERATION)
+        return 0
+    return ctx.take_error()
+
+
+_STRINGS = {C.GL_VENDOR: b"softrender", C.GL_RENDERER: b"softrender (numba rasterizer)",
+            C.GL_VERSION: ("1.5 softrender " + _softrender.__version__).encode(),
+            C.GL_EXTENSIONS: b"GL_EXT_separate_specular_color GL_WIN_phong_shading"}
+
+
+def glGetString(name):
+    ctx = _ctx()
+    if ctx.begin_mode is not None:
+        return _error(ctx, GL_INVALID_OPERATION, glGetString, (name,))
+    if name not in _STRINGS:
+        return _error(ctx, GL_INVALID_ENUM, glGetString, (name,))
+    return _STRINGS[name]
+
+
+def glFinish():
+    ctx = _ctx()
+    if not _outside(ctx, glFinish, ()):
+        pass
+
+
+def glFlush():
+    ctx = _ctx()
+    if not _outside(ctx, glFlush, ()):
+        pass
+
+
+# ---------------------------------------------------------------------------------------------
+# framebuffer state
+
+def glViewport(x, y, width, height):
+    ctx = _ctx()
+    if _outside(ctx, glViewport, (x, y, width, height)):
+        return
+    if width < 0 or height < 0:
+        return _error(ctx, GL_INVALID_VALUE, glViewport, (x, y, width, height))
+    ctx.state.viewport = (int(x), int(y), min(int(width), MAX_VIEWPORT), min(int(height), MAX_VIEWPORT))
+
+
+def glClearColor(red, green, blue, alpha):
+    ctx = _ctx()
+    if _outside(ctx, glClearColor, (red, green, blue, alpha)):
+        return
+    # Fixed-point colour buffers clamp the clear colour to [0, 1] when it is set.
+    ctx.state.clear_color = tuple(min(max(float(v), 0.0), 1.0) for v in (red, green, blue, alpha))
+
+
+def glClearDepth(depth):
+    ctx = _ctx()
+    if _outside(ctx, glClearDepth, (depth,)):
+        return
+    ctx.state.clear_depth = min(max(float(depth), 0.0), 1.0)
+
+
+glClearDepthf = glClearDepth
+
+
+def glClear(mask):
+    ctx = _ctx()
+    if _outside(ctx, glClear, (mask,)):
+        return
+    if mask & ~CLEAR_BITS:
+        return _error(ctx, GL_INVALID_VALUE, glClear, (mask,))
+    state, fb = ctx.state, ctx.framebuffer
+    if mask & C.GL_COLOR_BUFFER_BIT:
+        fb.clear_color(state.clear_color)
+    if mask & C.GL_DEPTH_BUFFER_BIT and state.depth_mask:
+        fb.clear_depth(state.clear_depth)
+
+
+def glEnable(cap):
+    _set_capability(cap, True, glEnable)
+
+
+def glDisable(cap):
+    _set_capability(cap, False, glDisable)
+
+
+def _set_capability(cap, on, func):
+    ctx = _ctx()
+    if _outside(ctx, func, (cap,)):
+        return
+    if cap not in CAPABILITIES:
+        return _error(ctx, GL_INVALID_ENUM, func, (cap,))
+    ctx.state.set_enabled(cap, on)
+
+
+def glIsEnabled(cap):
+    ctx = _ctx()
+    if ctx.begin_mode is not None:
+        _error(ctx, GL_INVALID_OPERATION, glIsEnabled, (cap,))
+        return 0
+    if cap in CLIENT_ARRAYS:
+        return int(cap in ctx.state.client_enabled)
+    if cap not in CAPABILITIES:
+        _error(ctx, GL_INVALID_ENUM, glIsEnabled, (cap,))
+        return 0
+    return int(cap in ctx.state.enabled)
+
+
+def glDepthFunc(func):
+    ctx = _ctx()
+    if _outside(ctx, glDepthFunc, (func,)):
+        return
+    if func not in DEPTH_FUNCS:
+        return _error(ctx, GL_INVALID_ENUM, glDepthFunc, (func,))
+    ctx.state.depth_func = int(func)
+
+
+def glDepthMask(flag):
+    ctx = _ctx()
+    if _outside(ctx, glDepthMask, (flag,)):
+        return
+    ctx.state.depth_mask = int(bool(flag))
+
+
+def glDepthRange(near, far):
+    ctx = _ctx()
+    if _outside(ctx, glDepthRange, (near, far)):
+        return
+    ctx.state.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+
+
+glDepthRangef = glDepthRange
+
+
+def glShadeModel(mode):
+    ctx = _ctx()
+    if _outside(ctx, glShadeModel, (mode,)):
+        return
+    if mode not in (C.GL_FLAT, C.GL_SMOOTH):
+        return _error(ctx, GL_INVALID_ENUM, glShadeModel, (mode,))
+    ctx.state.shade_model = int(mode)
+
+
+def glPointSize(size):
+    ctx = _ctx()
+    if _outside(ctx, glPointSize, (size,)):
+        return
+    if not size > 0:
+        return _error(ctx, GL_INVALID_VALUE, glPointSize, (size,))
+    ctx.state.point_size = float(size)
+
+
+def glLineWidth(width):
+    ctx = _ctx()
+    if _outside(ctx, glLineWidth, (width,)):
+        return
+    if not width > 0:
+        return _error(ctx, GL_INVALID_VALUE, glLineWidth, (width,))
+    ctx.state.line_width = float(width)
+
+
+# ---------------------------------------------------------------------------------------------
+# matrices
+
+def glMatrixMode(mode):
+    ctx = _ctx()
+    if _outside(ctx, glMatrixMode, (mode,)):
+        return
+    if mode not in ctx.state.stacks:
+        return _error(ctx, GL_INVALID_ENUM, glMatrixMode, (mode,))
+    ctx.state.matrix_mode = int(mode)
+
+
+def glLoadIdentity():
+    ctx = _ctx()
+    if not _outside(ctx, glLoadIdentity, ()):
+        ctx.state.stack.load(transform.IDENTITY)
+
+
+def _matrix_call(func, args, matrix, multiply):
+    ctx = _ctx()
+    if _outside(ctx, func, args):
+        return
+    if matrix is None:
+        return
+    if multiply:
+        ctx.state.stack.multiply(matrix)
+    else:
+        ctx.state.stack.load(matrix)
+
+
+def glLoadMatrixf(m):
+    _matrix_call(glLoadMatrixf, (m,), transform.from_gl(m), False)
+
+
+def glLoadMatrixd(m):
+    _matrix_call(glLoadMatrixd, (m,), transform.from_gl(m), False)
+
+
+def glMultMatrixf(m):
+    _matrix_call(glMultMatrixf, (m,), transform.from_gl(m), True)
+
+
+def glMultMatrixd(m):
+    _matrix_call(glMultMatrixd, (m,), transform.from_gl(m), True)
+
+
+def glTranslatef(x, y, z):
+    _matrix_call(glTranslatef, (x, y, z), transform.translation(x, y, z), True)
+
+
+def glTranslated(x, y, z):
+    _matrix_call(glTranslated, (x, y, z), transform.translation(x, y, z), True)
+
+
+def glScalef(x, y, z):
+    _matrix_call(glScalef, (x, y, z), transform.scaling(x, y, z), True)
+
+
+def glScaled(x, y, z):
+    _matrix_call(glScaled, (x, y, z), transform.scaling(x, y, z), True)
+
+
+def glRotatef(angle, x, y, z):
+    _matrix_call(glRotatef, (angle, x, y, z), transform.rotation(angle, x, y, z), True)
+
+
+def glRotated(angle, x, y, z):
+    _matrix_call(glRotated, (angle, x, y, z), transform.rotation(angle, x, y, z), True)
+
+
+def glOrtho(left, right, bottom, top, near, far):
+    args = (left, right, bottom, top, near, far)
+    ctx = _ctx()
+    if _outside(ctx, glOrtho, args):
+        return
+    if left == right or bottom == top or near == far:
+        return _error(ctx, GL_INVALID_VALUE, glOrtho, args)
+    ctx.state.stack.multiply(transform.ortho(*args))
+
+
+def glFrustum(left, right, bottom, top, near, far):
+    args = (left, right, bottom, top, near, far)
+    ctx = _ctx()
+    if _outside(ctx, glFrustum, args):
+        return
+    if near <= 0 or far <= 0 or near == far or left == right or bottom == top:
+        return _error(ctx, GL_INVALID_VALUE, glFrustum, args)
+    ctx.state.stack.multiply(transform.frustum(*args))
+
+
+def glPushMatrix():
+    ctx = _ctx()
+    if not _outside(ctx, glPushMatrix, ()) and not ctx.state.stack.push():
+        _error(ctx, GL_STACK_OVERFLOW, glPushMatrix, ())
+
+
+def glPopMatrix():
+    ctx = _ctx()
+    if not _outside(ctx, glPopMatrix, ()) and not ctx.state.stack.pop():
+        _error(ctx, GL_STACK_UNDERFLOW, glPopMatrix, ())
+
+
+# ---------------------------------------------------------------------------------------------
+# glBegin / glEnd and the current attributes
+
+def glBegin(mode):
+    ctx = _ctx()
+    if ctx.begin_mode is not None:
+        return _error(ctx, GL_INVALID_OPERATION, glBegin, (mode,))
+    if mode not in PRIMITIVE_MODES:
+        return _error(ctx, GL_INVALID_ENUM, glBegin, (mode,))
+    ctx.begin(int(mode))
+
+
+def glEnd():
+    ctx = _ctx()
+    if ctx.begin_mode is None:
+        return _error(ctx, GL_INVALID_OPERATION, glEnd, ())
+    ctx.end()
+    if _softrender.ERROR_CHECKING and ctx.error:
+        raise GLError(ctx.take_error(), None, (), glEnd)
+
+
+def glVertex2f(x, y):
+    _ctx().vertex(x, y, 0.0, 1.0)
+
+
+def glVertex3f(x, y, z):
+    _ctx().vertex(x, y, z, 1.0)
+
+
+def glVertex4f(x, y, z, w):
+    _ctx().vertex(x, y, z, w)
+
+
+glVertex2d, glVertex3d, glVertex4d = glVertex2f, glVertex3f, glVertex4f
+glVertex2i, glVertex3i, glVertex4i = glVertex2f, glVertex3f, glVertex4f
+glVertex2s, glVertex3s, glVertex4s = glVertex2f, glVertex3f, glVertex4f
+
+
+def glVertex2fv(v):
+    _ctx().vertex(v[0], v[1], 0.0, 1.0)
+
+
+def glVertex3fv(v):
+    _ctx().vertex(v[0], v[1], v[2], 1.0)
+
+
+def glVertex4fv(v):
+    _ctx().vertex(v[0], v[1], v[2], v[3])
+
+
+glVertex2dv, glVertex3dv, glVertex4dv = glVertex2fv, glVertex3fv, glVertex4fv
+glVertex2iv, glVertex3iv, glVertex4iv = glVertex2fv, glVertex3fv, glVertex4fv
+glVertex2sv, glVertex3sv, glVertex4sv = glVertex2fv, glVertex3fv, glVertex4fv
+
+
+def glVertex(*args):
+    values = args[0] if len(args) == 1 else args
+    x, y, z, w = (list(values) + [0.0, 0.0, 1.0][len(values) - 2:])[:4] if len(values) < 4 else values[:4]
+    _ctx().vertex(x, y, z, w)
+
+
+def glColor3f(red, green, blue):
+    _ctx().state.color = (float(red), float(green), float(blue), 1.0)
+
+
+def glColor4f(red, green, blue, alpha):
+    _ctx().state.color = (float(red), float(green), float(blue), float(alpha))
+
+
+glColor3d, glColor4d = glColor3f, glColor4f
+
+
+def glColor3ub(red, green, blue):
+    _ctx().state.color = (red / 255.0, green / 255.0, blue / 255.0, 1.0)
+
+
+def glColor4ub(red, green, blue, alpha):
+    _ctx().state.color = (red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0)
+
+
+def glColor3fv(v):
+    glColor3f(v[0], v[1], v[2])
+
+
+def glColor4fv(v):
+    glColor4f(v[0], v[1], v[2], v[3])
+
+
+glColor3dv, glColor4dv = glColor3fv, glColor4fv
+
+
+def glColor3ubv(v):
+    glColor3ub(v[0], v[1], v[2])
+
+
+def glColor4ubv(v):
+    glColor4ub(v[0], v[1], v[2], v[3])
+
+
+def glColor(*args):
+    values = args[0] if len(args) == 1 else args
+    if len(values) == 3:
+        glColor3f(*values)
+    else:
+        glColor4f(*values[:4])
+
+
+# ---------------------------------------------------------------------------------------------
+# vertex arrays
+
+_POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
+                  C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES))}
+
+
+def glEnableClientState(array):
+    _client_state(array, True, glEnableClientState)
+
+
+def glDisableClientState(array):
+    _client_state(array, False, glDisableClientState)
+
+
+def _client_state(array, on, func):
+    ctx = _ctx()
+    if _outside(ctx, func, (array,)):
+        return
+    if array not in CLIENT_ARRAYS:
+        return _error(ctx, GL_INVALID_ENUM, func, (array,))
+    (ctx.state.client_enabled.add if on else ctx.state.client_enabled.discard)(array)
+
+
+def _set_pointer(array, func, size, type_, stride, pointer):
+    ctx = _ctx()
+    args = (size, type_, stride, pointer)
+    if _outside(ctx, func, args):
+        return
+    sizes, types = _POINTER_TYPES[array]
+    if size not in sizes or stride < 0:
+        return _error(ctx, GL_INVALID_VALUE, func, args)
+    if type_ not in types:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+    target = ctx.state.pointers[array]
+    target.size, target.type, target.stride, target.data = int(size), int(type_), int(stride), pointer
+
+
+def glVertexPointer(size, type, stride, pointer):
+    _set_pointer(C.GL_VERTEX_ARRAY, glVertexPointer, size, type, stride, pointer)
+
+
+def glColorPointer(size, type, stride, pointer):
+    _set_pointer(C.GL_COLOR_ARRAY, glColorPointer, size, type, stride, pointer)
+
+
+def glVertexPointerf(pointer):
+    array = np.asarray(pointer, dtype=np.float32)
+    glVertexPointer(array.shape[-1], C.GL_FLOAT, 0, array)
+
+
+def glColorPointerf(pointer):
+    array = np.asarray(pointer, dtype=np.float32)
+    glColorPointer(array.shape[-1], C.GL_FLOAT, 0, array)
+
+
+def glDrawArrays(mode, first, count):
+    ctx = _ctx()
+    args = (mode, first, count)
+    if _outside(ctx, glDrawArrays, args):
+        return
+    if mode not in PRIMITIVE_MODES:
+        return _error(ctx, GL_INVALID_ENUM, glDrawArrays, args)
+    if count < 0 or first < 0:
+        return _error(ctx, GL_INVALID_VALUE, glDrawArrays, args)
+    ctx.draw_arrays(int(mode), np.arange(first, first + count, dtype=np.int64))
+
+
+def glDrawElements(mode, count, type, indices):
+    ctx = _ctx()
+    args = (mode, count, type, indices)
+    if _outside(ctx, glDrawElements, args):
+        return
+    if mode not in PRIMITIVE_MODES or type not in INDEX_TYPES:
+        return _error(ctx, GL_INVALID_ENUM, glDrawElements, args)
+    if count < 0:
+        return _error(ctx, GL_INVALID_VALUE, glDrawElements, args)
+    if isinstance(indices, (bytes, bytearray)):
+        index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
+    else:
+        index_array = np.asarray(indices).reshape(-1).astype(INDEX_TYPES[type])
+    ctx.draw_arrays(int(mode), index_array[:count].astype(np.int64))
+
+
+def glArrayElement(i):
+    ctx = _ctx()
+    positions, colors = ctx.array_elements(np.array([i], dtype=np.int64))
+    if C.GL_COLOR_ARRAY in ctx.state.client_enabled and colors is not None:
+        ctx.state.color = tuple(float(c) for c in colors[0])
+    if positions is not None:
+        ctx.vertex(*(float(v) for v in positions[0]))
+
+
+# ---------------------------------------------------------------------------------------------
+# read-back
+
+_READ_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 0, 3),
+                 C.GL_BGR: (2, 1, 0), C.GL_RED: (0,), C.GL_GREEN: (1,), C.GL_BLUE: (2,),
+                 C.GL_ALPHA: (3,)}
+
+
+def glReadPixels(x, y, width, height, format, type, pixels=None):
+    ctx = _ctx()
+    args = (x, y, width, height, format, type)
+    if _outside(ctx, glReadPixels, args):
+        return None
+    if width < 0 or height < 0:
+        return _error(ctx, GL_INVALID_VALUE, glReadPixels, args)
+    if format not in _READ_FORMATS and format != C.GL_DEPTH_COMPONENT:
+        return _error(ctx, GL_INVALID_ENUM, glReadPixels, args)
+    if type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT, C.GL_UNSIGNED_INT):
+        return _error(ctx, GL_INVALID_ENUM, glReadPixels, args)
+    fb = ctx.framebuffer
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    if format == C.GL_DEPTH_COMPONENT:
+        z24 = fb.read(x, y, width, height, "depth")
+        if type == C.GL_FLOAT:
+            values = (z24 / np.float64(16777215.0)).astype(np.float32)
+        elif type == C.GL_UNSIGNED_INT:
+            values = (z24 << np.uint32(8)) | (z24 >> np.uint32(16))   # 24 -> 32 bits, as Mesa widens
+        else:
+            values = (z24 >> np.uint32(16)).astype(np.uint8)
+        # PyOpenGL shapes read-back arrays (width, height): the data stays in GL's row order.
+        return values.reshape(width, height)
+    rgba = fb.read(x, y, width, height, "color")[..., list(_READ_FORMATS[format])]
+    if type == C.GL_UNSIGNED_BYTE:
+        return rgba.tobytes()
+    if type == C.GL_FLOAT:
+        return (rgba / np.float32(255.0)).astype(np.float32).reshape(width, height, rgba.shape[-1])
+    return (rgba.astype(np.uint32) * np.uint32(0x01010101)).reshape(width, height, rgba.shape[-1])
+
+
+# ---------------------------------------------------------------------------------------------
+# state queries
+
+def _matrix(mode):
+    return lambda s: s.stacks[mode].top.T      # GL memory order, read row by row
+
+
+_MATRIX_QUERIES = {C.GL_MODELVIEW_MATRIX: C.GL_MODELVIEW, C.GL_PROJECTION_MATRIX: C.GL_PROJECTION,
+                   C.GL_TEXTURE_MATRIX: C.GL_TEXTURE}
+
+# pname -> (getter, kind). kind "n" marks normalised values (colours, depths), which glGetIntegerv
+# scales to the whole int range as Mesa's FLOAT_TO_INT does; "v" are plain values.
+_QUERIES = {
+    C.GL_VIEWPORT: (lambda s: s.viewport, "v"),
+    C.GL_DEPTH_RANGE: (lambda s: s.depth_range, "n"),
+    C.GL_COLOR_CLEAR_VALUE: (lambda s: s.clear_color, "n"),
+    C.GL_DEPTH_CLEAR_VALUE: (lambda s: (s.clear_depth,), "n"),
+    C.GL_DEPTH_FUNC: (lambda s: (s.depth_func,), "v"),
+    C.GL_DEPTH_WRITEMASK: (lambda s: (s.depth_mask,), "v"),
+    C.GL_MATRIX_MODE: (lambda s: (s.matrix_mode,), "v"),
+    C.GL_SHADE_MODEL: (lambda s: (s.shade_model,), "v"),
+    C.GL_POINT_SIZE: (lambda s: (s.point_size,), "v"),
+    C.GL_LINE_WIDTH: (lambda s: (s.line_width,), "v"),
+    C.GL_CURRENT_COLOR: (lambda s: s.color, "n"),
+    C.GL_MODELVIEW_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_MODELVIEW].matrices),), "v"),
+    C.GL_PROJECTION_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_PROJECTION].matrices),), "v"),
+    C.GL_TEXTURE_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_TEXTURE].matrices),), "v"),
+    C.GL_MAX_MODELVIEW_STACK_DEPTH: (lambda s: (s.stacks[C.GL_MODELVIEW].max_depth,), "v"),
+    C.GL_MAX_PROJECTION_STACK_DEPTH: (lambda s: (s.stacks[C.GL_PROJECTION].max_depth,), "v"),
+    C.GL_MAX_TEXTURE_STACK_DEPTH: (lambda s: (s.stacks[C.GL_TEXTURE].max_depth,), "v"),
+    C.GL_MAX_VIEWPORT_DIMS: (lambda s: (MAX_VIEWPORT, MAX_VIEWPORT), "v"),
+    C.GL_RED_BITS: (lambda s: (8,), "v"), C.GL_GREEN_BITS: (lambda s: (8,), "v"),
+    C.GL_BLUE_BITS: (lambda s: (8,), "v"), C.GL_ALPHA_BITS: (lambda s: (8,), "v"),
+    C.GL_DEPTH_BITS: (lambda s: (24,), "v"),
+    C.GL_VERTEX_ARRAY_SIZE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].size,), "v"),
+    C.GL_VERTEX_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].type,), "v"),
+    C.GL_VERTEX_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].stride,), "v"),
+    C.GL_COLOR_ARRAY_SIZE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].size,), "v"),
+    C.GL_COLOR_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].type,), "v"),
+    C.GL_COLOR_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].stride,), "v"),
+    **{pname: (_matrix(mode), "m") for pname, mode in _MATRIX_QUERIES.items()},
+}
+
+
+def _query(pname, func):
+    """The raw values of `pname` as a float64 array and their kind, or None after an error."""
+    ctx = _ctx()
+    if _outside(ctx, func, (pname,)):
+        return None, None
+    state = ctx.state
+    if pname in _QUERIES:
+        getter, kind = _QUERIES[pname]
+        return np.asarray(getter(state), dtype=np.float64), kind
+    if pname in CAPABILITIES:
+        return np.array([pname in state.enabled], dtype=np.float64), "v"
+    if pname in CLIENT_ARRAYS:
+        return np.array([pname in state.client_enabled], dtype=np.float64), "v"
+    _error(ctx, GL_INVALID_ENUM, func, (pname,))
+    return None, None
+
+
+def _shape(values):
+    return values.reshape(()) if values.size == 1 else values
+
+
+def glGetFloatv(pname):
+    values, _ = _query(pname, glGetFloatv)
+    return None if values is None else _shape(values.astype(np.float32))[()]
+
+
+def glGetDoublev(pname):
+    values, _ = _query(pname, glGetDoublev)
+    return None if values is None else _shape(values)[()]
+
+
+def glGetIntegerv(pname):
+    values, kind = _query(pname, glGetIntegerv)
+    if values is None:
+        return None
+    if kind == "n":
+        ints = np.trunc(values * 2147483647.0)
+    else:
+        ints = np.floor(values + 0.5)     # Mesa's IROUND
+    return _shape(ints.astype(np.int32))[()]
+
+
+def glGetBooleanv(pname):
+    values, _ = _query(pname, glGetBooleanv)
+    return None if values is None else _shape((values != 0).astype(np.uint8))[()]
+
+
+glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev, glGetIntegerv, glGetBooleanv

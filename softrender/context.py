@@ -1,0 +1,114 @@
+"""Context: owns the GL state, the framebuffer and the vertices waiting to be drawn.
+
+Vertices given between glBegin and glEnd accumulate in Python lists; whole batches go through the
+pipeline (pipeline/draw.py) when something needs the result: a state change that affects drawing,
+a read-back, glFinish/glFlush, or a vertex-array draw.
+"""
+import numpy as np
+
+from . import constants as C
+from .errors import GL_NO_ERROR
+from .pipeline import draw
+from .pipeline.assemble import Primitives
+from .pipeline.framebuffer import Framebuffer
+from .state.gl_state import State
+
+_current = None
+
+
+def current_context():
+    return _current
+
+
+class Context:
+    """A framebuffer of width x height pixels (RGBA8 colour, 24-bit depth) and its GL state."""
+
+    def __init__(self, width: int, height: int):
+        if not (isinstance(width, int) and isinstance(height, int) and 0 < width <= 16384
+                and 0 < height <= 16384):
+            raise ValueError(f"Context size must be positive integers up to 16384, got {width}x{height}")
+        self.width, self.height = width, height
+        self.state = State(width, height)
+        self.framebuffer = Framebuffer(width, height)
+        self.error = GL_NO_ERROR
+        self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
+        self._reset_batch()
+
+    def make_current(self):
+        global _current
+        _current = self
+        return self
+
+    # -- errors --------------------------------------------------------------------------------
+    def set_error(self, code: int):
+        """Record an error; like Mesa, only the first stays until glGetError reads it."""
+        if self.error == GL_NO_ERROR:
+            self.error = code
+
+    def take_error(self) -> int:
+        code, self.error = self.error, GL_NO_ERROR
+        return code
+
+    # -- immediate mode --------------------------------------------------------------------------
+    def _reset_batch(self):
+        self.batch_positions = []
+        self.batch_colors = []
+        self.batch_prims = Primitives()
+        self.block_start = 0
+
+    def begin(self, mode: int):
+        self.begin_mode = mode
+        self.block_start = len(self.batch_positions)
+
+    def end(self):
+        mode, self.begin_mode = self.begin_mode, None
+        self.batch_prims.add(mode, self.block_start, len(self.batch_positions) - self.block_start)
+
+    def vertex(self, x, y, z, w):
+        if self.begin_mode is not None:
+            self.batch_positions.append((x, y, z, w))
+            self.batch_colors.append(self.state.color)
+
+    def flush(self):
+        """Draw the batched vertices with the current state."""
+        if not self.batch_positions:
+            return
+        positions = np.array(self.batch_positions, dtype=np.float32)
+        colors = np.array(self.batch_colors, dtype=np.float32)
+        prims = self.batch_prims
+        self._reset_batch()
+        draw.run(self, positions, colors, prims)
+
+    # -- vertex arrays ---------------------------------------------------------------------------
+    def draw_arrays(self, mode: int, indices: np.ndarray):
+        """Draw the array elements `indices` (in order) as primitives of `mode`."""
+        self.flush()
+        positions, colors = self.array_elements(indices)
+        if positions is None:
+            return
+        prims = Primitives()
+        prims.add(mode, 0, len(indices))
+        draw.run(self, positions, colors, prims)
+
+    def array_elements(self, indices: np.ndarray):
+        """Gather (positions (n, 4), colours (n, 4)) of the enabled client arrays at `indices`."""
+        state = self.state
+        if C.GL_VERTEX_ARRAY not in state.client_enabled:
+            return None, None
+        pointer = state.pointers[C.GL_VERTEX_ARRAY]
+        elements = pointer.elements()
+        if elements is None or len(indices) == 0 or indices.max() >= len(elements) or indices.min() < 0:
+            return None, None
+        positions = np.zeros((len(indices), 4), dtype=np.float32)
+        positions[:, 3] = 1.0
+        positions[:, :pointer.size] = elements[indices]
+        color_elements = (state.pointers[C.GL_COLOR_ARRAY].elements()
+                          if C.GL_COLOR_ARRAY in state.client_enabled else None)
+        if color_elements is not None:
+            if indices.max() >= len(color_elements):
+                return None, None
+            colors = np.ones((len(indices), 4), dtype=np.float32)
+            colors[:, :color_elements.shape[1]] = color_elements[indices]
+        else:
+            colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (len(indices), 4))
+        return positions, colors

@@ -1,0 +1,37 @@
+"""GL errors as PyOpenGL reports them: a GLError carrying .err, .baseOperation and .cArguments."""
+
+GL_NO_ERROR = 0
+GL_INVALID_ENUM = 0x0500
+GL_INVALID_VALUE = 0x0501
+GL_INVALID_OPERATION = 0x0502
+GL_STACK_OVERFLOW = 0x0503
+GL_STACK_UNDERFLOW = 0x0504
+GL_OUT_OF_MEMORY = 0x0505
+
+DESCRIPTIONS = {
+    GL_INVALID_ENUM: b"invalid enumerant",
+    GL_INVALID_VALUE: b"invalid value",
+    GL_INVALID_OPERATION: b"invalid operation",
+    GL_STACK_OVERFLOW: b"stack overflow",
+    GL_STACK_UNDERFLOW: b"stack underflow",
+    GL_OUT_OF_MEMORY: b"out of memory",
+}
+
+
+class GLError(Exception):
+    """Raised by a call that set a GL error while softrender.ERROR_CHECKING is true."""
+
+    def __init__(self, err, result=None, cArguments=None, baseOperation=None):
+        self.err = err
+        self.result = result
+        self.cArguments = cArguments
+        self.baseOperation = baseOperation
+        self.description = DESCRIPTIONS.get(err, b"unknown error")
+        super().__init__(err)
+
+    def __str__(self):
+        name = getattr(self.baseOperation, "__name__", self.baseOperation)
+        return (f"GLError(\n\terr = {self.err},\n\tdescription = {self.description!r},\n"
+                f"\tbaseOperation = {name},\n\tcArguments = {self.cArguments!r}\n)")
+
+    __repr__ = __str__

@@ -1,0 +1,115 @@
+"""Primitive assembly: a glBegin mode and a vertex count -> point, line and triangle index lists.
+
+Each primitive also names its provoking vertex, whose colour a flat-shaded primitive takes: the
+last vertex of each line, triangle and quad; the first vertex of a GL_POLYGON. Quads and polygons
+are split into triangles fanned from their first vertex, as Mesa splits them (this decides how a
+smooth colour runs across a non-planar quad). Mesa's clipping path splits GL_QUADS the other way,
+(a, b, d) and (b, c, d), for every quad of a draw in which any vertex needs clipping (its draw
+module decomposes quads differently there); `Primitives.resplit_clipped_quads` reproduces that.
+"""
+import numpy as np
+
+from .. import constants as C
+
+PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.GL_TRIANGLES,
+                   C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
+POINT_MODES = (C.GL_POINTS,)
+LINE_MODES = (C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP)
+
+
+class Primitives:
+    """Index lists into one vertex batch. `*_provoking` holds each primitive's provoking vertex."""
+
+    def __init__(self):
+        self.points = []
+        self.lines, self.lines_provoking = [], []
+        self.tris, self.tris_provoking = [], []
+        self.n_tris = 0
+        self.quad_blocks = []      # (first triangle, first vertex, vertex count) of GL_QUADS draws
+
+    def add(self, mode: int, first: int, count: int):
+        if count <= 0:
+            return
+        if mode == C.GL_POINTS:
+            self.points.append(np.arange(first, first + count, dtype=np.int32))
+        elif mode in LINE_MODES:
+            segments = line_segments(mode, count)
+            if len(segments):
+                self.lines.append(segments + first)
+                self.lines_provoking.append(segments[:, 1] + first)
+        else:
+            tris, provoking = triangles(mode, count)
+            if len(tris):
+                if mode == C.GL_QUADS:
+                    self.quad_blocks.append((self.n_tris, first, count))
+                self.tris.append(tris + first)
+                self.tris_provoking.append(provoking + first)
+                self.n_tris += len(tris)
+
+    @staticmethod
+    def _join(parts, shape):
+        return np.concatenate(parts) if parts else np.empty(shape, dtype=np.int32)
+
+    def resplit_clipped_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, vertex_ids=None):
+        """Re-split, in place, the quads of every GL_QUADS draw that has a vertex to clip."""
+        for first_tri, first, count in self.quad_blocks:
+            ids = np.arange(first, first + count) if vertex_ids is None else vertex_ids[first:first + count]
+            if vertex_codes[ids].any():
+                q = first + np.arange(count // 4, dtype=np.int32) * 4
+                alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
+                                      np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
+                tris[first_tri:first_tri + len(alternate)] = alternate
+
+    def arrays(self):
+        return (self._join(self.points, (0,)),
+                self._join(self.lines, (0, 2)), self._join(self.lines_provoking, (0,)),
+                self._join(self.tris, (0, 3)), self._join(self.tris_provoking, (0,)))
+
+
+def line_segments(mode: int, count: int) -> np.ndarray:
+    if mode == C.GL_LINES:
+        n = count // 2
+        return np.arange(2 * n, dtype=np.int32).reshape(n, 2)
+    if count < 2:
+        return np.empty((0, 2), dtype=np.int32)
+    starts = np.arange(count - 1, dtype=np.int32)
+    segments = np.stack([starts, starts + 1], axis=1)
+    if mode == C.GL_LINE_LOOP:
+        segments = np.vstack([segments, np.array([[count - 1, 0]], dtype=np.int32)])
+    return segments
+
+
+def triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 3) vertex indices and (T,) provoking vertices for a triangle-producing mode."""
+    if mode == C.GL_TRIANGLES:
+        n = count // 3
+        tris = np.arange(3 * n, dtype=np.int32).reshape(n, 3)
+        return tris, tris[:, 2].copy()
+    if mode == C.GL_TRIANGLE_STRIP:
+        i = np.arange(max(count - 2, 0), dtype=np.int32)
+        odd = (i & 1).astype(bool)
+        # Odd triangles swap their first two vertices so every triangle keeps the strip's winding.
+        tris = np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], axis=1)
+        return tris, i + 2
+    if mode in (C.GL_TRIANGLE_FAN, C.GL_POLYGON):
+        i = np.arange(1, max(count - 1, 1), dtype=np.int32)
+        tris = np.stack([np.zeros_like(i), i, i + 1], axis=1)
+        provoking = i + 1 if mode == C.GL_TRIANGLE_FAN else np.zeros_like(i)
+        return tris, provoking
+    if mode == C.GL_QUADS:
+        q = np.arange(count // 4, dtype=np.int32) * 4
+        return _split_quads(q, q + 1, q + 2, q + 3)
+    if mode == C.GL_QUAD_STRIP:
+        q = np.arange(max(count // 2 - 1, 0), dtype=np.int32) * 2
+        # Quad i of a strip is v(2i), v(2i+1), v(2i+3), v(2i+2) in boundary order.
+        return _split_quads(q, q + 1, q + 3, q + 2)
+    raise ValueError(mode)
+
+
+def _split_quads(a, b, c, d):
+    first = np.stack([a, b, c], axis=1)
+    second = np.stack([a, c, d], axis=1)
+    tris = np.stack([first, second], axis=1).reshape(-1, 3)
+    # A quad's provoking vertex is its last in specification order: 4q+3 for GL_QUADS (d here),
+    # 2i+3 for GL_QUAD_STRIP (c here); in both it is the larger index.
+    return tris, np.repeat(np.maximum(c, d), 2)

@@ -1,0 +1,107 @@
+"""Non-antialiased, non-sprite GL points, rasterized as llvmpipe does (lp_setup_point.c).
+
+llvmpipe draws a GL 1.x point (no GL_POINT_SPRITE, no multisampling) with the "legacy" rules of
+OpenGL 2.1, section 3.4 (Basic Point Rasterization): a square of whole pixels.
+
+* Size: the point size in 1/256 pixel, plus 127/256, truncated to whole pixels, at least 1:
+  0.3 -> 1, 1.49 -> 1, 2.0 -> 2, 4.5 -> 4 (exact halves round down), 4.51 -> 5.
+* Position, odd size n: the pixel containing the vertex, (n - 1) / 2 pixels either side.
+  Even size n: the pixel corner nearest the vertex, n / 2 pixels either side of it.
+  "Containing" follows the fill rule on pixel boundaries: a vertex at (2.0, 2.0) lands on pixel
+  (2, 2) (x = 2.0 belongs to the pixel on its right, y = 2.0 to the pixel above it).
+* Colour and depth are the vertex's own, constant over the square.
+* The square is cut to the framebuffer and the scissor rectangle only: llvmpipe does not cut it
+  to the viewport, so a wide point near the viewport's edge spills out of it. A point whose
+  centre lies outside the view volume was already removed by clipping, even if its square would
+  overlap the viewport.
+
+Window coordinates: llvmpipe rounds in Gallium's window space, where y grows downwards for a
+window-system surface (OSMesa, EGL pbuffer): y_gallium = H - y_gl with H the framebuffer height,
+float32. y_down=0 gives the unflipped rules of a GL framebuffer object.
+"""
+import numpy as np
+from numba import njit
+
+from .fragment import write_fragment
+
+FIXED_ORDER = 8
+FIXED_ONE = 256
+F0 = np.float32(0.0)
+F1 = np.float32(1.0)
+FHALF = np.float32(0.5)
+MAX_POINT_SIZE = np.float32(255.0)   # llvmpipe's GL_ALIASED_POINT_SIZE_RANGE upper end
+
+
+@njit(cache=True, inline="always")
+def snap(f):
+    """util_iround(256 * f): float32 to 1/256 fixed point, rounding half away from zero."""
+    f = np.float32(f * np.float32(FIXED_ONE))
+    if f >= F0:
+        return np.int64(np.float32(f + FHALF))
+    return np.int64(np.float32(f - FHALF))
+
+
+@njit(cache=True, inline="always")
+def point_pixels(size):
+    """The side of the square, in whole pixels, for GL point size `size`."""
+    s = np.float32(size)
+    if s > MAX_POINT_SIZE:
+        s = MAX_POINT_SIZE
+    fixed = (snap(s) + FIXED_ONE // 2 - 1) & ~np.int64(FIXED_ONE - 1)
+    if fixed < FIXED_ONE:
+        fixed = FIXED_ONE
+    return fixed >> FIXED_ORDER
+
+
+@njit(cache=True, inline="always")
+def point_origin(v, n, adj):
+    """First pixel (lowest index) of an n-pixel square centred on coordinate v (float32)."""
+    f = snap(v) - adj
+    if n == 1:
+        return f >> FIXED_ORDER
+    if n & 1:
+        return (f >> FIXED_ORDER) - (n - 1) // 2
+    return ((f + FIXED_ONE // 2) >> FIXED_ORDER) - n // 2
+
+
+@njit(cache=True)
+def raster_points(win, colors, size, color_fb, depth_fb, fops, bounds, y_down=1):
+    """Rasterize points and send every covered pixel to fragment.write_fragment.
+
+    win: float64 (N, 4) window x, y, z and 1/w_clip (points already clipped: centres inside the
+    view volume); colors: float32 (N, 4) in [0, 1]; size: the GL point size;
+    bounds: int32 (x0, y0, x1, y1), the half-open GL pixel rectangle that may be written;
+    y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
+    """
+    H = color_fb.shape[0]
+    n = point_pixels(size)
+    gx0 = np.int64(bounds[0])
+    gx1 = np.int64(bounds[2])
+    gy0 = np.int64(bounds[1])
+    gy1 = np.int64(bounds[3])
+    for v in range(win.shape[0]):
+        xf = np.float32(win[v, 0])
+        yw = win[v, 1]
+        if not (abs(xf) < np.float32(1e9) and abs(yw) < 1e9):
+            continue
+        x0 = point_origin(xf, n, 0)
+        if y_down:
+            # Gallium rows grow downwards; the one-subpixel nudge is the bottom-edge fill rule.
+            g0 = point_origin(np.float32(H - yw), n, 1)
+            y0 = H - (g0 + n)               # lowest GL row of the square
+        else:
+            y0 = point_origin(np.float32(yw), n, 0)
+        xa = max(x0, gx0)
+        xb = min(x0 + n, gx1)
+        ya = max(y0, gy0)
+        yb = min(y0 + n, gy1)
+        if xa >= xb or ya >= yb:
+            continue
+        z = np.float32(win[v, 2])
+        r = np.float32(colors[v, 0])
+        g = np.float32(colors[v, 1])
+        b = np.float32(colors[v, 2])
+        a = np.float32(colors[v, 3])
+        for py in range(ya, yb):
+            for px in range(xa, xb):
+                write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, a)

@@ -1,0 +1,1 @@
+"""State vectors of a context, grouped as OpenGL groups them."""
