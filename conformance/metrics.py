@@ -19,7 +19,6 @@ Metrics of a test image against a reference image:
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from typing import Any, Iterable
 
@@ -182,16 +181,23 @@ def compare(test_color: np.ndarray, ref_color: np.ndarray, test_depth: np.ndarra
 # ---------------------------------------------------------------------------------------------
 # outputs: query results and errors
 
-# PyOpenGL's vertex-array setters return the array they were given (an artefact of how it keeps the
-# array alive), so their "value" says nothing about the engine and is left out of the comparison.
-# An exception raised by one of them still counts.
-ECHO_CALLS = re.compile(r"^gl(Vertex|Color|Normal|TexCoord|EdgeFlag|Index|FogCoord|SecondaryColor)"
-                        r"Pointer(EXT|ARB)?$|^glInterleavedArrays$")
+# Only queries have results to compare. PyOpenGL returns something from some other calls too (the
+# array given to glVertexPointer or glDrawElements, kept alive for the driver; a GLUquadric object),
+# which says nothing about the engine, so those values are left out. An exception raised by any call
+# still counts.
+QUERY_PREFIXES = ("glGet", "glIs", "glAreTexturesResident", "glRenderMode", "glGen", "glReadPixels",
+                  "glCheck", "gluGet", "gluProject", "gluUnProject", "gluErrorString", "gluCheckExtension",
+                  "gluBuild", "gluScaleImage", "glutGet", "glutDeviceGet", "glutLayerGet",
+                  "glutExtensionSupported")
+
+
+def is_query(call: str) -> bool:
+    return str(call).startswith(QUERY_PREFIXES)
 
 
 def comparable(records: Iterable[dict]) -> list[dict]:
-    """The output records that must agree: all but the values echoed by ECHO_CALLS."""
-    return [r for r in records if "raised" in r or not ECHO_CALLS.match(str(r.get("call", "")))]
+    """The output records that must agree: every exception, and the results of queries."""
+    return [r for r in records if "raised" in r or is_query(r.get("call", ""))]
 
 
 def output_key(record: dict) -> tuple:

@@ -42,9 +42,9 @@ def failure_message(result: runner.SceneResult) -> str:
         lines.append("  " + ", ".join(f"{k} {metrics.format_value(result.comparison.metrics.get(k))}"
                                       for k in shown))
     if result.spread is not None:
-        lines.append(f"  spread ({result.second}): frac_gt1 "
-                     f"{metrics.format_value(result.spread.metrics.get('frac_gt1'))}, max_diff "
-                     f"{metrics.format_value(result.spread.metrics.get('max_diff'))}")
+        lines.append(f"  spread ({result.second} vs {result.reference}): " + ", ".join(
+            f"{k} {metrics.format_value(result.spread.metrics.get(k))}"
+            for k in ("frac_gt1", "frac_gt8", "max_diff", "depth_max_diff")))
     test, ref = result.runs.get(result.test_engine), result.runs.get(result.reference)
     if result.outputs_match is False and test and ref:
         for row in metrics.output_rows(test.outputs, ref.outputs):
@@ -58,4 +58,5 @@ def failure_message(result: runner.SceneResult) -> str:
 @pytest.mark.parametrize("scene_name", [s.name for s in SCENES])
 def test_scene(matrix, scene_name):
     result = matrix[scene_name]
-    assert result.passed, failure_message(result)
+    if not result.passed:
+        pytest.fail(failure_message(result), pytrace=False)

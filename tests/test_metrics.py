@@ -224,10 +224,12 @@ def test_ssim_rule_is_a_lower_bound():
     assert metrics.check_rule({}, {"max_diff": 4}) == ["max_diff not measured"]
 
 
-def test_array_setters_echoing_their_argument_are_not_compared():
-    # PyOpenGL's glVertexPointer returns the array it was given; softrender need not.
+def test_only_query_results_are_compared():
+    # PyOpenGL's glVertexPointer and glDrawElements return the array they were given; that is no
+    # query result, and softrender need not copy it.
     ref = [{"index": 2, "call": "glVertexPointer", "value": [[0.0, 1.0]]},
-           {"index": 3, "call": "glColorPointer", "value": [[1.0]]},
+           {"index": 3, "call": "glDrawElements", "value": [0, 1, 2]},
+           {"index": 4, "call": "gluNewQuadric", "value": "<GLUQuadric object at 0x7f00>"},
            {"index": 9, "call": "glGetError", "value": 0}]
     test = [{"index": 9, "call": "glGetError", "value": 0}]
     assert metrics.outputs_match(test, ref)
