@@ -63,7 +63,7 @@ def _triangles(state, clip, vary, tris, provoking, bounds, fb, fops):
         return
     win = to_window(clip, state.viewport, state.depth_range)
     persp = bool(np.any(clip[:, 3] != clip[0, 3]))
-    raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color, fb.depth, fops)
+    raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color32, fb.depth, fops)
 
 
 def _lines(state, clip, vary, segs, provoking, flat, bounds, fb, fops):
@@ -76,7 +76,7 @@ def _lines(state, clip, vary, segs, provoking, flat, bounds, fb, fops):
         return
     win = to_window(clip, state.viewport, state.depth_range)
     raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
-                 fb.color, fb.depth, fops, bounds)
+                 fb.color32, fb.depth, fops, bounds)
 
 
 def _points(state, clip, vary, points, bounds, fb, fops):
@@ -86,4 +86,4 @@ def _points(state, clip, vary, points, bounds, fb, fops):
         return
     win = to_window(clip[inside], state.viewport, state.depth_range)
     raster_points(win, np.ascontiguousarray(vary[inside]), float(state.point_size),
-                  fb.color, fb.depth, fops, bounds)
+                  fb.color32, fb.depth, fops, bounds)

@@ -1,27 +1,26 @@
 """Per-fragment operations, in OpenGL's order (Mesa's s_span.c order): depth test, then colour write.
 
-Every rasterizer (triangles, lines, points) hands each covered pixel to `write_fragment`, so the
-per-fragment rules live in one place. Fragment state arrives as one small int32 array, `fops`,
-built by `fragment_ops` from the context state; a disabled operation is one untaken branch.
+Every rasterizer (triangles, lines, points) hands each covered pixel to these functions, so the
+per-fragment rules live in one place. Fragment state arrives as `FragmentOps`, an immutable named
+tuple built by `fragment_ops` from the context state (immutable, so the compiled loops keep it in
+registers); a disabled operation is one untaken branch.
 """
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
-
-# Indices into the fragment-ops array.
-OP_DEPTH_TEST = 0   # 1 when GL_DEPTH_TEST is enabled
-OP_DEPTH_FUNC = 1   # GL depth function minus GL_NEVER (0x200): 0 NEVER .. 7 ALWAYS
-OP_DEPTH_MASK = 2   # 1 when depth writes are enabled
-N_OPS = 3
 
 DEPTH_MAX = 16777215.0  # 2^24 - 1: the depth buffer holds 24-bit unsigned normalised values
 
 
-def fragment_ops(state) -> np.ndarray:
-    fops = np.zeros(N_OPS, dtype=np.int32)
-    fops[OP_DEPTH_TEST] = state.depth_test
-    fops[OP_DEPTH_FUNC] = state.depth_func - 0x200
-    fops[OP_DEPTH_MASK] = state.depth_mask
-    return fops
+class FragmentOps(NamedTuple):
+    depth_test: int   # 1 when GL_DEPTH_TEST is enabled
+    depth_func: int   # GL depth function minus GL_NEVER (0x200): 0 NEVER .. 7 ALWAYS
+    depth_mask: int   # 1 when depth writes are enabled
+
+
+def fragment_ops(state) -> FragmentOps:
+    return FragmentOps(int(state.depth_test), int(state.depth_func) - 0x200, int(state.depth_mask))
 
 
 @njit(cache=True, inline="always")
@@ -64,15 +63,33 @@ def color_to_unorm8(c):
 
 
 @njit(cache=True, inline="always")
+def depth_stage(depth, fops, x, y, z):
+    """The depth test (and depth write) for a fragment at (x, y); False when it is discarded.
+
+    Rasterizers run it before computing the fragment's colour, so a hidden fragment costs little.
+    """
+    if fops.depth_test:
+        z24 = depth_to_fixed(z)
+        if not depth_passes(fops.depth_func, z24, depth[y, x]):
+            return False
+        if fops.depth_mask:
+            depth[y, x] = z24
+    return True
+
+
+@njit(cache=True, inline="always")
+def color_stage(color, fops, x, y, r, g, b, a):
+    """Convert the fragment colour to RGBA8 and store it.
+
+    `color` is the colour buffer viewed as one uint32 per pixel (R in the low byte), so a pixel is
+    one store.
+    """
+    color[y, x] = (np.uint32(color_to_unorm8(r)) | (np.uint32(color_to_unorm8(g)) << 8)
+                   | (np.uint32(color_to_unorm8(b)) << 16) | (np.uint32(color_to_unorm8(a)) << 24))
+
+
+@njit(cache=True, inline="always")
 def write_fragment(color, depth, fops, x, y, z, r, g, b, a):
     """Run one fragment at pixel (x, y) with window depth z and colour (r, g, b, a) through the ops."""
-    if fops[OP_DEPTH_TEST]:
-        z24 = depth_to_fixed(z)
-        if not depth_passes(fops[OP_DEPTH_FUNC], z24, depth[y, x]):
-            return
-        if fops[OP_DEPTH_MASK]:
-            depth[y, x] = z24
-    color[y, x, 0] = color_to_unorm8(r)
-    color[y, x, 1] = color_to_unorm8(g)
-    color[y, x, 2] = color_to_unorm8(b)
-    color[y, x, 3] = color_to_unorm8(a)
+    if depth_stage(depth, fops, x, y, z):
+        color_stage(color, fops, x, y, r, g, b, a)

@@ -12,10 +12,13 @@ class Framebuffer:
     def __init__(self, width: int, height: int):
         self.width, self.height = width, height
         self.color = np.zeros((height, width, 4), dtype=np.uint8)
+        # The same memory as one little-endian uint32 per pixel, R in the low byte: what the
+        # per-fragment stage writes.
+        self.color32 = self.color.view(np.uint32).reshape(height, width)
         self.depth = np.full((height, width), int(DEPTH_MAX), dtype=np.uint32)
 
     def clear_color(self, rgba):
-        self.color[:, :] = unorm8(np.asarray(rgba, dtype=np.float32))
+        self.color32.fill(unorm8(np.asarray(rgba, dtype=np.float32)).view(np.uint32)[0])
 
     def clear_depth(self, value: float):
         self.depth[:, :] = depth24(value)

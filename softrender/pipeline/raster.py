@@ -14,7 +14,7 @@ submission order, so the depth test and later per-fragment operations see fragme
 import numpy as np
 from numba import njit, prange
 
-from .fragment import write_fragment
+from .fragment import color_stage, depth_stage
 
 SUBPIXEL = 256          # 8 subpixel bits
 HALF = SUBPIXEL // 2    # pixel centre offset in subpixel units
@@ -60,7 +60,6 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
     f0 = np.empty(k)
     fdx = np.empty(k)
     fdy = np.empty(k)
-    val = np.empty(k)
     for t in range(tris.shape[0]):
         i0 = tris[t, 0]
         i1 = tris[t, 1]
@@ -128,6 +127,10 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
             fdx[j] = (d1 * ey2 - d2 * ey1) * inv
             fdy[j] = (d2 * ex1 - d1 * ex2) * inv
 
+        # Colour gradients as scalars: the per-pixel loop below is the hot path.
+        r0, g0, b0_, a0_ = f0[0], f0[1], f0[2], f0[3]
+        rdx, gdx, bdx, adx = fdx[0], fdx[1], fdx[2], fdx[3]
+        rdy, gdy, bdy, ady = fdy[0], fdy[1], fdy[2], fdy[3]
         for py in range(py_lo, py_hi + 1):
             lo, hi = _span(a0, b0 * py + c0, t0, px_lo, px_hi)
             lo, hi = _span(a1, b1 * py + c1, t1, lo, hi)
@@ -138,22 +141,27 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
             cx = lo + 0.5 - x0
             z = z0 + zdx * cx + zdy * cy
             q = q0 + qdx * cx + qdy * cy
-            for j in range(k):
-                val[j] = f0[j] + fdx[j] * cx + fdy[j] * cy
+            r = r0 + rdx * cx + rdy * cy
+            g = g0 + gdx * cx + gdy * cy
+            b = b0_ + bdx * cx + bdy * cy
+            a = a0_ + adx * cx + ady * cy
             for px in range(lo, hi + 1):
-                w = 1.0 / q if persp else 1.0
-                write_fragment(color, depth, fops, px, py, z,
-                               val[0] * w, val[1] * w, val[2] * w, val[3] * w)
+                if depth_stage(depth, fops, px, py, z):
+                    w = 1.0 / q if persp else 1.0
+                    color_stage(color, fops, px, py, r * w, g * w, b * w, a * w)
                 z += zdx
                 q += qdx
-                for j in range(k):
-                    val[j] += fdx[j]
+                r += rdx
+                g += gdx
+                b += bdx
+                a += adx
 
 
 @njit(cache=True, parallel=True)
 def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K), colour first) into the colour and depth buffers, within `bounds` (x0, y0, x1, y1)."""
+    win = win.astype(np.float64)     # the setup arithmetic below is float64
     height = bounds[3] - bounds[1]
     step = (height + N_BANDS - 1) // N_BANDS
     for band in prange(N_BANDS):

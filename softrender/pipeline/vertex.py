@@ -13,19 +13,18 @@ def to_clip(positions: np.ndarray, modelview: np.ndarray, projection: np.ndarray
 
 
 def to_window(clip: np.ndarray, viewport, depth_range) -> np.ndarray:
-    """Clip coordinates -> (N, 4) float64 rows (x, y, z, 1/w) in window coordinates.
+    """Clip coordinates -> (N, 4) float32 rows (x, y, z, 1/w) in window coordinates.
 
-    The arithmetic is float32 as in Mesa (divide by w as a multiply by 1/w, then scale and offset);
-    the result is widened to float64 for the rasterizer, which is exact.
+    As in Mesa: divide by w as a multiply by 1/w, then scale and offset, all in float32.
     """
     vx, vy, vw, vh = viewport
     near, far = depth_range
-    scale = np.array([vw / 2.0, vh / 2.0, (far - near) / 2.0], dtype=np.float32)
-    offset = np.array([vx + vw / 2.0, vy + vh / 2.0, (far + near) / 2.0], dtype=np.float32)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    scale = np.array([vw / 2.0, vh / 2.0, (far - near) / 2.0, 0.0], dtype=np.float32)
+    offset = np.array([vx + vw / 2.0, vy + vh / 2.0, (far + near) / 2.0, 0.0], dtype=np.float32)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         inv_w = np.float32(1.0) / clip[:, 3]
-        ndc = clip[:, :3] * inv_w[:, None]
-    win = np.empty((clip.shape[0], 4), dtype=np.float64)
-    win[:, :3] = ndc * scale + offset
+        win = clip * inv_w[:, None]
+        win *= scale
+        win += offset
     win[:, 3] = inv_w
     return win
