@@ -520,7 +520,9 @@ def glDrawElements(mode, count, type, indices):
 
 def glArrayElement(i):
     ctx = _ctx()
-    positions, colors = ctx.array_elements(np.array([i], dtype=np.int64))
+    positions, colors, normals = ctx.array_elements(np.array([i], dtype=np.int64))
+    if C.GL_NORMAL_ARRAY in ctx.state.client_enabled and normals is not None:
+        ctx.state.normal = tuple(float(n) for n in normals[0])
     if C.GL_COLOR_ARRAY in ctx.state.client_enabled and colors is not None:
         ctx.state.color = tuple(float(c) for c in colors[0])
     if positions is not None:

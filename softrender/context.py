@@ -53,6 +53,7 @@ class Context:
     def _reset_batch(self):
         self.batch_positions = []
         self.batch_colors = []
+        self.batch_normals = []      # filled only while lighting is enabled (flushes on change)
         self.batch_prims = Primitives()
         self.block_start = 0
 
@@ -66,8 +67,11 @@ class Context:
 
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:
+            state = self.state
             self.batch_positions.append((x, y, z, w))
-            self.batch_colors.append(self.state.color)
+            self.batch_colors.append(state.color)
+            if state.lighting:
+                self.batch_normals.append(state.normal)
 
     def flush(self):
         """Draw the batched vertices with the current state."""
@@ -75,30 +79,32 @@ class Context:
             return
         positions = np.array(self.batch_positions, dtype=np.float32)
         colors = np.array(self.batch_colors, dtype=np.float32)
+        normals = np.array(self.batch_normals, dtype=np.float32) if self.batch_normals else None
         prims = self.batch_prims
         self._reset_batch()
-        draw.run(self, positions, colors, prims)
+        draw.run(self, positions, colors, normals, prims)
 
     # -- vertex arrays ---------------------------------------------------------------------------
     def draw_arrays(self, mode: int, indices: np.ndarray):
         """Draw the array elements `indices` (in order) as primitives of `mode`."""
         self.flush()
-        positions, colors = self.array_elements(indices)
+        positions, colors, normals = self.array_elements(indices)
         if positions is None:
             return
         prims = Primitives()
         prims.add(mode, 0, len(indices))
-        draw.run(self, positions, colors, prims)
+        draw.run(self, positions, colors, normals, prims)
 
     def array_elements(self, indices: np.ndarray):
-        """Gather (positions (n, 4), colours (n, 4)) of the enabled client arrays at `indices`."""
+        """Gather positions (n, 4), colours (n, 4) and, while lighting is on, normals (n, 3) of the
+        enabled client arrays at `indices` (current attributes where an array is disabled)."""
         state = self.state
         if C.GL_VERTEX_ARRAY not in state.client_enabled:
-            return None, None
+            return None, None, None
         pointer = state.pointers[C.GL_VERTEX_ARRAY]
         elements = pointer.elements()
         if elements is None or len(indices) == 0 or indices.max() >= len(elements) or indices.min() < 0:
-            return None, None
+            return None, None, None
         positions = np.zeros((len(indices), 4), dtype=np.float32)
         positions[:, 3] = 1.0
         positions[:, :pointer.size] = elements[indices]
@@ -106,9 +112,19 @@ class Context:
                           if C.GL_COLOR_ARRAY in state.client_enabled else None)
         if color_elements is not None:
             if indices.max() >= len(color_elements):
-                return None, None
+                return None, None, None
             colors = np.ones((len(indices), 4), dtype=np.float32)
             colors[:, :color_elements.shape[1]] = color_elements[indices]
         else:
             colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (len(indices), 4))
-        return positions, colors
+        normals = None
+        if state.lighting:
+            normal_elements = (state.pointers[C.GL_NORMAL_ARRAY].elements()
+                               if C.GL_NORMAL_ARRAY in state.client_enabled else None)
+            if normal_elements is not None:
+                if indices.max() >= len(normal_elements):
+                    return None, None, None
+                normals = normal_elements[indices]
+            else:
+                normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (len(indices), 3))
+        return positions, colors, normals

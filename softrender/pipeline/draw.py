@@ -1,7 +1,8 @@
 """Runs one batch of vertices through the stages: vertex -> assemble -> clip -> raster -> fragment.
 
-Inputs arrive as arrays: positions (N, 4) float32 in object space, colours (N, 4) float32 and the
-primitive index lists of assemble.Primitives. Flat shading is applied by giving every vertex of a
+Inputs arrive as arrays: positions (N, 4) float32 in object space, colours (N, 4) float32, normals
+(N, 3) float32 (only while lighting is enabled, else None) and the primitive index lists of
+assemble.Primitives. Flat shading is applied by giving every vertex of a
 primitive the provoking vertex's colour before clipping, so clipping cannot change it.
 """
 import numpy as np
@@ -13,7 +14,7 @@ from .raster import raster_triangles
 from .vertex import to_clip, to_window
 
 
-def run(ctx, positions: np.ndarray, colors: np.ndarray, prims) -> None:
+def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims) -> None:
     state = ctx.state
     fb = ctx.framebuffer
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()

@@ -88,8 +88,11 @@ class State:
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {mode: MatrixStack(depth) for mode, depth in STACK_DEPTHS.items()}
         self.color = (1.0, 1.0, 1.0, 1.0)      # the current colour
+        self.normal = (0.0, 0.0, 1.0)          # the current normal
+        self.lighting = 0                      # GL_LIGHTING, mirrored for the per-vertex paths
         self.client_enabled = set()
-        self.pointers = {C.GL_VERTEX_ARRAY: ArrayPointer(4), C.GL_COLOR_ARRAY: ArrayPointer(4, normalize=True)}
+        self.pointers = {C.GL_VERTEX_ARRAY: ArrayPointer(4), C.GL_COLOR_ARRAY: ArrayPointer(4, normalize=True),
+                         C.GL_NORMAL_ARRAY: ArrayPointer(3, normalize=True)}
 
     @property
     def stack(self) -> MatrixStack:
@@ -102,3 +105,5 @@ class State:
             self.enabled.discard(cap)
         if cap == C.GL_DEPTH_TEST:
             self.depth_test = int(on)
+        elif cap == C.GL_LIGHTING:
+            self.lighting = int(on)
