@@ -303,7 +303,7 @@ METRIC_ROWS = ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_di
                "depth_covered", "depth_coverage_mismatch")
 
 
-def _scene_html(result: SceneResult, images: dict[str, str]) -> str:
+def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "report") -> str:
     scene = result.scene
     status = '<span class="pass">PASS</span>' if result.passed else '<span class="fail">FAIL</span>'
     parts = [f'<section class="scene" id="{_e(result.name)}">',
@@ -354,7 +354,7 @@ def _scene_html(result: SceneResult, images: dict[str, str]) -> str:
         parts.append(f"<p><b>Why the rule is loosened:</b> {_e(scene.reason)}</p>")
     if result.trace_path:
         parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
-                     f' (replay: <code>python -m conformance replay report/traces/{_e(result.name)}.jsonl'
+                     f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
     parts.append(_outputs_html(result))
     for run in result.runs.values():
@@ -371,6 +371,8 @@ def _outputs_html(result: SceneResult) -> str:
     if test is None or ref is None or not (test.outputs or ref.outputs):
         return ""
     rows = metrics.output_rows(test.outputs, ref.outputs)
+    if not rows:
+        return ""
     if result.outputs_match:
         return f"<p>Outputs: {len(rows)} query results and errors, all equal to {_e(ref.engine)}'s.</p>"
     lines = [f'<table><tr><th>call #</th><th class="l">call</th><th class="l">{_e(test.engine)}</th>'
@@ -390,7 +392,8 @@ def _engine_info_text(engine_info: dict | None) -> str:
     return " (" + _e(", ".join(f"{k}: {v}" for k, v in engine_info.items())) + ")"
 
 
-def index_html(results: list[SceneResult], images: dict[str, dict], info: dict) -> str:
+def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
+               out_dir: str = "report") -> str:
     mesa = info.get("mesa") or {}
     totals = info.get("totals") or {}
     first = results[0] if results else None
@@ -401,7 +404,9 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict) 
         "<h1>softrender conformance report</h1>",
         '<table class="meta">',
         f"<tr><th>reference</th><td>{_e(first.reference if first else '')}: "
-        f"{_e(mesa.get('renderer') or 'unknown renderer')}, Mesa {_e(mesa.get('version') or 'unknown')}</td></tr>",
+        f"{_e(mesa.get('renderer') or 'unknown renderer')}, Mesa {_e(mesa.get('version') or 'unknown')}"
+        f"{' (' + _e(mesa['gl_version']) + ')' if mesa.get('gl_version') else ''}"
+        f"{', ' + _e(mesa['platform']) if mesa.get('platform') else ''}</td></tr>",
         f"<tr><th>engine under test</th><td>{_e(first.test_engine if first else '')}"
         f"{_engine_info_text(info.get('test_engine_info'))}</td></tr>",
         f"<tr><th>second implementation</th><td>{_e(first.second if first else '')} "
@@ -441,7 +446,7 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict) 
             f'<td>{_fmt(r.metric("depth_max_diff"))}</td><td>{_fmt(r.metric("ssim"))}</td>'
             f'<td>{_fmt(r.metric("flip"))}</td></tr>')
     scene_rows.append("</table>")
-    body = [_scene_html(r, images.get(r.name, {})) for r in results]
+    body = [_scene_html(r, images.get(r.name, {}), out_dir) for r in results]
     return "\n".join(head + feature_rows + scene_rows + body + ["</body></html>"]) + "\n"
 
 
@@ -454,5 +459,5 @@ def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | 
     images = {r.name: write_images(r, img_dir) for r in results}
     data = summary(results, extra, images)
     (out_dir / "summary.json").write_text(json.dumps(data, indent=1, allow_nan=False) + "\n")
-    (out_dir / "index.html").write_text(index_html(results, images, data))
+    (out_dir / "index.html").write_text(index_html(results, images, data, str(out_dir)))
     return data

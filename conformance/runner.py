@@ -163,7 +163,7 @@ def evaluate(result: SceneResult, trace: Trace | None) -> SceneResult:
     if second is not None and ref is not None and second.ok and ref.ok and second is not test:
         if second.color.shape == ref.color.shape:
             result.spread = metrics.compare(second.color, ref.color, second.depth, ref.depth,
-                                            result.clear_depth, with_flip=False)
+                                            result.clear_depth)
     elif second is not None and second is test:
         result.spread = result.comparison
     result.passed = not reasons and result.comparison is not None
@@ -262,12 +262,18 @@ def mesa_info(results: Iterable[SceneResult], reference: str = REFERENCE) -> dic
 
 
 def describe_mesa(info: dict) -> dict:
+    """{"version": "22.3.6", "renderer": ..., "gl_version": ..., "platform": ...} from a worker's info()."""
     import re
-    version = str(info.get("mesa_version") or info.get("version") or "") or None
-    match = re.search(r"Mesa\s+(\S+)", version or "")
-    out = {"version": match.group(1) if match else version, "renderer": info.get("renderer")}
-    if version and match and version != out["version"]:
-        out["gl_version"] = version
+    gl_version = str(info.get("version") or "") or None
+    version = info.get("mesa")
+    if not version:
+        match = re.search(r"Mesa\s+(\S+)", gl_version or "")
+        version = match.group(1) if match else gl_version
+    out = {"version": version, "renderer": info.get("renderer")}
+    if gl_version and gl_version != version:
+        out["gl_version"] = gl_version
+    if info.get("platform"):
+        out["platform"] = info["platform"]
     return out
 
 

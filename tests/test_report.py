@@ -250,3 +250,23 @@ def test_replay_writes_an_upright_png(tmp_path):
     assert pixels[:3, :, 0].max() == 0           # top half black
     assert pixels[3:, :, 0].min() == 255         # bottom half red
     assert '"value": 0' in run.stdout            # the recorded glGetError
+
+
+def test_run_command_end_to_end(tmp_path):
+    from conformance.scenes import all_scenes
+
+    scenes = all_scenes()
+    if not scenes:
+        pytest.skip("no scenes registered")
+    chosen = scenes[0]
+    out = tmp_path / "rep"
+    run = _cli("run", "--scene", chosen.name, "--out", str(out), "--repeat", "1", "--no-progress", timeout=600)
+    assert run.returncode in (0, 1), run.stderr[-3000:]
+    data = json.loads((out / "summary.json").read_text())
+    assert [s["scene"] for s in data["scenes"]] == [chosen.name]
+    entry = data["scenes"][0]
+    assert run.returncode == (0 if entry["pass"] else 1)
+    assert data["mesa"]["version"] and "llvmpipe" in data["mesa"]["renderer"]
+    assert (out / "traces" / f"{chosen.name}.jsonl").exists()
+    assert (out / "index.html").exists()
+    assert chosen.feature in run.stdout and "worst frac_gt1" in run.stdout
