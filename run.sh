@@ -18,7 +18,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 BASE_PACKAGES=(python3 python3-venv
                libosmesa6 libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libgl1 libglu1-mesa libglut3.12)
 # The report test opens the HTML report in a headless browser.
-TEST_PACKAGES=(chromium)
+TEST_PACKAGES=(chromium fonts-liberation)
 
 VENV=.venv
 STAMP="$VENV/.softrender-setup"

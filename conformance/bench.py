@@ -135,9 +135,9 @@ def find_scene(key: str) -> Scene:
 
 CASES: list[Case] = [
     TraceCase("small_triangles", "10,000 small random triangles, per-vertex colour, depth test, "
-              "vertex arrays, 640x480", scene="small"),
+              "vertex arrays, 640x480", scene="stress_small_triangles"),
     TraceCase("large_triangles", "200 large overlapping triangles (about 15 M fragments), 640x480",
-              scene="large"),
+              scene="stress_large_triangles"),
 ]
 
 
