@@ -26,6 +26,8 @@ height, and the fill rule is flipped to match ("bottom_edge_rule"). All the end 
 floor() of those coordinates, so the kernel repeats them in that space, in float32 as Mesa does.
 Rendering into a GL framebuffer object is not flipped (y_down=0).
 """
+import math
+
 import numpy as np
 from numba import njit
 
@@ -57,9 +59,22 @@ def iround(f):
 
 @njit(cache=True, inline="always")
 def fma32(a, b, c):
-    """float32 fused multiply-add, a * b + c rounded once (the float32 product is exact in
-    float64; the sum is rounded twice, which differs from one rounding only in rare ties)."""
-    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+    """float32 fused multiply-add: a * b + c with one rounding, as llvmpipe's shaders compute
+    (llvm.fmuladd becomes an FMA instruction on CPUs that have one).
+
+    The product of two float32 is exact in float64. The sum is rounded to float64 "to odd" (an
+    inexact result gets an odd last bit), which makes the final rounding to float32 exact.
+    """
+    p = np.float64(a) * np.float64(b)
+    q = np.float64(c)
+    s = p + q
+    t = s - p
+    err = (p - (s - t)) + (q - t)          # s + err == p + q exactly
+    if err != 0.0:
+        m, e = math.frexp(s)
+        if np.int64(math.ldexp(m, 53)) & 1 == 0:
+            s = np.nextafter(s, s + err)
+    return np.float32(s)
 
 
 @njit(cache=True, inline="always")
@@ -74,9 +89,10 @@ def _frac(f):
 
 @njit(cache=True)
 def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
-          gx0, gy0, gx1, gy1, y_down, H):
+          gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY):
     """One segment from vertex ia to vertex ib. (gx0, gy0, gx1, gy1): the writable pixel
-    rectangle in Gallium rows, half-open."""
+    rectangle in Gallium rows, half-open. X .. ADY: scratch arrays (polygon corners, edge
+    functions, attribute planes for r, g, b, a, 1/w, z)."""
     bottom_rule = y_down
     # v1, v2: the two ends in Gallium window space, float32.
     x1 = np.float32(win[ia, 0])
@@ -109,9 +125,6 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
     y1diff = np.float32(np.float32(y1 - np.float32(np.floor(y1))) - FHALF)
     x2diff = np.float32(np.float32(x2 - np.float32(np.floor(x2))) - FHALF)
     y2diff = np.float32(np.float32(y2 - np.float32(np.floor(y2))) - FHALF)
-
-    X = np.zeros(4, np.int64)
-    Y = np.zeros(4, np.int64)
 
     if abs(dx) >= abs(dy):
         # x-major: the polygon's ends are vertical, its width is vertical.
@@ -244,12 +257,10 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
     if bx0 >= bx1 or by0 >= by1:
         return
 
-    # Four edge functions E = c - dcdx * X + dcdy * Y over pixel positions in subpixels (the
-    # half-pixel centre offset is already taken out of the vertices); a pixel is covered when all
-    # four are > 0. Ties go to left edges and, for horizontal edges, to the GL bottom edge.
-    C = np.zeros(4, np.int64)
-    DX = np.zeros(4, np.int64)
-    DY = np.zeros(4, np.int64)
+    # Four edge functions E(px, py) = C - DX * px + DY * py over pixel indices (the half-pixel
+    # centre offset was taken out of the vertices, so pixel px sits at px * 256 subpixels).
+    # A pixel is covered when all four are > 0; the +1 puts pixel centres exactly on a left edge,
+    # or on a horizontal edge at the GL bottom, inside.
     for i in range(4):
         j = (i + 1) & 3
         dcdy = X[i] - X[j]
@@ -268,55 +279,68 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         DY[i] = dcdy * FIXED_ONE
 
     # Attribute planes a = a0 + dadx * px + dady * py over pixel indices, built on the first
-    # vertex (float32, as llvmpipe): colour as c/w (perspective), 1/w, and depth (affine).
+    # vertex in float32 and evaluated with fused multiply-adds, as llvmpipe's setup and its
+    # fragment shader do: colour as c/w and 1/w (perspective-correct), depth affine.
     ox = np.float32(x1 - FHALF)
     oy = np.float32(y1 - FHALF)
-    zdx = np.float32(np.float32(np.float32(z1 - z2) * pdx) * oneoverarea)
-    zdy = np.float32(np.float32(np.float32(z1 - z2) * pdy) * oneoverarea)
-    z0 = np.float32(z1 - np.float32(np.float32(zdx * ox) + np.float32(zdy * oy)))
-    wdx = np.float32(np.float32(np.float32(w1 - w2) * pdx) * oneoverarea)
-    wdy = np.float32(np.float32(np.float32(w1 - w2) * pdy) * oneoverarea)
-    w0 = np.float32(w1 - np.float32(np.float32(wdx * ox) + np.float32(wdy * oy)))
-    ca0 = np.zeros(4, np.float32)
-    cdx = np.zeros(4, np.float32)
-    cdy = np.zeros(4, np.float32)
-    for k in range(4):
-        if flat:
-            ca0[k] = colors[ib, k]
-        else:
+    for k in range(6):
+        if k < 4:
+            if flat:
+                A0[k] = colors[ib, k]
+                ADX[k] = F0
+                ADY[k] = F0
+                continue
             a1 = np.float32(np.float32(colors[ia, k]) * w1)
             a2 = np.float32(np.float32(colors[ib, k]) * w2)
-            cdx[k] = np.float32(np.float32(np.float32(a1 - a2) * pdx) * oneoverarea)
-            cdy[k] = np.float32(np.float32(np.float32(a1 - a2) * pdy) * oneoverarea)
-            ca0[k] = np.float32(a1 - np.float32(np.float32(cdx[k] * ox) + np.float32(cdy[k] * oy)))
+        elif k == 4:
+            a1 = w1
+            a2 = w2
+        else:
+            a1 = z1
+            a2 = z2
+        da = np.float32(a1 - a2)
+        dadx = np.float32(np.float32(da * pdx) * oneoverarea)
+        dady = np.float32(np.float32(da * pdy) * oneoverarea)
+        ADX[k] = dadx
+        ADY[k] = dady
+        A0[k] = np.float32(a1 - np.float32(np.float32(dadx * ox) + np.float32(dady * oy)))
 
     for py in range(by0, by1):
-        Ypix = np.int64(py)
+        # The covered pixels of a row form one span: narrow [lo, hi) edge by edge.
+        lo = bx0
+        hi = bx1
+        for i in range(4):
+            r = C[i] + DY[i] * py          # need r - DX * px > 0
+            d = DX[i]
+            if d > 0:
+                last = (r - 1) // d + 1    # px < r / d
+                if last < hi:
+                    hi = last
+            elif d < 0:
+                first = (-r) // (-d) + 1   # px > r / d
+                if first > lo:
+                    lo = first
+            elif r <= 0:
+                hi = lo
+        if lo >= hi:
+            continue
         gl_y = (H - 1 - py) if y_down else py
         fy = np.float32(py)
-        for px in range(bx0, bx1):
-            inside = True
-            for i in range(4):
-                if C[i] - DX[i] * px + DY[i] * Ypix <= 0:
-                    inside = False
-                    break
-            if not inside:
-                continue
+        for px in range(lo, hi):
             fx = np.float32(px)
-            z = fma32(zdy, fy, fma32(zdx, fx, z0))
+            z = fma32(ADY[5], fy, fma32(ADX[5], fx, A0[5]))
             if flat:
-                r = ca0[0]
-                g = ca0[1]
-                b = ca0[2]
-                a = ca0[3]
+                r_ = A0[0]
+                g_ = A0[1]
+                b_ = A0[2]
+                a_ = A0[3]
             else:
-                w = fma32(wdy, fy, fma32(wdx, fx, w0))
-                inv = np.float32(F1 / w)
-                r = np.float32(fma32(cdy[0], fy, fma32(cdx[0], fx, ca0[0])) * inv)
-                g = np.float32(fma32(cdy[1], fy, fma32(cdx[1], fx, ca0[1])) * inv)
-                b = np.float32(fma32(cdy[2], fy, fma32(cdx[2], fx, ca0[2])) * inv)
-                a = np.float32(fma32(cdy[3], fy, fma32(cdx[3], fx, ca0[3])) * inv)
-            write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r, g, b, a)
+                inv = np.float32(F1 / fma32(ADY[4], fy, fma32(ADX[4], fx, A0[4])))
+                r_ = np.float32(fma32(ADY[0], fy, fma32(ADX[0], fx, A0[0])) * inv)
+                g_ = np.float32(fma32(ADY[1], fy, fma32(ADX[1], fx, A0[1])) * inv)
+                b_ = np.float32(fma32(ADY[2], fy, fma32(ADX[2], fx, A0[2])) * inv)
+                a_ = np.float32(fma32(ADY[3], fy, fma32(ADX[3], fx, A0[3])) * inv)
+            write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_)
 
 
 @njit(cache=True)
@@ -326,7 +350,10 @@ def raster_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, b
     win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1];
     segments: int32 (M, 2) vertex pairs, already clipped to the view volume; flat: 1 takes the
     whole segment's colour from its second vertex; width: the GL line width;
-    bounds: int32 (x0, y0, x1, y1), the half-open GL pixel rectangle that may be written;
+    color_fb, depth_fb, fops: passed to fragment.write_fragment unchanged (rows bottom-up);
+    color_fb.shape[0] is the framebuffer height. bounds: (x0, y0, x1, y1), the half-open GL
+    pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
+    and lines to the viewport);
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
     """
     H = color_fb.shape[0]
@@ -344,6 +371,14 @@ def raster_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, b
     else:
         gy0 = np.int64(bounds[1])
         gy1 = np.int64(bounds[3])
+    X = np.zeros(4, np.int64)
+    Y = np.zeros(4, np.int64)
+    C = np.zeros(4, np.int64)
+    DX = np.zeros(4, np.int64)
+    DY = np.zeros(4, np.int64)
+    A0 = np.zeros(6, np.float32)
+    ADX = np.zeros(6, np.float32)
+    ADY = np.zeros(6, np.float32)
     for s in range(segments.shape[0]):
         _line(win, colors, segments[s, 0], segments[s, 1], flat, fixed_width, color_fb,
-              depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H)
+              depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)

@@ -9,7 +9,8 @@ OpenGL 2.1, section 3.4 (Basic Point Rasterization): a square of whole pixels.
   Even size n: the pixel corner nearest the vertex, n / 2 pixels either side of it.
   "Containing" follows the fill rule on pixel boundaries: a vertex at (2.0, 2.0) lands on pixel
   (2, 2) (x = 2.0 belongs to the pixel on its right, y = 2.0 to the pixel above it).
-* Colour and depth are the vertex's own, constant over the square.
+* Colour and depth are the vertex's own, constant over the square (the colour makes llvmpipe's
+  perspective round trip, (c * q) * (1 / q) in float32 with q = 1/w_clip).
 * The square is cut to the framebuffer and the scissor rectangle only: llvmpipe does not cut it
   to the viewport, so a wide point near the viewport's edge spills out of it. A point whose
   centre lies outside the view volume was already removed by clipping, even if its square would
@@ -70,7 +71,10 @@ def raster_points(win, colors, size, color_fb, depth_fb, fops, bounds, y_down=1)
 
     win: float64 (N, 4) window x, y, z and 1/w_clip (points already clipped: centres inside the
     view volume); colors: float32 (N, 4) in [0, 1]; size: the GL point size;
-    bounds: int32 (x0, y0, x1, y1), the half-open GL pixel rectangle that may be written;
+    color_fb, depth_fb, fops: passed to fragment.write_fragment unchanged (rows bottom-up);
+    color_fb.shape[0] is the framebuffer height. bounds: (x0, y0, x1, y1), the half-open GL
+    pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
+    and lines to the viewport);
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
     """
     H = color_fb.shape[0]
@@ -98,10 +102,13 @@ def raster_points(win, colors, size, color_fb, depth_fb, fops, bounds, y_down=1)
         if xa >= xb or ya >= yb:
             continue
         z = np.float32(win[v, 2])
-        r = np.float32(colors[v, 0])
-        g = np.float32(colors[v, 1])
-        b = np.float32(colors[v, 2])
-        a = np.float32(colors[v, 3])
+        # Colour takes llvmpipe's perspective path: (c * q) * (1 / q), q = 1/w_clip.
+        w = np.float32(win[v, 3])
+        inv = np.float32(F1 / w)
+        r = np.float32(np.float32(np.float32(colors[v, 0]) * w) * inv)
+        g = np.float32(np.float32(np.float32(colors[v, 1]) * w) * inv)
+        b = np.float32(np.float32(np.float32(colors[v, 2]) * w) * inv)
+        a = np.float32(np.float32(np.float32(colors[v, 3]) * w) * inv)
         for py in range(ya, yb):
             for px in range(xa, xb):
                 write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, a)
