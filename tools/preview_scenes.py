@@ -18,6 +18,7 @@ Also prints a short summary per scene: distinct colours in the image and whether
 from __future__ import annotations
 
 import argparse
+import importlib
 import importlib.util
 import os
 import sys
@@ -100,7 +101,7 @@ def _short(value):
 
 def _constants_module():
     try:
-        from softrender import GL as sr_gl  # noqa: F401
+        importlib.import_module("softrender.GL")      # only whether the engine imports
         return None
     except Exception:
         spec = importlib.util.spec_from_file_location("_softrender_constants",
