@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .trace import Trace, bind, run_bound, to_jsonable
+from .trace import Trace, bind, run_bound, run_timed, to_jsonable
 
 ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
 MESA_ENGINES = ENGINES[1:]
@@ -96,7 +96,7 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
-        run_bound(bound)
+        run_timed(bound)
         engine.gl.glFinish()
         times.append((time.perf_counter() - start) * 1000.0)
         engine.gl.glGetError()

@@ -185,10 +185,7 @@ def compare(test_color: np.ndarray, ref_color: np.ndarray, test_depth: np.ndarra
 # array given to glVertexPointer or glDrawElements, kept alive for the driver; a GLUquadric object),
 # which says nothing about the engine, so those values are left out. An exception raised by any call
 # still counts.
-QUERY_PREFIXES = ("glGet", "glIs", "glAreTexturesResident", "glRenderMode", "glGen", "glReadPixels",
-                  "glCheck", "gluGet", "gluProject", "gluUnProject", "gluErrorString", "gluCheckExtension",
-                  "gluBuild", "gluScaleImage", "glutGet", "glutDeviceGet", "glutLayerGet",
-                  "glutExtensionSupported")
+from .trace import QUERY_PREFIXES  # noqa: E402  (the calls whose results are outputs)
 
 
 def is_query(call: str) -> bool:

@@ -201,8 +201,20 @@ def to_jsonable(value: Any) -> Any:
     return repr(value)
 
 
+# Calls whose results are compared between engines. Other calls' return values (PyOpenGL returns
+# the array given to glVertexPointer, for example) are not outputs.
+QUERY_PREFIXES = ("glGet", "glIs", "glAreTexturesResident", "glRenderMode", "glGen", "glReadPixels",
+                  "glCheck", "gluGet", "gluProject", "gluUnProject", "gluErrorString", "gluCheckExtension",
+                  "gluBuild", "gluScaleImage", "glutGet", "glutDeviceGet", "glutLayerGet",
+                  "glutExtensionSupported")
+
+
+def is_query(name: str) -> bool:
+    return name.startswith(QUERY_PREFIXES)
+
+
 def run_bound(bound) -> list[dict]:
-    """Execute bound calls; every non-None result and every exception becomes an output record."""
+    """Execute bound calls; each query's result and every exception becomes an output record."""
     outputs = []
     for index, name, func, args in bound:
         if func is None:
@@ -214,6 +226,17 @@ def run_bound(bound) -> list[dict]:
             outputs.append({"index": index, "call": name, "raised": type(exc).__name__,
                             "message": str(exc)[:200]})
             continue
-        if result is not None:
+        if result is not None and is_query(name):
             outputs.append({"index": index, "call": name, "value": to_jsonable(result)})
     return outputs
+
+
+def run_timed(bound) -> None:
+    """Execute bound calls for timing: no outputs kept, exceptions ignored (the untimed replay
+    already recorded them)."""
+    for _, _, func, args in bound:
+        if func is not None:
+            try:
+                func(*args)
+            except Exception:
+                pass

@@ -383,8 +383,8 @@ glVertex2sv, glVertex3sv, glVertex4sv = glVertex2fv, glVertex3fv, glVertex4fv
 
 
 def glVertex(*args):
-    values = args[0] if len(args) == 1 else args
-    x, y, z, w = (list(values) + [0.0, 0.0, 1.0][len(values) - 2:])[:4] if len(values) < 4 else values[:4]
+    values = tuple(args[0] if len(args) == 1 else args)
+    x, y, z, w = (values + (0.0, 1.0)[len(values) - 2:])[:4]
     _ctx().vertex(x, y, z, w)
 
 
@@ -515,18 +515,28 @@ def glDrawElements(mode, count, type, indices):
         index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
     else:
         index_array = np.asarray(indices).reshape(-1).astype(INDEX_TYPES[type])
-    ctx.draw_arrays(int(mode), index_array[:count].astype(np.int64))
+    ctx.draw_arrays(int(mode), index_array[:count].astype(np.int64), indexed=True)
 
 
 def glArrayElement(i):
+    """Each enabled array sets its current attribute from element i; the vertex array, if
+    enabled, then emits a vertex (so a colour array alone changes only the current colour)."""
     ctx = _ctx()
-    positions, colors, normals = ctx.array_elements(np.array([i], dtype=np.int64))
-    if C.GL_NORMAL_ARRAY in ctx.state.client_enabled and normals is not None:
-        ctx.state.normal = tuple(float(n) for n in normals[0])
-    if C.GL_COLOR_ARRAY in ctx.state.client_enabled and colors is not None:
-        ctx.state.color = tuple(float(c) for c in colors[0])
-    if positions is not None:
-        ctx.vertex(*(float(v) for v in positions[0]))
+    state = ctx.state
+    for array in (C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY):
+        if array in state.client_enabled:
+            elements = state.pointers[array].elements()
+            if elements is not None and 0 <= i < len(elements):
+                values = tuple(float(v) for v in elements[i])
+                if array == C.GL_COLOR_ARRAY:
+                    state.color = values + (1.0,) * (4 - len(values))
+                else:
+                    state.normal = values
+    if C.GL_VERTEX_ARRAY in state.client_enabled:
+        elements = state.pointers[C.GL_VERTEX_ARRAY].elements()
+        if elements is not None and 0 <= i < len(elements):
+            x, y, z, w = tuple(float(v) for v in elements[i]) + (0.0, 1.0)[len(elements[i]) - 2:]
+            ctx.vertex(x, y, z, w)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -571,6 +581,11 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
 # ---------------------------------------------------------------------------------------------
 # state queries
 
+def _f32(values):
+    """State Mesa keeps as GLfloat: queries see float32-rounded values, even from glGetDoublev."""
+    return np.asarray(values, dtype=np.float32)
+
+
 def _matrix(mode):
     return lambda s: s.stacks[mode].top.T      # GL memory order, read row by row
 
@@ -582,16 +597,16 @@ _MATRIX_QUERIES = {C.GL_MODELVIEW_MATRIX: C.GL_MODELVIEW, C.GL_PROJECTION_MATRIX
 # scales to the whole int range as Mesa's FLOAT_TO_INT does; "v" are plain values.
 _QUERIES = {
     C.GL_VIEWPORT: (lambda s: s.viewport, "v"),
-    C.GL_DEPTH_RANGE: (lambda s: s.depth_range, "n"),
-    C.GL_COLOR_CLEAR_VALUE: (lambda s: s.clear_color, "n"),
+    C.GL_DEPTH_RANGE: (lambda s: _f32(s.depth_range), "n"),
+    C.GL_COLOR_CLEAR_VALUE: (lambda s: _f32(s.clear_color), "n"),
     C.GL_DEPTH_CLEAR_VALUE: (lambda s: (s.clear_depth,), "n"),
     C.GL_DEPTH_FUNC: (lambda s: (s.depth_func,), "v"),
     C.GL_DEPTH_WRITEMASK: (lambda s: (s.depth_mask,), "v"),
     C.GL_MATRIX_MODE: (lambda s: (s.matrix_mode,), "v"),
     C.GL_SHADE_MODEL: (lambda s: (s.shade_model,), "v"),
-    C.GL_POINT_SIZE: (lambda s: (s.point_size,), "v"),
-    C.GL_LINE_WIDTH: (lambda s: (s.line_width,), "v"),
-    C.GL_CURRENT_COLOR: (lambda s: s.color, "n"),
+    C.GL_POINT_SIZE: (lambda s: _f32((s.point_size,)), "v"),
+    C.GL_LINE_WIDTH: (lambda s: _f32((s.line_width,)), "v"),
+    C.GL_CURRENT_COLOR: (lambda s: _f32(s.color), "n"),
     C.GL_MODELVIEW_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_MODELVIEW].matrices),), "v"),
     C.GL_PROJECTION_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_PROJECTION].matrices),), "v"),
     C.GL_TEXTURE_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_TEXTURE].matrices),), "v"),

@@ -85,14 +85,15 @@ class Context:
         draw.run(self, positions, colors, normals, prims)
 
     # -- vertex arrays ---------------------------------------------------------------------------
-    def draw_arrays(self, mode: int, indices: np.ndarray):
-        """Draw the array elements `indices` (in order) as primitives of `mode`."""
+    def draw_arrays(self, mode: int, indices: np.ndarray, indexed: bool = False):
+        """Draw the array elements `indices` (in order) as primitives of `mode`; `indexed` for
+        glDrawElements, whose quads Mesa splits differently."""
         self.flush()
         positions, colors, normals = self.array_elements(indices)
         if positions is None:
             return
         prims = Primitives()
-        prims.add(mode, 0, len(indices))
+        prims.add(mode, 0, len(indices), indexed)
         draw.run(self, positions, colors, normals, prims)
 
     def array_elements(self, indices: np.ndarray):

@@ -3,9 +3,10 @@
 Each primitive also names its provoking vertex, whose colour a flat-shaded primitive takes: the
 last vertex of each line, triangle and quad; the first vertex of a GL_POLYGON. Quads and polygons
 are split into triangles fanned from their first vertex, as Mesa splits them (this decides how a
-smooth colour runs across a non-planar quad). Mesa's clipping path splits GL_QUADS the other way,
-(a, b, d) and (b, c, d), for every quad of a draw in which any vertex needs clipping (its draw
-module decomposes quads differently there); `Primitives.resplit_clipped_quads` reproduces that.
+smooth colour runs across a non-planar quad). Mesa splits GL_QUADS the other way, (a, b, d) and
+(b, c, d), for every quad of a draw in which any vertex needs clipping (its draw module decomposes
+quads differently there) and for every glDrawElements of GL_QUADS; `Primitives.resplit_quads` does
+the same.
 """
 import numpy as np
 
@@ -25,9 +26,10 @@ class Primitives:
         self.lines, self.lines_provoking = [], []
         self.tris, self.tris_provoking = [], []
         self.n_tris = 0
-        self.quad_blocks = []      # (first triangle, first vertex, vertex count) of GL_QUADS draws
+        # (first triangle, first vertex, vertex count, indexed) of each GL_QUADS draw
+        self.quad_blocks = []
 
-    def add(self, mode: int, first: int, count: int):
+    def add(self, mode: int, first: int, count: int, indexed: bool = False):
         if count <= 0:
             return
         if mode == C.GL_POINTS:
@@ -41,7 +43,7 @@ class Primitives:
             tris, provoking = triangles(mode, count)
             if len(tris):
                 if mode == C.GL_QUADS:
-                    self.quad_blocks.append((self.n_tris, first, count))
+                    self.quad_blocks.append((self.n_tris, first, count, indexed))
                 self.tris.append(tris + first)
                 self.tris_provoking.append(provoking + first)
                 self.n_tris += len(tris)
@@ -50,11 +52,11 @@ class Primitives:
     def _join(parts, shape):
         return np.concatenate(parts) if parts else np.empty(shape, dtype=np.int32)
 
-    def resplit_clipped_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, vertex_ids=None):
-        """Re-split, in place, the quads of every GL_QUADS draw that has a vertex to clip."""
-        for first_tri, first, count in self.quad_blocks:
-            ids = np.arange(first, first + count) if vertex_ids is None else vertex_ids[first:first + count]
-            if vertex_codes[ids].any():
+    def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray):
+        """Re-split, in place, the quads of every indexed GL_QUADS draw and of every one that has a
+        vertex to clip."""
+        for first_tri, first, count, indexed in self.quad_blocks:
+            if indexed or vertex_codes[first:first + count].any():
                 q = first + np.arange(count // 4, dtype=np.int32) * 4
                 alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
                                       np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)

@@ -1,11 +1,14 @@
 """Homogeneous clipping against the six frustum planes, with attribute interpolation.
 
-A vertex is inside plane p when its distance d_p >= 0: w+x, w-x, w+y, w-y, w+z, w-z. Primitives
+A vertex is inside plane p when its distance d_p >= 0. The planes go in Mesa's order (its clip
+mask bits, which is also the order it clips in): w-x (right), w+x (left), w-y (top), w+y (bottom),
+w+z (near), w-z (far). Primitives
 wholly inside pass untouched; wholly outside one plane are dropped; the rest are clipped here in
 clip space (before the divide by w, so a triangle crossing the eye plane is cut, not lost), and every
 varying is interpolated linearly in clip space, which is what perspective-correct shading needs.
-New points are always interpolated from the inside vertex towards the outside one, so the two
-triangles sharing an edge produce identical vertices on it (draw_pipe_clip.c does the same).
+New points are interpolated from the outside vertex towards the inside one, in float32, as
+draw_pipe_clip.c does (new = out + t * (in - out), t = d_out / (d_out - d_in)); the rounding of
+the new vertices then matches Mesa's, and two triangles sharing an edge get identical points on it.
 """
 import numpy as np
 from numba import njit
@@ -18,7 +21,7 @@ def outcodes(clip: np.ndarray) -> np.ndarray:
     """One bit per frustum plane the vertex lies outside of (NaN coordinates count as outside)."""
     x, y, z, w = clip[:, 0], clip[:, 1], clip[:, 2], clip[:, 3]
     codes = np.zeros(clip.shape[0], dtype=np.int32)
-    for bit, d in enumerate((w + x, w - x, w + y, w - y, w + z, w - z)):
+    for bit, d in enumerate((w - x, w + x, w - y, w + y, w + z, w - z)):
         codes |= np.where(d >= 0, 0, 1 << bit).astype(np.int32)
     return codes
 
@@ -27,16 +30,26 @@ def outcodes(clip: np.ndarray) -> np.ndarray:
 def _distance(pos, plane):
     w = pos[3]
     if plane == 0:
-        return w + pos[0]
-    if plane == 1:
         return w - pos[0]
+    if plane == 1:
+        return w + pos[0]
     if plane == 2:
-        return w + pos[1]
-    if plane == 3:
         return w - pos[1]
+    if plane == 3:
+        return w + pos[1]
     if plane == 4:
         return w + pos[2]
     return w - pos[2]
+
+
+@njit(cache=True, inline="always")
+def _interpolate(dst_pos, dst_att, t, out_pos, out_att, in_pos, in_att):
+    """dst = out + t * (in - out), component by component, in float32 (Mesa's LINTERP)."""
+    t = np.float32(t)
+    for c in range(4):
+        dst_pos[c] = out_pos[c] + t * (in_pos[c] - out_pos[c])
+    for c in range(out_att.shape[0]):
+        dst_att[c] = out_att[c] + t * (in_att[c] - out_att[c])
 
 
 @njit(cache=True)
@@ -44,7 +57,9 @@ def clip_triangles(clip, vary, tris, codes, base):
     """Clip the triangles `tris` (each has some vertex outside some plane).
 
     Returns new vertices (positions, varyings) to append after the batch's own `base` vertices,
-    and the triangles (fanned from each clipped polygon's first vertex) that index into the union.
+    and the triangles that index into the union: each clipped polygon is fanned around its first
+    vertex, each triangle listed as (p[i-1], p[i], p[0]) as Mesa emits them (emit_poly), since the
+    first vertex of a triangle decides how the rasterizer rounds its planes.
     """
     k = vary.shape[1]
     n = tris.shape[0]
@@ -59,6 +74,9 @@ def clip_triangles(clip, vary, tris, codes, base):
         a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
         if codes[a] & codes[b] & codes[c]:
             continue
+        if not (np.all(np.isfinite(clip[a])) and np.all(np.isfinite(clip[b]))
+                and np.all(np.isfinite(clip[c]))):
+            continue   # Mesa discards a primitive whose plane distances are NaN or infinite
         for j in range(3):
             v = tris[t, j]
             pos[0, j, :] = clip[v, :]
@@ -79,14 +97,15 @@ def clip_triangles(clip, vary, tris, codes, base):
                     att[dst, out, :] = att[src, j, :]
                     out += 1
                 if (d0 >= 0) != (d1 >= 0):
-                    if d0 >= 0:   # interpolate from the inside vertex j towards jn
-                        s = d0 / (d0 - d1)
-                        pos[dst, out, :] = pos[src, j, :] + s * (pos[src, jn, :] - pos[src, j, :])
-                        att[dst, out, :] = att[src, j, :] + s * (att[src, jn, :] - att[src, j, :])
-                    else:         # from the inside vertex jn towards j
-                        s = d1 / (d1 - d0)
-                        pos[dst, out, :] = pos[src, jn, :] + s * (pos[src, j, :] - pos[src, jn, :])
-                        att[dst, out, :] = att[src, jn, :] + s * (att[src, j, :] - att[src, jn, :])
+                    # Start from whichever end is nearer the plane, so t stays small (Mesa's
+                    # do_clip_tri): new = start + t * (other - start).
+                    denom = d1 - d0
+                    if -d1 < d0 if d1 < 0 else not (-d0 < d1):
+                        _interpolate(pos[dst, out], att[dst, out], d1 / denom,
+                                     pos[src, jn], att[src, jn], pos[src, j], att[src, j])
+                    else:
+                        _interpolate(pos[dst, out], att[dst, out], -d0 / denom,
+                                     pos[src, j], att[src, j], pos[src, jn], att[src, jn])
                     out += 1
             count = out
             src = dst
@@ -99,17 +118,21 @@ def clip_triangles(clip, vary, tris, codes, base):
             out_pos[nv, :] = pos[src, j, :]
             out_vary[nv, :] = att[src, j, :]
             nv += 1
-        for j in range(1, count - 1):
-            out_tris[nt, 0] = base + first
+        for j in range(2, count):
+            out_tris[nt, 0] = base + first + j - 1
             out_tris[nt, 1] = base + first + j
-            out_tris[nt, 2] = base + first + j + 1
+            out_tris[nt, 2] = base + first
             nt += 1
     return out_pos[:nv], out_vary[:nv], out_tris[:nt]
 
 
 @njit(cache=True)
 def clip_lines(clip, vary, segs, codes, base):
-    """Clip line segments against the frustum (parametric, from both ends). Same contract as above."""
+    """Clip line segments against the frustum. Same contract as clip_triangles.
+
+    As draw_pipe_clip.c: each end that is outside is moved in from its own side,
+    v0' = v0 + t0 (v1 - v0) and v1' = v1 + t1 (v0 - v1), with the largest t over the planes.
+    """
     k = vary.shape[1]
     n = segs.shape[0]
     out_pos = np.empty((2 * n, 4), dtype=np.float32)
@@ -121,25 +144,26 @@ def clip_lines(clip, vary, segs, codes, base):
         a, b = segs[s, 0], segs[s, 1]
         if codes[a] & codes[b]:
             continue
-        t0 = 0.0
-        t1 = 1.0
+        if not (np.all(np.isfinite(clip[a])) and np.all(np.isfinite(clip[b]))):
+            continue
+        t0 = np.float32(0.0)
+        t1 = np.float32(0.0)
         for plane in range(N_PLANES):
             da = _distance(clip[a], plane)
             db = _distance(clip[b], plane)
-            if da < 0 and db < 0:
-                t0 = 2.0
-                break
+            if db < 0:
+                t1 = max(t1, db / (db - da))
             if da < 0:
                 t0 = max(t0, da / (da - db))
-            elif db < 0:
-                t1 = min(t1, da / (da - db))
-        if not (t0 <= t1):
-            continue
-        out_pos[nv, :] = clip[a, :] + np.float32(t0) * (clip[b, :] - clip[a, :])
-        out_vary[nv, :] = vary[a, :] + np.float32(t0) * (vary[b, :] - vary[a, :])
-        if t1 < 1.0:
-            out_pos[nv + 1, :] = clip[a, :] + np.float32(t1) * (clip[b, :] - clip[a, :])
-            out_vary[nv + 1, :] = vary[a, :] + np.float32(t1) * (vary[b, :] - vary[a, :])
+        if t0 + t1 >= 1.0:
+            continue   # clipped away entirely
+        if codes[a]:
+            _interpolate(out_pos[nv], out_vary[nv], t0, clip[a], vary[a], clip[b], vary[b])
+        else:
+            out_pos[nv, :] = clip[a, :]
+            out_vary[nv, :] = vary[a, :]
+        if codes[b]:
+            _interpolate(out_pos[nv + 1], out_vary[nv + 1], t1, clip[b], vary[b], clip[a], vary[a])
         else:
             out_pos[nv + 1, :] = clip[b, :]
             out_vary[nv + 1, :] = vary[b, :]

@@ -22,9 +22,10 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims) -> None:
         return
     clip = to_clip(positions, state.stacks[C.GL_MODELVIEW].top, state.stacks[C.GL_PROJECTION].top)
     if prims.quad_blocks:
-        prims.resplit_clipped_quads(tris, clipping.outcodes(clip))
-    # Vertex colours are clamped to [0, 1] before interpolation (MESA_RULES).
-    vary = np.clip(colors, 0.0, 1.0).astype(np.float32)
+        prims.resplit_quads(tris, clipping.outcodes(clip))
+    # Vertex colours are clamped to [0, 1] before interpolation (MESA_RULES); like llvmpipe's
+    # clamp, a NaN channel comes out as 1.
+    vary = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
     fops = fragment_ops(state)
     bounds = _bounds(state, fb)
     flat = state.shade_model == C.GL_FLAT
@@ -37,8 +38,9 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims) -> None:
 
 
 def _bounds(state, fb) -> np.ndarray:
-    x, y, w, h = state.viewport
-    return np.array([max(x, 0), max(y, 0), min(x + w, fb.width), min(y + h, fb.height)], dtype=np.int64)
+    """The pixels a primitive may write: the framebuffer (llvmpipe's draw regions; the viewport
+    is not among them, so a wide point or line may spill past it, as in Mesa)."""
+    return np.array([0, 0, fb.width, fb.height], dtype=np.int64)
 
 
 def _clipped(clip, vary, prims, clip_kernel):
@@ -48,10 +50,10 @@ def _clipped(clip, vary, prims, clip_kernel):
     inside = prims[prim_codes == 0]
     crossing = prims[prim_codes != 0]
     if len(crossing) == 0:
-        return clip, vary, inside
+        return clip, vary, inside, None
     new_pos, new_vary, new_prims = clip_kernel(clip, vary, crossing, codes, clip.shape[0])
     return (np.concatenate([clip, new_pos]), np.concatenate([vary, new_vary]),
-            np.concatenate([inside, new_prims]))
+            np.concatenate([inside, new_prims]), clip.shape[0])
 
 
 def _triangles(state, clip, vary, tris, provoking, bounds, fb, fops):
@@ -59,10 +61,10 @@ def _triangles(state, clip, vary, tris, provoking, bounds, fb, fops):
         clip = clip[tris.reshape(-1)]
         vary = np.repeat(vary[provoking], 3, axis=0)
         tris = np.arange(clip.shape[0], dtype=np.int32).reshape(-1, 3)
-    clip, vary, tris = _clipped(clip, vary, tris, clipping.clip_triangles)
+    clip, vary, tris, clipped_from = _clipped(clip, vary, tris, clipping.clip_triangles)
     if len(tris) == 0:
         return
-    win = to_window(clip, state.viewport, state.depth_range)
+    win = to_window(clip, state.viewport, state.depth_range, fb.height, clipped_from)
     persp = bool(np.any(clip[:, 3] != clip[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color32, fb.depth, fops)
 
@@ -72,10 +74,10 @@ def _lines(state, clip, vary, segs, provoking, flat, bounds, fb, fops):
     if flat:
         clip, vary = clip[segs.reshape(-1)], np.repeat(vary[provoking], 2, axis=0)
         segs = np.arange(clip.shape[0], dtype=np.int32).reshape(-1, 2)
-    clip, vary, segs = _clipped(clip, vary, segs, clipping.clip_lines)
+    clip, vary, segs, clipped_from = _clipped(clip, vary, segs, clipping.clip_lines)
     if len(segs) == 0:
         return
-    win = to_window(clip, state.viewport, state.depth_range)
+    win = to_window(clip, state.viewport, state.depth_range, fb.height, clipped_from)
     raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
                  fb.color32, fb.depth, fops, bounds)
 
@@ -85,6 +87,6 @@ def _points(state, clip, vary, points, bounds, fb, fops):
     inside = points[clipping.outcodes(clip)[points] == 0]
     if len(inside) == 0:
         return
-    win = to_window(clip[inside], state.viewport, state.depth_range)
+    win = to_window(clip[inside], state.viewport, state.depth_range, fb.height)
     raster_points(win, np.ascontiguousarray(vary[inside]), float(state.point_size),
                   fb.color32, fb.depth, fops, bounds)

@@ -25,12 +25,13 @@ def fragment_ops(state) -> FragmentOps:
 
 @njit(cache=True, inline="always")
 def depth_to_fixed(z):
-    """Window z in [0, 1] to the stored 24-bit value: clamp, scale, round half to even (llvmpipe)."""
+    """Window z in [0, 1] to the stored 24-bit value as llvmpipe converts: clamp, scale in float32
+    (the product rounds to float32 first), round half to even."""
     if not (z > 0.0):       # also catches NaN
         return np.uint32(0)
     if z > 1.0:
         z = 1.0
-    return np.uint32(round(z * DEPTH_MAX))
+    return np.uint32(round(np.float32(np.float32(z) * np.float32(DEPTH_MAX))))
 
 
 @njit(cache=True, inline="always")
@@ -54,12 +55,13 @@ def depth_passes(func, incoming, stored):
 
 @njit(cache=True, inline="always")
 def color_to_unorm8(c):
-    """Colour float to 8 bits as llvmpipe converts: clamp to [0, 1], scale by 255, round half to even."""
+    """Colour float to 8 bits as llvmpipe converts: clamp to [0, 1], scale by 255 in float32, round
+    half to even."""
     if not (c > 0.0):
         return np.uint8(0)
     if c > 1.0:
         c = 1.0
-    return np.uint8(round(c * 255.0))
+    return np.uint8(round(np.float32(np.float32(c) * np.float32(255.0))))
 
 
 @njit(cache=True, inline="always")

@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit, prange
 
 from .fragment import color_stage, depth_stage
+from .rounding import F1, FHALF, fma32_fast
 
 SUBPIXEL = 256          # 8 subpixel bits
 HALF = SUBPIXEL // 2    # pixel centre offset in subpixel units
@@ -54,9 +55,30 @@ def _span(a, r, threshold, lo, hi):
     return lo, hi
 
 
+@njit(cache=True, inline="always")
+def _depth_plane(win, j0, j1, j2, height):
+    """Window z as llvmpipe's triangle setup builds it (lp_state_setup.c), in float32 and in its
+    y-down window space: the value at the origin and the gradients over pixel indices. Depth is
+    evaluated exactly this way, because a depth test compares bits, not colours within a unit."""
+    x0 = np.float32(win[j0, 0])
+    y0 = np.float32(height - win[j0, 1])
+    dx01 = x0 - np.float32(win[j1, 0])
+    dy01 = y0 - np.float32(height - win[j1, 1])
+    dx20 = np.float32(win[j2, 0]) - x0
+    dy20 = np.float32(height - win[j2, 1]) - y0
+    ooa = F1 / (dx01 * dy20 - dy01 * dx20)
+    z0 = np.float32(win[j0, 2])
+    dz01 = z0 - np.float32(win[j1, 2])
+    dz20 = np.float32(win[j2, 2]) - z0
+    dzdx = dz01 * (dy20 * ooa) - dz20 * (dy01 * ooa)
+    dzdy = dz20 * (dx01 * ooa) - dz01 * (dx20 * ooa)
+    return z0 - (dzdx * (x0 - FHALF) + dzdy * (y0 - FHALF)), dzdx, dzdy
+
+
 @njit(cache=True)
 def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops):
     k = vary.shape[1]
+    height = color.shape[0]
     f0 = np.empty(k)
     fdx = np.empty(k)
     fdy = np.empty(k)
@@ -81,7 +103,9 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
         area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
         if area == 0:
             continue
-        if area < 0:   # make it counter-clockwise; the attribute planes do not care
+        # llvmpipe sets a clockwise triangle up as (v1, v0, v2): that order decides its rounding.
+        j0, j1 = (i1, i0) if area < 0 else (i0, i1)
+        if area < 0:   # make it counter-clockwise for the edge functions
             X0, Y0, X1, Y1 = X1, Y1, X0, Y0
         # Pixel rows and columns whose centres can be inside.
         px_lo = max((min(X0, X1, X2) - HALF + SUBPIXEL - 1) // SUBPIXEL, bounds[0])
@@ -94,9 +118,8 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
         a1, b1, c1, t1 = _edge(X1, Y1, X2, Y2)
         a2, b2, c2, t2 = _edge(X2, Y2, X0, Y0)
 
-        # Plane equations in float64 from the unsnapped positions, evaluated at pixel centres.
-        # (llvmpipe builds them in float32 about the window origin, so on thin slivers far from
-        # the origin its depth carries a rounding error of a few 24-bit units that this does not.)
+        # Colour (and 1/w) planes in float64 from the unsnapped positions, stepped along each span:
+        # within one unit of llvmpipe's float32 planes, and much cheaper per pixel.
         x0 = win[i0, 0]
         y0 = win[i0, 1]
         ex1 = win[i1, 0] - x0
@@ -107,11 +130,7 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
         if det == 0.0:
             continue
         inv = 1.0 / det
-        z0 = win[i0, 2]
-        dz1 = win[i1, 2] - z0
-        dz2 = win[i2, 2] - z0
-        zdx = (dz1 * ey2 - dz2 * ey1) * inv
-        zdy = (dz2 * ex1 - dz1 * ex2) * inv
+        zo, zdx, zdy = _depth_plane(win, j0, j1, i2, height)
         q0 = win[i0, 3] if persp else 1.0
         q1 = win[i1, 3] if persp else 1.0
         q2 = win[i2, 3] if persp else 1.0
@@ -139,17 +158,17 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
                 continue
             cy = py + 0.5 - y0
             cx = lo + 0.5 - x0
-            z = z0 + zdx * cx + zdy * cy
+            py_down = np.float32(height - 1 - py)
             q = q0 + qdx * cx + qdy * cy
             r = r0 + rdx * cx + rdy * cy
             g = g0 + gdx * cx + gdy * cy
             b = b0_ + bdx * cx + bdy * cy
             a = a0_ + adx * cx + ady * cy
             for px in range(lo, hi + 1):
+                z = fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(px), zo))
                 if depth_stage(depth, fops, px, py, z):
                     w = 1.0 / q if persp else 1.0
                     color_stage(color, fops, px, py, r * w, g * w, b * w, a * w)
-                z += zdx
                 q += qdx
                 r += rdx
                 g += gdx

@@ -26,55 +26,14 @@ height, and the fill rule is flipped to match ("bottom_edge_rule"). All the end 
 floor() of those coordinates, so the kernel repeats them in that space, in float32 as Mesa does.
 Rendering into a GL framebuffer object is not flipped (y_down=0).
 """
-import math
 
 import numpy as np
 from numba import njit
 
 from .fragment import write_fragment
+from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
 
-FIXED_ORDER = 8
-FIXED_ONE = 256
-F0 = np.float32(0.0)
-F1 = np.float32(1.0)
-FHALF = np.float32(0.5)
 MAX_LINE_WIDTH = np.float32(255.0)   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
-
-
-@njit(cache=True, inline="always")
-def snap(f):
-    """util_iround(256 * f): float32 to 1/256 fixed point, rounding half away from zero."""
-    f = np.float32(f * np.float32(FIXED_ONE))
-    if f >= F0:
-        return np.int64(np.float32(f + FHALF))
-    return np.int64(np.float32(f - FHALF))
-
-
-@njit(cache=True, inline="always")
-def iround(f):
-    if f >= F0:
-        return np.int64(np.float32(f + FHALF))
-    return np.int64(np.float32(f - FHALF))
-
-
-@njit(cache=True, inline="always")
-def fma32(a, b, c):
-    """float32 fused multiply-add: a * b + c with one rounding, as llvmpipe's shaders compute
-    (llvm.fmuladd becomes an FMA instruction on CPUs that have one).
-
-    The product of two float32 is exact in float64. The sum is rounded to float64 "to odd" (an
-    inexact result gets an odd last bit), which makes the final rounding to float32 exact.
-    """
-    p = np.float64(a) * np.float64(b)
-    q = np.float64(c)
-    s = p + q
-    t = s - p
-    err = (p - (s - t)) + (q - t)          # s + err == p + q exactly
-    if err != 0.0:
-        m, e = math.frexp(s)
-        if np.int64(math.ldexp(m, 53)) & 1 == 0:
-            s = np.nextafter(s, s + err)
-    return np.float32(s)
 
 
 @njit(cache=True, inline="always")

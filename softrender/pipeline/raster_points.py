@@ -24,22 +24,9 @@ import numpy as np
 from numba import njit
 
 from .fragment import write_fragment
+from .rounding import F1, FIXED_ONE, FIXED_ORDER, snap
 
-FIXED_ORDER = 8
-FIXED_ONE = 256
-F0 = np.float32(0.0)
-F1 = np.float32(1.0)
-FHALF = np.float32(0.5)
 MAX_POINT_SIZE = np.float32(255.0)   # llvmpipe's GL_ALIASED_POINT_SIZE_RANGE upper end
-
-
-@njit(cache=True, inline="always")
-def snap(f):
-    """util_iround(256 * f): float32 to 1/256 fixed point, rounding half away from zero."""
-    f = np.float32(f * np.float32(FIXED_ONE))
-    if f >= F0:
-        return np.int64(np.float32(f + FHALF))
-    return np.int64(np.float32(f - FHALF))
 
 
 @njit(cache=True, inline="always")

@@ -30,7 +30,7 @@ class MatrixStack:
         self.serial += 1
 
     def multiply(self, m: np.ndarray):
-        self.load(self.matrices[-1] @ np.asarray(m, dtype=np.float32))
+        self.load(multiply(self.matrices[-1], np.asarray(m, dtype=np.float32)))
 
     def push(self) -> bool:
         if len(self.matrices) >= self.max_depth:
@@ -44,6 +44,17 @@ class MatrixStack:
         self.matrices.pop()
         self.serial += 1
         return True
+
+
+def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a @ b in float32 summed left to right, term by term, as Mesa's matmul4 does (numpy's
+    matmul may reorder or fuse the sums, which changes the last bit)."""
+    a = np.asarray(a, dtype=np.float32)
+    b = np.asarray(b, dtype=np.float32)
+    product = a[:, 0, None] * b[0]
+    for k in range(1, 4):
+        product = product + a[:, k, None] * b[k]
+    return product
 
 
 def from_gl(values) -> np.ndarray | None:

@@ -1,0 +1,175 @@
+"""Lighting state: eight lights, the front and back materials, the light model and colour material.
+
+Everything is float32, as Mesa keeps it (main/light.c). Initial values are OpenGL's:
+
+- every light: ambient (0, 0, 0, 1), position (0, 0, 1, 0) (a directional light along +z in eye
+  space), spot direction (0, 0, -1), spot exponent 0, cutoff 180 (no spot), attenuation 1, 0, 0;
+  GL_LIGHT0's diffuse and specular are (1, 1, 1, 1), the other lights' (0, 0, 0, 1);
+- both materials: ambient (0.2, 0.2, 0.2, 1), diffuse (0.8, 0.8, 0.8, 1), specular and emission
+  (0, 0, 0, 1), shininess 0;
+- light model: ambient (0.2, 0.2, 0.2, 1), infinite viewer, one-sided, GL_SINGLE_COLOR;
+- glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE), GL_COLOR_MATERIAL disabled.
+
+Positions and spot directions are stored in eye coordinates: glLight transforms them by the
+modelview matrix current at the call (GL.py does that before calling `Light.set`).
+
+Materials set between glBegin and glEnd are per-vertex attributes. They are queued in `pending`
+with the index of the next vertex and turned into per-vertex arrays when the batch is drawn
+(`take_pending`), so a batch without such calls costs nothing extra.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import constants as C
+
+N_LIGHTS = 8
+MAX_SHININESS = 128.0       # Mesa's Const.MaxShininess
+MAX_SPOT_EXPONENT = 128.0   # Mesa's Const.MaxSpotExponent
+
+# Material attribute rows of `LightingState.material[face]`; faces are 0 front, 1 back.
+AMBIENT, DIFFUSE, SPECULAR, EMISSION, SHININESS = range(5)
+MATERIAL_ROWS = {C.GL_AMBIENT: (AMBIENT,), C.GL_DIFFUSE: (DIFFUSE,), C.GL_SPECULAR: (SPECULAR,),
+                 C.GL_EMISSION: (EMISSION,), C.GL_SHININESS: (SHININESS,),
+                 C.GL_AMBIENT_AND_DIFFUSE: (AMBIENT, DIFFUSE)}
+FACES = {C.GL_FRONT: (0,), C.GL_BACK: (1,), C.GL_FRONT_AND_BACK: (0, 1)}
+# glColorMaterial modes (GL_SHININESS cannot track the colour).
+COLOR_MATERIAL_MODES = (C.GL_EMISSION, C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_SPECULAR,
+                        C.GL_AMBIENT_AND_DIFFUSE)
+
+LIGHTING_MODELS = ("opengl", "course")
+
+_F32 = np.float32
+
+
+def _vec(*values) -> np.ndarray:
+    return np.array(values, dtype=_F32)
+
+
+class Light:
+    """One light source's parameters (GL_LIGHTi), with OpenGL's defaults."""
+
+    __slots__ = ("ambient", "diffuse", "specular", "position", "spot_direction", "spot_exponent",
+                 "spot_cutoff", "cos_cutoff", "attenuation")
+
+    def __init__(self, index: int):
+        self.ambient = _vec(0, 0, 0, 1)
+        white = 1.0 if index == 0 else 0.0
+        self.diffuse = _vec(white, white, white, 1)
+        self.specular = _vec(white, white, white, 1)
+        self.position = _vec(0, 0, 1, 0)          # eye coordinates
+        self.spot_direction = _vec(0, 0, -1)      # eye coordinates
+        self.spot_exponent = _F32(0.0)
+        self.spot_cutoff = _F32(180.0)
+        self.cos_cutoff = _F32(0.0)
+        self.attenuation = _vec(1, 0, 0)          # constant, linear, quadratic
+
+    @property
+    def positional(self) -> bool:
+        return bool(self.position[3] != 0.0)
+
+    @property
+    def spot(self) -> bool:
+        return bool(self.spot_cutoff != 180.0)
+
+    @property
+    def attenuated(self) -> bool:
+        """Mesa skips distance attenuation unless the factors differ from (1, 0, 0)."""
+        k = self.attenuation
+        return bool(k[0] != 1.0 or k[1] != 0.0 or k[2] != 0.0)
+
+    def copy(self) -> "Light":
+        other = Light.__new__(Light)
+        for name in Light.__slots__:
+            value = getattr(self, name)
+            setattr(other, name, value.copy() if isinstance(value, np.ndarray) else value)
+        return other
+
+
+class LightingState:
+    """GL_LIGHTING_BIT state besides the enable flags (those live in State.enabled)."""
+
+    def __init__(self, model: str = "opengl"):
+        if model not in LIGHTING_MODELS:
+            raise ValueError(f"lighting_model must be one of {LIGHTING_MODELS}, got {model!r}")
+        self.model = model
+        self.lights = [Light(i) for i in range(N_LIGHTS)]
+        self.model_ambient = _vec(0.2, 0.2, 0.2, 1.0)
+        self.local_viewer = 0
+        self.two_side = 0
+        self.color_control = C.GL_SINGLE_COLOR
+        # material[face, row] with rows AMBIENT .. SHININESS (shininess in column 0).
+        self.material = np.zeros((2, 5, 4), dtype=_F32)
+        self.material[:, AMBIENT] = (0.2, 0.2, 0.2, 1.0)
+        self.material[:, DIFFUSE] = (0.8, 0.8, 0.8, 1.0)
+        self.material[:, SPECULAR] = (0.0, 0.0, 0.0, 1.0)
+        self.material[:, EMISSION] = (0.0, 0.0, 0.0, 1.0)
+        self.color_material_face = C.GL_FRONT_AND_BACK
+        self.color_material_mode = C.GL_AMBIENT_AND_DIFFUSE
+        self.color_material_on = False
+        # glMaterial calls made between glBegin and glEnd: (vertex index, face, row, values).
+        self.pending: list[tuple[int, int, int, np.ndarray]] = []
+
+    # -- colour material ------------------------------------------------------------------------
+    def tracked(self) -> list[tuple[int, int]]:
+        """(face, row) pairs that follow the current colour under GL_COLOR_MATERIAL."""
+        return [(f, r) for f in FACES[self.color_material_face]
+                for r in MATERIAL_ROWS[self.color_material_mode]]
+
+    def sync_color_material(self, color) -> None:
+        """While GL_COLOR_MATERIAL is on, the tracked material values are the current colour
+        (Mesa updates them whenever the current colour reaches the state)."""
+        if self.color_material_on:
+            value = np.asarray(color, dtype=_F32)
+            for face, row in self.tracked():
+                self.material[face, row] = value
+
+    def set_color_material_enabled(self, on: bool, color) -> None:
+        # Disabling freezes the tracked values at the colour current at that moment; enabling
+        # copies the current colour in at once (main/enable.c).
+        self.sync_color_material(color)
+        self.color_material_on = bool(on)
+        self.sync_color_material(color)
+
+    def set_color_material(self, face: int, mode: int, color) -> None:
+        self.sync_color_material(color)
+        self.color_material_face, self.color_material_mode = int(face), int(mode)
+        self.sync_color_material(color)
+
+    # -- materials --------------------------------------------------------------------------------
+    def set_material(self, face: int, pname: int, values: np.ndarray, vertex_index=None) -> None:
+        """glMaterial: outside glBegin/glEnd the current material changes at once; inside, the
+        change is queued for the vertices from `vertex_index` on. Attributes that follow the
+        colour under GL_COLOR_MATERIAL are left alone, as Mesa does."""
+        skip = set(self.tracked()) if self.color_material_on else set()
+        for f in FACES[face]:
+            for row in MATERIAL_ROWS[pname]:
+                if (f, row) in skip:
+                    continue
+                if vertex_index is None:
+                    self.material[f, row, :len(values)] = values
+                else:
+                    self.pending.append((vertex_index, f, row, values))
+
+    def take_pending(self, n_vertices: int):
+        """Apply the queued per-vertex materials of a batch of `n_vertices`.
+
+        Returns {(face, row): (n, 4) float32 array} for the attributes that change inside the
+        batch (None when none does), and leaves the current material at the last values given.
+        """
+        if not self.pending:
+            return None
+        changes, self.pending = self.pending, []
+        arrays = {}
+        for index, face, row, values in changes:
+            if index < n_vertices:
+                if (face, row) not in arrays:
+                    arrays[(face, row)] = np.broadcast_to(self.material[face, row],
+                                                          (n_vertices, 4)).copy()
+                arrays[(face, row)][index:, :len(values)] = values
+            self.material[face, row, :len(values)] = values
+        return arrays or None
+
+    # -- derived ----------------------------------------------------------------------------------
+    def enabled_lights(self, enabled: set) -> list[tuple[int, Light]]:
+        return [(i, self.lights[i]) for i in range(N_LIGHTS) if C.GL_LIGHT0 + i in enabled]
