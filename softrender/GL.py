@@ -675,3 +675,7 @@ def glGetBooleanv(pname):
 
 
 glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev, glGetIntegerv, glGetBooleanv
+
+
+# `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
+__all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]
