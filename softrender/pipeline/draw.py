@@ -11,82 +11,85 @@ from .. import constants as C
 from . import clip as clipping
 from .fragment import fragment_ops
 from .raster import raster_triangles
-from .vertex import to_clip, to_window
+from .raster_lines import raster_lines
+from .raster_points import raster_points
+from .vertex import clipped_window, transform
 
 
-def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims) -> None:
+def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None) -> None:
     state = ctx.state
     fb = ctx.framebuffer
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()
     if not (len(points) or len(lines) or len(tris)):
         return
-    clip = to_clip(positions, state.stacks[C.GL_MODELVIEW].top, state.stacks[C.GL_PROJECTION].top)
+    clip, win, codes = transform(positions, state.stacks[C.GL_MODELVIEW].top,
+                                 state.stacks[C.GL_PROJECTION].top, state.viewport,
+                                 state.depth_range, fb.height)
     if prims.quad_blocks:
-        prims.resplit_quads(tris, clipping.outcodes(clip))
+        prims.resplit_quads(tris, codes)
     # Vertex colours are clamped to [0, 1] before interpolation (MESA_RULES); like llvmpipe's
     # clamp, a NaN channel comes out as 1.
     vary = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
     fops = fragment_ops(state)
-    bounds = _bounds(state, fb)
+    bounds = _bounds(fb)
     flat = state.shade_model == C.GL_FLAT
+    vertices = (clip, win, codes, vary)
     if len(tris):
-        _triangles(state, clip, vary, tris, tris_provoking if flat else None, bounds, fb, fops)
+        _triangles(state, vertices, tris, tris_provoking if flat else None, bounds, fb, fops)
     if len(lines):
-        _lines(state, clip, vary, lines, lines_provoking, flat, bounds, fb, fops)
+        _lines(state, vertices, lines, lines_provoking if flat else None, bounds, fb, fops)
     if len(points):
-        _points(state, clip, vary, points, bounds, fb, fops)
+        inside = points[codes[points] == 0]   # a point is kept or dropped whole, on its centre
+        if len(inside):
+            raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
+                          fb.color32, fb.depth, fops, bounds)
 
 
-def _bounds(state, fb) -> np.ndarray:
+def _bounds(fb) -> np.ndarray:
     """The pixels a primitive may write: the framebuffer (llvmpipe's draw regions; the viewport
     is not among them, so a wide point or line may spill past it, as in Mesa)."""
     return np.array([0, 0, fb.width, fb.height], dtype=np.int64)
 
 
-def _clipped(clip, vary, prims, clip_kernel):
-    """Primitives inside the frustum keep their vertices; crossing ones are clipped into new ones."""
-    codes = clipping.outcodes(clip)
+def _flat(vertices, prims, provoking):
+    """Give each primitive its own vertices, all in its provoking vertex's colour."""
+    clip, win, codes, vary = vertices
+    ids = prims.reshape(-1)
+    per_prim = prims.shape[1]
+    flat_vary = np.repeat(vary[provoking], per_prim, axis=0)
+    return ((clip[ids], win[ids], codes[ids], flat_vary),
+            np.arange(len(ids), dtype=np.int32).reshape(-1, per_prim))
+
+
+def _clipped(state, vertices, prims, clip_kernel, height):
+    """Primitives inside the frustum keep their vertices; crossing ones are clipped into new ones,
+    appended with their own window coordinates. Returns (window coordinates, varyings, primitives)."""
+    clip, win, codes, vary = vertices
+    if not codes.any():
+        return win, vary, prims
     prim_codes = np.bitwise_or.reduce(codes[prims], axis=1)
-    inside = prims[prim_codes == 0]
     crossing = prims[prim_codes != 0]
-    if len(crossing) == 0:
-        return clip, vary, inside, None
-    new_pos, new_vary, new_prims = clip_kernel(clip, vary, crossing, codes, clip.shape[0])
-    return (np.concatenate([clip, new_pos]), np.concatenate([vary, new_vary]),
-            np.concatenate([inside, new_prims]), clip.shape[0])
+    new_clip, new_vary, new_prims = clip_kernel(clip, vary, crossing, codes, clip.shape[0])
+    new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
+    return (np.concatenate([win, new_win]), np.concatenate([vary, new_vary]),
+            np.concatenate([prims[prim_codes == 0], new_prims]))
 
 
-def _triangles(state, clip, vary, tris, provoking, bounds, fb, fops):
-    if provoking is not None:      # flat: each triangle gets its own vertices in the provoking colour
-        clip = clip[tris.reshape(-1)]
-        vary = np.repeat(vary[provoking], 3, axis=0)
-        tris = np.arange(clip.shape[0], dtype=np.int32).reshape(-1, 3)
-    clip, vary, tris, clipped_from = _clipped(clip, vary, tris, clipping.clip_triangles)
+def _triangles(state, vertices, tris, provoking, bounds, fb, fops):
+    if provoking is not None:
+        vertices, tris = _flat(vertices, tris, provoking)
+    win, vary, tris = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height)
     if len(tris) == 0:
         return
-    win = to_window(clip, state.viewport, state.depth_range, fb.height, clipped_from)
-    persp = bool(np.any(clip[:, 3] != clip[0, 3]))
+    persp = bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color32, fb.depth, fops)
 
 
-def _lines(state, clip, vary, segs, provoking, flat, bounds, fb, fops):
-    from .raster_lines import raster_lines
-    if flat:
-        clip, vary = clip[segs.reshape(-1)], np.repeat(vary[provoking], 2, axis=0)
-        segs = np.arange(clip.shape[0], dtype=np.int32).reshape(-1, 2)
-    clip, vary, segs, clipped_from = _clipped(clip, vary, segs, clipping.clip_lines)
+def _lines(state, vertices, segs, provoking, bounds, fb, fops):
+    if provoking is not None:
+        vertices, segs = _flat(vertices, segs, provoking)
+    win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height)
     if len(segs) == 0:
         return
-    win = to_window(clip, state.viewport, state.depth_range, fb.height, clipped_from)
     raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
                  fb.color32, fb.depth, fops, bounds)
-
-
-def _points(state, clip, vary, points, bounds, fb, fops):
-    from .raster_points import raster_points
-    inside = points[clipping.outcodes(clip)[points] == 0]
-    if len(inside) == 0:
-        return
-    win = to_window(clip[inside], state.viewport, state.depth_range, fb.height)
-    raster_points(win, np.ascontiguousarray(vary[inside]), float(state.point_size),
-                  fb.color32, fb.depth, fops, bounds)

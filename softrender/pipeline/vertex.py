@@ -1,40 +1,92 @@
-"""Vertex stage: object coordinates -> clip coordinates, and the viewport transform.
+"""Vertex stage: object coordinates -> clip coordinates, outcodes and window coordinates.
 
 float32 throughout, as Mesa: the modelview-projection product is formed in float32 and every
-position is multiplied by it in float32 (ffvertex_prog.c, draw's viewport/emit).
+position is multiplied by it in float32 (ffvertex_prog.c, draw's viewport/emit). Window
+coordinates come back as float64 rows (x, y, z, 1/w) holding float32 values, except y: Mesa works
+with y pointing down on a window-system surface (y_down = height - y), so y is computed in that
+space and turned round exactly in float64; the rasterizers turn it back where they need Mesa's
+rounding. The per-vertex loop is one numba kernel: a chain of numpy passes over small arrays
+cost more than the rasterization of a small-triangle scene.
 """
 import numpy as np
+from numba import njit
 
 from ..state.transform import multiply
 
 
-def to_clip(positions: np.ndarray, modelview: np.ndarray, projection: np.ndarray) -> np.ndarray:
-    """(N, 4) float32 object positions -> (N, 4) float32 clip coordinates."""
-    mvp = multiply(projection, modelview)
-    return positions @ mvp.T
-
-
-def to_window(clip: np.ndarray, viewport, depth_range, height: int, clipped_from=None) -> np.ndarray:
-    """Clip coordinates -> (N, 4) float64 rows (x, y, z, 1/w) in GL window coordinates.
-
-    As Mesa computes it: 1/w, then x/w etc. as products, then one fused multiply-add with the
-    viewport scale and offset, in float32. Mesa works with y pointing down on a window-system
-    surface (y_down = height - y), so y is computed in that space and turned round exactly; the
-    rasterizers turn it back where they need Mesa's rounding. Vertices made by clipping (rows from
-    `clipped_from` on) go through Mesa's clipper's C arithmetic instead, which rounds the product
-    and the sum separately.
-    """
+def viewport_transform(viewport, depth_range, height: int):
+    """Mesa's viewport scale and offset in its y-down window space, float32."""
     vx, vy, vw, vh = viewport
     near, far = depth_range
     scale = np.array([vw * 0.5, -vh * 0.5, (far - near) * 0.5], dtype=np.float32)
     offset = np.array([vx + vw * 0.5, height - (vy + vh * 0.5), (far + near) * 0.5], dtype=np.float32)
+    return scale, offset
+
+
+def transform(positions: np.ndarray, modelview, projection, viewport, depth_range, height: int):
+    """Object positions (N, 2..4) float32 -> clip coordinates (N, 4) float32, window coordinates
+    (N, 4) float64 (x, y, z, 1/w; see to_window) and outcodes (N,) int32 (see clip.outcodes)."""
+    mvp = multiply(projection, modelview).astype(np.float64)
+    scale, offset = viewport_transform(viewport, depth_range, height)
+    n = positions.shape[0]
+    clip = np.empty((n, 4), dtype=np.float32)
+    win = np.empty((n, 4), dtype=np.float64)
+    codes = np.empty(n, dtype=np.int32)
+    _transform(np.ascontiguousarray(positions, dtype=np.float32), mvp, scale.astype(np.float64),
+               offset.astype(np.float64), float(height), clip, win, codes)
+    return clip, win, codes
+
+
+@njit(cache=True)
+def _transform(positions, mvp, scale, offset, height, clip, win, codes):
+    """Per vertex, as Mesa's fixed-function vertex program and llvmpipe's draw module compute it:
+    clip = x*col0 then fused multiply-adds of y*col1, z*col2, w*col3 (ffvertex_prog.c's MUL/MAD
+    form), 1/w, x/w as a product, then one fused multiply-add with the viewport. Every step is
+    rounded to float32 once; the float64 product of two float32 values is exact."""
+    size = positions.shape[1]
+    for i in range(positions.shape[0]):
+        x = np.float64(positions[i, 0])
+        y = np.float64(positions[i, 1])
+        z = np.float64(positions[i, 2]) if size > 2 else 0.0
+        w = np.float64(positions[i, 3]) if size > 3 else 1.0
+        for r in range(4):
+            c = np.float32(x * mvp[r, 0])
+            c = np.float32(y * mvp[r, 1] + c)
+            c = np.float32(z * mvp[r, 2] + c)
+            clip[i, r] = np.float32(w * mvp[r, 3] + c)
+        cx = clip[i, 0]
+        cy = clip[i, 1]
+        cz = clip[i, 2]
+        cw = clip[i, 3]
+        code = 0
+        if not (cw - cx >= 0):
+            code |= 1
+        if not (cw + cx >= 0):
+            code |= 2
+        if not (cw - cy >= 0):
+            code |= 4
+        if not (cw + cy >= 0):
+            code |= 8
+        if not (cw + cz >= 0):
+            code |= 16
+        if not (cw - cz >= 0):
+            code |= 32
+        codes[i] = code
+        inv_w = np.float32(1.0) / cw if cw != 0 else np.float32(np.inf)
+        for c in range(3):
+            ndc = np.float64(np.float32(clip[i, c] * inv_w))
+            win[i, c] = np.float32(ndc * scale[c] + offset[c])
+        win[i, 1] = height - win[i, 1]
+        win[i, 3] = inv_w
+
+
+def clipped_window(clip: np.ndarray, viewport, depth_range, height: int) -> np.ndarray:
+    """Window coordinates (as transform's) of vertices made by clipping: Mesa's clipper computes
+    them in C, x * (1/w) * scale + offset, rounding the product and the sum separately."""
+    scale, offset = viewport_transform(viewport, depth_range, height)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         inv_w = np.float32(1.0) / clip[:, 3]
-        ndc = clip[:, :3] * inv_w[:, None]
-        # float32 a * b + c with a single rounding: the float64 product of two float32 is exact.
-        down = (ndc.astype(np.float64) * scale.astype(np.float64) + offset).astype(np.float32)
-        if clipped_from is not None and clipped_from < len(clip):
-            down[clipped_from:] = ndc[clipped_from:] * scale + offset
+        down = (clip[:, :3] * inv_w[:, None]) * scale + offset
     win = np.empty((clip.shape[0], 4), dtype=np.float64)
     win[:, 0] = down[:, 0]
     win[:, 1] = height - down[:, 1].astype(np.float64)
