@@ -677,5 +677,387 @@ def glGetBooleanv(pname):
 glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev, glGetIntegerv, glGetBooleanv
 
 
+# ---------------------------------------------------------------------------------------------
+# normals, lights, materials, the light model, colour material
+# (state: state/lighting.py; the per-vertex lighting stage: pipeline/lighting.py)
+
+from .state import lighting as _lighting  # noqa: E402
+
+_F32 = np.float32
+
+
+def glNormal3f(nx, ny, nz):
+    _ctx().state.normal = (nx, ny, nz)
+
+
+def glNormal3fv(v):
+    _ctx().state.normal = (v[0], v[1], v[2])
+
+
+glNormal3d, glNormal3dv = glNormal3f, glNormal3fv
+glNormal = glNormal3f   # PyOpenGL's glNormal is glNormal3d
+
+
+def _byte_to_float(c):
+    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
+    return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 255.0))
+
+
+def _short_to_float(c):
+    return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 65535.0))
+
+
+def _int_to_float(c):
+    """Mesa's INT_TO_FLOAT: (2c + 1) / (2^32 - 2), the sum in float, the scale in double."""
+    return float(_F32(float(_F32(_F32(2.0) * _F32(c) + _F32(1.0))) * (1.0 / 4294967294.0)))
+
+
+def glNormal3b(nx, ny, nz):
+    _ctx().state.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
+
+
+def glNormal3s(nx, ny, nz):
+    _ctx().state.normal = (_short_to_float(nx), _short_to_float(ny), _short_to_float(nz))
+
+
+def glNormal3i(nx, ny, nz):
+    _ctx().state.normal = (_int_to_float(nx), _int_to_float(ny), _int_to_float(nz))
+
+
+def glNormal3bv(v):
+    glNormal3b(v[0], v[1], v[2])
+
+
+def glNormal3sv(v):
+    glNormal3s(v[0], v[1], v[2])
+
+
+def glNormal3iv(v):
+    glNormal3i(v[0], v[1], v[2])
+
+
+_POINTER_TYPES[C.GL_NORMAL_ARRAY] = ((3,), (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE))
+
+
+def glNormalPointer(type, stride, pointer):
+    _set_pointer(C.GL_NORMAL_ARRAY, glNormalPointer, 3, type, stride, pointer)
+
+
+def glNormalPointerf(pointer):
+    glNormalPointer(C.GL_FLOAT, 0, np.asarray(pointer, dtype=np.float32))
+
+
+def glNormalPointerd(pointer):
+    glNormalPointer(C.GL_DOUBLE, 0, np.asarray(pointer, dtype=np.float64))
+
+
+def _params(values, n=4, ints=False) -> np.ndarray:
+    """A parameter as PyOpenGL passes it (a number, a sequence, an array), flat, padded to n."""
+    flat = np.asarray(values, dtype=np.float64).reshape(-1)
+    if ints:
+        flat = flat.astype(np.int32).astype(np.float64)
+    if flat.size < n:
+        flat = np.concatenate([flat, np.zeros(n - flat.size)])
+    return flat
+
+
+def _int_colors(values) -> np.ndarray:
+    return np.array([_int_to_float(v) for v in values], dtype=_F32)
+
+
+def _transform_point(m, p) -> np.ndarray:
+    """m @ p in float32, summed left to right (TRANSFORM_POINT)."""
+    m, p = np.asarray(m, dtype=_F32), np.asarray(p, dtype=_F32)
+    out = np.empty(4, dtype=_F32)
+    for r in range(4):
+        out[r] = m[r, 0] * p[0] + m[r, 1] * p[1] + m[r, 2] * p[2] + m[r, 3] * p[3]
+    return out
+
+
+def _transform_direction(m, d) -> np.ndarray:
+    """The upper 3x3 of m times d in float32 (TRANSFORM_DIRECTION)."""
+    m, d = np.asarray(m, dtype=_F32), np.asarray(d, dtype=_F32)
+    out = np.empty(3, dtype=_F32)
+    for r in range(3):
+        out[r] = m[r, 0] * d[0] + m[r, 1] * d[1] + m[r, 2] * d[2]
+    return out
+
+
+_LIGHT_COLORS = (C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_SPECULAR)
+_ATTENUATIONS = (C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION)
+# How many values PyOpenGL's glGetLight*/glGetMaterial* return per pname (a pname it does not
+# know raises KeyError before GL is called).
+_GET_SIZES = {C.GL_AMBIENT: 4, C.GL_DIFFUSE: 4, C.GL_SPECULAR: 4, C.GL_POSITION: 4,
+              C.GL_SPOT_DIRECTION: 3, C.GL_SPOT_EXPONENT: 1, C.GL_SPOT_CUTOFF: 1,
+              C.GL_CONSTANT_ATTENUATION: 1, C.GL_LINEAR_ATTENUATION: 1,
+              C.GL_QUADRATIC_ATTENUATION: 1, C.GL_EMISSION: 4, C.GL_SHININESS: 1,
+              C.GL_COLOR_INDEXES: 3, C.GL_AMBIENT_AND_DIFFUSE: 4}
+
+
+def _set_light(func, light, pname, params, ints):
+    ctx = _ctx()
+    args = (light, pname, params)
+    if _outside(ctx, func, args):
+        return
+    index = int(light) - C.GL_LIGHT0
+    if not 0 <= index < _lighting.N_LIGHTS:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+    raw = _params(params, 4, ints)
+    values = _int_colors(raw) if ints and pname in _LIGHT_COLORS else raw.astype(_F32)
+    target = ctx.state.light.lights[index]
+    first = values[0]
+    if pname == C.GL_AMBIENT:
+        target.ambient = values[:4].copy()
+    elif pname == C.GL_DIFFUSE:
+        target.diffuse = values[:4].copy()
+    elif pname == C.GL_SPECULAR:
+        target.specular = values[:4].copy()
+    elif pname == C.GL_POSITION:
+        # Stored in eye coordinates: transformed by the modelview matrix current now.
+        target.position = _transform_point(ctx.state.stacks[C.GL_MODELVIEW].top, values[:4])
+    elif pname == C.GL_SPOT_DIRECTION:
+        target.spot_direction = _transform_direction(ctx.state.stacks[C.GL_MODELVIEW].top, values[:3])
+    elif pname == C.GL_SPOT_EXPONENT:
+        if first < 0.0 or first > _lighting.MAX_SPOT_EXPONENT:
+            return _error(ctx, GL_INVALID_VALUE, func, args)
+        target.spot_exponent = first
+    elif pname == C.GL_SPOT_CUTOFF:
+        if (first < 0.0 or first > 90.0) and first != 180.0:
+            return _error(ctx, GL_INVALID_VALUE, func, args)
+        target.spot_cutoff = first
+        # cosf of the angle in radians (computed in double, passed as float), never below 0
+        target.cos_cutoff = _F32(max(math.cos(float(_F32(float(first) * math.pi / 180.0))), 0.0))
+    elif pname in _ATTENUATIONS:
+        if first < 0.0:
+            return _error(ctx, GL_INVALID_VALUE, func, args)
+        target.attenuation[_ATTENUATIONS.index(pname)] = first
+    else:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+
+
+def glLightfv(light, pname, params):
+    _set_light(glLightfv, light, pname, params, False)
+
+
+def glLightf(light, pname, param):
+    _set_light(glLightf, light, pname, param, False)
+
+
+def glLightiv(light, pname, params):
+    _set_light(glLightiv, light, pname, params, True)
+
+
+def glLighti(light, pname, param):
+    _set_light(glLighti, light, pname, param, True)
+
+
+glLight = glLightf
+
+
+def _get_size(pname):
+    if pname not in _GET_SIZES:
+        raise KeyError(f"Unknown specifier {pname}")
+    return _GET_SIZES[pname]
+
+
+def _get_result(values, size, dtype):
+    values = np.asarray(values, dtype=dtype).reshape(-1)[:size]
+    return values.reshape(())[()] if size == 1 else values
+
+
+def _light_values(func, light, pname):
+    """A light parameter as float32 values, or None (zeros returned) after an error."""
+    size = _get_size(pname)
+    ctx = _ctx()
+    if _outside(ctx, func, (light, pname)):
+        return None, size
+    index = int(light) - C.GL_LIGHT0
+    if not 0 <= index < _lighting.N_LIGHTS:
+        _error(ctx, GL_INVALID_ENUM, func, (light, pname))
+        return None, size
+    source = ctx.state.light.lights[index]
+    getters = {C.GL_AMBIENT: lambda: source.ambient, C.GL_DIFFUSE: lambda: source.diffuse,
+               C.GL_SPECULAR: lambda: source.specular, C.GL_POSITION: lambda: source.position,
+               C.GL_SPOT_DIRECTION: lambda: source.spot_direction,
+               C.GL_SPOT_EXPONENT: lambda: [source.spot_exponent],
+               C.GL_SPOT_CUTOFF: lambda: [source.spot_cutoff],
+               **{p: (lambda k=k: [source.attenuation[k]]) for k, p in enumerate(_ATTENUATIONS)}}
+    if pname not in getters:
+        _error(ctx, GL_INVALID_ENUM, func, (light, pname))
+        return None, size
+    return np.asarray(getters[pname](), dtype=_F32), size
+
+
+def glGetLightfv(light, pname):
+    values, size = _light_values(glGetLightfv, light, pname)
+    return _get_result(np.zeros(size) if values is None else values, size, np.float32)
+
+
+def glGetLightiv(light, pname):
+    values, size = _light_values(glGetLightiv, light, pname)
+    if values is None:
+        ints = np.zeros(size)
+    elif pname in _LIGHT_COLORS:
+        ints = np.trunc(values.astype(np.float64) * 2147483647.0)     # FLOAT_TO_INT
+    else:
+        ints = np.trunc(values.astype(np.float64))                      # (GLint) cast
+    return _get_result(ints, size, np.int32)
+
+
+def _set_light_model(func, pname, params, ints):
+    ctx = _ctx()
+    args = (pname, params)
+    if _outside(ctx, func, args):
+        return
+    raw = _params(params, 4, ints)
+    model = ctx.state.light
+    if pname == C.GL_LIGHT_MODEL_AMBIENT:
+        model.model_ambient = _int_colors(raw[:4]) if ints else raw[:4].astype(_F32)
+    elif pname == C.GL_LIGHT_MODEL_LOCAL_VIEWER:
+        model.local_viewer = int(_F32(raw[0]) != 0.0)
+    elif pname == C.GL_LIGHT_MODEL_TWO_SIDE:
+        model.two_side = int(_F32(raw[0]) != 0.0)
+    elif pname == C.GL_LIGHT_MODEL_COLOR_CONTROL:
+        value = _F32(raw[0])
+        if value == _F32(C.GL_SINGLE_COLOR):
+            model.color_control = C.GL_SINGLE_COLOR
+        elif value == _F32(C.GL_SEPARATE_SPECULAR_COLOR):
+            model.color_control = C.GL_SEPARATE_SPECULAR_COLOR
+        else:
+            return _error(ctx, GL_INVALID_ENUM, func, args)
+    else:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+
+
+def glLightModelfv(pname, params):
+    _set_light_model(glLightModelfv, pname, params, False)
+
+
+def glLightModelf(pname, param):
+    _set_light_model(glLightModelf, pname, param, False)
+
+
+def glLightModeliv(pname, params):
+    _set_light_model(glLightModeliv, pname, params, True)
+
+
+def glLightModeli(pname, param):
+    _set_light_model(glLightModeli, pname, param, True)
+
+
+glLightModel = glLightModelf
+
+
+def _set_material(func, face, pname, params, ints):
+    """glMaterial: allowed between glBegin and glEnd, where it is a per-vertex attribute."""
+    ctx = _ctx()
+    args = (face, pname, params)
+    inside = ctx.begin_mode is not None
+    if not inside:
+        ctx.flush()
+    if face not in _lighting.FACES:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+    if pname not in _lighting.MATERIAL_ROWS and pname != C.GL_COLOR_INDEXES:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+    raw = _params(params, 4, ints)
+    if pname in (C.GL_SHININESS, C.GL_COLOR_INDEXES) or not ints:
+        values = raw.astype(_F32)
+    else:
+        values = _int_colors(raw[:4])
+    light = ctx.state.light
+    if pname == C.GL_SHININESS:
+        if values[0] < 0.0 or values[0] > _lighting.MAX_SHININESS:
+            return _error(ctx, GL_INVALID_VALUE, func, args)
+        values = values[:1]
+    elif pname == C.GL_COLOR_INDEXES:
+        for f in _lighting.FACES[face]:
+            light.indexes[f] = values[:3]
+        return
+    else:
+        values = values[:4]
+    light.set_material(face, pname, values.copy(), len(ctx.batch_positions) if inside else None)
+
+
+def glMaterialfv(face, pname, params):
+    _set_material(glMaterialfv, face, pname, params, False)
+
+
+def glMaterialf(face, pname, param):
+    _set_material(glMaterialf, face, pname, param, False)
+
+
+def glMaterialiv(face, pname, params):
+    _set_material(glMaterialiv, face, pname, params, True)
+
+
+def glMateriali(face, pname, param):
+    _set_material(glMateriali, face, pname, param, True)
+
+
+glMaterial = glMaterialf
+
+
+def _material_values(func, face, pname):
+    size = _get_size(pname)
+    ctx = _ctx()
+    if _outside(ctx, func, (face, pname)):
+        return None, size
+    if face not in (C.GL_FRONT, C.GL_BACK):
+        _error(ctx, GL_INVALID_ENUM, func, (face, pname))
+        return None, size
+    f = 0 if face == C.GL_FRONT else 1
+    light = ctx.state.light
+    light.sync_color_material(ctx.state.color)
+    if pname == C.GL_COLOR_INDEXES:
+        return light.indexes[f].copy(), size
+    rows = {C.GL_AMBIENT: _lighting.AMBIENT, C.GL_DIFFUSE: _lighting.DIFFUSE,
+            C.GL_SPECULAR: _lighting.SPECULAR, C.GL_EMISSION: _lighting.EMISSION,
+            C.GL_SHININESS: _lighting.SHININESS}
+    if pname not in rows:
+        _error(ctx, GL_INVALID_ENUM, func, (face, pname))
+        return None, size
+    return light.material[f, rows[pname], :size].copy(), size
+
+
+def glGetMaterialfv(face, pname):
+    values, size = _material_values(glGetMaterialfv, face, pname)
+    return _get_result(np.zeros(size) if values is None else values, size, np.float32)
+
+
+def glGetMaterialiv(face, pname):
+    values, size = _material_values(glGetMaterialiv, face, pname)
+    if values is None:
+        ints = np.zeros(size)
+    elif pname in (C.GL_SHININESS, C.GL_COLOR_INDEXES):
+        v = values.astype(np.float64)
+        ints = np.sign(v) * np.floor(np.abs(v) + 0.5)                  # lroundf
+    else:
+        ints = np.trunc(values.astype(np.float64) * 2147483647.0)     # FLOAT_TO_INT
+    return _get_result(ints, size, np.int32)
+
+
+def glColorMaterial(face, mode):
+    ctx = _ctx()
+    if _outside(ctx, glColorMaterial, (face, mode)):
+        return
+    if mode not in _lighting.COLOR_MATERIAL_MODES or face not in _lighting.FACES:
+        return _error(ctx, GL_INVALID_ENUM, glColorMaterial, (face, mode))
+    ctx.state.light.set_color_material(face, mode, ctx.state.color)
+
+
+_QUERIES.update({
+    C.GL_CURRENT_NORMAL: (lambda s: _f32(s.normal), "n"),
+    C.GL_LIGHT_MODEL_AMBIENT: (lambda s: s.light.model_ambient, "n"),
+    C.GL_LIGHT_MODEL_LOCAL_VIEWER: (lambda s: (s.light.local_viewer,), "v"),
+    C.GL_LIGHT_MODEL_TWO_SIDE: (lambda s: (s.light.two_side,), "v"),
+    C.GL_LIGHT_MODEL_COLOR_CONTROL: (lambda s: (s.light.color_control,), "v"),
+    C.GL_COLOR_MATERIAL_FACE: (lambda s: (s.light.color_material_face,), "v"),
+    C.GL_COLOR_MATERIAL_PARAMETER: (lambda s: (s.light.color_material_mode,), "v"),
+    C.GL_MAX_LIGHTS: (lambda s: (_lighting.N_LIGHTS,), "v"),
+    C.GL_NORMAL_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].type,), "v"),
+    C.GL_NORMAL_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].stride,), "v"),
+})
+
+
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

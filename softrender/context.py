@@ -21,14 +21,20 @@ def current_context():
 
 
 class Context:
-    """A framebuffer of width x height pixels (RGBA8 colour, 24-bit depth) and its GL state."""
+    """A framebuffer of width x height pixels (RGBA8 colour, 24-bit depth) and its GL state.
 
-    def __init__(self, width: int, height: int):
+    `lighting_model` chooses the lighting equation: "opengl" (the default: OpenGL's, computed as
+    Mesa computes it) or "course" (the course text's simplified formulas, see
+    softrender.pipeline.lighting.course_colors).
+    """
+
+    def __init__(self, width: int, height: int, lighting_model: str = "opengl"):
         if not (isinstance(width, int) and isinstance(height, int) and 0 < width <= 16384
                 and 0 < height <= 16384):
             raise ValueError(f"Context size must be positive integers up to 16384, got {width}x{height}")
         self.width, self.height = width, height
         self.state = State(width, height)
+        self.state.light.set_model(lighting_model)
         self.framebuffer = Framebuffer(width, height)
         self.error = GL_NO_ERROR
         self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
@@ -75,6 +81,8 @@ class Context:
 
     def flush(self):
         """Draw the batched vertices with the current state."""
+        # glMaterial calls made between glBegin and glEnd become per-vertex materials
+        materials = self.state.light.take_pending(len(self.batch_positions)) if self.state.light.pending else None
         if not self.batch_positions:
             return
         positions = np.array(self.batch_positions, dtype=np.float32)
@@ -82,7 +90,7 @@ class Context:
         normals = np.array(self.batch_normals, dtype=np.float32) if self.batch_normals else None
         prims = self.batch_prims
         self._reset_batch()
-        draw.run(self, positions, colors, normals, prims)
+        draw.run(self, positions, colors, normals, prims, materials)
 
     # -- vertex arrays ---------------------------------------------------------------------------
     def draw_arrays(self, mode: int, indices: np.ndarray, indexed: bool = False):

@@ -29,13 +29,23 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         prims.resplit_quads(tris, codes)
     # Vertex colours are clamped to [0, 1] before interpolation (MESA_RULES); like llvmpipe's
     # clamp, a NaN channel comes out as 1.
-    vary = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
+    back = None
+    if state.lighting:
+        # Lighting (pipeline/lighting.py) replaces the colours by lit ones, already clamped as Mesa
+        # clamps them; with two-sided lighting `back` holds the back faces' colours.
+        vary, back = _lit_colors(state, positions, colors, normals, materials)
+    else:
+        vary = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
     fops = fragment_ops(state)
     bounds = _bounds(fb)
     flat = state.shade_model == C.GL_FLAT
     vertices = (clip, win, codes, vary)
     if len(tris):
-        _triangles(state, vertices, tris, tris_provoking if flat else None, bounds, fb, fops)
+        if back is not None:      # two-sided lighting: each triangle picks its side's colours
+            tri_vertices, tris, tris_provoking = _choose_faces(state, vertices, back, tris, tris_provoking)
+        else:
+            tri_vertices = vertices
+        _triangles(state, tri_vertices, tris, tris_provoking if flat else None, bounds, fb, fops)
     if len(lines):
         _lines(state, vertices, lines, lines_provoking if flat else None, bounds, fb, fops)
     if len(points):
@@ -43,6 +53,37 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         if len(inside):
             raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
                           fb.color32, fb.depth, fops, bounds)
+
+
+# -- lighting ------------------------------------------------------------------------------------
+
+def _lit_colors(state, positions, colors, normals, materials):
+    from .lighting import light_vertices
+    if normals is None:
+        normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (positions.shape[0], 3))
+    return light_vertices(state, positions, colors, normals, materials)
+
+
+def _choose_faces(state, vertices, back, tris, provoking):
+    """Two-sided lighting: each triangle takes the back colours when it faces away.
+
+    The facing is the sign of the triangle's window-space area, computed from clip coordinates as
+    det[x y w] (the area's sign times sign(w0 w1 w2)): the pieces clipping cuts from a triangle
+    share it, so it is also right for triangles that cross the eye plane. Front faces are counter-
+    clockwise (glFrontFace's GL_CCW). Back-facing triangles index a second copy of the vertices
+    that carries the back colours.
+    """
+    clip, win, codes, front = vertices
+    xyw = clip[:, (0, 1, 3)].astype(np.float64)
+    a, b, c = xyw[tris[:, 0]], xyw[tris[:, 1]], xyw[tris[:, 2]]
+    det = np.einsum("ij,ij->i", a, np.cross(b, c))
+    ccw = getattr(state, "front_face", C.GL_CCW) == C.GL_CCW
+    is_back = (det < 0) if ccw else (det > 0)
+    if not is_back.any():
+        return vertices, tris, provoking
+    offset = (is_back * clip.shape[0]).astype(tris.dtype)
+    doubled = tuple(np.concatenate([v, v]) for v in (clip, win, codes)) + (np.concatenate([front, back]),)
+    return doubled, tris + offset[:, None], (provoking + offset if provoking is not None else None)
 
 
 def _bounds(fb) -> np.ndarray:

@@ -3,6 +3,7 @@ import numpy as np
 
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
+from .lighting import LightingState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -93,6 +94,8 @@ class State:
         self.client_enabled = set()
         self.pointers = {C.GL_VERTEX_ARRAY: ArrayPointer(4), C.GL_COLOR_ARRAY: ArrayPointer(4, normalize=True),
                          C.GL_NORMAL_ARRAY: ArrayPointer(3, normalize=True)}
+        # lights, materials, light model, colour material (state/lighting.py)
+        self.light = LightingState()
 
     @property
     def stack(self) -> MatrixStack:
@@ -107,3 +110,5 @@ class State:
             self.depth_test = int(on)
         elif cap == C.GL_LIGHTING:
             self.lighting = int(on)
+        elif cap == C.GL_COLOR_MATERIAL:
+            self.light.set_color_material_enabled(on, self.color)

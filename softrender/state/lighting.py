@@ -90,9 +90,7 @@ class LightingState:
     """GL_LIGHTING_BIT state besides the enable flags (those live in State.enabled)."""
 
     def __init__(self, model: str = "opengl"):
-        if model not in LIGHTING_MODELS:
-            raise ValueError(f"lighting_model must be one of {LIGHTING_MODELS}, got {model!r}")
-        self.model = model
+        self.set_model(model)
         self.lights = [Light(i) for i in range(N_LIGHTS)]
         self.model_ambient = _vec(0.2, 0.2, 0.2, 1.0)
         self.local_viewer = 0
@@ -104,11 +102,19 @@ class LightingState:
         self.material[:, DIFFUSE] = (0.8, 0.8, 0.8, 1.0)
         self.material[:, SPECULAR] = (0.0, 0.0, 0.0, 1.0)
         self.material[:, EMISSION] = (0.0, 0.0, 0.0, 1.0)
+        self.indexes = np.array([[0, 1, 1], [0, 1, 1]], dtype=_F32)   # GL_COLOR_INDEXES
         self.color_material_face = C.GL_FRONT_AND_BACK
         self.color_material_mode = C.GL_AMBIENT_AND_DIFFUSE
         self.color_material_on = False
         # glMaterial calls made between glBegin and glEnd: (vertex index, face, row, values).
         self.pending: list[tuple[int, int, int, np.ndarray]] = []
+
+    def set_model(self, model: str) -> None:
+        """"opengl" (OpenGL's equation, as Mesa computes it) or "course" (pipeline/lighting.py's
+        course_colors)."""
+        if model not in LIGHTING_MODELS:
+            raise ValueError(f"lighting_model must be one of {LIGHTING_MODELS}, got {model!r}")
+        self.model = model
 
     # -- colour material ------------------------------------------------------------------------
     def tracked(self) -> list[tuple[int, int]]:
