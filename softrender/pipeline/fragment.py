@@ -91,6 +91,39 @@ def color_stage(color, fops, x, y, r, g, b, a):
 
 
 @njit(cache=True, inline="always")
+def depth_to_fixed_select(z):
+    """depth_to_fixed without branches (selects only), for loops the compiler can vectorise."""
+    z = np.float32(z)
+    z = z if z > 0.0 else np.float32(0.0)          # NaN -> 0
+    z = z if z < 1.0 else np.float32(1.0)
+    return np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
+
+
+@njit(cache=True, inline="always")
+def depth_mask_bits(fops):
+    """(less, equal, greater): which comparison outcomes pass. GL's depth functions encode exactly
+    this in their low three bits (GL_LESS = NEVER + 1, GL_EQUAL = + 2, GL_GREATER = + 4)."""
+    if not fops.depth_test:
+        return True, True, True
+    f = fops.depth_func
+    return (f & 1) != 0, (f & 2) != 0, (f & 4) != 0
+
+
+@njit(cache=True, inline="always")
+def unorm8_select(c):
+    """color_to_unorm8 without branches."""
+    c = np.float32(c)
+    c = c if c > 0.0 else np.float32(0.0)
+    c = c if c < 1.0 else np.float32(1.0)
+    return np.uint32(np.rint(np.float32(c * np.float32(255.0))))
+
+
+@njit(cache=True, inline="always")
+def pack_rgba(r, g, b, a):
+    return unorm8_select(r) | (unorm8_select(g) << 8) | (unorm8_select(b) << 16) | (unorm8_select(a) << 24)
+
+
+@njit(cache=True, inline="always")
 def write_fragment(color, depth, fops, x, y, z, r, g, b, a):
     """Run one fragment at pixel (x, y) with window depth z and colour (r, g, b, a) through the ops."""
     if depth_stage(depth, fops, x, y, z):

@@ -14,7 +14,7 @@ submission order, so the depth test and later per-fragment operations see fragme
 import numpy as np
 from numba import njit, prange
 
-from .fragment import color_stage, depth_stage
+from .fragment import depth_mask_bits, depth_to_fixed_select, pack_rgba
 from .rounding import F1, FHALF, fma32_fast
 
 SUBPIXEL = 256          # 8 subpixel bits
@@ -75,14 +75,21 @@ def _depth_plane(win, j0, j1, j2, height):
     return z0 - (dzdx * (x0 - FHALF) + dzdy * (y0 - FHALF)), dzdx, dzdy
 
 
+# Per-triangle setup records: integers (coverage) and floats (attribute planes).
+I_VALID, I_PX_LO, I_PX_HI, I_PY_LO, I_PY_HI, I_EDGES = 0, 1, 2, 3, 4, 5   # edges: 3 x (a, b, c, t)
+N_INT = I_EDGES + 12
+# floats: x0, y0 (plane origin), z plane (origin value, d/dx, d/dy in llvmpipe's y-down space),
+# 1/w plane and the colour planes (value at vertex 0, d/dx, d/dy)
+F_X0, F_Y0, F_Z, F_Q = 0, 1, 2, 5
+F_COLOR = 8
+N_FLOAT = F_COLOR + 12
+
+
 @njit(cache=True)
-def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops):
-    k = vary.shape[1]
-    height = color.shape[0]
-    f0 = np.empty(k)
-    fdx = np.empty(k)
-    fdy = np.empty(k)
+def _setup(tris, win, vary, persp, bounds, height, ints, floats):
+    """Coverage and plane equations of every triangle, once, before the bands share them out."""
     for t in range(tris.shape[0]):
+        ints[t, I_VALID] = 0
         i0 = tris[t, 0]
         i1 = tris[t, 1]
         i2 = tris[t, 2]
@@ -110,81 +117,118 @@ def _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
         # Pixel rows and columns whose centres can be inside.
         px_lo = max((min(X0, X1, X2) - HALF + SUBPIXEL - 1) // SUBPIXEL, bounds[0])
         px_hi = min((max(X0, X1, X2) - HALF) // SUBPIXEL, bounds[2] - 1)
-        py_lo = max((min(Y0, Y1, Y2) - HALF + SUBPIXEL - 1) // SUBPIXEL, bounds[1], y_lo)
-        py_hi = min((max(Y0, Y1, Y2) - HALF) // SUBPIXEL, bounds[3] - 1, y_hi - 1)
+        py_lo = max((min(Y0, Y1, Y2) - HALF + SUBPIXEL - 1) // SUBPIXEL, bounds[1])
+        py_hi = min((max(Y0, Y1, Y2) - HALF) // SUBPIXEL, bounds[3] - 1)
         if px_lo > px_hi or py_lo > py_hi:
             continue
-        a0, b0, c0, t0 = _edge(X0, Y0, X1, Y1)
-        a1, b1, c1, t1 = _edge(X1, Y1, X2, Y2)
-        a2, b2, c2, t2 = _edge(X2, Y2, X0, Y0)
-
-        # Colour (and 1/w) planes in float64 from the unsnapped positions, stepped along each span:
-        # within one unit of llvmpipe's float32 planes, and much cheaper per pixel.
-        x0 = win[i0, 0]
-        y0 = win[i0, 1]
-        ex1 = win[i1, 0] - x0
-        ey1 = win[i1, 1] - y0
-        ex2 = win[i2, 0] - x0
-        ey2 = win[i2, 1] - y0
+        ex1 = x1 - x0
+        ey1 = y1 - y0
+        ex2 = x2 - x0
+        ey2 = y2 - y0
         det = ex1 * ey2 - ex2 * ey1
         if det == 0.0:
             continue
+        ints[t, I_VALID] = 1
+        ints[t, I_PX_LO] = px_lo
+        ints[t, I_PX_HI] = px_hi
+        ints[t, I_PY_LO] = py_lo
+        ints[t, I_PY_HI] = py_hi
+        e = I_EDGES
+        ints[t, e], ints[t, e + 1], ints[t, e + 2], ints[t, e + 3] = _edge(X0, Y0, X1, Y1)
+        ints[t, e + 4], ints[t, e + 5], ints[t, e + 6], ints[t, e + 7] = _edge(X1, Y1, X2, Y2)
+        ints[t, e + 8], ints[t, e + 9], ints[t, e + 10], ints[t, e + 11] = _edge(X2, Y2, X0, Y0)
+
+        floats[t, F_X0] = x0
+        floats[t, F_Y0] = y0
+        floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(win, j0, j1, i2, height)
+        # 1/w and colour planes in float64 from the unsnapped positions: within one unit of
+        # llvmpipe's float32 planes.
         inv = 1.0 / det
-        zo, zdx, zdy = _depth_plane(win, j0, j1, i2, height)
         q0 = win[i0, 3] if persp else 1.0
         q1 = win[i1, 3] if persp else 1.0
         q2 = win[i2, 3] if persp else 1.0
-        dq1 = q1 - q0
-        dq2 = q2 - q0
-        qdx = (dq1 * ey2 - dq2 * ey1) * inv
-        qdy = (dq2 * ex1 - dq1 * ex2) * inv
-        for j in range(k):
-            v0 = vary[i0, j] * q0
-            d1 = vary[i1, j] * q1 - v0
-            d2 = vary[i2, j] * q2 - v0
-            f0[j] = v0
-            fdx[j] = (d1 * ey2 - d2 * ey1) * inv
-            fdy[j] = (d2 * ex1 - d1 * ex2) * inv
+        for j in range(-1, 4):
+            if j < 0:
+                v0, v1, v2, f = q0, q1, q2, F_Q
+            else:
+                v0, v1, v2, f = vary[i0, j] * q0, vary[i1, j] * q1, vary[i2, j] * q2, F_COLOR + 3 * j
+            d1 = v1 - v0
+            d2 = v2 - v0
+            floats[t, f] = v0
+            floats[t, f + 1] = (d1 * ey2 - d2 * ey1) * inv
+            floats[t, f + 2] = (d2 * ex1 - d1 * ex2) * inv
 
-        # Colour gradients as scalars: the per-pixel loop below is the hot path.
-        r0, g0, b0_, a0_ = f0[0], f0[1], f0[2], f0[3]
-        rdx, gdx, bdx, adx = fdx[0], fdx[1], fdx[2], fdx[3]
-        rdy, gdy, bdy, ady = fdy[0], fdy[1], fdy[2], fdy[3]
-        for py in range(py_lo, py_hi + 1):
-            lo, hi = _span(a0, b0 * py + c0, t0, px_lo, px_hi)
+
+@njit(cache=True)
+def _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops):
+    height = color.shape[0]
+    pass_less, pass_equal, pass_greater = depth_mask_bits(fops)
+    write_depth = (fops.depth_test != 0) & (fops.depth_mask != 0)
+    zspan = np.empty(color.shape[1] + 1, dtype=np.uint32)   # one row's depths
+    for t in range(ints.shape[0]):
+        if not ints[t, I_VALID] or ints[t, I_PY_HI] < y_lo or ints[t, I_PY_LO] >= y_hi:
+            continue
+        e = I_EDGES
+        a0, b0, c0, t0 = ints[t, e], ints[t, e + 1], ints[t, e + 2], ints[t, e + 3]
+        a1, b1, c1, t1 = ints[t, e + 4], ints[t, e + 5], ints[t, e + 6], ints[t, e + 7]
+        a2, b2, c2, t2 = ints[t, e + 8], ints[t, e + 9], ints[t, e + 10], ints[t, e + 11]
+        x0 = floats[t, F_X0]
+        y0 = floats[t, F_Y0]
+        zo = np.float32(floats[t, F_Z])
+        zdx = np.float32(floats[t, F_Z + 1])
+        zdy = np.float32(floats[t, F_Z + 2])
+        q0, qdx, qdy = floats[t, F_Q], floats[t, F_Q + 1], floats[t, F_Q + 2]
+        c = F_COLOR
+        r0, rdx, rdy = floats[t, c], floats[t, c + 1], floats[t, c + 2]
+        g0, gdx, gdy = floats[t, c + 3], floats[t, c + 4], floats[t, c + 5]
+        bl0, bdx, bdy = floats[t, c + 6], floats[t, c + 7], floats[t, c + 8]
+        al0, adx, ady = floats[t, c + 9], floats[t, c + 10], floats[t, c + 11]
+        for py in range(max(ints[t, I_PY_LO], y_lo), min(ints[t, I_PY_HI], y_hi - 1) + 1):
+            lo, hi = _span(a0, b0 * py + c0, t0, ints[t, I_PX_LO], ints[t, I_PX_HI])
             lo, hi = _span(a1, b1 * py + c1, t1, lo, hi)
             lo, hi = _span(a2, b2 * py + c2, t2, lo, hi)
             if lo > hi:
                 continue
             cy = py + 0.5 - y0
-            cx = lo + 0.5 - x0
             py_down = np.float32(height - 1 - py)
-            q = q0 + qdx * cx + qdy * cy
-            r = r0 + rdx * cx + rdy * cy
-            g = g0 + gdx * cx + gdy * cy
-            b = b0_ + bdx * cx + bdy * cy
-            a = a0_ + adx * cx + ady * cy
+            # Row-constant parts of the planes; a fragment's colour is computed only once it has
+            # passed the depth test.
+            qrow = q0 + qdy * cy
+            rrow = r0 + rdy * cy
+            grow = g0 + gdy * cy
+            brow = bl0 + bdy * cy
+            arow = al0 + ady * cy
+            drow = depth[py]
+            crow = color[py]
+            # Depth for the whole span first: a loop without branches, which the compiler runs
+            # several pixels at a time; then the depth test and colour, pixel by pixel.
+            for i in range(hi - lo + 1):
+                zspan[i] = depth_to_fixed_select(
+                    fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo)))
             for px in range(lo, hi + 1):
-                z = fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(px), zo))
-                if depth_stage(depth, fops, px, py, z):
-                    w = 1.0 / q if persp else 1.0
-                    color_stage(color, fops, px, py, r * w, g * w, b * w, a * w)
-                q += qdx
-                r += rdx
-                g += gdx
-                b += bdx
-                a += adx
+                z24 = zspan[px - lo]
+                old = drow[px]
+                if (pass_less & (z24 < old)) | (pass_equal & (z24 == old)) | (pass_greater & (z24 > old)):
+                    if write_depth:
+                        drow[px] = z24
+                    cx = px + 0.5 - x0
+                    w = 1.0 / (qrow + qdx * cx) if persp else 1.0
+                    crow[px] = pack_rgba((rrow + rdx * cx) * w, (grow + gdx * cx) * w,
+                                         (brow + bdx * cx) * w, (arow + adx * cx) * w)
 
 
 @njit(cache=True, parallel=True)
 def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K), colour first) into the colour and depth buffers, within `bounds` (x0, y0, x1, y1)."""
-    win = win.astype(np.float64)     # the setup arithmetic below is float64
+    n = tris.shape[0]
+    ints = np.empty((n, N_INT), dtype=np.int64)
+    floats = np.empty((n, N_FLOAT), dtype=np.float64)
+    _setup(tris, win, vary, persp, bounds, color.shape[0], ints, floats)
     height = bounds[3] - bounds[1]
     step = (height + N_BANDS - 1) // N_BANDS
     for band in prange(N_BANDS):
         y_lo = bounds[1] + band * step
         y_hi = min(y_lo + step, bounds[3])
         if y_lo < y_hi:
-            _raster_band(tris, win, vary, persp, y_lo, y_hi, bounds, color, depth, fops)
+            _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops)
