@@ -68,6 +68,8 @@ def clip_triangles(clip, vary, tris, codes, base):
     out_tris = np.empty((n * (MAX_POLY - 2), 3), dtype=np.int32)
     pos = np.empty((2, MAX_POLY + 1, 4), dtype=np.float32)
     att = np.empty((2, MAX_POLY + 1, k), dtype=np.float32)
+    src_id = np.empty((2, MAX_POLY + 1), dtype=np.int64)   # original vertex, or -1 for a new one
+    ids = np.empty(MAX_POLY + 1, dtype=np.int64)
     nv = 0
     nt = 0
     for t in range(n):
@@ -81,6 +83,7 @@ def clip_triangles(clip, vary, tris, codes, base):
             v = tris[t, j]
             pos[0, j, :] = clip[v, :]
             att[0, j, :] = vary[v, :]
+            src_id[0, j] = v
         count = 3
         src = 0
         for plane in range(N_PLANES):
@@ -95,6 +98,7 @@ def clip_triangles(clip, vary, tris, codes, base):
                 if d0 >= 0:
                     pos[dst, out, :] = pos[src, j, :]
                     att[dst, out, :] = att[src, j, :]
+                    src_id[dst, out] = src_id[src, j]
                     out += 1
                 if (d0 >= 0) != (d1 >= 0):
                     # Start from whichever end is nearer the plane, so t stays small (Mesa's
@@ -106,6 +110,7 @@ def clip_triangles(clip, vary, tris, codes, base):
                     else:
                         _interpolate(pos[dst, out], att[dst, out], -d0 / denom,
                                      pos[src, j], att[src, j], pos[src, jn], att[src, jn])
+                    src_id[dst, out] = -1
                     out += 1
             count = out
             src = dst
@@ -113,15 +118,20 @@ def clip_triangles(clip, vary, tris, codes, base):
                 break
         if count < 3:
             continue
-        first = nv
+        # Vertices the clipper kept stay the batch's own (with their own window coordinates);
+        # only the new ones are appended.
         for j in range(count):
-            out_pos[nv, :] = pos[src, j, :]
-            out_vary[nv, :] = att[src, j, :]
-            nv += 1
+            if src_id[src, j] >= 0:
+                ids[j] = src_id[src, j]
+            else:
+                out_pos[nv, :] = pos[src, j, :]
+                out_vary[nv, :] = att[src, j, :]
+                ids[j] = base + nv
+                nv += 1
         for j in range(2, count):
-            out_tris[nt, 0] = base + first + j - 1
-            out_tris[nt, 1] = base + first + j
-            out_tris[nt, 2] = base + first
+            out_tris[nt, 0] = ids[j - 1]
+            out_tris[nt, 1] = ids[j]
+            out_tris[nt, 2] = ids[0]
             nt += 1
     return out_pos[:nv], out_vary[:nv], out_tris[:nt]
 
@@ -157,18 +167,18 @@ def clip_lines(clip, vary, segs, codes, base):
                 t0 = max(t0, da / (da - db))
         if t0 + t1 >= 1.0:
             continue   # clipped away entirely
+        # An end inside the frustum stays the batch's own vertex; a clipped end is a new one.
         if codes[a]:
             _interpolate(out_pos[nv], out_vary[nv], t0, clip[a], vary[a], clip[b], vary[b])
+            out_segs[ns, 0] = base + nv
+            nv += 1
         else:
-            out_pos[nv, :] = clip[a, :]
-            out_vary[nv, :] = vary[a, :]
+            out_segs[ns, 0] = a
         if codes[b]:
-            _interpolate(out_pos[nv + 1], out_vary[nv + 1], t1, clip[b], vary[b], clip[a], vary[a])
+            _interpolate(out_pos[nv], out_vary[nv], t1, clip[b], vary[b], clip[a], vary[a])
+            out_segs[ns, 1] = base + nv
+            nv += 1
         else:
-            out_pos[nv + 1, :] = clip[b, :]
-            out_vary[nv + 1, :] = vary[b, :]
-        out_segs[ns, 0] = base + nv
-        out_segs[ns, 1] = base + nv + 1
-        nv += 2
+            out_segs[ns, 1] = b
         ns += 1
     return out_pos[:nv], out_vary[:nv], out_segs[:ns]
