@@ -1,12 +1,7 @@
 """GL errors as PyOpenGL reports them: a GLError carrying .err, .baseOperation and .cArguments."""
 
-GL_NO_ERROR = 0
-GL_INVALID_ENUM = 0x0500
-GL_INVALID_VALUE = 0x0501
-GL_INVALID_OPERATION = 0x0502
-GL_STACK_OVERFLOW = 0x0503
-GL_STACK_UNDERFLOW = 0x0504
-GL_OUT_OF_MEMORY = 0x0505
+from .constants import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,  # noqa: F401
+                        GL_NO_ERROR, GL_OUT_OF_MEMORY, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW)
 
 DESCRIPTIONS = {
     GL_INVALID_ENUM: b"invalid enumerant",
