@@ -348,16 +348,54 @@ def glEnd():
         raise GLError(ctx.take_error(), None, (), glEnd)
 
 
+# The glVertex calls go straight to the current context's appender (context.py publishes it at
+# glBegin/glEnd and make_current): they are the hottest calls of an immediate-mode program.
+def _no_context_vertex(x, y, z, w):
+    _ctx().vertex(x, y, z, w)     # raises NoContextError when no context is current
+
+
+_vertex = _no_context_vertex
+
+
+def _set_vertex_sink(sink):
+    global _vertex
+    _vertex = sink
+
+
+_context.vertex_sink_listeners.append(_set_vertex_sink)
+
+
+class _NoState:
+    """Stands for the current state before any context is current: using it raises."""
+
+    def __getattr__(self, name):
+        _ctx()
+
+    def __setattr__(self, name, value):
+        _ctx()
+
+
+_state = _NoState()      # the current context's State: glColor, glNormal... set it directly
+
+
+def _set_state(state):
+    global _state
+    _state = state
+
+
+_context.state_listeners.append(_set_state)
+
+
 def glVertex2f(x, y):
-    _ctx().vertex(x, y, 0.0, 1.0)
+    _vertex(x, y, 0.0, 1.0)
 
 
 def glVertex3f(x, y, z):
-    _ctx().vertex(x, y, z, 1.0)
+    _vertex(x, y, z, 1.0)
 
 
 def glVertex4f(x, y, z, w):
-    _ctx().vertex(x, y, z, w)
+    _vertex(x, y, z, w)
 
 
 glVertex2d, glVertex3d, glVertex4d = glVertex2f, glVertex3f, glVertex4f
@@ -366,15 +404,15 @@ glVertex2s, glVertex3s, glVertex4s = glVertex2f, glVertex3f, glVertex4f
 
 
 def glVertex2fv(v):
-    _ctx().vertex(v[0], v[1], 0.0, 1.0)
+    _vertex(v[0], v[1], 0.0, 1.0)
 
 
 def glVertex3fv(v):
-    _ctx().vertex(v[0], v[1], v[2], 1.0)
+    _vertex(v[0], v[1], v[2], 1.0)
 
 
 def glVertex4fv(v):
-    _ctx().vertex(v[0], v[1], v[2], v[3])
+    _vertex(v[0], v[1], v[2], v[3])
 
 
 glVertex2dv, glVertex3dv, glVertex4dv = glVertex2fv, glVertex3fv, glVertex4fv
@@ -385,26 +423,27 @@ glVertex2sv, glVertex3sv, glVertex4sv = glVertex2fv, glVertex3fv, glVertex4fv
 def glVertex(*args):
     values = tuple(args[0] if len(args) == 1 else args)
     x, y, z, w = (values + (0.0, 1.0)[len(values) - 2:])[:4]
-    _ctx().vertex(x, y, z, w)
+    _vertex(x, y, z, w)
 
 
+# The current colour is kept as given (numbers); the batch turns it into float32 when it draws.
 def glColor3f(red, green, blue):
-    _ctx().state.color = (float(red), float(green), float(blue), 1.0)
+    _state.color = (red, green, blue, 1.0)
 
 
 def glColor4f(red, green, blue, alpha):
-    _ctx().state.color = (float(red), float(green), float(blue), float(alpha))
+    _state.color = (red, green, blue, alpha)
 
 
 glColor3d, glColor4d = glColor3f, glColor4f
 
 
 def glColor3ub(red, green, blue):
-    _ctx().state.color = (red / 255.0, green / 255.0, blue / 255.0, 1.0)
+    _state.color = (red / 255.0, green / 255.0, blue / 255.0, 1.0)
 
 
 def glColor4ub(red, green, blue, alpha):
-    _ctx().state.color = (red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0)
+    _state.color = (red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0)
 
 
 def glColor3fv(v):
@@ -687,11 +726,11 @@ _F32 = np.float32
 
 
 def glNormal3f(nx, ny, nz):
-    _ctx().state.normal = (nx, ny, nz)
+    _state.normal = (nx, ny, nz)
 
 
 def glNormal3fv(v):
-    _ctx().state.normal = (v[0], v[1], v[2])
+    _state.normal = (v[0], v[1], v[2])
 
 
 glNormal3d, glNormal3dv = glNormal3f, glNormal3fv

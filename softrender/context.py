@@ -14,10 +14,25 @@ from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import State
 
 _current = None
+# Functions to tell which callable receives glVertex* now (softrender.GL registers one): the
+# current context's appender between glBegin and glEnd, else `ignore_vertex`. Rebinding one name
+# at glBegin keeps the per-vertex path to two calls and two list appends.
+vertex_sink_listeners = []
+# Likewise told the current context's State at make_current (the current-attribute calls use it).
+state_listeners = []
 
 
 def current_context():
     return _current
+
+
+def ignore_vertex(x, y, z, w):
+    """glVertex outside glBegin/glEnd: no vertex (Mesa ignores it, with no error)."""
+
+
+def _publish_sink(sink):
+    for listener in vertex_sink_listeners:
+        listener(sink)
 
 
 class Context:
@@ -43,6 +58,9 @@ class Context:
     def make_current(self):
         global _current
         _current = self
+        for listener in state_listeners:
+            listener(self.state)
+        _publish_sink(self._sink if self.begin_mode is not None else ignore_vertex)
         return self
 
     # -- errors --------------------------------------------------------------------------------
@@ -66,18 +84,36 @@ class Context:
     def begin(self, mode: int):
         self.begin_mode = mode
         self.block_start = len(self.batch_positions)
+        self._sink = self._make_sink()
+        _publish_sink(self._sink)
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, len(self.batch_positions) - self.block_start)
+        _publish_sink(ignore_vertex)
+
+    def _make_sink(self):
+        """The vertex appender for this glBegin/glEnd: the position with the current colour, and
+        the current normal only while lighting is enabled (lighting cannot change inside)."""
+        state = self.state
+        add_position = self.batch_positions.append
+        add_color = self.batch_colors.append
+        if not state.lighting:
+            def sink(x, y, z, w):
+                add_position((x, y, z, w))
+                add_color(state.color)
+            return sink
+        add_normal = self.batch_normals.append
+
+        def lit_sink(x, y, z, w):
+            add_position((x, y, z, w))
+            add_color(state.color)
+            add_normal(state.normal)
+        return lit_sink
 
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:
-            state = self.state
-            self.batch_positions.append((x, y, z, w))
-            self.batch_colors.append(state.color)
-            if state.lighting:
-                self.batch_normals.append(state.normal)
+            self._sink(x, y, z, w)
 
     def flush(self):
         """Draw the batched vertices with the current state."""
