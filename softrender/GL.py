@@ -1046,7 +1046,7 @@ def _material_values(func, face, pname):
         return None, size
     f = 0 if face == C.GL_FRONT else 1
     light = ctx.state.light
-    light.sync_color_material(ctx.state.color)
+    light.flush_current(ctx.state.color)
     if pname == C.GL_COLOR_INDEXES:
         return light.indexes[f].copy(), size
     rows = {C.GL_AMBIENT: _lighting.AMBIENT, C.GL_DIFFUSE: _lighting.DIFFUSE,

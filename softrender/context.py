@@ -82,6 +82,7 @@ class Context:
         self.block_start = 0
 
     def begin(self, mode: int):
+        self.state.light.begin(self.state.color, not self.batch_positions)
         self.begin_mode = mode
         self.block_start = len(self.batch_positions)
         self._sink = self._make_sink()
@@ -117,22 +118,27 @@ class Context:
 
     def flush(self):
         """Draw the batched vertices with the current state."""
-        # glMaterial calls made between glBegin and glEnd become per-vertex materials
-        materials = self.state.light.take_pending(len(self.batch_positions)) if self.state.light.pending else None
+        light = self.state.light
         if not self.batch_positions:
+            light.pending.clear()
+            light.flush_vertices(self.state.color)
             return
+        # glMaterial calls made between glBegin and glEnd become per-vertex materials
+        materials = light.take_pending(len(self.batch_positions)) if light.pending else None
         positions = np.array(self.batch_positions, dtype=np.float32)
         colors = np.array(self.batch_colors, dtype=np.float32)
         normals = np.array(self.batch_normals, dtype=np.float32) if self.batch_normals else None
         prims = self.batch_prims
         self._reset_batch()
         draw.run(self, positions, colors, normals, prims, materials)
+        light.flush_vertices(self.state.color)
 
     # -- vertex arrays ---------------------------------------------------------------------------
     def draw_arrays(self, mode: int, indices: np.ndarray, indexed: bool = False):
         """Draw the array elements `indices` (in order) as primitives of `mode`; `indexed` for
         glDrawElements, whose quads Mesa splits differently."""
         self.flush()
+        self.state.light.flush_for_draw(self.state.color)
         positions, colors, normals = self.array_elements(indices)
         if positions is None:
             return

@@ -358,7 +358,10 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     n = positions.shape[0]
     two_side = bool(lstate.two_side)
     separate = lstate.color_control == C.GL_SEPARATE_SPECULAR_COLOR
-    tracked = set(lstate.tracked()) if C.GL_COLOR_MATERIAL in state.enabled else set()
+    # Colour material takes the per-vertex colours only when the batch has them; otherwise the
+    # stored material (which Mesa updates from the colour, see state/lighting.py) is used.
+    tracked = (set(lstate.tracked()) if C.GL_COLOR_MATERIAL in state.enabled and lstate.colors_vary(colors)
+               else set())
     per_vertex = per_vertex or {}
 
     def material(face, row):

@@ -108,6 +108,10 @@ class LightingState:
         self.color_material_on = False
         # glMaterial calls made between glBegin and glEnd: (vertex index, face, row, values).
         self.pending: list[tuple[int, int, int, np.ndarray]] = []
+        # Mesa's vertex-buffer current values (see "colour material" below)
+        self.slots: dict[tuple[int, int], np.ndarray] = {}
+        self.current_color = (1.0, 1.0, 1.0, 1.0)
+        self.stored = False
 
     def set_model(self, model: str) -> None:
         """"opengl" (OpenGL's equation, as Mesa computes it) or "course" (pipeline/lighting.py's
@@ -116,53 +120,102 @@ class LightingState:
             raise ValueError(f"lighting_model must be one of {LIGHTING_MODELS}, got {model!r}")
         self.model = model
 
-    # -- colour material ------------------------------------------------------------------------
+    # -- colour material and when materials reach the state ----------------------------------------
+    #
+    # Mesa (22.3) keeps glMaterial and glColor values given outside glBegin/glEnd in its vertex
+    # buffer's "current vertex" and copies them to the GL state only at certain points (vbo's
+    # copy_to_current): when stored vertices are flushed, when a call needs the current values
+    # (glGetMaterial, glEnable/glDisable(GL_COLOR_MATERIAL), glColorMaterial), and at a glBegin
+    # that starts a new batch. Each copy writes every material kept there, and then, only if the
+    # colour changed, copies the colour into the materials GL_COLOR_MATERIAL tracks. So a
+    # material given before colour material is enabled can overwrite a tracked value later, and
+    # a batch that ends on the colour it started with leaves a tracked value alone. The fixed-
+    # function program uses the colour for tracked materials only when the batch has per-vertex
+    # colours; otherwise it uses the stored material. This class reproduces those rules, because
+    # they decide both glGetMaterial's answers and the colours of later draws.
+
     def tracked(self) -> list[tuple[int, int]]:
-        """(face, row) pairs that follow the current colour under GL_COLOR_MATERIAL."""
+        """(face, row) pairs that follow the colour under GL_COLOR_MATERIAL."""
         return [(f, r) for f in FACES[self.color_material_face]
                 for r in MATERIAL_ROWS[self.color_material_mode]]
 
-    def sync_color_material(self, color) -> None:
-        """While GL_COLOR_MATERIAL is on, the tracked material values are the current colour
-        (Mesa updates them whenever the current colour reaches the state)."""
-        if self.color_material_on:
-            value = np.asarray(color, dtype=_F32)
-            for face, row in self.tracked():
-                self.material[face, row] = value
+    def _copy_current(self, color) -> None:
+        for (face, row), values in self.slots.items():
+            self.material[face, row, :len(values)] = values
+        color = tuple(float(v) for v in np.asarray(color, dtype=_F32))
+        if color != self.current_color:
+            self.current_color = color
+            if self.color_material_on:
+                for face, row in self.tracked():
+                    self.material[face, row] = color
+
+    def _dirty(self, color) -> bool:
+        return bool(self.slots) or tuple(float(v) for v in np.asarray(color, dtype=_F32)) != self.current_color
+
+    def flush_vertices(self, color) -> None:
+        """FLUSH_VERTICES (every state-changing call): after stored vertices, copy and reset."""
+        if self.stored:
+            self._copy_current(color)
+            self.slots.clear()
+            self.stored = False
+
+    def flush_current(self, color) -> None:
+        """FLUSH_CURRENT: copy the current values now; Mesa then also marks stored vertices, so
+        the next FLUSH_VERTICES copies once more (this is how a stale material comes back)."""
+        if self._dirty(color):
+            self._copy_current(color)
+            self.stored = True
+
+    def flush_for_draw(self, color) -> None:
+        """A vertex-array draw flushes everything pending first."""
+        if self.stored or self._dirty(color):
+            self._copy_current(color)
+            self.slots.clear()
+            self.stored = False
+
+    def begin(self, color, batch_empty: bool) -> None:
+        """glBegin: current values given outside glBegin/glEnd are copied when a new batch starts."""
+        if batch_empty and self._dirty(color):
+            self._copy_current(color)
+            self.slots.clear()
+        self.stored = True
+
+    def colors_vary(self, colors: np.ndarray) -> bool:
+        """Whether a batch's colours are per-vertex (some differ from the current colour)."""
+        return bool(np.any(np.asarray(colors, dtype=_F32) != np.asarray(self.current_color, dtype=_F32)))
 
     def set_color_material_enabled(self, on: bool, color) -> None:
-        # Disabling freezes the tracked values at the colour current at that moment; enabling
-        # copies the current colour in at once (main/enable.c).
-        self.sync_color_material(color)
+        self.flush_current(color)
         self.color_material_on = bool(on)
-        self.sync_color_material(color)
+        if on:
+            for face, row in self.tracked():
+                self.material[face, row] = self.current_color
 
     def set_color_material(self, face: int, mode: int, color) -> None:
-        self.sync_color_material(color)
         self.color_material_face, self.color_material_mode = int(face), int(mode)
-        self.sync_color_material(color)
+        if self.color_material_on:
+            self.flush_current(color)
+            for f, row in self.tracked():
+                self.material[f, row] = self.current_color
 
     # -- materials --------------------------------------------------------------------------------
     def set_material(self, face: int, pname: int, values: np.ndarray, vertex_index=None) -> None:
-        """glMaterial: outside glBegin/glEnd the current material changes at once; inside, the
-        change is queued for the vertices from `vertex_index` on. Attributes that follow the
-        colour under GL_COLOR_MATERIAL are left alone, as Mesa does."""
+        """glMaterial: the value waits in the current vertex (see above); between glBegin and glEnd
+        it is also a per-vertex attribute from `vertex_index` on. Attributes GL_COLOR_MATERIAL
+        tracks are left alone, as Mesa does."""
         skip = set(self.tracked()) if self.color_material_on else set()
         for f in FACES[face]:
             for row in MATERIAL_ROWS[pname]:
                 if (f, row) in skip:
                     continue
-                if vertex_index is None:
-                    self.material[f, row, :len(values)] = values
-                else:
+                if vertex_index is not None:
                     self.pending.append((vertex_index, f, row, values))
+                self.slots[(f, row)] = values
 
     def take_pending(self, n_vertices: int):
-        """Apply the queued per-vertex materials of a batch of `n_vertices`.
-
-        Returns {(face, row): (n, 4) float32 array} for the attributes that change inside the
-        batch (None when none does), and leaves the current material at the last values given.
-        """
+        """The per-vertex materials of a batch of `n_vertices` given between glBegin and glEnd:
+        {(face, row): (n, 4) float32 array} for the attributes that change inside the batch, or
+        None. (The state gets the last values when the batch's current values are copied.)"""
         if not self.pending:
             return None
         changes, self.pending = self.pending, []
@@ -173,7 +226,6 @@ class LightingState:
                     arrays[(face, row)] = np.broadcast_to(self.material[face, row],
                                                           (n_vertices, 4)).copy()
                 arrays[(face, row)][index:, :len(values)] = values
-            self.material[face, row, :len(values)] = values
         return arrays or None
 
     # -- derived ----------------------------------------------------------------------------------
