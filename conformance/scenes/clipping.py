@@ -7,57 +7,27 @@ would have had at each pixel.
 """
 from __future__ import annotations
 
-import numpy as np
-
 from . import scene
+from .common import clear, load_frustum, load_ortho, rectangle, reset_point_line_size, set_depth_test
 
 FEATURE = "clipping"
 
 BACKGROUND = (0.1, 0.1, 0.15, 1.0)
 
 
-def frustum_matrix(left, right, bottom, top, near, far):
-    """glFrustum's matrix, column-major (as glLoadMatrixf reads it), float32."""
-    a = (right + left) / (right - left)
-    b = (top + bottom) / (top - bottom)
-    c = -(far + near) / (far - near)
-    d = -2.0 * far * near / (far - near)
-    return np.array([2 * near / (right - left), 0, 0, 0,
-                     0, 2 * near / (top - bottom), 0, 0,
-                     a, b, c, -1,
-                     0, 0, d, 0], dtype=np.float32)
-
-
 def _clear(gl, w, h, viewport=None):
+    """Clear the whole w x h window, then set `viewport` (if given), smooth shading, GL_LESS on, sizes 1."""
     gl.glViewport(0, 0, w, h)
-    gl.glClearColor(*BACKGROUND)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    clear(gl, BACKGROUND)
     if viewport is not None:
         gl.glViewport(*viewport)
     gl.glShadeModel(gl.GL_SMOOTH)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glDepthFunc(gl.GL_LESS)
-    gl.glPointSize(1.0)
-    gl.glLineWidth(1.0)
-
-
-def _perspective(gl, left=-1.0, right=1.0, bottom=-1.0, top=1.0, near=1.0, far=10.0):
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadMatrixf(frustum_matrix(left, right, bottom, top, near, far))
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-
-
-def _ortho(gl, *bounds):
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(*bounds)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    set_depth_test(gl, True, gl.GL_LESS)
+    reset_point_line_size(gl)
 
 
 def _tri(gl, a, b, c, ca=(1.0, 0.0, 0.0), cb=(0.0, 1.0, 0.0), cc=(0.0, 0.0, 1.0)):
+    """A smooth triangle of (x, y, z) or (x, y, z, w) vertices with one colour each."""
     gl.glBegin(gl.GL_TRIANGLES)
     for v, col in ((a, ca), (b, cb), (c, cc)):
         gl.glColor3f(*col)
@@ -71,20 +41,14 @@ def _tri(gl, a, b, c, ca=(1.0, 0.0, 0.0), cb=(0.0, 1.0, 0.0), cc=(0.0, 0.0, 1.0)
 def _frame(gl, extent, z):
     """A grey frame just inside the visible square |x|,|y| < extent at eye depth z."""
     e = extent * 0.97
-    gl.glColor3f(0.35, 0.35, 0.35)
-    gl.glBegin(gl.GL_LINE_LOOP)
-    gl.glVertex3f(-e, -e, z)
-    gl.glVertex3f(e, -e, z)
-    gl.glVertex3f(e, e, z)
-    gl.glVertex3f(-e, e, z)
-    gl.glEnd()
+    rectangle(gl, gl.GL_LINE_LOOP, -e, -e, e, e, (0.35, 0.35, 0.35), z)
 
 
 @scene(feature=FEATURE, width=80, height=80)
 def clip_frustum_sides(gl, glu, glut):
     """Perspective: four triangles each poking out through one side plane (left, right, bottom, top), cut straight at the border."""
     _clear(gl, 80, 80)
-    _perspective(gl)
+    load_frustum(gl)
     z = -3.0                       # visible |x|, |y| < 3 at this depth
     _tri(gl, (-5.5, -1.0, z), (-1.0, -0.4, z), (-2.5, 1.6, z))                    # left
     _tri(gl, (1.2, 0.3, z - 0.5), (5.0, 1.0, z - 0.5), (2.0, 2.4, z - 0.5),
@@ -103,7 +67,7 @@ def clip_frustum_sides(gl, glu, glut):
 def clip_frustum_near_far(gl, glu, glut):
     """Perspective, near 1 / far 10: tilted triangles and a floor reaching in front of near and beyond far, cut at both; depth tested."""
     _clear(gl, 80, 80)
-    _perspective(gl, near=1.0, far=10.0)
+    load_frustum(gl, near=1.0, far=10.0)
     # A floor (y = -1.5) from z = -0.2 to z = -25: cut by the near plane at the bottom of the
     # window and by the far plane across its middle.
     gl.glBegin(gl.GL_QUADS)
@@ -128,7 +92,7 @@ def clip_frustum_near_far(gl, glu, glut):
 def clip_ortho_planes(gl, glu, glut):
     """glOrtho(-2,2,-2,2,-1,1): triangles crossing each of the six planes; near/far cuts show as straight edges along the z ramp."""
     _clear(gl, 80, 80)
-    _ortho(gl, -2.0, 2.0, -2.0, 2.0, -1.0, 1.0)
+    load_ortho(gl, -2.0, 2.0, -2.0, 2.0, -1.0, 1.0)
     _tri(gl, (-3.0, -0.4, 0.0), (-1.0, -0.2, 0.0), (-1.6, 0.6, 0.0))                 # left
     _tri(gl, (1.0, -0.6, 0.0), (3.5, -0.3, 0.0), (1.4, 0.4, 0.0),
          (1, 1, 0), (0, 1, 1), (1, 0, 1))                                           # right
@@ -157,7 +121,7 @@ def clip_ortho_planes(gl, glu, glut):
 def clip_lines(gl, glu, glut):
     """Lines crossing each plane, ortho (left) and perspective (right), widths 1 and 3: cut at the borders, colours continuous."""
     _clear(gl, 96, 64, viewport=(0, 0, 48, 64))
-    _ortho(gl, -2.0, 2.0, -2.0, 2.0, -1.0, 1.0)
+    load_ortho(gl, -2.0, 2.0, -2.0, 2.0, -1.0, 1.0)
     segments = [((-3.0, -1.5, 0.0), (1.0, -1.2, 0.0)),    # left
                 ((-0.5, -1.0, 0.0), (3.0, -0.2, 0.0)),    # right
                 ((-1.2, -3.0, 0.0), (-0.6, 1.0, 0.0)),    # bottom
@@ -174,7 +138,7 @@ def clip_lines(gl, glu, glut):
             gl.glVertex3f(b[0], b[1] - (0.25 if width > 1 else 0.0), b[2])
         gl.glEnd()
     gl.glViewport(48, 0, 48, 64)
-    _perspective(gl, -0.75, 0.75, -1.0, 1.0, 1.0, 10.0)
+    load_frustum(gl, -0.75, 0.75, -1.0, 1.0, 1.0, 10.0)
     gl.glLineWidth(1.0)
     gl.glBegin(gl.GL_LINE_STRIP)
     for k, (x, y, z) in enumerate([(-4.0, -2.0, -3.0), (0.5, -0.5, -0.3), (1.0, 0.5, -2.0),
@@ -197,7 +161,7 @@ def clip_lines(gl, glu, glut):
 def clip_points(gl, glu, glut):
     """Points of size 1 and 7 near the borders: a point whose centre is outside any plane vanishes whole; one just inside shows."""
     _clear(gl, 96, 64)
-    _ortho(gl, 0.0, 96.0, 0.0, 64.0, -1.0, 1.0)
+    load_ortho(gl, 0.0, 96.0, 0.0, 64.0, -1.0, 1.0)
     for size, y0 in ((1.0, 6.5), (7.0, 30.5)):
         gl.glPointSize(size)
         gl.glBegin(gl.GL_POINTS)
@@ -227,7 +191,7 @@ def clip_points(gl, glu, glut):
 def clip_behind_eye(gl, glu, glut):
     """Vertices behind the eye (w < 0): a triangle wholly behind draws nothing; one crossing the eye plane is cut at near (left)."""
     _clear(gl, 96, 64, viewport=(0, 0, 48, 64))
-    _perspective(gl, -0.75, 0.75, -1.0, 1.0, 1.0, 10.0)
+    load_frustum(gl, -0.75, 0.75, -1.0, 1.0, 1.0, 10.0)
     # Wholly behind the eye (z_eye > 0, so w_clip < 0): must not appear, not even mirrored.
     _tri(gl, (-1.0, -1.0, 2.0), (1.0, -1.0, 2.0), (0.0, 1.0, 3.0))
     # Crossing the eye plane: from z_eye = +2 (behind) to -3 (in front).
@@ -258,7 +222,7 @@ def clip_behind_eye(gl, glu, glut):
 def clip_outside(gl, glu, glut):
     """Triangles, lines and a quad wholly outside each plane draw nothing; only the small centre triangle is visible."""
     _clear(gl, 64, 64)
-    _ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
     _tri(gl, (-0.3, -0.3, 0.0), (0.3, -0.25, 0.0), (0.0, 0.35, 0.0))
     outside = [
         ((-3.0, -0.5, 0.0), (-1.01, 0.0, 0.0), (-2.0, 0.5, 0.0)),      # left
@@ -280,19 +244,14 @@ def clip_outside(gl, glu, glut):
     gl.glVertex3f(0.0, 0.0, 1.5)
     gl.glVertex3f(0.5, 0.5, 1.1)
     gl.glEnd()
-    gl.glBegin(gl.GL_QUADS)
-    gl.glVertex3f(1.2, 1.2, 0.0)
-    gl.glVertex3f(2.0, 1.2, 0.0)
-    gl.glVertex3f(2.0, 2.0, 0.0)
-    gl.glVertex3f(1.2, 2.0, 0.0)
-    gl.glEnd()
+    rectangle(gl, gl.GL_QUADS, 1.2, 1.2, 2.0, 2.0, z=0.0)
 
 
 @scene(feature=FEATURE, width=96, height=64)
 def clip_big_triangle(gl, glu, glut):
     """Triangles far larger than the viewport (ortho, left; perspective floor, right): gradients continue smoothly, edges stay exact."""
     _clear(gl, 96, 64, viewport=(0, 0, 48, 64))
-    _ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
     # Eight times the viewport: the visible part is a clear gradient.
     _tri(gl, (-8.0, -6.0, -0.5), (8.0, -6.0, -0.5), (0.0, 10.0, -0.5),
          (0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
@@ -303,7 +262,7 @@ def clip_big_triangle(gl, glu, glut):
     _tri(gl, (0.6 - 1.0e5, -1.0e6, 0.5), (0.6 + 1.0e5, 1.0e6, 0.5), (1.0e6, 0.0, 0.5),
          (1.0, 1.0, 1.0), (1.0, 0.5, 1.0), (0.5, 1.0, 1.0))
     gl.glViewport(48, 0, 48, 64)
-    _perspective(gl, -0.75, 0.75, -1.0, 1.0, 1.0, 10.0)
+    load_frustum(gl, -0.75, 0.75, -1.0, 1.0, 1.0, 10.0)
     # A floor 80 wide reaching from behind the eye (z = +3) to beyond far (z = -12).
     gl.glBegin(gl.GL_QUADS)
     gl.glColor3f(1.0, 0.0, 0.0)
@@ -324,7 +283,7 @@ def clip_big_triangle(gl, glu, glut):
 def clip_viewport_smaller(gl, glu, glut):
     """Viewport (16,12,64,48) inside a 96x72 window: triangles and thin lines stop at the viewport edge; the outside stays clear."""
     _clear(gl, 96, 72, viewport=(16, 12, 64, 48))
-    _ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
     # glOrtho looks down -z: larger z is nearer, so the lines (z 0.7, 0.8) lie in front.
     # Fill the viewport corner to corner with a triangle that overshoots it.
     _tri(gl, (-1.6, -1.4, 0.5), (1.5, -1.3, 0.5), (-1.2, 1.6, 0.5),
@@ -343,20 +302,14 @@ def clip_viewport_smaller(gl, glu, glut):
     gl.glVertex3f(-0.4, 2.0, 0.7)
     gl.glEnd()
     # Lines exactly on the clip boundaries x = +-1 and y = +-1.
-    gl.glColor3f(1.0, 0.6, 0.0)
-    gl.glBegin(gl.GL_LINE_LOOP)
-    gl.glVertex3f(-1.0, -1.0, 0.8)
-    gl.glVertex3f(1.0, -1.0, 0.8)
-    gl.glVertex3f(1.0, 1.0, 0.8)
-    gl.glVertex3f(-1.0, 1.0, 0.8)
-    gl.glEnd()
+    rectangle(gl, gl.GL_LINE_LOOP, -1.0, -1.0, 1.0, 1.0, (1.0, 0.6, 0.0), 0.8)
 
 
 @scene(feature=FEATURE, width=96, height=72)
 def clip_viewport_wide_primitives(gl, glu, glut):
     """Wide lines and big points near the edge of a (16,12,64,48) viewport in a 96x72 window: where their pixels may spill past it."""
     _clear(gl, 96, 72, viewport=(16, 12, 64, 48))
-    _ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
     # Big points with centres just inside each edge (they may cover pixels outside the viewport),
     # and just outside (culled whole).
     gl.glPointSize(9.0)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
+from .common import clear, load_frustum, load_ortho, ramp_rectangle, rectangle, set_depth_test
 
 FEATURE = "depth"
 
@@ -18,20 +19,13 @@ YELLOW, MAGENTA = (1.0, 1.0, 0.0), (1.0, 0.0, 1.0)
 
 
 def _setup(gl, w, h, clear_depth=1.0):
+    """Full w x h window cleared to black and `clear_depth`, window ortho, default depth range, GL_LESS on."""
     gl.glViewport(0, 0, w, h)
-    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
-    gl.glClearDepth(clear_depth)
-    gl.glDepthMask(gl.GL_TRUE)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0.0, float(w), 0.0, float(h), -1.0, 1.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    clear(gl, (0.0, 0.0, 0.0, 1.0), clear_depth, unmask_depth=True)
+    load_ortho(gl, 0.0, float(w), 0.0, float(h), -1.0, 1.0)
     gl.glDepthRange(0.0, 1.0)
     gl.glShadeModel(gl.GL_SMOOTH)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glDepthFunc(gl.GL_LESS)
+    set_depth_test(gl, True, gl.GL_LESS)
 
 
 def _v(gl, x, y, d):
@@ -40,25 +34,13 @@ def _v(gl, x, y, d):
 
 
 def _rect(gl, x0, y0, x1, y1, z, colour):
-    gl.glColor3f(*colour)
-    gl.glBegin(gl.GL_QUADS)
-    _v(gl, x0, y0, z)
-    _v(gl, x1, y0, z)
-    _v(gl, x1, y1, z)
-    _v(gl, x0, y1, z)
-    gl.glEnd()
+    """A quad of one colour at device depth z."""
+    rectangle(gl, gl.GL_QUADS, x0, y0, x1, y1, colour, -z)
 
 
-def _ramp_rect(gl, x0, y0, x1, y1, z0, z1, c0, c1):
-    """A quad whose z (and colour) goes from z0 at y0 to z1 at y1."""
-    gl.glBegin(gl.GL_QUADS)
-    gl.glColor3f(*c0)
-    _v(gl, x0, y0, z0)
-    _v(gl, x1, y0, z0)
-    gl.glColor3f(*c1)
-    _v(gl, x1, y1, z1)
-    _v(gl, x0, y1, z1)
-    gl.glEnd()
+def _ramp_rect(gl, x0, y0, x1, y1, z0, z1, c0, c1, along="y"):
+    """A quad whose device depth (and colour) goes from z0 to z1 along y (bottom to top) or x."""
+    ramp_rectangle(gl, x0, y0, x1, y1, c0, c1, -z0, -z1, along)
 
 
 def _function_panel(gl, ox, oy, func):
@@ -77,58 +59,42 @@ def _function_panel(gl, ox, oy, func):
     _ramp_rect(gl, ox + 29.0, oy + 2.0, ox + 36.0, oy + 36.0, -1.0, 1.0, YELLOW, MAGENTA)
 
 
+def _function_panels(gl, funcs):
+    """An 80x80 window of four panels, `funcs` bottom left, bottom right, top left, top right; then the query."""
+    _setup(gl, 80, 80)
+    for (ox, oy), func in zip([(0.0, 0.0), (40.0, 0.0), (0.0, 40.0), (40.0, 40.0)], funcs):
+        _function_panel(gl, ox, oy, func)
+    gl.glGetIntegerv(gl.GL_DEPTH_FUNC)
+
+
 @scene(feature=FEATURE, width=80, height=80)
 def depth_funcs_never_less_equal_lequal(gl, glu, glut):
     """Over the grey square: NEVER (bottom left) no bars, LESS red, EQUAL (top left) green, LEQUAL red+green."""
-    _setup(gl, 80, 80)
-    _function_panel(gl, 0.0, 0.0, gl.GL_NEVER)
-    _function_panel(gl, 40.0, 0.0, gl.GL_LESS)
-    _function_panel(gl, 0.0, 40.0, gl.GL_EQUAL)
-    _function_panel(gl, 40.0, 40.0, gl.GL_LEQUAL)
-    gl.glGetIntegerv(gl.GL_DEPTH_FUNC)
+    _function_panels(gl, [gl.GL_NEVER, gl.GL_LESS, gl.GL_EQUAL, gl.GL_LEQUAL])
 
 
 @scene(feature=FEATURE, width=80, height=80)
 def depth_funcs_greater_notequal_gequal_always(gl, glu, glut):
     """Over the grey square: GREATER (bottom left) blue, NOTEQUAL red+blue, GEQUAL (top left) green+blue, ALWAYS all bars."""
-    _setup(gl, 80, 80)
-    _function_panel(gl, 0.0, 0.0, gl.GL_GREATER)
-    _function_panel(gl, 40.0, 0.0, gl.GL_NOTEQUAL)
-    _function_panel(gl, 0.0, 40.0, gl.GL_GEQUAL)
-    _function_panel(gl, 40.0, 40.0, gl.GL_ALWAYS)
-    gl.glGetIntegerv(gl.GL_DEPTH_FUNC)
+    _function_panels(gl, [gl.GL_GREATER, gl.GL_NOTEQUAL, gl.GL_GEQUAL, gl.GL_ALWAYS])
 
 
 @scene(feature=FEATURE, width=96, height=64)
 def depth_interpenetrating(gl, glu, glut):
     """Two tilted planes cutting through each other (LESS, left; GREATER with clear depth 0, right): a clean crossing line."""
-    for side, (func, clear) in enumerate([(gl.GL_LESS, 1.0), (gl.GL_GREATER, 0.0)]):
+    for side, (func, clear_depth) in enumerate([(gl.GL_LESS, 1.0), (gl.GL_GREATER, 0.0)]):
         if side == 0:
-            _setup(gl, 96, 64, clear_depth=clear)
+            _setup(gl, 96, 64, clear_depth=clear_depth)
         else:
-            gl.glClearDepth(clear)
+            gl.glClearDepth(clear_depth)
             gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
         gl.glDepthFunc(func)
         ox = side * 48.0
         # Plane A: z from -0.9 (left) to 0.9 (right).
-        gl.glBegin(gl.GL_QUADS)
-        gl.glColor3f(1.0, 0.3, 0.0)
-        _v(gl, ox + 2.0, 4.0, -0.9)
-        gl.glColor3f(1.0, 1.0, 0.0)
-        _v(gl, ox + 46.0, 4.0, 0.9)
-        _v(gl, ox + 46.0, 60.0, 0.9)
-        gl.glColor3f(1.0, 0.3, 0.0)
-        _v(gl, ox + 2.0, 60.0, -0.9)
-        gl.glEnd()
+        _ramp_rect(gl, ox + 2.0, 4.0, ox + 46.0, 60.0, -0.9, 0.9, (1.0, 0.3, 0.0), (1.0, 1.0, 0.0),
+                   along="x")
         # Plane B: z from 0.8 (bottom) to -0.8 (top).
-        gl.glBegin(gl.GL_QUADS)
-        gl.glColor3f(0.0, 0.4, 1.0)
-        _v(gl, ox + 6.0, 2.0, 0.8)
-        _v(gl, ox + 42.0, 2.0, 0.8)
-        gl.glColor3f(0.0, 1.0, 0.6)
-        _v(gl, ox + 42.0, 62.0, -0.8)
-        _v(gl, ox + 6.0, 62.0, -0.8)
-        gl.glEnd()
+        _ramp_rect(gl, ox + 6.0, 2.0, ox + 42.0, 62.0, 0.8, -0.8, (0.0, 0.4, 1.0), (0.0, 1.0, 0.6))
         # A triangle piercing both.
         gl.glBegin(gl.GL_TRIANGLES)
         gl.glColor3f(1.0, 0.0, 1.0)
@@ -178,15 +144,8 @@ def depth_clear_values(gl, glu, glut):
         gl.glClearDepth(value)
         gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
         ox = i * 32.0
-        gl.glBegin(gl.GL_QUADS)
-        gl.glColor3f(1.0, 0.2, 0.2)
-        _v(gl, ox + 0.0, 2.0, -1.0)
-        gl.glColor3f(0.2, 0.2, 1.0)
-        _v(gl, ox + 32.0, 2.0, 1.0)
-        _v(gl, ox + 32.0, 30.0, 1.0)
-        gl.glColor3f(1.0, 0.2, 0.2)
-        _v(gl, ox + 0.0, 30.0, -1.0)
-        gl.glEnd()
+        _ramp_rect(gl, ox + 0.0, 2.0, ox + 32.0, 30.0, -1.0, 1.0, (1.0, 0.2, 0.2), (0.2, 0.2, 1.0),
+                   along="x")
         gl.glGetDoublev(gl.GL_DEPTH_CLEAR_VALUE)
     # Out-of-range clear values clamp to [0, 1].
     gl.glClearDepth(1.5)
@@ -210,15 +169,8 @@ def depth_range(gl, glu, glut):
         _rect(gl, ox + 2.0, 4.0, ox + 22.0, 30.0, 0.5, BLUE)
         _rect(gl, ox + 10.0, 14.0, ox + 30.0, 44.0, -0.5, RED)
         # A depth ramp strip along the bottom so the depth buffer holds the mapped range.
-        gl.glBegin(gl.GL_QUADS)
-        gl.glColor3f(0.2, 0.8, 0.2)
-        _v(gl, ox + 0.0, 0.0, -1.0)
-        gl.glColor3f(0.8, 0.8, 0.2)
-        _v(gl, ox + 32.0, 0.0, 1.0)
-        _v(gl, ox + 32.0, 3.0, 1.0)
-        gl.glColor3f(0.2, 0.8, 0.2)
-        _v(gl, ox + 0.0, 3.0, -1.0)
-        gl.glEnd()
+        _ramp_rect(gl, ox + 0.0, 0.0, ox + 32.0, 3.0, -1.0, 1.0, (0.2, 0.8, 0.2), (0.8, 0.8, 0.2),
+                   along="x")
     # Out-of-range values clamp to [0, 1].
     gl.glDepthRange(-1.0, 2.0)
     gl.glGetFloatv(gl.GL_DEPTH_RANGE)
@@ -305,36 +257,15 @@ def depth_equal_redraw(gl, glu, glut):
             tris = [t for t in tris if grid[t[0]][0] < 32.0]
 
 
-def _frustum(left, right, bottom, top, near, far):
-    """glFrustum's matrix, column-major (as glLoadMatrixf reads it)."""
-    a = (right + left) / (right - left)
-    b = (top + bottom) / (top - bottom)
-    c = -(far + near) / (far - near)
-    d = -2.0 * far * near / (far - near)
-    return np.array([2 * near / (right - left), 0, 0, 0,
-                     0, 2 * near / (top - bottom), 0, 0,
-                     a, b, c, -1,
-                     0, 0, d, 0], dtype=np.float32)
-
-
 @scene(feature=FEATURE, width=96, height=64)
 def depth_perspective(gl, glu, glut):
     """Perspective depth (non-linear in z): three squares at distances 2, 4, 8 intersected by a long receding slab."""
     _setup(gl, 96, 64)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadMatrixf(_frustum(-1.5, 1.5, -1.0, 1.0, 1.0, 10.0))
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    load_frustum(gl, -1.5, 1.5, -1.0, 1.0, 1.0, 10.0)
     for k, (dist, colour) in enumerate([(8.0, BLUE), (4.0, GREEN), (2.0, RED)]):
         # Square k covers x_ndc -0.9+0.6k .. -0.3+0.6k and y_ndc -0.6 .. 0.6 at distance dist.
         x0, x1 = (-0.9 + 0.6 * k) * 1.5 * dist, (-0.3 + 0.6 * k) * 1.5 * dist
-        gl.glColor3f(*colour)
-        gl.glBegin(gl.GL_QUADS)
-        gl.glVertex3f(x0, -0.6 * dist, -dist)
-        gl.glVertex3f(x1, -0.6 * dist, -dist)
-        gl.glVertex3f(x1, 0.6 * dist, -dist)
-        gl.glVertex3f(x0, 0.6 * dist, -dist)
-        gl.glEnd()
+        rectangle(gl, gl.GL_QUADS, x0, -0.6 * dist, x1, 0.6 * dist, colour, -dist)
     # The slab recedes from z=-1.5 to z=-9.5, rising, and passes through all three squares.
     gl.glBegin(gl.GL_QUADS)
     gl.glColor3f(1.0, 1.0, 0.0)

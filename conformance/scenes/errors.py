@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
+from .common import setup_window
 
 FEATURE = "errors"
 SIZE = 16
@@ -21,24 +22,13 @@ INF = float("inf")
 
 
 def _setup(gl):
-    gl.glViewport(0, 0, SIZE, SIZE)
-    gl.glClearColor(0.0, 0.0, 0.2, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0.0, float(SIZE), 0.0, float(SIZE), -1.0, 1.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glDepthFunc(gl.GL_LESS)
-    gl.glShadeModel(gl.GL_SMOOTH)
-    gl.glPointSize(1.0)
-    gl.glLineWidth(1.0)
+    """The SIZE x SIZE window in window coordinates, depth test off with GL_LESS set, error flag read."""
+    setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.2, 1.0), depth_func=gl.GL_LESS)
     gl.glGetError()                 # start from a clean error flag
 
 
 def _tri(gl, x0, y0, x1, y1, x2, y2, colour=(1.0, 1.0, 1.0), z=0.0):
+    """One triangle of one colour (set before glBegin) at depth z."""
     gl.glColor3f(*colour)
     gl.glBegin(gl.GL_TRIANGLES)
     gl.glVertex3f(x0, y0, z)
@@ -301,6 +291,7 @@ def err_begin_end_pairing(gl, glu, glut):
 
 
 def _stack_scene(gl, mode, depth_query):
+    """40 pushes and 40 pops on the `mode` stack with glGetError after each, drawing between them."""
     _setup(gl)
     gl.glMatrixMode(mode)
     gl.glGetIntegerv(depth_query)                       # 1

@@ -9,26 +9,31 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
+from .common import clear, load_ortho, rectangle, set_depth_test
 
 FEATURE = "matrices"
 
+BACKGROUND = (0.08, 0.08, 0.16, 1.0)
+
+
+def _clear(gl, w=None, h=None):
+    """Set a full w x h viewport (if given), clear to the background, depth test off, smooth shading."""
+    if w is not None:
+        gl.glViewport(0, 0, w, h)
+    clear(gl, BACKGROUND)
+    set_depth_test(gl, False)
+    gl.glShadeModel(gl.GL_SMOOTH)
+
 
 def _setup(gl, w, h, extent=4.0):
-    gl.glViewport(0, 0, w, h)
-    gl.glClearColor(0.08, 0.08, 0.16, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glShadeModel(gl.GL_SMOOTH)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
+    """_clear(gl, w, h), then an ortho projection +-extent high, as wide as the aspect ratio, centred on 0."""
+    _clear(gl, w, h)
     aspect = w / h
-    gl.glOrtho(-extent * aspect, extent * aspect, -extent, extent, -1.0, 1.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    load_ortho(gl, -extent * aspect, extent * aspect, -extent, extent, -1.0, 1.0)
 
 
 def _glyph(gl, tint=1.0):
+    """The orientation glyph (see the module docstring), its colours scaled by `tint`."""
     gl.glBegin(gl.GL_TRIANGLES)
     gl.glColor3f(1.0 * tint, 0.0, 0.0)
     gl.glVertex2f(0.0, 0.0)
@@ -37,13 +42,17 @@ def _glyph(gl, tint=1.0):
     gl.glColor3f(0.0, 0.0, 1.0 * tint)
     gl.glVertex2f(0.0, 1.0)
     gl.glEnd()
-    gl.glColor3f(1.0 * tint, 1.0 * tint, 1.0 * tint)
-    gl.glBegin(gl.GL_QUADS)
-    gl.glVertex2f(0.6, 0.6)
-    gl.glVertex2f(0.9, 0.6)
-    gl.glVertex2f(0.9, 0.9)
-    gl.glVertex2f(0.6, 0.9)
-    gl.glEnd()
+    rectangle(gl, gl.GL_QUADS, 0.6, 0.6, 0.9, 0.9, (1.0 * tint, 1.0 * tint, 1.0 * tint))
+
+
+def _glyph_grid(gl, translate, cases):
+    """A 3x3 grid of glyphs: each case is applied after `translate` moves to its cell, inside a push/pop."""
+    for k, case in enumerate(cases):
+        gl.glPushMatrix()
+        translate(-2.6 + 2.6 * (k % 3), 2.6 - 2.6 * (k // 3), 0.0)
+        case()
+        _glyph(gl)
+        gl.glPopMatrix()
 
 
 def _column_major(rows):
@@ -120,12 +129,7 @@ def mat_push_pop_projection(gl, glu, glut):
 @scene(feature=FEATURE, width=96, height=64)
 def mat_load_matrix(gl, glu, glut):
     """glLoadMatrixf/d with a shear, a rotation+scale+translation and a written-out ortho projection: three distorted glyphs."""
-    gl.glViewport(0, 0, 96, 64)
-    gl.glClearColor(0.08, 0.08, 0.16, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glShadeModel(gl.GL_SMOOTH)
+    _clear(gl, 96, 64)
     # Projection: glOrtho(-6, 6, -4, 4, -1, 1) written out, loaded in double.
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadMatrixd(_column_major([[1 / 6, 0, 0, 0],
@@ -196,12 +200,7 @@ def mat_rotate_translate_scale_f(gl, glu, glut):
         lambda: (gl.glScalef(0.7, -1.2, 1.0), gl.glRotatef(15.0, 0.0, 0.0, 1.0)),
         lambda: gl.glTranslatef(0.25, -0.375, 0.0),
     ]
-    for k, case in enumerate(cases):
-        gl.glPushMatrix()
-        gl.glTranslatef(-2.6 + 2.6 * (k % 3), 2.6 - 2.6 * (k // 3), 0.0)
-        case()
-        _glyph(gl)
-        gl.glPopMatrix()
+    _glyph_grid(gl, gl.glTranslatef, cases)
 
 
 @scene(feature=FEATURE, width=96, height=96)
@@ -221,29 +220,16 @@ def mat_rotate_translate_scale_d(gl, glu, glut):
         lambda: (gl.glRotated(20.0, 0.0, 0.0, 1.0), gl.glScaled(1.3, 0.6, 1.0),
                  gl.glRotated(-20.0, 0.0, 0.0, 1.0)),
     ]
-    for k, case in enumerate(cases):
-        gl.glPushMatrix()
-        gl.glTranslated(-2.6 + 2.6 * (k % 3), 2.6 - 2.6 * (k // 3), 0.0)
-        case()
-        _glyph(gl)
-        gl.glPopMatrix()
+    _glyph_grid(gl, gl.glTranslated, cases)
 
 
 @scene(feature=FEATURE, width=96, height=64)
 def mat_ortho_asymmetric(gl, glu, glut):
     """glOrtho with asymmetric bounds (-3,5,-1,7,-2,10) on the left; a reversed glOrtho (x from 5 to -3) on the right mirrors it."""
-    gl.glClearColor(0.08, 0.08, 0.16, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glShadeModel(gl.GL_SMOOTH)
+    _clear(gl)
     for side, (left, right) in enumerate([(-3.0, 5.0), (5.0, -3.0)]):
         gl.glViewport(side * 48, 0, 48, 64)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glOrtho(left, right, -1.0, 7.0, -2.0, 10.0)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
+        load_ortho(gl, left, right, -1.0, 7.0, -2.0, 10.0)
         # z in [-10, 2] is inside; draw at z = -9 and z = 1.5.
         gl.glPushMatrix()
         gl.glTranslatef(-2.5, -0.5, -9.0)
@@ -268,11 +254,7 @@ def mat_ortho_asymmetric(gl, glu, glut):
 @scene(feature=FEATURE, width=96, height=64)
 def mat_glu_ortho2d(gl, glu, glut):
     """gluOrtho2D in three viewports: window pixels, a unit square, and flipped y (0..1, 1..0): the last glyph is upside down."""
-    gl.glClearColor(0.08, 0.08, 0.16, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glShadeModel(gl.GL_SMOOTH)
+    _clear(gl)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     for k, (bounds, scale) in enumerate([((0.0, 32.0, 0.0, 64.0), 24.0),
@@ -293,28 +275,14 @@ def mat_glu_ortho2d(gl, glu, glut):
 @scene(feature=FEATURE, width=128, height=96)
 def mat_viewport_subrects(gl, glu, glut):
     """The same glyph scene in 5 viewports: two quadrants, a squashed strip, one half off the left edge, one larger than the window's top right."""
-    gl.glClearColor(0.08, 0.08, 0.16, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glShadeModel(gl.GL_SMOOTH)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(-1.2, 1.2, -1.2, 1.2, -1.0, 1.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    _clear(gl)
+    load_ortho(gl, -1.2, 1.2, -1.2, 1.2, -1.0, 1.0)
     viewports = [(0, 0, 40, 40), (40, 0, 40, 40), (80, 4, 48, 16), (-20, 44, 48, 48), (96, 64, 64, 64)]
     for x, y, w, h in viewports:
         gl.glViewport(x, y, w, h)
         gl.glGetIntegerv(gl.GL_VIEWPORT)
         # A frame just inside the viewport's clip rectangle, then a glyph.
-        gl.glColor3f(0.4, 0.4, 0.4)
-        gl.glBegin(gl.GL_LINE_LOOP)
-        gl.glVertex2f(-1.1, -1.1)
-        gl.glVertex2f(1.1, -1.1)
-        gl.glVertex2f(1.1, 1.1)
-        gl.glVertex2f(-1.1, 1.1)
-        gl.glEnd()
+        rectangle(gl, gl.GL_LINE_LOOP, -1.1, -1.1, 1.1, 1.1, (0.4, 0.4, 0.4))
         gl.glPushMatrix()
         gl.glTranslatef(-0.9, -0.9, 0.0)
         gl.glScalef(1.7, 1.7, 1.0)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
+from .common import rectangle, setup_window
 
 FEATURE = "raster"
 
@@ -26,20 +27,8 @@ COLOURS = [
 
 
 def _setup(gl, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glClearColor(*BACKGROUND)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0.0, float(w), 0.0, float(h), -1.0, 1.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.glDisable(gl.GL_DEPTH_TEST)
-    gl.glDepthFunc(gl.GL_LESS)
-    gl.glShadeModel(gl.GL_FLAT)
-    gl.glPointSize(1.0)
-    gl.glLineWidth(1.0)
+    """Window coordinates on a black background, flat shading, depth test off with GL_LESS set."""
+    setup_window(gl, w, h, BACKGROUND, depth_func=gl.GL_LESS, flat=True)
 
 
 def _triangles(gl, tris, dx=0.0):
@@ -376,13 +365,7 @@ def raster_line_loop_box(gl, glu, glut):
              ((50.0, 24.0), (52.0, 26.0), 1.0)]
     for k, ((x0, y0), (x1, y1), width) in enumerate(boxes):
         gl.glLineWidth(width)
-        gl.glColor3f(*COLOURS[k % len(COLOURS)])
-        gl.glBegin(gl.GL_LINE_LOOP)
-        gl.glVertex2f(x0, y0)
-        gl.glVertex2f(x1, y0)
-        gl.glVertex2f(x1, y1)
-        gl.glVertex2f(x0, y1)
-        gl.glEnd()
+        rectangle(gl, gl.GL_LINE_LOOP, x0, y0, x1, y1, COLOURS[k % len(COLOURS)])
     gl.glLineWidth(1.0)
     # A diamond loop and a triangle loop, smooth-coloured.
     gl.glShadeModel(gl.GL_SMOOTH)

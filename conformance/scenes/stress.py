@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
+from .common import setup_window, vertex_colour_arrays
 
 FEATURE = "stress"
 WIDTH, HEIGHT = 640, 480
@@ -53,31 +54,15 @@ def large_triangles_data(seed=2, count=200, radius=300.0, width=WIDTH, height=HE
 
 
 def _setup(gl):
-    gl.glViewport(0, 0, WIDTH, HEIGHT)
-    gl.glClearColor(0.05, 0.05, 0.08, 1.0)
-    gl.glClearDepth(1.0)
-    gl.glDepthMask(gl.GL_TRUE)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0.0, float(WIDTH), 0.0, float(HEIGHT), -1.0, 1.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glDepthFunc(gl.GL_LESS)
-    gl.glShadeModel(gl.GL_SMOOTH)
-    gl.glPointSize(1.0)
-    gl.glLineWidth(1.0)
+    """The WIDTH x HEIGHT window in window coordinates, depth writes and GL_LESS test on, smooth shading."""
+    setup_window(gl, WIDTH, HEIGHT, (0.05, 0.05, 0.08, 1.0), depth_test=True, depth_func=gl.GL_LESS,
+                 unmask_depth=True)
 
 
 def _draw_arrays(gl, mode, positions, colours):
-    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
-    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
-    gl.glDrawArrays(mode, 0, len(positions))
-    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
-    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    """glDrawArrays(mode) over all of `positions` with per-vertex `colours`."""
+    with vertex_colour_arrays(gl, positions, colours):
+        gl.glDrawArrays(mode, 0, len(positions))
 
 
 @scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
@@ -108,16 +93,11 @@ def stress_lines(gl, glu, glut):
     colours = np.ones((2 * count, 4), dtype=np.float32)
     colours[:, :3] = rng.uniform(0.0, 1.0, size=(2 * count, 3))
     half = count  # vertices in the first half of the lines
-    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
-    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
-    gl.glDrawArrays(gl.GL_LINES, 0, half)
-    gl.glLineWidth(2.0)
-    gl.glDrawArrays(gl.GL_LINES, half, 2 * count - half)
-    gl.glLineWidth(1.0)
-    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
-    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    with vertex_colour_arrays(gl, positions, colours):
+        gl.glDrawArrays(gl.GL_LINES, 0, half)
+        gl.glLineWidth(2.0)
+        gl.glDrawArrays(gl.GL_LINES, half, 2 * count - half)
+        gl.glLineWidth(1.0)
 
 
 @scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
@@ -129,18 +109,13 @@ def stress_points(gl, glu, glut):
     positions = rng.uniform([0.0, 0.0, -0.95], [WIDTH, HEIGHT, 0.95], size=(count, 3)).astype(np.float32)
     colours = np.ones((count, 4), dtype=np.float32)
     colours[:, :3] = rng.uniform(0.2, 1.0, size=(count, 3))
-    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
-    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
-    for k, size in enumerate((1.0, 2.0, 4.0)):
-        first = k * count // 3
-        last = (k + 1) * count // 3
-        gl.glPointSize(size)
-        gl.glDrawArrays(gl.GL_POINTS, first, last - first)
-    gl.glPointSize(1.0)
-    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
-    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    with vertex_colour_arrays(gl, positions, colours):
+        for k, size in enumerate((1.0, 2.0, 4.0)):
+            first = k * count // 3
+            last = (k + 1) * count // 3
+            gl.glPointSize(size)
+            gl.glDrawArrays(gl.GL_POINTS, first, last - first)
+        gl.glPointSize(1.0)
 
 
 @scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
@@ -161,21 +136,17 @@ def stress_mesh_elements(gl, glu, glut):
     a = (j * (nx + 1) + i).reshape(-1)
     b, c, d = a + 1, a + nx + 2, a + nx + 1
     indices = np.stack([a, b, c, a, c, d], axis=1).reshape(-1).astype(np.uint32)
-    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
-    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
-    gl.glDrawElements(gl.GL_TRIANGLES, len(indices), gl.GL_UNSIGNED_INT, indices)
-    # A second, tilted mesh cutting through the first (depth test decides), 16-bit indices.
-    gz2 = (gx / WIDTH - 0.5) * 1.6
-    positions2 = np.stack([gx, gy, gz2], axis=-1).reshape(-1, 3).astype(np.float32)
-    colours2 = np.ones_like(colours)
-    colours2[:, :3] = 0.9 * colours[:, ::-1][:, 1:4]
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions2)
-    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours2)
-    gl.glDrawElements(gl.GL_TRIANGLES, len(indices), gl.GL_UNSIGNED_SHORT, indices.astype(np.uint16))
-    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
-    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    with vertex_colour_arrays(gl, positions, colours):
+        gl.glDrawElements(gl.GL_TRIANGLES, len(indices), gl.GL_UNSIGNED_INT, indices)
+        # A second, tilted mesh cutting through the first (depth test decides), 16-bit indices.
+        gz2 = (gx / WIDTH - 0.5) * 1.6
+        positions2 = np.stack([gx, gy, gz2], axis=-1).reshape(-1, 3).astype(np.float32)
+        colours2 = np.ones_like(colours)
+        colours2[:, :3] = 0.9 * colours[:, ::-1][:, 1:4]
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions2)
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, colours2)
+        gl.glDrawElements(gl.GL_TRIANGLES, len(indices), gl.GL_UNSIGNED_SHORT,
+                          indices.astype(np.uint16))
 
 
 @scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
