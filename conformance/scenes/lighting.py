@@ -863,3 +863,160 @@ def lit_color_material_state(gl, glu, glut):
     gl.glDisable(gl.GL_COLOR_MATERIAL)
     query()
     gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+
+
+# ---------------------------------------------------------------------------------------------
+# state queries and errors
+
+@scene(feature=FEATURE, width=32, height=32)
+def lit_state_queries(gl, glu, glut):
+    """glGetLightfv/iv for every parameter of GL_LIGHT0 and GL_LIGHT5 (their defaults differ), then after setting each (position and spot direction transformed by the modelview current at the call); glGetMaterialfv/iv; light-model, colour-material and enable queries; GL_MAX_LIGHTS."""
+    camera(gl, glu, 32, 32)
+    pnames = [gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR, gl.GL_POSITION, gl.GL_SPOT_DIRECTION,
+              gl.GL_SPOT_EXPONENT, gl.GL_SPOT_CUTOFF, gl.GL_CONSTANT_ATTENUATION,
+              gl.GL_LINEAR_ATTENUATION, gl.GL_QUADRATIC_ATTENUATION]
+    for light in (gl.GL_LIGHT0, gl.GL_LIGHT5):
+        for pname in pnames:
+            gl.glGetLightfv(light, pname)
+            gl.glGetLightiv(light, pname)
+    gl.glPushMatrix()
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    gl.glScalef(2.0, 1.0, 0.5)
+    gl.glLightfv(gl.GL_LIGHT5, gl.GL_AMBIENT, [0.1, 0.2, 0.3, 0.4])
+    gl.glLightfv(gl.GL_LIGHT5, gl.GL_DIFFUSE, (0.9, 0.8, 0.7, 0.6))
+    gl.glLightiv(gl.GL_LIGHT5, gl.GL_SPECULAR, [2147483647, 1073741824, 0, -2147483647])
+    gl.glLightfv(gl.GL_LIGHT5, gl.GL_POSITION, [1.0, 2.0, 3.0, 1.0])
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.0, 1.0, 0.5, 0.0])
+    gl.glLightiv(gl.GL_LIGHT5, gl.GL_SPOT_DIRECTION, [1, -2, -1])
+    gl.glLightf(gl.GL_LIGHT5, gl.GL_SPOT_EXPONENT, 12.5)
+    gl.glLighti(gl.GL_LIGHT5, gl.GL_SPOT_CUTOFF, 33)
+    gl.glLightf(gl.GL_LIGHT5, gl.GL_CONSTANT_ATTENUATION, 0.5)
+    gl.glLightf(gl.GL_LIGHT5, gl.GL_LINEAR_ATTENUATION, 0.25)
+    gl.glLightfv(gl.GL_LIGHT5, gl.GL_QUADRATIC_ATTENUATION, [0.125])
+    gl.glPopMatrix()
+    for light in (gl.GL_LIGHT0, gl.GL_LIGHT5):
+        for pname in pnames:
+            gl.glGetLightfv(light, pname)
+            gl.glGetLightiv(light, pname)
+    for face in (gl.GL_FRONT, gl.GL_BACK):
+        for pname in (gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR, gl.GL_EMISSION, gl.GL_SHININESS,
+                      gl.GL_COLOR_INDEXES):
+            gl.glGetMaterialfv(face, pname)
+            gl.glGetMaterialiv(face, pname)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, [0.3, 0.4, 0.5, 0.6])
+    gl.glMateriali(gl.GL_BACK, gl.GL_SHININESS, 77)
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 12.5)
+    gl.glMaterialiv(gl.GL_BACK, gl.GL_EMISSION, [1073741824, 0, 2147483647, 2147483647])
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_COLOR_INDEXES, [1.0, 5.0, 9.0])
+    for face in (gl.GL_FRONT, gl.GL_BACK):
+        for pname in (gl.GL_AMBIENT, gl.GL_DIFFUSE, gl.GL_SPECULAR, gl.GL_EMISSION, gl.GL_SHININESS,
+                      gl.GL_COLOR_INDEXES):
+            gl.glGetMaterialfv(face, pname)
+            gl.glGetMaterialiv(face, pname)
+    model = [gl.GL_LIGHT_MODEL_AMBIENT, gl.GL_LIGHT_MODEL_LOCAL_VIEWER, gl.GL_LIGHT_MODEL_TWO_SIDE,
+             gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_COLOR_MATERIAL_FACE, gl.GL_COLOR_MATERIAL_PARAMETER,
+             gl.GL_MAX_LIGHTS, gl.GL_CURRENT_NORMAL]
+    for pname in model:
+        gl.glGetFloatv(pname)
+        gl.glGetIntegerv(pname)
+        gl.glGetBooleanv(pname)
+    gl.glLightModeliv(gl.GL_LIGHT_MODEL_AMBIENT, [1073741824, 0, 2147483647, 2147483647])
+    gl.glLightModelf(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1.0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 5)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_COLOR_CONTROL, [float(gl.GL_SEPARATE_SPECULAR_COLOR)])
+    gl.glColorMaterial(gl.GL_BACK, gl.GL_SPECULAR)
+    for pname in model:
+        gl.glGetFloatv(pname)
+        gl.glGetIntegerv(pname)
+    for cap in (gl.GL_LIGHTING, gl.GL_LIGHT0, gl.GL_LIGHT7, gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL,
+                gl.GL_COLOR_MATERIAL):
+        gl.glIsEnabled(cap)
+        gl.glEnable(cap)
+        gl.glIsEnabled(cap)
+        gl.glGetBooleanv(cap)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex3f(-0.5, -0.5, 0.0)
+    gl.glVertex3f(0.5, -0.5, 0.0)
+    gl.glVertex3f(0.0, 0.5, 0.0)
+    gl.glEnd()
+    gl.glGetError()
+
+
+@scene(feature="errors", width=16, height=16)
+def err_lighting_calls(gl, glu, glut):
+    """Bad lighting calls, each followed by glGetError: light GL_LIGHT0 + 8 (INVALID_ENUM), bad pnames (INVALID_ENUM), cutoff 91 / -1 (INVALID_VALUE; 180 is fine), exponent 129, negative attenuation, shininess 129 / -1 (INVALID_VALUE, also between glBegin and glEnd), bad faces, glColorMaterial(GL_FRONT, GL_SHININESS), glGetMaterialfv(GL_FRONT_AND_BACK), glLight/glLightModel/glColorMaterial between glBegin and glEnd (INVALID_OPERATION), glNormalPointer bad type and stride; the state they must leave alone is queried."""
+    gl.glViewport(0, 0, 16, 16)
+    gl.glClearColor(0.0, 0.0, 0.2, 1.0)
+    gl.glClearDepth(1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glGetError()
+    bad = [
+        lambda: gl.glLightfv(gl.GL_LIGHT0 + 8, gl.GL_DIFFUSE, [1.0, 0.0, 0.0, 1.0]),
+        lambda: gl.glLightfv(gl.GL_LIGHT0 - 1, gl.GL_DIFFUSE, [1.0, 0.0, 0.0, 1.0]),
+        lambda: gl.glLightfv(gl.GL_LIGHT0, gl.GL_SHININESS, [5.0]),
+        lambda: gl.glLightfv(gl.GL_LIGHT0, gl.GL_EMISSION, [1.0, 0.0, 0.0, 1.0]),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 91.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, -1.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 180.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 90.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 179.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 129.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, -0.5),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 128.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_CONSTANT_ATTENUATION, -1.0),
+        lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, -0.1),
+        lambda: gl.glLighti(gl.GL_LIGHT1, gl.GL_QUADRATIC_ATTENUATION, -3),
+        lambda: gl.glLightModelf(gl.GL_LIGHT_MODEL_COLOR_CONTROL, 5.0),
+        lambda: gl.glLightModeli(0x1234, 1),
+        lambda: gl.glLightModelfv(gl.GL_SHININESS, [1.0]),
+        lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 129.0),
+        lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, -1.0),
+        lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 128.0),
+        lambda: gl.glMaterialfv(gl.GL_LEFT, gl.GL_DIFFUSE, [1.0, 0.0, 0.0, 1.0]),
+        lambda: gl.glMaterialfv(gl.GL_FRONT, gl.GL_POSITION, [1.0, 0.0, 0.0, 1.0]),
+        lambda: gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPOT_CUTOFF, [1.0]),
+        lambda: gl.glColorMaterial(gl.GL_FRONT, gl.GL_SHININESS),
+        lambda: gl.glColorMaterial(gl.GL_FRONT, gl.GL_COLOR_INDEXES),
+        lambda: gl.glColorMaterial(gl.GL_LEFT, gl.GL_AMBIENT),
+        lambda: gl.glColorMaterial(gl.GL_BACK, gl.GL_POSITION),
+        lambda: gl.glGetMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE),
+        lambda: gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_POSITION),
+        lambda: gl.glGetLightfv(gl.GL_LIGHT0 + 8, gl.GL_AMBIENT),
+        lambda: gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_SHININESS),
+        lambda: gl.glGetLightiv(gl.GL_LIGHT2, gl.GL_EMISSION),
+        lambda: gl.glNormalPointer(gl.GL_UNSIGNED_BYTE, 0, np.zeros(3, np.uint8)),
+        lambda: gl.glNormalPointer(gl.GL_FLOAT, -4, np.zeros(3, np.float32)),
+        lambda: gl.glNormalPointer(gl.GL_FLOAT, 0, np.zeros(3, np.float32)),
+    ]
+    for call in bad:
+        call()
+        gl.glGetError()
+    # between glBegin and glEnd: glMaterial and glNormal are allowed, the rest is not
+    for call in (lambda: gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, [0.5, 0.5, 0.5, 1.0]),
+                 lambda: gl.glLightModelf(gl.GL_LIGHT_MODEL_TWO_SIDE, 1.0),
+                 lambda: gl.glColorMaterial(gl.GL_FRONT, gl.GL_AMBIENT),
+                 lambda: gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT),
+                 lambda: gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT),
+                 lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 200.0),
+                 lambda: gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [0.1, 0.2, 0.3, 1.0]),
+                 lambda: gl.glNormal3f(0.0, 1.0, 0.0)):
+        gl.glBegin(gl.GL_POINTS)
+        call()
+        gl.glVertex2f(0.0, 0.0)
+        gl.glEnd()
+        gl.glGetError()
+    gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT)
+    gl.glGetLightfv(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF)
+    gl.glGetLightfv(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT)
+    gl.glGetLightfv(gl.GL_LIGHT1, gl.GL_CONSTANT_ATTENUATION)
+    gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_SHININESS)
+    gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)
+    gl.glGetIntegerv(gl.GL_LIGHT_MODEL_TWO_SIDE)
+    gl.glGetIntegerv(gl.GL_LIGHT_MODEL_COLOR_CONTROL)
+    gl.glGetIntegerv(gl.GL_COLOR_MATERIAL_PARAMETER)
+    gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_TYPE)
+    gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_STRIDE)
+    gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
+    gl.glGetError()

@@ -111,6 +111,7 @@ class LightingState:
         # Mesa's vertex-buffer current values (see "colour material" below)
         self.slots: dict[tuple[int, int], np.ndarray] = {}
         self.current_color = (1.0, 1.0, 1.0, 1.0)
+        self._current_given = self.current_color    # the colour value last copied, as given
         self.stored = False
 
     def set_model(self, model: str) -> None:
@@ -142,6 +143,7 @@ class LightingState:
     def _copy_current(self, color) -> None:
         for (face, row), values in self.slots.items():
             self.material[face, row, :len(values)] = values
+        self._current_given = color
         color = tuple(float(v) for v in np.asarray(color, dtype=_F32))
         if color != self.current_color:
             self.current_color = color
@@ -150,7 +152,11 @@ class LightingState:
                     self.material[face, row] = color
 
     def _dirty(self, color) -> bool:
-        return bool(self.slots) or tuple(float(v) for v in np.asarray(color, dtype=_F32)) != self.current_color
+        if self.slots:
+            return True
+        if color is self._current_given or color == self._current_given:   # the cheap common case
+            return False
+        return tuple(float(v) for v in np.asarray(color, dtype=_F32)) != self.current_color
 
     def flush_vertices(self, color) -> None:
         """FLUSH_VERTICES (every state-changing call): after stored vertices, copy and reset."""
