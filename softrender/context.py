@@ -4,6 +4,8 @@ Vertices given between glBegin and glEnd accumulate in Python lists; whole batch
 pipeline (pipeline/draw.py) when something needs the result: a state change that affects drawing,
 a read-back, glFinish/glFlush, or a vertex-array draw.
 """
+from itertools import chain
+
 import numpy as np
 
 from . import constants as C
@@ -33,6 +35,15 @@ def ignore_vertex(x, y, z, w):
 def _publish_sink(sink):
     for listener in vertex_sink_listeners:
         listener(sink)
+
+
+def _rows(rows: list, width: int, constant_check: bool = False) -> np.ndarray:
+    """float32 (n, width) from a list of tuples: np.fromiter over the flattened values is about
+    twice as fast as np.array on a list of tuples; a list holding one value throughout (a colour
+    or normal set once for many vertices) becomes a broadcast view."""
+    if constant_check and rows.count(rows[0]) == len(rows):
+        return np.broadcast_to(np.asarray(rows[0], dtype=np.float32), (len(rows), width))
+    return np.fromiter(chain.from_iterable(rows), dtype=np.float32, count=len(rows) * width).reshape(-1, width)
 
 
 class Context:
@@ -125,9 +136,9 @@ class Context:
             return
         # glMaterial calls made between glBegin and glEnd become per-vertex materials
         materials = light.take_pending(len(self.batch_positions)) if light.pending else None
-        positions = np.array(self.batch_positions, dtype=np.float32)
-        colors = np.array(self.batch_colors, dtype=np.float32)
-        normals = np.array(self.batch_normals, dtype=np.float32) if self.batch_normals else None
+        positions = _rows(self.batch_positions, 4)
+        colors = _rows(self.batch_colors, 4, constant_check=True)
+        normals = _rows(self.batch_normals, 3, constant_check=True) if self.batch_normals else None
         prims = self.batch_prims
         self._reset_batch()
         draw.run(self, positions, colors, normals, prims, materials)

@@ -1020,3 +1020,43 @@ def err_lighting_calls(gl, glu, glut):
     gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_STRIDE)
     gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
     gl.glGetError()
+
+
+# ---------------------------------------------------------------------------------------------
+# the bench's lit spheres (conformance/bench.py): one frame each, drawn immediately or with arrays
+
+BENCH_W, BENCH_H = 320, 240
+
+
+def _bench_sphere(gl, glu, dp, two_lights, arrays):
+    camera(gl, glu, BENCH_W, BENCH_H, fovy=40.0, eye=(0.0, 0.0, 4.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    _light(gl, 0, (1.0, 1.0, 1.0, 0.0))
+    if two_lights:
+        _light(gl, 1, (-2.0, 1.0, 3.0, 1.0), diffuse=(0.3, 0.4, 0.8, 1.0), specular=(0.6, 0.6, 0.6, 1.0))
+        _material(gl, specular=(0.8, 0.8, 0.8, 1.0), shininess=30.0)
+    gl.glRotatef(20.0, 1.0, 0.0, 0.0)
+    if arrays:
+        draw_sphere_arrays(gl, dp)
+    else:
+        draw_sphere_immediate(gl, dp)
+
+
+def bench_sphere_pi16_immediate(gl, glu, glut):
+    """The unit sphere at dp = pi/16 (512 quads), one light, glBegin/glNormal3f/glVertex3f."""
+    _bench_sphere(gl, glu, math.pi / 16, False, False)
+
+
+def bench_sphere_pi16_arrays(gl, glu, glut):
+    """The unit sphere at dp = pi/16 (512 quads), one light, glVertexPointer/glNormalPointer."""
+    _bench_sphere(gl, glu, math.pi / 16, False, True)
+
+
+def bench_sphere_pi64_immediate(gl, glu, glut):
+    """The unit sphere at dp = pi/64 (8,192 quads), two lights (one positional), specular, immediate mode."""
+    _bench_sphere(gl, glu, math.pi / 64, True, False)
+
+
+def bench_sphere_pi64_arrays(gl, glu, glut):
+    """The unit sphere at dp = pi/64 (8,192 quads), two lights (one positional), specular, vertex arrays."""
+    _bench_sphere(gl, glu, math.pi / 64, True, True)

@@ -40,6 +40,7 @@ one, see `course_colors`.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .. import constants as C
 from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR
@@ -338,7 +339,17 @@ def _eye_positions(positions: np.ndarray, m: np.ndarray) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
-# the lighting stage
+# the lighting stage: per-light constants in Python (float32, as Mesa's state code computes
+# them), the per-vertex program in one compiled loop
+
+# rows of the per-light constant table
+_L_VP, _L_PPLI, _L_SPOT, _L_HALF, _L_K, _L_AMB, _L_DIF, _L_SPE = 0, 3, 6, 9, 12, 15, 18, 21
+_L_COS, _L_EXP = 24, 25
+_L_WIDTH = 26
+# light flags: positional, spot, distance-attenuated
+# material sources: -1 constant, -2 per-vertex colour (colour material), k >= 0 per-vertex array k
+_SRC_CONST = -1
+
 
 def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np.ndarray,
                    per_vertex: dict | None = None):
@@ -351,7 +362,7 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     lstate = state.light
     lights = lstate.enabled_lights(state.enabled)
     info = modelview_info(state.stacks[C.GL_MODELVIEW].top)
-    normals = np.asarray(normals, dtype=F32)
+    normals = np.ascontiguousarray(normals, dtype=F32)
     if lstate.model == "course":
         return course_colors(state, lights, info, positions, colors, normals), None
 
@@ -363,132 +374,274 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     tracked = (set(lstate.tracked()) if C.GL_COLOR_MATERIAL in state.enabled and lstate.colors_vary(colors)
                else set())
     per_vertex = per_vertex or {}
-
-    def material(face, row):
-        if (face, row) in tracked:
-            return np.asarray(colors, dtype=F32)
-        if (face, row) in per_vertex:
-            return per_vertex[(face, row)]
-        return lstate.material[face, row]
-
-    def varies(face, row):
-        return (face, row) in tracked or (face, row) in per_vertex
-
     faces = (0, 1) if two_side else (0,)
-    shininess = {f: material(f, SHININESS)[..., 0] for f in faces}
-    shininess_zero = all(not varies(f, SHININESS) and shininess[f] == 0 for f in faces)
 
-    need_eye = (separate or lstate.local_viewer or not info.length_preserving
-                or any(l.positional or l.spot for _, l in lights))
+    # where each material row comes from: -1 the stored material, else a slot of `pv`
+    source = np.full((2, 5), _SRC_CONST, dtype=np.int64)
+    stacked = []
+    if tracked:
+        stacked.append(np.asarray(colors, dtype=F32))
+        for face, row in tracked:
+            source[face, row] = 0
+    for (face, row), values in per_vertex.items():
+        if (face, row) not in tracked:
+            source[face, row] = len(stacked)
+            stacked.append(values)
+    pv = (np.ascontiguousarray(np.stack(stacked), dtype=F32) if stacked
+          else np.zeros((1, 1, 4), dtype=F32))
+    fused = np.array([source[f, AMBIENT] != _SRC_CONST or source[f, DIFFUSE] != _SRC_CONST
+                      or source[f, EMISSION] != _SRC_CONST for f in range(2)])
+    varies = source != _SRC_CONST
+    shininess_zero = all(not varies[f, SHININESS] and lstate.material[f, SHININESS, 0] == 0 for f in faces)
 
-    # The normal, in eye space (or object space where Mesa lights there).
-    if need_eye:
-        inv = info.inverse.astype(F64)
-        normal = (normals.astype(F64) @ inv[:3, :3]).astype(F32)
-    else:
-        normal = normals.astype(F32, copy=True)
-    if C.GL_NORMALIZE in state.enabled:
-        normal = _normalize(normal)
-    elif need_eye and C.GL_RESCALE_NORMAL in state.enabled and info.inv_scale != 1.0:
-        normal = (normal * info.inv_scale).astype(F32)
-
-    eye = None
-    if need_eye and (lstate.local_viewer or any(l.positional for _, l in lights)):
-        eye = _eye_positions(positions, info.matrix)
-    eye_hat = _normalize(eye[:, :3]) if (eye is not None and lstate.local_viewer
-                                         and not shininess_zero) else None
+    need_eye = bool(separate or lstate.local_viewer or not info.length_preserving
+                    or any(l.positional or l.spot for _, l in lights))
+    need_eye_pos = need_eye and bool(lstate.local_viewer or any(l.positional for _, l in lights))
     if need_eye:
         eye_z = np.array([0.0, 0.0, 1.0], dtype=F32)
     else:     # the viewer's +z direction in object space: transpose(M) @ (0, 0, 1)
         eye_z = np.asarray(info.matrix[2, :3], dtype=F32).copy()
 
-    out = {}
-    for f in faces:
-        emission, ambient, diffuse = material(f, EMISSION), material(f, AMBIENT), material(f, DIFFUSE)
-        if varies(f, EMISSION) or varies(f, AMBIENT) or varies(f, DIFFUSE):
-            base = _fma(lstate.model_ambient[:3], np.asarray(ambient)[..., :3], np.asarray(emission)[..., :3])
-        else:
-            base = lstate.model_ambient[:3] * ambient[:3] + emission[:3]
-        col0 = np.broadcast_to(base.astype(F32), (n, 3)).copy()
-        alpha = np.broadcast_to(np.asarray(diffuse, dtype=F32)[..., 3], (n,)).copy()
-        col1 = np.zeros((n, 3), dtype=F32) if separate else None
-        out[f] = [col0, col1, alpha]
-
-    for _, light in lights:
-        # VP: the unit vector from the vertex to the light; dist: 1/|VP| before normalising.
+    table = np.zeros((max(len(lights), 1), _L_WIDTH), dtype=F32)
+    flags = np.zeros((max(len(lights), 1), 3), dtype=np.int64)
+    for k, (_, light) in enumerate(lights):
         position = light.position if need_eye else (info.inverse @ light.position).astype(F32)
-        dist = None
-        if not light.positional:
-            vp = np.broadcast_to(_normalize_cpu(position), (n, 3))
+        row = table[k]
+        if light.positional:
+            row[_L_PPLI:_L_PPLI + 3] = position[:3] * (F32(1.0) / position[3])
         else:
-            p = (position[:3] * (F32(1.0) / position[3])).astype(F32)
-            vp = (p - eye[:, :3]).astype(F32)
-            dist = _rsq(_dot3(vp, vp))
-            vp = (vp * dist[:, None]).astype(F32)
-
-        att = None
+            row[_L_VP:_L_VP + 3] = _normalize_cpu(position)
+            row[_L_HALF:_L_HALF + 3] = _normalize_cpu(_normalize_cpu(position) + eye_z)
         if light.spot:
-            spot_dir = _normalize_cpu(_normalize_cpu(light.spot_direction))
-            spot = _dot3(-vp, spot_dir)
-            att = np.where(light.cos_cutoff < spot, _pow(spot, light.spot_exponent), F32(0.0)).astype(F32)
-        if light.attenuated and dist is not None:
-            with np.errstate(divide="ignore"):
-                d = (F32(1.0) / dist).astype(F32)
-                k = light.attenuation.astype(F64)
-                denom = (k[0] + d.astype(F64) * k[1] + (d * d).astype(F64) * k[2]).astype(F32)
-                factor = (F32(1.0) / denom).astype(F32)
-            att = factor if att is None else (factor * att).astype(F32)
+            row[_L_SPOT:_L_SPOT + 3] = _normalize_cpu(_normalize_cpu(light.spot_direction))
+        row[_L_K:_L_K + 3] = light.attenuation
+        row[_L_AMB:_L_AMB + 3] = light.ambient[:3]
+        row[_L_DIF:_L_DIF + 3] = light.diffuse[:3]
+        row[_L_SPE:_L_SPE + 3] = light.specular[:3]
+        row[_L_COS] = light.cos_cutoff
+        row[_L_EXP] = light.spot_exponent
+        flags[k] = (light.positional, light.spot, light.attenuated)
 
-        half = None
-        if not shininess_zero:
-            if lstate.local_viewer:
-                half = _normalize((vp - eye_hat).astype(F32))
-            elif not light.positional:
-                half = _normalize_cpu(_normalize_cpu(position) + eye_z)
-            else:
-                half = _normalize((vp + np.array([0.0, 0.0, 1.0], dtype=F32)).astype(F32))
+    inv = np.ascontiguousarray(info.inverse[:3, :3], dtype=F32)
+    rescale = F32(info.inv_scale) if (need_eye and C.GL_RESCALE_NORMAL in state.enabled) else F32(1.0)
+    front = np.empty((n, 4), dtype=F32)
+    back = np.empty((n, 4), dtype=F32) if two_side else np.empty((1, 4), dtype=F32)
+    _light_kernel(np.ascontiguousarray(positions, dtype=F32), normals, need_eye, need_eye_pos,
+                  np.ascontiguousarray(info.matrix, dtype=F32), inv,
+                  C.GL_NORMALIZE in state.enabled, rescale, bool(lstate.local_viewer), shininess_zero,
+                  two_side, bool(separate), len(lights), table, flags,
+                  np.ascontiguousarray(lstate.model_ambient, dtype=F32),
+                  np.ascontiguousarray(lstate.material, dtype=F32), source, pv, fused, front, back)
+    return front, (back if two_side else None)
 
-        n_dot_vp = _dot3(normal, vp)
-        n_dot_h = n_dot_vp if shininess_zero else _dot3(normal, np.broadcast_to(half, (n, 3)))
-        for f in faces:
-            sign = F32(1.0) if f == 0 else F32(-1.0)
-            x = n_dot_vp * sign
-            y = n_dot_h * sign
-            col0, col1, _ = out[f]
-            amb = _light_product(light.ambient, material(f, AMBIENT))
-            dif = _light_product(light.diffuse, material(f, DIFFUSE))
-            spe = _light_product(light.specular, material(f, SPECULAR))
-            if shininess_zero and att is None:
-                lit_y = np.maximum(x, F32(0.0))
-                lit_z = (x > 0).astype(F32)
-            else:
-                exponent = x if shininess_zero else shininess[f]
-                exponent = np.clip(exponent, F32(-128.0), F32(128.0))
-                lit_y = np.maximum(x, F32(0.0))
-                lit_z = np.where(x > 0, _pow(np.maximum(y, F32(0.0)), exponent), F32(0.0)).astype(F32)
-            if att is not None:
-                lit_y = (lit_y * att).astype(F32)
-                lit_z = (lit_z * att).astype(F32)
-                col0 = _fma(att[:, None], amb, col0)
-            else:
-                col0 = (amb + col0).astype(F32)
-            col0 = _fma(lit_y[:, None], dif, col0)
-            if separate:
-                out[f][1] = _fma(lit_z[:, None], spe, col1)
-            else:
-                col0 = _fma(lit_z[:, None], spe, col0)
-            out[f][0] = col0
 
-    results = []
-    for f in faces:
-        col0, col1, alpha = out[f]
-        rgba = np.empty((n, 4), dtype=F32)
-        rgba[:, :3] = _saturate(col0)
-        rgba[:, 3] = _saturate(alpha)
-        if separate:
-            rgba[:, :3] += _saturate(col1)
-        results.append(rgba)
-    return results[0], (results[1] if two_side else None)
+@njit(cache=True)
+def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize, rescale,
+                local_viewer, shininess_zero, two_side, separate, n_lights, table, flags,
+                model_ambient, const, slot, pv, fused, front, back):
+    """Mesa's fixed-function vertex program (build_lighting) over all vertices, in float32: one
+    loop per step, so the compiler can vectorise them. Sums of products and fused multiply-adds
+    are rounded once, as llvmpipe's code does; the CPU-side products (light colour x material,
+    global ambient x material + emission) are rounded per operation, as Mesa's C code does.
+
+    Face f's material row r (ambient, diffuse, specular, emission, shininess) is const[f, r] when
+    slot[f, r] < 0, else the per-vertex values pv[slot[f, r]]; fused[f]: whether face f's scene
+    colour is computed per vertex (a fused multiply-add) rather than on the CPU."""
+    n = positions.shape[0]
+    zero = F32(0.0)
+    one = F32(1.0)
+    n_faces = 2 if two_side else 1
+    nx = np.empty(n, np.float32)
+    ny = np.empty(n, np.float32)
+    nz = np.empty(n, np.float32)
+    if need_eye:
+        i00, i01, i02 = F64(inv[0, 0]), F64(inv[0, 1]), F64(inv[0, 2])
+        i10, i11, i12 = F64(inv[1, 0]), F64(inv[1, 1]), F64(inv[1, 2])
+        i20, i21, i22 = F64(inv[2, 0]), F64(inv[2, 1]), F64(inv[2, 2])
+        for i in range(n):
+            a, b, c = F64(normals[i, 0]), F64(normals[i, 1]), F64(normals[i, 2])
+            nx[i] = F32(a * i00 + b * i10 + c * i20)
+            ny[i] = F32(a * i01 + b * i11 + c * i21)
+            nz[i] = F32(a * i02 + b * i12 + c * i22)
+    else:
+        for i in range(n):
+            nx[i] = normals[i, 0]
+            ny[i] = normals[i, 1]
+            nz[i] = normals[i, 2]
+    if normalize:
+        for i in range(n):
+            d = F32(F64(nx[i]) * F64(nx[i]) + F64(ny[i]) * F64(ny[i]) + F64(nz[i]) * F64(nz[i]))
+            r = one / np.sqrt(d)
+            nx[i] = nx[i] * r
+            ny[i] = ny[i] * r
+            nz[i] = nz[i] * r
+    elif rescale != one:
+        for i in range(n):
+            nx[i] = nx[i] * rescale
+            ny[i] = ny[i] * rescale
+            nz[i] = nz[i] * rescale
+    vx = np.zeros(n, np.float32)
+    vy = np.zeros(n, np.float32)
+    vz = np.zeros(n, np.float32)
+    hx = np.zeros(n, np.float32)
+    hy = np.zeros(n, np.float32)
+    hz = np.zeros(n, np.float32)
+    if need_eye_pos:
+        m = mv.astype(np.float64)
+        for i in range(n):
+            a, b, c, w = F64(positions[i, 0]), F64(positions[i, 1]), F64(positions[i, 2]), F64(positions[i, 3])
+            vx[i] = F32(a * m[0, 0] + b * m[0, 1] + c * m[0, 2] + w * m[0, 3])
+            vy[i] = F32(a * m[1, 0] + b * m[1, 1] + c * m[1, 2] + w * m[1, 3])
+            vz[i] = F32(a * m[2, 0] + b * m[2, 1] + c * m[2, 2] + w * m[2, 3])
+        if local_viewer and not shininess_zero:
+            for i in range(n):
+                d = F32(F64(vx[i]) * F64(vx[i]) + F64(vy[i]) * F64(vy[i]) + F64(vz[i]) * F64(vz[i]))
+                r = one / np.sqrt(d)
+                hx[i] = vx[i] * r
+                hy[i] = vy[i] * r
+                hz[i] = vz[i] * r
+    col0 = np.empty((2, 3, n), np.float32)
+    col1 = np.zeros((2, 3, n), np.float32)
+    for f in range(n_faces):
+        sa, se = slot[f, 0], slot[f, 3]
+        for c in range(3):
+            la = model_ambient[c]
+            if fused[f]:
+                for i in range(n):
+                    a = const[f, 0, c] if sa < 0 else pv[sa, i, c]
+                    e = const[f, 3, c] if se < 0 else pv[se, i, c]
+                    col0[f, c, i] = F32(F64(la) * F64(a) + F64(e))
+            else:
+                v = la * const[f, 0, c] + const[f, 3, c]
+                for i in range(n):
+                    col0[f, c, i] = v
+    lx = np.empty(n, np.float32)
+    ly = np.empty(n, np.float32)
+    lz = np.empty(n, np.float32)
+    dist = np.empty(n, np.float32)
+    att = np.empty(n, np.float32)
+    dot_l = np.empty(n, np.float32)
+    dot_h = np.empty(n, np.float32)
+    lit_y = np.empty(n, np.float32)
+    lit_z = np.empty(n, np.float32)
+    for k in range(n_lights):
+        positional, spot, attenuated = flags[k, 0], flags[k, 1], flags[k, 2]
+        if positional:
+            px, py, pz = table[k, 3], table[k, 4], table[k, 5]
+            for i in range(n):
+                ax = px - vx[i]
+                ay = py - vy[i]
+                az = pz - vz[i]
+                r = one / np.sqrt(F32(F64(ax) * F64(ax) + F64(ay) * F64(ay) + F64(az) * F64(az)))
+                dist[i] = r
+                lx[i] = ax * r
+                ly[i] = ay * r
+                lz[i] = az * r
+        else:
+            for i in range(n):
+                lx[i] = table[k, 0]
+                ly[i] = table[k, 1]
+                lz[i] = table[k, 2]
+        has_att = spot or (attenuated and positional)
+        if spot:
+            sdx, sdy, sdz = F64(table[k, 6]), F64(table[k, 7]), F64(table[k, 8])
+            cosc, expo = table[k, 24], table[k, 25]
+            for i in range(n):
+                s = F32(F64(-lx[i]) * sdx + F64(-ly[i]) * sdy + F64(-lz[i]) * sdz)
+                att[i] = s ** expo if cosc < s else zero
+        else:
+            for i in range(n):
+                att[i] = one
+        if attenuated and positional:
+            k0, k1, k2 = F64(table[k, 12]), F64(table[k, 13]), F64(table[k, 14])
+            for i in range(n):
+                d = one / dist[i]
+                factor = one / F32(k0 + F64(d) * k1 + F64(d * d) * k2)
+                att[i] = factor * att[i] if spot else factor
+        for i in range(n):
+            dot_l[i] = F32(F64(nx[i]) * F64(lx[i]) + F64(ny[i]) * F64(ly[i]) + F64(nz[i]) * F64(lz[i]))
+        if shininess_zero:
+            for i in range(n):
+                dot_h[i] = dot_l[i]
+        else:
+            if local_viewer:
+                for i in range(n):
+                    ax, ay, az = lx[i] - hx[i], ly[i] - hy[i], lz[i] - hz[i]
+                    r = one / np.sqrt(F32(F64(ax) * F64(ax) + F64(ay) * F64(ay) + F64(az) * F64(az)))
+                    dot_h[i] = F32(F64(nx[i]) * F64(ax * r) + F64(ny[i]) * F64(ay * r) + F64(nz[i]) * F64(az * r))
+            elif not positional:
+                sx, sy, sz = F64(table[k, 9]), F64(table[k, 10]), F64(table[k, 11])
+                for i in range(n):
+                    dot_h[i] = F32(F64(nx[i]) * sx + F64(ny[i]) * sy + F64(nz[i]) * sz)
+            else:
+                for i in range(n):
+                    ax, ay, az = lx[i], ly[i], lz[i] + one
+                    r = one / np.sqrt(F32(F64(ax) * F64(ax) + F64(ay) * F64(ay) + F64(az) * F64(az)))
+                    dot_h[i] = F32(F64(nx[i]) * F64(ax * r) + F64(ny[i]) * F64(ay * r) + F64(nz[i]) * F64(az * r))
+        for f in range(n_faces):
+            sign = one if f == 0 else -one
+            ss = slot[f, 4]
+            shin_c = const[f, 4, 0]
+            for i in range(n):
+                x = dot_l[i] * sign
+                lit_y[i] = x if x > zero else zero
+            if shininess_zero and not has_att:
+                for i in range(n):
+                    lit_z[i] = one if dot_l[i] * sign > zero else zero
+            else:
+                for i in range(n):
+                    x = dot_l[i] * sign
+                    y = dot_h[i] * sign
+                    e = x if shininess_zero else (shin_c if ss < 0 else pv[ss, i, 0])
+                    e = min(max(e, F32(-128.0)), F32(128.0))
+                    base = y if y > zero else zero
+                    lit_z[i] = base ** e if x > zero else zero
+            if has_att:
+                for i in range(n):
+                    lit_y[i] = lit_y[i] * att[i]
+                    lit_z[i] = lit_z[i] * att[i]
+            sa, sd, sp = slot[f, 0], slot[f, 1], slot[f, 2]
+            for c in range(3):
+                la, ld, ls = table[k, 15 + c], table[k, 18 + c], table[k, 21 + c]
+                # light colour x material: one float32 product, per vertex only where it varies
+                pa, pd, ps = la * const[f, 0, c], ld * const[f, 1, c], ls * const[f, 2, c]
+                if sa < 0 and sd < 0:
+                    if has_att:
+                        for i in range(n):
+                            v = F32(F64(att[i]) * F64(pa) + F64(col0[f, c, i]))
+                            col0[f, c, i] = F32(F64(lit_y[i]) * F64(pd) + F64(v))
+                    else:
+                        for i in range(n):
+                            v = pa + col0[f, c, i]
+                            col0[f, c, i] = F32(F64(lit_y[i]) * F64(pd) + F64(v))
+                else:
+                    for i in range(n):
+                        a = pa if sa < 0 else la * pv[sa, i, c]
+                        d = pd if sd < 0 else ld * pv[sd, i, c]
+                        v = F32(F64(att[i]) * F64(a) + F64(col0[f, c, i])) if has_att else a + col0[f, c, i]
+                        col0[f, c, i] = F32(F64(lit_y[i]) * F64(d) + F64(v))
+                target = col1 if separate else col0
+                if sp < 0:
+                    for i in range(n):
+                        target[f, c, i] = F32(F64(lit_z[i]) * F64(ps) + F64(target[f, c, i]))
+                else:
+                    for i in range(n):
+                        target[f, c, i] = F32(F64(lit_z[i]) * F64(ls * pv[sp, i, c]) + F64(target[f, c, i]))
+    for f in range(n_faces):
+        out = front if f == 0 else back
+        sd = slot[f, 1]
+        for c in range(3):
+            for i in range(n):
+                v = col0[f, c, i]
+                v = F32(1.0) if v != v else (zero if v < zero else (one if v > one else v))
+                if separate:
+                    w = col1[f, c, i]
+                    w = F32(1.0) if w != w else (zero if w < zero else (one if w > one else w))
+                    v = v + w
+                out[i, c] = v
+        for i in range(n):
+            a = const[f, 1, 3] if sd < 0 else pv[sd, i, 3]
+            out[i, 3] = F32(1.0) if a != a else (zero if a < zero else (one if a > one else a))
 
 
 def _light_product(light_color: np.ndarray, material) -> np.ndarray:
