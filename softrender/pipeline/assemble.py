@@ -5,8 +5,9 @@ last vertex of each line, triangle and quad; the first vertex of a GL_POLYGON. Q
 are split into triangles fanned from their first vertex, as Mesa splits them (this decides how a
 smooth colour runs across a non-planar quad). Mesa splits GL_QUADS the other way, (a, b, d) and
 (b, c, d), for every quad of a draw in which any vertex needs clipping (its draw module decomposes
-quads differently there) and for every glDrawElements of GL_QUADS; `Primitives.resplit_quads` does
-the same.
+quads differently there), for every glDrawElements of GL_QUADS and for all quads under flat
+shading (where both halves must end on the quad's provoking vertex); `Primitives.resplit_quads`
+does the same.
 """
 import numpy as np
 
@@ -52,11 +53,11 @@ class Primitives:
     def _join(parts, shape):
         return np.concatenate(parts) if parts else np.empty(shape, dtype=np.int32)
 
-    def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray):
-        """Re-split, in place, the quads of every indexed GL_QUADS draw and of every one that has a
-        vertex to clip."""
+    def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
+        """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
+        vertex to clip, and of all of them when shading is flat."""
         for first_tri, first, count, indexed in self.quad_blocks:
-            if indexed or vertex_codes[first:first + count].any():
+            if flat or indexed or vertex_codes[first:first + count].any():
                 q = first + np.arange(count // 4, dtype=np.int32) * 4
                 alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
                                       np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)

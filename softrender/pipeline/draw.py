@@ -25,8 +25,9 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     clip, win, codes = transform(positions, state.stacks[C.GL_MODELVIEW].top,
                                  state.stacks[C.GL_PROJECTION].top, state.viewport,
                                  state.depth_range, fb.height)
+    flat = state.shade_model == C.GL_FLAT
     if prims.quad_blocks:
-        prims.resplit_quads(tris, codes)
+        prims.resplit_quads(tris, codes, flat)
     # Vertex colours are clamped to [0, 1] before interpolation (MESA_RULES); like llvmpipe's
     # clamp, a NaN channel comes out as 1.
     back = None
@@ -38,7 +39,6 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         vary = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
     fops = fragment_ops(state)
     bounds = _bounds(fb)
-    flat = state.shade_model == C.GL_FLAT
     vertices = (clip, win, codes, vary)
     if len(tris):
         if back is not None:      # two-sided lighting: each triangle picks its side's colours

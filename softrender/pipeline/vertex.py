@@ -40,9 +40,10 @@ def transform(positions: np.ndarray, modelview, projection, viewport, depth_rang
 @njit(cache=True)
 def _transform(positions, mvp, scale, offset, height, clip, win, codes):
     """Per vertex, as Mesa's fixed-function vertex program and llvmpipe's draw module compute it:
-    clip = x*col0 then fused multiply-adds of y*col1, z*col2, w*col3 (ffvertex_prog.c's MUL/MAD
-    form), 1/w, x/w as a product, then one fused multiply-add with the viewport. Every step is
-    rounded to float32 once; the float64 product of two float32 values is exact."""
+    clip = x*col0 + y*col1 + z*col2 + w*col3, each product and each sum rounded (ffvertex_prog.c's
+    MUL/MAD form, not fused: checked against Mesa's feedback coordinates), 1/w, x/w as a product,
+    then one fused multiply-add with the viewport scale and offset (draw_llvm.c). The float64
+    product of two float32 values is exact, so each rounding to float32 is the only one."""
     size = positions.shape[1]
     for i in range(positions.shape[0]):
         x = np.float64(positions[i, 0])
@@ -51,9 +52,9 @@ def _transform(positions, mvp, scale, offset, height, clip, win, codes):
         w = np.float64(positions[i, 3]) if size > 3 else 1.0
         for r in range(4):
             c = np.float32(x * mvp[r, 0])
-            c = np.float32(y * mvp[r, 1] + c)
-            c = np.float32(z * mvp[r, 2] + c)
-            clip[i, r] = np.float32(w * mvp[r, 3] + c)
+            c = np.float32(np.float32(y * mvp[r, 1]) + c)
+            c = np.float32(np.float32(z * mvp[r, 2]) + c)
+            clip[i, r] = np.float32(np.float32(w * mvp[r, 3]) + c)
         cx = clip[i, 0]
         cy = clip[i, 1]
         cz = clip[i, 2]
