@@ -140,6 +140,26 @@ CASES: list[Case] = [
               scene="stress_large_triangles"),
 ]
 
+# Lit spheres (issue 3): the course's unit sphere of GL_QUADS with normals, 320x240. The immediate-
+# mode cases replay glBegin/glNormal3f/glVertex3f calls, so their llvmpipe figure is PyOpenGL's
+# immediate mode on llvmpipe running the same program; the array cases draw with one glDrawArrays.
+from .scenes import lighting as _lit  # noqa: E402
+
+CASES += [
+    TraceCase("lit_sphere_pi16_immediate", "unit sphere dp = pi/16 (512 quads), one light, "
+              "glBegin/glNormal3f/glVertex3f, 320x240", func=_lit.bench_sphere_pi16_immediate,
+              width=_lit.BENCH_W, height=_lit.BENCH_H),
+    TraceCase("lit_sphere_pi16_arrays", "unit sphere dp = pi/16 (512 quads), one light, vertex and "
+              "normal arrays, 320x240", func=_lit.bench_sphere_pi16_arrays,
+              width=_lit.BENCH_W, height=_lit.BENCH_H),
+    TraceCase("lit_sphere_pi64_immediate", "unit sphere dp = pi/64 (8,192 quads), two lights, "
+              "specular, glBegin/glNormal3f/glVertex3f, 320x240", func=_lit.bench_sphere_pi64_immediate,
+              width=_lit.BENCH_W, height=_lit.BENCH_H),
+    TraceCase("lit_sphere_pi64_arrays", "unit sphere dp = pi/64 (8,192 quads), two lights, "
+              "specular, vertex and normal arrays, 320x240", func=_lit.bench_sphere_pi64_arrays,
+              width=_lit.BENCH_W, height=_lit.BENCH_H),
+]
+
 
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame
