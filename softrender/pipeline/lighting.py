@@ -301,6 +301,13 @@ def _normalize_cpu(v) -> np.ndarray:
     return v
 
 
+def _transform_point(m, p) -> np.ndarray:
+    """m @ p in float32 summed left to right, as Mesa's TRANSFORM_POINT (C, no fused ops)."""
+    m, p = np.asarray(m, dtype=F32), np.asarray(p, dtype=F32)
+    return np.array([m[r, 0] * p[0] + m[r, 1] * p[1] + m[r, 2] * p[2] + m[r, 3] * p[3] for r in range(4)],
+                    dtype=F32)
+
+
 def _dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Per-vertex 3-component dot product, (N,) float32 (b may be one (3,) vector)."""
     a64 = a.astype(F64)
@@ -405,7 +412,7 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     table = np.zeros((max(len(lights), 1), _L_WIDTH), dtype=F32)
     flags = np.zeros((max(len(lights), 1), 3), dtype=np.int64)
     for k, (_, light) in enumerate(lights):
-        position = light.position if need_eye else (info.inverse @ light.position).astype(F32)
+        position = light.position if need_eye else _transform_point(info.inverse, light.position)
         row = table[k]
         if light.positional:
             row[_L_PPLI:_L_PPLI + 3] = position[:3] * (F32(1.0) / position[3])
@@ -440,9 +447,10 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 local_viewer, shininess_zero, two_side, separate, n_lights, table, flags,
                 model_ambient, const, slot, pv, fused, front, back):
     """Mesa's fixed-function vertex program (build_lighting) over all vertices, in float32: one
-    loop per step, so the compiler can vectorise them. Sums of products and fused multiply-adds
-    are rounded once, as llvmpipe's code does; the CPU-side products (light colour x material,
-    global ambient x material + emission) are rounded per operation, as Mesa's C code does.
+    loop per step, so the compiler can vectorise them. Every operation is rounded to float32 as
+    llvmpipe evaluates the program: a multiply-add is a multiply, then an add (not fused), and a
+    3-component dot product is a.x*b.x + (a.y*b.y + a.z*b.z). (Checked against Mesa's lit
+    colours in feedback mode: bit for bit, except where llvmpipe's approximate pow differs.)
 
     Face f's material row r (ambient, diffuse, specular, emission, shininess) is const[f, r] when
     slot[f, r] < 0, else the per-vertex values pv[slot[f, r]]; fused[f]: whether face f's scene
@@ -455,14 +463,14 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
     ny = np.empty(n, np.float32)
     nz = np.empty(n, np.float32)
     if need_eye:
-        i00, i01, i02 = F64(inv[0, 0]), F64(inv[0, 1]), F64(inv[0, 2])
-        i10, i11, i12 = F64(inv[1, 0]), F64(inv[1, 1]), F64(inv[1, 2])
-        i20, i21, i22 = F64(inv[2, 0]), F64(inv[2, 1]), F64(inv[2, 2])
+        i00, i01, i02 = F32(inv[0, 0]), F32(inv[0, 1]), F32(inv[0, 2])
+        i10, i11, i12 = F32(inv[1, 0]), F32(inv[1, 1]), F32(inv[1, 2])
+        i20, i21, i22 = F32(inv[2, 0]), F32(inv[2, 1]), F32(inv[2, 2])
         for i in range(n):
-            a, b, c = F64(normals[i, 0]), F64(normals[i, 1]), F64(normals[i, 2])
-            nx[i] = F32(a * i00 + b * i10 + c * i20)
-            ny[i] = F32(a * i01 + b * i11 + c * i21)
-            nz[i] = F32(a * i02 + b * i12 + c * i22)
+            a, b, c = F32(normals[i, 0]), F32(normals[i, 1]), F32(normals[i, 2])
+            nx[i] = a * i00 + (b * i10 + c * i20)
+            ny[i] = a * i01 + (b * i11 + c * i21)
+            nz[i] = a * i02 + (b * i12 + c * i22)
     else:
         for i in range(n):
             nx[i] = normals[i, 0]
@@ -470,7 +478,7 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
             nz[i] = normals[i, 2]
     if normalize:
         for i in range(n):
-            d = F32(F64(nx[i]) * F64(nx[i]) + F64(ny[i]) * F64(ny[i]) + F64(nz[i]) * F64(nz[i]))
+            d = (nx[i]) * (nx[i]) + ((ny[i]) * (ny[i]) + (nz[i]) * (nz[i]))
             r = one / np.sqrt(d)
             nx[i] = nx[i] * r
             ny[i] = ny[i] * r
@@ -487,15 +495,15 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
     hy = np.zeros(n, np.float32)
     hz = np.zeros(n, np.float32)
     if need_eye_pos:
-        m = mv.astype(np.float64)
+        m = mv.astype(np.float32)
         for i in range(n):
-            a, b, c, w = F64(positions[i, 0]), F64(positions[i, 1]), F64(positions[i, 2]), F64(positions[i, 3])
+            a, b, c, w = F32(positions[i, 0]), F32(positions[i, 1]), F32(positions[i, 2]), F32(positions[i, 3])
             vx[i] = F32(a * m[0, 0] + b * m[0, 1] + c * m[0, 2] + w * m[0, 3])
             vy[i] = F32(a * m[1, 0] + b * m[1, 1] + c * m[1, 2] + w * m[1, 3])
             vz[i] = F32(a * m[2, 0] + b * m[2, 1] + c * m[2, 2] + w * m[2, 3])
         if local_viewer and not shininess_zero:
             for i in range(n):
-                d = F32(F64(vx[i]) * F64(vx[i]) + F64(vy[i]) * F64(vy[i]) + F64(vz[i]) * F64(vz[i]))
+                d = (vx[i]) * (vx[i]) + ((vy[i]) * (vy[i]) + (vz[i]) * (vz[i]))
                 r = one / np.sqrt(d)
                 hx[i] = vx[i] * r
                 hy[i] = vy[i] * r
@@ -510,7 +518,7 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 for i in range(n):
                     a = const[f, 0, c] if sa < 0 else pv[sa, i, c]
                     e = const[f, 3, c] if se < 0 else pv[se, i, c]
-                    col0[f, c, i] = F32(F64(la) * F64(a) + F64(e))
+                    col0[f, c, i] = (la) * (a) + (e)
             else:
                 v = la * const[f, 0, c] + const[f, 3, c]
                 for i in range(n):
@@ -532,7 +540,7 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 ax = px - vx[i]
                 ay = py - vy[i]
                 az = pz - vz[i]
-                r = one / np.sqrt(F32(F64(ax) * F64(ax) + F64(ay) * F64(ay) + F64(az) * F64(az)))
+                r = one / np.sqrt((ax) * (ax) + ((ay) * (ay) + (az) * (az)))
                 dist[i] = r
                 lx[i] = ax * r
                 ly[i] = ay * r
@@ -544,22 +552,22 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 lz[i] = table[k, 2]
         has_att = spot or (attenuated and positional)
         if spot:
-            sdx, sdy, sdz = F64(table[k, 6]), F64(table[k, 7]), F64(table[k, 8])
+            sdx, sdy, sdz = F32(table[k, 6]), F32(table[k, 7]), F32(table[k, 8])
             cosc, expo = table[k, 24], table[k, 25]
             for i in range(n):
-                s = F32(F64(-lx[i]) * sdx + F64(-ly[i]) * sdy + F64(-lz[i]) * sdz)
+                s = (-lx[i]) * sdx + ((-ly[i]) * sdy + (-lz[i]) * sdz)
                 att[i] = s ** expo if cosc < s else zero
         else:
             for i in range(n):
                 att[i] = one
         if attenuated and positional:
-            k0, k1, k2 = F64(table[k, 12]), F64(table[k, 13]), F64(table[k, 14])
+            k0, k1, k2 = F32(table[k, 12]), F32(table[k, 13]), F32(table[k, 14])
             for i in range(n):
                 d = one / dist[i]
-                factor = one / F32(k0 + F64(d) * k1 + F64(d * d) * k2)
+                factor = one / (k0 + (d * k1 + (d * d) * k2))
                 att[i] = factor * att[i] if spot else factor
         for i in range(n):
-            dot_l[i] = F32(F64(nx[i]) * F64(lx[i]) + F64(ny[i]) * F64(ly[i]) + F64(nz[i]) * F64(lz[i]))
+            dot_l[i] = (nx[i]) * (lx[i]) + ((ny[i]) * (ly[i]) + (nz[i]) * (lz[i]))
         if shininess_zero:
             for i in range(n):
                 dot_h[i] = dot_l[i]
@@ -567,17 +575,17 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
             if local_viewer:
                 for i in range(n):
                     ax, ay, az = lx[i] - hx[i], ly[i] - hy[i], lz[i] - hz[i]
-                    r = one / np.sqrt(F32(F64(ax) * F64(ax) + F64(ay) * F64(ay) + F64(az) * F64(az)))
-                    dot_h[i] = F32(F64(nx[i]) * F64(ax * r) + F64(ny[i]) * F64(ay * r) + F64(nz[i]) * F64(az * r))
+                    r = one / np.sqrt((ax) * (ax) + ((ay) * (ay) + (az) * (az)))
+                    dot_h[i] = (nx[i]) * (ax * r) + ((ny[i]) * (ay * r) + (nz[i]) * (az * r))
             elif not positional:
-                sx, sy, sz = F64(table[k, 9]), F64(table[k, 10]), F64(table[k, 11])
+                sx, sy, sz = F32(table[k, 9]), F32(table[k, 10]), F32(table[k, 11])
                 for i in range(n):
-                    dot_h[i] = F32(F64(nx[i]) * sx + F64(ny[i]) * sy + F64(nz[i]) * sz)
+                    dot_h[i] = nx[i] * sx + (ny[i] * sy + nz[i] * sz)
             else:
                 for i in range(n):
                     ax, ay, az = lx[i], ly[i], lz[i] + one
-                    r = one / np.sqrt(F32(F64(ax) * F64(ax) + F64(ay) * F64(ay) + F64(az) * F64(az)))
-                    dot_h[i] = F32(F64(nx[i]) * F64(ax * r) + F64(ny[i]) * F64(ay * r) + F64(nz[i]) * F64(az * r))
+                    r = one / np.sqrt((ax) * (ax) + ((ay) * (ay) + (az) * (az)))
+                    dot_h[i] = (nx[i]) * (ax * r) + ((ny[i]) * (ay * r) + (nz[i]) * (az * r))
         for f in range(n_faces):
             sign = one if f == 0 else -one
             ss = slot[f, 4]
@@ -608,25 +616,25 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 if sa < 0 and sd < 0:
                     if has_att:
                         for i in range(n):
-                            v = F32(F64(att[i]) * F64(pa) + F64(col0[f, c, i]))
-                            col0[f, c, i] = F32(F64(lit_y[i]) * F64(pd) + F64(v))
+                            v = (att[i]) * (pa) + (col0[f, c, i])
+                            col0[f, c, i] = (lit_y[i]) * (pd) + (v)
                     else:
                         for i in range(n):
                             v = pa + col0[f, c, i]
-                            col0[f, c, i] = F32(F64(lit_y[i]) * F64(pd) + F64(v))
+                            col0[f, c, i] = (lit_y[i]) * (pd) + (v)
                 else:
                     for i in range(n):
                         a = pa if sa < 0 else la * pv[sa, i, c]
                         d = pd if sd < 0 else ld * pv[sd, i, c]
-                        v = F32(F64(att[i]) * F64(a) + F64(col0[f, c, i])) if has_att else a + col0[f, c, i]
-                        col0[f, c, i] = F32(F64(lit_y[i]) * F64(d) + F64(v))
+                        v = (att[i]) * (a) + (col0[f, c, i]) if has_att else a + col0[f, c, i]
+                        col0[f, c, i] = (lit_y[i]) * (d) + (v)
                 target = col1 if separate else col0
                 if sp < 0:
                     for i in range(n):
-                        target[f, c, i] = F32(F64(lit_z[i]) * F64(ps) + F64(target[f, c, i]))
+                        target[f, c, i] = (lit_z[i]) * (ps) + (target[f, c, i])
                 else:
                     for i in range(n):
-                        target[f, c, i] = F32(F64(lit_z[i]) * F64(ls * pv[sp, i, c]) + F64(target[f, c, i]))
+                        target[f, c, i] = (lit_z[i]) * (ls * pv[sp, i, c]) + (target[f, c, i])
     for f in range(n_faces):
         out = front if f == 0 else back
         sd = slot[f, 1]
