@@ -488,12 +488,12 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
             nx[i] = nx[i] * rescale
             ny[i] = ny[i] * rescale
             nz[i] = nz[i] * rescale
-    vx = np.zeros(n, np.float32)
-    vy = np.zeros(n, np.float32)
-    vz = np.zeros(n, np.float32)
-    hx = np.zeros(n, np.float32)
-    hy = np.zeros(n, np.float32)
-    hz = np.zeros(n, np.float32)
+    vx = np.empty(n, np.float32)        # eye-space position (positional lights, local viewer)
+    vy = np.empty(n, np.float32)
+    vz = np.empty(n, np.float32)
+    hx = np.empty(n, np.float32)        # its unit vector (local viewer)
+    hy = np.empty(n, np.float32)
+    hz = np.empty(n, np.float32)
     if need_eye_pos:
         m = mv.astype(np.float32)
         for i in range(n):
@@ -509,7 +509,7 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 hy[i] = vy[i] * r
                 hz[i] = vz[i] * r
     col0 = np.empty((2, 3, n), np.float32)
-    col1 = np.zeros((2, 3, n), np.float32)
+    col1 = np.zeros((2, 3, n if separate else 1), np.float32)
     for f in range(n_faces):
         sa, se = slot[f, 0], slot[f, 3]
         for c in range(3):
@@ -546,17 +546,24 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 ly[i] = ay * r
                 lz[i] = az * r
         else:
-            for i in range(n):
+            for i in range(1):
                 lx[i] = table[k, 0]
                 ly[i] = table[k, 1]
                 lz[i] = table[k, 2]
+        dlx, dly, dlz = table[k, 0], table[k, 1], table[k, 2]    # a directional light's VP
         has_att = spot or (attenuated and positional)
         if spot:
             sdx, sdy, sdz = F32(table[k, 6]), F32(table[k, 7]), F32(table[k, 8])
             cosc, expo = table[k, 24], table[k, 25]
-            for i in range(n):
-                s = (-lx[i]) * sdx + ((-ly[i]) * sdy + (-lz[i]) * sdz)
-                att[i] = s ** expo if cosc < s else zero
+            if positional:
+                for i in range(n):
+                    s = (-lx[i]) * sdx + ((-ly[i]) * sdy + (-lz[i]) * sdz)
+                    att[i] = s ** expo if cosc < s else zero
+            else:
+                s = (-dlx) * sdx + ((-dly) * sdy + (-dlz) * sdz)
+                v = s ** expo if cosc < s else zero
+                for i in range(n):
+                    att[i] = v
         else:
             for i in range(n):
                 att[i] = one
@@ -566,15 +573,22 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 d = one / dist[i]
                 factor = one / (k0 + (d * k1 + (d * d) * k2))
                 att[i] = factor * att[i] if spot else factor
-        for i in range(n):
-            dot_l[i] = (nx[i]) * (lx[i]) + ((ny[i]) * (ly[i]) + (nz[i]) * (lz[i]))
+        if positional:
+            for i in range(n):
+                dot_l[i] = (nx[i]) * (lx[i]) + ((ny[i]) * (ly[i]) + (nz[i]) * (lz[i]))
+        else:
+            for i in range(n):
+                dot_l[i] = nx[i] * dlx + (ny[i] * dly + nz[i] * dlz)
         if shininess_zero:
             for i in range(n):
                 dot_h[i] = dot_l[i]
         else:
             if local_viewer:
                 for i in range(n):
-                    ax, ay, az = lx[i] - hx[i], ly[i] - hy[i], lz[i] - hz[i]
+                    if positional:
+                        ax, ay, az = lx[i] - hx[i], ly[i] - hy[i], lz[i] - hz[i]
+                    else:
+                        ax, ay, az = dlx - hx[i], dly - hy[i], dlz - hz[i]
                     r = one / np.sqrt((ax) * (ax) + ((ay) * (ay) + (az) * (az)))
                     dot_h[i] = (nx[i]) * (ax * r) + ((ny[i]) * (ay * r) + (nz[i]) * (az * r))
             elif not positional:
