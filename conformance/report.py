@@ -162,6 +162,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "rule": dict(result.scene.rule),
         "compare_depth": result.scene.compare_depth,
         "rule_reason": result.scene.reason or None,
+        "lighting_model": getattr(result.scene, "lighting_model", "opengl"),
         "reasons": list(result.reasons),
         "errors": errors,
         "size": [result.scene.width, result.scene.height],
@@ -311,6 +312,9 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
              f'{scene.width}x{scene.height}]</span></h2>']
     if scene.description:
         parts.append(f"<p>{_e(scene.description)}</p>")
+    if scene.feature == "lighting":
+        parts.append(f"<p>Lighting model: {_e(getattr(scene, 'lighting_model', 'opengl'))} "
+                     "(OpenGL's equation, as Mesa computes it).</p>")
     if result.reasons:
         parts.append('<ul class="reasons">' + "".join(f"<li>{_e(r)}</li>" for r in result.reasons) + "</ul>")
 

@@ -27,6 +27,10 @@ class Scene:
     reason: str = ""        # why a rule is looser than the default, with the measurement behind it
     compare_depth: bool = True
     description: str = ""
+    # The lighting equation softrender used: "opengl" (what Mesa computes). softrender's course
+    # mode (Context(lighting_model="course")) has no Mesa counterpart, so it is tested by
+    # tests/test_course_mode.py, not by scenes; the field lets the report say which was used.
+    lighting_model: str = "opengl"
 
 
 _REGISTRY: dict[str, Scene] = {}
