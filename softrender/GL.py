@@ -1014,7 +1014,7 @@ def _set_material(func, face, pname, params, ints):
         return
     else:
         values = values[:4]
-    light.set_material(face, pname, values.copy(), len(ctx.batch_positions) if inside else None)
+    light.set_material(face, pname, values.copy(), ctx.batch_count() if inside else None)
 
 
 def glMaterialfv(face, pname, params):

@@ -1,9 +1,11 @@
 """Context: owns the GL state, the framebuffer and the vertices waiting to be drawn.
 
-Vertices given between glBegin and glEnd accumulate in Python lists; whole batches go through the
+Vertices given between glBegin and glEnd accumulate in Python lists (while lighting is on, in a
+packed buffer with their normals); whole batches go through the
 pipeline (pipeline/draw.py) when something needs the result: a state change that affects drawing,
 a read-back, glFinish/glFlush, or a vertex-array draw.
 """
+import struct
 from itertools import chain
 
 import numpy as np
@@ -35,6 +37,9 @@ def ignore_vertex(x, y, z, w):
 def _publish_sink(sink):
     for listener in vertex_sink_listeners:
         listener(sink)
+
+
+_LIT_VERTEX = struct.Struct("7d")      # a lit immediate-mode vertex: x, y, z, w, nx, ny, nz
 
 
 def _rows(rows: list, width: int, constant_check: bool = False) -> np.ndarray:
@@ -86,22 +91,30 @@ class Context:
 
     # -- immediate mode --------------------------------------------------------------------------
     def _reset_batch(self):
-        self.batch_positions = []
+        self.batch_positions = []    # unlit batches: (x, y, z, w) per vertex
         self.batch_colors = []
-        self.batch_normals = []      # filled only while lighting is enabled (flushes on change)
+        # Lit batches (lighting cannot change within a batch: enabling it flushes): x, y, z, w and
+        # the normal nx, ny, nz per vertex, packed as float64 (struct is cheaper per vertex than a
+        # tuple in a list plus its conversion to an array).
+        self.batch_lit = bytearray()
         self.batch_prims = Primitives()
         self.block_start = 0
 
+    def batch_count(self) -> int:
+        """Vertices in the current batch."""
+        return len(self.batch_positions) or len(self.batch_lit) // _LIT_VERTEX.size
+
     def begin(self, mode: int):
-        self.state.light.begin(self.state.color, not self.batch_positions)
+        count = self.batch_count()
+        self.state.light.begin(self.state.color, not count)
         self.begin_mode = mode
-        self.block_start = len(self.batch_positions)
+        self.block_start = count
         self._sink = self._make_sink()
         _publish_sink(self._sink)
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
-        self.batch_prims.add(mode, self.block_start, len(self.batch_positions) - self.block_start)
+        self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
         _publish_sink(ignore_vertex)
 
     def _make_sink(self):
@@ -115,12 +128,14 @@ class Context:
                 add_position((x, y, z, w))
                 add_color(state.color)
             return sink
-        add_normal = self.batch_normals.append
+        lit = self.batch_lit
+        pack = _LIT_VERTEX.pack
 
         def lit_sink(x, y, z, w):
-            add_position((x, y, z, w))
+            nonlocal lit
+            nx, ny, nz = state.normal
+            lit += pack(x, y, z, w, nx, ny, nz)
             add_color(state.color)
-            add_normal(state.normal)
         return lit_sink
 
     def vertex(self, x, y, z, w):
@@ -130,15 +145,21 @@ class Context:
     def flush(self):
         """Draw the batched vertices with the current state."""
         light = self.state.light
-        if not self.batch_positions:
+        count = self.batch_count()
+        if not count:
             light.pending.clear()
             light.flush_vertices(self.state.color)
             return
         # glMaterial calls made between glBegin and glEnd become per-vertex materials
-        materials = light.take_pending(len(self.batch_positions)) if light.pending else None
-        positions = _rows(self.batch_positions, 4)
+        materials = light.take_pending(count) if light.pending else None
+        if self.batch_lit:
+            packed = np.frombuffer(self.batch_lit, dtype=np.float64).reshape(count, 7)
+            positions = packed[:, :4].astype(np.float32)
+            normals = packed[:, 4:].astype(np.float32)
+        else:
+            positions = _rows(self.batch_positions, 4)
+            normals = None
         colors = _rows(self.batch_colors, 4, constant_check=True)
-        normals = _rows(self.batch_normals, 3, constant_check=True) if self.batch_normals else None
         prims = self.batch_prims
         self._reset_batch()
         draw.run(self, positions, colors, normals, prims, materials)
