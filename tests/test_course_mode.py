@@ -14,13 +14,11 @@ expected value is round(255 * c); float32 arithmetic in the engine allows 1 step
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 import softrender
-from softrender import GL, GLU
+from softrender import GL
 
 W, H = 64, 32
 

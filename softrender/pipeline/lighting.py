@@ -8,7 +8,10 @@ For each vertex, with n the normal and, per enabled light i, VP the unit vector 
                                        + [n.VP > 0] * max(n.h, 0)^shininess * specular_i * specular)
 
 alpha = the material's diffuse alpha; every colour is clamped to [0, 1] before rasterization. The
-numbers are float32 per vertex, over the whole batch at once (numpy), in Mesa's order:
+per-light constants are computed in Python as Mesa's C state code computes them; the per-vertex
+program runs as one compiled loop per step over the whole batch (`_light_kernel`), every
+operation rounded to float32 as llvmpipe evaluates it (checked against Mesa's lit colours in
+feedback mode: equal bit for bit, except through llvmpipe's approximate pow). In Mesa's order:
 
 - Normals go through the inverse transpose of the modelview's upper 3x3. The inverse is computed
   as Mesa's m_matrix.c computes it: the matrix is classified (identity, 2D/3D without rotation,
@@ -43,7 +46,7 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR
+from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS
 
 F32 = np.float32
 F64 = np.float64
@@ -324,9 +327,6 @@ def _normalize(v: np.ndarray) -> np.ndarray:
         return (v * _rsq(_dot3(v, v))[:, None]).astype(F32)
 
 
-def _fma(a, b, c) -> np.ndarray:
-    """a * b + c rounded once to float32 (the shader's fused multiply-add)."""
-    return (np.asarray(a, dtype=F64) * np.asarray(b, dtype=F64) + np.asarray(c, dtype=F64)).astype(F32)
 
 
 def _saturate(x: np.ndarray) -> np.ndarray:
@@ -334,9 +334,6 @@ def _saturate(x: np.ndarray) -> np.ndarray:
     return np.clip(np.nan_to_num(x, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(F32)
 
 
-def _pow(base: np.ndarray, exponent) -> np.ndarray:
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        return np.power(base.astype(F32), np.asarray(exponent, dtype=F32)).astype(F32)
 
 
 def _eye_positions(positions: np.ndarray, m: np.ndarray) -> np.ndarray:
@@ -664,11 +661,6 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
         for i in range(n):
             a = const[f, 1, 3] if sd < 0 else pv[sd, i, 3]
             out[i, 3] = F32(1.0) if a != a else (zero if a < zero else (one if a > one else a))
-
-
-def _light_product(light_color: np.ndarray, material) -> np.ndarray:
-    """light colour * material colour, rgb: (3,) for a constant material, (N, 3) per vertex."""
-    return (light_color[:3] * np.asarray(material, dtype=F32)[..., :3]).astype(F32)
 
 
 # ---------------------------------------------------------------------------------------------
