@@ -890,7 +890,7 @@ def glLighti(light, pname, param):
     _set_light(glLighti, light, pname, param, True)
 
 
-glLight = glLightf
+glLight = glLightfv      # as PyOpenGL
 
 
 def _get_size(pname):
@@ -984,8 +984,6 @@ def glLightModeli(pname, param):
     _set_light_model(glLightModeli, pname, param, True)
 
 
-glLightModel = glLightModelf
-
 
 def _set_material(func, face, pname, params, ints):
     """glMaterial: allowed between glBegin and glEnd, where it is a per-vertex attribute."""
@@ -1033,7 +1031,11 @@ def glMateriali(face, pname, param):
     _set_material(glMateriali, face, pname, param, True)
 
 
-glMaterial = glMaterialf
+def glMaterial(face, pname, *args):
+    """PyOpenGL's convenience form: one argument -> glMaterialfv, else glMaterialf."""
+    if len(args) == 1:
+        return glMaterialfv(face, pname, args[0])
+    return glMaterialf(face, pname, *args)
 
 
 def _material_values(func, face, pname):
