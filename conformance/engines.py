@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .trace import Trace, bind, run_bound, run_timed, to_jsonable
+from .trace import Trace, bind, compile_program, run_bound, run_timed, to_jsonable
 
 ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
 MESA_ENGINES = ENGINES[1:]
@@ -93,10 +93,14 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
         outputs.append({"index": len(trace.calls), "call": "glGetError", "value": to_jsonable(final_error)})
     engine.gl.glFinish()
     color, depth = read_back(engine)
+    # Timed replays run the trace as a straight-line program (what a person would have written);
+    # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
+    raised = any("raised" in record for record in outputs)
+    program = (None if raised or not repeat else compile_program(bound)) or (lambda: run_timed(bound))
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
-        run_timed(bound)
+        program()
         engine.gl.glFinish()
         times.append((time.perf_counter() - start) * 1000.0)
         engine.gl.glGetError()

@@ -240,3 +240,28 @@ def run_timed(bound) -> None:
                 func(*args)
             except Exception:
                 pass
+
+
+def compile_program(bound):
+    """The trace as one straight-line Python function, the program a person would have written
+    (`glVertex3f(0.5, 1.0, 0.0)` line after line), so that timing measures the engine's calls and
+    not a replay loop's. Numbers are written as literals (repr round-trips floats exactly); other
+    arguments (arrays) are passed in. Returns None when a call has no function in this engine."""
+    lines = ["def program():"]
+    namespace = {}
+    for n, (_, name, func, args) in enumerate(bound):
+        if func is None:
+            return None
+        namespace[f"f{n}"] = func
+        parts = []
+        for k, arg in enumerate(args):
+            if type(arg) in (int, float, bool) and (type(arg) is not float or math.isfinite(arg)):
+                parts.append(repr(arg))
+            else:
+                namespace[f"a{n}_{k}"] = arg
+                parts.append(f"a{n}_{k}")
+        lines.append(f"    f{n}({', '.join(parts)})")
+    if len(lines) == 1:
+        lines.append("    pass")
+    exec(compile("\n".join(lines), "<trace program>", "exec"), namespace)
+    return namespace["program"]
