@@ -44,7 +44,7 @@ class Primitives:
             tris, provoking = triangles(mode, count)
             if len(tris):
                 if mode == C.GL_QUADS:
-                    self.quad_blocks.append((self.n_tris, first, count, indexed))
+                    self._add_quad_block(first, count, indexed)
                 self.tris.append(tris + first)
                 self.tris_provoking.append(provoking + first)
                 self.n_tris += len(tris)
@@ -52,6 +52,18 @@ class Primitives:
     @staticmethod
     def _join(parts, shape):
         return np.concatenate(parts) if parts else np.empty(shape, dtype=np.int32)
+
+    def _add_quad_block(self, first, count, indexed):
+        """Mesa's vbo merges consecutive glBegin(GL_QUADS)..glEnd blocks of one batch into one draw,
+        so they share one decision on the quad split: extend the previous block when this one
+        follows it directly."""
+        if self.quad_blocks and not indexed:
+            first_tri, prev_first, prev_count, prev_indexed = self.quad_blocks[-1]
+            if (not prev_indexed and prev_first + prev_count == first and prev_count % 4 == 0
+                    and first_tri + prev_count // 2 == self.n_tris):
+                self.quad_blocks[-1] = (first_tri, prev_first, prev_count + count, False)
+                return
+        self.quad_blocks.append((self.n_tris, first, count, indexed))
 
     def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
