@@ -335,3 +335,27 @@ def clip_viewport_wide_primitives(gl, glu, glut):
     gl.glLineWidth(1.0)
     # A triangle in the middle so the viewport is easy to find.
     _tri(gl, (-0.4, -0.5, 0.0), (0.4, -0.5, 0.0), (0.0, 0.3, 0.0))
+
+
+def _quad(gl, corners, colours):
+    gl.glBegin(gl.GL_QUADS)
+    for v, col in zip(corners, colours):
+        gl.glColor3f(*col)
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=96, height=64)
+def clip_quad_split(gl, glu, glut):
+    """Non-planar smooth quads: left pair in one batch with a quad that needs clipping (the whole
+    draw is split along the other diagonal in Mesa), right pair drawn after a state change."""
+    _clear(gl, 96, 64)
+    load_ortho(gl, -1.5, 1.5, -1.0, 1.0, -1.0, 1.0)
+    colours = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.1, 0.1, 0.1))
+    # Two glBegin(GL_QUADS) blocks back to back: one draw; the second crosses the far plane.
+    _quad(gl, ((-1.4, -0.9, 0.0), (-0.8, -0.9, 0.0), (-0.8, 0.9, 0.0), (-1.4, 0.9, 0.6)), colours)
+    _quad(gl, ((-0.7, -0.9, 0.0), (-0.1, -0.9, 0.0), (-0.1, 0.9, 0.0), (-0.7, 0.9, -3.0)), colours)
+    # A state change between the blocks makes two draws: the inside quad keeps the first diagonal.
+    _quad(gl, ((0.1, -0.9, 0.0), (0.7, -0.9, 0.0), (0.7, 0.9, 0.0), (0.1, 0.9, 0.6)), colours)
+    gl.glDepthFunc(gl.GL_LEQUAL)
+    _quad(gl, ((0.8, -0.9, 0.0), (1.4, -0.9, 0.0), (1.4, 0.9, 0.0), (0.8, 0.9, -3.0)), colours)
