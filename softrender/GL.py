@@ -426,24 +426,25 @@ def glVertex(*args):
     _vertex(x, y, z, w)
 
 
-# The current colour is kept as given (numbers); the batch turns it into float32 when it draws.
+# The current colour is stored as Python floats: float() is the argument check (a non-number
+# raises TypeError or ValueError at the call, as PyOpenGL's ctypes layer does).
 def glColor3f(red, green, blue):
-    _state.color = (red, green, blue, 1.0)
+    _state.color = (float(red), float(green), float(blue), 1.0)
 
 
 def glColor4f(red, green, blue, alpha):
-    _state.color = (red, green, blue, alpha)
+    _state.color = (float(red), float(green), float(blue), float(alpha))
 
 
 glColor3d, glColor4d = glColor3f, glColor4f
 
 
 def glColor3ub(red, green, blue):
-    _state.color = (red / 255.0, green / 255.0, blue / 255.0, 1.0)
+    _state.color = (float(red) / 255.0, float(green) / 255.0, float(blue) / 255.0, 1.0)
 
 
 def glColor4ub(red, green, blue, alpha):
-    _state.color = (red / 255.0, green / 255.0, blue / 255.0, alpha / 255.0)
+    _state.color = (float(red) / 255.0, float(green) / 255.0, float(blue) / 255.0, float(alpha) / 255.0)
 
 
 def glColor3fv(v):
@@ -674,7 +675,10 @@ def _query(pname, func):
     state = ctx.state
     if pname in _QUERIES:
         getter, kind = _QUERIES[pname]
-        return np.asarray(getter(state), dtype=np.float64), kind
+        try:
+            return np.asarray(getter(state), dtype=np.float64), kind
+        except (TypeError, ValueError):   # a current attribute set to something not a number
+            raise _context.BatchValueError(getter(state)) from None
     if pname in CAPABILITIES:
         return np.array([pname in state.enabled], dtype=np.float64), "v"
     if pname in CLIENT_ARRAYS:

@@ -46,9 +46,25 @@ def _rows(rows: list, width: int, constant_check: bool = False) -> np.ndarray:
     """float32 (n, width) from a list of tuples: np.fromiter over the flattened values is about
     twice as fast as np.array on a list of tuples; a list holding one value throughout (a colour
     or normal set once for many vertices) becomes a broadcast view."""
-    if constant_check and rows.count(rows[0]) == len(rows):
-        return np.broadcast_to(np.asarray(rows[0], dtype=np.float32), (len(rows), width))
-    return np.fromiter(chain.from_iterable(rows), dtype=np.float32, count=len(rows) * width).reshape(-1, width)
+    try:
+        if constant_check and rows.count(rows[0]) == len(rows):
+            return np.broadcast_to(np.asarray(rows[0], dtype=np.float32), (len(rows), width))
+        return np.fromiter(chain.from_iterable(rows), dtype=np.float32,
+                           count=len(rows) * width).reshape(-1, width)
+    except (TypeError, ValueError):
+        bad = next(r for r in rows if not all(isinstance(v, (int, float, np.number)) for v in r))
+        raise BatchValueError(bad) from None
+
+
+class BatchValueError(TypeError):
+    """A glVertex/glColor/glNormal call was given something that is not a number. The calls
+    store their arguments as given (checking each costs more than the call), so the error shows
+    when the batch is drawn; the batch is dropped."""
+
+    def __init__(self, values):
+        super().__init__(f"softrender: a vertex attribute call (glVertex*, glColor*, glNormal*) was "
+                         f"given {values!r}; its arguments must be numbers. The pending vertices "
+                         f"were dropped.")
 
 
 class Context:
@@ -133,8 +149,11 @@ class Context:
 
         def lit_sink(x, y, z, w):
             nonlocal lit
-            nx, ny, nz = state.normal
-            lit += pack(x, y, z, w, nx, ny, nz)
+            try:
+                nx, ny, nz = state.normal
+                lit += pack(x, y, z, w, nx, ny, nz)
+            except (struct.error, TypeError, ValueError):
+                raise BatchValueError((x, y, z, w, state.normal)) from None
             add_color(state.color)
         return lit_sink
 
@@ -152,16 +171,18 @@ class Context:
             return
         # glMaterial calls made between glBegin and glEnd become per-vertex materials
         materials = light.take_pending(count) if light.pending else None
-        if self.batch_lit:
-            packed = np.frombuffer(self.batch_lit, dtype=np.float64).reshape(count, 7)
-            positions = packed[:, :4].astype(np.float32)
-            normals = packed[:, 4:].astype(np.float32)
-        else:
-            positions = _rows(self.batch_positions, 4)
-            normals = None
-        colors = _rows(self.batch_colors, 4, constant_check=True)
         prims = self.batch_prims
-        self._reset_batch()
+        try:
+            if self.batch_lit:
+                packed = np.frombuffer(self.batch_lit, dtype=np.float64).reshape(count, 7)
+                positions = packed[:, :4].astype(np.float32)
+                normals = packed[:, 4:].astype(np.float32)
+            else:
+                positions = _rows(self.batch_positions, 4)
+                normals = None
+            colors = _rows(self.batch_colors, 4, constant_check=True)
+        finally:
+            self._reset_batch()
         draw.run(self, positions, colors, normals, prims, materials)
         light.flush_vertices(self.state.color)
 

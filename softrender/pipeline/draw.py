@@ -60,7 +60,12 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
 def _lit_colors(state, positions, colors, normals, materials):
     from .lighting import light_vertices
     if normals is None:
-        normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (positions.shape[0], 3))
+        try:
+            normal = np.asarray(state.normal, dtype=np.float32)
+        except (TypeError, ValueError):
+            from ..context import BatchValueError
+            raise BatchValueError(state.normal) from None
+        normals = np.broadcast_to(normal, (positions.shape[0], 3))
     return light_vertices(state, positions, colors, normals, materials)
 
 
