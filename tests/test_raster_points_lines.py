@@ -128,16 +128,10 @@ def mesa_render(cases):
 # softrender side
 
 def _fragment_target(color):
-    """The colour buffer view and fragment state that fragment.write_fragment takes: depth test
-    on, GL_LESS, depth writes on."""
+    """The colour buffer view and fragment state that fragment.write_fragment takes: one uint32
+    per pixel (R in the low byte); depth test on, GL_LESS, depth writes on."""
     from softrender.pipeline import fragment
-    if hasattr(fragment, "FragmentOps"):
-        fops = fragment.FragmentOps(1, 1, 1)
-    else:
-        fops = np.array([1, 1, 1], np.int32)
-    if hasattr(fragment, "color_stage"):      # one uint32 per pixel, R in the low byte
-        return color.view(np.uint32).reshape(color.shape[:2]), fops
-    return color, fops
+    return color.view(np.uint32).reshape(color.shape[:2]), fragment.FragmentOps(1, 1, 1)
 
 
 def soft_render(c):

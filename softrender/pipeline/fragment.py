@@ -25,76 +25,11 @@ def fragment_ops(state) -> FragmentOps:
 
 @njit(cache=True, inline="always")
 def depth_to_fixed(z):
-    """Window z in [0, 1] to the stored 24-bit value as llvmpipe converts: clamp, scale in float32
-    (the product rounds to float32 first), round half to even."""
-    if not (z > 0.0):       # also catches NaN
-        return np.uint32(0)
-    if z > 1.0:
-        z = 1.0
-    return np.uint32(round(np.float32(np.float32(z) * np.float32(DEPTH_MAX))))
-
-
-@njit(cache=True, inline="always")
-def depth_passes(func, incoming, stored):
-    if func == 1:
-        return incoming < stored
-    if func == 3:
-        return incoming <= stored
-    if func == 7:
-        return True
-    if func == 2:
-        return incoming == stored
-    if func == 4:
-        return incoming > stored
-    if func == 5:
-        return incoming != stored
-    if func == 6:
-        return incoming >= stored
-    return False
-
-
-@njit(cache=True, inline="always")
-def color_to_unorm8(c):
-    """Colour float to 8 bits as llvmpipe converts: clamp to [0, 1], scale by 255 in float32, round
-    half to even."""
-    if not (c > 0.0):
-        return np.uint8(0)
-    if c > 1.0:
-        c = 1.0
-    return np.uint8(round(np.float32(np.float32(c) * np.float32(255.0))))
-
-
-@njit(cache=True, inline="always")
-def depth_stage(depth, fops, x, y, z):
-    """The depth test (and depth write) for a fragment at (x, y); False when it is discarded.
-
-    Rasterizers run it before computing the fragment's colour, so a hidden fragment costs little.
-    """
-    if fops.depth_test:
-        z24 = depth_to_fixed(z)
-        if not depth_passes(fops.depth_func, z24, depth[y, x]):
-            return False
-        if fops.depth_mask:
-            depth[y, x] = z24
-    return True
-
-
-@njit(cache=True, inline="always")
-def color_stage(color, fops, x, y, r, g, b, a):
-    """Convert the fragment colour to RGBA8 and store it.
-
-    `color` is the colour buffer viewed as one uint32 per pixel (R in the low byte), so a pixel is
-    one store.
-    """
-    color[y, x] = (np.uint32(color_to_unorm8(r)) | (np.uint32(color_to_unorm8(g)) << 8)
-                   | (np.uint32(color_to_unorm8(b)) << 16) | (np.uint32(color_to_unorm8(a)) << 24))
-
-
-@njit(cache=True, inline="always")
-def depth_to_fixed_select(z):
-    """depth_to_fixed without branches (selects only), for loops the compiler can vectorise."""
+    """Window z to the stored 24-bit value as llvmpipe converts: clamp to [0, 1] (NaN -> 0), scale
+    in float32 (the product rounds to float32 first), round half to even. Selects, no branches,
+    so loops over it vectorise."""
     z = np.float32(z)
-    z = z if z > 0.0 else np.float32(0.0)          # NaN -> 0
+    z = z if z > 0.0 else np.float32(0.0)
     z = z if z < 1.0 else np.float32(1.0)
     return np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
 
@@ -110,8 +45,15 @@ def depth_mask_bits(fops):
 
 
 @njit(cache=True, inline="always")
-def unorm8_select(c):
-    """color_to_unorm8 without branches."""
+def depth_passes(bits, incoming, stored):
+    less, equal, greater = bits
+    return (less & (incoming < stored)) | (equal & (incoming == stored)) | (greater & (incoming > stored))
+
+
+@njit(cache=True, inline="always")
+def color_to_unorm8(c):
+    """Colour float to 8 bits (as uint32) as llvmpipe converts: clamp to [0, 1] (NaN -> 0), scale
+    by 255 in float32, round half to even; without branches."""
     c = np.float32(c)
     c = c if c > 0.0 else np.float32(0.0)
     c = c if c < 1.0 else np.float32(1.0)
@@ -120,11 +62,29 @@ def unorm8_select(c):
 
 @njit(cache=True, inline="always")
 def pack_rgba(r, g, b, a):
-    return unorm8_select(r) | (unorm8_select(g) << 8) | (unorm8_select(b) << 16) | (unorm8_select(a) << 24)
+    """RGBA8 in one little-endian uint32, R in the low byte (the colour buffer's uint32 view)."""
+    return (color_to_unorm8(r) | (color_to_unorm8(g) << 8) | (color_to_unorm8(b) << 16)
+            | (color_to_unorm8(a) << 24))
+
+
+@njit(cache=True, inline="always")
+def depth_stage(depth, fops, x, y, z):
+    """The depth test (and depth write) for a fragment at (x, y); False when it is discarded.
+
+    Rasterizers run it before computing the fragment's colour, so a hidden fragment costs little.
+    """
+    if fops.depth_test:
+        z24 = depth_to_fixed(z)
+        if not depth_passes(depth_mask_bits(fops), z24, depth[y, x]):
+            return False
+        if fops.depth_mask:
+            depth[y, x] = z24
+    return True
 
 
 @njit(cache=True, inline="always")
 def write_fragment(color, depth, fops, x, y, z, r, g, b, a):
-    """Run one fragment at pixel (x, y) with window depth z and colour (r, g, b, a) through the ops."""
+    """Run one fragment at pixel (x, y) with window depth z and colour (r, g, b, a) through the
+    ops; `color` is the colour buffer viewed as one uint32 per pixel."""
     if depth_stage(depth, fops, x, y, z):
-        color_stage(color, fops, x, y, r, g, b, a)
+        color[y, x] = pack_rgba(r, g, b, a)

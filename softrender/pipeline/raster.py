@@ -5,8 +5,11 @@ evaluated exactly in 64-bit integers at pixel centres (x + 0.5, y + 0.5). A cent
 edge belongs to the triangle when that edge is a left edge or a bottom edge (GL window coordinates,
 y up), so triangles sharing an edge never both or neither claim a pixel on it.
 
-Attributes: plane equations built from the unsnapped window positions. Depth is affine in window
-space; every varying is interpolated perspective-correctly as v/w and 1/w, then divided.
+Attributes: plane equations built from the unsnapped window positions. Depth, which a depth test
+compares bit for bit, is built and evaluated exactly as llvmpipe does it (float32 setup in its
+y-down window space, fused multiply-adds per pixel); colour and 1/w planes are float64, within one
+unit of llvmpipe's float32 ones. Depth is affine in window space; every varying is interpolated
+perspective-correctly as v/w and 1/w, then divided.
 
 The screen is cut into horizontal bands processed in parallel; each band walks every triangle in
 submission order, so the depth test and later per-fragment operations see fragments in GL order.
@@ -14,7 +17,7 @@ submission order, so the depth test and later per-fragment operations see fragme
 import numpy as np
 from numba import njit, prange
 
-from .fragment import depth_mask_bits, depth_to_fixed_select, pack_rgba
+from .fragment import depth_mask_bits, depth_passes, depth_to_fixed, pack_rgba
 from .rounding import F1, FHALF, fma32_fast
 
 SUBPIXEL = 256          # 8 subpixel bits
@@ -162,7 +165,7 @@ def _setup(tris, win, vary, persp, bounds, height, ints, floats):
 @njit(cache=True)
 def _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops):
     height = color.shape[0]
-    pass_less, pass_equal, pass_greater = depth_mask_bits(fops)
+    depth_bits = depth_mask_bits(fops)
     write_depth = (fops.depth_test != 0) & (fops.depth_mask != 0)
     zspan = np.empty(color.shape[1] + 1, dtype=np.uint32)   # one row's depths
     for t in range(ints.shape[0]):
@@ -203,12 +206,12 @@ def _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops):
             # Depth for the whole span first: a loop without branches, which the compiler runs
             # several pixels at a time; then the depth test and colour, pixel by pixel.
             for i in range(hi - lo + 1):
-                zspan[i] = depth_to_fixed_select(
+                zspan[i] = depth_to_fixed(
                     fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo)))
             for px in range(lo, hi + 1):
                 z24 = zspan[px - lo]
                 old = drow[px]
-                if (pass_less & (z24 < old)) | (pass_equal & (z24 == old)) | (pass_greater & (z24 > old)):
+                if depth_passes(depth_bits, z24, old):
                     if write_depth:
                         drow[px] = z24
                     cx = px + 0.5 - x0
