@@ -88,15 +88,11 @@ def glGetString(name):
 
 
 def glFinish():
-    ctx = _ctx()
-    if not _outside(ctx, glFinish, ()):
-        pass
+    _outside(_ctx(), glFinish, ())     # draws what is batched (or errs inside glBegin/glEnd)
 
 
 def glFlush():
-    ctx = _ctx()
-    if not _outside(ctx, glFlush, ()):
-        pass
+    _outside(_ctx(), glFlush, ())
 
 
 # ---------------------------------------------------------------------------------------------

@@ -17,15 +17,6 @@ N_PLANES = 6
 MAX_POLY = 3 + N_PLANES   # each plane adds at most one vertex to a convex polygon
 
 
-def outcodes(clip: np.ndarray) -> np.ndarray:
-    """One bit per frustum plane the vertex lies outside of (NaN coordinates count as outside)."""
-    x, y, z, w = clip[:, 0], clip[:, 1], clip[:, 2], clip[:, 3]
-    codes = np.zeros(clip.shape[0], dtype=np.int32)
-    for bit, d in enumerate((w - x, w + x, w - y, w + y, w + z, w - z)):
-        codes |= np.where(d >= 0, 0, 1 << bit).astype(np.int32)
-    return codes
-
-
 @njit(cache=True, inline="always")
 def _distance(pos, plane):
     w = pos[3]
@@ -40,6 +31,16 @@ def _distance(pos, plane):
     if plane == 4:
         return w + pos[2]
     return w - pos[2]
+
+
+@njit(cache=True, inline="always")
+def outcode(pos):
+    """One bit per frustum plane the vertex lies outside of (NaN coordinates count as outside)."""
+    code = 0
+    for plane in range(N_PLANES):
+        if not (_distance(pos, plane) >= 0):
+            code |= 1 << plane
+    return code
 
 
 @njit(cache=True, inline="always")

@@ -5,7 +5,7 @@ hold it). Row 0 is the bottom row, as glReadPixels returns it.
 """
 import numpy as np
 
-from .fragment import DEPTH_MAX
+from .fragment import DEPTH_MAX, pack_rgba
 
 
 class Framebuffer:
@@ -18,7 +18,7 @@ class Framebuffer:
         self.depth = np.full((height, width), int(DEPTH_MAX), dtype=np.uint32)
 
     def clear_color(self, rgba):
-        self.color32.fill(unorm8(np.asarray(rgba, dtype=np.float32)).view(np.uint32)[0])
+        self.color32.fill(pack_rgba(*rgba))      # converted as a fragment's colour is
 
     def clear_depth(self, value: float):
         self.depth[:, :] = depth24(value)
@@ -32,12 +32,6 @@ class Framebuffer:
         if x0 < x1 and y0 < y1:
             out[y0 - y:y1 - y, x0 - x:x1 - x] = source[y0:y1, x0:x1]
         return out
-
-
-def unorm8(values: np.ndarray) -> np.ndarray:
-    """float -> uint8 as llvmpipe converts: clamp to [0, 1], times 255, round half to even."""
-    clamped = np.clip(np.nan_to_num(values, nan=0.0), 0.0, 1.0).astype(np.float32)
-    return np.rint(clamped * np.float32(255.0)).astype(np.uint8)
 
 
 def depth24(value: float) -> int:

@@ -12,6 +12,7 @@ import numpy as np
 from numba import njit
 
 from ..state.transform import multiply
+from .clip import outcode
 
 
 def viewport_transform(viewport, depth_range, height: int):
@@ -25,7 +26,7 @@ def viewport_transform(viewport, depth_range, height: int):
 
 def transform(positions: np.ndarray, modelview, projection, viewport, depth_range, height: int):
     """Object positions (N, 2..4) float32 -> clip coordinates (N, 4) float32, window coordinates
-    (N, 4) float64 (x, y, z, 1/w; see to_window) and outcodes (N,) int32 (see clip.outcodes)."""
+    (N, 4) float64 (x, y, z, 1/w; see the module docstring) and outcodes (N,) int32 (clip.outcode)."""
     mvp = multiply(projection, modelview).astype(np.float64)
     scale, offset = viewport_transform(viewport, depth_range, height)
     n = positions.shape[0]
@@ -55,24 +56,8 @@ def _transform(positions, mvp, scale, offset, height, clip, win, codes):
             c = np.float32(np.float32(y * mvp[r, 1]) + c)
             c = np.float32(np.float32(z * mvp[r, 2]) + c)
             clip[i, r] = np.float32(np.float32(w * mvp[r, 3]) + c)
-        cx = clip[i, 0]
-        cy = clip[i, 1]
-        cz = clip[i, 2]
+        codes[i] = outcode(clip[i])
         cw = clip[i, 3]
-        code = 0
-        if not (cw - cx >= 0):
-            code |= 1
-        if not (cw + cx >= 0):
-            code |= 2
-        if not (cw - cy >= 0):
-            code |= 4
-        if not (cw + cy >= 0):
-            code |= 8
-        if not (cw + cz >= 0):
-            code |= 16
-        if not (cw - cz >= 0):
-            code |= 32
-        codes[i] = code
         inv_w = np.float32(1.0) / cw if cw != 0 else np.float32(np.inf)
         for c in range(3):
             ndc = np.float64(np.float32(clip[i, c] * inv_w))
