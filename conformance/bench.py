@@ -3,9 +3,12 @@
     python -m conformance bench [--out DIR] [--case NAME ...] [--repeat N]
 
 Each case is a program recorded once as a trace, then replayed by each engine in turn (never two
-at once, so they do not disturb each other's timings). An engine's first replay is untimed: it
-absorbs llvmpipe's per-state JIT compilation and numba's kernel compilation or cache load. The
-`repeat` replays after it are timed (calls + glFinish) and their median is reported.
+at once, so they do not disturb each other's timings), in three rounds of rotating order so that
+this machine's slow drifts in speed fall on every engine alike. In each round an engine first
+replays the trace untimed (absorbing llvmpipe's per-state JIT compilation and numba's kernel
+compilation or cache load), then runs it as a straight-line program 10 untimed times (CPython
+specialises a function's bytecode only after 8 runs; engines.render), then times its share of
+the `repeat` frames (calls + glFinish). The median of all timed frames is reported.
 
 Also timed: a new process that imports softrender, makes a 640x480 context, draws one small scene
 and reads it back, with a warm numba cache (one untimed run first warms it), median of 3.
@@ -30,11 +33,13 @@ from typing import Callable
 
 from . import metrics, runner
 from .scenes import Scene, all_scenes
+from .engines import WARMUP_FRAMES
 from .trace import Trace, record
 
 ENGINES = ("softrender", "llvmpipe", "softpipe")
 MESA_REPEAT = 15
 SOFTRENDER_REPEAT = 15
+ROUNDS = 3              # each engine's timed frames are split over this many turns
 STARTUP_RUNS = 3
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -97,16 +102,25 @@ class TraceCase(Case):
         result.extra["size"] = [trace.width, trace.height]
         result.extra["calls"] = len(trace.calls)
         colors = {}
-        for engine in self.engines:               # one after another, never side by side
-            n = repeat if repeat is not None else self.repeat.get(engine, MESA_REPEAT)
-            run = runner.render(pool, engine, path, work_dir / f"{self.name}.{engine}.npz", n)
-            if not run.ok:
-                result.errors[engine] = run.error
-                continue
-            result.samples[engine] = run.ms
-            colors[engine] = run.color
-            if engine == "llvmpipe" and run.info:
-                result.extra["mesa"] = runner.describe_mesa(run.info)
+        frames = {e: repeat if repeat is not None else self.repeat.get(e, MESA_REPEAT) for e in self.engines}
+        rounds = max(1, min(ROUNDS, *frames.values()))
+        for r in range(rounds):
+            # Engines take turns, one at a time (never side by side), in a rotating order: this
+            # machine's speed drifts over seconds, and a drift should fall on every engine alike.
+            order = self.engines[r % len(self.engines):] + self.engines[:r % len(self.engines)]
+            for engine in order:
+                if engine in result.errors:
+                    continue
+                n = frames[engine] // rounds + (r < frames[engine] % rounds)
+                run = runner.render(pool, engine, path, work_dir / f"{self.name}.{engine}.npz", n)
+                if not run.ok:
+                    result.errors[engine] = run.error
+                    result.samples.pop(engine, None)
+                    continue
+                result.samples.setdefault(engine, []).extend(run.ms)
+                colors.setdefault(engine, run.color)
+                if engine == "llvmpipe" and run.info:
+                    result.extra["mesa"] = runner.describe_mesa(run.info)
         # The same picture? A timing means little if the work differs.
         if "llvmpipe" in colors:
             for engine in ("softrender", "softpipe"):
@@ -273,7 +287,8 @@ def run_bench(cases: list[Case], out_dir: Path, repeat: int | None = None, start
     data = {"mesa": mesa,
             "host": {"python": platform.python_version(), "machine": platform.machine(),
                      "system": platform.platform(), "processor": platform.processor()},
-            "method": "median of timed replays after one untimed warm-up replay; engines one after another",
+            "method": (f"median of timed frames; {ROUNDS} rounds, engines one after another in rotating order, "
+                       f"each round after one untimed replay and {WARMUP_FRAMES} untimed frames"),
             "cases": [r.to_json() for r in results],
             "startup": startup_result}
     (out_dir / "bench.json").write_text(json.dumps(data, indent=1) + "\n")

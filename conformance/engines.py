@@ -26,6 +26,8 @@ GL_UNSIGNED_BYTE = 0x1401
 GL_UNSIGNED_INT = 0x1405
 GL_DEPTH_COMPONENT = 0x1902
 
+WARMUP_FRAMES = 10      # untimed frames before the timed ones (see render)
+
 
 @dataclass
 class EngineResult:
@@ -97,6 +99,14 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
     raised = any("raised" in record for record in outputs)
     program = (None if raised or not repeat else compile_program(bound)) or (lambda: run_timed(bound))
+    # Untimed warm-up frames: CPython (3.11+) specialises a function's bytecode only once it has
+    # run 8 times, and a straight-line program runs once a frame. Without these, the first 8 timed
+    # frames run unspecialised (about 1.2-2x slower, for every engine) and the median lands on the
+    # step. A program drawn every frame is past this after its first frames.
+    for _ in range(WARMUP_FRAMES if repeat else 0):
+        program()
+        engine.gl.glFinish()
+        engine.gl.glGetError()
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
