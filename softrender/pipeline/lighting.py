@@ -43,13 +43,16 @@ one, see `course_colors`.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .. import constants as C
 from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS
 
 F32 = np.float32
 F64 = np.float64
+PARTS = 8           # a large batch is lit in up to this many parts, in parallel
+PART_MIN = 1024     # vertices per part at least (a part costs a thread hand-off); smaller
+                    # batches are lit in one piece, without the parallel launch
 
 # ---------------------------------------------------------------------------------------------
 # the modelview's inverse, as m_matrix.c computes it
@@ -430,13 +433,33 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     rescale = F32(info.inv_scale) if (need_eye and C.GL_RESCALE_NORMAL in state.enabled) else F32(1.0)
     front = np.empty((n, 4), dtype=F32)
     back = np.empty((n, 4), dtype=F32) if two_side else np.empty((1, 4), dtype=F32)
-    _light_kernel(np.ascontiguousarray(positions, dtype=F32), normals, need_eye, need_eye_pos,
-                  np.ascontiguousarray(info.matrix, dtype=F32), inv,
-                  C.GL_NORMALIZE in state.enabled, rescale, bool(lstate.local_viewer), shininess_zero,
-                  two_side, bool(separate), len(lights), table, flags,
-                  np.ascontiguousarray(lstate.model_ambient, dtype=F32),
-                  np.ascontiguousarray(lstate.material, dtype=F32), source, pv, fused, front, back)
+    kernel = _light_parts if n >= 2 * PART_MIN else _light_kernel
+    kernel(np.ascontiguousarray(positions, dtype=F32), normals, need_eye, need_eye_pos,
+           np.ascontiguousarray(info.matrix, dtype=F32), inv,
+           C.GL_NORMALIZE in state.enabled, rescale, bool(lstate.local_viewer), shininess_zero,
+           two_side, bool(separate), len(lights), table, flags,
+           np.ascontiguousarray(lstate.model_ambient, dtype=F32),
+           np.ascontiguousarray(lstate.material, dtype=F32), source, pv, fused, front, back)
     return front, (back if two_side else None)
+
+
+@njit(cache=True, parallel=True)
+def _light_parts(positions, normals, need_eye, need_eye_pos, mv, inv, normalize, rescale,
+                 local_viewer, shininess_zero, two_side, separate, n_lights, table, flags,
+                 model_ambient, const, slot, pv, fused, front, back):
+    """_light_kernel over consecutive parts of the batch, side by side: every vertex is lit on its
+    own, so the parts are independent. Placeholder arrays (pv and back when unused, one row)
+    slice to empty parts, which the kernel never reads."""
+    n = positions.shape[0]
+    parts = max(1, min(PARTS, n // PART_MIN))
+    size = (n + parts - 1) // parts
+    for part in prange(parts):
+        lo = min(n, part * size)
+        hi = min(n, lo + size)
+        _light_kernel(positions[lo:hi], normals[lo:hi], need_eye, need_eye_pos, mv, inv, normalize,
+                      rescale, local_viewer, shininess_zero, two_side, separate, n_lights, table,
+                      flags, model_ambient, const, slot, pv[:, lo:hi], fused, front[lo:hi],
+                      back[lo:hi])
 
 
 @njit(cache=True)

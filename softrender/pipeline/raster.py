@@ -78,8 +78,10 @@ def _depth_plane(win, j0, j1, j2, height):
     return z0 - (dzdx * (x0 - FHALF) + dzdy * (y0 - FHALF)), dzdx, dzdy
 
 
-# Per-triangle setup records: integers (coverage) and floats (attribute planes).
-I_VALID, I_PX_LO, I_PX_HI, I_PY_LO, I_PY_HI, I_EDGES = 0, 1, 2, 3, 4, 5   # edges: 3 x (a, b, c, t)
+# Per-triangle setup records: the rows it may cover (py_lo, py_hi; (0, -1) for none) in a table
+# of their own, small enough to stay in cache while every band scans it; integers (columns and
+# edges) and floats (attribute planes).
+I_PX_LO, I_PX_HI, I_EDGES = 0, 1, 2   # edges: 3 x (a, b, c, t)
 N_INT = I_EDGES + 12
 # floats: x0, y0 (plane origin), z plane (origin value, d/dx, d/dy in llvmpipe's y-down space),
 # 1/w plane and the colour planes (value at vertex 0, d/dx, d/dy)
@@ -89,10 +91,12 @@ N_FLOAT = F_COLOR + 12
 
 
 @njit(cache=True)
-def _setup(tris, win, vary, persp, bounds, height, ints, floats):
-    """Coverage and plane equations of every triangle, once, before the bands share them out."""
-    for t in range(tris.shape[0]):
-        ints[t, I_VALID] = 0
+def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, last):
+    """Coverage and plane equations of triangles first..last-1, once, before the bands share
+    them out."""
+    for t in range(first, last):
+        rows[t, 0] = 0
+        rows[t, 1] = -1
         i0 = tris[t, 0]
         i1 = tris[t, 1]
         i2 = tris[t, 2]
@@ -131,11 +135,10 @@ def _setup(tris, win, vary, persp, bounds, height, ints, floats):
         det = ex1 * ey2 - ex2 * ey1
         if det == 0.0:
             continue
-        ints[t, I_VALID] = 1
+        rows[t, 0] = py_lo
+        rows[t, 1] = py_hi
         ints[t, I_PX_LO] = px_lo
         ints[t, I_PX_HI] = px_hi
-        ints[t, I_PY_LO] = py_lo
-        ints[t, I_PY_HI] = py_hi
         e = I_EDGES
         ints[t, e], ints[t, e + 1], ints[t, e + 2], ints[t, e + 3] = _edge(X0, Y0, X1, Y1)
         ints[t, e + 4], ints[t, e + 5], ints[t, e + 6], ints[t, e + 7] = _edge(X1, Y1, X2, Y2)
@@ -163,13 +166,13 @@ def _setup(tris, win, vary, persp, bounds, height, ints, floats):
 
 
 @njit(cache=True)
-def _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops):
+def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops):
     height = color.shape[0]
     depth_bits = depth_mask_bits(fops)
     write_depth = (fops.depth_test != 0) & (fops.depth_mask != 0)
     zspan = np.empty(color.shape[1] + 1, dtype=np.uint32)   # one row's depths
-    for t in range(ints.shape[0]):
-        if not ints[t, I_VALID] or ints[t, I_PY_HI] < y_lo or ints[t, I_PY_LO] >= y_hi:
+    for t in range(rows.shape[0]):
+        if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
             continue
         e = I_EDGES
         a0, b0, c0, t0 = ints[t, e], ints[t, e + 1], ints[t, e + 2], ints[t, e + 3]
@@ -186,7 +189,7 @@ def _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops):
         g0, gdx, gdy = floats[t, c + 3], floats[t, c + 4], floats[t, c + 5]
         bl0, bdx, bdy = floats[t, c + 6], floats[t, c + 7], floats[t, c + 8]
         al0, adx, ady = floats[t, c + 9], floats[t, c + 10], floats[t, c + 11]
-        for py in range(max(ints[t, I_PY_LO], y_lo), min(ints[t, I_PY_HI], y_hi - 1) + 1):
+        for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
             lo, hi = _span(a0, b0 * py + c0, t0, ints[t, I_PX_LO], ints[t, I_PX_HI])
             lo, hi = _span(a1, b1 * py + c1, t1, lo, hi)
             lo, hi = _span(a2, b2 * py + c2, t2, lo, hi)
@@ -220,18 +223,24 @@ def _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops):
                                          (brow + bdx * cx) * w, (arow + adx * cx) * w)
 
 
-@njit(cache=True, parallel=True)
+# No loop fusion: the set-up loop and the band loop have the same trip count, and every band must
+# see every triangle's set-up.
+@njit(cache=True, parallel={"fusion": False})
 def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K), colour first) into the colour and depth buffers, within `bounds` (x0, y0, x1, y1)."""
     n = tris.shape[0]
+    rows = np.empty((n, 2), dtype=np.int32)
     ints = np.empty((n, N_INT), dtype=np.int64)
     floats = np.empty((n, N_FLOAT), dtype=np.float64)
-    _setup(tris, win, vary, persp, bounds, color.shape[0], ints, floats)
+    chunk = (n + N_BANDS - 1) // N_BANDS
+    for part in prange(N_BANDS):        # set-up in parallel too: a third of the time for small triangles
+        _setup(tris, win, vary, persp, bounds, color.shape[0], rows, ints, floats,
+               min(n, part * chunk), min(n, (part + 1) * chunk))
     height = bounds[3] - bounds[1]
     step = (height + N_BANDS - 1) // N_BANDS
     for band in prange(N_BANDS):
         y_lo = bounds[1] + band * step
         y_hi = min(y_lo + step, bounds[3])
         if y_lo < y_hi:
-            _raster_band(ints, floats, persp, y_lo, y_hi, color, depth, fops)
+            _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops)

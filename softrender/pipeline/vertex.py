@@ -9,10 +9,14 @@ rounding. The per-vertex loop is one numba kernel: a chain of numpy passes over 
 cost more than the rasterization of a small-triangle scene.
 """
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from ..state.transform import multiply
 from .clip import outcode
+
+PARTS = 8           # a large batch is transformed in up to this many parts, in parallel
+PART_MIN = 2048     # vertices per part at least (a part costs a thread hand-off); smaller
+                    # batches are transformed in one piece, without the parallel launch
 
 
 def viewport_transform(viewport, depth_range, height: int):
@@ -33,9 +37,22 @@ def transform(positions: np.ndarray, modelview, projection, viewport, depth_rang
     clip = np.empty((n, 4), dtype=np.float32)
     win = np.empty((n, 4), dtype=np.float64)
     codes = np.empty(n, dtype=np.int32)
-    _transform(np.ascontiguousarray(positions, dtype=np.float32), mvp, scale.astype(np.float64),
-               offset.astype(np.float64), float(height), clip, win, codes)
+    kernel = _transform_parts if n >= 2 * PART_MIN else _transform
+    kernel(np.ascontiguousarray(positions, dtype=np.float32), mvp, scale.astype(np.float64),
+           offset.astype(np.float64), float(height), clip, win, codes)
     return clip, win, codes
+
+
+@njit(cache=True, parallel=True)
+def _transform_parts(positions, mvp, scale, offset, height, clip, win, codes):
+    """_transform over consecutive parts of a large batch, side by side."""
+    n = positions.shape[0]
+    parts = max(1, min(PARTS, n // PART_MIN))
+    size = (n + parts - 1) // parts
+    for part in prange(parts):
+        lo = min(n, part * size)
+        hi = min(n, lo + size)
+        _transform(positions[lo:hi], mvp, scale, offset, height, clip[lo:hi], win[lo:hi], codes[lo:hi])
 
 
 @njit(cache=True)
