@@ -3,12 +3,14 @@
     python -m conformance bench [--out DIR] [--case NAME ...] [--repeat N]
 
 Each case is a program recorded once as a trace, then replayed by each engine in turn (never two
-at once, so they do not disturb each other's timings), in three rounds of rotating order so that
-this machine's slow drifts in speed fall on every engine alike. In each round an engine first
-replays the trace untimed (absorbing llvmpipe's per-state JIT compilation and numba's kernel
-compilation or cache load), then runs it as a straight-line program 10 untimed times (CPython
-specialises a function's bytecode only after 8 runs; engines.render), then times its share of
-the `repeat` frames (calls + glFinish). The median of all timed frames is reported.
+at once, so they do not disturb each other's timings), in five rounds of rotating order. In each
+round an engine first replays the trace untimed (absorbing llvmpipe's per-state JIT compilation
+and numba's kernel compilation or cache load), then runs it as a straight-line program 10 untimed
+times (CPython specialises a function's bytecode only after 8 runs; engines.render), then times
+`repeat` frames (default 5; calls + glFinish). Reported: each engine's median frame time over all
+rounds, and each ratio as the median over rounds of the ratio within the round. This machine's
+speed drifts by up to 2x over seconds; engines a round apart see the same drift, so the quotient
+within a round cancels it, where a quotient of overall medians would not.
 
 Also timed: a new process that imports softrender, makes a 640x480 context, draws one small scene
 and reads it back, with a warm numba cache (one untimed run first warms it), median of 3.
@@ -37,9 +39,8 @@ from .engines import WARMUP_FRAMES
 from .trace import Trace, record
 
 ENGINES = ("softrender", "llvmpipe", "softpipe")
-MESA_REPEAT = 15
-SOFTRENDER_REPEAT = 15
-ROUNDS = 3              # each engine's timed frames are split over this many turns
+ROUNDS = 5              # turns per engine; each turn times FRAMES_PER_ROUND frames
+FRAMES_PER_ROUND = 5
 STARTUP_RUNS = 3
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -48,22 +49,30 @@ ROOT = Path(__file__).resolve().parent.parent
 class CaseResult:
     name: str
     description: str
-    samples: dict[str, list[float]] = field(default_factory=dict)   # engine -> ms per frame
+    rounds: dict[str, list[list[float]]] = field(default_factory=dict)   # engine -> ms per frame, per round
     errors: dict[str, str] = field(default_factory=dict)
     extra: dict = field(default_factory=dict)
 
+    def samples(self, engine: str) -> list[float]:
+        return [t for turn in self.rounds.get(engine, []) for t in turn]
+
     def median(self, engine: str) -> float | None:
-        values = self.samples.get(engine)
+        values = self.samples(engine)
         return float(statistics.median(values)) if values else None
 
     def ratio(self, engine: str, other: str) -> float | None:
-        a, b = self.median(engine), self.median(other)
-        return a / b if a is not None and b else None
+        """The median over rounds of (engine's median / other's median) in that round: engines in
+        the same round ran seconds apart, so a slow drift of the machine cancels in each quotient."""
+        quotients = [statistics.median(a) / statistics.median(b)
+                     for a, b in zip(self.rounds.get(engine, []), self.rounds.get(other, []))
+                     if a and b and statistics.median(b) > 0]
+        return float(statistics.median(quotients)) if quotients else None
 
     def to_json(self) -> dict:
         return {"name": self.name, "description": self.description,
-                "ms": {e: self.median(e) for e in self.samples},
-                "samples_ms": self.samples,
+                "ms": {e: self.median(e) for e in self.rounds},
+                "samples_ms": {e: self.samples(e) for e in self.rounds},
+                "rounds_ms": self.rounds,
                 "ratios": {"softrender/llvmpipe": self.ratio("softrender", "llvmpipe"),
                            "softrender/softpipe": self.ratio("softrender", "softpipe")},
                 "errors": self.errors, **self.extra}
@@ -87,7 +96,6 @@ class TraceCase(Case):
     width: int = 640
     height: int = 480
     engines: tuple[str, ...] = ENGINES
-    repeat: dict[str, int] = field(default_factory=lambda: {"softrender": SOFTRENDER_REPEAT})
 
     def trace(self) -> Trace:
         if self.func is not None:
@@ -102,22 +110,20 @@ class TraceCase(Case):
         result.extra["size"] = [trace.width, trace.height]
         result.extra["calls"] = len(trace.calls)
         colors = {}
-        frames = {e: repeat if repeat is not None else self.repeat.get(e, MESA_REPEAT) for e in self.engines}
-        rounds = max(1, min(ROUNDS, *frames.values()))
-        for r in range(rounds):
+        frames = FRAMES_PER_ROUND if repeat is None else repeat
+        for r in range(ROUNDS if frames else 1):
             # Engines take turns, one at a time (never side by side), in a rotating order: this
             # machine's speed drifts over seconds, and a drift should fall on every engine alike.
             order = self.engines[r % len(self.engines):] + self.engines[:r % len(self.engines)]
             for engine in order:
                 if engine in result.errors:
                     continue
-                n = frames[engine] // rounds + (r < frames[engine] % rounds)
-                run = runner.render(pool, engine, path, work_dir / f"{self.name}.{engine}.npz", n)
+                run = runner.render(pool, engine, path, work_dir / f"{self.name}.{engine}.npz", frames)
                 if not run.ok:
                     result.errors[engine] = run.error
-                    result.samples.pop(engine, None)
+                    result.rounds.pop(engine, None)
                     continue
-                result.samples.setdefault(engine, []).extend(run.ms)
+                result.rounds.setdefault(engine, []).append(run.ms)
                 colors.setdefault(engine, run.color)
                 if engine == "llvmpipe" and run.info:
                     result.extra["mesa"] = runner.describe_mesa(run.info)
@@ -287,8 +293,10 @@ def run_bench(cases: list[Case], out_dir: Path, repeat: int | None = None, start
     data = {"mesa": mesa,
             "host": {"python": platform.python_version(), "machine": platform.machine(),
                      "system": platform.platform(), "processor": platform.processor()},
-            "method": (f"median of timed frames; {ROUNDS} rounds, engines one after another in rotating order, "
-                       f"each round after one untimed replay and {WARMUP_FRAMES} untimed frames"),
+            "method": (f"{ROUNDS} rounds; in each, the engines one after another in rotating order, each "
+                       f"timing {FRAMES_PER_ROUND} frames (unless --repeat) after one untimed replay and "
+                       f"{WARMUP_FRAMES} untimed frames. ms: median of all timed frames; ratio: median "
+                       f"over rounds of the ratio of the two engines' medians in that round"),
             "cases": [r.to_json() for r in results],
             "startup": startup_result}
     (out_dir / "bench.json").write_text(json.dumps(data, indent=1) + "\n")
