@@ -535,7 +535,7 @@ def glDrawArrays(mode, first, count):
         return _error(ctx, GL_INVALID_ENUM, glDrawArrays, args)
     if count < 0 or first < 0:
         return _error(ctx, GL_INVALID_VALUE, glDrawArrays, args)
-    ctx.draw_arrays(int(mode), np.arange(first, first + count, dtype=np.int64))
+    ctx.draw_arrays(int(mode), slice(int(first), int(first) + int(count)))
 
 
 def glDrawElements(mode, count, type, indices):

@@ -56,6 +56,16 @@ def _rows(rows: list, width: int, constant_check: bool = False) -> np.ndarray:
         raise BatchValueError(bad) from None
 
 
+def _gather(elements, indices):
+    """elements[indices] for a slice or an index array (indices >= 0), or None when an index is
+    past the end (or there are no elements)."""
+    if elements is None:
+        return None
+    if isinstance(indices, slice):
+        return elements[indices] if indices.stop <= len(elements) else None
+    return elements[indices] if not len(indices) or indices.max() < len(elements) else None
+
+
 class BatchValueError(TypeError):
     """A glVertex/glColor/glNormal call was given something that is not a number. The calls
     store their arguments as given (checking each costs more than the call), so the error shows
@@ -187,48 +197,49 @@ class Context:
         light.flush_vertices(self.state.color)
 
     # -- vertex arrays ---------------------------------------------------------------------------
-    def draw_arrays(self, mode: int, indices: np.ndarray, indexed: bool = False):
-        """Draw the array elements `indices` (in order) as primitives of `mode`; `indexed` for
-        glDrawElements, whose quads Mesa splits differently."""
+    def draw_arrays(self, mode: int, indices, indexed: bool = False):
+        """Draw the array elements `indices` (in order) as primitives of `mode`: a slice of
+        consecutive elements (glDrawArrays) or an index array (glDrawElements, whose quads Mesa
+        splits differently: `indexed`)."""
         self.flush()
         self.state.light.flush_for_draw(self.state.color)
         positions, colors, normals = self.array_elements(indices)
         if positions is None:
             return
         prims = Primitives()
-        prims.add(mode, 0, len(indices), indexed)
+        prims.add(mode, 0, len(positions), indexed)
         draw.run(self, positions, colors, normals, prims)
 
-    def array_elements(self, indices: np.ndarray):
+    def array_elements(self, indices):
         """Gather positions (n, 4), colours (n, 4) and, while lighting is on, normals (n, 3) of the
-        enabled client arrays at `indices` (current attributes where an array is disabled)."""
+        enabled client arrays at `indices`, a slice or an index array (current attributes where an
+        array is disabled). (None, None, None) when nothing is drawn: no vertex array, no
+        indices, or an index past the end of an enabled array."""
         state = self.state
         if C.GL_VERTEX_ARRAY not in state.client_enabled:
             return None, None, None
         pointer = state.pointers[C.GL_VERTEX_ARRAY]
-        elements = pointer.elements()
-        if elements is None or len(indices) == 0 or indices.max() >= len(elements) or indices.min() < 0:
+        elements = _gather(pointer.elements(), indices)
+        if elements is None or len(elements) == 0:
             return None, None, None
-        positions = np.zeros((len(indices), 4), dtype=np.float32)
-        positions[:, 3] = 1.0
-        positions[:, :pointer.size] = elements[indices]
-        color_elements = (state.pointers[C.GL_COLOR_ARRAY].elements()
-                          if C.GL_COLOR_ARRAY in state.client_enabled else None)
-        if color_elements is not None:
-            if indices.max() >= len(color_elements):
+        n = len(elements)
+        positions = np.empty((n, 4), dtype=np.float32)
+        positions[:, pointer.size:] = (0.0, 0.0, 0.0, 1.0)[pointer.size:]
+        positions[:, :pointer.size] = elements
+        if C.GL_COLOR_ARRAY in state.client_enabled and state.pointers[C.GL_COLOR_ARRAY].data is not None:
+            color_elements = _gather(state.pointers[C.GL_COLOR_ARRAY].elements(), indices)
+            if color_elements is None:
                 return None, None, None
-            colors = np.ones((len(indices), 4), dtype=np.float32)
-            colors[:, :color_elements.shape[1]] = color_elements[indices]
+            colors = np.ones((n, 4), dtype=np.float32)
+            colors[:, :color_elements.shape[1]] = color_elements
         else:
-            colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (len(indices), 4))
+            colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (n, 4))
         normals = None
         if state.lighting:
-            normal_elements = (state.pointers[C.GL_NORMAL_ARRAY].elements()
-                               if C.GL_NORMAL_ARRAY in state.client_enabled else None)
-            if normal_elements is not None:
-                if indices.max() >= len(normal_elements):
+            if C.GL_NORMAL_ARRAY in state.client_enabled and state.pointers[C.GL_NORMAL_ARRAY].data is not None:
+                normals = _gather(state.pointers[C.GL_NORMAL_ARRAY].elements(), indices)
+                if normals is None:
                     return None, None, None
-                normals = normal_elements[indices]
             else:
-                normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (len(indices), 3))
+                normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (n, 3))
         return positions, colors, normals
