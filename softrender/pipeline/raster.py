@@ -19,6 +19,7 @@ from numba import njit, prange
 
 from .fragment import depth_mask_bits, depth_passes, depth_to_fixed, pack_rgba
 from .rounding import F1, FHALF, fma32_fast
+from .scratch import scratch
 
 SUBPIXEL = 256          # 8 subpixel bits
 HALF = SUBPIXEL // 2    # pixel centre offset in subpixel units
@@ -223,16 +224,19 @@ def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops):
                                          (brow + bdx * cx) * w, (arow + adx * cx) * w)
 
 
-# No loop fusion: the set-up loop and the band loop have the same trip count, and every band must
-# see every triangle's set-up.
-@njit(cache=True, parallel={"fusion": False})
 def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K), colour first) into the colour and depth buffers, within `bounds` (x0, y0, x1, y1)."""
     n = tris.shape[0]
-    rows = np.empty((n, 2), dtype=np.int32)
-    ints = np.empty((n, N_INT), dtype=np.int64)
-    floats = np.empty((n, N_FLOAT), dtype=np.float64)
+    _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, scratch("raster.rows", n, 2, np.int32),
+                      scratch("raster.ints", n, N_INT, np.int64), scratch("raster.floats", n, N_FLOAT, np.float64))
+
+
+# No loop fusion: the set-up loop and the band loop have the same trip count, and every band must
+# see every triangle's set-up.
+@njit(cache=True, parallel={"fusion": False})
+def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, ints, floats):
+    n = tris.shape[0]
     chunk = (n + N_BANDS - 1) // N_BANDS
     for part in prange(N_BANDS):        # set-up in parallel too: a third of the time for small triangles
         _setup(tris, win, vary, persp, bounds, color.shape[0], rows, ints, floats,
