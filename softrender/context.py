@@ -144,8 +144,10 @@ class Context:
         _publish_sink(ignore_vertex)
 
     def _make_sink(self):
-        """The vertex appender for this glBegin/glEnd: the position with the current colour, and
-        the current normal only while lighting is enabled (lighting cannot change inside)."""
+        """The vertex appender for this glBegin/glEnd: the position with what the batch needs of
+        the current attributes (neither lighting nor colour material can change inside, and
+        enabling either flushes the batch): the colour unless lighting is on, the normal while
+        it is, and both under colour material."""
         state = self.state
         add_position = self.batch_positions.append
         add_color = self.batch_colors.append
@@ -156,6 +158,7 @@ class Context:
             return sink
         lit = self.batch_lit
         pack = _LIT_VERTEX.pack
+        track_color = C.GL_COLOR_MATERIAL in state.enabled
 
         def lit_sink(x, y, z, w):
             nonlocal lit
@@ -164,7 +167,8 @@ class Context:
                 lit += pack(x, y, z, w, nx, ny, nz)
             except (struct.error, TypeError, ValueError):
                 raise BatchValueError((x, y, z, w, state.normal)) from None
-            add_color(state.color)
+            if track_color:
+                add_color(state.color)
         return lit_sink
 
     def vertex(self, x, y, z, w):
@@ -190,7 +194,9 @@ class Context:
             else:
                 positions = _rows(self.batch_positions, 4)
                 normals = None
-            colors = _rows(self.batch_colors, 4, constant_check=True)
+            # lit batches without colour material record no colour: lighting does not read it
+            colors = (_rows(self.batch_colors, 4, constant_check=True) if self.batch_colors else
+                      np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
         draw.run(self, positions, colors, normals, prims, materials)
