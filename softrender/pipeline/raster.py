@@ -12,7 +12,8 @@ unit of llvmpipe's float32 ones. Depth is affine in window space; every varying 
 perspective-correctly as v/w and 1/w, then divided.
 
 The screen is cut into horizontal bands processed in parallel; each band walks every triangle in
-submission order, so the depth test and later per-fragment operations see fragments in GL order.
+submission order, so the depth test sees fragments in GL order, then colours each pixel once, from
+the last triangle whose fragment passed there (see _raster_band).
 """
 import numpy as np
 from numba import njit, prange
@@ -167,11 +168,22 @@ def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, la
 
 
 @njit(cache=True)
-def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops):
+def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops, owner, base):
+    """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes.
+
+    First coverage and the depth test, which write depth and mark in `owner` each pixel's last
+    triangle t whose fragment passed (as base + t: values below `base` are older draws'); then
+    each marked pixel's colour from its triangle's planes, once. Only the last passing
+    fragment's colour shows, because the colour a fragment writes depends neither on the colour
+    under it nor on its own colour before the depth test; so a fragment drawn over costs no
+    colour at all. (Blending, logic ops or the alpha test would need the one-pass order.)"""
     height = color.shape[0]
+    width = color.shape[1]
     depth_bits = depth_mask_bits(fops)
     write_depth = (fops.depth_test != 0) & (fops.depth_mask != 0)
-    zspan = np.empty(color.shape[1] + 1, dtype=np.uint32)   # one row's depths
+    zspan = np.empty(width + 1, dtype=np.uint32)          # one row's depths
+    first = np.full(y_hi - y_lo, width, dtype=np.int64)   # each row's marked pixels lie in first..last
+    last = np.full(y_hi - y_lo, -1, dtype=np.int64)
     for t in range(rows.shape[0]):
         if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
             continue
@@ -179,63 +191,94 @@ def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops):
         a0, b0, c0, t0 = ints[t, e], ints[t, e + 1], ints[t, e + 2], ints[t, e + 3]
         a1, b1, c1, t1 = ints[t, e + 4], ints[t, e + 5], ints[t, e + 6], ints[t, e + 7]
         a2, b2, c2, t2 = ints[t, e + 8], ints[t, e + 9], ints[t, e + 10], ints[t, e + 11]
-        x0 = floats[t, F_X0]
-        y0 = floats[t, F_Y0]
         zo = np.float32(floats[t, F_Z])
         zdx = np.float32(floats[t, F_Z + 1])
         zdy = np.float32(floats[t, F_Z + 2])
-        q0, qdx, qdy = floats[t, F_Q], floats[t, F_Q + 1], floats[t, F_Q + 2]
-        c = F_COLOR
-        r0, rdx, rdy = floats[t, c], floats[t, c + 1], floats[t, c + 2]
-        g0, gdx, gdy = floats[t, c + 3], floats[t, c + 4], floats[t, c + 5]
-        bl0, bdx, bdy = floats[t, c + 6], floats[t, c + 7], floats[t, c + 8]
-        al0, adx, ady = floats[t, c + 9], floats[t, c + 10], floats[t, c + 11]
         for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
             lo, hi = _span(a0, b0 * py + c0, t0, ints[t, I_PX_LO], ints[t, I_PX_HI])
             lo, hi = _span(a1, b1 * py + c1, t1, lo, hi)
             lo, hi = _span(a2, b2 * py + c2, t2, lo, hi)
             if lo > hi:
                 continue
-            cy = py + 0.5 - y0
             py_down = np.float32(height - 1 - py)
-            # Row-constant parts of the planes; a fragment's colour is computed only once it has
-            # passed the depth test.
-            qrow = q0 + qdy * cy
-            rrow = r0 + rdy * cy
-            grow = g0 + gdy * cy
-            brow = bl0 + bdy * cy
-            arow = al0 + ady * cy
             drow = depth[py]
-            crow = color[py]
+            orow = owner[py]
             # Depth for the whole span first: a loop without branches, which the compiler runs
-            # several pixels at a time; then the depth test and colour, pixel by pixel.
+            # several pixels at a time; then the depth test, pixel by pixel.
             for i in range(hi - lo + 1):
                 zspan[i] = depth_to_fixed(
                     fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo)))
+            passed = False
             for px in range(lo, hi + 1):
                 z24 = zspan[px - lo]
-                old = drow[px]
-                if depth_passes(depth_bits, z24, old):
+                if depth_passes(depth_bits, z24, drow[px]):
                     if write_depth:
                         drow[px] = z24
-                    cx = px + 0.5 - x0
-                    w = 1.0 / (qrow + qdx * cx) if persp else 1.0
-                    crow[px] = pack_rgba((rrow + rdx * cx) * w, (grow + gdx * cx) * w,
-                                         (brow + bdx * cx) * w, (arow + adx * cx) * w)
+                    orow[px] = np.int32(base + t)
+                    passed = True
+            if passed:
+                r = py - y_lo
+                first[r] = min(first[r], lo)
+                last[r] = max(last[r], hi)
+    for r in range(y_hi - y_lo):
+        py = y_lo + r
+        orow = owner[py]
+        crow = color[py]
+        for px in range(first[r], last[r] + 1):
+            t = orow[px] - base
+            if t >= 0:
+                crow[px] = _shade(floats, t, persp, px, py)
+
+
+@njit(cache=True, inline="always")
+def _shade(floats, t, persp, px, py):
+    """Triangle t's colour at the centre of pixel (px, py), packed: its colour planes divided by
+    its 1/w plane (perspective-correct)."""
+    cx = px + 0.5 - floats[t, F_X0]
+    cy = py + 0.5 - floats[t, F_Y0]
+    c = F_COLOR
+    w = 1.0 / ((floats[t, F_Q] + floats[t, F_Q + 2] * cy) + floats[t, F_Q + 1] * cx) if persp else 1.0
+    return pack_rgba(((floats[t, c] + floats[t, c + 2] * cy) + floats[t, c + 1] * cx) * w,
+                     ((floats[t, c + 3] + floats[t, c + 5] * cy) + floats[t, c + 4] * cx) * w,
+                     ((floats[t, c + 6] + floats[t, c + 8] * cy) + floats[t, c + 7] * cx) * w,
+                     ((floats[t, c + 9] + floats[t, c + 11] * cy) + floats[t, c + 10] * cx) * w)
+
+
+class _Owners:
+    """Per framebuffer size, the pixel -> last passing triangle marks of the band passes, kept
+    between draws (clearing a full-window array for every draw would cost more than a small
+    draw). Each draw numbers its triangles from a new base, so older marks read as none."""
+
+    def __init__(self):
+        self.marks: dict[tuple, np.ndarray] = {}
+        self.next_base: dict[tuple, int] = {}
+
+    def take(self, shape, n):
+        if shape not in self.marks or self.next_base[shape] + n > np.iinfo(np.int32).max:
+            self.marks[shape] = np.zeros(shape, dtype=np.int32)    # int32: half the memory traffic
+            self.next_base[shape] = 1
+        base = self.next_base[shape]
+        self.next_base[shape] = base + n
+        return self.marks[shape], base
+
+
+_OWNERS = _Owners()
 
 
 def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K), colour first) into the colour and depth buffers, within `bounds` (x0, y0, x1, y1)."""
     n = tris.shape[0]
+    owner, base = _OWNERS.take(color.shape, n)
     _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, scratch("raster.rows", n, 2, np.int32),
-                      scratch("raster.ints", n, N_INT, np.int64), scratch("raster.floats", n, N_FLOAT, np.float64))
+                      scratch("raster.ints", n, N_INT, np.int64), scratch("raster.floats", n, N_FLOAT, np.float64),
+                      owner, base)
 
 
 # No loop fusion: the set-up loop and the band loop have the same trip count, and every band must
 # see every triangle's set-up.
 @njit(cache=True, parallel={"fusion": False})
-def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, ints, floats):
+def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, ints, floats, owner, base):
     n = tris.shape[0]
     chunk = (n + N_BANDS - 1) // N_BANDS
     for part in prange(N_BANDS):        # set-up in parallel too: a third of the time for small triangles
@@ -247,4 +290,4 @@ def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, 
         y_lo = bounds[1] + band * step
         y_hi = min(y_lo + step, bounds[3])
         if y_lo < y_hi:
-            _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops)
+            _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops, owner, base)
