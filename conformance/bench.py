@@ -3,14 +3,15 @@
     python -m conformance bench [--out DIR] [--case NAME ...] [--repeat N]
 
 Each case is a program recorded once as a trace, then replayed by each engine in turn (never two
-at once, so they do not disturb each other's timings), in five rounds of rotating order. In each
+at once, so they do not disturb each other's timings), in nine rounds of rotating order. In each
 round an engine first replays the trace untimed (absorbing llvmpipe's per-state JIT compilation
 and numba's kernel compilation or cache load), then runs it as a straight-line program 10 untimed
 times (CPython specialises a function's bytecode only after 8 runs; engines.render), then times
 `repeat` frames (default 5; calls + glFinish). Reported: each engine's median frame time over all
 rounds, and each ratio as the median over rounds of the ratio within the round. This machine's
-speed drifts by up to 2x over seconds; engines a round apart see the same drift, so the quotient
-within a round cancels it, where a quotient of overall medians would not.
+speed varies by up to 2x, over times from tens of milliseconds to seconds: the quotient within a
+round cancels the slow part (engines in one round ran moments apart), and the median over nine
+rounds damps the rest.
 
 Also timed: a new process that imports softrender, makes a 640x480 context, draws one small scene
 and reads it back, with a warm numba cache (one untimed run first warms it), median of 3.
@@ -39,7 +40,7 @@ from .engines import WARMUP_FRAMES
 from .trace import Trace, record
 
 ENGINES = ("softrender", "llvmpipe", "softpipe")
-ROUNDS = 5              # turns per engine; each turn times FRAMES_PER_ROUND frames
+ROUNDS = 9              # turns per engine; each turn times FRAMES_PER_ROUND frames
 FRAMES_PER_ROUND = 5
 STARTUP_RUNS = 3
 ROOT = Path(__file__).resolve().parent.parent

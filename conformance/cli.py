@@ -54,7 +54,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--case", action="extend", nargs="+", default=[], metavar="NAME",
                        help="only these bench cases")
     bench.add_argument("--repeat", type=int, default=None,
-                       help="timed frames per engine in each of the 5 rounds (default 5)")
+                       help="timed frames per engine in each of the 9 rounds (default 5)")
     bench.add_argument("--no-startup", action="store_true",
                        help="skip timing a new process's import and first frame")
     bench.add_argument("--timeout", type=float, default=900.0)
