@@ -47,10 +47,10 @@ from numba import njit, prange
 
 from .. import constants as C
 from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS
+from .parts import part_bounds, part_count
 
 F32 = np.float32
 F64 = np.float64
-PARTS = 8           # a large batch is lit in up to this many parts, in parallel
 PART_MIN = 1024     # vertices per part at least (a part costs a thread hand-off); smaller
                     # batches are lit in one piece, without the parallel launch
 
@@ -451,11 +451,9 @@ def _light_parts(positions, normals, need_eye, need_eye_pos, mv, inv, normalize,
     own, so the parts are independent. Placeholder arrays (pv and back when unused, one row)
     slice to empty parts, which the kernel never reads."""
     n = positions.shape[0]
-    parts = max(1, min(PARTS, n // PART_MIN))
-    size = (n + parts - 1) // parts
+    parts = part_count(n, PART_MIN)
     for part in prange(parts):
-        lo = min(n, part * size)
-        hi = min(n, lo + size)
+        lo, hi = part_bounds(n, parts, part)
         _light_kernel(positions[lo:hi], normals[lo:hi], need_eye, need_eye_pos, mv, inv, normalize,
                       rescale, local_viewer, shininess_zero, two_side, separate, n_lights, table,
                       flags, model_ambient, const, slot, pv[:, lo:hi], fused, front[lo:hi],

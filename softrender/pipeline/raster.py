@@ -20,6 +20,7 @@ from numba import njit, prange
 
 from .fragment import depth_mask_bits, depth_passes, depth_to_fixed, pack_rgba
 from .rounding import F1, FHALF, fma32_fast
+from .parts import MAX_PARTS, part_bounds
 from .scratch import scratch
 
 SUBPIXEL = 256          # 8 subpixel bits
@@ -280,10 +281,9 @@ def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
 @njit(cache=True, parallel={"fusion": False})
 def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, ints, floats, owner, base):
     n = tris.shape[0]
-    chunk = (n + N_BANDS - 1) // N_BANDS
-    for part in prange(N_BANDS):        # set-up in parallel too: a third of the time for small triangles
-        _setup(tris, win, vary, persp, bounds, color.shape[0], rows, ints, floats,
-               min(n, part * chunk), min(n, (part + 1) * chunk))
+    for part in prange(MAX_PARTS):      # set-up in parallel too: a third of the time for small triangles
+        first, last = part_bounds(n, MAX_PARTS, part)
+        _setup(tris, win, vary, persp, bounds, color.shape[0], rows, ints, floats, first, last)
     height = bounds[3] - bounds[1]
     step = (height + N_BANDS - 1) // N_BANDS
     for band in prange(N_BANDS):

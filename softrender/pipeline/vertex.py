@@ -13,8 +13,8 @@ from numba import njit, prange
 
 from ..state.transform import multiply
 from .clip import outcode
+from .parts import part_bounds, part_count
 
-PARTS = 8           # a large batch is transformed in up to this many parts, in parallel
 PART_MIN = 2048     # vertices per part at least (a part costs a thread hand-off); smaller
                     # batches are transformed in one piece, without the parallel launch
 
@@ -47,11 +47,9 @@ def transform(positions: np.ndarray, modelview, projection, viewport, depth_rang
 def _transform_parts(positions, mvp, scale, offset, height, clip, win, codes):
     """_transform over consecutive parts of a large batch, side by side."""
     n = positions.shape[0]
-    parts = max(1, min(PARTS, n // PART_MIN))
-    size = (n + parts - 1) // parts
+    parts = part_count(n, PART_MIN)
     for part in prange(parts):
-        lo = min(n, part * size)
-        hi = min(n, lo + size)
+        lo, hi = part_bounds(n, parts, part)
         _transform(positions[lo:hi], mvp, scale, offset, height, clip[lo:hi], win[lo:hi], codes[lo:hi])
 
 
