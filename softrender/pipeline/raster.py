@@ -245,6 +245,9 @@ def _shade(floats, t, persp, px, py):
                      ((floats[t, c + 9] + floats[t, c + 11] * cy) + floats[t, c + 10] * cx) * w)
 
 
+MARK_MAX = int(np.iinfo(np.int32).max)    # marks are int32: past this the numbering restarts
+
+
 class _Owners:
     """Per framebuffer size, the pixel -> last passing triangle marks of the band passes, kept
     between draws (clearing a full-window array for every draw would cost more than a small
@@ -255,7 +258,7 @@ class _Owners:
         self.next_base: dict[tuple, int] = {}
 
     def take(self, shape, n):
-        if shape not in self.marks or self.next_base[shape] + n > np.iinfo(np.int32).max:
+        if shape not in self.marks or self.next_base[shape] + n > MARK_MAX:
             self.marks[shape] = np.zeros(shape, dtype=np.int32)    # int32: half the memory traffic
             self.next_base[shape] = 1
         base = self.next_base[shape]
