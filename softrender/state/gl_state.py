@@ -67,7 +67,7 @@ class ArrayPointer:
                 np.frombuffer(buffer, dtype=np.uint8), (count, self.size * item), (stride, 1)
             ).copy().view(dtype).reshape(-1)
         count = flat.size // self.size
-        # float32 data is returned as a view (drawing copies what it gathers)
+        # float32 data is returned as a view of the caller's array: the pipeline only reads it
         values = flat[:count * self.size].reshape(count, self.size).astype(np.float32, copy=False)
         if self.normalize and scale is not None:
             values = values / np.float32(scale)
