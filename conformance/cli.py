@@ -1,4 +1,4 @@
-"""Command line: ``python -m conformance run | replay | bench | list``.
+"""Command line: ``python -m conformance run | replay | bench | fuzz | list``.
 
 Exit status: 0 success; 1 a scene failed (run) or the engine failed (replay); 2 bad usage or a
 damaged trace file.
@@ -59,6 +59,18 @@ def build_parser() -> argparse.ArgumentParser:
                        help="skip timing a new process's import and first frame")
     bench.add_argument("--timeout", type=float, default=900.0)
 
+    fuzz = sub.add_parser("fuzz", help="random call sequences on softrender and llvmpipe, compared call by call")
+    fuzz.add_argument("--n", type=int, default=100, help="sequences to generate (default 100)")
+    fuzz.add_argument("--seed", type=int, default=0, help="run seed: sequence i is a function of (seed, i)")
+    fuzz.add_argument("--first", type=int, default=0, help="index of the first sequence (default 0)")
+    fuzz.add_argument("--out", default="fuzz", help="directory for fuzz.json and reproducers (default ./fuzz)")
+    fuzz.add_argument("--shrink", action=argparse.BooleanOptionalAction, default=True,
+                      help="shrink one sequence per mismatch class to a minimal reproducer (default on)")
+    fuzz.add_argument("--shrink-budget", type=int, default=None, metavar="N",
+                      help="candidate sequences tried per shrink (default 250)")
+    fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
+                      help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
+
     sub.add_parser("list", help="list the scenes by feature")
     return parser
 
@@ -74,6 +86,8 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "bench":
             from . import bench
             return bench.main(args)
+        if args.command == "fuzz":
+            return cmd_fuzz(args)
         if args.command == "list":
             return cmd_list(args)
     except UsageError as exc:
@@ -151,6 +165,30 @@ def cmd_replay(args) -> int:
     print(f"{args.out}: {trace.width}x{trace.height} from {args.engine}, {len(trace.calls)} calls, "
           f"{len(run.outputs)} outputs")
     return 0
+
+
+def cmd_fuzz(args) -> int:
+    """Exit status 0 when every sequence agrees with llvmpipe, 1 when some differ."""
+    from . import fuzz
+    from .pool import EnginePool
+
+    if args.n < 0 or args.first < 0:
+        raise UsageError("--n and --first must not be negative")
+    budget = fuzz.SHRINK_EVALUATIONS if args.shrink_budget is None else args.shrink_budget
+    if budget < 0:
+        raise UsageError("--shrink-budget must not be negative")
+    test_engine = args.engine or runner.test_engine_from_env()
+    if test_engine == runner.REFERENCE:
+        raise UsageError(f"the engine under test cannot be the reference ({runner.REFERENCE})")
+    print(f"{args.n} sequences, seed {args.seed}, {test_engine} against {runner.REFERENCE} -> {args.out}/fuzz.json",
+          file=sys.stderr)
+    sequences = [(i, fuzz.generate(args.seed, i)) for i in range(args.first, args.first + args.n)]
+    with EnginePool([test_engine, runner.REFERENCE], timeout_s=fuzz.TEST_TIMEOUT_S) as pool:
+        summary = fuzz.fuzz(pool, args.out, seed=args.seed, shrink_classes=args.shrink, test_engine=test_engine,
+                            sequences=sequences, shrink_budget=budget, progress=True)
+    print(fuzz.table(summary))
+    print(f"\nsummary: {Path(args.out) / 'fuzz.json'}")
+    return 0 if summary["mismatching"] == 0 and not summary["internal_exceptions"] else 1
 
 
 def cmd_list(args) -> int:

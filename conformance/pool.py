@@ -35,7 +35,17 @@ ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
 
 
 class WorkerFailure(Exception):
-    """The worker process died, hung or broke the protocol; its message is the answer's error."""
+    """The worker process died, hung or broke the protocol; its message is the answer's error.
+
+    `kind` says which, for callers that report a driver crash apart from other failures: "crash"
+    (killed by a signal), "exit" (exited or closed its output), "timeout" (hung: killed),
+    "start" (could not start) or "protocol" (wrote something that is not an answer).
+    """
+
+    def __init__(self, message: str, kind: str, signal_number: int | None = None):
+        super().__init__(message)
+        self.kind = kind
+        self.signal_number = signal_number
 
 
 def _signal_name(number: int) -> str:
@@ -140,9 +150,10 @@ class _Worker:
         try:
             message = json.loads(line)
         except json.JSONDecodeError:
-            raise WorkerFailure(f"{self.engine} worker broke the protocol with {line[:120]!r}") from None
+            raise WorkerFailure(f"{self.engine} worker broke the protocol with {line[:120]!r}",
+                                "protocol") from None
         if not isinstance(message, dict):
-            raise WorkerFailure(f"{self.engine} worker broke the protocol with {line[:120]!r}")
+            raise WorkerFailure(f"{self.engine} worker broke the protocol with {line[:120]!r}", "protocol")
         return message
 
     def _death(self, doing: str) -> WorkerFailure:
@@ -152,17 +163,19 @@ class _Worker:
             code = proc.wait(timeout=5)
         except subprocess.TimeoutExpired:
             code = None
+        kind, number = "exit", None
         if code is None:
             how = "closed its output"
         elif code < 0:
             how = f"crashed ({_signal_name(-code)})"
+            kind, number = "crash", -code
         else:
             how = f"exited with status {code}"
         time.sleep(0.05)   # let the stderr thread catch the last words
         tail = self.stderr_tail()
         self.kill()
         return WorkerFailure(f"{self.engine} worker {how} while {doing}"
-                             + (f"; its stderr ended: {tail}" if tail else ""))
+                             + (f"; its stderr ended: {tail}" if tail else ""), kind, number)
 
     def _ensure_started(self) -> None:
         if self.alive() and self._ready:
@@ -175,12 +188,12 @@ class _Worker:
         except TimeoutError:
             self.kill()
             raise WorkerFailure(f"{self.engine} worker did not start within "
-                                f"{self.startup_timeout_s:g} s") from None
+                                f"{self.startup_timeout_s:g} s", "start") from None
         except EOFError:
             raise self._death("starting") from None
         if not hello.get("ready"):
             self.kill()
-            raise WorkerFailure(hello.get("error") or f"{self.engine} worker refused to start")
+            raise WorkerFailure(hello.get("error") or f"{self.engine} worker refused to start", "start")
         self._ready = True
 
     def request(self, message: dict, timeout_s: float, doing: str) -> dict:
@@ -196,7 +209,7 @@ class _Worker:
         except TimeoutError:
             self.kill()
             raise WorkerFailure(f"{self.engine} worker timed out after {timeout_s:g} s while "
-                                f"{doing}; killed it") from None
+                                f"{doing}; killed it", "timeout") from None
         except EOFError:
             raise self._death(doing) from None
         except WorkerFailure:
@@ -278,7 +291,10 @@ class EnginePool:
         """Replay `trace_path` on `engine`, save colour and depth to `out_npz`, return the answer.
 
         The answer is the worker's (ok, out, outputs, ms, info, or ok:false with error) with
-        `color` and `depth` arrays added when ok, and `engine` and `trace` always.
+        `color` and `depth` arrays added when ok, and `engine` and `trace` always. A failed answer
+        has `failure`: "exception" when the engine raised outside any call (the worker lives on),
+        else the WorkerFailure kind ("crash", with `signal`; "timeout"; "exit"; "start";
+        "protocol").
         """
         if self._closed:
             raise RuntimeError("EnginePool is closed")
@@ -293,17 +309,21 @@ class EnginePool:
         try:
             answer = worker.request(request, timeout, doing)
         except WorkerFailure as exc:
-            answer = {"ok": False, "error": str(exc)}
+            answer = {"ok": False, "error": str(exc), "failure": exc.kind}
+            if exc.signal_number is not None:
+                answer["signal"] = exc.signal_number
         finally:
             idle.put(worker)
         answer["engine"] = engine
         answer["trace"] = trace_path
+        if not answer.get("ok"):
+            answer.setdefault("failure", "exception")
         if answer.get("ok"):
             try:
                 with np.load(answer.get("out", out_npz)) as data:
                     answer["color"], answer["depth"] = data["color"], data["depth"]
             except (OSError, KeyError, ValueError) as exc:
-                answer = {"ok": False, "engine": engine, "trace": trace_path,
+                answer = {"ok": False, "engine": engine, "trace": trace_path, "failure": "exception",
                           "error": f"{engine} worker answered ok but {out_npz} cannot be read: {exc}"}
         return answer
 

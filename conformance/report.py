@@ -144,6 +144,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "scene": result.name,
         "feature": result.feature,
         "pass": bool(result.passed),
+        "verdict": result.verdict,
         "ssim": _num(m.get("ssim")),
         "flip": _num(m.get("flip")),
         "frac_gt1": _num(m.get("frac_gt1")),
@@ -184,7 +185,8 @@ def summary(results: list[SceneResult], extra: dict | None = None,
         "host": {"python": platform.python_version(), "machine": platform.machine(),
                  "system": platform.platform()},
         "totals": {"scenes": len(results), "passed": sum(r.passed for r in results),
-                   "failed": sum(not r.passed for r in results)},
+                   "failed": sum(not r.passed for r in results),
+                   "reference_faults": sum(r.reference_fault is not None for r in results)},
         "scenes": [scene_summary(r, images.get(r.name)) for r in results],
     }
     test_infos = [r.runs[r.test_engine].info for r in results
@@ -239,6 +241,12 @@ def table(results: list[SceneResult]) -> str:
     out = [fmt(lines[0]), "  ".join("-" * w for w in widths)]
     out += [fmt(line) for line in lines[1:-1]]
     out += ["  ".join("-" * w for w in widths), fmt(lines[-1])]
+    faulted = [r for r in results if r.passed and r.reference_fault]
+    if faulted:
+        out.append("")
+        out.append(f"{len(faulted)} scene(s) not compared: the reference crashed or hung on them "
+                   f"({', '.join(f'{r.name}: {r.reference_fault}' for r in faulted)}); "
+                   "the engine under test ran them without an exception")
     failed = [r for r in results if not r.passed]
     if failed:
         out.append("")
@@ -265,6 +273,7 @@ th, td { border: 1px solid #ccc; padding: 2px 8px; text-align: right; }
 th:first-child, td:first-child { text-align: left; }
 td.l, th.l { text-align: left; }
 .pass { color: #176317; font-weight: bold; } .fail { color: #b00020; font-weight: bold; }
+.fault { color: #8a5a00; font-weight: bold; }
 tr.bad td { background: #fde8ea; }
 section.scene { border-top: 2px solid #999; padding: .8em 0; }
 .images { display: flex; flex-wrap: wrap; gap: 10px; margin: .5em 0; }
@@ -306,7 +315,7 @@ METRIC_ROWS = ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_di
 
 def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "report") -> str:
     scene = result.scene
-    status = '<span class="pass">PASS</span>' if result.passed else '<span class="fail">FAIL</span>'
+    status = _status_html(result)
     parts = [f'<section class="scene" id="{_e(result.name)}">',
              f'<h2>{status} {_e(result.name)} <span class="muted">[{_e(result.feature)}, '
              f'{scene.width}x{scene.height}]</span></h2>']
@@ -370,6 +379,16 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
     return "\n".join(parts)
 
 
+def _status_html(result: SceneResult) -> str:
+    verdict = result.verdict
+    if verdict == "pass":
+        return '<span class="pass">PASS</span>'
+    if verdict == "fail":
+        return '<span class="fail">FAIL</span>'
+    return (f'<span class="fault">{_e(verdict.upper().replace("-", " "))}</span> '
+            '<span class="muted">(the reference failed; the engine under test ran it cleanly)</span>')
+
+
 def _outputs_html(result: SceneResult) -> str:
     test, ref = result.runs.get(result.test_engine), result.runs.get(result.reference)
     if test is None or ref is None or not (test.outputs or ref.outputs):
@@ -396,6 +415,12 @@ def _engine_info_text(engine_info: dict | None) -> str:
     return " (" + _e(", ".join(f"{k}: {v}" for k, v in engine_info.items())) + ")"
 
 
+def _faults_text(totals: dict) -> str:
+    faults = totals.get("reference_faults") or 0
+    return (f" ({faults} of them not compared: the reference crashed or hung; see each scene)"
+            if faults else "")
+
+
 def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
                out_dir: str = "report") -> str:
     mesa = info.get("mesa") or {}
@@ -416,7 +441,8 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
         f"<tr><th>second implementation</th><td>{_e(first.second if first else '')} "
         "(spread between two real implementations; not a target)</td></tr>",
         f"<tr><th>generated</th><td>{_e(info.get('generated', ''))} on {_e((info.get('host') or {}).get('system', ''))}</td></tr>",
-        f"<tr><th>result</th><td>{totals.get('passed', 0)} of {totals.get('scenes', 0)} scenes pass</td></tr>",
+        f"<tr><th>result</th><td>{totals.get('passed', 0)} of {totals.get('scenes', 0)} scenes pass"
+        f"{_faults_text(totals)}</td></tr>",
         "</table>",
         "<p>Default pass rule: fraction of pixels whose largest channel difference exceeds 1 at most 0.001, "
         "exceeds 8 at most 0.0001, depth within 2 units (24-bit) where both engines drew, and every query "
@@ -445,7 +471,8 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
         cls = ' class="bad"' if not r.passed else ""
         scene_rows.append(
             f'<tr{cls}><td><a href="#{_e(r.name)}">{_e(r.name)}</a></td><td class="l">{_e(r.feature)}</td>'
-            f'<td class="l">{"pass" if r.passed else "FAIL"}</td><td>{_fmt(r.metric("frac_gt1"))}</td>'
+            f'<td class="l">{ {"pass": "pass", "fail": "FAIL"}.get(r.verdict, r.verdict)}</td>'
+            f'<td>{_fmt(r.metric("frac_gt1"))}</td>'
             f'<td>{_fmt(r.metric("frac_gt8"))}</td><td>{_fmt(r.metric("max_diff"))}</td>'
             f'<td>{_fmt(r.metric("depth_max_diff"))}</td><td>{_fmt(r.metric("ssim"))}</td>'
             f'<td>{_fmt(r.metric("flip"))}</td></tr>')

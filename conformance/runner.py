@@ -47,6 +47,7 @@ class EngineRun:
     info: dict = field(default_factory=dict)
     color: np.ndarray | None = None
     depth: np.ndarray | None = None
+    failure: str | None = None     # when not ok: the pool's kind ("crash", "timeout", "exception", ...)
 
     @property
     def median_ms(self) -> float | None:
@@ -68,6 +69,17 @@ class SceneResult:
     passed: bool = False
     reasons: list[str] = field(default_factory=list)
     error: str | None = None                        # the scene could not be recorded
+    # "mesa-crash" or "mesa-hang" when the reference's worker died or hung on this scene: nothing
+    # could be compared, and the scene passes only if the engine under test ran it cleanly.
+    reference_fault: str | None = None
+
+    @property
+    def verdict(self) -> str:
+        """pass, fail, or the reference's fault (mesa-crash, mesa-hang) for a scene that does not
+        fail the matrix although it could not be compared."""
+        if self.reference_fault and self.passed:
+            return self.reference_fault
+        return "pass" if self.passed else "fail"
 
     @property
     def name(self) -> str:
@@ -108,7 +120,7 @@ def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0) 
     try:
         reply = pool.render(engine, str(trace_path), str(out_npz), repeat)
     except Exception as exc:                       # the pool itself broke: report, don't crash the run
-        return EngineRun(engine, False, f"{type(exc).__name__}: {exc}")
+        return EngineRun(engine, False, f"{type(exc).__name__}: {exc}", failure="pool")
     return engine_run(engine, reply, out_npz)
 
 
@@ -122,7 +134,8 @@ def engine_run(engine: str, reply: dict, out_npz: Path | None = None) -> EngineR
     run = EngineRun(engine, bool(reply.get("ok")), reply.get("error"), list(reply.get("outputs") or []),
                     [float(t) for t in reply.get("ms") or []], dict(reply.get("info") or {}),
                     None if color is None else np.asarray(color, dtype=np.uint8),
-                    None if depth is None else np.asarray(depth, dtype=np.uint32))
+                    None if depth is None else np.asarray(depth, dtype=np.uint32),
+                    None if reply.get("ok") else reply.get("failure", "exception"))
     if run.ok and run.color is None:
         run.ok, run.error = False, run.error or "the engine returned no colour buffer"
     if not run.ok and not run.error:
@@ -140,6 +153,8 @@ def evaluate(result: SceneResult, trace: Trace | None) -> SceneResult:
     second = result.runs.get(result.second)
     if result.error:
         reasons.append(result.error)
+    if ref is not None and not ref.ok and ref.failure in REFERENCE_FAULTS and ref.engine in MESA_ENGINES:
+        return _evaluate_reference_fault(result, test, ref)
     for run, role in ((test, "engine under test"), (ref, "reference")):
         if run is not None and not run.ok:
             reasons.append(f"{run.engine} ({role}) failed: {run.error}")
@@ -169,6 +184,30 @@ def evaluate(result: SceneResult, trace: Trace | None) -> SceneResult:
     result.passed = not reasons and result.comparison is not None
     if not result.passed and not reasons:
         reasons.append("no comparison could be made")
+    return result
+
+
+REFERENCE_FAULTS = {"crash": "mesa-crash", "timeout": "mesa-hang"}
+MESA_ENGINES = ("llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
+
+
+def _evaluate_reference_fault(result: SceneResult, test: EngineRun | None, ref: EngineRun) -> SceneResult:
+    """A scene whose Mesa worker crashed or hung: Mesa's bug, not the engine's, so it does not fail
+    the matrix by itself. It fails when the engine under test failed too or raised any exception
+    (with nothing to compare against, every exception counts as the engine's own)."""
+    result.reference_fault = REFERENCE_FAULTS[ref.failure]
+    if test is None:
+        result.reasons.append(f"{result.test_engine} (engine under test) did not run")
+    elif not test.ok:
+        result.reasons.append(f"{test.engine} (engine under test) failed: {test.error}")
+    else:
+        for record in test.outputs:
+            if "raised" in record:
+                result.reasons.append(f"{test.engine} raised {record['raised']} at call {record.get('index')} "
+                                      f"{record.get('call')}: {record.get('message', '')}")
+    if result.reasons:
+        result.reasons.append(f"{ref.engine} (reference): {result.reference_fault}: {ref.error}")
+    result.passed = not result.reasons
     return result
 
 
