@@ -151,12 +151,17 @@ def _int_or_none(value):
     return value if isinstance(value, int) and not isinstance(value, bool) else None
 
 
+# Every trace starts from defined framebuffer contents (a new context's are undefined, and two
+# implementations differ there), whatever the shrinker leaves of the sequence.
+PROLOGUE: list[Call] = [("glClear", (C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT,)), ("glGetError", ())]
+
+
 def to_trace(calls: list[Call], name: str = "fuzz", width: int = SIZE, height: int = SIZE) -> Trace:
-    """The sequence as a trace: glGetError after every call made outside glBegin/glEnd (and not
-    itself a glGetError), and a closing glEnd when the sequence leaves a glBegin open, so that the
-    picture can be read back."""
+    """The sequence as a trace: a clear first (PROLOGUE), glGetError after every call made outside
+    glBegin/glEnd (and not itself a glGetError), and a closing glEnd when the sequence leaves a
+    glBegin open, so that the picture can be read back."""
     inside_at, _ = begin_end_pairs(calls)
-    out: list[Call] = []
+    out: list[Call] = list(PROLOGUE)
     for i, (call, args) in enumerate(calls):
         out.append((call, args))
         if not inside_at[i + 1] and call != "glGetError":
@@ -622,7 +627,8 @@ class _Generator:
             w, h = self.rng.randint(0, 4), self.rng.randint(0, 4)
             if self.chance(0.05):
                 w = -1
-            x, y = self.rng.randint(-2, SIZE - 2), self.rng.randint(-2, SIZE - 2)
+            # Inside the window: GL leaves pixels outside it undefined.
+            x, y = self.rng.randint(0, SIZE - max(w, 0)), self.rng.randint(0, SIZE - h)
             self.emit("glReadPixels", x, y, w, h, self.enum(READ_FORMATS, bad=0.03),
                       self.enum(READ_TYPES, bad=0.03))
 
