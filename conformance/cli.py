@@ -68,6 +68,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="shrink one sequence per mismatch class to a minimal reproducer (default on)")
     fuzz.add_argument("--shrink-budget", type=int, default=None, metavar="N",
                       help="candidate sequences tried per shrink (default 250)")
+    fuzz.add_argument("--examples", type=int, default=1, metavar="K",
+                      help="shrink up to K sequences of each class, keeping the distinct reductions (default 1)")
     fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                       help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
 
@@ -185,7 +187,8 @@ def cmd_fuzz(args) -> int:
     sequences = [(i, fuzz.generate(args.seed, i)) for i in range(args.first, args.first + args.n)]
     with EnginePool([test_engine, runner.REFERENCE], timeout_s=fuzz.TEST_TIMEOUT_S) as pool:
         summary = fuzz.fuzz(pool, args.out, seed=args.seed, shrink_classes=args.shrink, test_engine=test_engine,
-                            sequences=sequences, shrink_budget=budget, progress=True)
+                            sequences=sequences, shrink_budget=budget, progress=True,
+                            examples=max(1, args.examples))
     print(fuzz.table(summary))
     print(f"\nsummary: {Path(args.out) / 'fuzz.json'}")
     return 0 if summary["mismatching"] == 0 and not summary["internal_exceptions"] else 1

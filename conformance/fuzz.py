@@ -76,6 +76,7 @@ POINTER_RULES = {   # array -> (valid sizes, valid types), as Mesa validates gl*
     C.GL_COLOR_ARRAY: ((3, 4), tuple(TYPES)),
     C.GL_NORMAL_ARRAY: ((3,), (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
 }
+MAX_STRIDE = 2048          # Mesa's GL_MAX_VERTEX_ATTRIB_STRIDE: a larger stride is GL_INVALID_VALUE
 POINTER_CALLS = {C.GL_VERTEX_ARRAY: "glVertexPointer", C.GL_COLOR_ARRAY: "glColorPointer",
                  C.GL_NORMAL_ARRAY: "glNormalPointer"}
 INDEX_TYPES = _names("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT")
@@ -212,7 +213,7 @@ class _Generator:
     def chance(self, p: float) -> bool:
         return self.rng.random() < p
 
-    def wrong_type(self, args: list, p=0.01) -> list:
+    def wrong_type(self, args: list, p=0.004) -> list:
         """Now and then one argument of the wrong Python type (PyOpenGL's ctypes layer rejects it)."""
         if args and self.chance(p):
             args[self.rng.randrange(len(args))] = self.rng.choice((None, "1", [1.0]))
@@ -278,7 +279,7 @@ class _Generator:
         style = self.rng.random()
         if style < 0.2:
             v = list(values)
-            if self.chance(0.05):
+            if self.chance(0.03):
                 v = v[:-1] if self.chance(0.5) else v + [0.5]
             self.emit(f"{base}{n}{suffix}v", v)
         elif style < 0.27:
@@ -346,7 +347,8 @@ class _Generator:
             values = [self.rng.choice((0, info.max, self.rng.randint(0, info.max))) for _ in range(count * columns)]
         else:
             info = np.iinfo(dtype)
-            values = [self.rng.choice((-1, 0, 1, 0, 1, info.max, info.min)) for _ in range(count * columns)]
+            small = (0, 1, 0, 1, info.max) + ((-1, info.min) if info.min < 0 else ())
+            values = [self.rng.choice(small) for _ in range(count * columns)]
         with np.errstate(over="ignore"):      # 1e300 in a float32 array is inf, as intended
             return np.array(values, dtype=dtype).reshape(count, columns)
 
@@ -370,13 +372,13 @@ class _Generator:
             columns += self.rng.randint(1, 3)
             stride = columns * itemsize
         else:
-            stride = self.rng.choice((-1, -4, 1 << 20))
+            stride = self.rng.choice((-1, -4, MAX_STRIDE, 1 << 20))
         data = self.array_data(kind, size, type_, count, columns)
         if kind == C.GL_NORMAL_ARRAY:
             self.emit("glNormalPointer", type_, stride, data)
         else:
             self.emit(POINTER_CALLS[kind], size, type_, stride, data)
-        if not self.inside and size in sizes and type_ in types and stride >= 0:
+        if not self.inside and size in sizes and type_ in types and 0 <= stride <= MAX_STRIDE:
             element = size * itemsize
             step = stride or element
             self.arrays[kind].capacity = 0 if data.nbytes < element else 1 + (data.nbytes - element) // step
@@ -746,6 +748,13 @@ def classify(trace: Trace, test, ref, test_name: str = "softrender",
             return Mismatch("error", call_label(*before) if before else "start", outcome, index)
         return Mismatch("value", call_label(name, _args(trace, index)),
                         outcome if (t is None or r is None) else "values differ", index)
+    return picture_mismatch(trace, test, ref)
+
+
+def picture_mismatch(trace: Trace, test, ref) -> Mismatch | None:
+    """Colour, then depth, of two successful runs by the default pass rule (None when they pass)."""
+    if not (test.ok and ref.ok):
+        return None
     clear = _clear_depth(trace)
     comparison = metrics.compare(test.color, ref.color, test.depth, ref.depth, clear, with_flip=False)
     broken = metrics.check_rule(comparison.metrics, DEFAULT_RULE, True)
@@ -809,6 +818,7 @@ class Outcome:
     trace: Trace
     mismatch: Mismatch | None
     internal: list[dict] = field(default_factory=list)
+    picture: Mismatch | None = None     # the final picture's difference, even when an output differed first
 
 
 class Differ:
@@ -863,7 +873,7 @@ def run_sequences(differ: Differ, sequences: Iterable[tuple[int, list[Call]]], w
         test, ref = differ.collect(pending)
         trace = pending[0]
         outcome = Outcome(index, calls, trace, classify(trace, test, ref, differ.test_engine, differ.reference),
-                          internal_exceptions(test, ref))
+                          internal_exceptions(test, ref), picture_mismatch(trace, test, ref))
         outcomes.append(outcome)
         if on_outcome:
             on_outcome(outcome)
@@ -990,14 +1000,17 @@ class ClassReport:
     original_length: int = 0
     tried: int = 0
     files: dict[str, str] = field(default_factory=dict)
+    more: list[dict] = field(default_factory=list)     # further distinct reproducers (--examples)
 
 
 def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes: bool = True,
          test_engine: str = "softrender", reference: str = "llvmpipe",
          sequences: list[tuple[int, list[Call]]] | None = None, shrink_budget: int = SHRINK_EVALUATIONS,
-         progress: bool = False) -> dict:
+         progress: bool = False, examples: int = 1) -> dict:
     """Generate and compare `n` sequences (or the given ones), group the mismatches by class, shrink
-    one per class, write the reproducers and DIR/fuzz.json; returns the summary."""
+    the first `examples` sequences of each class (a large class such as "image | colour" often
+    holds several causes; identical reductions are kept once), write the reproducers and
+    DIR/fuzz.json; returns the summary."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     work = out_dir / "work"
@@ -1023,35 +1036,64 @@ def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes:
     by_index = {o.index: o for o in outcomes}
     (out_dir / "reproducers").mkdir(exist_ok=True)
     for number, report in enumerate(ordered, start=1):
-        first = by_index[report.sequences[0]]
-        report.original_length = len(first.calls)
-        calls = first.calls
-        if shrink_classes:
-            calls, report.tried = shrink_mismatch(differ, first.calls, report.mismatch, shrink_budget)
-        report.reproducer = calls
-        stem = f"{number:02d}-{_slug(report.mismatch.key)}"
-        trace = to_trace(calls, stem)
-        trace.save(out_dir / "reproducers" / f"{stem}.jsonl")
-        function = f"fuzz_s{seed}_{first.index}_{_slug(report.mismatch.kind)}"
-        description = (f"{report.mismatch.key}. Sequence {first.index} of `python -m conformance fuzz "
-                       f"--seed {seed}`, shrunk from {report.original_length} to {len(calls)} calls.")
-        (out_dir / "reproducers" / f"{stem}.py").write_text(scene_source(function, description, trace))
-        report.files = {"trace": f"reproducers/{stem}.jsonl", "scene": f"reproducers/{stem}.py"}
+        seen: set[str] = set()
+        for k, index in enumerate(report.sequences[:max(1, examples)]):
+            outcome = by_index[index]
+            calls, tried = outcome.calls, 0
+            if shrink_classes:
+                calls, tried = shrink_mismatch(differ, outcome.calls, report.mismatch, shrink_budget)
+            text = json.dumps([_call_text(c) for c in calls])
+            if text in seen:
+                continue
+            seen.add(text)
+            stem = f"{number:02d}-{_slug(report.mismatch.key)}" + (f"-{chr(ord('a') + k)}" if k else "")
+            files = _write_reproducer(out_dir / "reproducers", stem, seed, index, report.mismatch,
+                                      len(outcome.calls), calls)
+            if k == 0:
+                report.original_length, report.tried, report.reproducer, report.files = \
+                    len(outcome.calls), tried, calls, files
+            else:
+                report.more.append({"sequence": index, "original_calls": len(outcome.calls),
+                                    "shrunk_calls": len(calls), "reproducer": [_call_text(c) for c in calls],
+                                    **files})
     shutil.rmtree(work, ignore_errors=True)
     internal = [{"sequence": o.index, **e} for o in outcomes for e in o.internal]
     summary = {
         "seed": seed, "sequences": len(outcomes), "test_engine": test_engine, "reference": reference,
         "size": [SIZE, SIZE], "mismatching": sum(o.mismatch is not None for o in outcomes),
+        "pictures_differ": sum(o.picture is not None for o in outcomes),
+        "by_kind": _count_kinds(outcomes),
         "elapsed_s": round(time.perf_counter() - started, 1), "compare_s": round(compared_s, 1),
         "classes": [{"class": c.mismatch.key, "kind": c.mismatch.kind, "call": c.mismatch.call,
                      "detail": c.mismatch.detail, "count": len(c.sequences), "sequences": c.sequences,
                      "original_calls": c.original_length, "shrunk_calls": len(c.reproducer or []),
                      "shrink_tried": c.tried, "reproducer": [_call_text(x) for x in c.reproducer or []],
-                     **c.files} for c in ordered],
+                     **c.files, "more_reproducers": c.more} for c in ordered],
         "internal_exceptions": internal,
     }
     (out_dir / "fuzz.json").write_text(json.dumps(summary, indent=1) + "\n")
     return summary
+
+
+def _write_reproducer(folder: Path, stem: str, seed: int, index: int, mismatch: Mismatch,
+                      original_length: int, calls: list[Call]) -> dict[str, str]:
+    """The shrunk sequence as DIR/reproducers/STEM.jsonl and as a scene in STEM.py."""
+    trace = to_trace(calls, stem)
+    trace.save(folder / f"{stem}.jsonl")
+    function = f"fuzz_s{seed}_{index}_{_slug(mismatch.kind)}"
+    description = (f"{mismatch.key}. Sequence {index} of `python -m conformance fuzz --seed {seed}`, "
+                   f"shrunk from {original_length} to {len(calls)} calls.")
+    (folder / f"{stem}.py").write_text(scene_source(function, description, trace))
+    return {"trace": f"reproducers/{stem}.jsonl", "scene": f"reproducers/{stem}.py"}
+
+
+def _count_kinds(outcomes: list[Outcome]) -> dict[str, int]:
+    """Sequences by the kind of their first difference (error, exception, value, image, ...)."""
+    counts: dict[str, int] = {}
+    for outcome in outcomes:
+        if outcome.mismatch is not None:
+            counts[outcome.mismatch.kind] = counts.get(outcome.mismatch.kind, 0) + 1
+    return dict(sorted(counts.items(), key=lambda kv: -kv[1]))
 
 
 def _call_text(call: Call) -> str:
@@ -1061,8 +1103,10 @@ def _call_text(call: Call) -> str:
 
 def table(summary: dict, max_calls: int = 12) -> str:
     """The terminal summary: classes by count, each with its minimal reproducer."""
+    kinds = ", ".join(f"{count} {kind}" for kind, count in summary["by_kind"].items())
     lines = [f"{summary['sequences']} sequences (seed {summary['seed']}), {summary['mismatching']} differ "
-             f"from {summary['reference']}; {len(summary['classes'])} classes; "
+             f"from {summary['reference']}" + (f" first in: {kinds}" if kinds else "")
+             + f"; {summary['pictures_differ']} final pictures differ; {len(summary['classes'])} classes; "
              f"{len(summary['internal_exceptions'])} internal exceptions in {summary['test_engine']}; "
              f"{summary['elapsed_s']} s"]
     if summary["classes"]:
@@ -1071,8 +1115,10 @@ def table(summary: dict, max_calls: int = 12) -> str:
         lines.append(f"{'count':>{max(width, 5)}}  class")
     for c in summary["classes"]:
         lines.append(f"{c['count']:>{max(width, 5)}}  {c['class']}")
-        shown = c["reproducer"][:max_calls]
-        more = len(c["reproducer"]) - len(shown)
-        lines.append(f"{'':>{max(width, 5)}}    " + "; ".join(shown) + (f"; ... {more} more" if more > 0 else "")
-                     + (f"  [{c['trace']}]" if c.get("trace") else ""))
+        for example in [c] + c.get("more_reproducers", []):
+            shown = example["reproducer"][:max_calls]
+            more = len(example["reproducer"]) - len(shown)
+            lines.append(f"{'':>{max(width, 5)}}    " + "; ".join(shown)
+                         + (f"; ... {more} more" if more > 0 else "")
+                         + (f"  [{example['trace']}]" if example.get("trace") else ""))
     return "\n".join(lines)
