@@ -266,6 +266,10 @@ class _Generator:
 
     def normal(self) -> None:
         suffix = self.rng.choice("fffdbsi")
+        if self.chance(0.05):
+            # zero and vanishing normals (GL_NORMALIZE divides by their length)
+            self.attribute("glNormal", 3, "d", list(self.rng.choice(((0.0, 0.0, 0.0), (1e-30, 1e-30, 0.0)))))
+            return
         if suffix in "fd":
             values = [self.f(-1.0, 1.0, special=0.08) for _ in range(3)]
         else:
