@@ -231,7 +231,9 @@ class _Generator:
     def generate(self, actions: int) -> list[Call]:
         self.emit("glClearColor", self.f(0, 0.4), self.f(0, 0.4), self.f(0, 0.4), 1.0)
         self.emit("glClear", C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT)
-        table = [(self.immediate, 30), (self.pointer, 8), (self.client_state, 5), (self.draw_arrays, 10),
+        if self.chance(0.3):
+            self.lit()
+        table = [(self.lit, 3), (self.immediate, 30), (self.pointer, 8), (self.client_state, 5), (self.draw_arrays, 10),
                  (self.array_elements, 4), (self.capability, 9), (self.depth, 6), (self.raster, 4),
                  (self.matrix, 10), (self.stack, 3), (self.lighting, 10), (self.query, 10),
                  (self.clear, 2), (self.unbalanced, 1)]
@@ -614,6 +616,17 @@ class _Generator:
             self.emit("glColorMaterial", self.enum(FACES), self.enum(MATERIAL_VECTORS))
             if self.chance(0.6):
                 self.emit("glEnable", C.GL_COLOR_MATERIAL)
+
+    def lit(self) -> None:
+        """Lighting on with one or two lights, often with GL_NORMALIZE or GL_RESCALE_NORMAL, so that
+        lit drawing is common rather than a coincidence of several random calls."""
+        self.emit("glEnable", C.GL_LIGHTING)
+        for light in self.rng.sample(list(LIGHTS), self.rng.choice((1, 1, 2))):
+            self.emit("glEnable", light)
+            if self.chance(0.6):
+                self.emit("glLightfv", light, C.GL_POSITION, self.light_params(C.GL_POSITION, False))
+        if self.chance(0.6):
+            self.emit("glEnable", self.rng.choice((C.GL_NORMALIZE, C.GL_RESCALE_NORMAL)))
 
     def query(self) -> None:
         roll = self.rng.randrange(6)
@@ -1060,6 +1073,8 @@ def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes:
                 report.more.append({"sequence": index, "original_calls": len(outcome.calls),
                                     "shrunk_calls": len(calls), "reproducer": [_call_text(c) for c in calls],
                                     **files})
+    internal_classes = _internal_classes(differ, outcomes, out_dir / "reproducers", seed,
+                                         shrink_budget if shrink_classes else 0)
     shutil.rmtree(work, ignore_errors=True)
     internal = [{"sequence": o.index, **e} for o in outcomes for e in o.internal]
     summary = {
@@ -1074,9 +1089,44 @@ def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes:
                      "shrink_tried": c.tried, "reproducer": [_call_text(x) for x in c.reproducer or []],
                      **c.files, "more_reproducers": c.more} for c in ordered],
         "internal_exceptions": internal,
+        "internal_classes": internal_classes,
     }
     (out_dir / "fuzz.json").write_text(json.dumps(summary, indent=1) + "\n")
     return summary
+
+
+def internal_key(exception: dict) -> str:
+    """The class of a softrender-internal exception: its type and the start of its message, numbers
+    left out. Not the call: an exception from the pipeline surfaces at whichever call flushes the
+    batch (glGetError, glEnable, read-back), so the call says nothing about its cause."""
+    message = re.sub(r"[-+]?\d[\d.e+-]*", "#", str(exception.get("message", "")))
+    message = message.split("\n")[-1].split(": ", 1)[-1] if exception.get("call") == "(read-back)" else message
+    return f"{exception['raised']}: {message[:48]}".rstrip(": ")
+
+
+def _internal_classes(differ: Differ, outcomes: list[Outcome], folder: Path, seed: int,
+                      budget: int) -> list[dict]:
+    """softrender's own exceptions grouped by type and call family, one sequence of each shrunk
+    (while the same exception at the same family persists) and written like the classes."""
+    groups: dict[str, list[Outcome]] = {}
+    for outcome in outcomes:
+        for key in dict.fromkeys(internal_key(e) for e in outcome.internal):
+            groups.setdefault(key, []).append(outcome)
+    found = []
+    for number, (key, members) in enumerate(sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0])), 1):
+        first = members[0]
+
+        def persists(candidate, key=key):
+            test, ref = differ.collect(differ.submit(to_trace(candidate, "fuzz-shrink")))
+            return any(internal_key(e) == key for e in internal_exceptions(test, ref))
+        calls, tried = shrink(first.calls, persists, budget) if budget else (first.calls, 0)
+        stem = f"internal-{number:02d}-{_slug(key)}"
+        files = _write_reproducer(folder, stem, seed, first.index,
+                                  Mismatch("internal", "", key), len(first.calls), calls)
+        found.append({"class": key, "count": len(members), "sequences": [o.index for o in members],
+                      "original_calls": len(first.calls), "shrunk_calls": len(calls), "shrink_tried": tried,
+                      "reproducer": [_call_text(c) for c in calls], **files})
+    return found
 
 
 def _write_reproducer(folder: Path, stem: str, seed: int, index: int, mismatch: Mismatch,
@@ -1125,4 +1175,14 @@ def table(summary: dict, max_calls: int = 12) -> str:
             lines.append(f"{'':>{max(width, 5)}}    " + "; ".join(shown)
                          + (f"; ... {more} more" if more > 0 else "")
                          + (f"  [{example['trace']}]" if example.get("trace") else ""))
+    if summary.get("internal_classes"):
+        lines.append("")
+        lines.append(f"{summary['test_engine']}'s own exceptions (neither GLError nor what PyOpenGL raised "
+                     "at that call), by type and message:")
+        for c in summary["internal_classes"]:
+            lines.append(f"{c['count']:>5}  {c['class']}")
+            shown = c["reproducer"][:max_calls]
+            more = len(c["reproducer"]) - len(shown)
+            lines.append("         " + "; ".join(shown) + (f"; ... {more} more" if more > 0 else "")
+                         + f"  [{c['trace']}]")
     return "\n".join(lines)
