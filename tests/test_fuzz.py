@@ -23,8 +23,8 @@ ROOT = Path(__file__).resolve().parents[1]
 GL_COLOR_ARRAY = 0x8076
 GL_TRIANGLES, GL_POINTS = 0x0004, 0x0000
 
-# The seed range of the softrender budget below (sequences 0..59 of seed 0).
-BUDGET_SEED, BUDGET_N = 0, 60
+# The seed range of the softrender budget below (sequences 0..179 of seed 0, about 15 s).
+BUDGET_SEED, BUDGET_N = 0, 180
 
 
 def _encoded(calls):
@@ -162,13 +162,33 @@ def test_matrix_reports_mesa_crash_and_goes_on(pool, tmp_path):
     assert "MESA CRASH" in (tmp_path / "index.html").read_text()
 
 
-@pytest.mark.xfail(reason="today's engine raises its own exceptions on fuzzed input (IndexError from "
-                          "short *v arguments, TypeError and BatchValueError from wrong argument types); "
-                          "the argument-conversion and pipeline fixes of issue 7 remove them", strict=False)
+@pytest.mark.xfail(reason="today's engine raises its own exceptions on fuzzed input: IndexError from "
+                          "short *v arguments, BatchValueError and TypeError from arguments of the wrong "
+                          "type, ZeroDivisionError from lighting a zero normal with GL_NORMALIZE; the "
+                          "argument-conversion and pipeline fixes of issue 7 remove them", strict=False)
 def test_softrender_raises_only_what_pyopengl_raises(pool, tmp_path):
     _needs(pool, "softrender", "llvmpipe")
     summary = fuzz.fuzz(pool, tmp_path, seed=BUDGET_SEED, n=BUDGET_N, shrink_classes=False)
-    found = summary["internal_exceptions"]
+    found = summary["internal_classes"]
     assert not found, "softrender raised exceptions PyOpenGL does not:\n" + "\n".join(
-        f"  sequence {e['sequence']} call {e.get('index')} {e['call']}: {e['raised']}: {e['message']}"
-        for e in found[:20])
+        f"  {c['class']}: {c['count']} sequences ({c['sequences'][:8]}), e.g. sequence {c['sequences'][0]}"
+        for c in found)
+
+
+def test_a_mesa_hang_costs_one_sequence(pool, tmp_path, monkeypatch):
+    """A reference worker past its time limit is killed and the sequence reported as a hang. Mesa
+    does not hang on demand, so the limit is made shorter than a long sequence's replay takes."""
+    _needs(pool, "softrender", "llvmpipe")
+    long_sequence = [("glBegin", (GL_POINTS,))] + [("glVertex2f", (0.25, 0.25))] * 30000 + [("glEnd", ())]
+    monkeypatch.setattr(fuzz, "REFERENCE_TIMEOUT_S", 0.05)
+    summary = fuzz.fuzz(pool, tmp_path, sequences=[(0, long_sequence)], shrink_classes=False)
+    assert [c["kind"] for c in summary["classes"]] == ["mesa-hang"]
+    monkeypatch.setattr(fuzz, "REFERENCE_TIMEOUT_S", 60.0)
+    after = fuzz.fuzz(pool, tmp_path / "after", sequences=[(1, _triangle())], shrink_classes=False)
+    assert after["mismatching"] == 0, after["classes"]
+
+
+def test_fuzz_command_rejects_bad_arguments():
+    from conformance import cli
+    assert cli.main(["fuzz", "--n", "-1"]) == 2
+    assert cli.main(["fuzz", "--engine", "llvmpipe", "--n", "1"]) == 2
