@@ -42,7 +42,8 @@ from softrender import constants as C
 
 from . import metrics
 from .scenes import DEFAULT_RULE
-from .trace import Trace, decode_arg, encode_arg, is_query
+from .runner import engine_run
+from .trace import Trace, decode_arg, encode_arg
 
 SIZE = 32                    # framebuffer side: small keeps a sequence cheap
 FEATURE = "fuzz"
@@ -743,13 +744,12 @@ def _exception_type(error: str | None) -> str:
 def classify(trace: Trace, test, ref, test_name: str = "softrender",
              reference: str = "llvmpipe") -> Mismatch | None:
     """The first difference between two EngineRuns of `trace` (None when they agree)."""
-    if not ref.ok:
-        kind = "mesa" if reference != test_name else "reference"
+    if not ref.ok:      # the reference is a Mesa driver: mesa-crash, mesa-hang or mesa-failure
         detail = (ref.error or "").splitlines()[0][:120] if ref.failure not in ("crash", "timeout") else ""
         if ref.failure == "crash":
             match = re.search(r"signal \d+, (\w+)", ref.error or "")
             detail = match.group(1) if match else ""
-        return Mismatch(_failure_kind(ref, kind), "", detail)
+        return Mismatch(_failure_kind(ref, "mesa"), "", detail)
     if not test.ok:
         return Mismatch(_failure_kind(test, "test"), "", _exception_type(test.error))
     for row in metrics.output_rows(test.outputs, ref.outputs):
@@ -849,7 +849,6 @@ class Differ:
 
     def submit(self, trace: Trace):
         """Start both renders of `trace`; returns what `collect` needs."""
-        from .runner import engine_run   # noqa: F401  (imported here: runner imports scenes)
         self._serial += 1
         stem = self.work_dir / f"t{self._serial}"
         path = stem.with_suffix(".jsonl")
@@ -861,7 +860,6 @@ class Differ:
         return trace, path, futures
 
     def collect(self, pending) -> tuple[Any, Any]:
-        from .runner import engine_run
         trace, path, futures = pending
         runs = {}
         for engine, (future, npz) in futures.items():
