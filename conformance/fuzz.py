@@ -1049,7 +1049,8 @@ def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes:
             report.sequences.append(outcome.index)
     ordered = sorted(classes.values(), key=lambda c: (-len(c.sequences), c.mismatch.key))
     by_index = {o.index: o for o in outcomes}
-    (out_dir / "reproducers").mkdir(exist_ok=True)
+    shutil.rmtree(out_dir / "reproducers", ignore_errors=True)     # a previous run's are not this run's
+    (out_dir / "reproducers").mkdir()
     for number, report in enumerate(ordered, start=1):
         seen: set[str] = set()
         for k, index in enumerate(report.sequences[:max(1, examples)]):
