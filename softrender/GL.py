@@ -16,6 +16,7 @@ from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import PRIMITIVE_MODES
+from . import arguments as _arguments
 from .state import transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS
 
@@ -37,10 +38,15 @@ def _ctx():
     return ctx
 
 
+# PyOpenGL stops checking for errors at glBegin, even one that fails, and checks again at glEnd:
+# errors made in between (glBegin's own included) are raised by glEnd.
+_checking_paused = False
+
+
 def _error(ctx, code, func, args):
     """Record GL error `code` for `func(*args)`; raise it now when error checking is on."""
     ctx.set_error(code)
-    if _softrender.ERROR_CHECKING and ctx.begin_mode is None:
+    if _softrender.ERROR_CHECKING and not _checking_paused:
         raise GLError(ctx.take_error(), None, args, func)
 
 
@@ -251,20 +257,25 @@ def _matrix_call(func, args, matrix, multiply):
         ctx.state.stack.load(matrix)
 
 
+def _matrix_array(m, ctype):
+    """glLoadMatrix/glMultMatrix's parameter: exactly 16 values, as PyOpenGL checks it."""
+    return transform.from_gl(_arguments.fixed_array(m, ctype, 16))
+
+
 def glLoadMatrixf(m):
-    _matrix_call(glLoadMatrixf, (m,), transform.from_gl(m), False)
+    _matrix_call(glLoadMatrixf, (m,), _matrix_array(m, _arguments.GLfloat), False)
 
 
 def glLoadMatrixd(m):
-    _matrix_call(glLoadMatrixd, (m,), transform.from_gl(m), False)
+    _matrix_call(glLoadMatrixd, (m,), _matrix_array(m, _arguments.GLdouble), False)
 
 
 def glMultMatrixf(m):
-    _matrix_call(glMultMatrixf, (m,), transform.from_gl(m), True)
+    _matrix_call(glMultMatrixf, (m,), _matrix_array(m, _arguments.GLfloat), True)
 
 
 def glMultMatrixd(m):
-    _matrix_call(glMultMatrixd, (m,), transform.from_gl(m), True)
+    _matrix_call(glMultMatrixd, (m,), _matrix_array(m, _arguments.GLdouble), True)
 
 
 def glTranslatef(x, y, z):
@@ -327,7 +338,9 @@ def glPopMatrix():
 # glBegin / glEnd and the current attributes
 
 def glBegin(mode):
+    global _checking_paused
     ctx = _ctx()
+    _checking_paused = True
     if ctx.begin_mode is not None:
         return _error(ctx, GL_INVALID_OPERATION, glBegin, (mode,))
     if mode not in PRIMITIVE_MODES:
@@ -336,7 +349,9 @@ def glBegin(mode):
 
 
 def glEnd():
+    global _checking_paused
     ctx = _ctx()
+    _checking_paused = False
     if ctx.begin_mode is None:
         return _error(ctx, GL_INVALID_OPERATION, glEnd, ())
     ctx.end()
@@ -394,80 +409,122 @@ def glVertex4f(x, y, z, w):
     _vertex(x, y, z, w)
 
 
+# GLdouble takes what GLfloat takes; Mesa rounds it to float as softrender does.
 glVertex2d, glVertex3d, glVertex4d = glVertex2f, glVertex3f, glVertex4f
-glVertex2i, glVertex3i, glVertex4i = glVertex2f, glVertex3f, glVertex4f
-glVertex2s, glVertex3s, glVertex4s = glVertex2f, glVertex3f, glVertex4f
 
 
-def glVertex2fv(v):
-    _vertex(v[0], v[1], 0.0, 1.0)
+def _padding(count):
+    """z and w a glVertex of `count` components leaves at 0 and 1."""
+    return (0.0, 1.0)[count - 2:]
 
 
-def glVertex3fv(v):
-    _vertex(v[0], v[1], v[2], 1.0)
+def _integer_vertex(name, count, ctype):
+    """glVertex{count}{i,s}: integers wrapped to the C type (ctypes' conversion), then a vertex."""
+    padding = _padding(count)
+
+    def vertex(*values):
+        _vertex(*values, *padding)
+    vertex.__name__ = name
+    return _arguments.with_signature(vertex, (ctype,) * count)
 
 
-def glVertex4fv(v):
-    _vertex(v[0], v[1], v[2], v[3])
+def _vector_vertex(name, count, ctype):
+    """glVertex{count}{f,d,i,s}v: a fixed-size array parameter, then a vertex."""
+    padding = _padding(count)
+
+    def vertex(v):
+        _vertex(*_arguments.vector(v, ctype, count), *padding)
+    vertex.__name__ = name
+    return vertex
 
 
-glVertex2dv, glVertex3dv, glVertex4dv = glVertex2fv, glVertex3fv, glVertex4fv
-glVertex2iv, glVertex3iv, glVertex4iv = glVertex2fv, glVertex3fv, glVertex4fv
-glVertex2sv, glVertex3sv, glVertex4sv = glVertex2fv, glVertex3fv, glVertex4fv
+for _count in (2, 3, 4):
+    for _suffix, _ctype in (("i", _arguments.GLint), ("s", _arguments.GLshort)):
+        globals()[f"glVertex{_count}{_suffix}"] = _integer_vertex(f"glVertex{_count}{_suffix}", _count, _ctype)
+    for _suffix, _ctype in (("f", _arguments.GLfloat), ("d", _arguments.GLdouble),
+                            ("i", _arguments.GLint), ("s", _arguments.GLshort)):
+        globals()[f"glVertex{_count}{_suffix}v"] = _vector_vertex(f"glVertex{_count}{_suffix}v", _count, _ctype)
+
+
+_VERTEX_BY_COUNT = {2: glVertex2d, 3: glVertex3d, 4: glVertex4d}
 
 
 def glVertex(*args):
-    values = tuple(args[0] if len(args) == 1 else args)
-    x, y, z, w = (values + (0.0, 1.0)[len(values) - 2:])[:4]
-    _vertex(x, y, z, w)
+    """PyOpenGL's convenience form: glVertex2d/3d/4d chosen by the number of values."""
+    values = args[0] if len(args) == 1 else args
+    return _VERTEX_BY_COUNT[len(values)](*values)
 
 
-# The current colour is stored as Python floats: float() is the argument check (a non-number
-# raises TypeError or ValueError at the call, as PyOpenGL's ctypes layer does).
+# The current colour is stored as Python floats; multiplying by 1.0 is the argument check (text,
+# None, a list raise TypeError; a huge int OverflowError) at a fraction of float()'s cost, turned
+# into ctypes' ArgumentError as PyOpenGL raises it.
 def glColor3f(red, green, blue):
-    _state.color = (float(red), float(green), float(blue), 1.0)
+    try:
+        _state.color = (red * 1.0, green * 1.0, blue * 1.0, 1.0)
+    except (TypeError, OverflowError):
+        raise _arguments.first_wrong((red, green, blue)) from None
 
 
 def glColor4f(red, green, blue, alpha):
-    _state.color = (float(red), float(green), float(blue), float(alpha))
+    try:
+        _state.color = (red * 1.0, green * 1.0, blue * 1.0, alpha * 1.0)
+    except (TypeError, OverflowError):
+        raise _arguments.first_wrong((red, green, blue, alpha)) from None
 
 
 glColor3d, glColor4d = glColor3f, glColor4f
 
 
+def _unsigned_byte_color(*values):
+    _state.color = tuple(v / 255.0 for v in values) + (1.0,) * (4 - len(values))
+
+
 def glColor3ub(red, green, blue):
-    _state.color = (float(red) / 255.0, float(green) / 255.0, float(blue) / 255.0, 1.0)
+    _unsigned_byte_color(red, green, blue)
 
 
 def glColor4ub(red, green, blue, alpha):
-    _state.color = (float(red) / 255.0, float(green) / 255.0, float(blue) / 255.0, float(alpha) / 255.0)
+    _unsigned_byte_color(red, green, blue, alpha)
 
 
 def glColor3fv(v):
-    glColor3f(v[0], v[1], v[2])
+    glColor3f(*_arguments.vector(v, _arguments.GLfloat, 3))
 
 
 def glColor4fv(v):
-    glColor4f(v[0], v[1], v[2], v[3])
+    glColor4f(*_arguments.vector(v, _arguments.GLfloat, 4))
 
 
-glColor3dv, glColor4dv = glColor3fv, glColor4fv
+def glColor3dv(v):
+    glColor3f(*_arguments.vector(v, _arguments.GLdouble, 3))
+
+
+def glColor4dv(v):
+    glColor4f(*_arguments.vector(v, _arguments.GLdouble, 4))
 
 
 def glColor3ubv(v):
-    glColor3ub(v[0], v[1], v[2])
+    _unsigned_byte_color(*_arguments.vector(v, _arguments.GLubyte, 3))
 
 
 def glColor4ubv(v):
-    glColor4ub(v[0], v[1], v[2], v[3])
+    _unsigned_byte_color(*_arguments.vector(v, _arguments.GLubyte, 4))
+
+
+_COLOR_VECTOR_BY_COUNT = {3: glColor3fv, 4: glColor4fv}
 
 
 def glColor(*args):
-    values = args[0] if len(args) == 1 else args
-    if len(values) == 3:
-        glColor3f(*values)
-    else:
-        glColor4f(*values[:4])
+    """PyOpenGL's convenience form: one array (glColor3fv/4fv by its size) or 3 or 4 numbers
+    (glColor3d/4d); PyOpenGL has no glColor2d for two, and refuses more than four."""
+    if len(args) == 1:
+        values = _arguments.as_array(args[0], _arguments.GLfloat)
+        return _COLOR_VECTOR_BY_COUNT[values.size](values)
+    if len(args) == 2:
+        raise AttributeError("module 'OpenGL.GL.VERSION.GL_1_1' has no attribute 'glColor2d'")
+    if len(args) not in (3, 4):
+        raise ValueError(f"Don't know how to handle arguments: {args}")
+    return (glColor3d if len(args) == 3 else glColor4d)(*args)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -494,36 +551,78 @@ def _client_state(array, on, func):
     (ctx.state.client_enabled.add if on else ctx.state.client_enabled.discard)(array)
 
 
+# The array type PyOpenGL converts a pointer's data to, by the GL type given (its
+# GL_CONSTANT_TO_ARRAY_TYPE): a type not listed is a KeyError before GL is called. GL_HALF_FLOAT
+# and GL_FIXED are listed there but draw nothing here (GL_INVALID_ENUM).
+_POINTER_DATA_TYPES = {C.GL_BYTE: _arguments.GLbyte, C.GL_UNSIGNED_BYTE: _arguments.GLubyte,
+                       C.GL_SHORT: _arguments.GLshort, C.GL_UNSIGNED_SHORT: _arguments.GLushort,
+                       C.GL_INT: _arguments.GLint, C.GL_UNSIGNED_INT: _arguments.GLuint,
+                       C.GL_FLOAT: _arguments.GLfloat, C.GL_DOUBLE: _arguments.GLdouble,
+                       0x140B: _arguments.GLhalf, 0x140C: _arguments.GLint}
+_POINTER_C_TYPES = (_arguments.GLint, _arguments.GLenum, _arguments.GLsizei)    # size, type, stride
+
+
+def _pointer_data(type_, pointer):
+    """PyOpenGL's first step of a gl*Pointer call: the data as an array of the type named."""
+    if type_ not in _POINTER_DATA_TYPES:
+        raise KeyError(type_)
+    return None if pointer is None else _arguments.as_array(pointer, _POINTER_DATA_TYPES[type_])
+
+
 def _set_pointer(array, func, size, type_, stride, pointer):
+    """Mesa's checks in its order: the stride, then the type, then the size."""
     ctx = _ctx()
     args = (size, type_, stride, pointer)
     if _outside(ctx, func, args):
         return
     sizes, types = _POINTER_TYPES[array]
-    if size not in sizes or stride < 0:
+    if stride < 0:
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if type_ not in types:
         return _error(ctx, GL_INVALID_ENUM, func, args)
+    if size not in sizes:
+        return _error(ctx, GL_INVALID_VALUE, func, args)
     target = ctx.state.pointers[array]
-    target.size, target.type, target.stride, target.data = int(size), int(type_), int(stride), pointer
+    target.size, target.type, target.stride, target.data = size, type_, stride, pointer
 
 
 def glVertexPointer(size, type, stride, pointer):
-    _set_pointer(C.GL_VERTEX_ARRAY, glVertexPointer, size, type, stride, pointer)
+    data = _pointer_data(type, pointer)
+    size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
+    _set_pointer(C.GL_VERTEX_ARRAY, glVertexPointer, size, type, stride, data)
 
 
 def glColorPointer(size, type, stride, pointer):
-    _set_pointer(C.GL_COLOR_ARRAY, glColorPointer, size, type, stride, pointer)
+    data = _pointer_data(type, pointer)
+    size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
+    _set_pointer(C.GL_COLOR_ARRAY, glColorPointer, size, type, stride, data)
 
 
-def glVertexPointerf(pointer):
-    array = np.asarray(pointer, dtype=np.float32)
-    glVertexPointer(array.shape[-1], C.GL_FLOAT, 0, array)
+def _typed_pointer(name, func, array, type_, default_size):
+    """PyOpenGL's gl*Pointer{f,d,i,...}(pointer): the type fixed, stride 0 and the size (where the
+    call has one) the array's last dimension (default_size for None)."""
+    ctype = _POINTER_DATA_TYPES[type_]
+
+    def set_pointer(pointer):
+        data = None if pointer is None else _arguments.as_array(pointer, ctype)
+        if array == C.GL_NORMAL_ARRAY:
+            size = 3
+        else:
+            size = default_size if pointer is None else int(np.shape(pointer)[-1])
+        _set_pointer(array, func, size, type_, 0, data)
+    set_pointer.__name__ = name
+    return set_pointer
 
 
-def glColorPointerf(pointer):
-    array = np.asarray(pointer, dtype=np.float32)
-    glColorPointer(array.shape[-1], C.GL_FLOAT, 0, array)
+for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s", C.GL_SHORT),
+                     ("b", C.GL_INT)):      # PyOpenGL's glVertexPointerb passes GL_INT
+    globals()["glVertexPointer" + _name] = _typed_pointer(
+        "glVertexPointer" + _name, glVertexPointer, C.GL_VERTEX_ARRAY, _type, 3)
+for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s", C.GL_SHORT),
+                     ("b", C.GL_BYTE), ("ub", C.GL_UNSIGNED_BYTE), ("ui", C.GL_UNSIGNED_INT),
+                     ("us", C.GL_UNSIGNED_SHORT)):
+    globals()["glColorPointer" + _name] = _typed_pointer(
+        "glColorPointer" + _name, glColorPointer, C.GL_COLOR_ARRAY, _type, 3)
 
 
 def glDrawArrays(mode, first, count):
@@ -726,14 +825,21 @@ _F32 = np.float32
 
 
 def glNormal3f(nx, ny, nz):
-    _state.normal = (nx, ny, nz)
+    try:    # `* 1.0` is the argument check, as in glColor3f
+        _state.normal = (nx * 1.0, ny * 1.0, nz * 1.0)
+    except (TypeError, OverflowError):
+        raise _arguments.first_wrong((nx, ny, nz)) from None
 
 
 def glNormal3fv(v):
-    _state.normal = (v[0], v[1], v[2])
+    _state.normal = _arguments.vector(v, _arguments.GLfloat, 3)
 
 
-glNormal3d, glNormal3dv = glNormal3f, glNormal3fv
+def glNormal3dv(v):
+    _state.normal = _arguments.vector(v, _arguments.GLdouble, 3)
+
+
+glNormal3d = glNormal3f
 glNormal = glNormal3f   # PyOpenGL's glNormal is glNormal3d
 
 
@@ -752,49 +858,48 @@ def _int_to_float(c):
 
 
 def glNormal3b(nx, ny, nz):
-    _ctx().state.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
+    _state.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
 
 
 def glNormal3s(nx, ny, nz):
-    _ctx().state.normal = (_short_to_float(nx), _short_to_float(ny), _short_to_float(nz))
+    _state.normal = (_short_to_float(nx), _short_to_float(ny), _short_to_float(nz))
 
 
 def glNormal3i(nx, ny, nz):
-    _ctx().state.normal = (_int_to_float(nx), _int_to_float(ny), _int_to_float(nz))
+    _state.normal = (_int_to_float(nx), _int_to_float(ny), _int_to_float(nz))
 
 
 def glNormal3bv(v):
-    glNormal3b(v[0], v[1], v[2])
+    glNormal3b(*_arguments.vector(v, _arguments.GLbyte, 3))
 
 
 def glNormal3sv(v):
-    glNormal3s(v[0], v[1], v[2])
+    glNormal3s(*_arguments.vector(v, _arguments.GLshort, 3))
 
 
 def glNormal3iv(v):
-    glNormal3i(v[0], v[1], v[2])
+    glNormal3i(*_arguments.vector(v, _arguments.GLint, 3))
 
 
 _POINTER_TYPES[C.GL_NORMAL_ARRAY] = ((3,), (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE))
 
 
 def glNormalPointer(type, stride, pointer):
-    _set_pointer(C.GL_NORMAL_ARRAY, glNormalPointer, 3, type, stride, pointer)
+    data = _pointer_data(type, pointer)
+    type, stride = _arguments.convert_all((type, stride), _POINTER_C_TYPES[1:])
+    _set_pointer(C.GL_NORMAL_ARRAY, glNormalPointer, 3, type, stride, data)
 
 
-def glNormalPointerf(pointer):
-    glNormalPointer(C.GL_FLOAT, 0, np.asarray(pointer, dtype=np.float32))
-
-
-def glNormalPointerd(pointer):
-    glNormalPointer(C.GL_DOUBLE, 0, np.asarray(pointer, dtype=np.float64))
+for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("b", C.GL_BYTE),
+                     ("s", C.GL_SHORT)):
+    globals()["glNormalPointer" + _name] = _typed_pointer(
+        "glNormalPointer" + _name, glNormalPointer, C.GL_NORMAL_ARRAY, _type, None)
 
 
 def _params(values, n=4, ints=False) -> np.ndarray:
     """A parameter as PyOpenGL passes it (a number, a sequence, an array), flat, padded to n."""
-    flat = np.asarray(values, dtype=np.float64).reshape(-1)
-    if ints:
-        flat = flat.astype(np.int32).astype(np.float64)
+    flat = _arguments.as_array(values, _arguments.GLint if ints else _arguments.GLfloat)
+    flat = flat.astype(np.float64)
     if flat.size < n:
         flat = np.concatenate([flat, np.zeros(n - flat.size)])
     return flat
@@ -888,9 +993,6 @@ def glLightiv(light, pname, params):
 
 def glLighti(light, pname, param):
     _set_light(glLighti, light, pname, param, True)
-
-
-glLight = glLightfv      # as PyOpenGL
 
 
 def _get_size(pname):
@@ -1028,7 +1130,8 @@ def glMaterialiv(face, pname, params):
 
 
 def glMateriali(face, pname, param):
-    _set_material(glMateriali, face, pname, param, True)
+    # Mesa passes the integer on as a float (glMaterialf), for colours too: no INT_TO_FLOAT
+    _set_material(glMateriali, face, pname, float(param), False)
 
 
 def glMaterial(face, pname, *args):
@@ -1098,6 +1201,30 @@ _QUERIES.update({
     C.GL_NORMAL_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].type,), "v"),
     C.GL_NORMAL_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].stride,), "v"),
 })
+
+
+# ---------------------------------------------------------------------------------------------
+# C signatures: the scalar parameters of these calls convert as ctypes converts them for PyOpenGL
+# (softrender/arguments.py); None marks a parameter PyOpenGL converts itself (an array). The hot
+# per-vertex calls (glVertex*f/d, glColor*f/d, glNormal3f/d) check their arguments inline instead.
+
+_A = _arguments
+_arguments.apply_signatures(globals(), {
+    "glBegin": (_A.GLenum,), "glEnd": (),
+    "glColor3ub": (_A.GLubyte,) * 3, "glColor4ub": (_A.GLubyte,) * 4,
+    "glNormal3b": (_A.GLbyte,) * 3, "glNormal3s": (_A.GLshort,) * 3, "glNormal3i": (_A.GLint,) * 3,
+    "glTranslatef": (_A.GLfloat,) * 3, "glTranslated": (_A.GLdouble,) * 3,
+    "glScalef": (_A.GLfloat,) * 3, "glScaled": (_A.GLdouble,) * 3,
+    "glRotatef": (_A.GLfloat,) * 4, "glRotated": (_A.GLdouble,) * 4,
+    "glLightf": (_A.GLenum, _A.GLenum, _A.GLfloat), "glLighti": (_A.GLenum, _A.GLenum, _A.GLint),
+    "glLightfv": (_A.GLenum, _A.GLenum, None), "glLightiv": (_A.GLenum, _A.GLenum, None),
+    "glLightModelf": (_A.GLenum, _A.GLfloat), "glLightModeli": (_A.GLenum, _A.GLint),
+    "glLightModelfv": (_A.GLenum, None), "glLightModeliv": (_A.GLenum, None),
+    "glMaterialf": (_A.GLenum, _A.GLenum, _A.GLfloat), "glMateriali": (_A.GLenum, _A.GLenum, _A.GLint),
+    "glMaterialfv": (_A.GLenum, _A.GLenum, None), "glMaterialiv": (_A.GLenum, _A.GLenum, None),
+    "glColorMaterial": (_A.GLenum, _A.GLenum),
+})
+glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
 
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.

@@ -10,6 +10,7 @@ from itertools import chain
 
 import numpy as np
 
+from . import arguments
 from . import constants as C
 from .errors import GL_NO_ERROR
 from .pipeline import draw
@@ -31,7 +32,12 @@ def current_context():
 
 
 def ignore_vertex(x, y, z, w):
-    """glVertex outside glBegin/glEnd: no vertex (Mesa ignores it, with no error)."""
+    """glVertex outside glBegin/glEnd: no vertex (Mesa ignores it, with no error), but PyOpenGL
+    still converts the arguments."""
+    try:
+        x * 1.0, y * 1.0, z * 1.0, w * 1.0
+    except (TypeError, OverflowError):
+        raise arguments.first_wrong((x, y, z, w)) from None
 
 
 def _publish_sink(sink):
@@ -153,7 +159,11 @@ class Context:
         add_color = self.batch_colors.append
         if not state.lighting:
             def sink(x, y, z, w):
-                add_position((x, y, z, w))
+                # `* 1.0` is the argument check, as in ignore_vertex; it costs less than float()
+                try:
+                    add_position((x * 1.0, y * 1.0, z * 1.0, w * 1.0))
+                except (TypeError, OverflowError):
+                    raise arguments.first_wrong((x, y, z, w)) from None
                 add_color(state.color)
             return sink
         lit = self.batch_lit
@@ -165,8 +175,10 @@ class Context:
             try:
                 nx, ny, nz = state.normal
                 lit += pack(x, y, z, w, nx, ny, nz)
-            except (struct.error, TypeError, ValueError):
-                raise BatchValueError((x, y, z, w, state.normal)) from None
+            except (struct.error, TypeError, ValueError, OverflowError):
+                # struct's "d" takes exactly what ctypes' GLdouble takes
+                raise (arguments.first_wrong((x, y, z, w), missing=None)
+                       or BatchValueError((x, y, z, w, state.normal))) from None
             if track_color:
                 add_color(state.color)
         return lit_sink

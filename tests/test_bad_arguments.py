@@ -1,5 +1,9 @@
-"""Arguments of the wrong Python type: a clear error at the call or at the draw that uses them,
-never a failure deep inside the pipeline, and the context stays usable."""
+"""Arguments of the wrong Python type: the error PyOpenGL raises at the call (ctypes.ArgumentError;
+tests/test_argument_handling.py compares them with PyOpenGL call by call), or, for what only the
+draw can see, a clear error at the draw; never a failure deep inside the pipeline, and the context
+stays usable."""
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -30,14 +34,23 @@ def _draw_ok():
 
 
 def test_colour_checked_at_the_call(context):
-    with pytest.raises((TypeError, ValueError)):
+    with pytest.raises(ctypes.ArgumentError):
         GL.glColor3f("red", 0.0, 0.0)
     assert _draw_ok() > 50
 
 
-def test_vertex_reported_when_the_batch_draws(context):
+def test_vertex_checked_at_the_call(context):
     GL.glBegin(GL.GL_TRIANGLES)
-    GL.glVertex3f(0.0, [1, 2], 0.0)
+    with pytest.raises(ctypes.ArgumentError, match="argument 2"):
+        GL.glVertex3f(0.0, [1, 2], 0.0)
+    GL.glEnd()
+    assert _draw_ok() > 50
+
+
+def test_array_vertex_reported_when_the_batch_draws(context):
+    """A numpy array where a number belongs passes the call's cheap check; the draw reports it."""
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glVertex3f(0.0, np.array([1.0, 2.0]), 0.0)
     GL.glVertex3f(1.0, 0.0, 0.0)
     GL.glVertex3f(0.0, 1.0, 0.0)
     GL.glEnd()
@@ -48,10 +61,14 @@ def test_vertex_reported_when_the_batch_draws(context):
 
 def test_lit_vertex_checked_at_the_call(context):
     GL.glEnable(GL.GL_LIGHTING)
-    GL.glNormal3f("up", 0.0, 1.0)
+    with pytest.raises(ctypes.ArgumentError, match="argument 1"):
+        GL.glNormal3f("up", 0.0, 1.0)
+    GL.glNormal3f(np.array([0.0, 1.0]), 0.0, 1.0)      # passes the cheap check; the vertex sees it
     GL.glBegin(GL.GL_TRIANGLES)
     with pytest.raises(BatchValueError):
         GL.glVertex3f(0.0, 0.0, 0.0)
+    with pytest.raises(ctypes.ArgumentError, match="argument 3"):
+        GL.glVertex3f(0.0, 0.0, "far")
     GL.glEnd()
     GL.glNormal3f(0.0, 0.0, 1.0)
     GL.glDisable(GL.GL_LIGHTING)
