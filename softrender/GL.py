@@ -339,8 +339,9 @@ def glPopMatrix():
 
 def glBegin(mode):
     global _checking_paused
+    _checking_paused = True           # before the argument is converted, as in PyOpenGL
+    mode = _arguments.convert(mode, _arguments.GLenum, 1)
     ctx = _ctx()
-    _checking_paused = True
     if ctx.begin_mode is not None:
         return _error(ctx, GL_INVALID_OPERATION, glBegin, (mode,))
     if mode not in PRIMITIVE_MODES:
@@ -1210,7 +1211,7 @@ _QUERIES.update({
 
 _A = _arguments
 _arguments.apply_signatures(globals(), {
-    "glBegin": (_A.GLenum,), "glEnd": (),
+    "glEnd": (),
     "glColor3ub": (_A.GLubyte,) * 3, "glColor4ub": (_A.GLubyte,) * 4,
     "glNormal3b": (_A.GLbyte,) * 3, "glNormal3s": (_A.GLshort,) * 3, "glNormal3i": (_A.GLint,) * 3,
     "glTranslatef": (_A.GLfloat,) * 3, "glTranslated": (_A.GLdouble,) * 3,
