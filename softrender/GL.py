@@ -1,8 +1,10 @@
 """softrender.GL: OpenGL 1.x calls with PyOpenGL's names, argument conventions and return types.
 
 This module parses arguments and validates them (GL errors as Mesa raises them); the work happens in
-the context (context.py) and the pipeline stages (pipeline/). With softrender.ERROR_CHECKING true, a
-call that sets an error raises GLError at once, or at glEnd for calls inside glBegin/glEnd.
+the context (context.py) and the pipeline stages (pipeline/). Arguments convert as PyOpenGL's ctypes
+layer converts them, raising what it raises (softrender/arguments.py; the table of C signatures is
+at the end of this module). With softrender.ERROR_CHECKING true, a call that sets an error raises
+GLError at once, or, as in PyOpenGL, at glEnd for calls from glBegin (even a failed one) to glEnd.
 """
 import math
 
@@ -456,19 +458,19 @@ def glVertex(*args):
     return _VERTEX_BY_COUNT[len(values)](*values)
 
 
-# The current colour is stored as Python floats; multiplying by 1.0 is the argument check (text,
-# None, a list raise TypeError; a huge int OverflowError) at a fraction of float()'s cost, turned
-# into ctypes' ArgumentError as PyOpenGL raises it.
+# The current colour is stored as Python floats. float(v * 1.0) takes what ctypes' GLfloat takes:
+# float() alone would also parse text, `* 1.0` alone would let an array through; the TypeError
+# or OverflowError becomes ctypes' ArgumentError, as PyOpenGL raises it.
 def glColor3f(red, green, blue):
     try:
-        _state.color = (red * 1.0, green * 1.0, blue * 1.0, 1.0)
+        _state.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), 1.0)
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((red, green, blue)) from None
 
 
 def glColor4f(red, green, blue, alpha):
     try:
-        _state.color = (red * 1.0, green * 1.0, blue * 1.0, alpha * 1.0)
+        _state.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), float(alpha * 1.0))
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((red, green, blue, alpha)) from None
 
@@ -826,7 +828,10 @@ _F32 = np.float32
 
 
 def glNormal3f(nx, ny, nz):
-    try:    # `* 1.0` is the argument check, as in glColor3f
+    # `* 1.0` is the argument check (text, None, lists, huge ints), cheaper than glColor3f's on
+    # this hotter call; a numpy array passes it and is reported by the vertex or draw that uses
+    # it (context.BatchValueError)
+    try:
         _state.normal = (nx * 1.0, ny * 1.0, nz * 1.0)
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((nx, ny, nz)) from None

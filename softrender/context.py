@@ -1,7 +1,7 @@
 """Context: owns the GL state, the framebuffer and the vertices waiting to be drawn.
 
-Vertices given between glBegin and glEnd accumulate in Python lists (while lighting is on, in a
-packed buffer with their normals); whole batches go through the
+Vertices given between glBegin and glEnd accumulate packed as float64 (with their normals while
+lighting is on), their colours in a list; whole batches go through the
 pipeline (pipeline/draw.py) when something needs the result: a state change that affects drawing,
 a read-back, glFinish/glFlush, or a vertex-array draw.
 """
@@ -31,21 +31,26 @@ def current_context():
     return _current
 
 
+_VERTEX = struct.Struct("4d")          # an unlit immediate-mode vertex: x, y, z, w
+_LIT_VERTEX = struct.Struct("7d")      # a lit immediate-mode vertex: x, y, z, w, nx, ny, nz
+# Packing is the argument check: struct's "d" takes exactly what ctypes' GLdouble takes (anything
+# with __float__ or __index__ but text; OverflowError for ints past a double), and a packed batch
+# converts to an array faster than a list of tuples, which pays for the check.
+_PACK_ERRORS = (struct.error, TypeError, ValueError, OverflowError)
+
+
 def ignore_vertex(x, y, z, w):
     """glVertex outside glBegin/glEnd: no vertex (Mesa ignores it, with no error), but PyOpenGL
     still converts the arguments."""
     try:
-        x * 1.0, y * 1.0, z * 1.0, w * 1.0
-    except (TypeError, OverflowError):
+        _VERTEX.pack(x, y, z, w)
+    except _PACK_ERRORS:
         raise arguments.first_wrong((x, y, z, w)) from None
 
 
 def _publish_sink(sink):
     for listener in vertex_sink_listeners:
         listener(sink)
-
-
-_LIT_VERTEX = struct.Struct("7d")      # a lit immediate-mode vertex: x, y, z, w, nx, ny, nz
 
 
 def _rows(rows: list, width: int, constant_check: bool = False) -> np.ndarray:
@@ -73,9 +78,10 @@ def _gather(elements, indices):
 
 
 class BatchValueError(TypeError):
-    """A glVertex/glColor/glNormal call was given something that is not a number. The calls
-    store their arguments as given (checking each costs more than the call), so the error shows
-    when the batch is drawn; the batch is dropped."""
+    """A glNormal3f/3d call was given something that is not a number yet passed the call's cheap
+    check (`value * 1.0`: ctypes.ArgumentError for text, None, lists, huge ints, as PyOpenGL raises
+    it; glVertex* and glColor* check exactly): a numpy array of several values. It shows at the
+    next lit vertex or at the draw that reads the normal; the batch is dropped."""
 
     def __init__(self, values):
         super().__init__(f"softrender: a vertex attribute call (glVertex*, glColor*, glNormal*) was "
@@ -123,7 +129,7 @@ class Context:
 
     # -- immediate mode --------------------------------------------------------------------------
     def _reset_batch(self):
-        self.batch_positions = []    # unlit batches: (x, y, z, w) per vertex
+        self.batch_positions = bytearray()    # unlit batches: x, y, z, w per vertex, packed
         self.batch_colors = []
         # Lit batches (lighting cannot change within a batch: enabling it flushes): x, y, z, w and
         # the normal nx, ny, nz per vertex, packed as float64 (struct is cheaper per vertex than a
@@ -134,7 +140,7 @@ class Context:
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
-        return len(self.batch_positions) or len(self.batch_lit) // _LIT_VERTEX.size
+        return len(self.batch_positions) // _VERTEX.size or len(self.batch_lit) // _LIT_VERTEX.size
 
     def begin(self, mode: int):
         count = self.batch_count()
@@ -155,14 +161,16 @@ class Context:
         enabling either flushes the batch): the colour unless lighting is on, the normal while
         it is, and both under colour material."""
         state = self.state
-        add_position = self.batch_positions.append
         add_color = self.batch_colors.append
         if not state.lighting:
+            positions = self.batch_positions
+            pack_position = _VERTEX.pack
+
             def sink(x, y, z, w):
-                # `* 1.0` is the argument check, as in ignore_vertex; it costs less than float()
+                nonlocal positions
                 try:
-                    add_position((x * 1.0, y * 1.0, z * 1.0, w * 1.0))
-                except (TypeError, OverflowError):
+                    positions += pack_position(x, y, z, w)
+                except _PACK_ERRORS:
                     raise arguments.first_wrong((x, y, z, w)) from None
                 add_color(state.color)
             return sink
@@ -175,8 +183,7 @@ class Context:
             try:
                 nx, ny, nz = state.normal
                 lit += pack(x, y, z, w, nx, ny, nz)
-            except (struct.error, TypeError, ValueError, OverflowError):
-                # struct's "d" takes exactly what ctypes' GLdouble takes
+            except _PACK_ERRORS:
                 raise (arguments.first_wrong((x, y, z, w), missing=None)
                        or BatchValueError((x, y, z, w, state.normal))) from None
             if track_color:
@@ -204,7 +211,8 @@ class Context:
                 positions = packed[:, :4].astype(np.float32)
                 normals = packed[:, 4:].astype(np.float32)
             else:
-                positions = _rows(self.batch_positions, 4)
+                positions = np.frombuffer(self.batch_positions, dtype=np.float64).reshape(
+                    count, 4).astype(np.float32)
                 normals = None
             # lit batches without colour material record no colour: lighting does not read it
             colors = (_rows(self.batch_colors, 4, constant_check=True) if self.batch_colors else

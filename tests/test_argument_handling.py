@@ -172,15 +172,18 @@ def python_types(gl):
         gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, bad)
     gl.glEnd()          # PyOpenGL paused error checking at glBegin, even a glBegin that raised
     gl.glGetError()
-    # (a numpy array of two values passes the per-vertex calls' cheap check: softrender reports
-    # it at the draw, see tests/test_bad_arguments.py; the other calls refuse it at the call)
+    # (a numpy array of two values passes glNormal3f's cheap check: softrender reports it at the
+    # next lit vertex or draw, see tests/test_bad_arguments.py; the other calls refuse it here)
     for bad in (None, "1", b"1", [1.0], 10 ** 400, np.array([1.0, 2.0])):
+        gl.glVertex3f(bad, 0, 0)
+        gl.glVertex2d(0, bad)
+        gl.glVertex4f(0, 0, 0, bad)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex3d(0, 0, bad)
+        gl.glEnd()
+        gl.glColor3f(0, bad, 0)
+        gl.glColor4d(0, 0, 0, bad)
         if not isinstance(bad, np.ndarray):
-            gl.glVertex3f(bad, 0, 0)
-            gl.glVertex2d(0, bad)
-            gl.glVertex4f(0, 0, 0, bad)
-            gl.glColor3f(0, bad, 0)
-            gl.glColor4d(0, 0, 0, bad)
             gl.glNormal3f(bad, 0, 1)
         gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, bad)
         gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, bad)

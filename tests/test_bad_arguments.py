@@ -47,16 +47,15 @@ def test_vertex_checked_at_the_call(context):
     assert _draw_ok() > 50
 
 
-def test_array_vertex_reported_when_the_batch_draws(context):
-    """A numpy array where a number belongs passes the call's cheap check; the draw reports it."""
+def test_arrays_refused_at_the_call(context):
+    """A numpy array of two values where a number belongs: ctypes.ArgumentError, as PyOpenGL."""
     GL.glBegin(GL.GL_TRIANGLES)
-    GL.glVertex3f(0.0, np.array([1.0, 2.0]), 0.0)
-    GL.glVertex3f(1.0, 0.0, 0.0)
-    GL.glVertex3f(0.0, 1.0, 0.0)
+    with pytest.raises(ctypes.ArgumentError, match="argument 2"):
+        GL.glVertex3f(0.0, np.array([1.0, 2.0]), 0.0)
+    with pytest.raises(ctypes.ArgumentError, match="argument 2"):
+        GL.glColor3f(0.0, np.array([1.0, 2.0]), 0.0)
     GL.glEnd()
-    with pytest.raises(BatchValueError, match="glVertex"):
-        GL.glFinish()
-    assert _draw_ok() > 50            # the bad batch was dropped; drawing goes on
+    assert _draw_ok() > 50
 
 
 def test_lit_vertex_checked_at_the_call(context):
