@@ -563,6 +563,7 @@ _POINTER_DATA_TYPES = {C.GL_BYTE: _arguments.GLbyte, C.GL_UNSIGNED_BYTE: _argume
                        C.GL_FLOAT: _arguments.GLfloat, C.GL_DOUBLE: _arguments.GLdouble,
                        0x140B: _arguments.GLhalf, 0x140C: _arguments.GLint}
 _POINTER_C_TYPES = (_arguments.GLint, _arguments.GLenum, _arguments.GLsizei)    # size, type, stride
+MAX_VERTEX_ATTRIB_STRIDE = 2048     # Mesa's limit; a larger stride is GL_INVALID_VALUE
 
 
 def _pointer_data(type_, pointer):
@@ -573,20 +574,24 @@ def _pointer_data(type_, pointer):
 
 
 def _set_pointer(array, func, size, type_, stride, pointer):
-    """Mesa's checks in its order: the stride, then the type, then the size."""
+    """Mesa's checks in its order: the stride (0..MAX_VERTEX_ATTRIB_STRIDE), the type, the size.
+    A bad stride alone is recorded and the pointer still set (Mesa 22.3 does both)."""
     ctx = _ctx()
     args = (size, type_, stride, pointer)
     if _outside(ctx, func, args):
         return
     sizes, types = _POINTER_TYPES[array]
-    if stride < 0:
-        return _error(ctx, GL_INVALID_VALUE, func, args)
+    bad_stride = not 0 <= stride <= MAX_VERTEX_ATTRIB_STRIDE
+    if bad_stride:
+        ctx.set_error(GL_INVALID_VALUE)
     if type_ not in types:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if size not in sizes:
         return _error(ctx, GL_INVALID_VALUE, func, args)
     target = ctx.state.pointers[array]
     target.size, target.type, target.stride, target.data = size, type_, stride, pointer
+    if bad_stride:
+        _error(ctx, GL_INVALID_VALUE, func, args)      # raised after the change, as PyOpenGL
 
 
 def glVertexPointer(size, type, stride, pointer):
@@ -945,6 +950,7 @@ _GET_SIZES = {C.GL_AMBIENT: 4, C.GL_DIFFUSE: 4, C.GL_SPECULAR: 4, C.GL_POSITION:
 
 
 def _set_light(func, light, pname, params, ints):
+    raw = _params(params, 4, ints)      # PyOpenGL converts the array before GL runs
     ctx = _ctx()
     args = (light, pname, params)
     if _outside(ctx, func, args):
@@ -952,7 +958,6 @@ def _set_light(func, light, pname, params, ints):
     index = int(light) - C.GL_LIGHT0
     if not 0 <= index < _lighting.N_LIGHTS:
         return _error(ctx, GL_INVALID_ENUM, func, args)
-    raw = _params(params, 4, ints)
     values = _int_colors(raw) if ints and pname in _LIGHT_COLORS else raw.astype(_F32)
     target = ctx.state.light.lights[index]
     first = values[0]
@@ -1052,11 +1057,11 @@ def glGetLightiv(light, pname):
 
 
 def _set_light_model(func, pname, params, ints):
+    raw = _params(params, 4, ints)      # PyOpenGL converts the array before GL runs
     ctx = _ctx()
     args = (pname, params)
     if _outside(ctx, func, args):
         return
-    raw = _params(params, 4, ints)
     model = ctx.state.light
     if pname == C.GL_LIGHT_MODEL_AMBIENT:
         model.model_ambient = _int_colors(raw[:4]) if ints else raw[:4].astype(_F32)
@@ -1095,6 +1100,7 @@ def glLightModeli(pname, param):
 
 def _set_material(func, face, pname, params, ints):
     """glMaterial: allowed between glBegin and glEnd, where it is a per-vertex attribute."""
+    raw = _params(params, 4, ints)      # PyOpenGL converts the array before GL runs
     ctx = _ctx()
     args = (face, pname, params)
     inside = ctx.begin_mode is not None
@@ -1104,7 +1110,6 @@ def _set_material(func, face, pname, params, ints):
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if pname not in _lighting.MATERIAL_ROWS and pname != C.GL_COLOR_INDEXES:
         return _error(ctx, GL_INVALID_ENUM, func, args)
-    raw = _params(params, 4, ints)
     if pname in (C.GL_SHININESS, C.GL_COLOR_INDEXES) or not ints:
         values = raw.astype(_F32)
     else:

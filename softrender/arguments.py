@@ -129,8 +129,8 @@ def _element(value, ctype: CType):
 
 def as_array(value, ctype: CType) -> np.ndarray:
     """A parameter array as PyOpenGL builds it for a C pointer of `ctype`, flat."""
-    if isinstance(value, np.ndarray):
-        return value.astype(ctype.dtype, copy=False).reshape(-1)
+    if isinstance(value, (np.ndarray, np.generic)):
+        return np.asarray(value).astype(ctype.dtype, copy=False).reshape(-1)
     if isinstance(value, (bytes, bytearray, memoryview, str)):
         raw = value.encode("utf-8") if isinstance(value, str) else bytes(value)
         usable = len(raw) - len(raw) % np.dtype(ctype.dtype).itemsize
@@ -142,23 +142,16 @@ def as_array(value, ctype: CType) -> np.ndarray:
     return np.array([_element(value, ctype)], dtype=ctype.dtype)
 
 
-def _byte_count(value, ctype: CType) -> int:
-    """The bytes PyOpenGL counts for a fixed-size parameter before converting it."""
-    if isinstance(value, (bytes, bytearray, str)):
-        return len(value)
-    if value is None:
-        return 0
-    if isinstance(value, (int, float, np.generic)):
-        raise AttributeError("'NumberHandler' object has no attribute 'arrayByteCount'")
-    return -1     # counted after conversion
-
-
 def fixed_array(value, ctype: CType, count: int) -> np.ndarray:
-    """A fixed-size array parameter (glVertex3fv: 3 GLfloat), converted and its size checked."""
+    """A fixed-size array parameter (glVertex3fv: 3 GLfloat), converted and its size checked.
+    As PyOpenGL: the value converts first (TypeError, OverflowError), then its bytes are counted,
+    as given for bytes and text; a Python number has no byte count there (AttributeError), a
+    numpy scalar is one element."""
     itemsize = np.dtype(ctype.dtype).itemsize
-    raw_count = _byte_count(value, ctype)
-    array = as_array(value, ctype) if raw_count else np.empty(0, dtype=ctype.dtype)
-    got = raw_count if raw_count >= 0 else array.size * itemsize
+    array = as_array(value, ctype)
+    if isinstance(value, (int, float)):
+        raise AttributeError("'NumberHandler' object has no attribute 'arrayByteCount'")
+    got = len(value) if isinstance(value, (bytes, bytearray, str)) else array.size * itemsize
     if got != count * itemsize:
         raise ValueError(f"Expected {count * itemsize} byte array, got {got} byte array")
     return array
@@ -179,7 +172,7 @@ def vector(value, ctype: CType, count: int) -> tuple:
 # ---------------------------------------------------------------------------------------------
 # signatures: scalar parameters converted before the GL function runs
 
-def _check_count(name: str, given: int, wanted: int):
+def _check_count(given: int, wanted: int):
     if given < wanted:
         raise TypeError(f"this function takes at least {wanted} arguments ({given} given)")
 
@@ -201,13 +194,12 @@ def with_signature(func, ctypes_: tuple):
 
     @functools.wraps(func)
     def converting(*args):
-        _check_count(func.__name__, len(args), wanted)
+        _check_count(len(args), wanted)
         if len(args) > wanted:
             _extra(args[wanted:], wanted + 1)
             args = args[:wanted]
         return func(*[value if ctype is None else convert(value, ctype, position)
                       for position, (value, ctype) in enumerate(zip(args, ctypes_), 1)])
-    converting.c_types = ctypes_
     return converting
 
 

@@ -14,7 +14,6 @@ their results are not defined.
 """
 from __future__ import annotations
 
-import ctypes
 import json
 import os
 import subprocess
@@ -71,6 +70,13 @@ def fixed_size_arrays(gl):
     gl.glNormal3bv([200, 1, -129])
     gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
     gl.glNormal3sv([40000, 2])
+    # a single number: converted first (TypeError, OverflowError), then no byte count for a
+    # Python number (AttributeError), one element for a numpy scalar (ValueError)
+    for number in (0, 0.5, True, 10 ** 30, 10 ** 400, np.float32(0.25), np.int64(5)):
+        gl.glVertex3fv(number)
+        gl.glVertex2sv(number)
+        gl.glColor4ubv(number)
+        gl.glMultMatrixd(number)
     gl.glGetError()
 
 
@@ -115,6 +121,17 @@ def pointers(gl):
     gl.glVertexPointer(5, gl.GL_UNSIGNED_BYTE, -1, a3)      # and a bad stride: VALUE
     gl.glGetError()
     gl.glVertexPointer(3, gl.GL_BYTE, 0, a3)
+    gl.glGetError()
+    gl.glVertexPointer(3, gl.GL_FLOAT, 2048, a3)
+    gl.glVertexPointer(3, gl.GL_UNSIGNED_BYTE, 2049, a3)     # a stride past Mesa's 2048: VALUE
+    gl.glGetError()
+    gl.glNormalPointer(gl.GL_FLOAT, 10 ** 30, a3)             # wraps to 2**30
+    gl.glGetError()
+    gl.glVertexPointer(2, gl.GL_DOUBLE, -1, a3)               # VALUE, and still set
+    gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_SIZE)
+    gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_STRIDE)
+    gl.glColorPointer(5, gl.GL_FLOAT, 5000, a3)               # VALUE, and not set
+    gl.glGetIntegerv(gl.GL_COLOR_ARRAY_SIZE)
     gl.glGetError()
     gl.glVertexPointer(3.0, gl.GL_FLOAT, 0, a3)
     gl.glVertexPointer(3, gl.GL_FLOAT, 0.0, a3)
@@ -303,6 +320,9 @@ def begin_end_timing(gl):
     gl.glBegin(gl.GL_POINTS)
     gl.glVertexPointer(3, 0x1234, 0, None)
     gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 100)
+    gl.glLightiv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [0.5, 1, 2, 3])   # converted before GL: TypeError
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [None, 1, 2, 3])
+    gl.glMaterialiv(gl.GL_FRONT, gl.GL_AMBIENT, [1.5, 1, 2, 3])
     gl.glEnd()
     gl.glGetError()
     gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 100)

@@ -187,7 +187,7 @@ def arg_wrong_python_types(gl, glu, glut):
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def arg_pointer_types_and_checks(gl, glu, glut):
-    """gl*Pointer: a type with no PyOpenGL array type (0, 0x1234) is a KeyError before GL; with a bad size and a bad type Mesa reports GL_INVALID_ENUM, with a bad stride as well GL_INVALID_VALUE; a float64 array given as GL_FLOAT is converted; typed helpers; a size of 2**32 + 2 wraps to 2."""
+    """gl*Pointer: a type with no PyOpenGL array type (0, 0x1234) is a KeyError before GL; with a bad size and a bad type Mesa reports GL_INVALID_ENUM, with a bad stride as well GL_INVALID_VALUE; a bad stride alone is GL_INVALID_VALUE and the pointer is still set; a float64 array given as GL_FLOAT is converted; typed helpers; a size of 2**32 + 2 wraps to 2."""
     _setup(gl)
     tri = np.array([[1.0, 1.0], [15.0, 1.0], [8.0, 15.0]])           # float64
     gl.glVertexPointer(4, 0, 0, tri)
@@ -203,6 +203,11 @@ def arg_pointer_types_and_checks(gl, glu, glut):
     gl.glGetError()                                                     # INVALID_VALUE
     gl.glNormalPointer(gl.GL_UNSIGNED_BYTE, 0, tri)
     gl.glGetError()                                                     # INVALID_ENUM
+    gl.glVertexPointer(3, gl.GL_DOUBLE, -1, tri)
+    gl.glGetError()                                                     # INVALID_VALUE, yet set:
+    gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_SIZE)                          # 3
+    gl.glColorPointer(3, gl.GL_FLOAT, 4096, tri)                       # past Mesa's 2048
+    gl.glGetError()
     gl.glVertexPointer(2.0, gl.GL_FLOAT, 0, tri)
     gl.glVertexPointer(2, gl.GL_FLOAT, None, tri)
     gl.glVertexPointer(2 ** 32 + 2, gl.GL_FLOAT, 0, tri)               # size 2; the data as float32
