@@ -8,6 +8,10 @@ smooth colour runs across a non-planar quad). Mesa splits GL_QUADS the other way
 quads differently there), for every glDrawElements of GL_QUADS and for all quads under flat
 shading (where both halves must end on the quad's provoking vertex); `Primitives.resplit_quads`
 does the same.
+
+GL draws primitives in the order they were given, whatever their type. A batch keeps that order as
+a list of runs: consecutive primitives of one kind (points, line segments or triangles), each a
+range of that kind's index list; the batch is drawn run after run.
 """
 import numpy as np
 
@@ -17,16 +21,19 @@ PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.G
                    C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP)
+POINTS, LINES, TRIANGLES = "points", "lines", "triangles"     # the kinds of a run
 
 
 class Primitives:
-    """Index lists into one vertex batch. `*_provoking` holds each primitive's provoking vertex."""
+    """Index lists into one vertex batch. `*_provoking` holds each primitive's provoking vertex;
+    `runs` the submission order, as [kind, first, end) ranges of the kind's primitives."""
 
     def __init__(self):
         self.points = []
         self.lines, self.lines_provoking = [], []
         self.tris, self.tris_provoking = [], []
-        self.n_tris = 0
+        self.n_points = self.n_lines = self.n_tris = 0
+        self.runs = []
         # (first triangle, first vertex, vertex count, indexed) of each GL_QUADS draw
         self.quad_blocks = []
 
@@ -35,11 +42,15 @@ class Primitives:
             return
         if mode == C.GL_POINTS:
             self.points.append(np.arange(first, first + count, dtype=np.int32))
+            self._extend_run(POINTS, self.n_points, count)
+            self.n_points += count
         elif mode in LINE_MODES:
             segments = line_segments(mode, count)
             if len(segments):
                 self.lines.append(segments + first)
                 self.lines_provoking.append(segments[:, 1] + first)
+                self._extend_run(LINES, self.n_lines, len(segments))
+                self.n_lines += len(segments)
         else:
             tris, provoking = triangles(mode, count)
             if len(tris):
@@ -47,7 +58,15 @@ class Primitives:
                     self._add_quad_block(first, count, indexed)
                 self.tris.append(tris + first)
                 self.tris_provoking.append(provoking + first)
+                self._extend_run(TRIANGLES, self.n_tris, len(tris))
                 self.n_tris += len(tris)
+
+    def _extend_run(self, kind, first, count):
+        """Primitives first..first+count-1 of `kind` come next in submission order."""
+        if self.runs and self.runs[-1][0] == kind:
+            self.runs[-1][2] = first + count
+        else:
+            self.runs.append([kind, first, first + count])
 
     @staticmethod
     def _join(parts, shape):

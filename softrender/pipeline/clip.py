@@ -2,22 +2,24 @@
 
 A vertex is inside plane p when its distance d_p >= 0. The planes go in Mesa's order (its clip
 mask bits, which is also the order it clips in): w-x (right), w+x (left), w-y (top), w+y (bottom),
-w+z (near), w-z (far). Primitives
-wholly inside pass untouched; wholly outside one plane are dropped; the rest are clipped here in
-clip space (before the divide by w, so a triangle crossing the eye plane is cut, not lost), and every
-varying is interpolated linearly in clip space, which is what perspective-correct shading needs.
+w+z (near), w-z (far). Primitives wholly inside pass untouched; wholly outside one plane are
+dropped; the rest are clipped in place (the output keeps the primitives' order, the order GL
+draws them in) in clip space (before the divide by w, so a triangle crossing the eye plane is cut,
+not lost), and every varying is interpolated linearly in clip space, which is what
+perspective-correct shading needs.
 New points are interpolated from the outside vertex towards the inside one, in float32, as
 draw_pipe_clip.c does (new = out + t * (in - out), t = d_out / (d_out - d_in)); the rounding of
 the new vertices then matches Mesa's, and two triangles sharing an edge get identical points on it.
 """
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 N_PLANES = 6
 MAX_POLY = 3 + N_PLANES   # each plane adds at most one vertex to a convex polygon
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _distance(pos, plane):
     w = pos[3]
     if plane == 0:
@@ -33,7 +35,7 @@ def _distance(pos, plane):
     return w - pos[2]
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def outcode(pos):
     """One bit per frustum plane the vertex lies outside of (NaN coordinates count as outside)."""
     code = 0
@@ -43,7 +45,7 @@ def outcode(pos):
     return code
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _interpolate(dst_pos, dst_att, t, out_pos, out_att, in_pos, in_att):
     """dst = out + t * (in - out), component by component, in float32 (Mesa's LINTERP)."""
     t = np.float32(t)
@@ -53,20 +55,35 @@ def _interpolate(dst_pos, dst_att, t, out_pos, out_att, in_pos, in_att):
         dst_att[c] = out_att[c] + t * (in_att[c] - out_att[c])
 
 
-@njit(cache=True)
+@kernel(inline="always")
+def _crossing_count(prims, codes):
+    """How many of the primitives have a vertex outside some plane."""
+    count = 0
+    for p in range(prims.shape[0]):
+        code = 0
+        for j in range(prims.shape[1]):
+            code |= codes[prims[p, j]]
+        if code:
+            count += 1
+    return count
+
+
+@kernel()
 def clip_triangles(clip, vary, tris, codes, base):
-    """Clip the triangles `tris` (each has some vertex outside some plane).
+    """Clip the triangles `tris` against the frustum, keeping their order.
 
     Returns new vertices (positions, varyings) to append after the batch's own `base` vertices,
-    and the triangles that index into the union: each clipped polygon is fanned around its first
-    vertex, each triangle listed as (p[i-1], p[i], p[0]) as Mesa emits them (emit_poly), since the
-    first vertex of a triangle decides how the rasterizer rounds its planes.
+    and the triangles, in the order of `tris`, that index into the union: a triangle inside every
+    plane as it was, a clipped one as its polygon fanned around its first vertex, each triangle
+    listed as (p[i-1], p[i], p[0]) as Mesa emits them (emit_poly), since the first vertex of a
+    triangle decides how the rasterizer rounds its planes; triangles wholly outside are dropped.
     """
     k = vary.shape[1]
     n = tris.shape[0]
-    out_pos = np.empty((n * MAX_POLY, 4), dtype=np.float32)
-    out_vary = np.empty((n * MAX_POLY, k), dtype=np.float32)
-    out_tris = np.empty((n * (MAX_POLY - 2), 3), dtype=np.int32)
+    crossing = _crossing_count(tris, codes)
+    out_pos = np.empty((crossing * MAX_POLY, 4), dtype=np.float32)
+    out_vary = np.empty((crossing * MAX_POLY, k), dtype=np.float32)
+    out_tris = np.empty((n - crossing + crossing * (MAX_POLY - 2), 3), dtype=np.int32)
     pos = np.empty((2, MAX_POLY + 1, 4), dtype=np.float32)
     att = np.empty((2, MAX_POLY + 1, k), dtype=np.float32)
     src_id = np.empty((2, MAX_POLY + 1), dtype=np.int64)   # original vertex, or -1 for a new one
@@ -75,6 +92,12 @@ def clip_triangles(clip, vary, tris, codes, base):
     nt = 0
     for t in range(n):
         a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+        if not (codes[a] | codes[b] | codes[c]):
+            out_tris[nt, 0] = a
+            out_tris[nt, 1] = b
+            out_tris[nt, 2] = c
+            nt += 1
+            continue
         if codes[a] & codes[b] & codes[c]:
             continue
         if not (np.all(np.isfinite(clip[a])) and np.all(np.isfinite(clip[b]))
@@ -137,22 +160,29 @@ def clip_triangles(clip, vary, tris, codes, base):
     return out_pos[:nv], out_vary[:nv], out_tris[:nt]
 
 
-@njit(cache=True)
+@kernel()
 def clip_lines(clip, vary, segs, codes, base):
-    """Clip line segments against the frustum. Same contract as clip_triangles.
+    """Clip line segments against the frustum, keeping their order. Same contract as
+    clip_triangles.
 
     As draw_pipe_clip.c: each end that is outside is moved in from its own side,
     v0' = v0 + t0 (v1 - v0) and v1' = v1 + t1 (v0 - v1), with the largest t over the planes.
     """
     k = vary.shape[1]
     n = segs.shape[0]
-    out_pos = np.empty((2 * n, 4), dtype=np.float32)
-    out_vary = np.empty((2 * n, k), dtype=np.float32)
+    crossing = _crossing_count(segs, codes)
+    out_pos = np.empty((2 * crossing, 4), dtype=np.float32)
+    out_vary = np.empty((2 * crossing, k), dtype=np.float32)
     out_segs = np.empty((n, 2), dtype=np.int32)
     nv = 0
     ns = 0
     for s in range(n):
         a, b = segs[s, 0], segs[s, 1]
+        if not (codes[a] | codes[b]):
+            out_segs[ns, 0] = a
+            out_segs[ns, 1] = b
+            ns += 1
+            continue
         if codes[a] & codes[b]:
             continue
         if not (np.all(np.isfinite(clip[a])) and np.all(np.isfinite(clip[b]))):

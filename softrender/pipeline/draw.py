@@ -9,6 +9,7 @@ import numpy as np
 
 from .. import constants as C
 from . import clip as clipping
+from .assemble import LINES, TRIANGLES
 from .fragment import fragment_ops
 from .raster import raster_triangles
 from .raster_lines import raster_lines
@@ -40,19 +41,19 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     fops = fragment_ops(state)
     bounds = _bounds(fb)
     vertices = (clip, win, codes, vary)
-    if len(tris):
-        if back is not None:      # two-sided lighting: each triangle picks its side's colours
-            tri_vertices, tris, tris_provoking = _choose_faces(state, vertices, back, tris, tris_provoking)
+    tri_vertices = vertices
+    if len(tris) and back is not None:      # two-sided lighting: each triangle picks its side's colours
+        tri_vertices, tris, tris_provoking = _choose_faces(state, vertices, back, tris, tris_provoking)
+    # GL's order: the runs one after another (a run is one kind of primitive; see assemble.py)
+    for kind, first, end in prims.runs:
+        if kind == TRIANGLES:
+            _triangles(state, tri_vertices, tris[first:end],
+                       tris_provoking[first:end] if flat else None, bounds, fb, fops)
+        elif kind == LINES:
+            _lines(state, vertices, lines[first:end],
+                   lines_provoking[first:end] if flat else None, bounds, fb, fops)
         else:
-            tri_vertices = vertices
-        _triangles(state, tri_vertices, tris, tris_provoking if flat else None, bounds, fb, fops)
-    if len(lines):
-        _lines(state, vertices, lines, lines_provoking if flat else None, bounds, fb, fops)
-    if len(points):
-        inside = points[codes[points] == 0]   # a point is kept or dropped whole, on its centre
-        if len(inside):
-            raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
-                          fb.color32, fb.depth, fops, bounds)
+            _points(state, vertices, points[first:end], bounds, fb, fops)
 
 
 # -- lighting ------------------------------------------------------------------------------------
@@ -109,16 +110,16 @@ def _flat(vertices, prims, provoking):
 
 def _clipped(state, vertices, prims, clip_kernel, height):
     """Primitives inside the frustum keep their vertices; crossing ones are clipped into new ones,
-    appended with their own window coordinates. Returns (window coordinates, varyings, primitives)."""
+    appended with their own window coordinates, each in its place among the others. Returns
+    (window coordinates, varyings, primitives)."""
     clip, win, codes, vary = vertices
     if not codes.any():
         return win, vary, prims
-    prim_codes = np.bitwise_or.reduce(codes[prims], axis=1)
-    crossing = prims[prim_codes != 0]
-    new_clip, new_vary, new_prims = clip_kernel(clip, vary, crossing, codes, clip.shape[0])
+    new_clip, new_vary, prims = clip_kernel(clip, vary, np.ascontiguousarray(prims), codes, clip.shape[0])
+    if not len(new_clip):
+        return win, vary, prims
     new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
-    return (np.concatenate([win, new_win]), np.concatenate([vary, new_vary]),
-            np.concatenate([prims[prim_codes == 0], new_prims]))
+    return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims
 
 
 def _triangles(state, vertices, tris, provoking, bounds, fb, fops):
@@ -139,3 +140,12 @@ def _lines(state, vertices, segs, provoking, bounds, fb, fops):
         return
     raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
                  fb.color32, fb.depth, fops, bounds)
+
+
+def _points(state, vertices, points, bounds, fb, fops):
+    """A point is kept or dropped whole, on its centre."""
+    _, win, codes, vary = vertices
+    inside = points[codes[points] == 0]
+    if len(inside):
+        raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
+                      fb.color32, fb.depth, fops, bounds)

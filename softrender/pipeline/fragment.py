@@ -8,7 +8,8 @@ registers); a disabled operation is one untaken branch.
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 DEPTH_MAX = 16777215.0  # 2^24 - 1: the depth buffer holds 24-bit unsigned normalised values
 
@@ -23,7 +24,7 @@ def fragment_ops(state) -> FragmentOps:
     return FragmentOps(int(state.depth_test), int(state.depth_func) - 0x200, int(state.depth_mask))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def depth_to_fixed(z):
     """Window z to the stored 24-bit value as llvmpipe converts: clamp to [0, 1] (NaN -> 0), scale
     in float32 (the product rounds to float32 first), round half to even. Selects, no branches,
@@ -34,7 +35,7 @@ def depth_to_fixed(z):
     return np.uint32(np.rint(np.float32(z * np.float32(DEPTH_MAX))))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def depth_mask_bits(fops):
     """(less, equal, greater): which comparison outcomes pass. GL's depth functions encode exactly
     this in their low three bits (GL_LESS = NEVER + 1, GL_EQUAL = + 2, GL_GREATER = + 4)."""
@@ -44,13 +45,13 @@ def depth_mask_bits(fops):
     return (f & 1) != 0, (f & 2) != 0, (f & 4) != 0
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def depth_passes(bits, incoming, stored):
     less, equal, greater = bits
     return (less & (incoming < stored)) | (equal & (incoming == stored)) | (greater & (incoming > stored))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def color_to_unorm8(c):
     """Colour float to 8 bits (as uint32) as llvmpipe converts: clamp to [0, 1] (NaN -> 0), scale
     by 255 in float32, round half to even; without branches."""
@@ -60,14 +61,14 @@ def color_to_unorm8(c):
     return np.uint32(np.rint(np.float32(c * np.float32(255.0))))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def pack_rgba(r, g, b, a):
     """RGBA8 in one little-endian uint32, R in the low byte (the colour buffer's uint32 view)."""
     return (color_to_unorm8(r) | (color_to_unorm8(g) << 8) | (color_to_unorm8(b) << 16)
             | (color_to_unorm8(a) << 24))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def depth_stage(depth, fops, x, y, z):
     """The depth test (and depth write) for a fragment at (x, y); False when it is discarded.
 
@@ -82,7 +83,7 @@ def depth_stage(depth, fops, x, y, z):
     return True
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def write_fragment(color, depth, fops, x, y, z, r, g, b, a):
     """Run one fragment at pixel (x, y) with window depth z and colour (r, g, b, a) through the
     ops; `color` is the colour buffer viewed as one uint32 per pixel."""

@@ -43,10 +43,11 @@ one, see `course_colors`.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
 from .. import constants as C
 from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS
+from .jit import kernel
 from .parts import part_bounds, part_count
 
 F32 = np.float32
@@ -443,7 +444,7 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     return front, (back if two_side else None)
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _light_parts(positions, normals, need_eye, need_eye_pos, mv, inv, normalize, rescale,
                  local_viewer, shininess_zero, two_side, separate, n_lights, table, flags,
                  model_ambient, const, slot, pv, fused, front, back):
@@ -460,7 +461,7 @@ def _light_parts(positions, normals, need_eye, need_eye_pos, mv, inv, normalize,
                       back[lo:hi])
 
 
-@njit(cache=True)
+@kernel()
 def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize, rescale,
                 local_viewer, shininess_zero, two_side, separate, n_lights, table, flags,
                 model_ambient, const, slot, pv, fused, front, back):

@@ -16,9 +16,10 @@ submission order, so the depth test sees fragments in GL order, then colours eac
 the last triangle whose fragment passed there (see _raster_band).
 """
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
 from .fragment import depth_mask_bits, depth_passes, depth_to_fixed, pack_rgba
+from .jit import kernel
 from .rounding import F1, FHALF, fma32_fast
 from .parts import MAX_PARTS, part_bounds
 from .scratch import scratch
@@ -28,7 +29,7 @@ HALF = SUBPIXEL // 2    # pixel centre offset in subpixel units
 N_BANDS = 8             # horizontal bands handed to the worker threads
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _edge(xa, ya, xb, yb):
     """Edge a->b as E(px, py) = A*px + B*py + C over pixel indices, and its tie threshold.
 
@@ -44,7 +45,7 @@ def _edge(xa, ya, xb, yb):
     return a, b, c, threshold
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _span(a, r, threshold, lo, hi):
     """Narrow [lo, hi] to the px where a*px + r >= threshold."""
     need = threshold - r
@@ -61,7 +62,7 @@ def _span(a, r, threshold, lo, hi):
     return lo, hi
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _depth_plane(win, j0, j1, j2, height):
     """Window z as llvmpipe's triangle setup builds it (lp_state_setup.c), in float32 and in its
     y-down window space: the value at the origin and the gradients over pixel indices. Depth is
@@ -93,7 +94,7 @@ F_COLOR = 8
 N_FLOAT = F_COLOR + 12
 
 
-@njit(cache=True)
+@kernel()
 def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, last):
     """Coverage and plane equations of triangles first..last-1, once, before the bands share
     them out."""
@@ -168,7 +169,7 @@ def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, la
             floats[t, f + 2] = (d2 * ex1 - d1 * ex2) * inv
 
 
-@njit(cache=True)
+@kernel()
 def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops, owner, base):
     """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes.
 
@@ -231,7 +232,7 @@ def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops, owne
                 crow[px] = _shade(floats, t, persp, px, py)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _shade(floats, t, persp, px, py):
     """Triangle t's colour at the centre of pixel (px, py), packed: its colour planes divided by
     its 1/w plane (perspective-correct)."""
@@ -281,7 +282,7 @@ def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
 
 # No loop fusion: the set-up loop and the band loop have the same trip count, and every band must
 # see every triangle's set-up.
-@njit(cache=True, parallel={"fusion": False})
+@kernel(parallel={"fusion": False})
 def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, ints, floats, owner, base):
     n = tris.shape[0]
     for part in prange(MAX_PARTS):      # set-up in parallel too: a third of the time for small triangles

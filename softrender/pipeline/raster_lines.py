@@ -28,25 +28,25 @@ Rendering into a GL framebuffer object is not flipped (y_down=0).
 """
 
 import numpy as np
-from numba import njit
 
 from .fragment import write_fragment
+from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
 
 MAX_LINE_WIDTH = np.float32(255.0)   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _sign(f):
     return f >= F0
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _frac(f):
     return np.float32(f - np.float32(np.floor(f)))
 
 
-@njit(cache=True)
+@kernel()
 def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
           gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY):
     """One segment from vertex ia to vertex ib. (gx0, gy0, gx1, gy1): the writable pixel
@@ -302,7 +302,7 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
             write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_)
 
 
-@njit(cache=True)
+@kernel()
 def raster_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down=1):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
 

@@ -21,15 +21,15 @@ window-system surface (OSMesa, EGL pbuffer): y_gallium = H - y_gl with H the fra
 float32. y_down=0 gives the unflipped rules of a GL framebuffer object.
 """
 import numpy as np
-from numba import njit
 
 from .fragment import write_fragment
+from .jit import kernel
 from .rounding import F1, FIXED_ONE, FIXED_ORDER, snap
 
 MAX_POINT_SIZE = np.float32(255.0)   # llvmpipe's GL_ALIASED_POINT_SIZE_RANGE upper end
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def point_pixels(size):
     """The side of the square, in whole pixels, for GL point size `size`."""
     s = np.float32(size)
@@ -41,7 +41,7 @@ def point_pixels(size):
     return fixed >> FIXED_ORDER
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def point_origin(v, n, adj):
     """First pixel (lowest index) of an n-pixel square centred on coordinate v (float32)."""
     f = snap(v) - adj
@@ -52,7 +52,7 @@ def point_origin(v, n, adj):
     return ((f + FIXED_ONE // 2) >> FIXED_ORDER) - n // 2
 
 
-@njit(cache=True)
+@kernel()
 def raster_points(win, colors, size, color_fb, depth_fb, fops, bounds, y_down=1):
     """Rasterize points and send every covered pixel to fragment.write_fragment.
 

@@ -6,7 +6,8 @@ evaluate attribute planes with fused multiply-adds (llvm.fmuladd, a real FMA on 
 import math
 
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 FIXED_ORDER = 8
 FIXED_ONE = 1 << FIXED_ORDER        # 256 subpixel steps per pixel
@@ -15,7 +16,7 @@ F1 = np.float32(1.0)
 FHALF = np.float32(0.5)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def iround(f):
     """util_iround: float32 to the nearest integer, halves away from zero."""
     if f >= F0:
@@ -23,13 +24,13 @@ def iround(f):
     return np.int64(np.float32(f - FHALF))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def snap(f):
     """util_iround(256 * f): float32 to 1/256 fixed point, rounding half away from zero."""
     return iround(np.float32(f * np.float32(FIXED_ONE)))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def fma32(a, b, c):
     """float32 fused multiply-add: a * b + c with one rounding, as llvmpipe's shaders compute
     (llvm.fmuladd becomes an FMA instruction on CPUs that have one).
@@ -49,7 +50,7 @@ def fma32(a, b, c):
     return np.float32(s)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def fma32_fast(a, b, c):
     """a * b + c rounded once to float32 via float64. It differs from fma32 only when the float64
     sum lands exactly on a float32 rounding tie (rarer than 1 in 2^28): used in the per-pixel loops."""

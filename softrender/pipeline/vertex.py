@@ -9,10 +9,11 @@ rounding. The per-vertex loop is one numba kernel: a chain of numpy passes over 
 cost more than the rasterization of a small-triangle scene.
 """
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
 from ..state.transform import multiply
 from .clip import outcode
+from .jit import kernel
 from .parts import part_bounds, part_count
 
 PART_MIN = 2048     # vertices per part at least (a part costs a thread hand-off); smaller
@@ -43,7 +44,7 @@ def transform(positions: np.ndarray, modelview, projection, viewport, depth_rang
     return clip, win, codes
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _transform_parts(positions, mvp, scale, offset, height, clip, win, codes):
     """_transform over consecutive parts of a large batch, side by side."""
     n = positions.shape[0]
@@ -53,7 +54,7 @@ def _transform_parts(positions, mvp, scale, offset, height, clip, win, codes):
         _transform(positions[lo:hi], mvp, scale, offset, height, clip[lo:hi], win[lo:hi], codes[lo:hi])
 
 
-@njit(cache=True)
+@kernel()
 def _transform(positions, mvp, scale, offset, height, clip, win, codes):
     """Per vertex, as Mesa's fixed-function vertex program and llvmpipe's draw module compute it:
     clip = x*col0 + y*col1 + z*col2 + w*col3, each product and each sum rounded (ffvertex_prog.c's

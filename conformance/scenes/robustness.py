@@ -1,0 +1,208 @@
+"""The pipeline under odd input, and the order in which a batch is drawn.
+
+Zero, tiny and non-finite normals, vertices at w = 0 and at coordinates that overflow float32,
+NaN and huge colours: softrender must not raise, and must draw what Mesa draws. And within one
+batch (consecutive glBegin/glEnd blocks with no state change between them) primitives are drawn
+in the order they were given, clipped or not, whatever their type.
+"""
+from __future__ import annotations
+
+from . import scene
+from .common import clear, load_frustum, load_ortho
+
+FEATURE = "robustness"
+
+BACKGROUND = (0.1, 0.1, 0.15, 1.0)
+
+
+def _start(gl, depth_test=False):
+    """Clear to the background, identity matrices, smooth shading, depth test as asked."""
+    gl.glViewport(0, 0, 32, 32)
+    clear(gl, BACKGROUND)
+    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    if depth_test:
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_LESS)
+    else:
+        gl.glDisable(gl.GL_DEPTH_TEST)
+
+
+def _triangle(gl, a, b, c, colour=None):
+    gl.glBegin(gl.GL_TRIANGLES)
+    if colour is not None:
+        gl.glColor3f(*colour)
+    for v in (a, b, c):
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+# -- lighting ------------------------------------------------------------------------------------
+
+@scene(feature=FEATURE, width=32, height=32)
+def lit_zero_and_tiny_normals(gl, glu, glut):
+    """GL_LIGHTING with GL_NORMALIZE: a triangle with a zero normal and one with the normal
+    (1e-30, 1e-30, 0), whose squared length underflows float32: Mesa lights both (a zero normal
+    gets the ambient term alone), softrender must not divide by zero."""
+    _start(gl, depth_test=True)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3d(0.0, 0.0, 0.0)
+    gl.glVertex3f(-0.9, -0.9, 0.0)
+    gl.glVertex3f(0.0, -0.9, 0.0)
+    gl.glVertex3f(-0.45, 0.9, 0.0)
+    gl.glNormal3d(1e-30, 1e-30, 0.0)
+    gl.glVertex3f(0.0, -0.9, 0.0)
+    gl.glVertex3f(0.9, -0.9, 0.0)
+    gl.glVertex3f(0.45, 0.9, 0.0)
+    gl.glEnd()
+    gl.glDisable(gl.GL_NORMALIZE)
+    gl.glDisable(gl.GL_LIGHTING)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def lit_positional_light_w0_and_huge_vertex(gl, glu, glut):
+    """A positional GL_LIGHT3 (constant attenuation 2 given with glLightiv) after an oblique
+    gluLookAt, and a GL_LINE_LOOP through a vertex at w = 0 and one whose x (1e300 as a double)
+    is infinite in float32: its eye position is infinite in x, y and z (no NaN), so the distance
+    to the light is infinite and 1/distance is 0. A lit triangle follows in the same batch."""
+    _start(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0.3, 0.4, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT3)
+    gl.glLightfv(gl.GL_LIGHT3, gl.GL_POSITION, (0.0, 0.0, 1.0, 1.0))
+    gl.glLightiv(gl.GL_LIGHT3, gl.GL_CONSTANT_ATTENUATION, [2])
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glBegin(gl.GL_LINE_LOOP)
+    gl.glVertex4f(-0.0, 0.6, -0.6, 0.0)
+    gl.glVertex3d(1e300, 0.2, -0.1)
+    gl.glVertex3f(-0.5, -0.5, 0.0)
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex3f(-0.8, -0.8, 0.0)
+    gl.glVertex3f(0.8, -0.8, 0.0)
+    gl.glVertex3f(0.0, 0.2, 0.0)
+    gl.glEnd()
+    gl.glDisable(gl.GL_LIGHTING)
+
+
+# -- submission order ----------------------------------------------------------------------------
+
+@scene(feature=FEATURE, width=32, height=32)
+def order_clipped_then_unclipped(gl, glu, glut):
+    """Depth test off, one batch: a red triangle that needs clipping (it pokes out on the left),
+    then a green one inside the window over it, then a blue clipped one over both: each later
+    triangle covers the earlier ones, clipped or not."""
+    _start(gl)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    for v in ((-2.0, -0.8, 0.0), (0.6, -0.8, 0.0), (0.0, 0.8, 0.0)):
+        gl.glVertex3f(*v)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    for v in ((-0.7, -0.6, 0.0), (0.7, -0.6, 0.0), (0.0, 0.6, 0.0)):
+        gl.glVertex3f(*v)
+    gl.glColor3f(0.0, 0.0, 1.0)
+    for v in ((0.0, -0.3, 0.0), (3.0, -0.3, 0.0), (0.0, 0.3, 0.0)):
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def order_across_primitive_types(gl, glu, glut):
+    """Depth test off, one batch of glBegin blocks of different modes and no state change between
+    them: red GL_LINES, then a green GL_TRIANGLES over them, then wide yellow GL_POINTS on the
+    triangle, then a blue GL_LINE_STRIP over everything: each later primitive is on top."""
+    _start(gl)
+    gl.glPointSize(3.0)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    for y in (-0.5, 0.0, 0.5):
+        gl.glVertex2f(-0.9, y)
+        gl.glVertex2f(0.9, y + 0.1)
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glVertex2f(-0.6, -0.7)
+    gl.glVertex2f(0.6, -0.7)
+    gl.glVertex2f(0.0, 0.7)
+    gl.glEnd()
+    gl.glBegin(gl.GL_POINTS)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    for x in (-0.2, 0.0, 0.2):
+        gl.glVertex2f(x, -0.2)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glVertex2f(-0.8, -0.9)
+    gl.glVertex2f(0.1, 0.9)
+    gl.glVertex2f(0.8, -0.9)
+    gl.glEnd()
+    gl.glPointSize(1.0)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def order_clipped_lines_and_points(gl, glu, glut):
+    """Depth test off: a red line clipped at both ends, a green triangle over it, then a cyan line
+    clipped at one end over the triangle, then a point outside the window (dropped): lines that
+    need clipping keep their place in the sequence too."""
+    _start(gl)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glVertex2f(-1.5, 0.1)
+    gl.glVertex2f(1.5, 0.0)
+    gl.glEnd()
+    _triangle(gl, (-0.5, -0.5, 0.0), (0.5, -0.5, 0.0), (0.0, 0.5, 0.0), (0.0, 1.0, 0.0))
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(0.0, 1.0, 1.0)
+    gl.glVertex2f(0.05, -2.0)
+    gl.glVertex2f(0.0, 0.4)
+    gl.glEnd()
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(1.5, 1.5)
+    gl.glEnd()
+
+
+# -- overflow ------------------------------------------------------------------------------------
+
+@scene(feature=FEATURE, width=32, height=32)
+def huge_z_beside_clipped(gl, glu, glut):
+    """A triangle, a line and a point with a vertex at z = 1e30 (outside the far plane), in the
+    same batch as primitives that need clipping and ones wholly inside: the huge window
+    coordinates must not overflow anything; the rest is drawn."""
+    _start(gl, depth_test=True)
+    _triangle(gl, (0.9, 0.6, 1e30), (-0.9, -0.9, 0.0), (0.2, -0.9, 0.0), (1.0, 0.0, 0.0))
+    _triangle(gl, (-1.5, 0.0, 0.0), (0.5, 0.9, 0.5), (0.5, 0.2, -0.5), (0.0, 1.0, 0.0))
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glVertex3f(-0.8, 0.8, 1e30)
+    gl.glVertex3f(0.8, -0.5, 0.0)
+    gl.glVertex3f(-0.8, -0.95, 0.0)
+    gl.glVertex3f(0.8, -0.95, 0.0)
+    gl.glEnd()
+    gl.glBegin(gl.GL_POINTS)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glVertex3f(0.5, 0.5, 1e30)
+    gl.glVertex3f(-0.5, 0.5, 0.0)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def huge_z_perspective(gl, glu, glut):
+    """The same under a perspective frustum: vertices at z = +-1e30 and at w = 0, beside
+    triangles that cross the near plane."""
+    _start(gl, depth_test=True)
+    load_frustum(gl)
+    _triangle(gl, (0.9, 0.6, -1e30), (-2.0, -2.0, -3.0), (1.0, -2.0, -3.0), (1.0, 0.0, 0.0))
+    _triangle(gl, (0.9, 0.6, 1e30), (-2.0, 1.0, -3.0), (1.0, 1.5, -3.0), (0.0, 1.0, 0.0))
+    _triangle(gl, (-0.5, -0.5, -0.5), (0.5, -0.5, -4.0), (0.0, 0.5, -2.0), (0.0, 0.0, 1.0))
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glVertex3f(-0.8, 0.8, -1e30)
+    gl.glVertex3f(0.8, -0.5, -2.0)
+    gl.glVertex4f(0.3, 0.3, -1.0, 0.0)
+    gl.glVertex3f(-0.8, -0.5, -2.0)
+    gl.glEnd()
