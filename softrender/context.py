@@ -125,6 +125,10 @@ class Context:
         self.batch_lit = bytearray()
         self.batch_prims = Primitives()
         self.block_start = 0
+        # The first vertex whose colour is a per-vertex attribute: Mesa's vbo stores the colour
+        # with each vertex only from the glBegin/glEnd block in which glColor is first called
+        # (it draws the vertices before that with the colour as a constant); None: never.
+        self.per_vertex_colors_from = None
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -135,12 +139,16 @@ class Context:
         self.state.light.begin(self.state.color, not count)
         self.begin_mode = mode
         self.block_start = count
+        self._block_color = self.state.color
         self._sink = self._make_sink()
         _publish_sink(self._sink)
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
+        # every glColor call stores a new tuple: a different one now means one was called inside
+        if self.per_vertex_colors_from is None and self.state.color is not self._block_color:
+            self.per_vertex_colors_from = self.block_start
         _publish_sink(ignore_vertex)
 
     def _make_sink(self):
@@ -186,20 +194,23 @@ class Context:
         # glMaterial calls made between glBegin and glEnd become per-vertex materials
         materials = light.take_pending(count) if light.pending else None
         prims = self.batch_prims
+        constant_colors = count if self.per_vertex_colors_from is None else self.per_vertex_colors_from
         try:
-            if self.batch_lit:
-                packed = np.frombuffer(self.batch_lit, dtype=np.float64).reshape(count, 7)
-                positions = packed[:, :4].astype(np.float32)
-                normals = packed[:, 4:].astype(np.float32)
-            else:
-                positions = _rows(self.batch_positions, 4)
-                normals = None
-            # lit batches without colour material record no colour: lighting does not read it
-            colors = (_rows(self.batch_colors, 4, constant_check=True) if self.batch_colors else
-                      np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
+            # to float32 as C converts: a double beyond float32's range becomes infinite
+            with np.errstate(over="ignore", invalid="ignore"):
+                if self.batch_lit:
+                    packed = np.frombuffer(self.batch_lit, dtype=np.float64).reshape(count, 7)
+                    positions = packed[:, :4].astype(np.float32)
+                    normals = packed[:, 4:].astype(np.float32)
+                else:
+                    positions = _rows(self.batch_positions, 4)
+                    normals = None
+                # lit batches without colour material record no colour: lighting does not read it
+                colors = (_rows(self.batch_colors, 4, constant_check=True) if self.batch_colors else
+                          np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
-        draw.run(self, positions, colors, normals, prims, materials)
+        draw.run(self, positions, colors, normals, prims, materials, constant_colors)
         light.flush_vertices(self.state.color)
 
     # -- vertex arrays ---------------------------------------------------------------------------
@@ -209,12 +220,15 @@ class Context:
         splits differently: `indexed`)."""
         self.flush()
         self.state.light.flush_for_draw(self.state.color)
-        positions, colors, normals = self.array_elements(indices)
+        with np.errstate(over="ignore", invalid="ignore"):    # doubles to float32, as C converts
+            positions, colors, normals = self.array_elements(indices)
         if positions is None:
             return
         prims = Primitives()
         prims.add(mode, 0, len(positions), indexed)
-        draw.run(self, positions, colors, normals, prims)
+        # without a colour array the current colour is a constant of the draw
+        constant_colors = 0 if C.GL_COLOR_ARRAY in self.state.client_enabled else len(positions)
+        draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors)
 
     def array_elements(self, indices):
         """Gather positions (n, 4), colours (n, 4) and, while lighting is on, normals (n, 3) of the

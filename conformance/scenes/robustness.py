@@ -206,3 +206,66 @@ def huge_z_perspective(gl, glu, glut):
     gl.glVertex4f(0.3, 0.3, -1.0, 0.0)
     gl.glVertex3f(-0.8, -0.5, -2.0)
     gl.glEnd()
+
+
+# -- NaN colours ---------------------------------------------------------------------------------
+
+NAN = float("nan")
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def nan_colour_current_vs_per_vertex(gl, glu, glut):
+    """A NaN colour channel: llvmpipe draws it as 0 where the colour is the current value, set
+    outside glBegin/glEnd (a constant of the draw: a triangle fan, a flat triangle, a line, a
+    point), and as 1 where glColor was called inside glBegin/glEnd (a per-vertex attribute);
+    vertices drawn before the batch's first glColor inside glBegin keep the constant rule."""
+    _start(gl)
+    gl.glColor3f(0.2, NAN, 0.7)            # current colour: the fan's green is 0
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    for v in ((-1.0, 0.0), (0.0, 0.0), (0.0, 1.0), (-1.0, 1.0)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLES)            # per-vertex from here: red is 1
+    gl.glColor3f(NAN, 0.2, 0.7)
+    for v in ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glColor4f(0.5, 0.5, NAN, 1.0)       # outside, but the batch's colours are per-vertex now
+    gl.glBegin(gl.GL_TRIANGLES)
+    for v in ((0.0, 0.0), (1.0, 1.0), (0.0, 1.0)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glShadeModel(gl.GL_FLAT)            # a new batch: constant again
+    gl.glColor3f(NAN, 0.6, 0.3)
+    _triangle(gl, (-1.0, -1.0, 0.0), (0.0, -1.0, 0.0), (-1.0, 0.0, 0.0))
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glPointSize(3.0)                    # and for points and lines
+    gl.glColor3f(0.9, NAN, NAN)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(0.5, -0.5)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(0.1, -0.8)
+    gl.glVertex2f(0.9, -0.8)
+    gl.glEnd()
+    gl.glPointSize(1.0)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def nan_colour_arrays(gl, glu, glut):
+    """Vertex arrays: with no colour array the current colour (green NaN) is a constant, NaN
+    drawn as 0; with a colour array holding NaN, a per-vertex attribute, NaN drawn as 1."""
+    import numpy as np
+    _start(gl)
+    left = np.array([(-1.0, -1.0), (0.0, -1.0), (0.0, 1.0), (-1.0, 1.0)], np.float32)
+    right = left + np.float32(1.0)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, left)
+    gl.glColor3f(0.2, NAN, 0.7)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, right - np.float32([0.0, 1.0]))
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, np.array([(0.2, NAN, 0.7)] * 4, np.float32))
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)

@@ -17,7 +17,10 @@ from .raster_points import raster_points
 from .vertex import clipped_window, transform
 
 
-def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None) -> None:
+def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None,
+        constant_colors: int = 0) -> None:
+    """Draw the batch. Its first `constant_colors` vertices take the colour as a constant of the
+    draw (the current colour), the others as a per-vertex attribute: Mesa clamps the two apart."""
     state = ctx.state
     fb = ctx.framebuffer
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()
@@ -29,15 +32,13 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     flat = state.shade_model == C.GL_FLAT
     if prims.quad_blocks:
         prims.resplit_quads(tris, codes, flat)
-    # Vertex colours are clamped to [0, 1] before interpolation (MESA_RULES); like llvmpipe's
-    # clamp, a NaN channel comes out as 1.
     back = None
     if state.lighting:
         # Lighting (pipeline/lighting.py) replaces the colours by lit ones, already clamped as Mesa
         # clamps them; with two-sided lighting `back` holds the back faces' colours.
         vary, back = _lit_colors(state, positions, colors, normals, materials)
     else:
-        vary = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
+        vary = _clamped_colors(colors, constant_colors)
     fops = fragment_ops(state)
     bounds = _bounds(fb)
     vertices = (clip, win, codes, vary)
@@ -54,6 +55,17 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                    lines_provoking[first:end] if flat else None, bounds, fb, fops)
         else:
             _points(state, vertices, points[first:end], bounds, fb, fops)
+
+
+def _clamped_colors(colors, constant_colors):
+    """Vertex colours clamped to [0, 1] before interpolation (MESA_RULES). A NaN channel comes
+    out as 1 from a per-vertex colour and as 0 from a constant one (measured on llvmpipe: the
+    current colour set outside glBegin/glEnd, or with no colour array)."""
+    clamped = np.clip(np.nan_to_num(colors, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0).astype(np.float32)
+    if constant_colors:
+        head = colors[:constant_colors]
+        clamped[:constant_colors][np.isnan(head)] = 0.0
+    return clamped
 
 
 # -- lighting ------------------------------------------------------------------------------------
