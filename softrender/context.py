@@ -246,20 +246,26 @@ class Context:
         positions = np.empty((n, 4), dtype=np.float32)
         positions[:, pointer.size:] = (0.0, 0.0, 0.0, 1.0)[pointer.size:]
         positions[:, :pointer.size] = elements
-        if C.GL_COLOR_ARRAY in state.client_enabled and state.pointers[C.GL_COLOR_ARRAY].data is not None:
+        # An enabled array whose pointer was never set reads as zeros on Mesa (measured: colour
+        # (0, 0, 0, 0), and a zero normal, which lights with the ambient terms alone).
+        if C.GL_COLOR_ARRAY not in state.client_enabled:
+            colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (n, 4))
+        elif state.pointers[C.GL_COLOR_ARRAY].data is None:
+            colors = np.zeros((n, 4), dtype=np.float32)
+        else:
             color_elements = _gather(state.pointers[C.GL_COLOR_ARRAY].elements(), indices)
             if color_elements is None:
                 return None, None, None
             colors = np.ones((n, 4), dtype=np.float32)
             colors[:, :color_elements.shape[1]] = color_elements
-        else:
-            colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (n, 4))
         normals = None
         if state.lighting:
-            if C.GL_NORMAL_ARRAY in state.client_enabled and state.pointers[C.GL_NORMAL_ARRAY].data is not None:
+            if C.GL_NORMAL_ARRAY not in state.client_enabled:
+                normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (n, 3))
+            elif state.pointers[C.GL_NORMAL_ARRAY].data is None:
+                normals = np.zeros((n, 3), dtype=np.float32)
+            else:
                 normals = _gather(state.pointers[C.GL_NORMAL_ARRAY].elements(), indices)
                 if normals is None:
                     return None, None, None
-            else:
-                normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (n, 3))
         return positions, colors, normals

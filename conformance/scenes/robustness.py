@@ -269,3 +269,95 @@ def nan_colour_arrays(gl, glu, glut):
     gl.glDrawArrays(gl.GL_QUADS, 0, 4)
     gl.glDisableClientState(gl.GL_COLOR_ARRAY)
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+# -- the issue's pixel examples ------------------------------------------------------------------
+
+@scene(feature=FEATURE, width=32, height=32)
+def huge_colour_and_huge_z_quad(gl, glu, glut):
+    """glColor(0.2, 3.5e38, 0.7, 0.2) (green beyond float32's range: infinite, clamped to 1) on a
+    GL_QUADS quad with a vertex at z = 1e30 (outside the far plane, so the quad is clipped), then
+    a quad wholly inside."""
+    _start(gl, depth_test=True)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor4d(0.2, 3.5e38, 0.7, 0.2)
+    gl.glVertex3f(-0.9, -0.9, 0.0)
+    gl.glVertex3f(0.8, -0.7, 0.2)
+    gl.glVertex3f(0.9, 0.6, 1e30)
+    gl.glVertex3f(-0.7, 0.8, -0.3)
+    gl.glColor3f(0.9, 0.3, 0.1)
+    gl.glVertex3f(-0.5, -0.5, -0.5)
+    gl.glVertex3f(0.2, -0.6, -0.5)
+    gl.glVertex3f(0.3, 0.1, -0.5)
+    gl.glVertex3f(-0.6, 0.2, -0.5)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def quad_strip_vertex_w2(gl, glu, glut):
+    """A smooth GL_QUAD_STRIP and GL_QUADS with one vertex given as glVertex4d(-0.6, -0.2, -0.5,
+    2.0): w other than 1 changes the window position and the perspective weights of the
+    colours across the quad's two triangles."""
+    _start(gl)
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for i, (x, y) in enumerate(((-0.9, -0.9), (-0.9, 0.9), (0.0, -0.8), (0.1, 0.7), (0.9, -0.9), (0.8, 0.9))):
+        gl.glColor3f(*((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))[i % 3])
+        if i == 2:
+            gl.glVertex4d(-0.6, -0.2, -0.5, 2.0)
+        else:
+            gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def enabled_colour_array_without_pointer(gl, glu, glut):
+    """glVertexPointer(3, GL_DOUBLE, ...) with GL_COLOR_ARRAY enabled but no colour pointer ever
+    set, then glDrawArrays(GL_QUAD_STRIP, 0, 5) and glDrawElements: Mesa reads the NULL array as
+    zeros, so the strip is drawn in (0, 0, 0, 0), not in the current colour; then, lit, an
+    enabled normal array without a pointer gives a zero normal (the ambient terms alone). With
+    the arrays disabled again the current colour shows."""
+    import numpy as np
+    _start(gl)
+    positions = np.array([(-0.9, -0.9, 0.0), (-0.9, 0.9, 0.0), (0.0, -0.8, 0.0), (0.1, 0.7, 0.0),
+                          (0.9, -0.9, 0.0)], np.float64)
+    gl.glColor3f(0.3, 0.8, 0.2)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, gl.GL_DOUBLE, 0, positions)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDrawArrays(gl.GL_QUAD_STRIP, 0, 5)
+    gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, np.array([0, 2, 1], np.uint32))
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_DOUBLE, 0, positions * 0.8)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glVertexPointer(3, gl.GL_DOUBLE, 0, positions * 0.5)
+    gl.glDrawArrays(gl.GL_QUAD_STRIP, 0, 5)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def depth_always_line_loop_then_fan(gl, glu, glut):
+    """glDepthFunc(GL_ALWAYS) with a GL_LINE_LOOP, then a GL_TRIANGLE_FAN whose vertices come from
+    glVertex4s, glVertex3d and glVertex3f, in one batch: every fragment passes and writes its
+    depth, so the depth buffer holds the last primitive's depth at each pixel."""
+    _start(gl, depth_test=True)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glBegin(gl.GL_LINE_LOOP)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glVertex3f(-0.8, -0.8, 0.5)
+    gl.glVertex3f(0.8, -0.6, -0.5)
+    gl.glVertex3f(0.0, 0.8, 0.1)
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glVertex4s(0, 0, 0, 1)
+    gl.glVertex3d(1.0, -0.7, 0.6)
+    gl.glVertex3f(0.9, 0.9, -0.9)
+    gl.glVertex4s(-1, 1, 1, 2)
+    gl.glVertex3f(-0.9, -0.2, 0.3)
+    gl.glEnd()
+    gl.glDepthFunc(gl.GL_LESS)
