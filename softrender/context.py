@@ -148,8 +148,19 @@ class Context:
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
         # every glColor call stores a new tuple: a different one now means one was called inside
         if self.per_vertex_colors_from is None and self.state.color is not self._block_color:
-            self.per_vertex_colors_from = self.block_start
+            self.per_vertex_colors_from = self._first_new_color()
+            self.batch_prims.cut(self.per_vertex_colors_from)
         _publish_sink(ignore_vertex)
+
+    def _first_new_color(self) -> int:
+        """The first vertex of this block given after its first glColor call (the block's first
+        vertex where the batch records no colours: lit batches without colour material)."""
+        begin_color = self._block_color
+        colors = self.batch_colors
+        for i in range(self.block_start, len(colors)):
+            if colors[i] is not begin_color:
+                return i
+        return self.block_start if not colors else len(colors)
 
     def _make_sink(self):
         """The vertex appender for this glBegin/glEnd: the position with what the batch needs of

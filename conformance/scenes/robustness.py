@@ -361,3 +361,30 @@ def depth_always_line_loop_then_fan(gl, glu, glut):
     gl.glVertex3f(-0.9, -0.2, 0.3)
     gl.glEnd()
     gl.glDepthFunc(gl.GL_LESS)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def quad_split_after_first_colour_call(gl, glu, glut):
+    """GL_QUADS under the current colour, then quads whose vertices get glColor inside
+    glBegin/glEnd and one of which needs clipping: Mesa's vbo draws the vertices before the
+    first glColor inside glBegin as a draw of their own (its vertex format grows there), so the
+    first quads keep the ordinary split while the clipped draw's quads are split the other way.
+    The first quad is concave in window space, so the split decides its pixels. Twice: as two
+    blocks, and with the first glColor in the middle of one block."""
+    _start(gl)
+    concave = ((-0.9, -0.9), (0.0, -0.9), (-0.6, -0.6), (-0.9, 0.0))
+    clipped = ((0.2, -0.9), (1.5, -0.9), (0.9, -0.2), (0.2, -0.2))
+    colours = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 0.0))
+    for same_block, dy in ((False, 0.0), (True, 1.0)):
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y in concave:
+            gl.glVertex2f(x, y + dy)
+        if not same_block:
+            gl.glEnd()
+            gl.glBegin(gl.GL_QUADS)
+        for (x, y), colour in zip(clipped, colours):
+            gl.glColor3f(*colour)
+            gl.glVertex2f(x, y + dy)
+        gl.glEnd()
+        gl.glFlush()

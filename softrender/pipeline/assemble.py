@@ -34,6 +34,7 @@ class Primitives:
         self.tris, self.tris_provoking = [], []
         self.n_points = self.n_lines = self.n_tris = 0
         self.runs = []
+        self.cut_at = None      # see cut()
         # (first triangle, first vertex, vertex count, indexed) of each GL_QUADS draw
         self.quad_blocks = []
 
@@ -78,11 +79,25 @@ class Primitives:
         follows it directly."""
         if self.quad_blocks and not indexed:
             first_tri, prev_first, prev_count, prev_indexed = self.quad_blocks[-1]
+            cut_between = self.cut_at is not None and prev_first < self.cut_at <= first
             if (not prev_indexed and prev_first + prev_count == first and prev_count % 4 == 0
-                    and first_tri + prev_count // 2 == self.n_tris):
+                    and first_tri + prev_count // 2 == self.n_tris and not cut_between):
                 self.quad_blocks[-1] = (first_tri, prev_first, prev_count + count, False)
                 return
         self.quad_blocks.append((self.n_tris, first, count, indexed))
+
+    def cut(self, vertex: int):
+        """Mesa's vbo draws the batch's vertices before `vertex` as a draw of their own (it does
+        where its vertex format grows: at the first glColor inside glBegin/glEnd). Quad blocks
+        are not merged across the cut, and the last block, if it spans it, splits at the quad
+        boundary there, so each side takes its own quad-split decision."""
+        self.cut_at = vertex
+        if self.quad_blocks:
+            first_tri, first, count, indexed = self.quad_blocks[-1]
+            head = (vertex - first) // 4 * 4
+            if 0 < head < count:
+                self.quad_blocks[-1] = (first_tri, first, head, indexed)
+                self.quad_blocks.append((first_tri + head // 2, first + head, count - head, indexed))
 
     def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
