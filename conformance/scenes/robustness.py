@@ -388,3 +388,24 @@ def quad_split_after_first_colour_call(gl, glu, glut):
             gl.glVertex2f(x, y + dy)
         gl.glEnd()
         gl.glFlush()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def quad_strip_clipped_through_w0(gl, glu, glut):
+    """GL_QUAD_STRIPs with a vertex at w = 0.5 and one at w = -0.5 (the quad crosses the eye
+    plane, so its draw is clipped): Mesa's clipped draw takes each quad's halves in the order
+    (v2, v0, v3), (v0, v1, v3), and the second covers the first where the clipped halves overlap
+    along their shared diagonal. Smooth, then flat."""
+    _start(gl)
+    vertices = (((0.05, 0.55, 0.41, 1.0), (-0.9559, -1.1542, -0.7847, 1.0)),
+                ((0.66, 0.52, 0.17, 0.62), (-0.2605, 0.2546, -0.4069, 1.0)),
+                ((1.07, 0.06, 0.43, 0.75), (-0.2607, 0.2693, -0.7078, 0.5)),
+                ((0.58, 1.26, 0.55, 0.65), (-0.2512, 0.7868, -0.7402, -0.5)))
+    for shade, dx in ((gl.GL_SMOOTH, 0.0), (gl.GL_FLAT, 1.1)):
+        gl.glShadeModel(shade)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for colour, (x, y, z, w) in vertices:
+            gl.glColor4f(*colour)
+            gl.glVertex4f(x + dx * w, y, z, w)
+        gl.glEnd()
+    gl.glShadeModel(gl.GL_SMOOTH)

@@ -7,7 +7,9 @@ smooth colour runs across a non-planar quad). Mesa splits GL_QUADS the other way
 (b, c, d), for every quad of a draw in which any vertex needs clipping (its draw module decomposes
 quads differently there), for every glDrawElements of GL_QUADS and for all quads under flat
 shading (where both halves must end on the quad's provoking vertex); `Primitives.resplit_quads`
-does the same.
+does the same. In a draw that needs clipping, a GL_QUAD_STRIP quad v0 v1 v2 v3 keeps its diagonal
+but its halves come as (v2, v0, v3) then (v0, v1, v3) (draw_decompose_tmp.h): the second half is
+drawn last, which decides the pixels where the two clipped halves overlap.
 
 GL draws primitives in the order they were given, whatever their type. A batch keeps that order as
 a list of runs: consecutive primitives of one kind (points, line segments or triangles), each a
@@ -37,6 +39,7 @@ class Primitives:
         self.cut_at = None      # see cut()
         # (first triangle, first vertex, vertex count, indexed) of each GL_QUADS draw
         self.quad_blocks = []
+        self.strip_blocks = []  # (first triangle, first vertex, vertex count) of each GL_QUAD_STRIP
 
     def add(self, mode: int, first: int, count: int, indexed: bool = False):
         if count <= 0:
@@ -57,6 +60,8 @@ class Primitives:
             if len(tris):
                 if mode == C.GL_QUADS:
                     self._add_quad_block(first, count, indexed)
+                elif mode == C.GL_QUAD_STRIP:
+                    self.strip_blocks.append((self.n_tris, first, count))
                 self.tris.append(tris + first)
                 self.tris_provoking.append(provoking + first)
                 self._extend_run(TRIANGLES, self.n_tris, len(tris))
@@ -101,13 +106,20 @@ class Primitives:
 
     def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
-        vertex to clip, and of all of them when shading is flat."""
+        vertex to clip, and of all of them when shading is flat; reorder the halves of every
+        GL_QUAD_STRIP that has a vertex to clip."""
         for first_tri, first, count, indexed in self.quad_blocks:
             if flat or indexed or vertex_codes[first:first + count].any():
                 q = first + np.arange(count // 4, dtype=np.int32) * 4
                 alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
                                       np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
                 tris[first_tri:first_tri + len(alternate)] = alternate
+        for first_tri, first, count in self.strip_blocks:
+            if vertex_codes[first:first + count].any():
+                q = first + np.arange(count // 2 - 1, dtype=np.int32) * 2
+                halves = np.stack([np.stack([q + 2, q, q + 3], axis=1),
+                                   np.stack([q, q + 1, q + 3], axis=1)], axis=1).reshape(-1, 3)
+                tris[first_tri:first_tri + len(halves)] = halves
 
     def arrays(self):
         return (self._join(self.points, (0,)),

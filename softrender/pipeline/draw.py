@@ -30,7 +30,7 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                                  state.stacks[C.GL_PROJECTION].top, state.viewport,
                                  state.depth_range, fb.height)
     flat = state.shade_model == C.GL_FLAT
-    if prims.quad_blocks:
+    if prims.quad_blocks or prims.strip_blocks:
         prims.resplit_quads(tris, codes, flat)
     back = None
     if state.lighting:
