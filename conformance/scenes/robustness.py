@@ -409,3 +409,33 @@ def quad_strip_clipped_through_w0(gl, glu, glut):
             gl.glVertex4f(x + dx * w, y, z, w)
         gl.glEnd()
     gl.glShadeModel(gl.GL_SMOOTH)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def polygon_clipped_depth(gl, glu, glut):
+    """Clipped GL_POLYGONs under GL_ALWAYS (found by a random-sequence run): Mesa's draw module
+    lists a polygon's triangles as (v[i], v[i+1], v0), and the clipper starts each clipped
+    polygon from that first vertex, so the order decides the new vertices' depth (up to 18
+    units off with the fan order (v0, v[i], v[i+1])). Unlit, then lit with GL_NORMALIZE."""
+    _start(gl, depth_test=True)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glBegin(gl.GL_POLYGON)
+    gl.glColor4f(0.89, 0.35, 0.84, 0.6)
+    for v in ((-1.0939, 0.7064, 0.9648), (-0.1403, -1.2076, -0.7492), (-0.0272, 1.0747, 0.0416)):
+        gl.glVertex3f(*v)
+    gl.glEnd()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.5, 1.0, 1.0))
+    gl.glBegin(gl.GL_POLYGON)
+    gl.glNormal3f(0.79, -1.259, 1.199)
+    gl.glVertex4f(-1.1107, 1.2649, 0.5222, 1.0)
+    gl.glVertex4f(0.8463, -0.9779, -0.2691, 2.0)
+    gl.glNormal3f(0.019, 0.147, 0.624)
+    gl.glVertex4f(1.0355, 0.2762, -0.199, 1.0)
+    gl.glVertex4f(0.2, 1.4, 0.3, 1.0)
+    gl.glEnd()
+    gl.glDisable(gl.GL_NORMALIZE)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDepthFunc(gl.GL_LESS)

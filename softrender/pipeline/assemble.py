@@ -152,11 +152,14 @@ def triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
         # Odd triangles swap their first two vertices so every triangle keeps the strip's winding.
         tris = np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], axis=1)
         return tris, i + 2
-    if mode in (C.GL_TRIANGLE_FAN, C.GL_POLYGON):
+    if mode == C.GL_TRIANGLE_FAN:
         i = np.arange(1, max(count - 1, 1), dtype=np.int32)
-        tris = np.stack([np.zeros_like(i), i, i + 1], axis=1)
-        provoking = i + 1 if mode == C.GL_TRIANGLE_FAN else np.zeros_like(i)
-        return tris, provoking
+        return np.stack([np.zeros_like(i), i, i + 1], axis=1), i + 1
+    if mode == C.GL_POLYGON:
+        # Mesa's draw module lists a polygon's triangles as (v[i], v[i+1], v0): the order decides
+        # where the clipper starts each one's polygon, and so the depth of clipped pieces.
+        i = np.arange(1, max(count - 1, 1), dtype=np.int32)
+        return np.stack([i, i + 1, np.zeros_like(i)], axis=1), np.zeros_like(i)
     if mode == C.GL_QUADS:
         q = np.arange(count // 4, dtype=np.int32) * 4
         return _split_quads(q, q + 1, q + 2, q + 3)
