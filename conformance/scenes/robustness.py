@@ -439,3 +439,25 @@ def polygon_clipped_depth(gl, glu, glut):
     gl.glDisable(gl.GL_NORMALIZE)
     gl.glDisable(gl.GL_LIGHTING)
     gl.glDepthFunc(gl.GL_LESS)
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def quads_trailing_vertex_behind_eye(gl, glu, glut):
+    """GL_QUADS and GL_QUAD_STRIP blocks whose whole quads lie inside the view volume but which
+    end with one more vertex, at w < 0 (an incomplete quad, found by a random-sequence run):
+    Mesa trims that vertex from the draw before testing for clipping, so the quads keep their
+    ordinary split; the first quad is concave in window space, so the split decides its pixels."""
+    _start(gl)
+    colours = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 0.0), (1.0, 1.0, 1.0))
+    gl.glBegin(gl.GL_QUADS)
+    for (x, y, w), colour in zip(((-0.9, -0.9, 1.0), (0.0, -0.9, 1.0), (-0.6, -0.6, 1.0), (-0.9, 0.0, 1.0),
+                                  (0.3, 0.2, -0.5)), colours):
+        gl.glColor3f(*colour)
+        gl.glVertex4f(x * w, y * w, 0.0, w)
+    gl.glEnd()
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for (x, y, w), colour in zip(((0.1, 0.1, 1.0), (0.1, 0.9, 1.0), (0.9, 0.1, 1.0), (0.4, 0.4, 1.0),
+                                  (0.5, 0.5, -0.3)), colours):
+        gl.glColor3f(*colour)
+        gl.glVertex4f(x * w, y * w, 0.0, w)
+    gl.glEnd()

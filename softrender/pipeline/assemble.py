@@ -107,15 +107,16 @@ class Primitives:
     def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
         vertex to clip, and of all of them when shading is flat; reorder the halves of every
-        GL_QUAD_STRIP that has a vertex to clip."""
+        GL_QUAD_STRIP that has a vertex to clip. Only vertices of whole quads count: Mesa trims
+        an incomplete quad's vertices from the draw before it tests them."""
         for first_tri, first, count, indexed in self.quad_blocks:
-            if flat or indexed or vertex_codes[first:first + count].any():
+            if flat or indexed or vertex_codes[first:first + count // 4 * 4].any():
                 q = first + np.arange(count // 4, dtype=np.int32) * 4
                 alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
                                       np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
                 tris[first_tri:first_tri + len(alternate)] = alternate
         for first_tri, first, count in self.strip_blocks:
-            if vertex_codes[first:first + count].any():
+            if vertex_codes[first:first + count // 2 * 2].any():
                 q = first + np.arange(count // 2 - 1, dtype=np.int32) * 2
                 halves = np.stack([np.stack([q + 2, q, q + 3], axis=1),
                                    np.stack([q, q + 1, q + 3], axis=1)], axis=1).reshape(-1, 3)
