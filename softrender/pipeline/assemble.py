@@ -7,7 +7,13 @@ smooth colour runs across a non-planar quad). Mesa splits GL_QUADS the other way
 (b, c, d), for every quad of a draw in which any vertex needs clipping (its draw module decomposes
 quads differently there), for every glDrawElements of GL_QUADS and for all quads under flat
 shading (where both halves must end on the quad's provoking vertex); `Primitives.resplit_quads`
-does the same.
+does the same. In a draw that needs clipping, a GL_QUAD_STRIP quad v0 v1 v2 v3 keeps its diagonal
+but its halves come as (v2, v0, v3) then (v0, v1, v3) (draw_decompose_tmp.h): the second half is
+drawn last, which decides the pixels where the two clipped halves overlap.
+
+GL draws primitives in the order they were given, whatever their type. A batch keeps that order as
+a list of runs: consecutive primitives of one kind (points, line segments or triangles), each a
+range of that kind's index list; the batch is drawn run after run.
 """
 import numpy as np
 
@@ -17,37 +23,56 @@ PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.G
                    C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP)
+POINTS, LINES, TRIANGLES = "points", "lines", "triangles"     # the kinds of a run
 
 
 class Primitives:
-    """Index lists into one vertex batch. `*_provoking` holds each primitive's provoking vertex."""
+    """Index lists into one vertex batch. `*_provoking` holds each primitive's provoking vertex;
+    `runs` the submission order, as [kind, first, end) ranges of the kind's primitives."""
 
     def __init__(self):
         self.points = []
         self.lines, self.lines_provoking = [], []
         self.tris, self.tris_provoking = [], []
-        self.n_tris = 0
+        self.n_points = self.n_lines = self.n_tris = 0
+        self.runs = []
+        self.cut_at = None      # see cut()
         # (first triangle, first vertex, vertex count, indexed) of each GL_QUADS draw
         self.quad_blocks = []
+        self.strip_blocks = []  # (first triangle, first vertex, vertex count) of each GL_QUAD_STRIP
 
     def add(self, mode: int, first: int, count: int, indexed: bool = False):
         if count <= 0:
             return
         if mode == C.GL_POINTS:
             self.points.append(np.arange(first, first + count, dtype=np.int32))
+            self._extend_run(POINTS, self.n_points, count)
+            self.n_points += count
         elif mode in LINE_MODES:
             segments = line_segments(mode, count)
             if len(segments):
                 self.lines.append(segments + first)
                 self.lines_provoking.append(segments[:, 1] + first)
+                self._extend_run(LINES, self.n_lines, len(segments))
+                self.n_lines += len(segments)
         else:
             tris, provoking = triangles(mode, count)
             if len(tris):
                 if mode == C.GL_QUADS:
                     self._add_quad_block(first, count, indexed)
+                elif mode == C.GL_QUAD_STRIP:
+                    self.strip_blocks.append((self.n_tris, first, count))
                 self.tris.append(tris + first)
                 self.tris_provoking.append(provoking + first)
+                self._extend_run(TRIANGLES, self.n_tris, len(tris))
                 self.n_tris += len(tris)
+
+    def _extend_run(self, kind, first, count):
+        """Primitives first..first+count-1 of `kind` come next in submission order."""
+        if self.runs and self.runs[-1][0] == kind:
+            self.runs[-1][2] = first + count
+        else:
+            self.runs.append([kind, first, first + count])
 
     @staticmethod
     def _join(parts, shape):
@@ -59,21 +84,43 @@ class Primitives:
         follows it directly."""
         if self.quad_blocks and not indexed:
             first_tri, prev_first, prev_count, prev_indexed = self.quad_blocks[-1]
+            cut_between = self.cut_at is not None and prev_first < self.cut_at <= first
             if (not prev_indexed and prev_first + prev_count == first and prev_count % 4 == 0
-                    and first_tri + prev_count // 2 == self.n_tris):
+                    and first_tri + prev_count // 2 == self.n_tris and not cut_between):
                 self.quad_blocks[-1] = (first_tri, prev_first, prev_count + count, False)
                 return
         self.quad_blocks.append((self.n_tris, first, count, indexed))
 
+    def cut(self, vertex: int):
+        """Mesa's vbo draws the batch's vertices before `vertex` as a draw of their own (it does
+        where its vertex format grows: at the first glColor inside glBegin/glEnd). Quad blocks
+        are not merged across the cut, and the last block, if it spans it, splits at the quad
+        boundary there, so each side takes its own quad-split decision."""
+        self.cut_at = vertex
+        if self.quad_blocks:
+            first_tri, first, count, indexed = self.quad_blocks[-1]
+            head = (vertex - first) // 4 * 4
+            if 0 < head < count:
+                self.quad_blocks[-1] = (first_tri, first, head, indexed)
+                self.quad_blocks.append((first_tri + head // 2, first + head, count - head, indexed))
+
     def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
-        vertex to clip, and of all of them when shading is flat."""
+        vertex to clip, and of all of them when shading is flat; reorder the halves of every
+        GL_QUAD_STRIP that has a vertex to clip. Only vertices of whole quads count: Mesa trims
+        an incomplete quad's vertices from the draw before it tests them."""
         for first_tri, first, count, indexed in self.quad_blocks:
-            if flat or indexed or vertex_codes[first:first + count].any():
+            if flat or indexed or vertex_codes[first:first + count // 4 * 4].any():
                 q = first + np.arange(count // 4, dtype=np.int32) * 4
                 alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
                                       np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
                 tris[first_tri:first_tri + len(alternate)] = alternate
+        for first_tri, first, count in self.strip_blocks:
+            if vertex_codes[first:first + count // 2 * 2].any():
+                q = first + np.arange(count // 2 - 1, dtype=np.int32) * 2
+                halves = np.stack([np.stack([q + 2, q, q + 3], axis=1),
+                                   np.stack([q, q + 1, q + 3], axis=1)], axis=1).reshape(-1, 3)
+                tris[first_tri:first_tri + len(halves)] = halves
 
     def arrays(self):
         return (self._join(self.points, (0,)),
@@ -106,11 +153,14 @@ def triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
         # Odd triangles swap their first two vertices so every triangle keeps the strip's winding.
         tris = np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], axis=1)
         return tris, i + 2
-    if mode in (C.GL_TRIANGLE_FAN, C.GL_POLYGON):
+    if mode == C.GL_TRIANGLE_FAN:
         i = np.arange(1, max(count - 1, 1), dtype=np.int32)
-        tris = np.stack([np.zeros_like(i), i, i + 1], axis=1)
-        provoking = i + 1 if mode == C.GL_TRIANGLE_FAN else np.zeros_like(i)
-        return tris, provoking
+        return np.stack([np.zeros_like(i), i, i + 1], axis=1), i + 1
+    if mode == C.GL_POLYGON:
+        # Mesa's draw module lists a polygon's triangles as (v[i], v[i+1], v0): the order decides
+        # where the clipper starts each one's polygon, and so the depth of clipped pieces.
+        i = np.arange(1, max(count - 1, 1), dtype=np.int32)
+        return np.stack([i, i + 1, np.zeros_like(i)], axis=1), np.zeros_like(i)
     if mode == C.GL_QUADS:
         q = np.arange(count // 4, dtype=np.int32) * 4
         return _split_quads(q, q + 1, q + 2, q + 3)
