@@ -16,7 +16,7 @@ from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import PRIMITIVE_MODES
-from .state import transform
+from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS
 
 DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
@@ -150,7 +150,7 @@ def _set_capability(cap, on, func):
     ctx = _ctx()
     if _outside(ctx, func, (cap,)):
         return
-    if cap not in CAPABILITIES:
+    if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
         return _error(ctx, GL_INVALID_ENUM, func, (cap,))
     ctx.state.set_enabled(cap, on)
 
@@ -160,12 +160,10 @@ def glIsEnabled(cap):
     if ctx.begin_mode is not None:
         _error(ctx, GL_INVALID_OPERATION, glIsEnabled, (cap,))
         return 0
-    if cap in CLIENT_ARRAYS:
-        return int(cap in ctx.state.client_enabled)
-    if cap not in CAPABILITIES:
+    if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
         _error(ctx, GL_INVALID_ENUM, glIsEnabled, (cap,))
         return 0
-    return int(cap in ctx.state.enabled)
+    return int(ctx.state.is_enabled(cap))
 
 
 def glDepthFunc(func):
@@ -615,102 +613,42 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
 
 
 # ---------------------------------------------------------------------------------------------
-# state queries
+# state queries (the table and Mesa's conversions between the four forms: state/queries.py)
 
-def _f32(values):
-    """State Mesa keeps as GLfloat: queries see float32-rounded values, even from glGetDoublev."""
-    return np.asarray(values, dtype=np.float32)
-
-
-def _matrix(mode):
-    return lambda s: s.stacks[mode].top.T      # GL memory order, read row by row
-
-
-_MATRIX_QUERIES = {C.GL_MODELVIEW_MATRIX: C.GL_MODELVIEW, C.GL_PROJECTION_MATRIX: C.GL_PROJECTION,
-                   C.GL_TEXTURE_MATRIX: C.GL_TEXTURE}
-
-# pname -> (getter, kind). kind "n" marks normalised values (colours, depths), which glGetIntegerv
-# scales to the whole int range as Mesa's FLOAT_TO_INT does; "v" are plain values.
-_QUERIES = {
-    C.GL_VIEWPORT: (lambda s: s.viewport, "v"),
-    C.GL_DEPTH_RANGE: (lambda s: _f32(s.depth_range), "n"),
-    C.GL_COLOR_CLEAR_VALUE: (lambda s: _f32(s.clear_color), "n"),
-    C.GL_DEPTH_CLEAR_VALUE: (lambda s: (s.clear_depth,), "n"),
-    C.GL_DEPTH_FUNC: (lambda s: (s.depth_func,), "v"),
-    C.GL_DEPTH_WRITEMASK: (lambda s: (s.depth_mask,), "v"),
-    C.GL_MATRIX_MODE: (lambda s: (s.matrix_mode,), "v"),
-    C.GL_SHADE_MODEL: (lambda s: (s.shade_model,), "v"),
-    C.GL_POINT_SIZE: (lambda s: _f32((s.point_size,)), "v"),
-    C.GL_LINE_WIDTH: (lambda s: _f32((s.line_width,)), "v"),
-    C.GL_CURRENT_COLOR: (lambda s: _f32(s.color), "n"),
-    C.GL_MODELVIEW_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_MODELVIEW].matrices),), "v"),
-    C.GL_PROJECTION_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_PROJECTION].matrices),), "v"),
-    C.GL_TEXTURE_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_TEXTURE].matrices),), "v"),
-    C.GL_MAX_MODELVIEW_STACK_DEPTH: (lambda s: (s.stacks[C.GL_MODELVIEW].max_depth,), "v"),
-    C.GL_MAX_PROJECTION_STACK_DEPTH: (lambda s: (s.stacks[C.GL_PROJECTION].max_depth,), "v"),
-    C.GL_MAX_TEXTURE_STACK_DEPTH: (lambda s: (s.stacks[C.GL_TEXTURE].max_depth,), "v"),
-    C.GL_MAX_VIEWPORT_DIMS: (lambda s: (MAX_VIEWPORT, MAX_VIEWPORT), "v"),
-    C.GL_RED_BITS: (lambda s: (8,), "v"), C.GL_GREEN_BITS: (lambda s: (8,), "v"),
-    C.GL_BLUE_BITS: (lambda s: (8,), "v"), C.GL_ALPHA_BITS: (lambda s: (8,), "v"),
-    C.GL_DEPTH_BITS: (lambda s: (24,), "v"),
-    C.GL_VERTEX_ARRAY_SIZE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].size,), "v"),
-    C.GL_VERTEX_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].type,), "v"),
-    C.GL_VERTEX_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].stride,), "v"),
-    C.GL_COLOR_ARRAY_SIZE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].size,), "v"),
-    C.GL_COLOR_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].type,), "v"),
-    C.GL_COLOR_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].stride,), "v"),
-    **{pname: (_matrix(mode), "m") for pname, mode in _MATRIX_QUERIES.items()},
-}
-
-
-def _query(pname, func):
-    """The raw values of `pname` as a float64 array and their kind, or None after an error."""
+def _get(pname, func, form):
+    """glGet*v: the state of `pname` converted to `form`, in PyOpenGL's shape. After an error
+    the result is PyOpenGL's zero-filled array, which GL leaves untouched."""
+    size = queries.shape(pname)          # KeyError for a pname PyOpenGL does not know, as PyOpenGL
     ctx = _ctx()
     if _outside(ctx, func, (pname,)):
-        return None, None
-    state = ctx.state
-    if pname in _QUERIES:
-        getter, kind = _QUERIES[pname]
-        try:
-            return np.asarray(getter(state), dtype=np.float64), kind
-        except (TypeError, ValueError):   # a current attribute set to something not a number
-            raise _context.BatchValueError(getter(state)) from None
-    if pname in CAPABILITIES:
-        return np.array([pname in state.enabled], dtype=np.float64), "v"
-    if pname in CLIENT_ARRAYS:
-        return np.array([pname in state.client_enabled], dtype=np.float64), "v"
-    _error(ctx, GL_INVALID_ENUM, func, (pname,))
-    return None, None
-
-
-def _shape(values):
-    return values.reshape(()) if values.size == 1 else values
-
-
-def glGetFloatv(pname):
-    values, _ = _query(pname, glGetFloatv)
-    return None if values is None else _shape(values.astype(np.float32))[()]
-
-
-def glGetDoublev(pname):
-    values, _ = _query(pname, glGetDoublev)
-    return None if values is None else _shape(values)[()]
-
-
-def glGetIntegerv(pname):
-    values, kind = _query(pname, glGetIntegerv)
-    if values is None:
-        return None
-    if kind == "n":
-        ints = np.trunc(values * 2147483647.0)
+        values = None
+    elif pname not in queries.TABLE:
+        values = _error(ctx, GL_INVALID_ENUM, func, (pname,))
     else:
-        ints = np.floor(values + 0.5)     # Mesa's IROUND
-    return _shape(ints.astype(np.int32))[()]
+        try:
+            stored, kind = queries.values(ctx.state, pname)
+        except (TypeError, ValueError):   # a current attribute set to something not a number
+            raise _context.BatchValueError(queries.TABLE[pname][0](ctx.state)) from None
+        values = queries.convert(stored, kind, form)
+    if values is None:
+        values = np.zeros(max(1, int(np.prod(size))), dtype=queries.DTYPES[form])
+    return queries.result(values, pname)
 
 
 def glGetBooleanv(pname):
-    values, _ = _query(pname, glGetBooleanv)
-    return None if values is None else _shape((values != 0).astype(np.uint8))[()]
+    return _get(pname, glGetBooleanv, "b")
+
+
+def glGetIntegerv(pname):
+    return _get(pname, glGetIntegerv, "i")
+
+
+def glGetFloatv(pname):
+    return _get(pname, glGetFloatv, "f")
+
+
+def glGetDoublev(pname):
+    return _get(pname, glGetDoublev, "d")
 
 
 glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev, glGetIntegerv, glGetBooleanv
@@ -1086,18 +1024,6 @@ def glColorMaterial(face, mode):
     ctx.state.light.set_color_material(face, mode, ctx.state.color)
 
 
-_QUERIES.update({
-    C.GL_CURRENT_NORMAL: (lambda s: _f32(s.normal), "n"),
-    C.GL_LIGHT_MODEL_AMBIENT: (lambda s: s.light.model_ambient, "n"),
-    C.GL_LIGHT_MODEL_LOCAL_VIEWER: (lambda s: (s.light.local_viewer,), "v"),
-    C.GL_LIGHT_MODEL_TWO_SIDE: (lambda s: (s.light.two_side,), "v"),
-    C.GL_LIGHT_MODEL_COLOR_CONTROL: (lambda s: (s.light.color_control,), "v"),
-    C.GL_COLOR_MATERIAL_FACE: (lambda s: (s.light.color_material_face,), "v"),
-    C.GL_COLOR_MATERIAL_PARAMETER: (lambda s: (s.light.color_material_mode,), "v"),
-    C.GL_MAX_LIGHTS: (lambda s: (_lighting.N_LIGHTS,), "v"),
-    C.GL_NORMAL_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].type,), "v"),
-    C.GL_NORMAL_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].stride,), "v"),
-})
 
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.

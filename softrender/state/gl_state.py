@@ -1,9 +1,16 @@
-"""The GL state a context carries, with OpenGL's initial values."""
+"""The GL state a context carries, with OpenGL's initial values.
+
+Features that do not draw yet (fog, stencil, blending, texturing, ...) keep their state here too,
+with OpenGL's defaults, so that every glGet answers (state/queries.py) and a new feature's setter
+only has to set its field.
+"""
+from types import SimpleNamespace
+
 import numpy as np
 
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
-from .lighting import LightingState
+from .lighting import N_LIGHTS, LightingState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -22,7 +29,9 @@ CAPABILITIES = {
     C.GL_MAP2_TEXTURE_COORD_3, C.GL_MAP2_TEXTURE_COORD_4, C.GL_MULTISAMPLE,
     C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE,
     C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP, C.GL_COLOR_SUM,
-    *range(C.GL_LIGHT0, C.GL_LIGHT0 + 8), *range(C.GL_CLIP_PLANE0, C.GL_CLIP_PLANE0 + 6),
+    # Mesa's compatibility profile takes GL_SAMPLE_COVERAGE_INVERT as a capability as well
+    C.GL_SAMPLE_COVERAGE_INVERT,
+    *range(C.GL_LIGHT0, C.GL_LIGHT0 + 8), *range(C.GL_CLIP_PLANE0, C.GL_CLIP_PLANE0 + 8),
 }
 # glEnable(GL_DITHER) and GL_MULTISAMPLE start enabled in OpenGL.
 INITIALLY_ENABLED = {C.GL_DITHER, C.GL_MULTISAMPLE}
@@ -30,6 +39,33 @@ INITIALLY_ENABLED = {C.GL_DITHER, C.GL_MULTISAMPLE}
 CLIENT_ARRAYS = {C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY, C.GL_TEXTURE_COORD_ARRAY,
                  C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_FOG_COORD_ARRAY,
                  C.GL_SECONDARY_COLOR_ARRAY}
+
+# Implementation-dependent values as llvmpipe (Mesa 22.3) answers them: pname -> (values, type of
+# state/queries.py). Where softrender lacks the feature outright it says so: no compressed
+# texture formats, no multisampling, accumulation, auxiliary or colour-index buffers. The stencil
+# buffer is 8 bits as in the reference context; nothing writes it yet, so it reads as cleared (0).
+IMPLEMENTATION = {
+    C.GL_POINT_SIZE_RANGE: ((1.0, 255.0), "float"), C.GL_POINT_SIZE_GRANULARITY: ((0.1,), "float"),
+    C.GL_LINE_WIDTH_RANGE: ((1.0, 255.0), "float"), C.GL_LINE_WIDTH_GRANULARITY: ((0.1,), "float"),
+    C.GL_ALIASED_POINT_SIZE_RANGE: ((1.0, 255.0), "float"),
+    C.GL_ALIASED_LINE_WIDTH_RANGE: ((1.0, 255.0), "float"),
+    C.GL_MAX_TEXTURE_LOD_BIAS: ((16.0,), "float"),
+    **{pname: ((value,), "int") for pname, value in {
+        C.GL_MAX_LIST_NESTING: 64, C.GL_MAX_EVAL_ORDER: 30, C.GL_MAX_LIGHTS: N_LIGHTS,
+        C.GL_MAX_CLIP_PLANES: 8, C.GL_MAX_TEXTURE_SIZE: 16384, C.GL_MAX_3D_TEXTURE_SIZE: 2048,
+        C.GL_MAX_CUBE_MAP_TEXTURE_SIZE: 16384, C.GL_MAX_TEXTURE_UNITS: 8,
+        C.GL_MAX_PIXEL_MAP_TABLE: 256, C.GL_MAX_ATTRIB_STACK_DEPTH: 16,
+        C.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: 16, C.GL_MAX_NAME_STACK_DEPTH: 64,
+        C.GL_MAX_ELEMENTS_VERTICES: 3000, C.GL_MAX_ELEMENTS_INDICES: 3000,
+        C.GL_SUBPIXEL_BITS: 8, C.GL_RED_BITS: 8, C.GL_GREEN_BITS: 8, C.GL_BLUE_BITS: 8,
+        C.GL_ALPHA_BITS: 8, C.GL_DEPTH_BITS: 24, C.GL_STENCIL_BITS: 8, C.GL_INDEX_BITS: 0,
+        C.GL_ACCUM_RED_BITS: 0, C.GL_ACCUM_GREEN_BITS: 0, C.GL_ACCUM_BLUE_BITS: 0,
+        C.GL_ACCUM_ALPHA_BITS: 0, C.GL_AUX_BUFFERS: 0, C.GL_INDEX_MODE: 0, C.GL_RGBA_MODE: 1,
+        C.GL_DOUBLEBUFFER: 0, C.GL_STEREO: 0, C.GL_SAMPLE_BUFFERS: 0, C.GL_SAMPLES: 0,
+        C.GL_NUM_COMPRESSED_TEXTURE_FORMATS: 0}.items()},
+    C.GL_MAX_VIEWPORT_DIMS: ((16384, 16384), "int"),
+    C.GL_COMPRESSED_TEXTURE_FORMATS: ((), "int"),
+}
 
 
 # Client array element types -> numpy dtypes, and the divisor that normalises colours.
@@ -94,15 +130,76 @@ class State:
         self.lighting = 0                      # GL_LIGHTING, mirrored for the per-vertex paths
         self.client_enabled = set()
         self.pointers = {C.GL_VERTEX_ARRAY: ArrayPointer(4), C.GL_COLOR_ARRAY: ArrayPointer(4, normalize=True),
-                         C.GL_NORMAL_ARRAY: ArrayPointer(3, normalize=True)}
+                         C.GL_NORMAL_ARRAY: ArrayPointer(3, normalize=True),
+                         C.GL_TEXTURE_COORD_ARRAY: ArrayPointer(4), C.GL_INDEX_ARRAY: ArrayPointer(1),
+                         C.GL_EDGE_FLAG_ARRAY: ArrayPointer(1, C.GL_UNSIGNED_BYTE),
+                         C.GL_FOG_COORD_ARRAY: ArrayPointer(1),
+                         C.GL_SECONDARY_COLOR_ARRAY: ArrayPointer(3, normalize=True)}
         # lights, materials, light model, colour material (state/lighting.py)
         self.light = LightingState()
+        self._init_undrawn_state(width, height)
+
+    def _init_undrawn_state(self, width: int, height: int):
+        """State of features that do not draw yet, with OpenGL's initial values."""
+        self.current = SimpleNamespace(index=(1.0,), texcoord=(0.0, 0.0, 0.0, 1.0),
+                                       secondary_color=(0.0, 0.0, 0.0, 1.0), fog_coord=(0.0,),
+                                       edge_flag=(1,))
+        self.raster = SimpleNamespace(position=(0.0, 0.0, 0.0, 1.0), distance=(0.0,),
+                                      color=(1.0, 1.0, 1.0, 1.0), index=(1.0,),
+                                      texcoord=(0.0, 0.0, 0.0, 1.0), valid=(1,))
+        self.point = SimpleNamespace(size_min=(0.0,), size_max=(255.0,), fade_threshold=(1.0,),
+                                     distance_attenuation=(1.0, 0.0, 0.0))
+        self.line = SimpleNamespace(stipple_pattern=(0xFFFF,), stipple_repeat=(1,))
+        self.polygon = SimpleNamespace(mode=(C.GL_FILL, C.GL_FILL), cull_face_mode=(C.GL_BACK,),
+                                       front_face=(C.GL_CCW,), offset_factor=(0.0,), offset_units=(0.0,))
+        self.fog = SimpleNamespace(mode=(C.GL_EXP,), density=(1.0,), start=(0.0,), end=(1.0,),
+                                   index=(0.0,), color=(0.0, 0.0, 0.0, 0.0),
+                                   coord_source=(C.GL_FRAGMENT_DEPTH,))
+        self.fragment = SimpleNamespace(
+            scissor_box=(0, 0, width, height), alpha_func=(C.GL_ALWAYS,), alpha_ref=(0.0,),
+            stencil_func=(C.GL_ALWAYS,), stencil_ref=(0,), stencil_value_mask=(0xFF,),
+            stencil_fail=(C.GL_KEEP,), stencil_depth_fail=(C.GL_KEEP,), stencil_depth_pass=(C.GL_KEEP,),
+            blend_src_rgb=(C.GL_ONE,), blend_dst_rgb=(C.GL_ZERO,), blend_src_alpha=(C.GL_ONE,),
+            blend_dst_alpha=(C.GL_ZERO,), blend_equation=(C.GL_FUNC_ADD,),
+            blend_color=(0.0, 0.0, 0.0, 0.0), logic_op=(C.GL_COPY,))
+        self.buffers = SimpleNamespace(draw=(C.GL_FRONT,), read=(C.GL_FRONT,), index_writemask=(-1,),
+                                       color_writemask=(1, 1, 1, 1), stencil_writemask=(0xFF,),
+                                       index_clear=(0,), stencil_clear=(0,),
+                                       accum_clear=(0.0, 0.0, 0.0, 0.0))
+        self.multisample = SimpleNamespace(coverage_value=(1.0,))
+        self.texture = SimpleNamespace(binding_1d=(0,), binding_2d=(0,), binding_3d=(0,),
+                                       binding_cube_map=(0,), active=(C.GL_TEXTURE0,),
+                                       client_active=(C.GL_TEXTURE0,))
+        self.hints = SimpleNamespace(perspective_correction=C.GL_DONT_CARE, point_smooth=C.GL_DONT_CARE,
+                                     line_smooth=C.GL_DONT_CARE, polygon_smooth=C.GL_DONT_CARE,
+                                     fog=C.GL_DONT_CARE, generate_mipmap=C.GL_DONT_CARE,
+                                     texture_compression=C.GL_DONT_CARE)
+        self.pack = SimpleNamespace(swap_bytes=0, lsb_first=0, row_length=0, skip_rows=0, skip_pixels=0,
+                                    alignment=4, skip_images=0, image_height=0)
+        self.unpack = SimpleNamespace(**vars(self.pack))
+        self.pixel_transfer = SimpleNamespace(
+            map_color=0, map_stencil=0, index_shift=0, index_offset=0, red_scale=1.0, red_bias=0.0,
+            green_scale=1.0, green_bias=0.0, blue_scale=1.0, blue_bias=0.0, alpha_scale=1.0,
+            alpha_bias=0.0, depth_scale=1.0, depth_bias=0.0, zoom_x=1.0, zoom_y=1.0,
+            map_sizes={pname: 1 for pname in range(C.GL_PIXEL_MAP_I_TO_I_SIZE, C.GL_PIXEL_MAP_A_TO_A_SIZE + 1)})
+        self.evaluators = SimpleNamespace(grid1_domain=(0.0, 1.0), grid1_segments=(1,),
+                                          grid2_domain=(0.0, 1.0, 0.0, 1.0), grid2_segments=(1, 1))
+        self.lists = SimpleNamespace(mode=(0,), base=(0,), index=(0,))
+        self.select = SimpleNamespace(render_mode=(C.GL_RENDER,), feedback_size=(0,),
+                                      feedback_type=(C.GL_2D,), selection_size=(0,), name_stack_depth=(0,))
 
     @property
     def stack(self) -> MatrixStack:
         return self.stacks[self.matrix_mode]
 
+    def is_enabled(self, cap: int) -> bool:
+        """glIsEnabled: a capability, or a client array (Mesa's compatibility profile takes both)."""
+        return cap in (self.client_enabled if cap in CLIENT_ARRAYS else self.enabled)
+
     def set_enabled(self, cap: int, on: bool):
+        if cap in CLIENT_ARRAYS:     # glEnable(GL_VERTEX_ARRAY) is glEnableClientState in Mesa
+            (self.client_enabled.add if on else self.client_enabled.discard)(cap)
+            return
         if on:
             self.enabled.add(cap)
         else:
