@@ -61,6 +61,18 @@ def _finite(*values):
     return all(math.isfinite(v) for v in values)
 
 
+def _clamp01(value) -> float:
+    """CLAMP(value, 0, 1) as Mesa computes it: NaN becomes 0."""
+    value = float(value)
+    return min(value, 1.0) if value > 0.0 else 0.0
+
+
+def _as_float(value) -> float:
+    """A GLfloat argument: the value rounded to float32, as the C call converts it (1e300 -> inf)."""
+    with np.errstate(over="ignore"):
+        return float(np.float32(value))
+
+
 # ---------------------------------------------------------------------------------------------
 # errors, strings, synchronisation
 
@@ -75,7 +87,7 @@ def glGetError():
 
 _STRINGS = {C.GL_VENDOR: b"softrender", C.GL_RENDERER: b"softrender (numba rasterizer)",
             C.GL_VERSION: ("1.5 softrender " + _softrender.__version__).encode(),
-            C.GL_EXTENSIONS: b"GL_EXT_separate_specular_color GL_WIN_phong_shading"}
+            C.GL_EXTENSIONS: b"GL_EXT_separate_specular_color"}
 
 
 def glGetString(name):
@@ -111,15 +123,15 @@ def glClearColor(red, green, blue, alpha):
     ctx = _ctx()
     if _outside(ctx, glClearColor, (red, green, blue, alpha)):
         return
-    # Fixed-point colour buffers clamp the clear colour to [0, 1] when it is set.
-    ctx.state.clear_color = tuple(min(max(float(v), 0.0), 1.0) for v in (red, green, blue, alpha))
+    # Fixed-point colour buffers clamp the clear colour to [0, 1] when it is set (NaN to 0).
+    ctx.state.clear_color = tuple(_clamp01(_as_float(v)) for v in (red, green, blue, alpha))
 
 
 def glClearDepth(depth):
     ctx = _ctx()
     if _outside(ctx, glClearDepth, (depth,)):
         return
-    ctx.state.clear_depth = min(max(float(depth), 0.0), 1.0)
+    ctx.state.clear_depth = _clamp01(depth)        # a GLclampd: Mesa keeps the double
 
 
 glClearDepthf = glClearDepth
@@ -186,7 +198,8 @@ def glDepthRange(near, far):
     ctx = _ctx()
     if _outside(ctx, glDepthRange, (near, far)):
         return
-    ctx.state.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    # Mesa keeps the clamped range as float32 (NaN clamps to 0)
+    ctx.state.depth_range = (_as_float(_clamp01(near)), _as_float(_clamp01(far)))
 
 
 glDepthRangef = glDepthRange
@@ -205,18 +218,20 @@ def glPointSize(size):
     ctx = _ctx()
     if _outside(ctx, glPointSize, (size,)):
         return
-    if not size > 0:
+    size = _as_float(size)
+    if size <= 0.0:          # NaN passes, as in Mesa
         return _error(ctx, GL_INVALID_VALUE, glPointSize, (size,))
-    ctx.state.point_size = float(size)
+    ctx.state.point_size = size
 
 
 def glLineWidth(width):
     ctx = _ctx()
     if _outside(ctx, glLineWidth, (width,)):
         return
-    if not width > 0:
+    width = _as_float(width)
+    if width <= 0.0:         # NaN passes, as in Mesa
         return _error(ctx, GL_INVALID_VALUE, glLineWidth, (width,))
-    ctx.state.line_width = float(width)
+    ctx.state.line_width = width
 
 
 # ---------------------------------------------------------------------------------------------
@@ -294,7 +309,9 @@ def glOrtho(left, right, bottom, top, near, far):
     ctx = _ctx()
     if _outside(ctx, glOrtho, args):
         return
-    if left == right or bottom == top or near == far:
+    # Mesa compares the arguments after converting them to float: 1e300 equals inf
+    l, r, b, t, n, f = (_as_float(v) for v in args)
+    if l == r or b == t or n == f:
         return _error(ctx, GL_INVALID_VALUE, glOrtho, args)
     ctx.state.stack.multiply(transform.ortho(*args))
 
@@ -304,7 +321,8 @@ def glFrustum(left, right, bottom, top, near, far):
     ctx = _ctx()
     if _outside(ctx, glFrustum, args):
         return
-    if near <= 0 or far <= 0 or near == far or left == right or bottom == top:
+    l, r, b, t, n, f = (_as_float(v) for v in args)      # compared as floats, as in glOrtho
+    if n <= 0 or f <= 0 or n == f or l == r or b == t:
         return _error(ctx, GL_INVALID_VALUE, glFrustum, args)
     ctx.state.stack.multiply(transform.frustum(*args))
 
@@ -524,27 +542,54 @@ def glColorPointerf(pointer):
     glColorPointer(array.shape[-1], C.GL_FLOAT, 0, array)
 
 
+# Primitive modes Mesa 22.3's compatibility profile takes in a vertex-array draw beyond GL 1.x's
+# ten: the adjacency modes (no error; softrender does not draw them yet) and GL_PATCHES, which
+# without a tessellation shader is GL_INVALID_OPERATION.
+_ADJACENCY_MODES = range(0x000A, 0x000D + 1)      # GL_LINES_ADJACENCY .. GL_TRIANGLE_STRIP_ADJACENCY
+_PATCHES = 0x000E
+# The index types PyOpenGL can convert indices to; any other raises KeyError in PyOpenGL itself.
+_PYOPENGL_INDEX_TYPES = {C.GL_BYTE, C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_UNSIGNED_SHORT, C.GL_INT,
+                         C.GL_UNSIGNED_INT, C.GL_FLOAT, C.GL_DOUBLE,
+                         0x140B, 0x140C}     # GL_HALF_FLOAT, GL_FIXED
+
+
+def _draw_error(count, mode):
+    """Mesa's checks of a vertex-array draw, in its order: the count, then the mode (a negative
+    first is no error); None when the draw goes ahead."""
+    if count < 0:
+        return GL_INVALID_VALUE
+    if mode in PRIMITIVE_MODES or mode in _ADJACENCY_MODES:
+        return None
+    return GL_INVALID_OPERATION if mode == _PATCHES else GL_INVALID_ENUM
+
+
 def glDrawArrays(mode, first, count):
     ctx = _ctx()
     args = (mode, first, count)
     if _outside(ctx, glDrawArrays, args):
         return
-    if mode not in PRIMITIVE_MODES:
-        return _error(ctx, GL_INVALID_ENUM, glDrawArrays, args)
-    if count < 0 or first < 0:
-        return _error(ctx, GL_INVALID_VALUE, glDrawArrays, args)
+    code = _draw_error(count, mode)
+    if code is not None:
+        return _error(ctx, code, glDrawArrays, args)
+    if mode not in PRIMITIVE_MODES or first < 0:
+        return     # Mesa would read before the array: nothing defined to draw
     ctx.draw_arrays(int(mode), slice(int(first), int(first) + int(count)))
 
 
 def glDrawElements(mode, count, type, indices):
+    if type not in _PYOPENGL_INDEX_TYPES:
+        raise KeyError(type, "no array type for this GL type")
     ctx = _ctx()
     args = (mode, count, type, indices)
     if _outside(ctx, glDrawElements, args):
         return
-    if mode not in PRIMITIVE_MODES or type not in INDEX_TYPES:
-        return _error(ctx, GL_INVALID_ENUM, glDrawElements, args)
-    if count < 0:
-        return _error(ctx, GL_INVALID_VALUE, glDrawElements, args)
+    code = _draw_error(count, mode)
+    if code is None and type not in INDEX_TYPES:
+        code = GL_INVALID_ENUM
+    if code is not None:
+        return _error(ctx, code, glDrawElements, args)
+    if mode not in PRIMITIVE_MODES:
+        return
     if isinstance(indices, (bytes, bytearray)):
         index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
     else:
