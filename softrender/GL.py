@@ -11,6 +11,7 @@ import numpy as np
 import softrender as _softrender
 
 from . import context as _context
+from . import pixel_pack
 from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
 from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
@@ -621,40 +622,36 @@ def glArrayElement(i):
 # ---------------------------------------------------------------------------------------------
 # read-back
 
-_READ_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 0, 3),
-                 C.GL_BGR: (2, 1, 0), C.GL_RED: (0,), C.GL_GREEN: (1,), C.GL_BLUE: (2,),
-                 C.GL_ALPHA: (3,)}
+def _pyopengl_int(value):
+    """PyOpenGL's asInt for glReadPixels' rectangle: floats round (half to even), ints stay."""
+    return int(round(value, 0)) if isinstance(value, float) else value
 
 
 def glReadPixels(x, y, width, height, format, type, pixels=None):
+    """The rectangle as PyOpenGL returns it: bytes for GL_UNSIGNED_BYTE, else an array of shape
+    (width, height[, components]) holding GL's rows bottom-up (pixel_pack.py has the conversions)."""
+    x, y, width, height = (_pyopengl_int(v) for v in (x, y, width, height))
+    dtype = pixel_pack.result_dtype(type)                 # KeyError, as PyOpenGL
     ctx = _ctx()
     args = (x, y, width, height, format, type)
-    if _outside(ctx, glReadPixels, args):
-        return None
-    if width < 0 or height < 0:
-        return _error(ctx, GL_INVALID_VALUE, glReadPixels, args)
-    if format not in _READ_FORMATS and format != C.GL_DEPTH_COMPONENT:
-        return _error(ctx, GL_INVALID_ENUM, glReadPixels, args)
-    if type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT, C.GL_UNSIGNED_INT):
-        return _error(ctx, GL_INVALID_ENUM, glReadPixels, args)
-    fb = ctx.framebuffer
-    x, y, width, height = int(x), int(y), int(width), int(height)
-    if format == C.GL_DEPTH_COMPONENT:
-        z24 = fb.read(x, y, width, height, "depth")
-        if type == C.GL_FLOAT:
-            values = (z24 / np.float64(16777215.0)).astype(np.float32)
-        elif type == C.GL_UNSIGNED_INT:
-            values = (z24 << np.uint32(8)) | (z24 >> np.uint32(16))   # 24 -> 32 bits, as Mesa widens
+    inside = ctx.begin_mode is not None
+    if not inside:
+        # PyOpenGL sets these pack parameters (glPixelStorei) before every read
+        ctx.state.pack.swap_bytes = ctx.state.pack.lsb_first = 0
+        ctx.state.pack.skip_images = ctx.state.pack.image_height = 0
+        ctx.state.pack.alignment = 1
+    shape = pixel_pack.result_shape(format, type, width, height)      # ValueError, as PyOpenGL
+    if dtype is None:
+        raise KeyError("GL_FIXED")
+    values = np.zeros(shape, dtype=dtype)
+    if not _outside(ctx, glReadPixels, args):
+        code = pixel_pack.read_error(format, type)
+        if code is not None:
+            _error(ctx, code, glReadPixels, args)
         else:
-            values = (z24 >> np.uint32(16)).astype(np.uint8)
-        # PyOpenGL shapes read-back arrays (width, height): the data stays in GL's row order.
-        return values.reshape(width, height)
-    rgba = fb.read(x, y, width, height, "color")[..., list(_READ_FORMATS[format])]
-    if type == C.GL_UNSIGNED_BYTE:
-        return rgba.tobytes()
-    if type == C.GL_FLOAT:
-        return (rgba / np.float32(255.0)).astype(np.float32).reshape(width, height, rgba.shape[-1])
-    return (rgba.astype(np.uint32) * np.uint32(0x01010101)).reshape(width, height, rgba.shape[-1])
+            values = pixel_pack.pack(ctx.framebuffer, int(x), int(y), width, height, format,
+                                     type).reshape(shape)
+    return values.tobytes() if type == C.GL_UNSIGNED_BYTE else values
 
 
 # ---------------------------------------------------------------------------------------------

@@ -385,3 +385,127 @@ def state_ortho_float_args(gl, glu, glut):
     gl.glMatrixMode(gl.GL_MODELVIEW)
     _triangle(gl)
     gl.glGetError()
+
+
+# ---------------------------------------------------------------------------------------------
+# glReadPixels
+
+READ_FORMATS = ["RGBA", "RGB", "BGRA", "BGR", "RED", "GREEN", "BLUE", "ALPHA", "LUMINANCE",
+                "LUMINANCE_ALPHA", "DEPTH_COMPONENT", "STENCIL_INDEX", "COLOR_INDEX"]
+BASIC_TYPES = ["UNSIGNED_BYTE", "BYTE", "UNSIGNED_SHORT", "SHORT", "UNSIGNED_INT", "INT", "FLOAT",
+               "HALF_FLOAT"]
+PACKED_TYPES = ["UNSIGNED_BYTE_3_3_2", "UNSIGNED_BYTE_2_3_3_REV", "UNSIGNED_SHORT_5_6_5",
+                "UNSIGNED_SHORT_5_6_5_REV", "UNSIGNED_SHORT_4_4_4_4", "UNSIGNED_SHORT_4_4_4_4_REV",
+                "UNSIGNED_SHORT_5_5_5_1", "UNSIGNED_SHORT_1_5_5_5_REV", "UNSIGNED_INT_8_8_8_8",
+                "UNSIGNED_INT_8_8_8_8_REV", "UNSIGNED_INT_10_10_10_2", "UNSIGNED_INT_2_10_10_10_REV"]
+GL_HALF_FLOAT = 0x140B
+
+
+def _gl_enum(gl, name):
+    return GL_HALF_FLOAT if name == "HALF_FLOAT" else getattr(gl, "GL_" + name)
+
+
+def _all_byte_values(gl):
+    """Each pixel of the 16x16 window a distinct RGBA8 value: channel values 0..255 each occur once
+    per channel (points of size 1 at pixel centres, colours k/255, which both engines store
+    exactly)."""
+    gl.glBegin(gl.GL_POINTS)
+    for k in range(256):
+        r, g, b, a = k, (k * 3 + 40) % 256, (k * 7) % 256, (k * 13 + 5) % 256
+        gl.glColor4f(r / 255.0, g / 255.0, b / 255.0, a / 255.0)
+        gl.glVertex2f(k % 16 + 0.5, k // 16 + 0.5)
+    gl.glEnd()
+
+
+def _depth_ramp(gl):
+    """A quad whose depth runs from 1 to 0 across x (and a little across y); depth test GL_ALWAYS."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.2, 0.9, 0.4)
+    gl.glVertex3f(0.0, 0.0, 1.0)
+    gl.glVertex3f(16.0, 0.0, -1.0)
+    gl.glVertex3f(16.0, 16.0, -0.999)
+    gl.glVertex3f(0.0, 16.0, 0.9993)
+    gl.glEnd()
+    gl.glDisable(gl.GL_DEPTH_TEST)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_readpixels_values(gl, glu, glut):
+    """Every 8-bit channel value read back in every type: RGBA in the basic and packed types, BGRA
+    and RGB in their packed types, single channels, and GL_LUMINANCE/GL_LUMINANCE_ALPHA (R + G + B
+    clamped, through float: GL_UNSIGNED_INT of 1.0 is 0 on Mesa)."""
+    _setup(gl)
+    _all_byte_values(gl)
+    reads = ([("RGBA", t) for t in BASIC_TYPES + PACKED_TYPES[4:]]
+             + [("BGRA", t) for t in PACKED_TYPES[4:]] + [("RGB", t) for t in PACKED_TYPES[:4]]
+             + [(f, t) for f in ("LUMINANCE", "LUMINANCE_ALPHA") for t in BASIC_TYPES]
+             + [("ALPHA", "UNSIGNED_INT"), ("GREEN", "FLOAT"), ("BGR", "SHORT"), ("BLUE", "BYTE")])
+    for fmt, typ in reads:
+        gl.glReadPixels(0, 0, SIZE, SIZE, _gl_enum(gl, fmt), _gl_enum(gl, typ))
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_readpixels_pairs(gl, glu, glut):
+    """Every format and type pair of OpenGL 1.x (with GL_HALF_FLOAT, GL_DOUBLE, GL_BITMAP, GL_FIXED,
+    an integer format, unknown enums) on a 3x2 rectangle: PyOpenGL's result (bytes or an array of
+    (w, h[, n])) or its exception (KeyError for an unknown type, ValueError for an unknown format or
+    a packed type with too few fields), and Mesa's error (GL_INVALID_ENUM or
+    GL_INVALID_OPERATION). PyOpenGL sets GL_PACK_ALIGNMENT to 1 before each read."""
+    _setup(gl)
+    _all_byte_values(gl)
+    _depth_ramp(gl)
+    gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)              # 4: the default
+    formats = [_gl_enum(gl, f) for f in READ_FORMATS] + [0x8D99, 0x1234]    # GL_RGBA_INTEGER
+    types = [_gl_enum(gl, t) for t in BASIC_TYPES + PACKED_TYPES] + [
+        gl.GL_DOUBLE, gl.GL_BITMAP, 0x140C, 0x1234]                          # GL_FIXED
+    for fmt in formats:
+        for typ in types:
+            if typ == gl.GL_BITMAP and fmt in (gl.GL_STENCIL_INDEX, gl.GL_COLOR_INDEX):
+                continue        # Mesa 22.3 does not return from these (it loops on its own message)
+            gl.glReadPixels(1, 2, 3, 2, fmt, typ)
+            gl.glGetError()
+    gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)              # 1, set by PyOpenGL
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_readpixels_depth_stencil(gl, glu, glut):
+    """A depth ramp read back as GL_DEPTH_COMPONENT in every type (Mesa's conversions of 24-bit
+    depth), and the stencil buffer (8 bits, cleared, never written) in every type."""
+    _setup(gl)
+    _depth_ramp(gl)
+    for typ in BASIC_TYPES:
+        gl.glReadPixels(0, 0, SIZE, SIZE, gl.GL_DEPTH_COMPONENT, _gl_enum(gl, typ))
+    gl.glClearDepth(0.3)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    for typ in BASIC_TYPES:
+        gl.glReadPixels(2, 3, 2, 2, gl.GL_DEPTH_COMPONENT, _gl_enum(gl, typ))
+        gl.glReadPixels(2, 3, 2, 2, gl.GL_STENCIL_INDEX, _gl_enum(gl, typ))
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_readpixels_bounds(gl, glu, glut):
+    """Rectangles partly or wholly outside the window (the pixels outside stay 0 in PyOpenGL's
+    zeroed array), zero sizes, float coordinates (PyOpenGL rounds them half to even), a negative
+    size (ValueError from PyOpenGL) and a read between glBegin and glEnd (GL_INVALID_OPERATION)."""
+    _setup(gl)
+    _all_byte_values(gl)
+    _depth_ramp(gl)
+    for x, y, w, h in ((-2, -1, 4, 3), (14, 15, 4, 3), (-3, 5, 20, 2), (20, 20, 2, 2), (-5, -5, 3, 3),
+                       (0, 0, 0, 0), (3, 3, 0, 4), (2.5, 3.5, 2.0, 1.5), (1.4999, 0.5, 3.6, 1.0)):
+        gl.glReadPixels(x, y, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        gl.glReadPixels(x, y, w, h, gl.GL_RGB, gl.GL_FLOAT)
+        gl.glReadPixels(x, y, w, h, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_INT)
+        gl.glReadPixels(x, y, w, h, gl.GL_LUMINANCE, gl.GL_UNSIGNED_SHORT)
+        gl.glGetError()
+    gl.glReadPixels(0, 0, -1, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glGetError()
+    gl.glReadPixels(0, 0, 2, -1, gl.GL_RGBA, gl.GL_FLOAT)
+    gl.glGetError()
+    gl.glBegin(gl.GL_POINTS)
+    gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glEnd()
+    gl.glGetError()

@@ -1,0 +1,208 @@
+"""glReadPixels: the formats and types of OpenGL 1.x, converted as Mesa 22.3 converts them, in the
+shape PyOpenGL 3.1.10 returns.
+
+The framebuffer holds RGBA8 colour and 24-bit depth; the stencil buffer (8 bits in the reference
+context) is not written by anything yet, so it reads as cleared, 0. Measured on llvmpipe for all
+256 values of a channel (and a depth ramp):
+
+- colour to an integer type: unsigned types replicate the 8 bits (c * 257, c * 0x01010101),
+  signed ones round c * max / 255; packed types round c * (2^n - 1) / 255, except 10-bit fields,
+  which replicate (c << 2 | c >> 6); GL_FLOAT is c * (1/255) in float32.
+- GL_LUMINANCE (R + G + B, clamped to 1) and GL_LUMINANCE_ALPHA go through float: float32 L * max,
+  rounded; for the 32-bit types the product is rounded to float32 first, so 1.0 becomes 2^32
+  (GL_UNSIGNED_INT: 0) or 2^31 (GL_INT: -2147483648).
+- depth: GL_FLOAT is float32(z / (2^24 - 1)); GL_UNSIGNED_INT widens z by replication; the
+  others convert that float: GL_UNSIGNED_BYTE truncates z * 255, GL_UNSIGNED_SHORT rounds z * 65535
+  in float32, GL_BYTE/GL_SHORT are ((int)(z * (2^n - 1)) - 1) / 2, GL_INT truncates z * (2^31 - 1).
+"""
+import numpy as np
+
+from . import constants as C
+
+F32 = np.float32
+_INV_255 = F32(1.0 / 255.0)
+
+# colour format -> the RGBA channels it reads, in its order
+COLOR_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 0, 3),
+                 C.GL_BGR: (2, 1, 0), C.GL_RED: (0,), C.GL_GREEN: (1,), C.GL_BLUE: (2,),
+                 C.GL_ALPHA: (3,)}
+LUMINANCE_FORMATS = {C.GL_LUMINANCE: 1, C.GL_LUMINANCE_ALPHA: 2}
+# GL_RED/GREEN/BLUE/ALPHA_INTEGER, GL_RGB_INTEGER, GL_RGBA_INTEGER: component counts
+INTEGER_FORMATS = {0x8D94: 1, 0x8D95: 1, 0x8D96: 1, 0x8D97: 1, 0x8D98: 3, 0x8D99: 4}
+# The formats PyOpenGL knows, with their component counts (PyOpenGL raises ValueError for others);
+# beyond OpenGL 1.x it knows the integer and sized formats, which Mesa rejects here.
+PYOPENGL_FORMATS = {
+    C.GL_BITMAP: 1, C.GL_RED: 1, C.GL_GREEN: 1, C.GL_BLUE: 1, C.GL_ALPHA: 1, C.GL_LUMINANCE: 1,
+    C.GL_LUMINANCE_ALPHA: 2, C.GL_COLOR_INDEX: 1, C.GL_STENCIL_INDEX: 1, C.GL_DEPTH_COMPONENT: 1,
+    C.GL_RGB: 3, C.GL_BGR: 3, C.GL_RGBA: 4, C.GL_BGRA: 4,
+    **INTEGER_FORMATS,          # and the sized RGB(A) formats:
+    **{f: 3 for f in (0x881B, 0x8D89, 0x8D77, 0x8815, 0x8D83, 0x8D71, 0x8D8F, 0x8D7D, 0x8C3D)},
+    **{f: 4 for f in (0x881A, 0x8D88, 0x8D76, 0x8814, 0x8D82, 0x8D70, 0x8D8E, 0x8D7C)},
+}
+GL_HALF_FLOAT = 0x140B
+# type -> numpy dtype of PyOpenGL's result array (PyOpenGL raises KeyError for other types)
+BASIC_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_BYTE: np.int8, C.GL_UNSIGNED_SHORT: np.uint16,
+               C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32,
+               C.GL_FLOAT: np.float32, GL_HALF_FLOAT: np.float16}
+# packed type -> (dtype, bits per field from the most significant, reversed field order)
+PACKED_TYPES = {
+    C.GL_UNSIGNED_BYTE_3_3_2: (np.uint8, (3, 3, 2), False),
+    C.GL_UNSIGNED_BYTE_2_3_3_REV: (np.uint8, (3, 3, 2), True),
+    C.GL_UNSIGNED_SHORT_5_6_5: (np.uint16, (5, 6, 5), False),
+    C.GL_UNSIGNED_SHORT_5_6_5_REV: (np.uint16, (5, 6, 5), True),
+    C.GL_UNSIGNED_SHORT_4_4_4_4: (np.uint16, (4, 4, 4, 4), False),
+    C.GL_UNSIGNED_SHORT_4_4_4_4_REV: (np.uint16, (4, 4, 4, 4), True),
+    C.GL_UNSIGNED_SHORT_5_5_5_1: (np.uint16, (5, 5, 5, 1), False),
+    C.GL_UNSIGNED_SHORT_1_5_5_5_REV: (np.uint16, (5, 5, 5, 1), True),
+    C.GL_UNSIGNED_INT_8_8_8_8: (np.uint32, (8, 8, 8, 8), False),
+    C.GL_UNSIGNED_INT_8_8_8_8_REV: (np.uint32, (8, 8, 8, 8), True),
+    C.GL_UNSIGNED_INT_10_10_10_2: (np.uint32, (10, 10, 10, 2), False),
+    C.GL_UNSIGNED_INT_2_10_10_10_REV: (np.uint32, (10, 10, 10, 2), True),
+}
+# Types PyOpenGL has an array type for but Mesa does not read into: GL_INVALID_ENUM. GL_FIXED's
+# array type fails (KeyError) only when PyOpenGL makes the array, after checking the format.
+GL_FIXED = 0x140C
+OTHER_PYOPENGL_TYPES = {C.GL_DOUBLE: np.float64, C.GL_BITMAP: np.uint8, GL_FIXED: None}
+
+
+def result_dtype(type_):
+    """The dtype of PyOpenGL's array for `type_`; KeyError, as PyOpenGL, when it has none (None
+    for GL_FIXED, whose array PyOpenGL fails to make)."""
+    for table in (BASIC_TYPES, OTHER_PYOPENGL_TYPES):
+        if type_ in table:
+            return table[type_]
+    if type_ in PACKED_TYPES:
+        return PACKED_TYPES[type_][0]
+    raise KeyError(type_)
+
+
+def result_shape(format_, type_, width, height):
+    """PyOpenGL's (width, height[, components]): one value per pixel for a packed type. Raises
+    ValueError as PyOpenGL does for an unknown format, a packed type with fewer fields than the
+    format has components, or a negative size."""
+    if format_ not in PYOPENGL_FORMATS:
+        raise ValueError(f"Unrecognised image format: {format_!r}")
+    count = PYOPENGL_FORMATS[format_]
+    dims = (width, height)
+    if count > 1:
+        fields = 8 if type_ == C.GL_BITMAP else len(PACKED_TYPES[type_][1]) if type_ in PACKED_TYPES else None
+        if fields is None:
+            dims += (count,)
+        elif fields < count:
+            raise ValueError(f"Image type: {type_} supports {fields} components, but format "
+                             f"{format_} requires {count} components")
+    if width < 0 or height < 0:
+        raise ValueError("negative dimensions are not allowed")
+    return dims
+
+
+def read_error(format_, type_):
+    """The GL error Mesa gives for this format and type in an RGBA context, or None."""
+    if type_ not in BASIC_TYPES and type_ not in PACKED_TYPES:
+        return C.GL_INVALID_ENUM
+    fields = len(PACKED_TYPES[type_][1]) if type_ in PACKED_TYPES else None
+    if format_ in INTEGER_FORMATS:
+        # no integer colour buffer: an integer type is GL_INVALID_OPERATION, a float one not legal
+        floating = type_ in (C.GL_FLOAT, GL_HALF_FLOAT) or fields not in (None, INTEGER_FORMATS[format_])
+        return C.GL_INVALID_ENUM if floating else C.GL_INVALID_OPERATION
+    if format_ not in COLOR_FORMATS and format_ not in LUMINANCE_FORMATS and format_ not in (
+            C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX, C.GL_COLOR_INDEX):
+        return C.GL_INVALID_ENUM
+    if format_ == C.GL_COLOR_INDEX:           # no colour-index buffer in an RGBA context
+        return C.GL_INVALID_OPERATION
+    # three-field packed types hold RGB only, four-field ones RGBA or BGRA
+    if fields is not None and format_ not in ((C.GL_RGB,) if fields == 3 else (C.GL_RGBA, C.GL_BGRA)):
+        return C.GL_INVALID_OPERATION
+    return None
+
+
+def _round_div(numerator, denominator):
+    """round(numerator / denominator) for non-negative integers, halves up."""
+    return (2 * numerator + denominator) // (2 * denominator)
+
+
+def _color_values(c: np.ndarray, type_) -> np.ndarray:
+    """8-bit channels c (int64) as `type_` (not packed)."""
+    if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
+        return c.astype(F32) * _INV_255
+    if type_ == C.GL_UNSIGNED_SHORT:
+        return c * 257
+    if type_ == C.GL_UNSIGNED_INT:
+        return c * 0x01010101
+    maxima = {C.GL_UNSIGNED_BYTE: None, C.GL_BYTE: 127, C.GL_SHORT: 32767, C.GL_INT: 2147483647}
+    m = maxima[type_]
+    return c if m is None else _round_div(c * m, 255)
+
+
+def _float_values(v: np.ndarray, type_) -> np.ndarray:
+    """float32 values in [0, 1] as `type_`, as Mesa packs luminance: float32 v * max, rounded."""
+    if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
+        return v
+    if type_ in (C.GL_UNSIGNED_INT, C.GL_INT):
+        limit = 2.0 ** 32 if type_ == C.GL_UNSIGNED_INT else 2.0 ** 31
+        product = (v * F32(limit - 1.0)).astype(np.float64)      # rounded to float32 first
+        overflow = 0 if type_ == C.GL_UNSIGNED_INT else -2 ** 31
+        return np.where(product >= limit, overflow, np.floor(product + 0.5)).astype(np.int64)
+    m = {C.GL_UNSIGNED_BYTE: 255, C.GL_BYTE: 127, C.GL_UNSIGNED_SHORT: 65535, C.GL_SHORT: 32767}[type_]
+    return np.floor(v.astype(np.float64) * m + 0.5).astype(np.int64)
+
+
+def _pack(c: np.ndarray, type_) -> np.ndarray:
+    """(..., fields) 8-bit channels in field order packed into one integer per pixel."""
+    _, bits, reverse = PACKED_TYPES[type_]
+    out = np.zeros(c.shape[:-1], dtype=np.int64)
+    shift = 0 if reverse else sum(bits)
+    for k, b in enumerate(bits):
+        if b == 10:
+            field = (c[..., k] << 2) | (c[..., k] >> 6)
+        elif b == 8:
+            field = c[..., k]
+        else:
+            field = _round_div(c[..., k] * ((1 << b) - 1), 255)
+        if reverse:
+            out |= field << shift
+            shift += b
+        else:
+            shift -= b
+            out |= field << shift
+    return out
+
+
+def _depth_values(z24: np.ndarray, type_) -> np.ndarray:
+    z24 = z24.astype(np.int64)
+    if type_ == C.GL_UNSIGNED_INT:
+        return (z24 << 8) | (z24 >> 16)
+    z = (z24 / 16777215.0).astype(F32)
+    if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
+        return z
+    if type_ == C.GL_UNSIGNED_SHORT:
+        return np.rint(z * F32(65535.0)).astype(np.int64)
+    if type_ == C.GL_INT:
+        return np.trunc(z.astype(np.float64) * 2147483647.0).astype(np.int64)
+    scaled = np.trunc(z.astype(np.float64) * (255.0 if type_ in (C.GL_UNSIGNED_BYTE, C.GL_BYTE) else 65535.0))
+    if type_ == C.GL_UNSIGNED_BYTE:
+        return scaled.astype(np.int64)
+    return np.trunc((scaled - 1.0) / 2.0).astype(np.int64)       # C's division toward zero
+
+
+def pack(framebuffer, x, y, width, height, format_, type_) -> np.ndarray:
+    """The rectangle in `format_` and `type_`, flat in GL's order (rows bottom-up), as the dtype
+    of PyOpenGL's array. Pixels outside the framebuffer are 0 (GL leaves them unwritten and
+    PyOpenGL's array starts zeroed)."""
+    dtype = result_dtype(type_)
+    if format_ == C.GL_STENCIL_INDEX:
+        return np.zeros(width * height, dtype=dtype)
+    if format_ == C.GL_DEPTH_COMPONENT:
+        values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_)
+    else:
+        rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)
+        if format_ in LUMINANCE_FORMATS:
+            channels = rgba.astype(F32) * _INV_255
+            luminance = np.minimum(channels[..., 0] + channels[..., 1] + channels[..., 2], F32(1.0))
+            parts = [luminance] if format_ == C.GL_LUMINANCE else [luminance, channels[..., 3]]
+            values = _float_values(np.stack(parts, axis=-1), type_)
+        elif type_ in PACKED_TYPES:
+            values = _pack(rgba[..., list(COLOR_FORMATS[format_])], type_)
+        else:
+            values = _color_values(rgba[..., list(COLOR_FORMATS[format_])], type_)
+    return values.astype(dtype).reshape(-1)
