@@ -509,3 +509,41 @@ def state_readpixels_bounds(gl, glu, glut):
     gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     gl.glEnd()
     gl.glGetError()
+
+
+def _sized_point_and_line(gl, size):
+    """A point at (4.5, 4.5), then a line from (9, 8) to (13, 11), drawn with point size and line
+    width `size` (both are clamped to 255 when drawn; NaN draws as 1)."""
+    _setup(gl)
+    gl.glPointSize(size)
+    gl.glLineWidth(size)
+    gl.glGetError()
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(4.5, 4.5)
+    gl.glEnd()
+    gl.glFinish()           # the point is drawn before the line (order across primitive types)
+    gl.glColor3f(0.0, 0.5, 1.0)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(9.0, 8.0)
+    gl.glVertex2f(13.0, 11.0)
+    gl.glEnd()
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_nan_size_draw(gl, glu, glut):
+    """A point and a line drawn after glPointSize(nan) and glLineWidth(nan), which Mesa accepts."""
+    _sized_point_and_line(gl, NAN)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_inf_size_draw(gl, glu, glut):
+    """A point and a line drawn after glPointSize(inf) and glLineWidth(inf)."""
+    _sized_point_and_line(gl, INF)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_huge_size_draw(gl, glu, glut):
+    """A point and a line drawn with size 1e10 (far beyond GL_POINT_SIZE_RANGE's 255)."""
+    _sized_point_and_line(gl, 1e10)
