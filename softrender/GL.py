@@ -917,9 +917,9 @@ def glGetLightiv(light, pname):
     if values is None:
         ints = np.zeros(size)
     elif pname in _LIGHT_COLORS:
-        ints = np.trunc(values.astype(np.float64) * 2147483647.0)     # FLOAT_TO_INT
+        ints = queries.float_to_int(values)
     else:
-        ints = np.trunc(values.astype(np.float64))                      # (GLint) cast
+        ints = queries.c_int(values)
     return _get_result(ints, size, np.int32)
 
 
@@ -1050,10 +1050,9 @@ def glGetMaterialiv(face, pname):
     if values is None:
         ints = np.zeros(size)
     elif pname in (C.GL_SHININESS, C.GL_COLOR_INDEXES):
-        v = values.astype(np.float64)
-        ints = np.sign(v) * np.floor(np.abs(v) + 0.5)                  # lroundf
+        ints = queries.lround_int(values)
     else:
-        ints = np.trunc(values.astype(np.float64) * 2147483647.0)     # FLOAT_TO_INT
+        ints = queries.float_to_int(values)
     return _get_result(ints, size, np.int32)
 
 

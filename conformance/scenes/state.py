@@ -547,3 +547,28 @@ def state_inf_size_draw(gl, glu, glut):
 def state_huge_size_draw(gl, glu, glut):
     """A point and a line drawn with size 1e10 (far beyond GL_POINT_SIZE_RANGE's 255)."""
     _sized_point_and_line(gl, 1e10)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_light_material_int_queries(gl, glu, glut):
+    """glGetLightiv/glGetMaterialiv of values beyond the int conversions' range: colours through
+    FLOAT_TO_INT (2.0 and NaN give -2147483648), positions and attenuations through a (GLint) cast
+    (1e10 gives -2147483648), shininess and colour indexes through lroundf (3e9 wraps to
+    -1294967296); the float forms alongside."""
+    _setup(gl)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_AMBIENT, [2.0, -3.0, NAN, 0.49999997])
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, [1e10, -2.7, 2.5, 1.0])
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 2.7)
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 3e9)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [2.0, NAN, -1.0, 0.49999997])
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 2.5)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_COLOR_INDEXES, [2.5, -1.5, 3e9])
+    gl.glGetError()
+    for pname in (gl.GL_AMBIENT, gl.GL_POSITION, gl.GL_SPOT_EXPONENT, gl.GL_LINEAR_ATTENUATION):
+        gl.glGetLightiv(gl.GL_LIGHT1, pname)
+        gl.glGetLightfv(gl.GL_LIGHT1, pname)
+    for pname in (gl.GL_DIFFUSE, gl.GL_SHININESS, gl.GL_COLOR_INDEXES):
+        gl.glGetMaterialiv(gl.GL_FRONT, pname)
+        gl.glGetMaterialfv(gl.GL_FRONT, pname)
+    gl.glGetError()
+    _triangle(gl)

@@ -254,19 +254,24 @@ def values(state, pname):
     return np.asarray(getter(state), dtype=_STORAGE[kind]).reshape(-1), kind
 
 
-def _lround(v: np.ndarray) -> np.ndarray:
+def lround_int(v) -> np.ndarray:
     """(GLint) lroundf(v): half away from zero, the 64-bit long cut to 32 bits; non-finite -> 0."""
-    d = v.astype(np.float64)
+    d = np.asarray(v, dtype=np.float64)
     rounded = np.where(d >= 0, np.floor(d + 0.5), np.ceil(d - 0.5))
     fits = np.isfinite(rounded) & (np.abs(rounded) < 2.0 ** 63)
     return np.where(fits, rounded, 0.0).astype(np.int64).astype(np.int32)
 
 
-def _float_to_int(v: np.ndarray) -> np.ndarray:
-    """FLOAT_TO_INT: (GLint)(2147483647.0 * v), truncated; what does not fit becomes INT_MIN."""
-    d = np.trunc(v.astype(np.float64) * 2147483647.0)
+def c_int(v) -> np.ndarray:
+    """C's (GLint) cast of a float on x86: truncation; what does not fit (NaN too) is INT_MIN."""
+    d = np.trunc(np.asarray(v, dtype=np.float64))
     fits = (d >= INT_MIN) & (d <= 2147483647.0)      # false for NaN
     return np.where(fits, d, INT_MIN).astype(np.int32)
+
+
+def float_to_int(v) -> np.ndarray:
+    """Mesa's FLOAT_TO_INT: (GLint)(2147483647.0 * v), so 1.0 -> 2147483647."""
+    return c_int(np.asarray(v, dtype=np.float64) * 2147483647.0)
 
 
 def convert(stored: np.ndarray, kind: str, form: str) -> np.ndarray:
@@ -280,8 +285,8 @@ def convert(stored: np.ndarray, kind: str, form: str) -> np.ndarray:
     if kind == INT:
         return stored.astype(np.int64).astype(np.int32)
     if kind == FLOAT:
-        return _lround(stored)
-    return _float_to_int(stored)
+        return lround_int(stored)
+    return float_to_int(stored)
 
 
 DTYPES = {"b": np.uint8, "i": np.int32, "f": np.float32, "d": np.float64}
