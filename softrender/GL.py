@@ -74,6 +74,11 @@ def _as_float(value) -> float:
         return float(np.float32(value))
 
 
+def _equal_as_floats(a, b) -> bool:
+    """Mesa checks glOrtho/glFrustum's double arguments after converting them to float."""
+    return _as_float(a) == _as_float(b)
+
+
 # ---------------------------------------------------------------------------------------------
 # errors, strings, synchronisation
 
@@ -219,20 +224,20 @@ def glPointSize(size):
     ctx = _ctx()
     if _outside(ctx, glPointSize, (size,)):
         return
-    size = _as_float(size)
-    if size <= 0.0:          # NaN passes, as in Mesa
+    value = _as_float(size)
+    if value <= 0.0:         # NaN passes, as in Mesa
         return _error(ctx, GL_INVALID_VALUE, glPointSize, (size,))
-    ctx.state.point_size = size
+    ctx.state.point_size = value
 
 
 def glLineWidth(width):
     ctx = _ctx()
     if _outside(ctx, glLineWidth, (width,)):
         return
-    width = _as_float(width)
-    if width <= 0.0:         # NaN passes, as in Mesa
+    value = _as_float(width)
+    if value <= 0.0:         # NaN passes, as in Mesa
         return _error(ctx, GL_INVALID_VALUE, glLineWidth, (width,))
-    ctx.state.line_width = width
+    ctx.state.line_width = value
 
 
 # ---------------------------------------------------------------------------------------------
@@ -310,9 +315,7 @@ def glOrtho(left, right, bottom, top, near, far):
     ctx = _ctx()
     if _outside(ctx, glOrtho, args):
         return
-    # Mesa compares the arguments after converting them to float: 1e300 equals inf
-    l, r, b, t, n, f = (_as_float(v) for v in args)
-    if l == r or b == t or n == f:
+    if _equal_as_floats(left, right) or _equal_as_floats(bottom, top) or _equal_as_floats(near, far):
         return _error(ctx, GL_INVALID_VALUE, glOrtho, args)
     ctx.state.stack.multiply(transform.ortho(*args))
 
@@ -322,8 +325,8 @@ def glFrustum(left, right, bottom, top, near, far):
     ctx = _ctx()
     if _outside(ctx, glFrustum, args):
         return
-    l, r, b, t, n, f = (_as_float(v) for v in args)      # compared as floats, as in glOrtho
-    if n <= 0 or f <= 0 or n == f or l == r or b == t:
+    if (_as_float(near) <= 0.0 or _as_float(far) <= 0.0 or _equal_as_floats(near, far)
+            or _equal_as_floats(left, right) or _equal_as_floats(bottom, top)):
         return _error(ctx, GL_INVALID_VALUE, glFrustum, args)
     ctx.state.stack.multiply(transform.frustum(*args))
 
@@ -662,10 +665,11 @@ def _get(pname, func, form):
     the result is PyOpenGL's zero-filled array, which GL leaves untouched."""
     size = queries.shape(pname)          # KeyError for a pname PyOpenGL does not know, as PyOpenGL
     ctx = _ctx()
+    values = None
     if _outside(ctx, func, (pname,)):
-        values = None
+        pass
     elif pname not in queries.TABLE:
-        values = _error(ctx, GL_INVALID_ENUM, func, (pname,))
+        _error(ctx, GL_INVALID_ENUM, func, (pname,))
     else:
         try:
             stored, kind = queries.values(ctx.state, pname)

@@ -572,3 +572,23 @@ def state_light_material_int_queries(gl, glu, glut):
         gl.glGetMaterialfv(gl.GL_FRONT, pname)
     gl.glGetError()
     _triangle(gl)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def state_queries_inside_begin_end(gl, glu, glut):
+    """glGet* between glBegin and glEnd: GL_INVALID_OPERATION, and PyOpenGL's zero-filled result
+    (a scalar, a vector, a matrix); a pname PyOpenGL does not know still raises KeyError there."""
+    _setup(gl)
+    gl.glColor3f(0.3, 0.6, 0.9)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex2f(2.0, 2.0)
+    for form in FORMS:
+        getattr(gl, form)(gl.GL_DEPTH_FUNC)
+        getattr(gl, form)(gl.GL_CURRENT_COLOR)
+        getattr(gl, form)(gl.GL_MODELVIEW_MATRIX)
+    gl.glGetIntegerv(gl.GL_LESS)
+    gl.glVertex2f(14.0, 3.0)
+    gl.glVertex2f(7.0, 13.0)
+    gl.glEnd()
+    gl.glGetError()
+    gl.glGetError()
