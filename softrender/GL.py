@@ -547,9 +547,10 @@ def glColorPointerf(pointer):
 
 
 # Primitive modes Mesa 22.3's compatibility profile takes in a vertex-array draw beyond GL 1.x's
-# ten: the adjacency modes (no error; softrender does not draw them yet) and GL_PATCHES, which
-# without a tessellation shader is GL_INVALID_OPERATION.
-_ADJACENCY_MODES = range(0x000A, 0x000D + 1)      # GL_LINES_ADJACENCY .. GL_TRIANGLE_STRIP_ADJACENCY
+# ten: the adjacency modes, which without a geometry shader draw their base primitives, and
+# GL_PATCHES, which without a tessellation shader is GL_INVALID_OPERATION.
+_LINES_ADJACENCY, _LINE_STRIP_ADJACENCY, _TRIANGLES_ADJACENCY, _TRIANGLE_STRIP_ADJACENCY = range(0x0A, 0x0E)
+_ADJACENCY_MODES = range(_LINES_ADJACENCY, _TRIANGLE_STRIP_ADJACENCY + 1)
 _PATCHES = 0x000E
 # The index types PyOpenGL can convert indices to; any other raises KeyError in PyOpenGL itself.
 _PYOPENGL_INDEX_TYPES = {C.GL_BYTE, C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_UNSIGNED_SHORT, C.GL_INT,
@@ -567,6 +568,29 @@ def _draw_error(count, mode):
     return GL_INVALID_OPERATION if mode == _PATCHES else GL_INVALID_ENUM
 
 
+def _base_primitives(mode, indices: np.ndarray):
+    """An adjacency mode's base primitives: (mode, the vertices they use) without the adjacent
+    vertices (lines: the middle two of each four; strips: all but the ends; triangles: the even
+    vertices of each six; triangle strips: the even vertices)."""
+    if mode == _LINES_ADJACENCY:
+        used = indices[:len(indices) // 4 * 4].reshape(-1, 4)[:, 1:3].reshape(-1)
+        return C.GL_LINES, used
+    if mode == _LINE_STRIP_ADJACENCY:
+        return C.GL_LINE_STRIP, indices[1:-1]
+    if mode == _TRIANGLES_ADJACENCY:
+        return C.GL_TRIANGLES, indices[:len(indices) // 6 * 6:2]
+    return C.GL_TRIANGLE_STRIP, indices[:len(indices) - len(indices) % 2:2]
+
+
+def _draw(ctx, mode, indices, indexed):
+    """Draw array elements `indices` (a slice, or an index array for glDrawElements)."""
+    if mode in _ADJACENCY_MODES:
+        if isinstance(indices, slice):
+            indices = np.arange(indices.start, indices.stop, dtype=np.int64)
+        mode, indices = _base_primitives(mode, indices)
+    ctx.draw_arrays(int(mode), indices, indexed=indexed)
+
+
 def glDrawArrays(mode, first, count):
     ctx = _ctx()
     args = (mode, first, count)
@@ -575,9 +599,9 @@ def glDrawArrays(mode, first, count):
     code = _draw_error(count, mode)
     if code is not None:
         return _error(ctx, code, glDrawArrays, args)
-    if mode not in PRIMITIVE_MODES or first < 0:
+    if first < 0:
         return     # Mesa would read before the array: nothing defined to draw
-    ctx.draw_arrays(int(mode), slice(int(first), int(first) + int(count)))
+    _draw(ctx, mode, slice(int(first), int(first) + int(count)), False)
 
 
 def glDrawElements(mode, count, type, indices):
@@ -592,13 +616,11 @@ def glDrawElements(mode, count, type, indices):
         code = GL_INVALID_ENUM
     if code is not None:
         return _error(ctx, code, glDrawElements, args)
-    if mode not in PRIMITIVE_MODES:
-        return
     if isinstance(indices, (bytes, bytearray)):
         index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
     else:
         index_array = np.asarray(indices).reshape(-1).astype(INDEX_TYPES[type])
-    ctx.draw_arrays(int(mode), index_array[:count].astype(np.int64), indexed=True)
+    _draw(ctx, mode, index_array[:count].astype(np.int64), True)
 
 
 def glArrayElement(i):

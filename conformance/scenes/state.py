@@ -592,3 +592,41 @@ def state_queries_inside_begin_end(gl, glu, glut):
     gl.glEnd()
     gl.glGetError()
     gl.glGetError()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def state_adjacency_draws(gl, glu, glut):
+    """glDrawArrays/glDrawElements with the adjacency modes (GL_LINES_ADJACENCY ..
+    GL_TRIANGLE_STRIP_ADJACENCY): Mesa's compatibility profile takes them with no error and, with
+    no geometry shader, draws their base primitives without the adjacent vertices. Smooth colours
+    from a colour array, then flat shading."""
+    setup_window(gl, 32, 32, (0.0, 0.0, 0.2, 1.0))
+    gl.glGetError()
+    pos = np.array([[2, 2], [30, 3], [3, 29], [29, 30], [16, 4], [4, 16], [28, 16], [16, 28],
+                    [10, 20], [22, 12]], dtype=np.float32)
+    colours = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 0, 1], [1, 0, 1, 1],
+                        [0, 1, 1, 1], [1, 1, 1, 1], [1, 0.5, 0, 1], [0.5, 0, 1, 1], [0, 0.5, 0.25, 1]],
+                       dtype=np.float32)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, pos)
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    for row, shade in enumerate((gl.GL_SMOOTH, gl.GL_FLAT)):
+        gl.glShadeModel(shade)
+        for mode in (0x0C, 0x0D):                       # triangles, triangle strip with adjacency
+            gl.glDrawArrays(mode, 0, 10)
+            gl.glGetError()
+        gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glLoadIdentity()
+    for mode in (0x0A, 0x0B):                           # lines, line strip with adjacency
+        gl.glDrawArrays(mode, 0, 10)
+        gl.glGetError()
+    idx = np.array([9, 8, 7, 6, 5, 4, 3, 2, 1, 0], dtype=np.uint16)
+    gl.glTranslatef(1.0, 0.0, 0.0)
+    for mode in range(0x0A, 0x0E):
+        gl.glDrawElements(mode, 10, gl.GL_UNSIGNED_SHORT, idx)
+        gl.glGetError()
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glGetError()
