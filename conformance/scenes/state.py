@@ -382,6 +382,22 @@ def state_ortho_float_args(gl, glu, glut):
         gl.glGetError()
         gl.glGetFloatv(gl.GL_PROJECTION_MATRIX)
         gl.glPopMatrix()
+    # the other matrix calls taking doubles convert them to float as well: 1e300 becomes inf,
+    # 1e-50 becomes 0, 1 + 1e-12 becomes 1
+    for call, args in (("glTranslated", (1e300, 1e-50, 1.0 + 1e-12)), ("glScaled", (1e300, 1e-50, -1e39)),
+                       ("glRotated", (30.0, 1e-50, 1e-50, 0.0))):
+        gl.glPushMatrix()
+        getattr(gl, call)(*args)
+        gl.glGetError()
+        gl.glGetFloatv(gl.GL_PROJECTION_MATRIX)
+        gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)
+        gl.glPopMatrix()
+    gl.glPushMatrix()
+    gl.glLoadMatrixd(np.array([1e300, 1e-50, 1.0 + 1e-12, -1e300] * 4, dtype=np.float64))
+    gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)
+    gl.glMultMatrixd(np.array([1e-300, 2.0, 3.0, 4.0] * 4, dtype=np.float64))
+    gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)
+    gl.glPopMatrix()
     gl.glMatrixMode(gl.GL_MODELVIEW)
     _triangle(gl)
     gl.glGetError()
