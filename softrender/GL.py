@@ -13,13 +13,14 @@ import numpy as np
 import softrender as _softrender
 
 from . import context as _context
+from . import pixel_pack
 from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
 from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import PRIMITIVE_MODES
 from . import arguments as _arguments
-from .state import transform
+from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS
 
 DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
@@ -69,6 +70,23 @@ def _finite(*values):
     return all(math.isfinite(v) for v in values)
 
 
+def _clamp01(value) -> float:
+    """CLAMP(value, 0, 1) as Mesa computes it: NaN becomes 0."""
+    value = float(value)
+    return min(value, 1.0) if value > 0.0 else 0.0
+
+
+def _as_float(value) -> float:
+    """A GLfloat argument: the value rounded to float32, as the C call converts it (1e300 -> inf)."""
+    with np.errstate(over="ignore"):
+        return float(np.float32(value))
+
+
+def _equal_as_floats(a, b) -> bool:
+    """Mesa checks glOrtho/glFrustum's double arguments after converting them to float."""
+    return _as_float(a) == _as_float(b)
+
+
 # ---------------------------------------------------------------------------------------------
 # errors, strings, synchronisation
 
@@ -83,7 +101,7 @@ def glGetError():
 
 _STRINGS = {C.GL_VENDOR: b"softrender", C.GL_RENDERER: b"softrender (numba rasterizer)",
             C.GL_VERSION: ("1.5 softrender " + _softrender.__version__).encode(),
-            C.GL_EXTENSIONS: b"GL_EXT_separate_specular_color GL_WIN_phong_shading"}
+            C.GL_EXTENSIONS: b"GL_EXT_separate_specular_color"}
 
 
 def glGetString(name):
@@ -119,15 +137,15 @@ def glClearColor(red, green, blue, alpha):
     ctx = _ctx()
     if _outside(ctx, glClearColor, (red, green, blue, alpha)):
         return
-    # Fixed-point colour buffers clamp the clear colour to [0, 1] when it is set.
-    ctx.state.clear_color = tuple(min(max(float(v), 0.0), 1.0) for v in (red, green, blue, alpha))
+    # Fixed-point colour buffers clamp the clear colour to [0, 1] when it is set (NaN to 0).
+    ctx.state.clear_color = tuple(_clamp01(_as_float(v)) for v in (red, green, blue, alpha))
 
 
 def glClearDepth(depth):
     ctx = _ctx()
     if _outside(ctx, glClearDepth, (depth,)):
         return
-    ctx.state.clear_depth = min(max(float(depth), 0.0), 1.0)
+    ctx.state.clear_depth = _clamp01(depth)        # a GLclampd: Mesa keeps the double
 
 
 glClearDepthf = glClearDepth
@@ -158,7 +176,7 @@ def _set_capability(cap, on, func):
     ctx = _ctx()
     if _outside(ctx, func, (cap,)):
         return
-    if cap not in CAPABILITIES:
+    if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
         return _error(ctx, GL_INVALID_ENUM, func, (cap,))
     ctx.state.set_enabled(cap, on)
 
@@ -168,12 +186,10 @@ def glIsEnabled(cap):
     if ctx.begin_mode is not None:
         _error(ctx, GL_INVALID_OPERATION, glIsEnabled, (cap,))
         return 0
-    if cap in CLIENT_ARRAYS:
-        return int(cap in ctx.state.client_enabled)
-    if cap not in CAPABILITIES:
+    if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
         _error(ctx, GL_INVALID_ENUM, glIsEnabled, (cap,))
         return 0
-    return int(cap in ctx.state.enabled)
+    return int(ctx.state.is_enabled(cap))
 
 
 def glDepthFunc(func):
@@ -196,7 +212,8 @@ def glDepthRange(near, far):
     ctx = _ctx()
     if _outside(ctx, glDepthRange, (near, far)):
         return
-    ctx.state.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    # Mesa keeps the clamped range as float32 (NaN clamps to 0)
+    ctx.state.depth_range = (_as_float(_clamp01(near)), _as_float(_clamp01(far)))
 
 
 glDepthRangef = glDepthRange
@@ -215,18 +232,20 @@ def glPointSize(size):
     ctx = _ctx()
     if _outside(ctx, glPointSize, (size,)):
         return
-    if not size > 0:
+    value = _as_float(size)
+    if value <= 0.0:         # NaN passes, as in Mesa
         return _error(ctx, GL_INVALID_VALUE, glPointSize, (size,))
-    ctx.state.point_size = float(size)
+    ctx.state.point_size = value
 
 
 def glLineWidth(width):
     ctx = _ctx()
     if _outside(ctx, glLineWidth, (width,)):
         return
-    if not width > 0:
+    value = _as_float(width)
+    if value <= 0.0:         # NaN passes, as in Mesa
         return _error(ctx, GL_INVALID_VALUE, glLineWidth, (width,))
-    ctx.state.line_width = float(width)
+    ctx.state.line_width = value
 
 
 # ---------------------------------------------------------------------------------------------
@@ -309,7 +328,7 @@ def glOrtho(left, right, bottom, top, near, far):
     ctx = _ctx()
     if _outside(ctx, glOrtho, args):
         return
-    if left == right or bottom == top or near == far:
+    if _equal_as_floats(left, right) or _equal_as_floats(bottom, top) or _equal_as_floats(near, far):
         return _error(ctx, GL_INVALID_VALUE, glOrtho, args)
     ctx.state.stack.multiply(transform.ortho(*args))
 
@@ -319,7 +338,8 @@ def glFrustum(left, right, bottom, top, near, far):
     ctx = _ctx()
     if _outside(ctx, glFrustum, args):
         return
-    if near <= 0 or far <= 0 or near == far or left == right or bottom == top:
+    if (_as_float(near) <= 0.0 or _as_float(far) <= 0.0 or _equal_as_floats(near, far)
+            or _equal_as_floats(left, right) or _equal_as_floats(bottom, top)):
         return _error(ctx, GL_INVALID_VALUE, glFrustum, args)
     ctx.state.stack.multiply(transform.frustum(*args))
 
@@ -633,32 +653,81 @@ for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s
         "glColorPointer" + _name, glColorPointer, C.GL_COLOR_ARRAY, _type, 3)
 
 
+# Primitive modes Mesa 22.3's compatibility profile takes in a vertex-array draw beyond GL 1.x's
+# ten: the adjacency modes, which without a geometry shader draw their base primitives, and
+# GL_PATCHES, which without a tessellation shader is GL_INVALID_OPERATION.
+_LINES_ADJACENCY, _LINE_STRIP_ADJACENCY, _TRIANGLES_ADJACENCY, _TRIANGLE_STRIP_ADJACENCY = range(0x0A, 0x0E)
+_ADJACENCY_MODES = range(_LINES_ADJACENCY, _TRIANGLE_STRIP_ADJACENCY + 1)
+_PATCHES = 0x000E
+# The index types PyOpenGL can convert indices to; any other raises KeyError in PyOpenGL itself.
+_PYOPENGL_INDEX_TYPES = {C.GL_BYTE, C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_UNSIGNED_SHORT, C.GL_INT,
+                         C.GL_UNSIGNED_INT, C.GL_FLOAT, C.GL_DOUBLE,
+                         0x140B, 0x140C}     # GL_HALF_FLOAT, GL_FIXED
+
+
+def _draw_error(count, mode):
+    """Mesa's checks of a vertex-array draw, in its order: the count, then the mode (a negative
+    first is no error); None when the draw goes ahead."""
+    if count < 0:
+        return GL_INVALID_VALUE
+    if mode in PRIMITIVE_MODES or mode in _ADJACENCY_MODES:
+        return None
+    return GL_INVALID_OPERATION if mode == _PATCHES else GL_INVALID_ENUM
+
+
+def _base_primitives(mode, indices: np.ndarray):
+    """An adjacency mode's base primitives: (mode, the vertices they use) without the adjacent
+    vertices (lines: the middle two of each four; strips: all but the ends; triangles: the even
+    vertices of each six; triangle strips: the even vertices)."""
+    if mode == _LINES_ADJACENCY:
+        used = indices[:len(indices) // 4 * 4].reshape(-1, 4)[:, 1:3].reshape(-1)
+        return C.GL_LINES, used
+    if mode == _LINE_STRIP_ADJACENCY:
+        return C.GL_LINE_STRIP, indices[1:-1]
+    if mode == _TRIANGLES_ADJACENCY:
+        return C.GL_TRIANGLES, indices[:len(indices) // 6 * 6:2]
+    return C.GL_TRIANGLE_STRIP, indices[:len(indices) - len(indices) % 2:2]
+
+
+def _draw(ctx, mode, indices, indexed):
+    """Draw array elements `indices` (a slice, or an index array for glDrawElements)."""
+    if mode in _ADJACENCY_MODES:
+        if isinstance(indices, slice):
+            indices = np.arange(indices.start, indices.stop, dtype=np.int64)
+        mode, indices = _base_primitives(mode, indices)
+    ctx.draw_arrays(int(mode), indices, indexed=indexed)
+
+
 def glDrawArrays(mode, first, count):
     ctx = _ctx()
     args = (mode, first, count)
     if _outside(ctx, glDrawArrays, args):
         return
-    if mode not in PRIMITIVE_MODES:
-        return _error(ctx, GL_INVALID_ENUM, glDrawArrays, args)
-    if count < 0 or first < 0:
-        return _error(ctx, GL_INVALID_VALUE, glDrawArrays, args)
-    ctx.draw_arrays(int(mode), slice(int(first), int(first) + int(count)))
+    code = _draw_error(count, mode)
+    if code is not None:
+        return _error(ctx, code, glDrawArrays, args)
+    if first < 0:
+        return     # Mesa would read before the array: nothing defined to draw
+    _draw(ctx, mode, slice(int(first), int(first) + int(count)), False)
 
 
 def glDrawElements(mode, count, type, indices):
+    if type not in _PYOPENGL_INDEX_TYPES:
+        raise KeyError(type, "no array type for this GL type")
     ctx = _ctx()
     args = (mode, count, type, indices)
     if _outside(ctx, glDrawElements, args):
         return
-    if mode not in PRIMITIVE_MODES or type not in INDEX_TYPES:
-        return _error(ctx, GL_INVALID_ENUM, glDrawElements, args)
-    if count < 0:
-        return _error(ctx, GL_INVALID_VALUE, glDrawElements, args)
+    code = _draw_error(count, mode)
+    if code is None and type not in INDEX_TYPES:
+        code = GL_INVALID_ENUM
+    if code is not None:
+        return _error(ctx, code, glDrawElements, args)
     if isinstance(indices, (bytes, bytearray)):
         index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
     else:
         index_array = np.asarray(indices).reshape(-1).astype(INDEX_TYPES[type])
-    ctx.draw_arrays(int(mode), index_array[:count].astype(np.int64), indexed=True)
+    _draw(ctx, mode, index_array[:count].astype(np.int64), True)
 
 
 def glArrayElement(i):
@@ -685,139 +754,76 @@ def glArrayElement(i):
 # ---------------------------------------------------------------------------------------------
 # read-back
 
-_READ_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 0, 3),
-                 C.GL_BGR: (2, 1, 0), C.GL_RED: (0,), C.GL_GREEN: (1,), C.GL_BLUE: (2,),
-                 C.GL_ALPHA: (3,)}
+def _pyopengl_int(value):
+    """PyOpenGL's asInt for glReadPixels' rectangle: floats round (half to even), ints stay."""
+    return int(round(value, 0)) if isinstance(value, float) else value
 
 
 def glReadPixels(x, y, width, height, format, type, pixels=None):
+    """The rectangle as PyOpenGL returns it: bytes for GL_UNSIGNED_BYTE, else an array of shape
+    (width, height[, components]) holding GL's rows bottom-up (pixel_pack.py has the conversions)."""
+    x, y, width, height = (_pyopengl_int(v) for v in (x, y, width, height))
+    dtype = pixel_pack.result_dtype(type)                 # KeyError, as PyOpenGL
     ctx = _ctx()
     args = (x, y, width, height, format, type)
-    if _outside(ctx, glReadPixels, args):
-        return None
-    if width < 0 or height < 0:
-        return _error(ctx, GL_INVALID_VALUE, glReadPixels, args)
-    if format not in _READ_FORMATS and format != C.GL_DEPTH_COMPONENT:
-        return _error(ctx, GL_INVALID_ENUM, glReadPixels, args)
-    if type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT, C.GL_UNSIGNED_INT):
-        return _error(ctx, GL_INVALID_ENUM, glReadPixels, args)
-    fb = ctx.framebuffer
-    x, y, width, height = int(x), int(y), int(width), int(height)
-    if format == C.GL_DEPTH_COMPONENT:
-        z24 = fb.read(x, y, width, height, "depth")
-        if type == C.GL_FLOAT:
-            values = (z24 / np.float64(16777215.0)).astype(np.float32)
-        elif type == C.GL_UNSIGNED_INT:
-            values = (z24 << np.uint32(8)) | (z24 >> np.uint32(16))   # 24 -> 32 bits, as Mesa widens
+    inside = ctx.begin_mode is not None
+    if not inside:
+        # PyOpenGL sets these pack parameters (glPixelStorei) before every read
+        ctx.state.pack.swap_bytes = ctx.state.pack.lsb_first = 0
+        ctx.state.pack.skip_images = ctx.state.pack.image_height = 0
+        ctx.state.pack.alignment = 1
+    shape = pixel_pack.result_shape(format, type, width, height)      # ValueError, as PyOpenGL
+    if dtype is None:
+        raise KeyError("GL_FIXED")
+    values = np.zeros(shape, dtype=dtype)
+    if not _outside(ctx, glReadPixels, args):
+        code = pixel_pack.read_error(format, type)
+        if code is not None:
+            _error(ctx, code, glReadPixels, args)
         else:
-            values = (z24 >> np.uint32(16)).astype(np.uint8)
-        # PyOpenGL shapes read-back arrays (width, height): the data stays in GL's row order.
-        return values.reshape(width, height)
-    rgba = fb.read(x, y, width, height, "color")[..., list(_READ_FORMATS[format])]
-    if type == C.GL_UNSIGNED_BYTE:
-        return rgba.tobytes()
-    if type == C.GL_FLOAT:
-        return (rgba / np.float32(255.0)).astype(np.float32).reshape(width, height, rgba.shape[-1])
-    return (rgba.astype(np.uint32) * np.uint32(0x01010101)).reshape(width, height, rgba.shape[-1])
+            values = pixel_pack.pack(ctx.framebuffer, int(x), int(y), width, height, format,
+                                     type).reshape(shape)
+    return values.tobytes() if type == C.GL_UNSIGNED_BYTE else values
 
 
 # ---------------------------------------------------------------------------------------------
-# state queries
+# state queries (the table and Mesa's conversions between the four forms: state/queries.py)
 
-def _f32(values):
-    """State Mesa keeps as GLfloat: queries see float32-rounded values, even from glGetDoublev."""
-    return np.asarray(values, dtype=np.float32)
-
-
-def _matrix(mode):
-    return lambda s: s.stacks[mode].top.T      # GL memory order, read row by row
-
-
-_MATRIX_QUERIES = {C.GL_MODELVIEW_MATRIX: C.GL_MODELVIEW, C.GL_PROJECTION_MATRIX: C.GL_PROJECTION,
-                   C.GL_TEXTURE_MATRIX: C.GL_TEXTURE}
-
-# pname -> (getter, kind). kind "n" marks normalised values (colours, depths), which glGetIntegerv
-# scales to the whole int range as Mesa's FLOAT_TO_INT does; "v" are plain values.
-_QUERIES = {
-    C.GL_VIEWPORT: (lambda s: s.viewport, "v"),
-    C.GL_DEPTH_RANGE: (lambda s: _f32(s.depth_range), "n"),
-    C.GL_COLOR_CLEAR_VALUE: (lambda s: _f32(s.clear_color), "n"),
-    C.GL_DEPTH_CLEAR_VALUE: (lambda s: (s.clear_depth,), "n"),
-    C.GL_DEPTH_FUNC: (lambda s: (s.depth_func,), "v"),
-    C.GL_DEPTH_WRITEMASK: (lambda s: (s.depth_mask,), "v"),
-    C.GL_MATRIX_MODE: (lambda s: (s.matrix_mode,), "v"),
-    C.GL_SHADE_MODEL: (lambda s: (s.shade_model,), "v"),
-    C.GL_POINT_SIZE: (lambda s: _f32((s.point_size,)), "v"),
-    C.GL_LINE_WIDTH: (lambda s: _f32((s.line_width,)), "v"),
-    C.GL_CURRENT_COLOR: (lambda s: _f32(s.color), "n"),
-    C.GL_MODELVIEW_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_MODELVIEW].matrices),), "v"),
-    C.GL_PROJECTION_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_PROJECTION].matrices),), "v"),
-    C.GL_TEXTURE_STACK_DEPTH: (lambda s: (len(s.stacks[C.GL_TEXTURE].matrices),), "v"),
-    C.GL_MAX_MODELVIEW_STACK_DEPTH: (lambda s: (s.stacks[C.GL_MODELVIEW].max_depth,), "v"),
-    C.GL_MAX_PROJECTION_STACK_DEPTH: (lambda s: (s.stacks[C.GL_PROJECTION].max_depth,), "v"),
-    C.GL_MAX_TEXTURE_STACK_DEPTH: (lambda s: (s.stacks[C.GL_TEXTURE].max_depth,), "v"),
-    C.GL_MAX_VIEWPORT_DIMS: (lambda s: (MAX_VIEWPORT, MAX_VIEWPORT), "v"),
-    C.GL_RED_BITS: (lambda s: (8,), "v"), C.GL_GREEN_BITS: (lambda s: (8,), "v"),
-    C.GL_BLUE_BITS: (lambda s: (8,), "v"), C.GL_ALPHA_BITS: (lambda s: (8,), "v"),
-    C.GL_DEPTH_BITS: (lambda s: (24,), "v"),
-    C.GL_VERTEX_ARRAY_SIZE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].size,), "v"),
-    C.GL_VERTEX_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].type,), "v"),
-    C.GL_VERTEX_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_VERTEX_ARRAY].stride,), "v"),
-    C.GL_COLOR_ARRAY_SIZE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].size,), "v"),
-    C.GL_COLOR_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].type,), "v"),
-    C.GL_COLOR_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_COLOR_ARRAY].stride,), "v"),
-    **{pname: (_matrix(mode), "m") for pname, mode in _MATRIX_QUERIES.items()},
-}
-
-
-def _query(pname, func):
-    """The raw values of `pname` as a float64 array and their kind, or None after an error."""
+def _get(pname, func, form):
+    """glGet*v: the state of `pname` converted to `form`, in PyOpenGL's shape. After an error
+    the result is PyOpenGL's zero-filled array, which GL leaves untouched."""
+    size = queries.shape(pname)          # KeyError for a pname PyOpenGL does not know, as PyOpenGL
     ctx = _ctx()
+    values = None
     if _outside(ctx, func, (pname,)):
-        return None, None
-    state = ctx.state
-    if pname in _QUERIES:
-        getter, kind = _QUERIES[pname]
-        try:
-            return np.asarray(getter(state), dtype=np.float64), kind
-        except (TypeError, ValueError):   # a current attribute set to something not a number
-            raise _context.BatchValueError(getter(state)) from None
-    if pname in CAPABILITIES:
-        return np.array([pname in state.enabled], dtype=np.float64), "v"
-    if pname in CLIENT_ARRAYS:
-        return np.array([pname in state.client_enabled], dtype=np.float64), "v"
-    _error(ctx, GL_INVALID_ENUM, func, (pname,))
-    return None, None
-
-
-def _shape(values):
-    return values.reshape(()) if values.size == 1 else values
-
-
-def glGetFloatv(pname):
-    values, _ = _query(pname, glGetFloatv)
-    return None if values is None else _shape(values.astype(np.float32))[()]
-
-
-def glGetDoublev(pname):
-    values, _ = _query(pname, glGetDoublev)
-    return None if values is None else _shape(values)[()]
-
-
-def glGetIntegerv(pname):
-    values, kind = _query(pname, glGetIntegerv)
-    if values is None:
-        return None
-    if kind == "n":
-        ints = np.trunc(values * 2147483647.0)
+        pass
+    elif pname not in queries.TABLE:
+        _error(ctx, GL_INVALID_ENUM, func, (pname,))
     else:
-        ints = np.floor(values + 0.5)     # Mesa's IROUND
-    return _shape(ints.astype(np.int32))[()]
+        try:
+            stored, kind = queries.values(ctx.state, pname)
+        except (TypeError, ValueError):   # a current attribute set to something not a number
+            raise _context.BatchValueError(queries.TABLE[pname][0](ctx.state)) from None
+        values = queries.convert(stored, kind, form)
+    if values is None:
+        values = np.zeros(max(1, int(np.prod(size))), dtype=queries.DTYPES[form])
+    return queries.result(values, pname)
 
 
 def glGetBooleanv(pname):
-    values, _ = _query(pname, glGetBooleanv)
-    return None if values is None else _shape((values != 0).astype(np.uint8))[()]
+    return _get(pname, glGetBooleanv, "b")
+
+
+def glGetIntegerv(pname):
+    return _get(pname, glGetIntegerv, "i")
+
+
+def glGetFloatv(pname):
+    return _get(pname, glGetFloatv, "f")
+
+
+def glGetDoublev(pname):
+    return _get(pname, glGetDoublev, "d")
 
 
 glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev, glGetIntegerv, glGetBooleanv
@@ -1050,9 +1056,9 @@ def glGetLightiv(light, pname):
     if values is None:
         ints = np.zeros(size)
     elif pname in _LIGHT_COLORS:
-        ints = np.trunc(values.astype(np.float64) * 2147483647.0)     # FLOAT_TO_INT
+        ints = queries.float_to_int(values)
     else:
-        ints = np.trunc(values.astype(np.float64))                      # (GLint) cast
+        ints = queries.c_int(values)
     return _get_result(ints, size, np.int32)
 
 
@@ -1184,10 +1190,9 @@ def glGetMaterialiv(face, pname):
     if values is None:
         ints = np.zeros(size)
     elif pname in (C.GL_SHININESS, C.GL_COLOR_INDEXES):
-        v = values.astype(np.float64)
-        ints = np.sign(v) * np.floor(np.abs(v) + 0.5)                  # lroundf
+        ints = queries.lround_int(values)
     else:
-        ints = np.trunc(values.astype(np.float64) * 2147483647.0)     # FLOAT_TO_INT
+        ints = queries.float_to_int(values)
     return _get_result(ints, size, np.int32)
 
 
@@ -1200,18 +1205,6 @@ def glColorMaterial(face, mode):
     ctx.state.light.set_color_material(face, mode, ctx.state.color)
 
 
-_QUERIES.update({
-    C.GL_CURRENT_NORMAL: (lambda s: _f32(s.normal), "n"),
-    C.GL_LIGHT_MODEL_AMBIENT: (lambda s: s.light.model_ambient, "n"),
-    C.GL_LIGHT_MODEL_LOCAL_VIEWER: (lambda s: (s.light.local_viewer,), "v"),
-    C.GL_LIGHT_MODEL_TWO_SIDE: (lambda s: (s.light.two_side,), "v"),
-    C.GL_LIGHT_MODEL_COLOR_CONTROL: (lambda s: (s.light.color_control,), "v"),
-    C.GL_COLOR_MATERIAL_FACE: (lambda s: (s.light.color_material_face,), "v"),
-    C.GL_COLOR_MATERIAL_PARAMETER: (lambda s: (s.light.color_material_mode,), "v"),
-    C.GL_MAX_LIGHTS: (lambda s: (_lighting.N_LIGHTS,), "v"),
-    C.GL_NORMAL_ARRAY_TYPE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].type,), "v"),
-    C.GL_NORMAL_ARRAY_STRIDE: (lambda s: (s.pointers[C.GL_NORMAL_ARRAY].stride,), "v"),
-})
 
 
 # ---------------------------------------------------------------------------------------------
