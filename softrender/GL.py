@@ -18,7 +18,7 @@ from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this
 from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
-from .pipeline.assemble import PRIMITIVE_MODES
+from .pipeline.assemble import DRAW_MODES
 from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS
@@ -366,7 +366,7 @@ def glBegin(mode):
     ctx = _ctx()
     if ctx.begin_mode is not None:
         return _error(ctx, GL_INVALID_OPERATION, glBegin, (mode,))
-    if mode not in PRIMITIVE_MODES:
+    if mode not in DRAW_MODES:
         return _error(ctx, GL_INVALID_ENUM, glBegin, (mode,))
     ctx.begin(int(mode))
 
@@ -653,11 +653,8 @@ for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s
         "glColorPointer" + _name, glColorPointer, C.GL_COLOR_ARRAY, _type, 3)
 
 
-# Primitive modes Mesa 22.3's compatibility profile takes in a vertex-array draw beyond GL 1.x's
-# ten: the adjacency modes, which without a geometry shader draw their base primitives, and
-# GL_PATCHES, which without a tessellation shader is GL_INVALID_OPERATION.
-_LINES_ADJACENCY, _LINE_STRIP_ADJACENCY, _TRIANGLES_ADJACENCY, _TRIANGLE_STRIP_ADJACENCY = range(0x0A, 0x0E)
-_ADJACENCY_MODES = range(_LINES_ADJACENCY, _TRIANGLE_STRIP_ADJACENCY + 1)
+# Beyond the draw modes (assemble.DRAW_MODES, which has the adjacency modes), GL_PATCHES: without
+# a tessellation shader Mesa's compatibility profile makes it GL_INVALID_OPERATION.
 _PATCHES = 0x000E
 # The index types PyOpenGL can convert indices to; any other raises KeyError in PyOpenGL itself.
 _PYOPENGL_INDEX_TYPES = {C.GL_BYTE, C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_UNSIGNED_SHORT, C.GL_INT,
@@ -670,32 +667,9 @@ def _draw_error(count, mode):
     first is no error); None when the draw goes ahead."""
     if count < 0:
         return GL_INVALID_VALUE
-    if mode in PRIMITIVE_MODES or mode in _ADJACENCY_MODES:
+    if mode in DRAW_MODES:
         return None
     return GL_INVALID_OPERATION if mode == _PATCHES else GL_INVALID_ENUM
-
-
-def _base_primitives(mode, indices: np.ndarray):
-    """An adjacency mode's base primitives: (mode, the vertices they use) without the adjacent
-    vertices (lines: the middle two of each four; strips: all but the ends; triangles: the even
-    vertices of each six; triangle strips: the even vertices)."""
-    if mode == _LINES_ADJACENCY:
-        used = indices[:len(indices) // 4 * 4].reshape(-1, 4)[:, 1:3].reshape(-1)
-        return C.GL_LINES, used
-    if mode == _LINE_STRIP_ADJACENCY:
-        return C.GL_LINE_STRIP, indices[1:-1]
-    if mode == _TRIANGLES_ADJACENCY:
-        return C.GL_TRIANGLES, indices[:len(indices) // 6 * 6:2]
-    return C.GL_TRIANGLE_STRIP, indices[:len(indices) - len(indices) % 2:2]
-
-
-def _draw(ctx, mode, indices, indexed):
-    """Draw array elements `indices` (a slice, or an index array for glDrawElements)."""
-    if mode in _ADJACENCY_MODES:
-        if isinstance(indices, slice):
-            indices = np.arange(indices.start, indices.stop, dtype=np.int64)
-        mode, indices = _base_primitives(mode, indices)
-    ctx.draw_arrays(int(mode), indices, indexed=indexed)
 
 
 def glDrawArrays(mode, first, count):
@@ -708,7 +682,7 @@ def glDrawArrays(mode, first, count):
         return _error(ctx, code, glDrawArrays, args)
     if first < 0:
         return     # Mesa would read before the array: nothing defined to draw
-    _draw(ctx, mode, slice(int(first), int(first) + int(count)), False)
+    ctx.draw_arrays(int(mode), slice(int(first), int(first) + int(count)))
 
 
 def glDrawElements(mode, count, type, indices):
@@ -727,7 +701,7 @@ def glDrawElements(mode, count, type, indices):
         index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
     else:
         index_array = np.asarray(indices).reshape(-1).astype(INDEX_TYPES[type])
-    _draw(ctx, mode, index_array[:count].astype(np.int64), True)
+    ctx.draw_arrays(int(mode), index_array[:count].astype(np.int64), indexed=True)
 
 
 def glArrayElement(i):

@@ -261,22 +261,45 @@ class Context:
         constant_colors = 0 if C.GL_COLOR_ARRAY in self.state.client_enabled else len(positions)
         draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors)
 
+    # Vertices of a draw without the vertex array that stand for all of them (see below): one
+    # primitive of any mode.
+    SAME_VERTEX_DRAWS = 6
+
+    def _without_vertex_array(self, indices):
+        """A draw with the vertex array disabled: Mesa draws every vertex at the position
+        attribute's current value, (0, 0, 0, 1) (glVertex never changes it): measured, a point at
+        the viewport's centre. While no other array varies the vertices they are all alike, and
+        drawing a few gives the same pixels as drawing all `indices` (after the first, each
+        repeats a fragment that already passed or failed); so a huge count costs nothing."""
+        state = self.state
+        varying = (C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY) if state.lighting else (C.GL_COLOR_ARRAY,)
+        if any(a in state.client_enabled and state.pointers[a].data is not None for a in varying):
+            return indices     # bounded by those arrays: an index past their end draws nothing
+        if isinstance(indices, slice):
+            return slice(indices.start, min(indices.stop, indices.start + self.SAME_VERTEX_DRAWS))
+        return indices[:self.SAME_VERTEX_DRAWS]
+
     def array_elements(self, indices):
         """Gather positions (n, 4), colours (n, 4) and, while lighting is on, normals (n, 3) of the
         enabled client arrays at `indices`, a slice or an index array (current attributes where an
-        array is disabled). (None, None, None) when nothing is drawn: no vertex array, no
-        indices, or an index past the end of an enabled array."""
+        array is disabled). (None, None, None) when nothing is drawn: no indices, or an index past
+        the end of an enabled array."""
         state = self.state
-        if C.GL_VERTEX_ARRAY not in state.client_enabled:
-            return None, None, None
-        pointer = state.pointers[C.GL_VERTEX_ARRAY]
-        elements = _gather(pointer.elements(), indices)
-        if elements is None or len(elements) == 0:
-            return None, None, None
-        n = len(elements)
-        positions = np.empty((n, 4), dtype=np.float32)
-        positions[:, pointer.size:] = (0.0, 0.0, 0.0, 1.0)[pointer.size:]
-        positions[:, :pointer.size] = elements
+        if C.GL_VERTEX_ARRAY in state.client_enabled:
+            pointer = state.pointers[C.GL_VERTEX_ARRAY]
+            elements = _gather(pointer.elements(), indices)
+            if elements is None or len(elements) == 0:
+                return None, None, None
+            n = len(elements)
+            positions = np.empty((n, 4), dtype=np.float32)
+            positions[:, pointer.size:] = (0.0, 0.0, 0.0, 1.0)[pointer.size:]
+            positions[:, :pointer.size] = elements
+        else:
+            indices = self._without_vertex_array(indices)
+            n = indices.stop - indices.start if isinstance(indices, slice) else len(indices)
+            if n <= 0:
+                return None, None, None
+            positions = None      # made last, once the other arrays are known to cover n
         # An enabled array whose pointer was never set reads as zeros on Mesa (measured: colour
         # (0, 0, 0, 0), and a zero normal, which lights with the ambient terms alone).
         if C.GL_COLOR_ARRAY not in state.client_enabled:
@@ -299,4 +322,6 @@ class Context:
                 normals = _gather(state.pointers[C.GL_NORMAL_ARRAY].elements(), indices)
                 if normals is None:
                     return None, None, None
+        if positions is None:
+            positions = np.tile(np.float32((0.0, 0.0, 0.0, 1.0)), (n, 1))
         return positions, colors, normals

@@ -162,10 +162,6 @@ def test_matrix_reports_mesa_crash_and_goes_on(pool, tmp_path):
     assert "MESA CRASH" in (tmp_path / "index.html").read_text()
 
 
-@pytest.mark.xfail(reason="today's engine raises its own exceptions on fuzzed input: IndexError from "
-                          "short *v arguments, BatchValueError and TypeError from arguments of the wrong "
-                          "type, ZeroDivisionError from lighting a zero normal with GL_NORMALIZE; the "
-                          "argument-conversion and pipeline fixes of issue 7 remove them", strict=False)
 def test_softrender_raises_only_what_pyopengl_raises(pool, tmp_path):
     _needs(pool, "softrender", "llvmpipe")
     summary = fuzz.fuzz(pool, tmp_path, seed=BUDGET_SEED, n=BUDGET_N, shrink_classes=False)

@@ -7,6 +7,8 @@ in the order they were given, clipped or not, whatever their type.
 """
 from __future__ import annotations
 
+import numpy as np
+
 from . import scene
 from .common import clear, load_frustum, load_ortho
 
@@ -461,3 +463,58 @@ def quads_trailing_vertex_behind_eye(gl, glu, glut):
         gl.glColor3f(*colour)
         gl.glVertex4f(x * w, y * w, 0.0, w)
     gl.glEnd()
+
+
+# -- draws Mesa takes that GL 1.x would not ----------------------------------------------------
+
+@scene(feature=FEATURE, width=32, height=32)
+def draw_without_vertex_array(gl, glu, glut):
+    """glDrawArrays/glDrawElements with the vertex array disabled: Mesa draws every vertex at the
+    position attribute's current value (0, 0, 0, 1), which glVertex outside glBegin/glEnd does
+    not change: 3-pixel points at the centre of each of four viewports, in the current colour, the
+    last colour of a colour array, and nothing for lines and triangles (all their vertices
+    coincide). A huge count draws the same as a small one."""
+    _start(gl)
+    gl.glPointSize(3.0)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glViewport(0, 0, 16, 16)
+    gl.glDrawArrays(gl.GL_POINTS, 425, 520)
+    gl.glVertex3f(0.5, 0.5, 0.0)                     # outside glBegin/glEnd: no effect
+    gl.glViewport(16, 0, 16, 16)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glDrawElements(gl.GL_POINTS, 6, gl.GL_UNSIGNED_BYTE, np.array([132, 242, 36, 98, 216, 71], dtype=np.uint8))
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 30000)
+    gl.glDrawArrays(gl.GL_LINES, 0, 8)
+    gl.glViewport(0, 16, 16, 16)
+    colours = np.array([[1, 0, 0, 1], [0, 0, 1, 1], [1, 1, 0, 1]], dtype=np.float32)
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDrawArrays(gl.GL_POINTS, 0, 3)              # the last colour wins
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glViewport(16, 16, 16, 16)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glColor3f(0.0, 1.0, 1.0)
+    gl.glDrawArrays(gl.GL_POINTS, 0, 20000)
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def begin_adjacency_modes(gl, glu, glut):
+    """glBegin with the adjacency modes, which Mesa's compatibility profile takes with no error
+    and draws as their base primitives (the adjacent vertices unused): lines, a line strip,
+    triangles and a triangle strip with adjacency, smooth colours, then flat shading."""
+    _start(gl)
+    points = [(-0.9, -0.9), (-0.6, -0.2), (0.2, -0.8), (0.9, -0.3), (0.4, 0.2), (-0.3, 0.5),
+              (0.6, 0.8), (-0.8, 0.7), (0.0, 0.0), (0.8, -0.9)]
+    colours = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (1, 0, 1), (0, 1, 1), (1, 1, 1),
+               (1, 0.5, 0), (0.5, 0, 1), (0, 0.5, 0.25)]
+    for shade, shift in ((gl.GL_SMOOTH, 0.0), (gl.GL_FLAT, 0.05)):
+        gl.glShadeModel(shade)
+        for mode in (0x0C, 0x0D, 0x0A, 0x0B):          # triangles, strip, lines, line strip
+            gl.glBegin(mode)
+            for (x, y), c in zip(points, colours):
+                gl.glColor3f(*c)
+                gl.glVertex2f(x + shift, y - shift)
+            gl.glEnd()
+            gl.glGetError()

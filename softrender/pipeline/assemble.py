@@ -21,8 +21,13 @@ from .. import constants as C
 
 PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.GL_TRIANGLES,
                    C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
+# The adjacency modes (GL 3.2; Mesa's compatibility profile takes them in glBegin and in array
+# draws): without a geometry shader each draws its base primitives, the adjacent vertices unused.
+LINES_ADJACENCY, LINE_STRIP_ADJACENCY, TRIANGLES_ADJACENCY, TRIANGLE_STRIP_ADJACENCY = range(0x0A, 0x0E)
+ADJACENCY_MODES = (LINES_ADJACENCY, LINE_STRIP_ADJACENCY, TRIANGLES_ADJACENCY, TRIANGLE_STRIP_ADJACENCY)
+DRAW_MODES = PRIMITIVE_MODES + ADJACENCY_MODES
 POINT_MODES = (C.GL_POINTS,)
-LINE_MODES = (C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP)
+LINE_MODES = (C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, LINES_ADJACENCY, LINE_STRIP_ADJACENCY)
 POINTS, LINES, TRIANGLES = "points", "lines", "triangles"     # the kinds of a run
 
 
@@ -132,6 +137,10 @@ def line_segments(mode: int, count: int) -> np.ndarray:
     if mode == C.GL_LINES:
         n = count // 2
         return np.arange(2 * n, dtype=np.int32).reshape(n, 2)
+    if mode == LINES_ADJACENCY:          # the middle two of each four
+        return np.arange(4 * (count // 4), dtype=np.int32).reshape(-1, 4)[:, 1:3].copy()
+    if mode == LINE_STRIP_ADJACENCY:     # the strip without its two end vertices
+        return line_segments(C.GL_LINE_STRIP, max(count - 2, 0)) + 1
     if count < 2:
         return np.empty((0, 2), dtype=np.int32)
     starts = np.arange(count - 1, dtype=np.int32)
@@ -161,6 +170,12 @@ def triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
         # where the clipper starts each one's polygon, and so the depth of clipped pieces.
         i = np.arange(1, max(count - 1, 1), dtype=np.int32)
         return np.stack([i, i + 1, np.zeros_like(i)], axis=1), np.zeros_like(i)
+    if mode == TRIANGLES_ADJACENCY:      # the even vertices of each six
+        tris = np.arange(6 * (count // 6), dtype=np.int32).reshape(-1, 6)[:, 0::2].copy()
+        return tris, tris[:, 2].copy()
+    if mode == TRIANGLE_STRIP_ADJACENCY:  # a strip of the even vertices that have a neighbour
+        tris, provoking = triangles(C.GL_TRIANGLE_STRIP, count // 2)
+        return tris * 2, provoking * 2
     if mode == C.GL_QUADS:
         q = np.arange(count // 4, dtype=np.int32) * 4
         return _split_quads(q, q + 1, q + 2, q + 3)
