@@ -141,6 +141,9 @@ class Context:
         # with each vertex only from the glBegin/glEnd block in which glColor is first called
         # (it draws the vertices before that with the colour as a constant); None: never.
         self.per_vertex_colors_from = None
+        # Likewise the first vertex after the batch's first glNormal inside glBegin/glEnd: the
+        # vbo's vertex format grows there too, whether or not lighting reads the normal.
+        self.per_vertex_normals_from = None
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -152,16 +155,25 @@ class Context:
         self.begin_mode = mode
         self.block_start = count
         self._block_color = self.state.color
+        self._block_normal = self.state.normal
         self._sink = self._make_sink()
         _publish_sink(self._sink)
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
-        # every glColor call stores a new tuple: a different one now means one was called inside
+        # every glColor/glNormal call stores a new tuple: a different one now means one was
+        # called inside (a glNormal after the block's last vertex is seen only here)
+        cuts = []
         if self.per_vertex_colors_from is None and self.state.color is not self._block_color:
             self.per_vertex_colors_from = self._first_new_color()
-            self.batch_prims.cut(self.per_vertex_colors_from)
+            cuts.append(self.per_vertex_colors_from)
+        if self.per_vertex_normals_from is None and self.state.normal is not self._block_normal:
+            self.per_vertex_normals_from = self.batch_count()
+        if self.per_vertex_normals_from is not None and self.per_vertex_normals_from >= self.block_start:
+            cuts.append(self.per_vertex_normals_from)
+        for vertex in sorted(cuts):
+            self.batch_prims.cut(vertex)
         _publish_sink(ignore_vertex)
 
     def _first_new_color(self) -> int:
@@ -181,12 +193,16 @@ class Context:
         it is, and both under colour material."""
         state = self.state
         add_color = self.batch_colors.append
+        watch_normal = self.per_vertex_normals_from is None     # see _normal_now_per_vertex
+        block_normal = state.normal
         if not state.lighting:
             positions = self.batch_positions
             pack_position = _VERTEX.pack
 
             def sink(x, y, z, w):
-                nonlocal positions
+                nonlocal positions, watch_normal
+                if watch_normal and state.normal is not block_normal:
+                    watch_normal = self._normal_now_per_vertex()
                 try:
                     positions += pack_position(x, y, z, w)
                 except _PACK_ERRORS:
@@ -198,7 +214,9 @@ class Context:
         track_color = C.GL_COLOR_MATERIAL in state.enabled
 
         def lit_sink(x, y, z, w):
-            nonlocal lit
+            nonlocal lit, watch_normal
+            if watch_normal and state.normal is not block_normal:
+                watch_normal = self._normal_now_per_vertex()
             try:
                 nx, ny, nz = state.normal
                 lit += pack(x, y, z, w, nx, ny, nz)
@@ -208,6 +226,13 @@ class Context:
             if track_color:
                 add_color(state.color)
         return lit_sink
+
+    def _normal_now_per_vertex(self) -> bool:
+        """glNormal was called inside glBegin/glEnd before the vertex now given: the vbo draws the
+        batch's vertices before it as a draw of their own (cut at glEnd). Returns False: the
+        sink stops watching."""
+        self.per_vertex_normals_from = self.batch_count()
+        return False
 
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:

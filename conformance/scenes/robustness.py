@@ -518,3 +518,25 @@ def begin_adjacency_modes(gl, glu, glut):
                 gl.glVertex2f(x + shift, y - shift)
             gl.glEnd()
             gl.glGetError()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def quad_split_after_first_normal_call(gl, glu, glut):
+    """The first glNormal inside glBegin/glEnd, lighting off, starts a new draw in Mesa's vbo as
+    the first glColor does: a GL_QUADS block whose first quad has a vertex at w = 0 (it needs
+    clipping) and whose second quad follows a glNormal3b; each part takes its own quad split, so
+    the second quad is split as an unclipped one. (Found by the fuzzer, seed 0 sequence 39.)"""
+    _start(gl)
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glVertex4s(1, 1, 0, 0)
+    gl.glVertex3f(-0.01, 0.599, -0.064)
+    gl.glVertex2iv([0, 0])
+    gl.glVertex3f(-0.26, -0.505, -0.111)
+    gl.glNormal3b(127, 0, -127)
+    gl.glVertex4i(0, 1, 0, 1)
+    gl.glVertex2f(0.158, 0.965)
+    gl.glVertex3sv([-1, 1, -1])
+    gl.glVertex2d(-0.375, 0.351)
+    gl.glEnd()
+    gl.glGetError()
