@@ -164,27 +164,14 @@ class Context:
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
         # every glColor/glNormal call stores a new tuple: a different one now means one was
         # called inside (a glNormal after the block's last vertex is seen only here)
-        cuts = []
         if self.per_vertex_colors_from is None and self.state.color is not self._block_color:
-            self.per_vertex_colors_from = self._first_new_color()
-            cuts.append(self.per_vertex_colors_from)
+            self.per_vertex_colors_from = self.batch_count()
         if self.per_vertex_normals_from is None and self.state.normal is not self._block_normal:
             self.per_vertex_normals_from = self.batch_count()
-        if self.per_vertex_normals_from is not None and self.per_vertex_normals_from >= self.block_start:
-            cuts.append(self.per_vertex_normals_from)
-        for vertex in sorted(cuts):
+        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from)
+        for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
         _publish_sink(ignore_vertex)
-
-    def _first_new_color(self) -> int:
-        """The first vertex of this block given after its first glColor call (the block's first
-        vertex where the batch records no colours: lit batches without colour material)."""
-        begin_color = self._block_color
-        colors = self.batch_colors
-        for i in range(self.block_start, len(colors)):
-            if colors[i] is not begin_color:
-                return i
-        return self.block_start if not colors else len(colors)
 
     def _make_sink(self):
         """The vertex appender for this glBegin/glEnd: the position with what the batch needs of
@@ -193,16 +180,19 @@ class Context:
         it is, and both under colour material."""
         state = self.state
         add_color = self.batch_colors.append
-        watch_normal = self.per_vertex_normals_from is None     # see _normal_now_per_vertex
-        block_normal = state.normal
+        # until the batch's first glColor / glNormal inside glBegin/glEnd: see _now_per_vertex
+        watch_color, block_color = self.per_vertex_colors_from is None, state.color
+        watch_normal, block_normal = self.per_vertex_normals_from is None, state.normal
         if not state.lighting:
             positions = self.batch_positions
             pack_position = _VERTEX.pack
 
             def sink(x, y, z, w):
-                nonlocal positions, watch_normal
+                nonlocal positions, watch_color, watch_normal
+                if watch_color and state.color is not block_color:
+                    watch_color = self._now_per_vertex("per_vertex_colors_from")
                 if watch_normal and state.normal is not block_normal:
-                    watch_normal = self._normal_now_per_vertex()
+                    watch_normal = self._now_per_vertex("per_vertex_normals_from")
                 try:
                     positions += pack_position(x, y, z, w)
                 except _PACK_ERRORS:
@@ -214,9 +204,11 @@ class Context:
         track_color = C.GL_COLOR_MATERIAL in state.enabled
 
         def lit_sink(x, y, z, w):
-            nonlocal lit, watch_normal
+            nonlocal lit, watch_color, watch_normal
+            if watch_color and state.color is not block_color:
+                watch_color = self._now_per_vertex("per_vertex_colors_from")
             if watch_normal and state.normal is not block_normal:
-                watch_normal = self._normal_now_per_vertex()
+                watch_normal = self._now_per_vertex("per_vertex_normals_from")
             try:
                 nx, ny, nz = state.normal
                 lit += pack(x, y, z, w, nx, ny, nz)
@@ -227,11 +219,11 @@ class Context:
                 add_color(state.color)
         return lit_sink
 
-    def _normal_now_per_vertex(self) -> bool:
-        """glNormal was called inside glBegin/glEnd before the vertex now given: the vbo draws the
-        batch's vertices before it as a draw of their own (cut at glEnd). Returns False: the
-        sink stops watching."""
-        self.per_vertex_normals_from = self.batch_count()
+    def _now_per_vertex(self, first_vertex_field: str) -> bool:
+        """glColor or glNormal was called inside glBegin/glEnd, for the first time in the batch,
+        before the vertex now given: Mesa's vbo draws the batch's vertices before it as a draw
+        of their own (cut at glEnd). Returns False: the sink stops watching that attribute."""
+        setattr(self, first_vertex_field, self.batch_count())
         return False
 
     def vertex(self, x, y, z, w):

@@ -540,3 +540,27 @@ def quad_split_after_first_normal_call(gl, glu, glut):
     gl.glVertex2d(-0.375, 0.351)
     gl.glEnd()
     gl.glGetError()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def quad_strip_split_after_first_colour_call_lit(gl, glu, glut):
+    """Lit, without colour material (lighting does not read the colour): a GL_QUAD_STRIP whose
+    last vertex lies past the right edge (it needs clipping). The first glNormal (after two
+    vertices) and the first glColor (after four) each start a new draw in Mesa's vbo, and each
+    draw decides on its own whether its quads' halves come in the clipped order: the first quad,
+    drawn before the clipped vertex, keeps the unclipped order. (Found by the fuzzer, seed 7
+    sequence 19.)"""
+    _start(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    gl.glVertex3d(-0.969, 0.451, 0.522)
+    gl.glVertex2d(0.332, -0.286)
+    gl.glNormal3f(0.744, -0.253, 0.627)
+    gl.glVertex2i(1, 0)
+    gl.glVertex3i(0, -1, 0)
+    gl.glColor3fv([0.39, 0.986, 0.424])
+    gl.glVertex2d(0.202, -0.794)
+    gl.glVertex3d(1.014, 0.038, -0.291)
+    gl.glEnd()
+    gl.glGetError()

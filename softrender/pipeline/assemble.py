@@ -98,9 +98,10 @@ class Primitives:
 
     def cut(self, vertex: int):
         """Mesa's vbo draws the batch's vertices before `vertex` as a draw of their own (it does
-        where its vertex format grows: at the first glColor inside glBegin/glEnd). Quad blocks
-        are not merged across the cut, and the last block, if it spans it, splits at the quad
-        boundary there, so each side takes its own quad-split decision."""
+        where its vertex format grows: at the first glColor or glNormal inside glBegin/glEnd).
+        Quad blocks are not merged across the cut, and the last GL_QUADS or GL_QUAD_STRIP block,
+        if it spans it, splits at a quad boundary there, so each side takes its own quad-split
+        decision."""
         self.cut_at = vertex
         if self.quad_blocks:
             first_tri, first, count, indexed = self.quad_blocks[-1]
@@ -108,6 +109,14 @@ class Primitives:
             if 0 < head < count:
                 self.quad_blocks[-1] = (first_tri, first, head, indexed)
                 self.quad_blocks.append((first_tri + head // 2, first + head, count - head, indexed))
+        if self.strip_blocks:
+            # A strip goes on in the next draw from the last two vertices before the cut (three
+            # when their count is odd): the quads that end before it stay in the first draw.
+            first_tri, first, count = self.strip_blocks[-1]
+            quads = (vertex - first) // 2 - 1
+            if 0 < quads < count // 2 - 1:
+                self.strip_blocks[-1] = (first_tri, first, 2 * quads + 2)
+                self.strip_blocks.append((first_tri + 2 * quads, first + 2 * quads, count - 2 * quads))
 
     def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a

@@ -1,0 +1,75 @@
+"""Where Mesa 22.3 deviates from the OpenGL specification, softrender follows the specification.
+
+Each case draws on llvmpipe and on softrender and checks both against a value derived from the
+spec: llvmpipe must still show its deviation (so the test notices when a Mesa update fixes it and
+softrender should follow), and softrender must show the specified value. The random-sequence
+comparison (`python -m conformance fuzz`) meets these cases as its "image | alpha only" class.
+
+Mesa's vbo keeps a "size" per vertex attribute, the number of components the vertex buffer stores:
+- when glColor3* is the first colour call inside glBegin/glEnd, the vertices of the primitive in
+  progress that the vbo copies into its new vertex layout get the current colour with three
+  components, so their alpha reads as 1.0 instead of the current alpha (OpenGL: a vertex takes the
+  current colour, all four components, when it is given);
+- after glColor4*, glColor3*, glColor4* inside one glBegin/glEnd, a later glColor3* keeps the last
+  alpha instead of setting it to 1.0 (vbo_exec_fixup_vertex lowers the active size to 3 and never
+  raises it again, so the alpha is no longer reset). OpenGL: glColor3 sets alpha to 1.0.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conformance.trace import Trace
+
+GL_POINTS, GL_LINE_STRIP = 0x0000, 0x0003
+SIZE = 8
+
+
+def _draw(pool, tmp_path, calls):
+    """Colour (upright, RGBA) of `calls` on softrender and llvmpipe, after a clear to (0, 0, 0, 0)."""
+    missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
+    if missing:
+        pytest.skip(f"the session pool has no {', '.join(missing)} worker")
+    trace = Trace("mesa-deviation", "mesa-deviation", SIZE, SIZE)
+    trace.calls = [("glClearColor", (0.0, 0.0, 0.0, 0.0)), ("glClear", (0x4100,))] + calls
+    path = tmp_path / "trace.jsonl"
+    trace.save(path)
+    colours = {}
+    for engine in ("softrender", "llvmpipe"):
+        answer = pool.render(engine, path, tmp_path / f"{engine}.npz")
+        assert answer.get("ok"), answer.get("error")
+        colours[engine] = answer["color"]
+    return colours
+
+
+def _alphas_along_row(colour):
+    """The alpha of every drawn pixel, left to right (the cases draw on one row)."""
+    drawn = np.argwhere(colour[..., :3].max(axis=-1) > 0)
+    return [int(colour[y, x, 3]) for y, x in sorted(map(tuple, drawn), key=lambda p: p[1])]
+
+
+def test_first_colour3_inside_begin_end_drops_the_copied_vertex_alpha(pool, tmp_path):
+    """A line strip from a vertex with the current colour (alpha 0.2) to one after glColor3f:
+    OpenGL interpolates alpha from 0.2 to 1.0 along the line; llvmpipe draws alpha 1.0 all along."""
+    calls = [("glColor4f", (1.0, 1.0, 1.0, 0.2)), ("glBegin", (GL_LINE_STRIP,)),
+             ("glVertex2f", (-0.9, 0.1)), ("glColor3f", (1.0, 1.0, 1.0)), ("glVertex2f", (0.9, 0.1)),
+             ("glEnd", ())]
+    colours = _draw(pool, tmp_path, calls)
+    mesa, ours = _alphas_along_row(colours["llvmpipe"]), _alphas_along_row(colours["softrender"])
+    assert mesa and set(mesa) == {255}, f"llvmpipe no longer shows the deviation: {mesa}"
+    # the spec: alpha runs from 0.2 (51) towards 1.0 (255), rising pixel by pixel
+    assert len(ours) == len(mesa) and ours == sorted(ours) and ours[0] < 80 and ours[-1] > 200, ours
+
+
+def test_colour3_after_colour4_keeps_the_stale_alpha(pool, tmp_path):
+    """Four points given with glColor4f(alpha 0.2), glColor3f, glColor4f(alpha 0.6), glColor3f:
+    OpenGL gives alphas 0.2, 1.0, 0.6, 1.0 (51, 255, 153, 255); llvmpipe gives the last point 153."""
+    calls = [("glBegin", (GL_POINTS,))]
+    for x, colour in ((-0.75, ("glColor4f", (1.0, 1.0, 1.0, 0.2))), (-0.25, ("glColor3f", (1.0, 1.0, 1.0))),
+                      (0.25, ("glColor4f", (1.0, 1.0, 1.0, 0.6))), (0.75, ("glColor3f", (1.0, 1.0, 1.0)))):
+        calls += [colour, ("glVertex2f", (x, 0.0))]
+    calls.append(("glEnd", ()))
+    colours = _draw(pool, tmp_path, calls)
+    spec = [round(a * 255) for a in (0.2, 1.0, 0.6, 1.0)]
+    assert _alphas_along_row(colours["llvmpipe"]) == spec[:3] + [spec[2]], "llvmpipe no longer deviates"
+    assert _alphas_along_row(colours["softrender"]) == spec
