@@ -205,7 +205,7 @@ def glDepthMask(flag):
     ctx = _ctx()
     if _outside(ctx, glDepthMask, (flag,)):
         return
-    ctx.state.depth_mask = int(bool(flag))
+    ctx.state.depth_mask = int(flag)      # the GLboolean as given: glGetIntegerv reads it back
 
 
 def glDepthRange(near, far):
@@ -1201,8 +1201,21 @@ _arguments.apply_signatures(globals(), {
     "glMaterialf": (_A.GLenum, _A.GLenum, _A.GLfloat), "glMateriali": (_A.GLenum, _A.GLenum, _A.GLint),
     "glMaterialfv": (_A.GLenum, _A.GLenum, None), "glMaterialiv": (_A.GLenum, _A.GLenum, None),
     "glColorMaterial": (_A.GLenum, _A.GLenum),
+    # state, matrices and drawing
+    "glEnable": (_A.GLenum,), "glDisable": (_A.GLenum,), "glIsEnabled": (_A.GLenum,),
+    "glEnableClientState": (_A.GLenum,), "glDisableClientState": (_A.GLenum,),
+    "glDepthFunc": (_A.GLenum,), "glDepthMask": (_A.GLboolean,), "glShadeModel": (_A.GLenum,),
+    "glMatrixMode": (_A.GLenum,), "glClear": (_A.GLbitfield,),
+    "glClearColor": (_A.GLfloat,) * 4, "glClearDepth": (_A.GLdouble,),
+    "glDepthRange": (_A.GLdouble,) * 2, "glPointSize": (_A.GLfloat,), "glLineWidth": (_A.GLfloat,),
+    "glViewport": (_A.GLint, _A.GLint, _A.GLsizei, _A.GLsizei),
+    "glOrtho": (_A.GLdouble,) * 6, "glFrustum": (_A.GLdouble,) * 6,
+    "glDrawArrays": (_A.GLenum, _A.GLint, _A.GLsizei), "glArrayElement": (_A.GLint,),
+    "glPushMatrix": (), "glPopMatrix": (), "glLoadIdentity": (), "glFinish": (), "glFlush": (),
+    "glGetError": (),
 })
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
+glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.

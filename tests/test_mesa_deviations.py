@@ -12,7 +12,9 @@ Mesa's vbo keeps a "size" per vertex attribute, the number of components the ver
   current colour, all four components, when it is given);
 - after glColor4*, glColor3*, glColor4* inside one glBegin/glEnd, a later glColor3* keeps the last
   alpha instead of setting it to 1.0 (vbo_exec_fixup_vertex lowers the active size to 3 and never
-  raises it again, so the alpha is no longer reset). OpenGL: glColor3 sets alpha to 1.0.
+  raises it again, so the alpha is no longer reset). OpenGL: glColor3 sets alpha to 1.0;
+- a GL_LINE_LOOP whose vertex format grows twice inside one glBegin/glEnd (each first glColor or
+  glNormal inside, and a glVertex with more components than before, grows it) loses a segment.
 """
 from __future__ import annotations
 
@@ -22,7 +24,7 @@ import pytest
 from conformance.trace import Trace
 
 GL_POINTS, GL_LINE_STRIP = 0x0000, 0x0003
-SIZE = 8
+SIZE = 32
 
 
 def _draw(pool, tmp_path, calls):
@@ -73,3 +75,21 @@ def test_colour3_after_colour4_keeps_the_stale_alpha(pool, tmp_path):
     spec = [round(a * 255) for a in (0.2, 1.0, 0.6, 1.0)]
     assert _alphas_along_row(colours["llvmpipe"]) == spec[:3] + [spec[2]], "llvmpipe no longer deviates"
     assert _alphas_along_row(colours["softrender"]) == spec
+
+
+def test_line_loop_loses_a_segment_when_its_vertex_format_grows_twice(pool, tmp_path):
+    """A GL_LINE_LOOP whose vertex format grows twice inside glBegin/glEnd (a first glNormal, then
+    a glVertex4 after glVertex3 calls): llvmpipe leaves out the segment drawn across the second
+    growth. With lighting off neither call changes what OpenGL draws, so the picture must be that
+    of the same loop given with glVertex4f alone, which llvmpipe draws whole."""
+    corners = [(0.0, -1.0, -1.0), (0.251, -0.792, 0.0), (-0.81, -0.181, 0.415), (0.926, -0.088, 0.365)]
+    grows = [("glBegin", (0x0002,)), ("glVertex3f", corners[0]), ("glVertex3f", corners[1]),
+             ("glVertex3f", corners[2]), ("glNormal3f", (-1.0, 0.0, 0.0)),
+             ("glVertex4f", corners[3] + (1.0,)), ("glEnd", ())]
+    plain = [("glBegin", (0x0002,))] + [("glVertex4f", c + (1.0,)) for c in corners] + [("glEnd", ())]
+    grown = _draw(pool, tmp_path, grows)
+    (tmp_path / "plain").mkdir()
+    whole = _draw(pool, tmp_path / "plain", plain)
+    drawn = lambda colour: colour[..., :3].max(axis=-1) > 0   # noqa: E731
+    assert drawn(grown["llvmpipe"]).sum() < drawn(whole["llvmpipe"]).sum(), "llvmpipe no longer deviates"
+    assert np.array_equal(grown["softrender"], whole["llvmpipe"])

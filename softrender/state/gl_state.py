@@ -99,6 +99,10 @@ class ArrayPointer:
             item = np.dtype(dtype).itemsize
             stride = self.stride or item * self.size
             count = (len(buffer) - item * self.size) // stride + 1 if len(buffer) >= item * self.size else 0
+            if stride < 0:
+                # Mesa keeps a negative stride (with GL_INVALID_VALUE) and reads element i at
+                # i * stride bytes: only element 0 lies inside the array
+                count, stride = min(count, 1), 0
             flat = np.lib.stride_tricks.as_strided(
                 np.frombuffer(buffer, dtype=np.uint8), (count, self.size * item), (stride, 1)
             ).copy().view(dtype).reshape(-1)
