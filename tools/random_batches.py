@@ -1,6 +1,6 @@
 """Random immediate-mode batches drawn by softrender and by Mesa's llvmpipe, compared.
 
-    python tools/random_batches.py [--first 0] [--count 300]
+    python tools/random_batches.py [--first 0] [--count 300] [--modelview]
 
 Each seed makes one 32x32 scene: a projection (identity, glOrtho or glFrustum), depth test off,
 GL_LESS or GL_ALWAYS, smooth or flat shading, lighting on or off, then one to five glBegin/glEnd
@@ -8,7 +8,9 @@ blocks of random modes whose vertices, colours and normals are mostly ordinary a
 extreme (0, +-1e30, 1e-30, NaN, +-inf, 3.5e38, w = 0, w < 0, w = 2). Every scene is recorded
 as a trace and replayed on both engines in worker processes (conformance.pool.EnginePool); a seed
 is reported when it breaks the default pass rule (conformance.scenes.DEFAULT_RULE) or an engine
-fails. Rerun one seed with --first SEED --count 1.
+fails. Rerun one seed with --first SEED --count 1. With --modelview each scene's modelview is
+also one to three random glRotatef, glTranslatef and gluLookAt calls (drawn from their own random
+stream, so a seed's other choices stay as without the option).
 """
 from __future__ import annotations
 
@@ -34,7 +36,22 @@ def _value(r: random.Random) -> float:
     return r.choice(ODD) if r.random() < 0.08 else r.uniform(-1.3, 1.3)
 
 
-def batch(seed: int) -> dict:
+def _modelview(seed: int) -> list:
+    """Random matrix calls, as (module, function, arguments)."""
+    r = random.Random(f"modelview-{seed}")
+    calls = []
+    for _ in range(r.randint(1, 3)):
+        kind = r.choice(["rotate", "translate", "look"])
+        if kind == "rotate":
+            calls.append(("gl", "glRotatef", (r.uniform(-360, 360),) + tuple(r.uniform(-1, 1) for _ in range(3))))
+        elif kind == "translate":
+            calls.append(("gl", "glTranslatef", (r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-2, 0))))
+        else:
+            calls.append(("glu", "gluLookAt", tuple(r.uniform(-2, 2) for _ in range(6)) + (0.0, 1.0, 0.0)))
+    return calls
+
+
+def batch(seed: int, modelview: bool = False) -> dict:
     """The random choices of one scene."""
     r = random.Random(seed)
     proj = r.choice(["ortho", "frustum", "identity"])
@@ -52,7 +69,7 @@ def batch(seed: int) -> dict:
         blocks.append((r.randrange(10), r.random() < 0.4, tuple(r.random() for _ in range(3)), vertices))
     return dict(proj=proj, lit=r.random() < 0.3, depth=r.choice([None, "GL_LESS", "GL_ALWAYS"]),
                 flat=r.random() < 0.3, blocks=blocks, normalize=r.random() < 0.5,
-                point_size=r.choice([1.0, 3.0]))
+                point_size=r.choice([1.0, 3.0]), modelview=_modelview(seed) if modelview else [])
 
 
 def scene_for(choices: dict):
@@ -68,6 +85,8 @@ def scene_for(choices: dict):
             gl.glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glLoadIdentity()
+        for module, name, args in choices["modelview"]:
+            getattr(gl if module == "gl" else glu, name)(*args)
         if choices["depth"]:
             gl.glEnable(gl.GL_DEPTH_TEST)
             gl.glDepthFunc(getattr(gl, choices["depth"]))
@@ -94,9 +113,9 @@ def scene_for(choices: dict):
     return scene
 
 
-def compare(pool: EnginePool, seed: int, folder: Path) -> list[str]:
+def compare(pool: EnginePool, seed: int, folder: Path, modelview: bool = False) -> list[str]:
     """What breaks the pass rule for this seed (empty when it passes)."""
-    trace = record(scene_for(batch(seed)), f"random-{seed}", "random", SIZE, SIZE)
+    trace = record(scene_for(batch(seed, modelview)), f"random-{seed}", "random", SIZE, SIZE)
     path = folder / f"{seed}.jsonl"
     trace.save(path)
     futures = {e: pool.submit(e, path, folder / f"{seed}-{e}.npz") for e in ("softrender", "llvmpipe")}
@@ -116,11 +135,12 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--first", type=int, default=0)
     parser.add_argument("--count", type=int, default=300)
+    parser.add_argument("--modelview", action="store_true", help="random rotations, translations, gluLookAt")
     args = parser.parse_args()
     failed = 0
     with EnginePool(["softrender", "llvmpipe"], timeout_s=120) as pool, tempfile.TemporaryDirectory() as tmp:
         for seed in range(args.first, args.first + args.count):
-            problems = compare(pool, seed, Path(tmp))
+            problems = compare(pool, seed, Path(tmp), args.modelview)
             if problems:
                 failed += 1
                 print(seed, "; ".join(problems), flush=True)
