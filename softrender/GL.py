@@ -961,7 +961,7 @@ def _set_light(func, light, pname, params, ints):
             return _error(ctx, GL_INVALID_VALUE, func, args)
         target.spot_cutoff = first
         # cosf of the angle in radians (computed in double, passed as float), never below 0
-        target.cos_cutoff = _F32(max(math.cos(float(_F32(float(first) * math.pi / 180.0))), 0.0))
+        target.cos_cutoff = max(transform.cosf(float(first) * math.pi / 180.0), _F32(0.0))
     elif pname in _ATTENUATIONS:
         if first < 0.0:
             return _error(ctx, GL_INVALID_VALUE, func, args)

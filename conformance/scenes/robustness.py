@@ -564,3 +564,21 @@ def quad_strip_split_after_first_colour_call_lit(gl, glu, glut):
     gl.glVertex3d(1.014, 0.038, -0.291)
     gl.glEnd()
     gl.glGetError()
+
+
+@scene(feature=FEATURE, width=32, height=32)
+def rotated_sliver_clipped_by_near_and_far(gl, glu, glut):
+    """A thin triangle cut by the near and far planes, under glRotatef(285, 0.606, 0.081, 0.481):
+    its depth is llvmpipe's only when glRotate's matrix is Mesa's to the bit. Mesa's glRotate takes
+    libm's sinf and cosf, which numpy's float32 sin and cos miss by one ulp for about a quarter of
+    the angles, and a sliver's depth plane turns one ulp of the matrix into tens of depth units."""
+    _start(gl, depth_test=True)
+    load_frustum(gl, far=3.0)
+    gl.glTranslatef(0.0, 0.0, -3.0)
+    gl.glRotatef(285.0, 0.606, 0.081, 0.481)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(0.9, 0.6, 0.2)
+    gl.glVertex3f(0.386, -2.583, 1.517)
+    gl.glVertex3f(-1.764, -1.087, -7.565)
+    gl.glVertex3f(3.744, 2.524, -11.695)
+    gl.glEnd()

@@ -3,11 +3,29 @@
 Matrices are stored the mathematical way round (v' = M @ v); OpenGL's column-major memory layout is
 the transpose, so glLoadMatrix(m) stores reshape(m, (4, 4)).T and glGet returns M.T.
 """
+import ctypes
+import ctypes.util
 import math
 
 import numpy as np
 
 from .. import constants as C
+
+# Mesa's glRotate takes the C library's sinf and cosf; numpy's float32 sin and cos differ from them
+# by one ulp for about a quarter of the angles, which a thin triangle's depth plane turns into
+# tens of depth units.
+_LIBM = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6")
+for _f in (_LIBM.sinf, _LIBM.cosf):
+    _f.restype, _f.argtypes = ctypes.c_float, [ctypes.c_float]
+
+
+def sinf(x) -> np.float32:
+    """The C library's sinf (of x rounded to float), as Mesa calls it."""
+    return np.float32(_LIBM.sinf(float(x)))
+
+
+def cosf(x) -> np.float32:
+    return np.float32(_LIBM.cosf(float(x)))
 
 # Mesa's stack depths (main/config.h): MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
 # MAX_TEXTURE_STACK_DEPTH; the colour matrix stack of the imaging subset is not provided.
@@ -79,7 +97,7 @@ def rotation(angle, x, y, z) -> np.ndarray | None:
     """glRotate's matrix; None (no change) for an axis too short to normalise, as Mesa does."""
     # Mesa: sinf/cosf of the angle in radians, computed in double and rounded to float.
     radians = np.float32(float(np.float32(angle)) * math.pi / 180.0)
-    s, c = np.sin(radians, dtype=np.float32), np.cos(radians, dtype=np.float32)
+    s, c = sinf(radians), cosf(radians)
     x, y, z = np.float32(x), np.float32(y), np.float32(z)
     m = IDENTITY.copy()
     # Rotations about one coordinate axis keep exact zeros and ones, as Mesa's special cases do.
