@@ -21,7 +21,7 @@ from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL
 from .pipeline.assemble import DRAW_MODES
 from . import arguments as _arguments
 from .state import queries, transform
-from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS
+from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
 
 DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
 CLEAR_BITS = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
@@ -553,7 +553,8 @@ def glColor(*args):
 # ---------------------------------------------------------------------------------------------
 # vertex arrays
 
-_POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
+_POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
+                                                  GL_HALF_FLOAT)),
                   C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES))}
 
 
@@ -575,13 +576,13 @@ def _client_state(array, on, func):
 
 
 # The array type PyOpenGL converts a pointer's data to, by the GL type given (its
-# GL_CONSTANT_TO_ARRAY_TYPE): a type not listed is a KeyError before GL is called. GL_HALF_FLOAT
-# and GL_FIXED are listed there but draw nothing here (GL_INVALID_ENUM).
+# GL_CONSTANT_TO_ARRAY_TYPE): a type not listed is a KeyError before GL is called. GL_FIXED is
+# listed there but is no vertex array type of Mesa's compatibility profile (GL_INVALID_ENUM).
 _POINTER_DATA_TYPES = {C.GL_BYTE: _arguments.GLbyte, C.GL_UNSIGNED_BYTE: _arguments.GLubyte,
                        C.GL_SHORT: _arguments.GLshort, C.GL_UNSIGNED_SHORT: _arguments.GLushort,
                        C.GL_INT: _arguments.GLint, C.GL_UNSIGNED_INT: _arguments.GLuint,
                        C.GL_FLOAT: _arguments.GLfloat, C.GL_DOUBLE: _arguments.GLdouble,
-                       0x140B: _arguments.GLhalf, 0x140C: _arguments.GLint}
+                       GL_HALF_FLOAT: _arguments.GLhalf, 0x140C: _arguments.GLint}
 _POINTER_C_TYPES = (_arguments.GLint, _arguments.GLenum, _arguments.GLsizei)    # size, type, stride
 MAX_VERTEX_ATTRIB_STRIDE = 2048     # Mesa's limit; a larger stride is GL_INVALID_VALUE
 
@@ -872,7 +873,8 @@ def glNormal3iv(v):
     glNormal3i(*_arguments.vector(v, _arguments.GLint, 3))
 
 
-_POINTER_TYPES[C.GL_NORMAL_ARRAY] = ((3,), (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE))
+_POINTER_TYPES[C.GL_NORMAL_ARRAY] = ((3,), (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
+                                            GL_HALF_FLOAT))
 
 
 def glNormalPointer(type, stride, pointer):

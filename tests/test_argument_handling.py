@@ -172,6 +172,15 @@ def pointers(gl):
     gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_TYPE)
     gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_TYPE)
     gl.glGetError()
+    for half in (0x140B, 0x140B + 2 ** 32):                 # GL_HALF_FLOAT, as given and wrapped
+        gl.glVertexPointer(3, half, 0, a3)
+        gl.glColorPointer(4, half, 0, a3)
+        gl.glColorPointer(2, half, 0, a3)                    # bad size: INVALID_VALUE
+        gl.glNormalPointer(half, 0, a3)
+        gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_TYPE)
+        gl.glGetIntegerv(gl.GL_COLOR_ARRAY_TYPE)
+        gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_TYPE)
+        gl.glGetError()
 
 
 def python_types(gl):

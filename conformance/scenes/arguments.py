@@ -255,3 +255,47 @@ def arg_begin_end_errors(gl, glu, glut):
     gl.glVertex2f(15.5, 12.5)
     gl.glEnd()
     gl.glGetError()
+
+
+GL_HALF_FLOAT = 0x140B      # PyOpenGL's GL.GL_HALF_FLOAT (OpenGL 3.0); Mesa takes it in gl*Pointer
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def arg_half_float_pointers(gl, glu, glut):
+    """GL_HALF_FLOAT vertex, colour and normal arrays: Mesa accepts them (ARB_half_float_vertex) and reads each value as the half-precision float it holds, colours unnormalised (0.3 is 0.2998, 2.0 clamps to 1); float32 data given as GL_HALF_FLOAT is rounded to half by PyOpenGL; the array types are queried; GL_HALF_FLOAT with a bad size is GL_INVALID_VALUE."""
+    _setup(gl)
+    gl.glVertexPointer(3, GL_HALF_FLOAT, 0, np.array(
+        [[0.3, 0.7, 0.0], [10.7, 1.3, 0.0], [2.2, 9.9, 0.0]], np.float16))
+    gl.glColorPointer(4, GL_HALF_FLOAT, 0, np.array(
+        [[0.3, 0.1, 2.0, 1.0], [-0.5, 0.6, 0.33, 0.5], [0.9, 0.45, 0.05, 1.0]], np.float16))
+    gl.glGetError()
+    gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_TYPE)
+    gl.glGetIntegerv(gl.GL_COLOR_ARRAY_TYPE)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    # float32 data rounded to half by PyOpenGL; 4-component positions with w
+    gl.glVertexPointer(4, GL_HALF_FLOAT, 0, np.array(
+        [[15.3, 15.7, 0.0, 1.0], [5.55, 7.77, 0.0, 1.0], [7.3, 7.1, 0.0, 0.5]], np.float32))
+    gl.glColorPointer(3, GL_HALF_FLOAT, 0, np.array(
+        [[0.1, 0.2, 0.3], [0.7, 0.8, 0.9], [0.333, 0.667, 0.999]], np.float32))
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glColorPointer(2, GL_HALF_FLOAT, 0, np.zeros((3, 2), np.float16))
+    gl.glGetError()                                                     # INVALID_VALUE
+    gl.glVertexPointer(1, GL_HALF_FLOAT, 0, np.zeros((3, 1), np.float16))
+    gl.glGetError()                                                     # INVALID_VALUE
+    # half-float normals, lit
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.3, 0.5, 1.0, 0.0])
+    gl.glNormalPointer(GL_HALF_FLOAT, 0, np.array(
+        [[0.1, 0.3, 0.95], [0.7, 0.1, 0.7], [-0.2, 0.9, 0.4]], np.float16))
+    gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_TYPE)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(2, GL_HALF_FLOAT, 0, np.array(
+        [[1.1, 15.6], [6.6, 10.2], [9.1, 15.2]], np.float16))
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glGetError()

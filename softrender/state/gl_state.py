@@ -68,11 +68,15 @@ IMPLEMENTATION = {
 }
 
 
-# Client array element types -> numpy dtypes, and the divisor that normalises colours.
+GL_HALF_FLOAT = 0x140B      # OpenGL 3.0 (ARB_half_float_vertex), which Mesa's gl*Pointer take
+
+# Client array element types -> numpy dtypes, and the divisor that normalises colours (None: the
+# float types, read as the values they hold).
 ARRAY_TYPES = {C.GL_BYTE: (np.int8, 127.0), C.GL_UNSIGNED_BYTE: (np.uint8, 255.0),
                C.GL_SHORT: (np.int16, 32767.0), C.GL_UNSIGNED_SHORT: (np.uint16, 65535.0),
                C.GL_INT: (np.int32, 2147483647.0), C.GL_UNSIGNED_INT: (np.uint32, 4294967295.0),
-               C.GL_FLOAT: (np.float32, None), C.GL_DOUBLE: (np.float64, None)}
+               C.GL_FLOAT: (np.float32, None), C.GL_DOUBLE: (np.float64, None),
+               GL_HALF_FLOAT: (np.float16, None)}
 
 
 class ArrayPointer:
