@@ -420,25 +420,15 @@ def _set_state(state):
 _context.state_listeners.append(_set_state)
 
 
-# PyOpenGL's ctypes functions pass arguments past the declared ones on to C, which ignores them
-# (arguments.check_extra). glVertex*f/d and glColor3f/4f take one such argument as a parameter
-# defaulting to None (which ctypes passes too): within the timing noise of a glColor3f+glVertex3f
-# pair, where `*extra` costs about 3%. A second extra argument is a TypeError here.
-def glVertex2f(x, y, extra=None):
-    if extra is not None:
-        _arguments.check_extra((extra,), 3)
+def glVertex2f(x, y):
     _vertex(x, y, 0.0, 1.0)
 
 
-def glVertex3f(x, y, z, extra=None):
-    if extra is not None:
-        _arguments.check_extra((extra,), 4)
+def glVertex3f(x, y, z):
     _vertex(x, y, z, 1.0)
 
 
-def glVertex4f(x, y, z, w, extra=None):
-    if extra is not None:
-        _arguments.check_extra((extra,), 5)
+def glVertex4f(x, y, z, w):
     _vertex(x, y, z, w)
 
 
@@ -491,18 +481,14 @@ def glVertex(*args):
 # The current colour is stored as Python floats. float(v * 1.0) takes what ctypes' GLfloat takes:
 # float() alone would also parse text, `* 1.0` alone would let an array through; the TypeError
 # or OverflowError becomes ctypes' ArgumentError, as PyOpenGL raises it.
-def glColor3f(red, green, blue, extra=None):
-    if extra is not None:
-        _arguments.check_extra((extra,), 4)
+def glColor3f(red, green, blue):
     try:
         _state.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), 1.0)
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((red, green, blue)) from None
 
 
-def glColor4f(red, green, blue, alpha, extra=None):
-    if extra is not None:
-        _arguments.check_extra((extra,), 5)
+def glColor4f(red, green, blue, alpha):
     try:
         _state.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), float(alpha * 1.0))
     except (TypeError, OverflowError):
@@ -830,9 +816,7 @@ _F32 = np.float32
 def glNormal3f(nx, ny, nz):
     # `* 1.0` is the argument check (text, None, lists, huge ints), cheaper than glColor3f's on
     # this hotter call; a numpy array passes it and is reported by the vertex or draw that uses
-    # it (context.BatchValueError): glColor3f's float(v * 1.0) here costs about 10% of a
-    # glNormal3f+glVertex3f pair. An extra argument (which PyOpenGL ignores) is a TypeError:
-    # checking it as glVertex3f does costs about 5% of the pair here.
+    # it (context.BatchValueError)
     try:
         _state.normal = (nx * 1.0, ny * 1.0, nz * 1.0)
     except (TypeError, OverflowError):

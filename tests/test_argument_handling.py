@@ -216,20 +216,6 @@ def python_types(gl):
         gl.glLightModelf(gl.GL_LIGHT_MODEL_TWO_SIDE, bad)
         gl.glTranslatef(0, 0, bad)
     gl.glVertex3f(1, 2)
-    # one argument past the declared ones of glVertex*f/d and glColor3f/4f/3d/4d: ctypes passes
-    # an int, None, bytes or text on to C (ignored), anything else is an ArgumentError
-    for extra in (4, None, b"x", "x", 4.0, np.float32(1), [1]):
-        gl.glVertex2f(0, 0, extra)
-        gl.glVertex3d(0, 0, 0, extra)
-        gl.glVertex4f(0, 0, 0, 1, extra)
-        gl.glColor3f(0.25, 0.5, 0.75, extra)
-        gl.glColor4d(0.25, 0.5, 0.75, 1, extra)
-        gl.glBegin(gl.GL_POINTS)
-        gl.glVertex3f(0, 0, 0, extra)
-        gl.glEnd()
-    gl.glColor4f(0.5, 0.25, 0.125, 1.0, 7)        # alpha 1: Mesa keeps a glColor4 alpha past glColor3
-    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
-    gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
     gl.glColor3f(True, np.float32(0.5), np.int64(0))
     gl.glGetFloatv(gl.GL_CURRENT_COLOR)
     gl.glColor3ub(True, np.int64(7), np.uint8(255))

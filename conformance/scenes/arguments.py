@@ -299,32 +299,3 @@ def arg_half_float_pointers(gl, glu, glut):
     gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
     gl.glGetError()
-
-
-@scene(feature=FEATURE, width=SIZE, height=SIZE)
-def arg_extra_arguments_ignored(gl, glu, glut):
-    """One argument past the declared ones of glVertex*f/d and glColor3f/4f/3d/4d: ctypes passes an int, None, bytes or text on to C, which ignores it (the triangle draws with the declared values only); a float or a list there is ctypes.ArgumentError and the call does nothing."""
-    _setup(gl)
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glEnable(gl.GL_COLOR_MATERIAL)
-    gl.glColor3f(0.9, 0.6, 0.1, 5)
-    gl.glNormal3f(0.0, 0.6, 0.8)
-    gl.glColor3f(0.2, 0.2, 0.9, 2.5)                   # ArgumentError: the colour stays
-    gl.glBegin(gl.GL_TRIANGLES)
-    gl.glVertex2f(1.0, 1.0, b"w")
-    gl.glVertex3f(15.0, 1.0, 0.0, 4)
-    gl.glVertex4d(8.0, 15.0, 0.0, 1.0, "w")
-    gl.glVertex3f(3.0, 3.0, 0.0, 1.0)                  # ArgumentError: no vertex
-    gl.glEnd()
-    gl.glDisable(gl.GL_LIGHTING)
-    gl.glColor4f(0.1, 0.9, 0.4, 1.0, -1)
-    gl.glColor3d(1.0, 0.0, 0.0, [1])                   # ArgumentError: the colour stays
-    gl.glBegin(gl.GL_TRIANGLES)
-    gl.glVertex2d(1.0, 15.0, None)
-    gl.glVertex2f(6.0, 15.0, 0)
-    gl.glVertex3d(1.0, 10.0, 0.0, 2 ** 40)
-    gl.glEnd()
-    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
-    gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
-    gl.glGetError()
