@@ -420,6 +420,8 @@ def _set_state(state):
 _context.state_listeners.append(_set_state)
 
 
+# PyOpenGL (ctypes) passes arguments past the declared ones on to C; here they are a TypeError:
+# taking them (`*extra`, or a parameter defaulting to None) costs 2-4% of a glVertex3f pair.
 def glVertex2f(x, y):
     _vertex(x, y, 0.0, 1.0)
 
@@ -816,7 +818,9 @@ _F32 = np.float32
 def glNormal3f(nx, ny, nz):
     # `* 1.0` is the argument check (text, None, lists, huge ints), cheaper than glColor3f's on
     # this hotter call; a numpy array passes it and is reported by the vertex or draw that uses
-    # it (context.BatchValueError)
+    # it (context.BatchValueError), where PyOpenGL raises ArgumentError here. The exact checks
+    # cost 10-17% of a glNormal3f+glVertex3f pair: glColor3f's float(v * 1.0), math.ldexp(v, 0)
+    # or a struct pack and unpack.
     try:
         _state.normal = (nx * 1.0, ny * 1.0, nz * 1.0)
     except (TypeError, OverflowError):
