@@ -409,12 +409,14 @@ class _NoState:
         _ctx()
 
 
-_state = _NoState()      # the current context's State: glColor, glNormal... set it directly
+# Where glColor* and glNormal* store the current colour and normal (context.py publishes them):
+# the current context's State, or a context.FirstCallWatch.
+_color_target = _normal_target = _NoState()
 
 
-def _set_state(state):
-    global _state
-    _state = state
+def _set_state(color_target, normal_target):
+    global _color_target, _normal_target
+    _color_target, _normal_target = color_target, normal_target
 
 
 _context.state_listeners.append(_set_state)
@@ -485,14 +487,14 @@ def glVertex(*args):
 # or OverflowError becomes ctypes' ArgumentError, as PyOpenGL raises it.
 def glColor3f(red, green, blue):
     try:
-        _state.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), 1.0)
+        _color_target.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), 1.0)
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((red, green, blue)) from None
 
 
 def glColor4f(red, green, blue, alpha):
     try:
-        _state.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), float(alpha * 1.0))
+        _color_target.color = (float(red * 1.0), float(green * 1.0), float(blue * 1.0), float(alpha * 1.0))
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((red, green, blue, alpha)) from None
 
@@ -501,7 +503,7 @@ glColor3d, glColor4d = glColor3f, glColor4f
 
 
 def _unsigned_byte_color(*values):
-    _state.color = tuple(v / 255.0 for v in values) + (1.0,) * (4 - len(values))
+    _color_target.color = tuple(v / 255.0 for v in values) + (1.0,) * (4 - len(values))
 
 
 def glColor3ub(red, green, blue):
@@ -718,9 +720,9 @@ def glArrayElement(i):
             if elements is not None and 0 <= i < len(elements):
                 values = tuple(float(v) for v in elements[i])
                 if array == C.GL_COLOR_ARRAY:
-                    state.color = values + (1.0,) * (4 - len(values))
+                    _color_target.color = values + (1.0,) * (4 - len(values))
                 else:
-                    state.normal = values
+                    _normal_target.normal = values
     if C.GL_VERTEX_ARRAY in state.client_enabled:
         elements = state.pointers[C.GL_VERTEX_ARRAY].elements()
         if elements is not None and 0 <= i < len(elements):
@@ -822,17 +824,17 @@ def glNormal3f(nx, ny, nz):
     # cost 10-17% of a glNormal3f+glVertex3f pair: glColor3f's float(v * 1.0), math.ldexp(v, 0)
     # or a struct pack and unpack.
     try:
-        _state.normal = (nx * 1.0, ny * 1.0, nz * 1.0)
+        _normal_target.normal = (nx * 1.0, ny * 1.0, nz * 1.0)
     except (TypeError, OverflowError):
         raise _arguments.first_wrong((nx, ny, nz)) from None
 
 
 def glNormal3fv(v):
-    _state.normal = _arguments.vector(v, _arguments.GLfloat, 3)
+    _normal_target.normal = _arguments.vector(v, _arguments.GLfloat, 3)
 
 
 def glNormal3dv(v):
-    _state.normal = _arguments.vector(v, _arguments.GLdouble, 3)
+    _normal_target.normal = _arguments.vector(v, _arguments.GLdouble, 3)
 
 
 glNormal3d = glNormal3f
@@ -854,15 +856,15 @@ def _int_to_float(c):
 
 
 def glNormal3b(nx, ny, nz):
-    _state.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
+    _normal_target.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
 
 
 def glNormal3s(nx, ny, nz):
-    _state.normal = (_short_to_float(nx), _short_to_float(ny), _short_to_float(nz))
+    _normal_target.normal = (_short_to_float(nx), _short_to_float(ny), _short_to_float(nz))
 
 
 def glNormal3i(nx, ny, nz):
-    _state.normal = (_int_to_float(nx), _int_to_float(ny), _int_to_float(nz))
+    _normal_target.normal = (_int_to_float(nx), _int_to_float(ny), _int_to_float(nz))
 
 
 def glNormal3bv(v):

@@ -23,8 +23,39 @@ _current = None
 # current context's appender between glBegin and glEnd, else `ignore_vertex`. Rebinding one name
 # at glBegin keeps the per-vertex path to two calls and two list appends.
 vertex_sink_listeners = []
-# Likewise told the current context's State at make_current (the current-attribute calls use it).
+# Likewise told where glColor* and glNormal* store the current colour and normal: the current
+# context's State, or between glBegin and glEnd, until the batch's first such call, a
+# FirstCallWatch that notes where that call came and then hands the attribute back to the State.
 state_listeners = []
+
+
+def _publish_state(color_target, normal_target):
+    for listener in state_listeners:
+        listener(color_target, normal_target)
+
+
+class FirstCallWatch:
+    """Stands for the State as the target of glColor* (or glNormal*) inside glBegin/glEnd until
+    the batch's first such call: Mesa's vbo grows its vertex format there and draws the
+    vertices before it as a draw of their own. The call is seen once, so watching costs no
+    vertex anything."""
+
+    __slots__ = ("ctx", "attribute", "first_vertex_field")
+
+    def __init__(self, ctx, attribute, first_vertex_field):
+        object.__setattr__(self, "ctx", ctx)
+        object.__setattr__(self, "attribute", attribute)
+        object.__setattr__(self, "first_vertex_field", first_vertex_field)
+
+    def __getattr__(self, name):
+        return getattr(self.ctx.state, name)
+
+    def __setattr__(self, name, value):
+        ctx = self.ctx
+        setattr(ctx.state, name, value)
+        if name == self.attribute:
+            setattr(ctx, self.first_vertex_field, ctx.batch_count())
+            ctx.publish_attribute_targets()
 
 
 def current_context():
@@ -112,8 +143,7 @@ class Context:
     def make_current(self):
         global _current
         _current = self
-        for listener in state_listeners:
-            listener(self.state)
+        self.publish_attribute_targets()
         _publish_sink(self._sink if self.begin_mode is not None else ignore_vertex)
         return self
 
@@ -154,24 +184,28 @@ class Context:
         self.state.light.begin(self.state.color, not count)
         self.begin_mode = mode
         self.block_start = count
-        self._block_color = self.state.color
-        self._block_normal = self.state.normal
         self._sink = self._make_sink()
         _publish_sink(self._sink)
+        self.publish_attribute_targets()
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
-        # every glColor/glNormal call stores a new tuple: a different one now means one was
-        # called inside (a glNormal after the block's last vertex is seen only here)
-        if self.per_vertex_colors_from is None and self.state.color is not self._block_color:
-            self.per_vertex_colors_from = self.batch_count()
-        if self.per_vertex_normals_from is None and self.state.normal is not self._block_normal:
-            self.per_vertex_normals_from = self.batch_count()
         cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from)
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
         _publish_sink(ignore_vertex)
+        self.publish_attribute_targets()
+
+    def publish_attribute_targets(self):
+        """Where glColor*/glNormal* store: the State, or a FirstCallWatch inside glBegin/glEnd
+        while the batch has not yet had that call there."""
+        state, inside = self.state, self.begin_mode is not None
+        color = (FirstCallWatch(self, "color", "per_vertex_colors_from")
+                 if inside and self.per_vertex_colors_from is None else state)
+        normal = (FirstCallWatch(self, "normal", "per_vertex_normals_from")
+                  if inside and self.per_vertex_normals_from is None else state)
+        _publish_state(color, normal)
 
     def _make_sink(self):
         """The vertex appender for this glBegin/glEnd: the position with what the batch needs of
@@ -180,19 +214,12 @@ class Context:
         it is, and both under colour material."""
         state = self.state
         add_color = self.batch_colors.append
-        # until the batch's first glColor / glNormal inside glBegin/glEnd: see _now_per_vertex
-        watch_color, block_color = self.per_vertex_colors_from is None, state.color
-        watch_normal, block_normal = self.per_vertex_normals_from is None, state.normal
         if not state.lighting:
             positions = self.batch_positions
             pack_position = _VERTEX.pack
 
             def sink(x, y, z, w):
-                nonlocal positions, watch_color, watch_normal
-                if watch_color and state.color is not block_color:
-                    watch_color = self._now_per_vertex("per_vertex_colors_from")
-                if watch_normal and state.normal is not block_normal:
-                    watch_normal = self._now_per_vertex("per_vertex_normals_from")
+                nonlocal positions
                 try:
                     positions += pack_position(x, y, z, w)
                 except _PACK_ERRORS:
@@ -204,11 +231,7 @@ class Context:
         track_color = C.GL_COLOR_MATERIAL in state.enabled
 
         def lit_sink(x, y, z, w):
-            nonlocal lit, watch_color, watch_normal
-            if watch_color and state.color is not block_color:
-                watch_color = self._now_per_vertex("per_vertex_colors_from")
-            if watch_normal and state.normal is not block_normal:
-                watch_normal = self._now_per_vertex("per_vertex_normals_from")
+            nonlocal lit
             try:
                 nx, ny, nz = state.normal
                 lit += pack(x, y, z, w, nx, ny, nz)
@@ -218,13 +241,6 @@ class Context:
             if track_color:
                 add_color(state.color)
         return lit_sink
-
-    def _now_per_vertex(self, first_vertex_field: str) -> bool:
-        """glColor or glNormal was called inside glBegin/glEnd, for the first time in the batch,
-        before the vertex now given: Mesa's vbo draws the batch's vertices before it as a draw
-        of their own (cut at glEnd). Returns False: the sink stops watching that attribute."""
-        setattr(self, first_vertex_field, self.batch_count())
-        return False
 
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:
