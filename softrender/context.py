@@ -29,9 +29,15 @@ vertex_sink_listeners = []
 state_listeners = []
 
 
+_published = (None, None)
+
+
 def _publish_state(color_target, normal_target):
-    for listener in state_listeners:
-        listener(color_target, normal_target)
+    global _published
+    if (color_target, normal_target) != _published:   # glBegin/glEnd pairs mostly change nothing
+        _published = (color_target, normal_target)
+        for listener in state_listeners:
+            listener(color_target, normal_target)
 
 
 class FirstCallWatch:
@@ -138,6 +144,8 @@ class Context:
         self.framebuffer = Framebuffer(width, height)
         self.error = GL_NO_ERROR
         self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
+        self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")
+        self._normal_watch = FirstCallWatch(self, "normal", "per_vertex_normals_from")
         self._reset_batch()
 
     def make_current(self):
@@ -201,10 +209,8 @@ class Context:
         """Where glColor*/glNormal* store: the State, or a FirstCallWatch inside glBegin/glEnd
         while the batch has not yet had that call there."""
         state, inside = self.state, self.begin_mode is not None
-        color = (FirstCallWatch(self, "color", "per_vertex_colors_from")
-                 if inside and self.per_vertex_colors_from is None else state)
-        normal = (FirstCallWatch(self, "normal", "per_vertex_normals_from")
-                  if inside and self.per_vertex_normals_from is None else state)
+        color = self._color_watch if inside and self.per_vertex_colors_from is None else state
+        normal = self._normal_watch if inside and self.per_vertex_normals_from is None else state
         _publish_state(color, normal)
 
     def _make_sink(self):
