@@ -83,3 +83,24 @@ def test_odd_values_never_raise(seed):
             GL.glFinish()
         pixels = GL.glReadPixels(0, 0, 16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
     assert len(pixels) == 16 * 16 * 4
+
+
+def test_a_negative_array_stride_draws_without_raising():
+    """Mesa keeps a negative stride (GL_INVALID_VALUE) and reads element i at i * stride bytes,
+    before the array for i > 0: softrender reads element 0 only, so an index past it draws
+    nothing, and nothing raises."""
+    import softrender
+    from softrender import GL
+    softrender.Context(8, 8).make_current()
+    colours = np.arange(16, dtype=np.int8).reshape(4, 4)
+    checking, softrender.ERROR_CHECKING = softrender.ERROR_CHECKING, False
+    try:
+        GL.glColorPointer(4, GL.GL_BYTE, -4, colours)
+        assert GL.glGetError() == GL.GL_INVALID_VALUE
+        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        GL.glDrawElements(GL.GL_POINTS, 4, GL.GL_UNSIGNED_BYTE, np.array([1, 0, 3, 2], dtype=np.uint8))
+        GL.glDrawArrays(GL.GL_POINTS, 0, 1)
+        GL.glFinish()
+        assert GL.glGetError() == GL.GL_NO_ERROR
+    finally:
+        softrender.ERROR_CHECKING = checking

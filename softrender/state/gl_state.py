@@ -102,11 +102,13 @@ class ArrayPointer:
                 raw, (bytes, bytearray, memoryview)) else np.asarray(raw, dtype=dtype).tobytes()
             item = np.dtype(dtype).itemsize
             stride = self.stride or item * self.size
-            count = (len(buffer) - item * self.size) // stride + 1 if len(buffer) >= item * self.size else 0
-            if stride < 0:
+            whole = len(buffer) >= item * self.size
+            if stride > 0:
+                count = (len(buffer) - item * self.size) // stride + 1 if whole else 0
+            else:
                 # Mesa keeps a negative stride (with GL_INVALID_VALUE) and reads element i at
                 # i * stride bytes: only element 0 lies inside the array
-                count, stride = min(count, 1), 0
+                count, stride = int(whole), 0
             flat = np.lib.stride_tricks.as_strided(
                 np.frombuffer(buffer, dtype=np.uint8), (count, self.size * item), (stride, 1)
             ).copy().view(dtype).reshape(-1)
