@@ -685,7 +685,7 @@ def glDrawArrays(mode, first, count):
     code = _draw_error(count, mode)
     if code is not None:
         return _error(ctx, code, glDrawArrays, args)
-    if first < 0:
+    if first < 0 and ctx.state.client_enabled & {C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY}:
         return     # Mesa would read before the array: nothing defined to draw
     ctx.draw_arrays(int(mode), slice(int(first), int(first) + int(count)))
 

@@ -473,12 +473,13 @@ def draw_without_vertex_array(gl, glu, glut):
     position attribute's current value (0, 0, 0, 1), which glVertex outside glBegin/glEnd does
     not change: 3-pixel points at the centre of each of four viewports, in the current colour, the
     last colour of a colour array, and nothing for lines and triangles (all their vertices
-    coincide). A huge count draws the same as a small one."""
+    coincide). A huge count draws the same as a small one, and a negative first, which reads no
+    array here, draws too."""
     _start(gl)
     gl.glPointSize(3.0)
     gl.glColor3f(1.0, 1.0, 1.0)
     gl.glViewport(0, 0, 16, 16)
-    gl.glDrawArrays(gl.GL_POINTS, 425, 520)
+    gl.glDrawArrays(gl.GL_POINTS, -1, 163)           # a negative first reads no array here
     gl.glVertex3f(0.5, 0.5, 0.0)                     # outside glBegin/glEnd: no effect
     gl.glViewport(16, 0, 16, 16)
     gl.glColor3f(0.0, 1.0, 0.0)
