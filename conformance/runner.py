@@ -201,10 +201,10 @@ def _evaluate_reference_fault(result: SceneResult, test: EngineRun | None, ref: 
     elif not test.ok:
         result.reasons.append(f"{test.engine} (engine under test) failed: {test.error}")
     else:
-        for record in test.outputs:
-            if "raised" in record:
-                result.reasons.append(f"{test.engine} raised {record['raised']} at call {record.get('index')} "
-                                      f"{record.get('call')}: {record.get('message', '')}")
+        for output in test.outputs:
+            if "raised" in output:
+                result.reasons.append(f"{test.engine} raised {output['raised']} at call {output.get('index')} "
+                                      f"{output.get('call')}: {output.get('message', '')}")
     if result.reasons:
         result.reasons.append(f"{ref.engine} (reference): {result.reference_fault}: {ref.error}")
     result.passed = not result.reasons

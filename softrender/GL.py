@@ -66,10 +66,6 @@ def _outside(ctx, func, args):
     return False
 
 
-def _finite(*values):
-    return all(math.isfinite(v) for v in values)
-
-
 def _clamp01(value) -> float:
     """CLAMP(value, 0, 1) as Mesa computes it: NaN becomes 0."""
     value = float(value)

@@ -43,8 +43,8 @@ def _publish_state(color_target, normal_target):
 class FirstCallWatch:
     """Stands for the State as the target of glColor* (or glNormal*) inside glBegin/glEnd until
     the batch's first such call: Mesa's vbo grows its vertex format there and draws the
-    vertices before it as a draw of their own. The call is seen once, so watching costs no
-    vertex anything."""
+    vertices before it as a draw of their own. The call is seen once, so watching costs nothing
+    per vertex."""
 
     __slots__ = ("ctx", "attribute", "first_vertex_field")
 
