@@ -158,6 +158,8 @@ def glClear(mask):
         fb.clear_color(state.clear_color)
     if mask & C.GL_DEPTH_BUFFER_BIT and state.depth_mask:
         fb.clear_depth(state.clear_depth)
+    if mask & C.GL_STENCIL_BUFFER_BIT:
+        fb.clear_stencil(state.buffers.stencil_clear[0], state.buffers.stencil_writemask[0])
 
 
 def glEnable(cap):
@@ -195,6 +197,7 @@ def glDepthFunc(func):
     if func not in DEPTH_FUNCS:
         return _error(ctx, GL_INVALID_ENUM, glDepthFunc, (func,))
     ctx.state.depth_func = int(func)
+    ctx.state.touch()
 
 
 def glDepthMask(flag):
@@ -202,6 +205,7 @@ def glDepthMask(flag):
     if _outside(ctx, glDepthMask, (flag,)):
         return
     ctx.state.depth_mask = int(flag)      # the GLboolean as given: glGetIntegerv reads it back
+    ctx.state.touch()
 
 
 def glDepthRange(near, far):

@@ -1,7 +1,7 @@
-"""Colour and depth storage, clears and read-back.
+"""Colour, depth and stencil storage, clears and read-back.
 
 Colour is RGBA8, depth 24-bit unsigned normalised in a uint32 per pixel (as Mesa's Z24 formats
-hold it). Row 0 is the bottom row, as glReadPixels returns it.
+hold it), stencil 8 bits. Row 0 is the bottom row, as glReadPixels returns it.
 """
 import numpy as np
 
@@ -16,12 +16,18 @@ class Framebuffer:
         # per-fragment stage writes.
         self.color32 = self.color.view(np.uint32).reshape(height, width)
         self.depth = np.full((height, width), int(DEPTH_MAX), dtype=np.uint32)
+        self.stencil = np.zeros((height, width), dtype=np.uint8)
 
     def clear_color(self, rgba):
         self.color32.fill(pack_rgba(*rgba))      # converted as a fragment's colour is
 
     def clear_depth(self, value: float):
         self.depth[:, :] = depth24(value)
+
+    def clear_stencil(self, value: int, writemask: int):
+        """Only the bits of the stencil write mask change (GL: the mask applies to clears too)."""
+        keep = np.uint8(~writemask & 0xFF)
+        self.stencil[:, :] = (self.stencil & keep) | np.uint8(value & writemask & 0xFF)
 
     def read(self, x: int, y: int, w: int, h: int, what: str) -> np.ndarray:
         """The region's colour (h, w, 4) uint8 or depth (h, w) uint32; pixels outside read as 0."""

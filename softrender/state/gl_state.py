@@ -148,6 +148,21 @@ class State:
         # lights, materials, light model, colour material (state/lighting.py)
         self.light = LightingState()
         self._init_undrawn_state(width, height)
+        self._derived = {}
+
+    # -- derived state ------------------------------------------------------------------------------
+    # Values computed from the state (the fragment stage's variant key and constants, ...) are
+    # built when first needed and kept until a setter that affects them calls touch(): the
+    # analogue of llvmpipe's dirty bits, coarse but cheap (vertex attributes and matrices do not
+    # touch, so a draw loop that only moves objects never rebuilds them).
+    def touch(self):
+        self._derived.clear()
+
+    def derived(self, name: str, build):
+        value = self._derived.get(name)
+        if value is None:
+            value = self._derived[name] = build(self)
+        return value
 
     def _init_undrawn_state(self, width: int, height: int):
         """State of features that do not draw yet, with OpenGL's initial values."""
@@ -214,6 +229,7 @@ class State:
             self.enabled.add(cap)
         else:
             self.enabled.discard(cap)
+        self.touch()
         if cap == C.GL_DEPTH_TEST:
             self.depth_test = int(on)
         elif cap == C.GL_LIGHTING:
