@@ -175,8 +175,12 @@ class State:
         self.point = SimpleNamespace(size_min=(0.0,), size_max=(255.0,), fade_threshold=(1.0,),
                                      distance_attenuation=(1.0, 0.0, 0.0))
         self.line = SimpleNamespace(stipple_pattern=(0xFFFF,), stipple_repeat=(1,))
+        # stipple[y, x]: 1 where the polygon stipple lets window pixel (x mod 32, y mod 32) through
         self.polygon = SimpleNamespace(mode=(C.GL_FILL, C.GL_FILL), cull_face_mode=(C.GL_BACK,),
-                                       front_face=(C.GL_CCW,), offset_factor=(0.0,), offset_units=(0.0,))
+                                       front_face=(C.GL_CCW,), offset_factor=(0.0,), offset_units=(0.0,),
+                                       stipple=np.ones((32, 32), dtype=np.uint8))
+        # User clip planes in eye space (glClipPlane transforms them by the modelview at the call)
+        self.clip_planes = [(0.0, 0.0, 0.0, 0.0)] * 8
         self.fog = SimpleNamespace(mode=(C.GL_EXP,), density=(1.0,), start=(0.0,), end=(1.0,),
                                    index=(0.0,), color=(0.0, 0.0, 0.0, 0.0),
                                    coord_source=(C.GL_FRAGMENT_DEPTH,))
