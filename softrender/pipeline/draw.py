@@ -10,8 +10,8 @@ import numpy as np
 from .. import constants as C
 from . import clip as clipping
 from .assemble import LINES, TRIANGLES
-from .fragment import fragment_ops
-from .raster import raster_triangles
+from .fragment import fragment_state, line_point_ops
+from .raster import CULL_CCW, CULL_CW, NO_OFFSET, raster_triangles
 from .raster_lines import raster_lines
 from .raster_points import raster_points
 from .vertex import clipped_window, transform
@@ -39,8 +39,13 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         vary, back = _lit_colors(state, positions, colors, normals, materials)
     else:
         vary = _clamped_colors(colors, constant_colors)
-    fops = fragment_ops(state)
-    bounds = _bounds(fb)
+    fragment = fragment_state(state, fb)
+    if fragment[0].fog:
+        fogc = _fog_coordinates(state, positions)
+        vary = np.concatenate([vary, fogc], axis=1)
+        if back is not None:
+            back = np.concatenate([back, fogc], axis=1)
+    bounds = _bounds(state, fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
     if len(tris) and back is not None:      # two-sided lighting: each triangle picks its side's colours
@@ -49,12 +54,12 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     for kind, first, end in prims.runs:
         if kind == TRIANGLES:
             _triangles(state, tri_vertices, tris[first:end],
-                       tris_provoking[first:end] if flat else None, bounds, fb, fops)
+                       tris_provoking[first:end] if flat else None, bounds, fb, fragment)
         elif kind == LINES:
             _lines(state, vertices, lines[first:end],
-                   lines_provoking[first:end] if flat else None, bounds, fb, fops)
+                   lines_provoking[first:end] if flat else None, bounds, fb, fragment)
         else:
-            _points(state, vertices, points[first:end], bounds, fb, fops)
+            _points(state, vertices, points[first:end], bounds, fb, fragment)
 
 
 def _clamped_colors(colors, constant_colors):
@@ -95,7 +100,7 @@ def _choose_faces(state, vertices, back, tris, provoking):
     xyw = clip[:, (0, 1, 3)].astype(np.float64)
     a, b, c = xyw[tris[:, 0]], xyw[tris[:, 1]], xyw[tris[:, 2]]
     det = np.einsum("ij,ij->i", a, np.cross(b, c))
-    ccw = getattr(state, "front_face", C.GL_CCW) == C.GL_CCW
+    ccw = state.polygon.front_face[0] == C.GL_CCW
     is_back = (det < 0) if ccw else (det > 0)
     if not is_back.any():
         return vertices, tris, provoking
@@ -104,10 +109,55 @@ def _choose_faces(state, vertices, back, tris, provoking):
     return doubled, tris + offset[:, None], (provoking + offset if provoking is not None else None)
 
 
-def _bounds(fb) -> np.ndarray:
-    """The pixels a primitive may write: the framebuffer (llvmpipe's draw regions; the viewport
-    is not among them, so a wide point or line may spill past it, as in Mesa)."""
-    return np.array([0, 0, fb.width, fb.height], dtype=np.int64)
+def _bounds(state, fb) -> np.ndarray:
+    """The pixels a primitive may write: the framebuffer, cut to the scissor box while the
+    scissor test is on (llvmpipe's draw regions; the viewport is not among them, so a wide point
+    or line may spill past it, as in Mesa). The scissor test costs nothing per fragment."""
+    def build(state):
+        x0, y0, x1, y1 = 0, 0, fb.width, fb.height
+        if C.GL_SCISSOR_TEST in state.enabled:
+            sx, sy, sw, sh = state.fragment.scissor_box
+            x0, y0 = max(x0, sx), max(y0, sy)
+            x1, y1 = max(x0, min(x1, sx + sw)), max(y0, min(y1, sy + sh))
+        return np.array([x0, y0, x1, y1], dtype=np.int64)
+    return state.derived("bounds", build)
+
+
+def _fog_coordinates(state, positions):
+    """Each vertex's fog coordinate (N, 1), as Mesa's fixed-function vertex program computes it:
+    |z| in eye space (GL_EYE_PLANE_ABSOLUTE_NV, Mesa's default distance mode), or |fog
+    coordinate| when GL_FOG_COORD_SRC is GL_FOG_COORD; float32."""
+    if state.fog.coord_source[0] == C.GL_FOG_COORD:
+        fogc = np.full(len(positions), abs(np.float32(state.current.fog_coord[0])), dtype=np.float32)
+    else:
+        row = state.stacks[C.GL_MODELVIEW].top[2].astype(np.float32)     # eye z = row 2 . position
+        size = positions.shape[1]
+        fogc = row[3] if size < 4 else positions[:, 3] * row[3]
+        for c in range(min(size, 3)):
+            fogc = fogc + positions[:, c].astype(np.float32) * row[c]
+        fogc = np.abs(np.broadcast_to(fogc, (len(positions),))).astype(np.float32)
+    return fogc[:, None]
+
+
+def _cull_and_offset(state):
+    """Triangle set-up's culling bits and polygon offset of filled triangles, from the state."""
+    def build(state):
+        cull = 0
+        if C.GL_CULL_FACE in state.enabled:
+            mode = state.polygon.cull_face_mode[0]
+            front = CULL_CCW if state.polygon.front_face[0] == C.GL_CCW else CULL_CW
+            back = CULL_CW if front == CULL_CCW else CULL_CCW
+            cull = {C.GL_FRONT: front, C.GL_BACK: back, C.GL_FRONT_AND_BACK: front | back}[mode]
+        offset = NO_OFFSET
+        if C.GL_POLYGON_OFFSET_FILL in state.enabled:
+            # llvmpipe's units: offset_units * mrd * 2, mrd = 1 / (2^24 - 1) for a 24-bit buffer
+            units = np.float32(state.polygon.offset_units[0] * OFFSET_UNIT)
+            offset = np.array([units, state.polygon.offset_factor[0]], dtype=np.float32)
+        return cull, offset
+    return state.derived("cull_offset", build)
+
+
+OFFSET_UNIT = 2.0 / 16777215.0
 
 
 def _flat(vertices, prims, provoking):
@@ -134,30 +184,32 @@ def _clipped(state, vertices, prims, clip_kernel, height):
     return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims
 
 
-def _triangles(state, vertices, tris, provoking, bounds, fb, fops):
+def _triangles(state, vertices, tris, provoking, bounds, fb, fragment):
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
     win, vary, tris = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height)
     if len(tris) == 0:
         return
     persp = bool(np.any(win[:, 3] != win[0, 3]))
-    raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color32, fb.depth, fops)
+    cull, offset = _cull_and_offset(state)
+    raster_triangles(np.ascontiguousarray(tris), win, np.ascontiguousarray(vary), persp, bounds, fb,
+                     fragment, state.polygon.stipple, cull, offset)
 
 
-def _lines(state, vertices, segs, provoking, bounds, fb, fops):
+def _lines(state, vertices, segs, provoking, bounds, fb, fragment):
     if provoking is not None:
         vertices, segs = _flat(vertices, segs, provoking)
     win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height)
     if len(segs) == 0:
         return
     raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
-                 fb.color32, fb.depth, fops, bounds)
+                 fb.color32, fb.depth, line_point_ops(fragment, fb), bounds)
 
 
-def _points(state, vertices, points, bounds, fb, fops):
+def _points(state, vertices, points, bounds, fb, fragment):
     """A point is kept or dropped whole, on its centre."""
     _, win, codes, vary = vertices
     inside = points[codes[points] == 0]
     if len(inside):
         raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
-                      fb.color32, fb.depth, fops, bounds)
+                      fb.color32, fb.depth, line_point_ops(fragment, fb), bounds)

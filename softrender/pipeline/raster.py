@@ -11,22 +11,32 @@ y-down window space, fused multiply-adds per pixel); colour and 1/w planes are f
 unit of llvmpipe's float32 ones. Depth is affine in window space; every varying is interpolated
 perspective-correctly as v/w and 1/w, then divided.
 
+Culling (glCullFace) and the polygon offset of filled triangles happen here too, in set-up, as
+llvmpipe does them: the facing is the sign of the snapped triangle's area, after clipping.
+
 The screen is cut into horizontal bands processed in parallel; each band walks every triangle in
-submission order, so the depth test sees fragments in GL order, then colours each pixel once, from
-the last triangle whose fragment passed there (see _raster_band).
+submission order, so the per-fragment operations see fragments in GL order. The band loop is
+compiled once per fragment state key (fragment.FragmentKey), in one of two orders:
+- two passes, while no fragment reads the colour under it or is discarded by its own colour:
+  first coverage, stipple, stencil and depth for every triangle, marking each pixel's last
+  passing triangle; then each marked pixel's colour, once. A fragment drawn over costs no colour.
+- one pass, with blending, a logic op or the alpha test: every fragment is shaded as it comes
+  and goes through the whole chain of fragment.py in GL's order.
 """
 import numpy as np
 from numba import prange
 
-from .fragment import depth_mask_bits, depth_passes, depth_to_fixed, pack_rgba
+from .fragment import (FragmentKey, compare, depth_stencil, depth_to_fixed,
+                       I_ALPHA_FUNC, I_ALPHA_REF, shade, write_color)
 from .jit import kernel
 from .rounding import F1, FHALF, fma32_fast
-from .parts import MAX_PARTS, part_bounds
+from .parts import MAX_PARTS, part_bounds, workers
 from .scratch import scratch
 
 SUBPIXEL = 256          # 8 subpixel bits
 HALF = SUBPIXEL // 2    # pixel centre offset in subpixel units
 N_BANDS = 8             # horizontal bands handed to the worker threads
+PARALLEL_MIN_PIXELS = 32768   # smaller draws run on the calling thread (a hand-off costs ~50 us)
 
 
 @kernel(inline="always")
@@ -63,10 +73,11 @@ def _span(a, r, threshold, lo, hi):
 
 
 @kernel(inline="always")
-def _depth_plane(win, j0, j1, j2, height):
+def _depth_plane(win, j0, j1, j2, height, z0, z1, z2):
     """Window z as llvmpipe's triangle setup builds it (lp_state_setup.c), in float32 and in its
     y-down window space: the value at the origin and the gradients over pixel indices. Depth is
-    evaluated exactly this way, because a depth test compares bits, not colours within a unit."""
+    evaluated exactly this way, because a depth test compares bits, not colours within a unit.
+    z0, z1, z2: the float32 window z of j0, j1, j2 (after any polygon offset)."""
     x0 = np.float32(win[j0, 0])
     y0 = np.float32(height - win[j0, 1])
     dx01 = x0 - np.float32(win[j1, 0])
@@ -74,9 +85,8 @@ def _depth_plane(win, j0, j1, j2, height):
     dx20 = np.float32(win[j2, 0]) - x0
     dy20 = np.float32(height - win[j2, 1]) - y0
     ooa = F1 / (dx01 * dy20 - dy01 * dx20)
-    z0 = np.float32(win[j0, 2])
-    dz01 = z0 - np.float32(win[j1, 2])
-    dz20 = np.float32(win[j2, 2]) - z0
+    dz01 = z0 - z1
+    dz20 = z2 - z0
     dzdx = dz01 * (dy20 * ooa) - dz20 * (dy01 * ooa)
     dzdy = dz20 * (dx01 * ooa) - dz01 * (dx20 * ooa)
     return z0 - (dzdx * (x0 - FHALF) + dzdy * (y0 - FHALF)), dzdx, dzdy
@@ -88,16 +98,42 @@ def _depth_plane(win, j0, j1, j2, height):
 I_PX_LO, I_PX_HI, I_EDGES = 0, 1, 2   # edges: 3 x (a, b, c, t)
 N_INT = I_EDGES + 12
 # floats: x0, y0 (plane origin), z plane (origin value, d/dx, d/dy in llvmpipe's y-down space),
-# 1/w plane and the colour planes (value at vertex 0, d/dx, d/dy)
+# 1/w plane and the varying planes (value at vertex 0, d/dx, d/dy): colour r, g, b, a, then the
+# fog coordinate when fog is on
 F_X0, F_Y0, F_Z, F_Q = 0, 1, 2, 5
-F_COLOR = 8
-N_FLOAT = F_COLOR + 12
+F_VARY = 8
+F_FOG = F_VARY + 12
+
+# Culling: which signs of the snapped area are dropped (bit 1: counter-clockwise, 2: clockwise)
+CULL_CCW, CULL_CW = 1, 2
+
+
+@kernel(inline="always")
+def _offset_z(win, i0, i1, i2, height, units, factor):
+    """The window z of the three vertices moved by glPolygonOffset, as llvmpipe's set-up does it
+    (lp_do_offset_tri): the slope max(|dz/dx|, |dz/dy|) from the cross product of two edges,
+    units * factor' + slope * factor, added to each z and clamped to [0, 1]."""
+    ex = np.float32(win[i0, 0]) - np.float32(win[i1, 0])
+    ey = np.float32(height - win[i0, 1]) - np.float32(height - win[i1, 1])
+    ez = np.float32(win[i0, 2]) - np.float32(win[i1, 2])
+    fx = np.float32(win[i2, 0]) - np.float32(win[i0, 0])
+    fy = np.float32(height - win[i2, 1]) - np.float32(height - win[i0, 1])
+    fz = np.float32(win[i2, 2]) - np.float32(win[i0, 2])
+    inv_det = np.float32(1.0) / np.float32(ex * fy - ey * fx)
+    dzdx = abs(np.float32(np.float32(ey * fz - ez * fy) * inv_det))
+    dzdy = abs(np.float32(np.float32(ez * fx - ex * fz) * inv_det))
+    offset = fma32_fast(max(dzdx, dzdy), factor, units)
+    z0 = min(max(np.float32(win[i0, 2]) + offset, np.float32(0.0)), np.float32(1.0))
+    z1 = min(max(np.float32(win[i1, 2]) + offset, np.float32(0.0)), np.float32(1.0))
+    z2 = min(max(np.float32(win[i2, 2]) + offset, np.float32(0.0)), np.float32(1.0))
+    return z0, z1, z2
 
 
 @kernel()
-def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, last):
+def _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, floats, first, last):
     """Coverage and plane equations of triangles first..last-1, once, before the bands share
-    them out."""
+    them out. `offset`: (units, factor) of the polygon offset, or an empty array."""
+    n_vary = vary.shape[1]
     for t in range(first, last):
         rows[t, 0] = 0
         rows[t, 1] = -1
@@ -119,7 +155,7 @@ def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, la
         X2 = np.int64(round(x2 * SUBPIXEL))
         Y2 = np.int64(round(y2 * SUBPIXEL))
         area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
-        if area == 0:
+        if area == 0 or (cull & (CULL_CCW if area > 0 else CULL_CW)):
             continue
         # llvmpipe sets a clockwise triangle up as (v1, v0, v2): that order decides its rounding.
         j0, j1 = (i1, i0) if area < 0 else (i0, i1)
@@ -150,18 +186,23 @@ def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, la
 
         floats[t, F_X0] = x0
         floats[t, F_Y0] = y0
-        floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(win, j0, j1, i2, height)
-        # 1/w and colour planes in float64 from the unsnapped positions: within one unit of
+        if len(offset):
+            zj0, zj1, z2 = _offset_z(win, j0, j1, i2, height, offset[0], offset[1])
+        else:
+            zj0, zj1, z2 = np.float32(win[j0, 2]), np.float32(win[j1, 2]), np.float32(win[i2, 2])
+        floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(
+            win, j0, j1, i2, height, zj0, zj1, z2)
+        # 1/w and varying planes in float64 from the unsnapped positions: within one unit of
         # llvmpipe's float32 planes.
         inv = 1.0 / det
         q0 = win[i0, 3] if persp else 1.0
         q1 = win[i1, 3] if persp else 1.0
         q2 = win[i2, 3] if persp else 1.0
-        for j in range(-1, 4):
+        for j in range(-1, n_vary):
             if j < 0:
                 v0, v1, v2, f = q0, q1, q2, F_Q
             else:
-                v0, v1, v2, f = vary[i0, j] * q0, vary[i1, j] * q1, vary[i2, j] * q2, F_COLOR + 3 * j
+                v0, v1, v2, f = vary[i0, j] * q0, vary[i1, j] * q1, vary[i2, j] * q2, F_VARY + 3 * j
             d1 = v1 - v0
             d2 = v2 - v0
             floats[t, f] = v0
@@ -169,81 +210,164 @@ def _setup(tris, win, vary, persp, bounds, height, rows, ints, floats, first, la
             floats[t, f + 2] = (d2 * ex1 - d1 * ex2) * inv
 
 
-@kernel()
-def _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops, owner, base):
-    """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes.
+@kernel(parallel=True)
+def _setup_all(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, floats):
+    n = tris.shape[0]
+    for part in prange(MAX_PARTS):      # set-up in parallel: a third of the time for small triangles
+        first, last = part_bounds(n, MAX_PARTS, part)
+        _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, floats, first, last)
 
-    First coverage and the depth test, which write depth and mark in `owner` each pixel's last
-    triangle t whose fragment passed (as base + t: values below `base` are older draws'); then
-    each marked pixel's colour from its triangle's planes, once. Only the last passing
-    fragment's colour shows, because the colour a fragment writes depends neither on the colour
-    under it nor on its own colour before the depth test; so a fragment drawn over costs no
-    colour at all. (Blending, logic ops or the alpha test would need the one-pass order.)"""
+
+@kernel(inline="always")
+def _varyings(key, floats, t, persp, px, py):
+    """Triangle t's colour and fog coordinate at the centre of pixel (px, py): its varying planes
+    divided by its 1/w plane (perspective-correct)."""
+    cx = px + 0.5 - floats[t, F_X0]
+    cy = py + 0.5 - floats[t, F_Y0]
+    c = F_VARY
+    w = 1.0 / ((floats[t, F_Q] + floats[t, F_Q + 2] * cy) + floats[t, F_Q + 1] * cx) if persp else 1.0
+    r = ((floats[t, c] + floats[t, c + 2] * cy) + floats[t, c + 1] * cx) * w
+    g = ((floats[t, c + 3] + floats[t, c + 5] * cy) + floats[t, c + 4] * cx) * w
+    b = ((floats[t, c + 6] + floats[t, c + 8] * cy) + floats[t, c + 7] * cx) * w
+    a = ((floats[t, c + 9] + floats[t, c + 11] * cy) + floats[t, c + 10] * cx) * w
+    fogc = ((floats[t, F_FOG] + floats[t, F_FOG + 2] * cy) + floats[t, F_FOG + 1] * cx) * w if key.fog else 0.0
+    return r, g, b, a, fogc
+
+
+@kernel(inline="always")
+def _depth_span(zspan, zo, zdx, zdy, py_down, lo, hi):
+    """Depth for a whole span first: a loop without branches, which the compiler runs several
+    pixels at a time."""
+    for i in range(hi - lo + 1):
+        zspan[i] = depth_to_fixed(fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo)))
+
+
+@kernel(inline="always")
+def _row_span(ints, t, py):
+    e = I_EDGES
+    lo, hi = _span(ints[t, e], ints[t, e + 1] * py + ints[t, e + 2], ints[t, e + 3], ints[t, I_PX_LO], ints[t, I_PX_HI])
+    lo, hi = _span(ints[t, e + 4], ints[t, e + 5] * py + ints[t, e + 6], ints[t, e + 7], lo, hi)
+    return _span(ints[t, e + 8], ints[t, e + 9] * py + ints[t, e + 10], ints[t, e + 11], lo, hi)
+
+
+@kernel(inline="always")
+def _band_two_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base,
+                   ivals, fvals, stipple):
+    """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes: coverage,
+    stipple, stencil and depth, marking in `owner` each pixel's last triangle t whose fragment
+    passed (as base + t: values below `base` are older draws'); then each marked pixel's colour
+    from its triangle's planes, once. Right because a fragment's colour here depends neither on
+    the colour under it nor decides whether the fragment survives."""
     height = color.shape[0]
     width = color.shape[1]
-    depth_bits = depth_mask_bits(fops)
-    write_depth = (fops.depth_test != 0) & (fops.depth_mask != 0)
-    zspan = np.empty(width + 1, dtype=np.uint32)          # one row's depths
+    zspan = np.empty(width + 1, dtype=np.uint32)
     first = np.full(y_hi - y_lo, width, dtype=np.int64)   # each row's marked pixels lie in first..last
     last = np.full(y_hi - y_lo, -1, dtype=np.int64)
+    tests = key.depth_test or key.stencil
     for t in range(rows.shape[0]):
         if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
             continue
-        e = I_EDGES
-        a0, b0, c0, t0 = ints[t, e], ints[t, e + 1], ints[t, e + 2], ints[t, e + 3]
-        a1, b1, c1, t1 = ints[t, e + 4], ints[t, e + 5], ints[t, e + 6], ints[t, e + 7]
-        a2, b2, c2, t2 = ints[t, e + 8], ints[t, e + 9], ints[t, e + 10], ints[t, e + 11]
         zo = np.float32(floats[t, F_Z])
         zdx = np.float32(floats[t, F_Z + 1])
         zdy = np.float32(floats[t, F_Z + 2])
         for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
-            lo, hi = _span(a0, b0 * py + c0, t0, ints[t, I_PX_LO], ints[t, I_PX_HI])
-            lo, hi = _span(a1, b1 * py + c1, t1, lo, hi)
-            lo, hi = _span(a2, b2 * py + c2, t2, lo, hi)
+            lo, hi = _row_span(ints, t, py)
             if lo > hi:
                 continue
-            py_down = np.float32(height - 1 - py)
-            drow = depth[py]
             orow = owner[py]
-            # Depth for the whole span first: a loop without branches, which the compiler runs
-            # several pixels at a time; then the depth test, pixel by pixel.
-            for i in range(hi - lo + 1):
-                zspan[i] = depth_to_fixed(
-                    fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo)))
+            if tests:
+                _depth_span(zspan, zo, zdx, zdy, np.float32(height - 1 - py), lo, hi)
             passed = False
             for px in range(lo, hi + 1):
-                z24 = zspan[px - lo]
-                if depth_passes(depth_bits, z24, drow[px]):
-                    if write_depth:
-                        drow[px] = z24
-                    orow[px] = np.int32(base + t)
-                    passed = True
+                if key.stipple and not stipple[py & 31, px & 31]:
+                    continue
+                if tests and not depth_stencil(key, depth, stencil, ivals, px, py, zspan[px - lo]):
+                    continue
+                orow[px] = np.int32(base + t)
+                passed = True
             if passed:
                 r = py - y_lo
                 first[r] = min(first[r], lo)
                 last[r] = max(last[r], hi)
+    if key.color_write == 0:
+        return
     for r in range(y_hi - y_lo):
         py = y_lo + r
         orow = owner[py]
-        crow = color[py]
         for px in range(first[r], last[r] + 1):
             t = orow[px] - base
             if t >= 0:
-                crow[px] = _shade(floats, t, persp, px, py)
+                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, py)
+                write_color(key, color, ivals, px, py, shade(key, fvals, cr, cg, cb, ca, fogc))
 
 
 @kernel(inline="always")
-def _shade(floats, t, persp, px, py):
-    """Triangle t's colour at the centre of pixel (px, py), packed: its colour planes divided by
-    its 1/w plane (perspective-correct)."""
-    cx = px + 0.5 - floats[t, F_X0]
-    cy = py + 0.5 - floats[t, F_Y0]
-    c = F_COLOR
-    w = 1.0 / ((floats[t, F_Q] + floats[t, F_Q + 2] * cy) + floats[t, F_Q + 1] * cx) if persp else 1.0
-    return pack_rgba(((floats[t, c] + floats[t, c + 2] * cy) + floats[t, c + 1] * cx) * w,
-                     ((floats[t, c + 3] + floats[t, c + 5] * cy) + floats[t, c + 4] * cx) * w,
-                     ((floats[t, c + 6] + floats[t, c + 8] * cy) + floats[t, c + 7] * cx) * w,
-                     ((floats[t, c + 9] + floats[t, c + 11] * cy) + floats[t, c + 10] * cx) * w)
+def _band_one_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, ivals, fvals,
+                   stipple):
+    """Rows y_lo..y_hi-1 of every triangle, in submission order, each fragment shaded and taken
+    through the whole chain as it comes: alpha test, stencil and depth, blend or logic op, mask."""
+    height = color.shape[0]
+    width = color.shape[1]
+    zspan = np.empty(width + 1, dtype=np.uint32)
+    tests = key.depth_test or key.stencil
+    for t in range(rows.shape[0]):
+        if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
+            continue
+        zo = np.float32(floats[t, F_Z])
+        zdx = np.float32(floats[t, F_Z + 1])
+        zdy = np.float32(floats[t, F_Z + 2])
+        for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
+            lo, hi = _row_span(ints, t, py)
+            if lo > hi:
+                continue
+            if tests:
+                _depth_span(zspan, zo, zdx, zdy, np.float32(height - 1 - py), lo, hi)
+            for px in range(lo, hi + 1):
+                if key.stipple and not stipple[py & 31, px & 31]:
+                    continue
+                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, py)
+                packed = shade(key, fvals, cr, cg, cb, ca, fogc)
+                if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
+                    continue
+                if tests and not depth_stencil(key, depth, stencil, ivals, px, py, zspan[px - lo]):
+                    continue
+                write_color(key, color, ivals, px, py, packed)
+
+
+def _band_kernel(key: FragmentKey):
+    """The band loop compiled for one fragment key, in the order the key needs (cached on disk
+    per key: numba keys a closure's cache entry by the values it closes over, plain ints here).
+    The operations a key leaves out are not in the compiled loop at all."""
+    depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on = (int(v) for v in key)
+
+    @kernel(nogil=True)
+    def one_pass(rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
+        k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
+                        color_write, stipple_on)
+        _band_one_pass(k, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, ivals, fvals, stipple)
+
+    @kernel(nogil=True)
+    def two_pass(rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
+        k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
+                        color_write, stipple_on)
+        _band_two_pass(k, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base,
+                       ivals, fvals, stipple)
+
+    return one_pass if key.one_pass else two_pass
+
+
+MAX_VARIANTS = 64      # compiled band kernels kept per process (least recently used dropped)
+_variants: dict = {}
+
+
+def band_kernel(key: FragmentKey):
+    found = _variants.pop(key, None)
+    if found is None:
+        found = _band_kernel(key)
+        if len(_variants) >= MAX_VARIANTS:
+            _variants.pop(next(iter(_variants)))
+    _variants[key] = found       # most recently used last
+    return found
 
 
 MARK_MAX = int(np.iinfo(np.int32).max)    # marks are int32: past this the numbering restarts
@@ -268,30 +392,39 @@ class _Owners:
 
 
 _OWNERS = _Owners()
+NO_OFFSET = np.zeros(0, dtype=np.float32)
 
 
-def raster_triangles(tris, win, vary, persp, bounds, color, depth, fops):
+def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull=0, offset=NO_OFFSET):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
-    `vary` (N, K), colour first) into the colour and depth buffers, within `bounds` (x0, y0, x1, y1)."""
+    `vary` (N, K): colour, then the fog coordinate when fog is on) into the framebuffer `fb`
+    within `bounds` (x0, y0, x1, y1). `fragment`: (key, ivals, fvals) of fragment.fragment_state;
+    `stipple`: the 32x32 polygon stipple mask; `cull`: CULL_* bits; `offset`: the polygon offset
+    (units in depth-buffer units scaled to [0, 1], factor) as float32, or empty."""
+    key, ivals, fvals = fragment
     n = tris.shape[0]
-    owner, base = _OWNERS.take(color.shape, n)
-    _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, scratch("raster.rows", n, 2, np.int32),
-                      scratch("raster.ints", n, N_INT, np.int64), scratch("raster.floats", n, N_FLOAT, np.float64),
-                      owner, base)
+    rows = scratch("raster.rows", n, 2, np.int32)
+    ints = scratch("raster.ints", n, N_INT, np.int64)
+    floats = scratch("raster.floats", n, F_VARY + 3 * vary.shape[1], np.float64)
+    _setup_all(tris, win, vary, persp, bounds, fb.height, cull, offset, rows, ints, floats)
+    owner, base = _OWNERS.take(fb.color32.shape, n) if not key.one_pass else (_NO_OWNER, 0)
+    band = band_kernel(key)
+    args = (rows, ints, floats, persp)
+    buffers = (fb.color32, fb.depth, fb.stencil, owner, base, ivals, fvals, stipple)
+    y0, y1 = int(bounds[1]), int(bounds[3])
+    if _covered_estimate(rows, ints) < PARALLEL_MIN_PIXELS:
+        band(*args, y0, y1, *buffers)
+        return
+    step = -(-(y1 - y0) // N_BANDS)
+    list(workers().map(lambda y_lo: band(*args, y_lo, min(y_lo + step, y1), *buffers),
+                       range(y0, y1, step)))
 
 
-# No loop fusion: the set-up loop and the band loop have the same trip count, and every band must
-# see every triangle's set-up.
-@kernel(parallel={"fusion": False})
-def _raster_triangles(tris, win, vary, persp, bounds, color, depth, fops, rows, ints, floats, owner, base):
-    n = tris.shape[0]
-    for part in prange(MAX_PARTS):      # set-up in parallel too: a third of the time for small triangles
-        first, last = part_bounds(n, MAX_PARTS, part)
-        _setup(tris, win, vary, persp, bounds, color.shape[0], rows, ints, floats, first, last)
-    height = bounds[3] - bounds[1]
-    step = (height + N_BANDS - 1) // N_BANDS
-    for band in prange(N_BANDS):
-        y_lo = bounds[1] + band * step
-        y_hi = min(y_lo + step, bounds[3])
-        if y_lo < y_hi:
-            _raster_band(rows, ints, floats, persp, y_lo, y_hi, color, depth, fops, owner, base)
+def _covered_estimate(rows, ints) -> int:
+    """The pixels of the triangles' bounding boxes: whether bands on several threads pay."""
+    heights = rows[:, 1].astype(np.int64) - rows[:, 0] + 1
+    widths = ints[:, I_PX_HI] - ints[:, I_PX_LO] + 1
+    return int(np.dot(heights, np.where(heights > 0, widths, 0)))
+
+
+_NO_OWNER = np.zeros((1, 1), dtype=np.int32)
