@@ -22,60 +22,14 @@ from .pipeline.assemble import DRAW_MODES
 from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
+from . import gl_base as _base
+from .gl_base import (NoContextError, _as_float, _clamp01, _ctx, _error,  # noqa: F401
+                      _int_to_float, _outside)
 
 DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
 CLEAR_BITS = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
 INDEX_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uint16, C.GL_UNSIGNED_INT: np.uint32}
 MAX_VIEWPORT = 16384
-
-
-class NoContextError(RuntimeError):
-    pass
-
-
-def _ctx():
-    ctx = _context._current
-    if ctx is None:
-        raise NoContextError("softrender: no current context; create softrender.Context(width, height) "
-                             "and call its make_current()")
-    return ctx
-
-
-# PyOpenGL stops checking for errors at glBegin, even one that fails, and checks again at glEnd:
-# errors made in between (glBegin's own included) are raised by glEnd.
-_checking_paused = False
-
-
-def _error(ctx, code, func, args):
-    """Record GL error `code` for `func(*args)`; raise it now when error checking is on."""
-    ctx.set_error(code)
-    if _softrender.ERROR_CHECKING and not _checking_paused:
-        raise GLError(ctx.take_error(), None, args, func)
-
-
-def _outside(ctx, func, args):
-    """The common prologue of state-changing calls: not allowed between glBegin and glEnd.
-
-    Returns True (after recording GL_INVALID_OPERATION) when inside; else flushes pending vertices,
-    because the change must not affect what was given before it.
-    """
-    if ctx.begin_mode is not None:
-        _error(ctx, GL_INVALID_OPERATION, func, args)
-        return True
-    ctx.flush()
-    return False
-
-
-def _clamp01(value) -> float:
-    """CLAMP(value, 0, 1) as Mesa computes it: NaN becomes 0."""
-    value = float(value)
-    return min(value, 1.0) if value > 0.0 else 0.0
-
-
-def _as_float(value) -> float:
-    """A GLfloat argument: the value rounded to float32, as the C call converts it (1e300 -> inf)."""
-    with np.errstate(over="ignore"):
-        return float(np.float32(value))
 
 
 def _equal_as_floats(a, b) -> bool:
@@ -360,8 +314,7 @@ def glPopMatrix():
 # glBegin / glEnd and the current attributes
 
 def glBegin(mode):
-    global _checking_paused
-    _checking_paused = True           # before the argument is converted, as in PyOpenGL
+    _base.checking_paused = True           # before the argument is converted, as in PyOpenGL
     mode = _arguments.convert(mode, _arguments.GLenum, 1)
     ctx = _ctx()
     if ctx.begin_mode is not None:
@@ -372,9 +325,8 @@ def glBegin(mode):
 
 
 def glEnd():
-    global _checking_paused
     ctx = _ctx()
-    _checking_paused = False
+    _base.checking_paused = False
     if ctx.begin_mode is None:
         return _error(ctx, GL_INVALID_OPERATION, glEnd, ())
     ctx.end()
@@ -850,11 +802,6 @@ def _short_to_float(c):
     return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 65535.0))
 
 
-def _int_to_float(c):
-    """Mesa's INT_TO_FLOAT: (2c + 1) / (2^32 - 2), the sum in float, the scale in double."""
-    return float(_F32(float(_F32(_F32(2.0) * _F32(c) + _F32(1.0))) * (1.0 / 4294967294.0)))
-
-
 def glNormal3b(nx, ny, nz):
     _normal_target.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
 
@@ -1225,6 +1172,9 @@ _arguments.apply_signatures(globals(), {
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
 glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
+
+# Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
+from .gl_state_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

@@ -13,7 +13,12 @@ DESCRIPTIONS = {
 }
 
 
-class GLError(Exception):
+class Error(Exception):
+    """OpenGL.error.Error: the base of PyOpenGL's errors, raised itself where PyOpenGL's wrapper
+    fails before calling GL (glGetPolygonStipple)."""
+
+
+class GLError(Error):
     """Raised by a call that set a GL error while softrender.ERROR_CHECKING is true."""
 
     def __init__(self, err, result=None, cArguments=None, baseOperation=None):

@@ -69,6 +69,11 @@ IMPLEMENTATION = {
 
 
 GL_HALF_FLOAT = 0x140B      # OpenGL 3.0 (ARB_half_float_vertex), which Mesa's gl*Pointer take
+# NV_fog_distance, which llvmpipe lists: glFog(GL_FOG_DISTANCE_MODE_NV, ...)
+GL_FOG_DISTANCE_MODE_NV, GL_EYE_RADIAL_NV, GL_EYE_PLANE_ABSOLUTE_NV = 0x855A, 0x855B, 0x855C
+# OpenGL 2.0 and ARB_blend_func_extended enumerants that PyOpenGL's GL namespace has
+GL_FRAGMENT_SHADER_DERIVATIVE_HINT, GL_BLEND_EQUATION_ALPHA = 0x8B8B, 0x883D
+GL_SRC1_COLOR, GL_ONE_MINUS_SRC1_COLOR, GL_ONE_MINUS_SRC1_ALPHA = 0x88F9, 0x88FA, 0x88FB
 
 # Client array element types -> numpy dtypes, and the divisor that normalises colours (None: the
 # float types, read as the values they hold).
@@ -181,16 +186,19 @@ class State:
                                        stipple=np.ones((32, 32), dtype=np.uint8))
         # User clip planes in eye space (glClipPlane transforms them by the modelview at the call)
         self.clip_planes = [(0.0, 0.0, 0.0, 0.0)] * 8
+        # fog.color is clamped to [0, 1] as Mesa keeps it for fixed-point colour buffers
         self.fog = SimpleNamespace(mode=(C.GL_EXP,), density=(1.0,), start=(0.0,), end=(1.0,),
                                    index=(0.0,), color=(0.0, 0.0, 0.0, 0.0),
-                                   coord_source=(C.GL_FRAGMENT_DEPTH,))
+                                   coord_source=(C.GL_FRAGMENT_DEPTH,),
+                                   distance_mode=(GL_EYE_PLANE_ABSOLUTE_NV,))
         self.fragment = SimpleNamespace(
             scissor_box=(0, 0, width, height), alpha_func=(C.GL_ALWAYS,), alpha_ref=(0.0,),
             stencil_func=(C.GL_ALWAYS,), stencil_ref=(0,), stencil_value_mask=(0xFF,),
             stencil_fail=(C.GL_KEEP,), stencil_depth_fail=(C.GL_KEEP,), stencil_depth_pass=(C.GL_KEEP,),
             blend_src_rgb=(C.GL_ONE,), blend_dst_rgb=(C.GL_ZERO,), blend_src_alpha=(C.GL_ONE,),
             blend_dst_alpha=(C.GL_ZERO,), blend_equation=(C.GL_FUNC_ADD,),
-            blend_color=(0.0, 0.0, 0.0, 0.0), logic_op=(C.GL_COPY,))
+            blend_equation_alpha=(C.GL_FUNC_ADD,), blend_color=(0.0, 0.0, 0.0, 0.0),
+            logic_op=(C.GL_COPY,))
         self.buffers = SimpleNamespace(draw=(C.GL_FRONT,), read=(C.GL_FRONT,), index_writemask=(-1,),
                                        color_writemask=(1, 1, 1, 1), stencil_writemask=(0xFF,),
                                        index_clear=(0,), stencil_clear=(0,),
@@ -202,7 +210,8 @@ class State:
         self.hints = SimpleNamespace(perspective_correction=C.GL_DONT_CARE, point_smooth=C.GL_DONT_CARE,
                                      line_smooth=C.GL_DONT_CARE, polygon_smooth=C.GL_DONT_CARE,
                                      fog=C.GL_DONT_CARE, generate_mipmap=C.GL_DONT_CARE,
-                                     texture_compression=C.GL_DONT_CARE)
+                                     texture_compression=C.GL_DONT_CARE,
+                                     fragment_shader_derivative=C.GL_DONT_CARE)
         self.pack = SimpleNamespace(swap_bytes=0, lsb_first=0, row_length=0, skip_rows=0, skip_pixels=0,
                                     alignment=4, skip_images=0, image_height=0)
         self.unpack = SimpleNamespace(**vars(self.pack))

@@ -10,6 +10,8 @@ glGetBooleanv, glGetIntegerv, glGetFloatv and glGetDoublev convert it (Mesa's ge
           2147483647 (FLOAT_TO_INT: the product in double, truncated; out of range and NaN give
           -2147483648, as x86's conversion does)
   DNORM   normalised doubles (the clear depth): as NORM, but glGetDoublev sees the double
+  UINT    unsigned integers (the stencil masks): Integerv gives at most 2147483647 (INT_MAX),
+          Floatv and Doublev the value itself
 
 glGetBooleanv is value != 0 for every type (NaN is true). The shape of the result is PyOpenGL's
 (state/pyopengl_glget.py): PyOpenGL raises KeyError for a pname it does not know, before GL.
@@ -21,10 +23,13 @@ import numpy as np
 
 from .. import constants as C
 from . import pyopengl_glget
-from .gl_state import CAPABILITIES, CLIENT_ARRAYS, IMPLEMENTATION
+from .gl_state import (CAPABILITIES, CLIENT_ARRAYS, GL_BLEND_EQUATION_ALPHA, GL_FOG_DISTANCE_MODE_NV,
+                       GL_FRAGMENT_SHADER_DERIVATIVE_HINT, IMPLEMENTATION)
 
-INT, FLOAT, NORM, DNORM = "int", "float", "norm", "dnorm"
-_STORAGE = {INT: np.float64, FLOAT: np.float32, NORM: np.float32, DNORM: np.float64}
+INT, FLOAT, NORM, DNORM, UINT = "int", "float", "norm", "dnorm", "uint"
+_STORAGE = {INT: np.float64, FLOAT: np.float32, NORM: np.float32, DNORM: np.float64, UINT: np.float64}
+GL_POLYGON_OFFSET_CLAMP = 0x8E1B
+STENCIL_MAX = 255       # the largest value of the 8-bit stencil buffer: glGet clamps the reference
 INT_MIN = -2147483648
 
 
@@ -78,7 +83,8 @@ _BUFFER_BINDINGS = (C.GL_ARRAY_BUFFER_BINDING, C.GL_ELEMENT_ARRAY_BUFFER_BINDING
 _HINTS = {C.GL_PERSPECTIVE_CORRECTION_HINT: "perspective_correction", C.GL_POINT_SMOOTH_HINT: "point_smooth",
           C.GL_LINE_SMOOTH_HINT: "line_smooth", C.GL_POLYGON_SMOOTH_HINT: "polygon_smooth",
           C.GL_FOG_HINT: "fog", C.GL_GENERATE_MIPMAP_HINT: "generate_mipmap",
-          C.GL_TEXTURE_COMPRESSION_HINT: "texture_compression"}
+          C.GL_TEXTURE_COMPRESSION_HINT: "texture_compression",
+          GL_FRAGMENT_SHADER_DERIVATIVE_HINT: "fragment_shader_derivative"}
 # Pixel storage (glPixelStore): pname -> field of state.pack / state.unpack
 _PIXEL_STORE = {"swap_bytes": (C.GL_PACK_SWAP_BYTES, C.GL_UNPACK_SWAP_BYTES),
                 "lsb_first": (C.GL_PACK_LSB_FIRST, C.GL_UNPACK_LSB_FIRST),
@@ -136,6 +142,7 @@ def _table():
         C.GL_FOG_END: (f("fog", "end"), FLOAT),
         C.GL_FOG_MODE: (f("fog", "mode"), INT),
         C.GL_FOG_COORD_SRC: (f("fog", "coord_source"), INT),
+        GL_FOG_DISTANCE_MODE_NV: (f("fog", "distance_mode"), INT),
         # rasterization
         C.GL_POINT_SIZE: (lambda s: (s.point_size,), FLOAT),
         C.GL_POINT_SIZE_MIN: (f("point", "size_min"), FLOAT),
@@ -150,6 +157,7 @@ def _table():
         C.GL_FRONT_FACE: (f("polygon", "front_face"), INT),
         C.GL_POLYGON_OFFSET_FACTOR: (f("polygon", "offset_factor"), FLOAT),
         C.GL_POLYGON_OFFSET_UNITS: (f("polygon", "offset_units"), FLOAT),
+        GL_POLYGON_OFFSET_CLAMP: (_const(0.0), FLOAT),     # glPolygonOffsetClamp: not implemented
         C.GL_SAMPLE_COVERAGE_VALUE: (f("multisample", "coverage_value"), FLOAT),
         # texturing
         C.GL_TEXTURE_BINDING_1D: (f("texture", "binding_1d"), INT),
@@ -163,8 +171,9 @@ def _table():
         C.GL_ALPHA_TEST_FUNC: (f("fragment", "alpha_func"), INT),
         C.GL_ALPHA_TEST_REF: (f("fragment", "alpha_ref"), NORM),
         C.GL_STENCIL_FUNC: (f("fragment", "stencil_func"), INT),
-        C.GL_STENCIL_VALUE_MASK: (f("fragment", "stencil_value_mask"), INT),
-        C.GL_STENCIL_REF: (f("fragment", "stencil_ref"), INT),
+        C.GL_STENCIL_VALUE_MASK: (f("fragment", "stencil_value_mask"), UINT),
+        # the reference as given, clamped to the stencil buffer's range when read
+        C.GL_STENCIL_REF: (lambda s: (min(max(s.fragment.stencil_ref[0], 0), STENCIL_MAX),), INT),
         C.GL_STENCIL_FAIL: (f("fragment", "stencil_fail"), INT),
         C.GL_STENCIL_PASS_DEPTH_FAIL: (f("fragment", "stencil_depth_fail"), INT),
         C.GL_STENCIL_PASS_DEPTH_PASS: (f("fragment", "stencil_depth_pass"), INT),
@@ -176,6 +185,7 @@ def _table():
         C.GL_BLEND_SRC_ALPHA: (f("fragment", "blend_src_alpha"), INT),
         C.GL_BLEND_DST_ALPHA: (f("fragment", "blend_dst_alpha"), INT),
         C.GL_BLEND_EQUATION: (f("fragment", "blend_equation"), INT),
+        GL_BLEND_EQUATION_ALPHA: (f("fragment", "blend_equation_alpha"), INT),
         C.GL_BLEND_COLOR: (f("fragment", "blend_color"), NORM),
         C.GL_LOGIC_OP_MODE: (f("fragment", "logic_op"), INT),
         # framebuffer control
@@ -184,7 +194,7 @@ def _table():
         C.GL_INDEX_WRITEMASK: (f("buffers", "index_writemask"), INT),
         C.GL_COLOR_WRITEMASK: (f("buffers", "color_writemask"), INT),
         C.GL_DEPTH_WRITEMASK: (lambda s: (s.depth_mask,), INT),
-        C.GL_STENCIL_WRITEMASK: (f("buffers", "stencil_writemask"), INT),
+        C.GL_STENCIL_WRITEMASK: (f("buffers", "stencil_writemask"), UINT),
         C.GL_COLOR_CLEAR_VALUE: (lambda s: s.clear_color, NORM),
         C.GL_INDEX_CLEAR_VALUE: (f("buffers", "index_clear"), INT),
         C.GL_DEPTH_CLEAR_VALUE: (lambda s: (s.clear_depth,), DNORM),
@@ -284,6 +294,8 @@ def convert(stored: np.ndarray, kind: str, form: str) -> np.ndarray:
         return stored.astype(np.float64)
     if kind == INT:
         return stored.astype(np.int64).astype(np.int32)
+    if kind == UINT:
+        return np.minimum(stored, 2147483647.0).astype(np.int32)
     if kind == FLOAT:
         return lround_int(stored)
     return float_to_int(stored)
