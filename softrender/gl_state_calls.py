@@ -1,6 +1,6 @@
 """GL calls that set rasterization and per-fragment state: culling, polygon mode, offset and
 stipple, line stipple, fog, scissor, alpha, stencil, blending, logic op, masks, hints, pixel
-storage, and glRect; softrender.GL re-exports them under PyOpenGL's names.
+storage; glRect; the attribute stacks. softrender.GL re-exports them under PyOpenGL's names.
 
 Each setter checks its arguments as Mesa 22.3 does (the errors below were measured on llvmpipe),
 stores into the State's fields (state/gl_state.py, the values as tuples, which state/queries.py
@@ -12,8 +12,9 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
-from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE, Error
+from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, Error
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside
+from .state import attrib as _attrib
 from .state.gl_state import (  # noqa: F401 - enumerants PyOpenGL's GL namespace has
     GL_BLEND_EQUATION_ALPHA, GL_EYE_PLANE_ABSOLUTE_NV, GL_EYE_RADIAL_NV, GL_FOG_DISTANCE_MODE_NV,
     GL_FRAGMENT_SHADER_DERIVATIVE_HINT, GL_ONE_MINUS_SRC1_ALPHA, GL_ONE_MINUS_SRC1_COLOR,
@@ -448,6 +449,50 @@ glRectsv = _vector_rect("glRectsv", _arguments.GLshort)
 
 
 # ---------------------------------------------------------------------------------------------
+# attribute stacks: the groups and how they are saved are declared in state/attrib.py
+
+def _push(func, mask, stack, groups):
+    ctx = _setter(func, (mask,))
+    if ctx is None:
+        return
+    if len(stack) >= _attrib.MAX_ATTRIB_STACK_DEPTH:
+        return _error(ctx, GL_STACK_OVERFLOW, func, (mask,))
+    state = ctx.state
+    if mask & (C.GL_CURRENT_BIT | C.GL_LIGHTING_BIT):
+        state.light.flush_current(state.color)      # materials waiting in the current values
+    stack.append(_attrib.save(state, groups, int(mask)))
+
+
+def _pop(func, stack, groups):
+    ctx = _setter(func, ())
+    if ctx is None:
+        return
+    if not stack:
+        return _error(ctx, GL_STACK_UNDERFLOW, func, ())
+    state = ctx.state
+    saved = stack.pop()
+    if saved.mask & (C.GL_CURRENT_BIT | C.GL_LIGHTING_BIT):
+        state.light.flush_current(state.color)      # Mesa copies the current values first
+    _attrib.restore(state, groups, saved)
+
+
+def glPushAttrib(mask):
+    _push(glPushAttrib, mask, _ctx().state.attrib_stack, _attrib.GROUPS)
+
+
+def glPopAttrib():
+    _pop(glPopAttrib, _ctx().state.attrib_stack, _attrib.GROUPS)
+
+
+def glPushClientAttrib(mask):
+    _push(glPushClientAttrib, mask, _ctx().state.client_attrib_stack, _attrib.CLIENT_GROUPS)
+
+
+def glPopClientAttrib():
+    _pop(glPopClientAttrib, _ctx().state.client_attrib_stack, _attrib.CLIENT_GROUPS)
+
+
+# ---------------------------------------------------------------------------------------------
 # C signatures (softrender/arguments.py); None: an array PyOpenGL converts itself
 
 _A = _arguments
@@ -468,6 +513,8 @@ _SIGNATURES = {
     "glPixelStorei": (_A.GLenum, _A.GLint), "glPixelStoref": (_A.GLenum, _A.GLfloat),
     "glRectf": (_A.GLfloat,) * 4, "glRectd": (_A.GLdouble,) * 4, "glRecti": (_A.GLint,) * 4,
     "glRects": (_A.GLshort,) * 4,
+    "glPushAttrib": (_A.GLbitfield,), "glPopAttrib": (), "glPushClientAttrib": (_A.GLbitfield,),
+    "glPopClientAttrib": (),
 }
 _arguments.apply_signatures(globals(), _SIGNATURES)
 glGetPolygonStippleub = glGetPolygonStipple

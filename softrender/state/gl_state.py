@@ -95,6 +95,10 @@ class ArrayPointer:
         self.size, self.type, self.stride, self.data = size, type_, stride, data
         self.normalize = normalize
 
+    def __deepcopy__(self, memo):
+        """A copy that points at the same data, as GL saves a pointer (glPushClientAttrib)."""
+        return ArrayPointer(self.size, self.type, self.stride, self.data, self.normalize)
+
     def elements(self) -> np.ndarray | None:
         if self.data is None:
             return None
@@ -152,6 +156,8 @@ class State:
                          C.GL_SECONDARY_COLOR_ARRAY: ArrayPointer(3, normalize=True)}
         # lights, materials, light model, colour material (state/lighting.py)
         self.light = LightingState()
+        # glPushAttrib / glPushClientAttrib: saved groups (state/attrib.py), the last on top
+        self.attrib_stack, self.client_attrib_stack = [], []
         self._init_undrawn_state(width, height)
         self._derived = {}
 

@@ -214,8 +214,8 @@ def _table():
         C.GL_FEEDBACK_BUFFER_TYPE: (f("select", "feedback_type"), INT),
         C.GL_SELECTION_BUFFER_SIZE: (f("select", "selection_size"), INT),
         C.GL_NAME_STACK_DEPTH: (f("select", "name_stack_depth"), INT),
-        C.GL_ATTRIB_STACK_DEPTH: (_const(0), INT),
-        C.GL_CLIENT_ATTRIB_STACK_DEPTH: (_const(0), INT),
+        C.GL_ATTRIB_STACK_DEPTH: (lambda s: (len(s.attrib_stack),), INT),
+        C.GL_CLIENT_ATTRIB_STACK_DEPTH: (lambda s: (len(s.client_attrib_stack),), INT),
     }
     for pname, (mode, transpose) in _MATRICES.items():
         t[pname] = (_matrix(mode, transpose), NORM)
