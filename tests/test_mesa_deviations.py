@@ -15,6 +15,14 @@ Mesa's vbo keeps a "size" per vertex attribute, the number of components the ver
   raises it again, so the alpha is no longer reset). OpenGL: glColor3 sets alpha to 1.0;
 - a GL_LINE_LOOP whose vertex format grows twice inside one glBegin/glEnd (each first glColor or
   glNormal inside, and a glVertex with more components than before, grows it) loses a segment.
+
+Mesa's glPopAttrib restores only the groups whose state changed since the matching glPushAttrib
+(ctx->PopAttribState, reset to 0 at each push and set back to the value before the push at each
+pop), and some groups only in part. OpenGL restores every group the push saved, whole:
+- an outer glPopAttrib misses the changes made after a nested glPushAttrib;
+- popping GL_ENABLE_BIT leaves the GL_LIGHTi enables as they are;
+- popping GL_HINT_BIT leaves GL_GENERATE_MIPMAP_HINT and GL_FRAGMENT_SHADER_DERIVATIVE_HINT;
+- popping GL_FOG_BIT leaves GL_FOG_COORD_SRC.
 """
 from __future__ import annotations
 
@@ -93,3 +101,45 @@ def test_line_loop_loses_a_segment_when_its_vertex_format_grows_twice(pool, tmp_
     drawn = lambda colour: colour[..., :3].max(axis=-1) > 0   # noqa: E731
     assert drawn(grown["llvmpipe"]).sum() < drawn(whole["llvmpipe"]).sum(), "llvmpipe no longer deviates"
     assert np.array_equal(grown["softrender"], whole["llvmpipe"])
+
+
+GL_ALL_ATTRIB_BITS, GL_CURRENT_BIT, GL_ENABLE_BIT, GL_HINT_BIT, GL_FOG_BIT = 0xFFFFFFFF, 0x1, 0x2000, 0x8000, 0x80
+
+
+def _query(pool, tmp_path, calls):
+    """The value of the last query of `calls` on softrender and on llvmpipe."""
+    missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
+    if missing:
+        pytest.skip(f"the session pool has no {', '.join(missing)} worker")
+    trace = Trace("mesa-deviation", "mesa-deviation", SIZE, SIZE)
+    trace.calls = calls
+    path = tmp_path / "trace.jsonl"
+    trace.save(path)
+    values = {}
+    for engine in ("softrender", "llvmpipe"):
+        answer = pool.render(engine, path, tmp_path / f"{engine}.npz")
+        assert answer.get("ok"), answer.get("error")
+        values[engine] = [o["value"] for o in answer["outputs"] if "value" in o][-1]
+    return values
+
+
+@pytest.mark.parametrize("calls, query, spec, mesa", [
+    # GL_DEPTH_FUNC changed inside a nested push of GL_CURRENT_BIT: the outer pop must restore GL_LESS
+    ([("glPushAttrib", (GL_ALL_ATTRIB_BITS,)), ("glPushAttrib", (GL_CURRENT_BIT,)),
+      ("glDepthFunc", (0x0204,)), ("glPopAttrib", ()), ("glPopAttrib", ())],
+     ("glGetIntegerv", (0x0B74,)), 0x0201, 0x0204),
+    ([("glPushAttrib", (GL_ENABLE_BIT,)), ("glEnable", (0x4003,)), ("glPopAttrib", ())],
+     ("glIsEnabled", (0x4003,)), 0, 1),
+    ([("glPushAttrib", (GL_HINT_BIT,)), ("glHint", (0x8192, 0x1102)), ("glPopAttrib", ())],
+     ("glGetIntegerv", (0x8192,)), 0x1100, 0x1102),
+    ([("glPushAttrib", (GL_HINT_BIT,)), ("glHint", (0x8B8B, 0x1101)), ("glPopAttrib", ())],
+     ("glGetIntegerv", (0x8B8B,)), 0x1100, 0x1101),
+    ([("glPushAttrib", (GL_FOG_BIT,)), ("glFogi", (0x8450, 0x8451)), ("glPopAttrib", ())],
+     ("glGetIntegerv", (0x8450,)), 0x8452, 0x8451),
+], ids=["nested-push", "enable-bit-lights", "hint-bit-mipmap", "hint-bit-derivative", "fog-bit-coord-src"])
+def test_pop_attrib_restores_what_the_push_saved(pool, tmp_path, calls, query, spec, mesa):
+    """The state after the pop, read back: the value before the push (spec) on softrender, the
+    value set inside (Mesa's deviation) on llvmpipe."""
+    values = _query(pool, tmp_path, calls + [query])
+    assert values["llvmpipe"] == mesa, f"llvmpipe no longer deviates: {values['llvmpipe']}"
+    assert values["softrender"] == spec

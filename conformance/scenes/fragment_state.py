@@ -508,3 +508,139 @@ def fs_push_pop_all_groups(gl, glu, glut):
     _setup(gl)
     _mark(gl)
     gl.glGetError()
+
+
+IMAGE = 64
+
+
+def _palette_quad(gl, x0, y0, x1, y1, z=0.0):
+    """A quad whose four corners are red, green, blue and yellow (flat shading shows the last)."""
+    gl.glBegin(gl.GL_QUADS)
+    for (x, y), colour in zip(((x0, y0), (x1, y0), (x1, y1), (x0, y1)),
+                              ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 0.0))):
+        gl.glColor3f(*colour)
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=IMAGE, height=IMAGE)
+def fs_push_pop_restores_drawing(gl, glu, glut):
+    """Push all groups; draw under flat shading, lighting, GL_ALWAYS depth, a half-width viewport and GL_PROJECTION as matrix mode; pop; draw again: a rectangle in the current colour restored (orange, set before the push), then a quad smooth, unlit, in the full viewport, moved by a glTranslatef that reaches the modelview, and depth-tested with GL_LESS (hidden behind the nearer flat yellow quad, over the farther lit one); GL_CURRENT_BIT alone restores the colour too."""
+    setup_window(gl, IMAGE, IMAGE, (0.1, 0.1, 0.1, 1.0), depth_test=True, depth_func=gl.GL_LESS)
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glViewport(0, 0, IMAGE // 2, IMAGE)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    _palette_quad(gl, 8.0, 8.0, 40.0, 40.0, z=-0.5)    # lit: one grey
+    gl.glDisable(gl.GL_LIGHTING)
+    _palette_quad(gl, 40.0, 24.0, 56.0, 56.0, z=0.5)   # flat: yellow, squeezed into the left half
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPopAttrib()
+    gl.glGetError()
+    gl.glRectf(2.0, 34.0, 6.0, 62.0)                   # orange again
+    gl.glTranslatef(4.0, 4.0, 0.0)                     # the modelview again
+    _palette_quad(gl, 12.0, 16.0, 44.0, 48.0, z=0.0)   # smooth, behind the flat quad (GL_LESS)
+    gl.glRectf(2.0, 50.0, 12.0, 58.0)                  # the current colour: the last of the quad
+    gl.glPushAttrib(gl.GL_CURRENT_BIT)
+    gl.glColor3f(0.0, 1.0, 1.0)
+    gl.glPopAttrib()
+    gl.glRectf(50.0, 2.0, 58.0, 12.0)                  # the same colour again, restored
+    _get_all(gl, gl.GL_SHADE_MODEL, gl.GL_DEPTH_FUNC, gl.GL_VIEWPORT, gl.GL_LIGHTING, gl.GL_MATRIX_MODE,
+             gl.GL_CURRENT_COLOR)
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=IMAGE, height=IMAGE)
+def fs_push_pop_lighting_restores_lights(gl, glu, glut):
+    """A lit quad; GL_LIGHTING_BIT pushed, the light's diffuse colour, the light model's ambient and the material changed and a second quad drawn with them; popped: a third quad lit as the first (light, light model, material and shade model restored, seen in the picture and in glGetLight/glGetMaterial)."""
+    setup_window(gl, IMAGE, IMAGE, (0.0, 0.0, 0.0, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.0, 0.0, 1.0, 0.0])
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    rectangle(gl, gl.GL_QUADS, 4, 4, 28, 28)
+    gl.glPushAttrib(gl.GL_LIGHTING_BIT)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [1.0, 0.2, 0.2, 1.0])
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0.0, 0.0, 0.5, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, [0.5, 1.0, 0.5, 1.0])
+    gl.glShadeModel(gl.GL_FLAT)
+    rectangle(gl, gl.GL_QUADS, 36, 4, 60, 28)
+    gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)
+    gl.glPopAttrib()
+    gl.glGetError()
+    rectangle(gl, gl.GL_QUADS, 20, 36, 44, 60)
+    gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE)
+    gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)
+    _get_all(gl, gl.GL_LIGHT_MODEL_AMBIENT, gl.GL_SHADE_MODEL)
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=IMAGE, height=IMAGE)
+def fs_push_pop_client_arrays(gl, glu, glut):
+    """glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT) around a second vertex and colour array: after the pop glDrawArrays draws the first triangle again with the current colour (the colour array's enable restored) and the array queries read the first pointer's size; GL_CLIENT_PIXEL_STORE_BIT restores the pixel-store state."""
+    setup_window(gl, IMAGE, IMAGE, (0.0, 0.0, 0.2, 1.0))
+    first = np.array([[4.0, 4.0], [30.0, 4.0], [4.0, 30.0]], dtype=np.float32)
+    second = np.array([[34.0, 34.0, 0.0], [60.0, 34.0, 0.0], [34.0, 60.0, 0.0]], dtype=np.float32)
+    colours = np.array([[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0]], dtype=np.float32)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, first)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, second)
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, colours)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_SIZE)
+    gl.glPopClientAttrib()
+    gl.glGetError()
+    gl.glTranslatef(30.0, 0.0, 0.0)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    for pname in (gl.GL_VERTEX_ARRAY_SIZE, gl.GL_COLOR_ARRAY, gl.GL_VERTEX_ARRAY, gl.GL_COLOR_ARRAY_SIZE,
+                  gl.GL_CLIENT_ATTRIB_STACK_DEPTH):
+        gl.glGetIntegerv(pname)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glPushClientAttrib(gl.GL_CLIENT_PIXEL_STORE_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, 3)
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 1)
+    gl.glPopClientAttrib()
+    _get_all(gl, gl.GL_UNPACK_ALIGNMENT, gl.GL_PACK_SKIP_ROWS, gl.GL_UNPACK_LSB_FIRST)
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=IMAGE, height=IMAGE)
+def fs_rect_variants(gl, glu, glut):
+    """glRect in each form (f, d, i, s and their v forms) as Mesa draws it, glBegin(GL_QUADS) with (x1,y1) (x2,y1) (x2,y2) (x1,y2): one per cell with its own colour, some with reversed corners (clockwise), fractional corners on the f and d forms, one under a rotated modelview, one with smooth-shaded current colour; a short v-form array is PyOpenGL's ValueError."""
+    setup_window(gl, IMAGE, IMAGE, (0.0, 0.0, 0.0, 1.0))
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glRectf(2.25, 2.5, 14.75, 13.5)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glRectd(30.0, 14.0, 18.5, 2.0)                   # reversed: clockwise
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glRecti(34, 2, 46, 14)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glRects(62, 2, 50, 14)
+    gl.glColor3f(1.0, 0.0, 1.0)
+    gl.glRectfv([2.5, 18.0], [14.0, 30.5])
+    gl.glColor3f(0.0, 1.0, 1.0)
+    gl.glRectdv((18.0, 18.0), (30.0, 30.0))
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glRectiv([46, 30], [34, 18])
+    gl.glColor3f(0.5, 0.0, 1.0)
+    gl.glRectsv(np.array([50, 18], dtype=np.int16), np.array([62, 30], dtype=np.int16))
+    gl.glRectfv([1.0, 2.0], [3.0])
+    gl.glGetError()
+    gl.glPushMatrix()
+    gl.glTranslatef(16.0, 48.0, 0.0)
+    gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glRectf(-8.0, -6.0, 8.0, 6.0)
+    gl.glPopMatrix()
+    gl.glColor3f(0.0, 0.5, 0.25)
+    gl.glRecti(36, 38, 60, 60)
+    gl.glGetError()
