@@ -48,6 +48,11 @@ HINT_TARGETS = {C.GL_PERSPECTIVE_CORRECTION_HINT: "perspective_correction",
 FOG_MODES = (C.GL_LINEAR, C.GL_EXP, C.GL_EXP2)
 FOG_COORD_SOURCES = (C.GL_FOG_COORD, C.GL_FRAGMENT_DEPTH)
 FOG_DISTANCE_MODES = (GL_EYE_RADIAL_NV, C.GL_EYE_PLANE, GL_EYE_PLANE_ABSOLUTE_NV)
+# glFog pname -> field of state.fog (and the values an enum parameter takes)
+FOG_ENUM_PARAMETERS = {C.GL_FOG_MODE: ("mode", FOG_MODES),
+                       C.GL_FOG_COORD_SRC: ("coord_source", FOG_COORD_SOURCES),
+                       GL_FOG_DISTANCE_MODE_NV: ("distance_mode", FOG_DISTANCE_MODES)}
+FOG_FLOAT_PARAMETERS = {C.GL_FOG_START: "start", C.GL_FOG_END: "end", C.GL_FOG_INDEX: "index"}
 STIPPLE_SIZE = 32
 MAX_LINE_STIPPLE_FACTOR = 256
 
@@ -148,11 +153,8 @@ def glPolygonStipple(mask):
 def glGetPolygonStipple(mask=None):
     """PyOpenGL 3.1.10 sizes this call's output with a pname argument it does not have
     ('128.0'), so it raises OpenGL.error.Error before GL is called, whatever it is given."""
-    raise Error(f"Error finalising item 0 in cConverters for glGetPolygonStipple: "
-                f"\"No argument '128.0' in argument list ['mask']\"")
-
-
-glGetPolygonStippleub = glGetPolygonStipple
+    raise Error("Error finalising item 0 in cConverters for glGetPolygonStipple: "
+                "\"No argument '128.0' in argument list ['mask']\"")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -174,9 +176,8 @@ def _fog(func, pname, values, args):
     if ctx is None:
         return
     fog, first = ctx.state.fog, values[0]
-    if pname in (C.GL_FOG_MODE, C.GL_FOG_COORD_SRC, GL_FOG_DISTANCE_MODE_NV):
-        choices, name = {C.GL_FOG_MODE: (FOG_MODES, "mode"), C.GL_FOG_COORD_SRC: (FOG_COORD_SOURCES, "coord_source"),
-                         GL_FOG_DISTANCE_MODE_NV: (FOG_DISTANCE_MODES, "distance_mode")}[pname]
+    if pname in FOG_ENUM_PARAMETERS:
+        name, choices = FOG_ENUM_PARAMETERS[pname]
         value = _c_int(first)                       # (GLenum)(GLint) of the float
         if value not in choices:
             return _error(ctx, GL_INVALID_ENUM, func, args)
@@ -185,9 +186,8 @@ def _fog(func, pname, values, args):
         if first < 0.0:                             # NaN passes, as in Mesa
             return _error(ctx, GL_INVALID_VALUE, func, args)
         return _store(ctx, fog, density=(first,))
-    if pname in (C.GL_FOG_START, C.GL_FOG_END, C.GL_FOG_INDEX):
-        name = {C.GL_FOG_START: "start", C.GL_FOG_END: "end", C.GL_FOG_INDEX: "index"}[pname]
-        return _store(ctx, fog, **{name: (first,)})
+    if pname in FOG_FLOAT_PARAMETERS:
+        return _store(ctx, fog, **{FOG_FLOAT_PARAMETERS[pname]: (first,)})
     if pname == C.GL_FOG_COLOR:
         return _store(ctx, fog, color=tuple(_clamp01(v) for v in values[:4]))
     _error(ctx, GL_INVALID_ENUM, func, args)

@@ -141,9 +141,12 @@ def fs_invalid_values(gl, glu, glut):
         lambda: gl.glScissor(0, 0, -1, 4), lambda: gl.glScissor(0, 0, 4, -1),
         lambda: gl.glScissor(-3, 2, 40000, 4),
         lambda: gl.glFogf(gl.GL_FOG_DENSITY, -0.1), lambda: gl.glFogi(gl.GL_FOG_DENSITY, -1),
-        lambda: gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 3), lambda: gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 0),
-        lambda: gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, -1), lambda: gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, -2),
-        lambda: gl.glPixelStoref(gl.GL_UNPACK_SKIP_PIXELS, -0.4), lambda: gl.glPixelStoref(gl.GL_UNPACK_SKIP_PIXELS, -0.6),
+        lambda: gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 3),
+        lambda: gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 0),
+        lambda: gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, -1),
+        lambda: gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, -2),
+        lambda: gl.glPixelStoref(gl.GL_UNPACK_SKIP_PIXELS, -0.4),
+        lambda: gl.glPixelStoref(gl.GL_UNPACK_SKIP_PIXELS, -0.6),
         lambda: gl.glPixelStoref(gl.GL_UNPACK_ALIGNMENT, 1.6),
         lambda: gl.glLineStipple(0, 0x00FF), lambda: gl.glLineStipple(300, 0x0F0F),
     ])
@@ -163,8 +166,10 @@ def fs_calls_inside_begin_end(gl, glu, glut):
         lambda: gl.glPolygonStipple(bytes(128)), lambda: gl.glLineStipple(2, 0x0F0F),
         lambda: gl.glFogf(gl.GL_FOG_START, 3.0), lambda: gl.glFogfv(gl.GL_FOG_COLOR, [1.0, 0.0, 0.0, 1.0]),
         lambda: gl.glScissor(1, 1, 2, 2), lambda: gl.glAlphaFunc(gl.GL_LESS, 0.5),
-        lambda: gl.glStencilFunc(gl.GL_LESS, 1, 3), lambda: gl.glStencilOp(gl.GL_ZERO, gl.GL_ZERO, gl.GL_ZERO),
-        lambda: gl.glStencilMask(3), lambda: gl.glClearStencil(5), lambda: gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE),
+        lambda: gl.glStencilFunc(gl.GL_LESS, 1, 3),
+        lambda: gl.glStencilOp(gl.GL_ZERO, gl.GL_ZERO, gl.GL_ZERO),
+        lambda: gl.glStencilMask(3), lambda: gl.glClearStencil(5),
+        lambda: gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE),
         lambda: gl.glBlendFuncSeparate(gl.GL_ONE, gl.GL_ONE, gl.GL_ZERO, gl.GL_ZERO),
         lambda: gl.glBlendColor(1.0, 1.0, 1.0, 1.0), lambda: gl.glBlendEquation(gl.GL_MAX),
         lambda: gl.glBlendEquationSeparate(gl.GL_MIN, gl.GL_MAX), lambda: gl.glLogicOp(gl.GL_XOR),
@@ -285,7 +290,8 @@ def fs_fragment_state_queries(gl, glu, glut):
     gl.glBlendFunc(gl.GL_CONSTANT_ALPHA, gl.GL_SRC_ALPHA_SATURATE)
     gl.glClearIndex(3e9)
     _get_all(gl, gl.GL_ALPHA_TEST_REF, gl.GL_STENCIL_REF, gl.GL_STENCIL_VALUE_MASK, gl.GL_BLEND_EQUATION,
-             gl.GL_BLEND_EQUATION_ALPHA, gl.GL_BLEND_SRC_ALPHA, gl.GL_BLEND_DST_ALPHA, gl.GL_INDEX_CLEAR_VALUE)
+             gl.GL_BLEND_EQUATION_ALPHA, gl.GL_BLEND_SRC_ALPHA, gl.GL_BLEND_DST_ALPHA,
+             gl.GL_INDEX_CLEAR_VALUE)
     gl.glColorMask(1, 1, 1, 1)
     _mark(gl)
     gl.glGetError()
@@ -295,7 +301,8 @@ def fs_fragment_state_queries(gl, glu, glut):
 def fs_hint_and_pixel_store_queries(gl, glu, glut):
     """Every hint target and every pack and unpack pixel-store parameter set and read back (glPixelStoref rounds half away from zero, the byte-order flags are booleans)."""
     _setup(gl)
-    for target, mode in ((gl.GL_PERSPECTIVE_CORRECTION_HINT, gl.GL_NICEST), (gl.GL_POINT_SMOOTH_HINT, gl.GL_FASTEST),
+    for target, mode in ((gl.GL_PERSPECTIVE_CORRECTION_HINT, gl.GL_NICEST),
+                         (gl.GL_POINT_SMOOTH_HINT, gl.GL_FASTEST),
                          (gl.GL_LINE_SMOOTH_HINT, gl.GL_NICEST), (gl.GL_POLYGON_SMOOTH_HINT, gl.GL_FASTEST),
                          (gl.GL_FOG_HINT, gl.GL_NICEST), (gl.GL_GENERATE_MIPMAP_HINT, gl.GL_FASTEST),
                          (gl.GL_TEXTURE_COMPRESSION_HINT, gl.GL_NICEST),
@@ -316,7 +323,8 @@ def fs_hint_and_pixel_store_queries(gl, glu, glut):
     gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, 2)
     gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 2)
     gl.glGetError()
-    _get_all(gl, gl.GL_UNPACK_SWAP_BYTES, gl.GL_UNPACK_LSB_FIRST, gl.GL_PACK_LSB_FIRST, gl.GL_UNPACK_ROW_LENGTH,
+    _get_all(gl, gl.GL_UNPACK_SWAP_BYTES, gl.GL_UNPACK_LSB_FIRST, gl.GL_PACK_LSB_FIRST,
+             gl.GL_UNPACK_ROW_LENGTH,
              gl.GL_UNPACK_SKIP_ROWS, gl.GL_UNPACK_SKIP_PIXELS, gl.GL_UNPACK_ALIGNMENT,
              gl.GL_UNPACK_SKIP_IMAGES, gl.GL_UNPACK_IMAGE_HEIGHT, gl.GL_PACK_ROW_LENGTH,
              gl.GL_PACK_SKIP_ROWS, gl.GL_PACK_SKIP_PIXELS, gl.GL_PACK_ALIGNMENT)
@@ -331,9 +339,10 @@ def fs_hint_and_pixel_store_queries(gl, glu, glut):
 def fs_attrib_stack_limits(gl, glu, glut):
     """Both attribute stacks hold 16: the 17th push is GL_STACK_OVERFLOW and changes nothing, popping an empty stack is GL_STACK_UNDERFLOW; a push with mask 0 or with bits no group has still takes a level; the depths read back at each step."""
     _setup(gl)
-    for push, pop, depth, mask in ((gl.glPushAttrib, gl.glPopAttrib, gl.GL_ATTRIB_STACK_DEPTH, gl.GL_ALL_ATTRIB_BITS),
-                                   (gl.glPushClientAttrib, gl.glPopClientAttrib, gl.GL_CLIENT_ATTRIB_STACK_DEPTH,
-                                    gl.GL_CLIENT_ALL_ATTRIB_BITS)):
+    stacks = ((gl.glPushAttrib, gl.glPopAttrib, gl.GL_ATTRIB_STACK_DEPTH, gl.GL_ALL_ATTRIB_BITS),
+              (gl.glPushClientAttrib, gl.glPopClientAttrib, gl.GL_CLIENT_ATTRIB_STACK_DEPTH,
+               gl.GL_CLIENT_ALL_ATTRIB_BITS))
+    for push, pop, depth, mask in stacks:
         gl.glGetIntegerv(depth)
         pop()
         gl.glGetError()
