@@ -343,8 +343,70 @@ def begin_end_timing(gl):
     gl.glGetError()
 
 
+def state_calls(gl):
+    """The rasterization and fragment setters, glRect and the attribute stacks: scalar arguments
+    as ctypes converts them, arrays as PyOpenGL converts them, GL errors raised at the call or at
+    glEnd, and glGetPolygonStipple's own failure in PyOpenGL."""
+    gl.glCullFace(1.5)
+    gl.glCullFace(None)
+    gl.glCullFace(0)
+    gl.glGetError()
+    gl.glPolygonOffset("a", 1)
+    gl.glPolygonOffset(np.float32(1.5), True)
+    gl.glGetFloatv(gl.GL_POLYGON_OFFSET_UNITS)
+    gl.glColorMask(256, 1, 2, 1)
+    gl.glGetIntegerv(gl.GL_COLOR_WRITEMASK)
+    gl.glColorMask(1.0, 1, 1, 1)
+    gl.glColorMask(1, 1, 1, 1)
+    gl.glStencilFunc(gl.GL_LESS, 2 ** 40 + 3, -1)
+    gl.glGetIntegerv(gl.GL_STENCIL_REF)
+    gl.glGetDoublev(gl.GL_STENCIL_VALUE_MASK)
+    gl.glLineStipple(1, 0x12345)
+    gl.glGetIntegerv(gl.GL_LINE_STIPPLE_PATTERN)
+    gl.glLineStipple(1.0, 5)
+    gl.glFogfv(gl.GL_FOG_COLOR, [None, 1, 2, 3])
+    gl.glFogiv(gl.GL_FOG_COLOR, [1.5, 0, 0, 0])
+    gl.glFogfv(gl.GL_FOG_START, 2)
+    gl.glFogf(gl.GL_FOG_END, "a")
+    gl.glFogfv(gl.GL_FOG_COLOR, np.array([0.5, 0.25, 0.0, 1.0], np.float64))
+    gl.glGetFloatv(gl.GL_FOG_COLOR)
+    gl.glGetFloatv(gl.GL_FOG_START)
+    gl.glPolygonStipple([0.5] * 128)
+    gl.glPolygonStipple(np.zeros(128, np.float32))
+    gl.glPolygonStipple(list(range(128)))
+    gl.glGetPolygonStipple()
+    gl.glRectf("a", 0, 1, 1)
+    gl.glRecti(1.5, 0, 1, 1)
+    gl.glRectsv([1, 2, 3], [1, 2])
+    gl.glRectfv(5, [1, 2])
+    gl.glRectiv(np.array([1, 2], np.int64), (3, 4))
+    gl.glHint(gl.GL_FOG_HINT, 1.5)
+    gl.glScissor(0, 0, 2 ** 31, 1)
+    gl.glGetError()
+    gl.glPixelStoref(gl.GL_UNPACK_ALIGNMENT, "2")
+    gl.glClearIndex(None)
+    gl.glIndexMask(-1)
+    gl.glGetIntegerv(gl.GL_INDEX_WRITEMASK)
+    gl.glPushAttrib(1.0)
+    gl.glPushAttrib(-1)
+    gl.glPushClientAttrib(2 ** 32 + 1)
+    gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH)
+    gl.glGetIntegerv(gl.GL_CLIENT_ATTRIB_STACK_DEPTH)
+    gl.glPopAttrib()
+    gl.glPopClientAttrib()
+    gl.glPopClientAttrib()
+    gl.glGetError()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glCullFace(0x1234)
+    gl.glRectf(0, 0, 1, 1)
+    gl.glPushAttrib(gl.GL_CURRENT_BIT)
+    gl.glEnd()
+    gl.glGetError()
+    gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH)
+
+
 CASES = {f.__name__: f for f in (fixed_size_arrays, matrices, pointers, python_types,
-                                  integer_wrapping, begin_end_timing)}
+                                  integer_wrapping, begin_end_timing, state_calls)}
 
 
 # ---------------------------------------------------------------------------------------------
