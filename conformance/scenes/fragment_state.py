@@ -653,3 +653,29 @@ def fs_rect_variants(gl, glu, glut):
     gl.glColor3f(0.0, 0.5, 0.25)
     gl.glRecti(36, 38, 60, 60)
     gl.glGetError()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def fs_push_pop_capability_groups(gl, glu, glut):
+    """The enables each group owns besides GL_ENABLE_BIT: evaluator maps and GL_AUTO_NORMAL (GL_EVAL_BIT), texture targets and coordinate generation (GL_TEXTURE_BIT), multisampling (GL_MULTISAMPLE_BIT), clip planes, GL_NORMALIZE and GL_RESCALE_NORMAL (GL_TRANSFORM_BIT), polygon and line enables; each group pushed alone, its enables turned over, popped and read back with glIsEnabled, then the same with GL_ENABLE_BIT."""
+    _setup(gl)
+    groups = {
+        "EVAL": ["MAP1_VERTEX_3", "MAP1_COLOR_4", "MAP2_VERTEX_4", "MAP2_TEXTURE_COORD_2", "AUTO_NORMAL"],
+        "TEXTURE": ["TEXTURE_1D", "TEXTURE_2D", "TEXTURE_3D", "TEXTURE_GEN_S", "TEXTURE_GEN_Q"],
+        "MULTISAMPLE": ["MULTISAMPLE", "SAMPLE_COVERAGE", "SAMPLE_ALPHA_TO_COVERAGE", "SAMPLE_ALPHA_TO_ONE"],
+        "TRANSFORM": ["CLIP_PLANE0", "CLIP_PLANE5", "NORMALIZE", "RESCALE_NORMAL"],
+        "POLYGON": ["CULL_FACE", "POLYGON_SMOOTH", "POLYGON_STIPPLE", "POLYGON_OFFSET_LINE"],
+        "LINE": ["LINE_SMOOTH", "LINE_STIPPLE"],
+        "POINT": ["POINT_SMOOTH"],
+    }
+    every = [cap for caps in groups.values() for cap in caps]
+    for bit, caps in list(groups.items()) + [("ENABLE", every)]:
+        gl.glPushAttrib(getattr(gl, f"GL_{bit}_BIT"))
+        for cap in caps:       # all start disabled but GL_MULTISAMPLE
+            (gl.glDisable if cap == "MULTISAMPLE" else gl.glEnable)(getattr(gl, "GL_" + cap))
+        gl.glPopAttrib()
+        for cap in every:
+            gl.glIsEnabled(getattr(gl, "GL_" + cap))
+    gl.glGetError()
+    _mark(gl)
+    gl.glGetError()
