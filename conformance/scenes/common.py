@@ -85,6 +85,22 @@ def setup_window(gl, w, h, background, depth_test=False, depth_func=None, flat=F
     reset_point_line_size(gl)
 
 
+def enable_fog(gl, mode, colour, start=None, end=None, density=None):
+    """glEnable(GL_FOG) with glFogi(GL_FOG_MODE, mode), the fog colour, and start/end/density if given."""
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, mode)
+    gl.glFogfv(gl.GL_FOG_COLOR, list(colour))
+    for pname, value in ((gl.GL_FOG_START, start), (gl.GL_FOG_END, end), (gl.GL_FOG_DENSITY, density)):
+        if value is not None:
+            gl.glFogf(pname, value)
+
+
+def enable_blend(gl, src, dst):
+    """glEnable(GL_BLEND) with glBlendFunc(src, dst)."""
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(src, dst)
+
+
 # ---------------------------------------------------------------------------------------------
 # drawing
 
