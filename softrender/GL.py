@@ -154,12 +154,57 @@ def glClear(mask):
     if mask & ~CLEAR_BITS:
         return _error(ctx, GL_INVALID_VALUE, glClear, (mask,))
     state, fb = ctx.state, ctx.framebuffer
+    # Mesa clears the draw buffer's bounds: the scissor box while the scissor test is on, each
+    # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).
+    region = _draw_region(ctx)
     if mask & C.GL_COLOR_BUFFER_BIT:
-        fb.clear_color(state.clear_color)
+        fb.clear_color(state.clear_color, region, state.buffers.color_writemask)
     if mask & C.GL_DEPTH_BUFFER_BIT and state.depth_mask:
-        fb.clear_depth(state.clear_depth)
+        fb.clear_depth(state.clear_depth, region)
     if mask & C.GL_STENCIL_BUFFER_BIT:
-        fb.clear_stencil(state.buffers.stencil_clear[0], state.buffers.stencil_writemask[0])
+        fb.clear_stencil(state.buffers.stencil_clear[0], state.buffers.stencil_writemask[0], region)
+    if mask & C.GL_ACCUM_BUFFER_BIT:
+        fb.clear_accum(state.buffers.accum_clear, region)
+
+
+def _draw_region(ctx):
+    """The framebuffer, cut to the scissor box while GL_SCISSOR_TEST is on (x0, y0, x1, y1)."""
+    fb = ctx.framebuffer
+    if C.GL_SCISSOR_TEST not in ctx.state.enabled:
+        return fb.whole()
+    return fb.clip(*(int(v) for v in ctx.state.fragment.scissor_box))
+
+
+def _clamp_accum(value) -> float:
+    """Mesa's CLAMP(v, -1, 1) of a GLfloat: NaN fails the lower comparison and becomes -1."""
+    value = _as_float(value)
+    return (1.0 if value > 1.0 else value) if value > -1.0 else -1.0
+
+
+def glClearAccum(red, green, blue, alpha):
+    ctx = _ctx()
+    if _outside(ctx, glClearAccum, (red, green, blue, alpha)):
+        return
+    ctx.state.buffers.accum_clear = tuple(_clamp_accum(v) for v in (red, green, blue, alpha))
+
+
+_ACCUM_OPS = {C.GL_ACCUM: "accum", C.GL_LOAD: "load", C.GL_RETURN: "return", C.GL_MULT: "mult",
+              C.GL_ADD: "add"}
+
+
+def glAccum(op, value):
+    """The accumulation buffer operations over the draw region (the scissor box while the
+    scissor test is on), as Mesa's main/accum.c computes them (pipeline/framebuffer.py)."""
+    ctx = _ctx()
+    if _outside(ctx, glAccum, (op, value)):
+        return
+    if op not in _ACCUM_OPS:
+        return _error(ctx, GL_INVALID_ENUM, glAccum, (op, value))
+    fb = ctx.framebuffer
+    if fb.accum is None:
+        return _error(ctx, GL_INVALID_OPERATION, glAccum, (op, value))
+    fb.accumulate(_ACCUM_OPS[op], _as_float(value), _draw_region(ctx),
+                  ctx.state.buffers.color_writemask)
 
 
 def glEnable(cap):
@@ -756,7 +801,7 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
         raise KeyError("GL_FIXED")
     values = np.zeros(shape, dtype=dtype)
     if not _outside(ctx, glReadPixels, args):
-        code = pixel_pack.read_error(format, type)
+        code = pixel_pack.read_error(format, type, ctx.framebuffer)
         if code is not None:
             _error(ctx, code, glReadPixels, args)
         else:
@@ -1215,6 +1260,7 @@ _arguments.apply_signatures(globals(), {
     "glDepthFunc": (_A.GLenum,), "glDepthMask": (_A.GLboolean,), "glShadeModel": (_A.GLenum,),
     "glMatrixMode": (_A.GLenum,), "glClear": (_A.GLbitfield,),
     "glClearColor": (_A.GLfloat,) * 4, "glClearDepth": (_A.GLdouble,),
+    "glClearAccum": (_A.GLfloat,) * 4, "glAccum": (_A.GLenum, _A.GLfloat),
     "glDepthRange": (_A.GLdouble,) * 2, "glPointSize": (_A.GLfloat,), "glLineWidth": (_A.GLfloat,),
     "glViewport": (_A.GLint, _A.GLint, _A.GLsizei, _A.GLsizei),
     "glOrtho": (_A.GLdouble,) * 6, "glFrustum": (_A.GLdouble,) * 6,

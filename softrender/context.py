@@ -127,21 +127,30 @@ class BatchValueError(TypeError):
 
 
 class Context:
-    """A framebuffer of width x height pixels (RGBA8 colour, 24-bit depth) and its GL state.
+    """A framebuffer of width x height pixels and its GL state.
+
+    The framebuffer has what an OSMesa context can be given: 8-bit RGB colour with (`alpha_bits=8`,
+    the default) or without (0) alpha, a 24-bit depth buffer (`depth_bits=24`, or 0 for none), an
+    8-bit stencil buffer (`stencil_bits=8`, or 0) and an accumulation buffer of 16 bits per
+    channel (`accum_bits=16`; the default 0 is none). The GL_*_BITS queries answer from these.
 
     `lighting_model` chooses the lighting equation: "opengl" (the default: OpenGL's, computed as
     Mesa computes it) or "course" (the course text's simplified formulas, see
     softrender.pipeline.lighting.course_colors).
     """
 
-    def __init__(self, width: int, height: int, lighting_model: str = "opengl"):
+    def __init__(self, width: int, height: int, lighting_model: str = "opengl", *,
+                 alpha_bits: int = 8, depth_bits: int = 24, stencil_bits: int = 8,
+                 accum_bits: int = 0):
         if not (isinstance(width, int) and isinstance(height, int) and 0 < width <= 16384
                 and 0 < height <= 16384):
             raise ValueError(f"Context size must be positive integers up to 16384, got {width}x{height}")
         self.width, self.height = width, height
+        self.framebuffer = Framebuffer(width, height, alpha_bits, depth_bits, stencil_bits, accum_bits)
         self.state = State(width, height)
         self.state.light.set_model(lighting_model)
-        self.framebuffer = Framebuffer(width, height)
+        self.state.visual.update(alpha_bits=alpha_bits, depth_bits=depth_bits,
+                                 stencil_bits=stencil_bits, accum_bits=accum_bits)
         self.error = GL_NO_ERROR
         self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
         self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")

@@ -1,9 +1,8 @@
 """glReadPixels: the formats and types of OpenGL 1.x, converted as Mesa 22.3 converts them, in the
 shape PyOpenGL 3.1.10 returns.
 
-The framebuffer holds RGBA8 colour and 24-bit depth; the stencil buffer (8 bits in the reference
-context) is not written by anything yet, so it reads as cleared, 0. Measured on llvmpipe for all
-256 values of a channel (and a depth ramp):
+The framebuffer holds RGBA8 colour (alpha reads 255 in a context without alpha), 24-bit depth and
+8-bit stencil. Measured on llvmpipe for all 256 values of a channel (and a depth ramp):
 
 - colour to an integer type: unsigned types replicate the 8 bits (c * 257, c * 0x01010101),
   signed ones round c * max / 255; packed types round c * (2^n - 1) / 255, except 10-bit fields,
@@ -14,6 +13,11 @@ context) is not written by anything yet, so it reads as cleared, 0. Measured on 
 - depth: GL_FLOAT is float32(z / (2^24 - 1)); GL_UNSIGNED_INT widens z by replication; the
   others convert that float: GL_UNSIGNED_BYTE truncates z * 255, GL_UNSIGNED_SHORT rounds z * 65535
   in float32, GL_BYTE/GL_SHORT are ((int)(z * (2^n - 1)) - 1) / 2, GL_INT truncates z * (2^31 - 1).
+- stencil: the index as it is in every integer type but GL_BYTE, which keeps the low 7 bits;
+  GL_FLOAT and GL_HALF_FLOAT hold the index as a number. (GL_BITMAP, which Mesa accepts for stencil
+  in principle, sends Mesa 22.3 into an endless loop of "Unsupported format/type" warnings.)
+- reading depth or stencil from a context without that buffer is GL_INVALID_OPERATION, after the
+  format and type checks.
 """
 import numpy as np
 
@@ -96,8 +100,17 @@ def result_shape(format_, type_, width, height):
     return dims
 
 
-def read_error(format_, type_):
-    """The GL error Mesa gives for this format and type in an RGBA context, or None."""
+def read_error(format_, type_, framebuffer):
+    """The GL error Mesa gives for this format and type in an RGBA context with `framebuffer`'s
+    buffers, or None."""
+    code = _format_type_error(format_, type_)
+    if code is None and (format_ == C.GL_DEPTH_COMPONENT and not framebuffer.has_depth
+                         or format_ == C.GL_STENCIL_INDEX and not framebuffer.has_stencil):
+        return C.GL_INVALID_OPERATION
+    return code
+
+
+def _format_type_error(format_, type_):
     if type_ not in BASIC_TYPES and type_ not in PACKED_TYPES:
         return C.GL_INVALID_ENUM
     fields = len(PACKED_TYPES[type_][1]) if type_ in PACKED_TYPES else None
@@ -191,8 +204,10 @@ def pack(framebuffer, x, y, width, height, format_, type_) -> np.ndarray:
     PyOpenGL's array starts zeroed)."""
     dtype = result_dtype(type_)
     if format_ == C.GL_STENCIL_INDEX:
-        return np.zeros(width * height, dtype=dtype)
-    if format_ == C.GL_DEPTH_COMPONENT:
+        values = framebuffer.read(x, y, width, height, "stencil")
+        if type_ == C.GL_BYTE:
+            values = values & 0x7F
+    elif format_ == C.GL_DEPTH_COMPONENT:
         values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_)
     else:
         rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)

@@ -39,7 +39,7 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         vary, back = _lit_colors(state, positions, colors, normals, materials)
     else:
         vary = _clamped_colors(colors, constant_colors)
-    fops = fragment_ops(state)
+    fops = fragment_ops(state, fb)
     bounds = _bounds(fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices

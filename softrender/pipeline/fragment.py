@@ -20,8 +20,10 @@ class FragmentOps(NamedTuple):
     depth_mask: int   # 1 when depth writes are enabled
 
 
-def fragment_ops(state) -> FragmentOps:
-    return FragmentOps(int(state.depth_test), int(state.depth_func) - 0x200, int(state.depth_mask))
+def fragment_ops(state, fb) -> FragmentOps:
+    # without a depth buffer OpenGL's depth test always passes and writes nothing
+    depth_test = int(state.depth_test and fb.has_depth)
+    return FragmentOps(depth_test, int(state.depth_func) - 0x200, int(state.depth_mask))
 
 
 @kernel(inline="always")

@@ -42,8 +42,8 @@ CLIENT_ARRAYS = {C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY, C.GL_TE
 
 # Implementation-dependent values as llvmpipe (Mesa 22.3) answers them: pname -> (values, type of
 # state/queries.py). Where softrender lacks the feature outright it says so: no compressed
-# texture formats, no multisampling, accumulation, auxiliary or colour-index buffers. The stencil
-# buffer is 8 bits as in the reference context; nothing writes it yet, so it reads as cleared (0).
+# texture formats, no multisampling, auxiliary or colour-index buffers. The bits of alpha, depth,
+# stencil and accumulation come from the context's configuration (VISUAL_BITS).
 IMPLEMENTATION = {
     C.GL_POINT_SIZE_RANGE: ((1.0, 255.0), "float"), C.GL_POINT_SIZE_GRANULARITY: ((0.1,), "float"),
     C.GL_LINE_WIDTH_RANGE: ((1.0, 255.0), "float"), C.GL_LINE_WIDTH_GRANULARITY: ((0.1,), "float"),
@@ -58,13 +58,18 @@ IMPLEMENTATION = {
         C.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: 16, C.GL_MAX_NAME_STACK_DEPTH: 64,
         C.GL_MAX_ELEMENTS_VERTICES: 3000, C.GL_MAX_ELEMENTS_INDICES: 3000,
         C.GL_SUBPIXEL_BITS: 8, C.GL_RED_BITS: 8, C.GL_GREEN_BITS: 8, C.GL_BLUE_BITS: 8,
-        C.GL_ALPHA_BITS: 8, C.GL_DEPTH_BITS: 24, C.GL_STENCIL_BITS: 8, C.GL_INDEX_BITS: 0,
-        C.GL_ACCUM_RED_BITS: 0, C.GL_ACCUM_GREEN_BITS: 0, C.GL_ACCUM_BLUE_BITS: 0,
-        C.GL_ACCUM_ALPHA_BITS: 0, C.GL_AUX_BUFFERS: 0, C.GL_INDEX_MODE: 0, C.GL_RGBA_MODE: 1,
+        C.GL_INDEX_BITS: 0, C.GL_AUX_BUFFERS: 0, C.GL_INDEX_MODE: 0, C.GL_RGBA_MODE: 1,
         C.GL_DOUBLEBUFFER: 0, C.GL_STEREO: 0, C.GL_SAMPLE_BUFFERS: 0, C.GL_SAMPLES: 0,
         C.GL_NUM_COMPRESSED_TEXTURE_FORMATS: 0}.items()},
     C.GL_MAX_VIEWPORT_DIMS: ((16384, 16384), "int"),
     C.GL_COMPRESSED_TEXTURE_FORMATS: ((), "int"),
+}
+# The framebuffer's configuration (softrender.Context's alpha_bits, depth_bits, ... options):
+# pname -> the field of State.visual that answers it.
+VISUAL_BITS = {
+    C.GL_ALPHA_BITS: "alpha_bits", C.GL_DEPTH_BITS: "depth_bits", C.GL_STENCIL_BITS: "stencil_bits",
+    C.GL_ACCUM_RED_BITS: "accum_bits", C.GL_ACCUM_GREEN_BITS: "accum_bits",
+    C.GL_ACCUM_BLUE_BITS: "accum_bits", C.GL_ACCUM_ALPHA_BITS: "accum_bits",
 }
 
 
@@ -149,6 +154,8 @@ class State:
         self.light = LightingState()
         self._init_undrawn_state(width, height)
         self._derived = {}
+        # what the framebuffer has (the context sets it from its options)
+        self.visual = dict(alpha_bits=8, depth_bits=24, stencil_bits=8, accum_bits=0)
 
     # -- derived state ------------------------------------------------------------------------------
     # Values computed from the state (the fragment stage's variant key and constants, ...) are

@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import constants as C
 from . import pyopengl_glget
-from .gl_state import CAPABILITIES, CLIENT_ARRAYS, IMPLEMENTATION
+from .gl_state import CAPABILITIES, CLIENT_ARRAYS, IMPLEMENTATION, VISUAL_BITS
 
 INT, FLOAT, NORM, DNORM = "int", "float", "norm", "dnorm"
 _STORAGE = {INT: np.float64, FLOAT: np.float32, NORM: np.float32, DNORM: np.float64}
@@ -230,6 +230,8 @@ def _table():
         t[pname] = ((lambda p: lambda s: (s.pixel_transfer.map_sizes[p],))(pname), INT)
     for pname, (values, kind) in IMPLEMENTATION.items():
         t[pname] = (_const(*values), kind)
+    for pname, name in VISUAL_BITS.items():
+        t[pname] = ((lambda n: lambda s: (s.visual[n],))(name), INT)
     for cap in CAPABILITIES | CLIENT_ARRAYS:
         if cap in pyopengl_glget.SCALARS:
             t[cap] = ((lambda c: lambda s: (s.is_enabled(c),))(cap), INT)
