@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .scenes import framebuffer_config
 from .trace import Trace, bind, compile_program, run_bound, run_timed, to_jsonable
 
 ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
@@ -41,12 +42,16 @@ class EngineResult:
 class SoftrenderEngine:
     name = "softrender"
 
-    def __init__(self, width: int, height: int):
+    def __init__(self, width: int, height: int, framebuffer: dict | None = None):
         import softrender
         from softrender import GL, GLU, GLUT
         softrender.ERROR_CHECKING = False   # errors go to the trace's glGetError calls
         self.width, self.height = width, height
-        self.context = softrender.Context(width, height)
+        self.framebuffer = framebuffer_config(framebuffer)
+        bits = self.framebuffer
+        self.context = softrender.Context(width, height, alpha_bits=bits["alpha"],
+                                          depth_bits=bits["depth"], stencil_bits=bits["stencil"],
+                                          accum_bits=bits["accum"])
         self.context.make_current()
         self.gl, self.glu, self.glut = GL, GLU, GLUT
 
@@ -62,20 +67,29 @@ class SoftrenderEngine:
         pass
 
 
-def open_engine(name: str, width: int, height: int):
+def open_engine(name: str, width: int, height: int, framebuffer: dict | None = None):
+    """A context of `name` with the framebuffer configuration `framebuffer` (bits of alpha,
+    depth, stencil and accum; None: conformance.scenes.DEFAULT_FRAMEBUFFER)."""
     if name == "softrender":
-        return SoftrenderEngine(width, height)
+        return SoftrenderEngine(width, height, framebuffer)
     if name in MESA_ENGINES:
         from reference.mesa import MesaEngine
         driver, _, platform = name.partition("-")
-        return MesaEngine(width, height, driver=driver, platform=platform or "osmesa")
+        bits = framebuffer_config(framebuffer)
+        return MesaEngine(width, height, driver=driver, platform=platform or "osmesa",
+                          alpha_bits=bits["alpha"], depth_bits=bits["depth"],
+                          stencil_bits=bits["stencil"], accum_bits=bits["accum"])
     raise ValueError(f"unknown engine {name!r}; choose from {', '.join(ENGINES)}")
 
 
-def read_back(engine) -> tuple[np.ndarray, np.ndarray]:
+def read_back(engine, framebuffer: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Colour and depth; a context without a depth buffer gives zeros for depth (reading it
+    would be GL_INVALID_OPERATION)."""
     gl, w, h = engine.gl, engine.width, engine.height
     color = np.frombuffer(bytes(gl.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)),
                           dtype=np.uint8).reshape(h, w, 4).copy()
+    if not framebuffer_config(framebuffer)["depth"]:
+        return color, np.zeros((h, w), dtype=np.uint32)
     raw = gl.glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT)
     depth = np.asarray(raw, dtype=np.uint32).reshape(-1)[: w * h].reshape(h, w) >> 8
     return color, depth
@@ -94,7 +108,7 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     if final_error:
         outputs.append({"index": len(trace.calls), "call": "glGetError", "value": to_jsonable(final_error)})
     engine.gl.glFinish()
-    color, depth = read_back(engine)
+    color, depth = read_back(engine, trace.framebuffer)
     # Timed replays run the trace as a straight-line program (what a person would have written);
     # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
     raised = any("raised" in record for record in outputs)

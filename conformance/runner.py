@@ -112,7 +112,7 @@ def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S):
 
 
 def record_scene(scene: Scene) -> Trace:
-    return record(scene.func, scene.name, scene.feature, scene.width, scene.height)
+    return record(scene.func, scene.name, scene.feature, scene.width, scene.height, scene.framebuffer)
 
 
 def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0) -> EngineRun:

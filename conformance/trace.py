@@ -2,13 +2,17 @@
 
 A trace is a JSON-lines file a person can read:
 
-    {"format": "softrender-trace", "version": 1, "scene": "...", "feature": "...", "width": 64, "height": 64}
+    {"format": "softrender-trace", "version": 1, "scene": "...", "feature": "...", "width": 64, "height": 64,
+     "framebuffer": {"alpha": 8, "depth": 24, "stencil": 8, "accum": 0}}
     {"call": "glClearColor", "args": [0.0, 0.0, 0.0, 1.0]}
     {"call": "glVertexPointer", "args": [3, 5126, 0, {"ndarray": {"dtype": "float32", "shape": [3, 3], "data": [...]}}]}
 
 Arguments are JSON numbers, strings, lists, or one of three tagged objects:
 ``{"ndarray": {dtype, shape, data}}`` for numpy arrays, ``{"bytes": base64}`` for byte strings and
 ``{"float": "nan" | "inf" | "-inf"}`` for the floats JSON cannot spell.
+
+The header's "framebuffer" gives the bits of the buffers every engine's context gets (absent: the
+default, conformance.scenes.DEFAULT_FRAMEBUFFER).
 
 Recording runs the scene against a namespace that writes each call down and executes nothing, so a
 scene must not depend on what a call returns. Queries (glGet*, glGetError, glIsEnabled, ...) are
@@ -26,6 +30,8 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .scenes import DEFAULT_FRAMEBUFFER, framebuffer_config
+
 FORMAT = "softrender-trace"
 VERSION = 1
 
@@ -41,10 +47,12 @@ class Trace:
     width: int
     height: int
     calls: list[tuple[str, tuple]] = field(default_factory=list)
+    framebuffer: dict = field(default_factory=lambda: dict(DEFAULT_FRAMEBUFFER))
 
     def save(self, path: str | Path) -> None:
         header = {"format": FORMAT, "version": VERSION, "scene": self.scene,
-                  "feature": self.feature, "width": self.width, "height": self.height}
+                  "feature": self.feature, "width": self.width, "height": self.height,
+                  "framebuffer": self.framebuffer}
         with open(path, "w") as f:
             f.write(json.dumps(header) + "\n")
             for name, args in self.calls:
@@ -118,7 +126,12 @@ def load(path: str | Path) -> Trace:
         raise TraceError(f"{path}:1: header needs integer width and height") from None
     if not (0 < width <= 4096 and 0 < height <= 4096):
         raise TraceError(f"{path}:1: framebuffer size {width}x{height} out of range 1..4096")
-    trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height)
+    try:
+        framebuffer = framebuffer_config(header.get("framebuffer"))
+    except (TypeError, ValueError) as exc:
+        raise TraceError(f"{path}:1: bad framebuffer {header.get('framebuffer')!r}: {exc}") from None
+    trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
+                  framebuffer=framebuffer)
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
             continue
@@ -158,11 +171,12 @@ class _RecordingNamespace:
         return record
 
 
-def record(scene_func: Callable, scene: str, feature: str, width: int, height: int) -> Trace:
+def record(scene_func: Callable, scene: str, feature: str, width: int, height: int,
+           framebuffer: dict | None = None) -> Trace:
     """Run `scene_func(gl, glu, glut)` against recording namespaces and return its trace."""
     from softrender import GL, GLU, GLUT
 
-    trace = Trace(scene, feature, width, height)
+    trace = Trace(scene, feature, width, height, framebuffer=framebuffer_config(framebuffer))
     scene_func(_RecordingNamespace(trace, GL), _RecordingNamespace(trace, GLU),
                _RecordingNamespace(trace, GLUT))
     # Round-trip through the file encoding so every engine replays exactly what a file would hold.

@@ -11,7 +11,8 @@ Protocol, one JSON object per line:
   request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0}
   answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...}}
                   or {"ok": false, "error": "..."}
-Each request replays the trace into a fresh context of the trace's size (engines.render) and saves
+Each request replays the trace into a fresh context of the trace's size and framebuffer
+configuration (engines.render) and saves
 `color` (H, W, 4) uint8 and `depth` (H, W) uint32 into the npz. An exception becomes ok:false
 and the worker waits for the next request. End of input ends the worker.
 
@@ -95,7 +96,8 @@ class Worker:
             return {"ok": False, "error": str(exc)}
         engine = None
         try:
-            engine = self.engines.open_engine(self.engine, trace.width, trace.height)
+            engine = self.engines.open_engine(self.engine, trace.width, trace.height,
+                                              trace.framebuffer)
             result = self.engines.render(engine, trace, repeat)
         except Exception as exc:
             return {"ok": False, "error": f"{self.engine} failed replaying {trace_path}:\n"

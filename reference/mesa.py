@@ -11,9 +11,12 @@ OpenGL.platform is first imported, its error checking is frozen when OpenGL._con
 imported, and Mesa reads GALLIUM_DRIVER once, when it creates its screen. `configure` sets all
 three up front and refuses to change them later.
 
-Every context has an RGBA8 colour buffer, a 24-bit depth buffer and an 8-bit stencil buffer, and
-no multisampling. The depth buffer is not optional: without one llvmpipe switches to its "linear"
-rasterizer, which interpolates differently (see shared/MESA_RULES.md).
+A context has by default an RGBA8 colour buffer, a 24-bit depth buffer and an 8-bit stencil
+buffer, no accumulation buffer and no multisampling. A scene may ask for another configuration
+(MesaEngine's alpha_bits, depth_bits, stencil_bits, accum_bits: what OSMesaCreateContextExt takes;
+alpha comes from the format, OSMESA_RGBA or OSMESA_RGB). Without depth and stencil buffers llvmpipe
+switches to its "linear" rasterizer, which interpolates differently (see shared/MESA_RULES.md), so
+scenes keep one of the two. EGL configs have no accumulation buffer.
 
 PyOpenGL runs with OpenGL.ERROR_CHECKING = False, so a GL error never raises: it stays pending in
 the driver until the trace's own glGetError call reads it, exactly as in C.
@@ -50,6 +53,8 @@ PLATFORMS = ("osmesa", "egl")
 
 DEPTH_BITS = 24
 STENCIL_BITS = 8
+ALPHA_BITS = 8
+ACCUM_BITS = 0
 
 # GL enums used here (PyOpenGL's constants are not importable before configure()).
 _GL_UNSIGNED_BYTE = 0x1401
@@ -59,6 +64,8 @@ _GL_VERSION = 0x1F02
 _GL_STENCIL_BITS = 0x0D57
 _GL_DEPTH_BITS = 0x0D56
 _GL_SAMPLE_BUFFERS = 0x80A8
+_GL_ALPHA_BITS = 0x0D55
+_GL_ACCUM_RED_BITS = 0x0D58
 
 # EGL enums.
 _EGL_PLATFORM_SURFACELESS_MESA = 0x31DD
@@ -297,7 +304,9 @@ class MesaEngine:
     HeadlessGlut, or None where freeglut is missing).
     """
 
-    def __init__(self, width: int, height: int, driver: str = "llvmpipe", platform: str = "osmesa"):
+    def __init__(self, width: int, height: int, driver: str = "llvmpipe", platform: str = "osmesa",
+                 alpha_bits: int = ALPHA_BITS, depth_bits: int = DEPTH_BITS,
+                 stencil_bits: int = STENCIL_BITS, accum_bits: int = ACCUM_BITS):
         configure(driver, platform)
         if not (isinstance(width, int) and isinstance(height, int) and width > 0 and height > 0):
             raise ValueError(f"framebuffer size must be positive integers, not {width}x{height}")
@@ -313,6 +322,8 @@ class MesaEngine:
         self.driver, self.platform = driver, platform
         self.name = driver if platform == "osmesa" else f"{driver}-{platform}"
         self.width, self.height = width, height
+        self.bits = {"alpha": alpha_bits, "depth": depth_bits, "stencil": stencil_bits,
+                     "accum": accum_bits}
         self._closed = False
         self._info = None
         if platform == "osmesa":
@@ -330,26 +341,32 @@ class MesaEngine:
     def _open_osmesa(self):
         import numpy as np
         from OpenGL import osmesa
-        self._context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, DEPTH_BITS,
-                                                      STENCIL_BITS, 0, None)
+        bits = self.bits
+        format_, channels = ((osmesa.OSMESA_RGBA, 4) if bits["alpha"] else (osmesa.OSMESA_RGB, 3))
+        self._context = osmesa.OSMesaCreateContextExt(format_, bits["depth"], bits["stencil"],
+                                                      bits["accum"], None)
         if not self._context:
             raise ReferenceSetupError(
-                f"OSMesaCreateContextExt(RGBA, depth {DEPTH_BITS}, stencil {STENCIL_BITS}) failed "
-                f"for GALLIUM_DRIVER={self.driver}")
+                f"OSMesaCreateContextExt({'RGBA' if bits['alpha'] else 'RGB'}, depth {bits['depth']}, "
+                f"stencil {bits['stencil']}, accum {bits['accum']}) failed for "
+                f"GALLIUM_DRIVER={self.driver}")
         # OSMesa renders into memory we own; it must live as long as the context.
-        self._buffer = np.zeros((self.height, self.width, 4), dtype=np.uint8)
+        self._buffer = np.zeros((self.height, self.width, channels), dtype=np.uint8)
         self.make_current()
 
     # -- EGL -------------------------------------------------------------------------------------
 
     def _open_egl(self):
         from OpenGL import EGL
+        if self.bits["accum"]:
+            raise ReferenceSetupError("EGL configs have no accumulation buffer; use OSMesa")
         display = _EGLDisplay.get()
         attributes = [
             EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
             EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
-            EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8, EGL.EGL_ALPHA_SIZE, 8,
-            EGL.EGL_DEPTH_SIZE, DEPTH_BITS, EGL.EGL_STENCIL_SIZE, STENCIL_BITS,
+            EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8,
+            EGL.EGL_ALPHA_SIZE, self.bits["alpha"],
+            EGL.EGL_DEPTH_SIZE, self.bits["depth"], EGL.EGL_STENCIL_SIZE, self.bits["stencil"],
             EGL.EGL_SAMPLE_BUFFERS, 0,
             EGL.EGL_NONE,
         ]
@@ -358,11 +375,11 @@ class MesaEngine:
         if not EGL.eglChooseConfig(display, (EGL.EGLint * len(attributes))(*attributes),
                                    configs, len(configs), ctypes.pointer(count)):
             raise ReferenceSetupError(f"eglChooseConfig failed (EGL error 0x{EGL.eglGetError():04x})")
-        config = self._pick_egl_config(display, configs[: count.value])
+        config = self._pick_egl_config(display, configs[: count.value], self.bits)
         if config is None:
             raise ReferenceSetupError(
-                "no EGL config with RGBA8, depth 24, stencil 8, pbuffer and desktop OpenGL support "
-                "on the surfaceless display")
+                f"no EGL config with RGB8, {self.bits}, pbuffer and desktop OpenGL support "
+                f"on the surfaceless display")
         if not EGL.eglBindAPI(EGL.EGL_OPENGL_API):
             raise ReferenceSetupError("eglBindAPI(EGL_OPENGL_API) failed: Mesa's EGL has no desktop GL")
         size = (EGL.EGLint * 5)(EGL.EGL_WIDTH, self.width, EGL.EGL_HEIGHT, self.height, EGL.EGL_NONE)
@@ -388,11 +405,11 @@ class MesaEngine:
         self.gl.glDrawBuffer(_GL_FRONT)
 
     @staticmethod
-    def _pick_egl_config(display, configs):
+    def _pick_egl_config(display, configs, bits):
         from OpenGL import EGL
         wanted = {EGL.EGL_RED_SIZE: 8, EGL.EGL_GREEN_SIZE: 8, EGL.EGL_BLUE_SIZE: 8,
-                  EGL.EGL_ALPHA_SIZE: 8, EGL.EGL_DEPTH_SIZE: DEPTH_BITS,
-                  EGL.EGL_STENCIL_SIZE: STENCIL_BITS, EGL.EGL_SAMPLES: 0}
+                  EGL.EGL_ALPHA_SIZE: bits["alpha"], EGL.EGL_DEPTH_SIZE: bits["depth"],
+                  EGL.EGL_STENCIL_SIZE: bits["stencil"], EGL.EGL_SAMPLES: 0}
         value = EGL.EGLint()
         for config in configs:
             if all(EGL.eglGetConfigAttrib(display, config, key, ctypes.pointer(value))
@@ -410,14 +427,14 @@ class MesaEngine:
             raise ReferenceSetupError(
                 f"asked Mesa for {self.driver} via {self.platform} but GL_RENDERER is "
                 f"{renderer!r}; GALLIUM_DRIVER={os.environ.get('GALLIUM_DRIVER')!r}")
-        depth_bits = int(gl.glGetIntegerv(_GL_DEPTH_BITS))
-        stencil_bits = int(gl.glGetIntegerv(_GL_STENCIL_BITS))
+        got = {name: int(gl.glGetIntegerv(pname)) for name, pname in (
+            ("alpha", _GL_ALPHA_BITS), ("depth", _GL_DEPTH_BITS), ("stencil", _GL_STENCIL_BITS),
+            ("accum", _GL_ACCUM_RED_BITS))}
         sample_buffers = int(gl.glGetIntegerv(_GL_SAMPLE_BUFFERS))
-        if depth_bits != DEPTH_BITS or stencil_bits != STENCIL_BITS or sample_buffers:
+        if got != self.bits or sample_buffers:
             raise ReferenceSetupError(
-                f"{self.name} context has {depth_bits} depth bits, {stencil_bits} stencil bits and "
-                f"{sample_buffers} sample buffers; the reference needs {DEPTH_BITS}, {STENCIL_BITS} "
-                f"and none (without a 24-bit depth buffer llvmpipe rasterizes differently)")
+                f"{self.name} context has {got} bits and {sample_buffers} sample buffers; the "
+                f"reference asked for {self.bits} and none")
         # Start the trace with no error pending.
         for _ in range(8):
             if not gl.glGetError():

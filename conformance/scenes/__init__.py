@@ -15,6 +15,19 @@ from typing import Callable
 # 1 and 8, and the largest depth difference in 24-bit units where both engines drew.
 DEFAULT_RULE = {"frac_gt1": 0.001, "frac_gt8": 0.0001, "depth_max_diff": 2}
 
+# What a scene's framebuffer has, in bits (RGB colour is always 8 bits a channel): every engine
+# gets the same configuration. A scene asks for another with e.g. framebuffer=dict(depth=0).
+DEFAULT_FRAMEBUFFER = {"alpha": 8, "depth": 24, "stencil": 8, "accum": 0}
+
+
+def framebuffer_config(framebuffer: dict | None) -> dict:
+    """The full configuration for a scene's `framebuffer` option (the defaults filled in)."""
+    unknown = set(framebuffer or {}) - set(DEFAULT_FRAMEBUFFER)
+    if unknown:
+        raise ValueError(f"unknown framebuffer option(s) {sorted(unknown)}; "
+                         f"choose from {sorted(DEFAULT_FRAMEBUFFER)}")
+    return {**DEFAULT_FRAMEBUFFER, **(framebuffer or {})}
+
 
 @dataclass
 class Scene:
@@ -31,14 +44,16 @@ class Scene:
     # mode (Context(lighting_model="course")) has no Mesa counterpart, so it is tested by
     # tests/test_course_mode.py, not by scenes; the field lets the report say which was used.
     lighting_model: str = "opengl"
+    framebuffer: dict = field(default_factory=lambda: dict(DEFAULT_FRAMEBUFFER))
 
 
 _REGISTRY: dict[str, Scene] = {}
 
 
 def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = None,
-          reason: str = "", compare_depth: bool = True):
-    """Register a scene function under its own name."""
+          reason: str = "", compare_depth: bool = True, framebuffer: dict | None = None):
+    """Register a scene function under its own name; `framebuffer` gives the bits of the buffers
+    it needs where they differ from DEFAULT_FRAMEBUFFER (e.g. dict(depth=0, accum=16))."""
     def register(func):
         merged = dict(DEFAULT_RULE)
         merged.update(rule or {})
@@ -48,7 +63,8 @@ def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = N
         if func.__name__ in _REGISTRY:
             raise ValueError(f"scene {func.__name__} registered twice")
         _REGISTRY[func.__name__] = Scene(func.__name__, feature, func, width, height, merged, reason,
-                                         compare_depth, (func.__doc__ or "").strip())
+                                         compare_depth, (func.__doc__ or "").strip(),
+                                         framebuffer=framebuffer_config(framebuffer))
         return func
     return register
 
