@@ -7,7 +7,10 @@
 
         futures = [pool.submit(engine, trace, out) for engine, trace, out in jobs]
 
-A worker (conformance/worker.py) hosts one engine. A request that crashes it (a driver segfault)
+A worker (conformance/worker.py) hosts one engine. A trace whose framebuffer OSMesa cannot give
+(no alpha: OSMesa's RGB formats draw wrong on Mesa 22.3, see mesa_engine_for) goes to a worker of
+the same driver on EGL, started when first needed; its answer keeps the engine name asked for.
+ A request that crashes it (a driver segfault)
 or runs past the timeout does not take the run down: the worker is killed, the request answers
 {"ok": false, "error": "llvmpipe worker crashed (signal 11) while replaying ..."} and the next
 request starts a fresh worker. `render` may be called from many threads at once: each worker
@@ -217,6 +220,28 @@ class _Worker:
             raise
 
 
+def mesa_engine_for(engine: str, framebuffer: dict) -> str:
+    """The engine that renders a trace with `framebuffer` in `engine`'s place: an OSMesa engine's
+    EGL twin for a context without alpha. OSMesa makes one only with OSMESA_RGB or OSMESA_BGR,
+    and llvmpipe draws those wrong (measured: a flat quad comes out in stripes with red and blue
+    swapped); EGL's XRGB8888 configs have no alpha and draw right."""
+    if engine in ("llvmpipe", "softpipe") and not framebuffer.get("alpha", 8):
+        return f"{engine}-egl"
+    return engine
+
+
+def _trace_framebuffer(trace_path: str) -> dict:
+    """The framebuffer of a trace's header ({} when it has none or cannot be read: the worker
+    reports a damaged trace itself)."""
+    try:
+        with open(trace_path) as f:
+            header = json.loads(f.readline())
+    except (OSError, ValueError):
+        return {}
+    framebuffer = header.get("framebuffer") if isinstance(header, dict) else None
+    return framebuffer if isinstance(framebuffer, dict) else {}
+
+
 class EnginePool:
     """Worker processes for `engines`, `workers_per_engine` of each, started on entry.
 
@@ -241,16 +266,31 @@ class EnginePool:
         path = worker_env.get("PYTHONPATH", "")
         worker_env["PYTHONPATH"] = str(ROOT) + (os.pathsep + path if path else "")
         worker_env.setdefault("PYTHONUNBUFFERED", "1")
-        self._workers = {name: [_Worker(name, startup_timeout_s, worker_env)
-                                for _ in range(workers_per_engine)] for name in engines}
+        self._startup_timeout_s, self._worker_env = startup_timeout_s, worker_env
+        self._workers: dict[str, list[_Worker]] = {}
         self._idle: dict[str, queue.Queue] = {}
-        for name, workers in self._workers.items():
-            self._idle[name] = queue.Queue()
-            for worker in workers:
-                self._idle[name].put(worker)
+        for name in engines:
+            self._add_workers(name)
         self._executors: dict[str, ThreadPoolExecutor] = {}
         self._lock = threading.Lock()
         self._closed = False
+
+    def _add_workers(self, name: str) -> queue.Queue:
+        workers = [_Worker(name, self._startup_timeout_s, self._worker_env)
+                   for _ in range(self.workers_per_engine)]
+        idle = queue.Queue()
+        for worker in workers:
+            idle.put(worker)
+        self._workers[name], self._idle[name] = workers, idle
+        return idle
+
+    def _idle_workers(self, engine: str, trace_path: str) -> queue.Queue:
+        """The idle queue of the worker engine that renders `trace_path` for `engine`."""
+        substitute = mesa_engine_for(engine, _trace_framebuffer(trace_path))
+        if substitute == engine:
+            return self._idle[engine]
+        with self._lock:
+            return self._idle.get(substitute) or self._add_workers(substitute)
 
     # -- lifetime --------------------------------------------------------------------------------
 
@@ -270,7 +310,7 @@ class EnginePool:
             executors, self._executors = self._executors, {}
         for executor in executors.values():
             executor.shutdown(wait=True, cancel_futures=True)
-        for workers in self._workers.values():
+        for workers in list(self._workers.values()):
             for worker in workers:
                 worker.stop()
 
@@ -304,7 +344,7 @@ class EnginePool:
         timeout = self.timeout_s if timeout_s is None else timeout_s
         doing = f"replaying {trace_path}"
         request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat)}
-        idle = self._idle[engine]
+        idle = self._idle_workers(engine, trace_path)
         worker = idle.get()
         try:
             answer = worker.request(request, timeout, doing)

@@ -14,7 +14,8 @@ three up front and refuses to change them later.
 A context has by default an RGBA8 colour buffer, a 24-bit depth buffer and an 8-bit stencil
 buffer, no accumulation buffer and no multisampling. A scene may ask for another configuration
 (MesaEngine's alpha_bits, depth_bits, stencil_bits, accum_bits: what OSMesaCreateContextExt takes;
-alpha comes from the format, OSMESA_RGBA or OSMESA_RGB). Without depth and stencil buffers llvmpipe
+no alpha only on EGL, whose XRGB8888 configs draw right where OSMesa's RGB formats do not).
+Without depth and stencil buffers llvmpipe
 switches to its "linear" rasterizer, which interpolates differently (see shared/MESA_RULES.md), so
 scenes keep one of the two. EGL configs have no accumulation buffer.
 
@@ -342,7 +343,12 @@ class MesaEngine:
         import numpy as np
         from OpenGL import osmesa
         bits = self.bits
-        format_, channels = ((osmesa.OSMESA_RGBA, 4) if bits["alpha"] else (osmesa.OSMESA_RGB, 3))
+        if not bits["alpha"]:
+            # Measured on Mesa 22.3: with OSMESA_RGB or OSMESA_BGR llvmpipe draws a flat quad in
+            # stripes with red and blue swapped (clears come out right). EGL has XRGB8888.
+            raise ReferenceSetupError("OSMesa's RGB formats draw wrong; a context without alpha "
+                                      "is made on EGL (conformance.pool.mesa_engine_for)")
+        format_, channels = osmesa.OSMESA_RGBA, 4
         self._context = osmesa.OSMesaCreateContextExt(format_, bits["depth"], bits["stencil"],
                                                       bits["accum"], None)
         if not self._context:

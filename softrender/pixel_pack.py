@@ -16,8 +16,8 @@ The framebuffer holds RGBA8 colour (alpha reads 255 in a context without alpha),
 - stencil: the index as it is in every integer type but GL_BYTE, which keeps the low 7 bits;
   GL_FLOAT and GL_HALF_FLOAT hold the index as a number. (GL_BITMAP, which Mesa accepts for stencil
   in principle, sends Mesa 22.3 into an endless loop of "Unsupported format/type" warnings.)
-- reading depth or stencil from a context without that buffer is GL_INVALID_OPERATION, after the
-  format and type checks.
+- reading depth or stencil from a context without that buffer is GL_INVALID_OPERATION, before the
+  type is checked (GL_DOUBLE too, which is GL_INVALID_ENUM where the buffer exists).
 """
 import numpy as np
 
@@ -103,11 +103,10 @@ def result_shape(format_, type_, width, height):
 def read_error(format_, type_, framebuffer):
     """The GL error Mesa gives for this format and type in an RGBA context with `framebuffer`'s
     buffers, or None."""
-    code = _format_type_error(format_, type_)
-    if code is None and (format_ == C.GL_DEPTH_COMPONENT and not framebuffer.has_depth
-                         or format_ == C.GL_STENCIL_INDEX and not framebuffer.has_stencil):
+    if (format_ == C.GL_DEPTH_COMPONENT and not framebuffer.has_depth
+            or format_ == C.GL_STENCIL_INDEX and not framebuffer.has_stencil):
         return C.GL_INVALID_OPERATION
-    return code
+    return _format_type_error(format_, type_)
 
 
 def _format_type_error(format_, type_):

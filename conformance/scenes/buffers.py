@@ -1,0 +1,306 @@
+"""Framebuffer configurations, clears, the accumulation buffer and read-back of depth and stencil.
+
+Each scene asks for the buffers it needs (`framebuffer=`); every engine's context gets the same.
+Coordinates are window x/y (glOrtho(0, W, 0, H, -1, 1)). Stencil contents come from clears only
+(scissored, through the write mask): stencil-writing fragments belong to the fragment stage.
+"""
+from __future__ import annotations
+
+from . import scene
+from .common import ramp_rectangle, rectangle, setup_window
+
+FEATURE = "buffers"
+W = H = 32
+
+RED, GREEN, BLUE = (1.0, 0.2, 0.1), (0.1, 0.9, 0.2), (0.2, 0.3, 1.0)
+YELLOW, CYAN = (1.0, 0.9, 0.1), (0.1, 0.8, 0.9)
+# every type glReadPixels takes for depth and stencil (GL_HALF_FLOAT included, which Mesa allows)
+READ_TYPES = ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT",
+              "GL_INT", "GL_FLOAT", "GL_HALF_FLOAT")
+
+
+def _errors(gl):
+    """glGetError, so each call's error is an output."""
+    gl.glGetError()
+
+
+def _scissor(gl, x, y, w, h):
+    gl.glScissor(x, y, w, h)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+
+
+def _accum_frame(gl, x):
+    """One frame of the motion blur: cleared, a ramp square at x and a fixed bar."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    ramp_rectangle(gl, x, 8.0, x + 10.0, 24.0, RED, YELLOW, along="y")
+    rectangle(gl, gl.GL_QUADS, 2.0, 2.0, 30.0, 5.0, CYAN)
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(accum=16))
+def accum_motion_blur(gl, glu, glut):
+    """Motion blur: five frames of a moving square, the first glAccum(GL_LOAD), then each earlier
+    sum faded with GL_MULT 0.6 and the new frame added with GL_ACCUM 0.4, glAccum(GL_RETURN, 1);
+    Mesa's int16 accumulation arithmetic (truncating products) shows in every trail step."""
+    setup_window(gl, W, H, (0.05, 0.05, 0.1, 1.0))
+    for i, x in enumerate((2.0, 6.0, 10.0, 14.0, 18.0)):
+        _accum_frame(gl, x)
+        if i == 0:
+            gl.glAccum(gl.GL_LOAD, 1.0)
+        else:
+            gl.glAccum(gl.GL_MULT, 0.6)
+            gl.glAccum(gl.GL_ACCUM, 0.4)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    _errors(gl)
+    gl.glGetIntegerv(gl.GL_ACCUM_RED_BITS)
+    gl.glGetIntegerv(gl.GL_ACCUM_ALPHA_BITS)
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(accum=16))
+def accum_values_beyond_unit(gl, glu, glut):
+    """glAccum with values beyond [0, 1] in scissored bands (glAccum works in the scissor box):
+    GL_LOAD 2 (0.6 * 2 wraps the int16 to negative: RETURN gives 0), GL_ADD -0.3 and 1.5 (a
+    wrapping increment), GL_MULT -1 with GL_RETURN -1, GL_RETURN 1.7 clamping; glClearAccum
+    clamped to [-1, 1] (NaN to -1) and read back in two forms; a partial colour mask on RETURN."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0))
+    gl.glClearAccum(0.25, -2.0, 3.0, float("nan"))
+    gl.glGetFloatv(gl.GL_ACCUM_CLEAR_VALUE)
+    gl.glGetIntegerv(gl.GL_ACCUM_CLEAR_VALUE)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT)
+    ramp_rectangle(gl, 0.0, 0.0, 32.0, 32.0, (0.0, 0.3, 0.6), (1.0, 0.7, 0.2), along="x")
+    bands = (
+        ((gl.GL_LOAD, 2.0), (gl.GL_RETURN, 1.0)),
+        ((gl.GL_LOAD, 1.0), (gl.GL_ADD, -0.3), (gl.GL_RETURN, 1.0)),
+        ((gl.GL_LOAD, 0.5), (gl.GL_ADD, 1.5), (gl.GL_RETURN, 1.0)),
+        ((gl.GL_LOAD, 0.7), (gl.GL_MULT, -1.0), (gl.GL_RETURN, -1.0)),
+        ((gl.GL_LOAD, 0.5), (gl.GL_RETURN, 1.7)),
+        ((gl.GL_RETURN, 1.0),),           # the clear value, as cleared
+    )
+    for k, ops in enumerate(bands):
+        _scissor(gl, 0, 5 * k, W, 5)
+        for op, value in ops:
+            gl.glAccum(op, value)
+    _scissor(gl, 0, 30, W, 2)
+    gl.glAccum(gl.GL_LOAD, 1.0)
+    gl.glClearColor(0.5, 0.5, 0.5, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def accum_errors(gl, glu, glut):
+    """glAccum errors as Mesa gives them: without an accumulation buffer GL_INVALID_OPERATION,
+    a bad op GL_INVALID_ENUM (checked first), glAccum and glClearAccum between glBegin and glEnd
+    GL_INVALID_OPERATION; clearing the missing buffer is no error; GL_ACCUM_*_BITS are 0."""
+    setup_window(gl, W, H, (0.1, 0.1, 0.1, 1.0))
+    gl.glAccum(gl.GL_ACCUM, 1.0)
+    _errors(gl)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    _errors(gl)
+    gl.glAccum(0x0105, 1.0)
+    _errors(gl)
+    gl.glClearAccum(0.5, 0.5, 0.5, 0.5)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT | gl.GL_COLOR_BUFFER_BIT)
+    _errors(gl)
+    gl.glGetIntegerv(gl.GL_ACCUM_RED_BITS)
+    gl.glGetFloatv(gl.GL_ACCUM_CLEAR_VALUE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glAccum(gl.GL_LOAD, 1.0)
+    gl.glClearAccum(1.0, 1.0, 1.0, 1.0)
+    gl.glEnd()
+    _errors(gl)
+    gl.glGetFloatv(gl.GL_ACCUM_CLEAR_VALUE)
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(accum=16))
+def accum_errors_with_buffer(gl, glu, glut):
+    """With an accumulation buffer: a bad op is still GL_INVALID_ENUM, glAccum inside
+    glBegin/glEnd GL_INVALID_OPERATION, and a scissored GL_ACCUM_BUFFER_BIT clear changes only the
+    box (seen through GL_RETURN)."""
+    setup_window(gl, W, H, (0.3, 0.6, 0.9, 1.0))
+    gl.glAccum(0x0105, 1.0)
+    _errors(gl)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    gl.glEnd()
+    _errors(gl)
+    gl.glAccum(gl.GL_LOAD, 1.0)
+    gl.glClearAccum(1.0, 0.0, 0.5, 1.0)
+    _scissor(gl, 8, 4, 12, 20)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glAccum(gl.GL_RETURN, 0.8)
+    _errors(gl)
+
+
+def _overlapping_squares(gl):
+    """Depth test on (GL_LESS): a near square, then a far one over it, then a far bar."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_LESS)
+    rectangle(gl, gl.GL_QUADS, 4.0, 4.0, 20.0, 20.0, RED, -0.5)
+    rectangle(gl, gl.GL_QUADS, 12.0, 12.0, 28.0, 28.0, GREEN, 0.5)
+    ramp_rectangle(gl, 2.0, 14.0, 30.0, 18.0, BLUE, YELLOW, 0.9, 0.9, along="x")
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(depth=0))
+def no_depth_buffer(gl, glu, glut):
+    """A context without a depth buffer: with GL_DEPTH_TEST on every fragment passes, so the far
+    squares drawn later cover the near one (as with the test off); glIsEnabled still says on,
+    GL_DEPTH_BITS is 0, a depth clear does nothing and reading depth is GL_INVALID_OPERATION."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0))
+    _overlapping_squares(gl)
+    gl.glIsEnabled(gl.GL_DEPTH_TEST)
+    gl.glGetIntegerv(gl.GL_DEPTH_BITS)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT_5_6_5)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_DOUBLE)
+    _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def with_depth_buffer(gl, glu, glut):
+    """The same squares with the default 24-bit depth buffer: the near square stays in front
+    (the counterpart of no_depth_buffer)."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0))
+    _overlapping_squares(gl)
+    gl.glGetIntegerv(gl.GL_DEPTH_BITS)
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(stencil=0))
+def no_stencil_buffer(gl, glu, glut):
+    """A context without a stencil buffer: GL_STENCIL_BITS 0, the stencil reference reads back
+    clamped to 0, a stencil clear does nothing, reading stencil is GL_INVALID_OPERATION (even
+    with GL_DOUBLE, GL_INVALID_ENUM where the buffer exists), and drawing with GL_STENCIL_TEST on
+    passes."""
+    setup_window(gl, W, H, (0.2, 0.2, 0.2, 1.0), depth_test=True, depth_func=gl.GL_LESS)
+    gl.glGetIntegerv(gl.GL_STENCIL_BITS)
+    gl.glStencilFunc(gl.GL_EQUAL, 5, 0xFF)
+    gl.glGetIntegerv(gl.GL_STENCIL_REF)
+    gl.glClearStencil(3)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, gl.GL_DOUBLE)
+    _errors(gl)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    rectangle(gl, gl.GL_QUADS, 4.0, 4.0, 28.0, 28.0, CYAN, 0.0)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(alpha=0))
+def no_alpha_buffer(gl, glu, glut):
+    """A context without alpha: GL_ALPHA_BITS 0; the clear's alpha (0.3) and a drawn colour's
+    (0.5) are not stored, so glReadPixels gives alpha 1 (255, 1.0) in every format that has it.
+    Mesa's reference here is EGL's XRGB8888 config (OSMesa's RGB formats draw wrong)."""
+    setup_window(gl, W, H, (0.2, 0.4, 0.6, 0.3))
+    gl.glGetIntegerv(gl.GL_ALPHA_BITS)
+    gl.glColor4f(0.9, 0.5, 0.1, 0.5)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex2f(4.0, 4.0)
+    gl.glVertex2f(28.0, 6.0)
+    gl.glVertex2f(14.0, 28.0)
+    gl.glEnd()
+    gl.glReadPixels(0, 0, 2, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glReadPixels(14, 12, 2, 1, gl.GL_RGBA, gl.GL_FLOAT)
+    gl.glReadPixels(14, 12, 2, 1, gl.GL_ALPHA, gl.GL_UNSIGNED_SHORT)
+    gl.glReadPixels(0, 0, 2, 1, gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT)
+    gl.glReadPixels(14, 12, 1, 1, gl.GL_BGRA, gl.GL_UNSIGNED_INT_8_8_8_8)
+    _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def scissored_masked_clears(gl, glu, glut):
+    """Clears cut by the scissor box (partly outside the window, and empty) and through the colour
+    mask: a red-only and a green+alpha clear over a blue one; a scissored depth clear to 0.25
+    that a GL_LESS square drawn at 0.5 shows (and the final depth shows); a depth clear with
+    glDepthMask off changes nothing."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.6, 1.0), unmask_depth=True)
+    _scissor(gl, 20, 20, 40, 40)
+    gl.glClearColor(1.0, 1.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    _scissor(gl, 2, 2, 12, 10)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glClearColor(0.9, 0.9, 0.9, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    _scissor(gl, 8, 6, 10, 12)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE)
+    gl.glClearColor(0.2, 0.7, 0.9, 0.4)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    _scissor(gl, 5, 5, 0, 10)
+    gl.glClearColor(1.0, 0.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    _scissor(gl, 4, 18, 14, 10)
+    gl.glClearDepth(0.25)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    _scissor(gl, 22, 2, 8, 8)
+    gl.glDepthMask(gl.GL_FALSE)
+    gl.glClearDepth(0.0)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDepthMask(gl.GL_TRUE)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_LESS)
+    rectangle(gl, gl.GL_QUADS, 2.0, 14.0, 30.0, 30.0, YELLOW, 0.0)
+    rectangle(gl, gl.GL_QUADS, 20.0, 0.0, 32.0, 12.0, GREEN, 0.0)
+    _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def stencil_clears_read_back(gl, glu, glut):
+    """Stencil contents made by clears: the whole buffer to 0x5A, a scissored clear to 0xC3
+    through write mask 0x0F, another to 0xFF through 0xF0, read back over the edges of both boxes
+    in every type (GL_BYTE keeps 7 bits); a region partly outside the window reads zeros there."""
+    setup_window(gl, W, H, (0.1, 0.1, 0.1, 1.0))
+    gl.glClearStencil(0x5A)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    _scissor(gl, 4, 4, 8, 8)
+    gl.glStencilMask(0x0F)
+    gl.glClearStencil(0xC3)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    _scissor(gl, 9, 2, 6, 4)
+    gl.glStencilMask(0xF0)
+    gl.glClearStencil(0xFF)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    gl.glStencilMask(0xFF)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    for name in READ_TYPES:
+        gl.glReadPixels(2, 1, 14, 5, gl.GL_STENCIL_INDEX, getattr(gl, name))
+        _errors(gl)
+    gl.glReadPixels(30, 30, 4, 3, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_SHORT_5_6_5)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, gl.GL_DOUBLE)
+    _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def depth_read_back_types(gl, glu, glut):
+    """Depth read back in every type: scissored depth clears to 0, 0.3, 0.5 and 1 and a depth
+    ramp drawn across them, read over a strip that crosses them all (and past the window's
+    edge); a packed type is GL_INVALID_OPERATION, GL_DOUBLE GL_INVALID_ENUM."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0), unmask_depth=True)
+    for k, depth in enumerate((0.0, 0.3, 0.5, 1.0)):
+        _scissor(gl, 8 * k, 0, 8, 16)
+        gl.glClearDepth(depth)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    ramp_rectangle(gl, 0.0, 16.0, 32.0, 32.0, RED, BLUE, 0.99, -0.99, along="x")
+    for name in READ_TYPES:
+        gl.glReadPixels(1, 14, 31, 4, gl.GL_DEPTH_COMPONENT, getattr(gl, name))
+        _errors(gl)
+    gl.glReadPixels(30, 0, 4, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT_5_6_5)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_DOUBLE)
+    _errors(gl)
