@@ -25,6 +25,7 @@ import numpy as np
 
 from . import metrics
 from .runner import SceneResult, mesa_info
+from .scenes import DEFAULT_FRAMEBUFFER
 
 IMAGE_MIN_PX = 256
 DIFF_TICKS = (0, 1, 2, 4, 8, 16, 32, 64, 128, 255)
@@ -164,6 +165,8 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "compare_depth": result.scene.compare_depth,
         "rule_reason": result.scene.reason or None,
         "lighting_model": getattr(result.scene, "lighting_model", "opengl"),
+        "framebuffer": dict(getattr(result.scene, "framebuffer", DEFAULT_FRAMEBUFFER)),
+        "reference_platform": ref.info.get("platform") if ref else None,
         "reasons": list(result.reasons),
         "errors": errors,
         "size": [result.scene.width, result.scene.height],
@@ -321,6 +324,8 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
              f'{scene.width}x{scene.height}]</span></h2>']
     if scene.description:
         parts.append(f"<p>{_e(scene.description)}</p>")
+    parts.append(f"<p>Framebuffer: {_e(framebuffer_text(getattr(scene, 'framebuffer', DEFAULT_FRAMEBUFFER)))}"
+                 f"{_reference_platform_note(result)}</p>")
     if scene.feature == "lighting":
         parts.append(f"<p>Lighting model: {_e(getattr(scene, 'lighting_model', 'opengl'))} "
                      "(OpenGL's equation, as Mesa computes it).</p>")
@@ -377,6 +382,21 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f"<pre>{_e(result.error)}</pre>")
     parts.append("</section>")
     return "\n".join(parts)
+
+
+def framebuffer_text(bits: dict) -> str:
+    """A scene's framebuffer in words: "RGBA8, depth 24, stencil 8, no accumulation"."""
+    parts = ["RGBA8" if bits.get("alpha") else "RGB8 (no alpha)"]
+    for name, label in (("depth", "depth"), ("stencil", "stencil"), ("accum", "accumulation")):
+        parts.append(f"{label} {bits[name]}" if bits.get(name) else f"no {label}")
+    return ", ".join(parts)
+
+
+def _reference_platform_note(result: SceneResult) -> str:
+    """Where the reference context did not come from OSMesa (a framebuffer only EGL gives)."""
+    ref = result.runs.get(result.reference)
+    platform_ = ref.info.get("platform") if ref and ref.ok else None
+    return f" (the reference context made on {_e(platform_)})" if platform_ and platform_ != "osmesa" else ""
 
 
 def _status_html(result: SceneResult) -> str:
