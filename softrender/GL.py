@@ -758,8 +758,41 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
             _error(ctx, code, glReadPixels, args)
         else:
             values = pixel_pack.pack(ctx.framebuffer, int(x), int(y), width, height, format,
-                                     type).reshape(shape)
+                                     type, ctx.state.pixel_transfer).reshape(shape)
     return values.tobytes() if type == C.GL_UNSIGNED_BYTE else values
+
+
+# glPixelTransfer: pname -> (field of state.pixel_transfer, stored as Mesa stores it)
+_PIXEL_TRANSFER = {
+    C.GL_MAP_COLOR: ("map_color", lambda v: int(v != 0.0)),
+    C.GL_MAP_STENCIL: ("map_stencil", lambda v: int(v != 0.0)),
+    C.GL_INDEX_SHIFT: ("index_shift", lambda v: int(queries.c_int(v))),
+    C.GL_INDEX_OFFSET: ("index_offset", lambda v: int(queries.c_int(v))),
+    **{pname: (name, float) for pname, name in (
+        (C.GL_RED_SCALE, "red_scale"), (C.GL_RED_BIAS, "red_bias"),
+        (C.GL_GREEN_SCALE, "green_scale"), (C.GL_GREEN_BIAS, "green_bias"),
+        (C.GL_BLUE_SCALE, "blue_scale"), (C.GL_BLUE_BIAS, "blue_bias"),
+        (C.GL_ALPHA_SCALE, "alpha_scale"), (C.GL_ALPHA_BIAS, "alpha_bias"),
+        (C.GL_DEPTH_SCALE, "depth_scale"), (C.GL_DEPTH_BIAS, "depth_bias"))},
+}
+
+
+def glPixelTransferf(pname, param):
+    """Pixel transfer state; glReadPixels applies the depth scale and bias and the index shift
+    and offset (of stencil) as Mesa does. The colour scales and biases and the maps are stored
+    (glGet answers) but not applied to read-back yet."""
+    ctx = _ctx()
+    if _outside(ctx, glPixelTransferf, (pname, param)):
+        return
+    if pname not in _PIXEL_TRANSFER:
+        return _error(ctx, GL_INVALID_ENUM, glPixelTransferf, (pname, param))
+    name, convert = _PIXEL_TRANSFER[pname]
+    setattr(ctx.state.pixel_transfer, name, convert(_as_float(param)))
+    ctx.state.touch()
+
+
+def glPixelTransferi(pname, param):
+    glPixelTransferf(pname, param)       # Mesa converts the GLint to a GLfloat
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1208,6 +1241,7 @@ _arguments.apply_signatures(globals(), {
     "glMatrixMode": (_A.GLenum,), "glClear": (_A.GLbitfield,),
     "glClearColor": (_A.GLfloat,) * 4, "glClearDepth": (_A.GLdouble,),
     "glClearAccum": (_A.GLfloat,) * 4, "glAccum": (_A.GLenum, _A.GLfloat),
+    "glPixelTransferf": (_A.GLenum, _A.GLfloat), "glPixelTransferi": (_A.GLenum, _A.GLint),
     "glDepthRange": (_A.GLdouble,) * 2, "glPointSize": (_A.GLfloat,), "glLineWidth": (_A.GLfloat,),
     "glViewport": (_A.GLint, _A.GLint, _A.GLsizei, _A.GLsizei),
     "glOrtho": (_A.GLdouble,) * 6, "glFrustum": (_A.GLdouble,) * 6,

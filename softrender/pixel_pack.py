@@ -180,11 +180,18 @@ def _pack(c: np.ndarray, type_) -> np.ndarray:
     return out
 
 
-def _depth_values(z24: np.ndarray, type_) -> np.ndarray:
+def _depth_values(z24: np.ndarray, type_, transfer=None) -> np.ndarray:
+    """Depth as `type_`; with a depth scale or bias (glPixelTransfer) Mesa takes the float path:
+    float32 z * scale + bias clamped to [0, 1], and GL_UNSIGNED_INT is (GLuint)(z * (2^32 - 1))."""
     z24 = z24.astype(np.int64)
-    if type_ == C.GL_UNSIGNED_INT:
+    scaled = transfer is not None and (transfer.depth_scale != 1.0 or transfer.depth_bias != 0.0)
+    if type_ == C.GL_UNSIGNED_INT and not scaled:
         return (z24 << 8) | (z24 >> 16)
     z = (z24 / 16777215.0).astype(F32)
+    if scaled:
+        z = np.clip(z * F32(transfer.depth_scale) + F32(transfer.depth_bias), F32(0.0), F32(1.0))
+    if type_ == C.GL_UNSIGNED_INT:
+        return np.trunc(z.astype(np.float64) * 4294967295.0).astype(np.int64)
     if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
         return z
     if type_ == C.GL_UNSIGNED_SHORT:
@@ -197,17 +204,26 @@ def _depth_values(z24: np.ndarray, type_) -> np.ndarray:
     return np.trunc((scaled - 1.0) / 2.0).astype(np.int64)       # C's division toward zero
 
 
-def pack(framebuffer, x, y, width, height, format_, type_) -> np.ndarray:
+def _stencil_values(s: np.ndarray, type_, transfer=None) -> np.ndarray:
+    """Stencil as `type_`: shifted and offset by the pixel transfer state and cut to the buffer's
+    8 bits, as Mesa does (a negative shift shifts right); GL_BYTE keeps 7 bits."""
+    s = s.astype(np.int64)
+    if transfer is not None and (transfer.index_shift or transfer.index_offset):
+        shift = transfer.index_shift
+        s = ((s << shift) if shift >= 0 else (s >> -shift)) + transfer.index_offset
+        s &= 0xFF
+    return s & 0x7F if type_ == C.GL_BYTE else s
+
+
+def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.ndarray:
     """The rectangle in `format_` and `type_`, flat in GL's order (rows bottom-up), as the dtype
-    of PyOpenGL's array. Pixels outside the framebuffer are 0 (GL leaves them unwritten and
-    PyOpenGL's array starts zeroed)."""
+    of PyOpenGL's array; `transfer` is the pixel transfer state (state.pixel_transfer). Pixels
+    outside the framebuffer are 0 (GL leaves them unwritten and PyOpenGL's array starts zeroed)."""
     dtype = result_dtype(type_)
     if format_ == C.GL_STENCIL_INDEX:
-        values = framebuffer.read(x, y, width, height, "stencil")
-        if type_ == C.GL_BYTE:
-            values = values & 0x7F
+        values = _stencil_values(framebuffer.read(x, y, width, height, "stencil"), type_, transfer)
     elif format_ == C.GL_DEPTH_COMPONENT:
-        values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_)
+        values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_, transfer)
     else:
         rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)
         if format_ in LUMINANCE_FORMATS:

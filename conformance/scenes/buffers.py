@@ -304,3 +304,45 @@ def depth_read_back_types(gl, glu, glut):
     _errors(gl)
     gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_DOUBLE)
     _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def read_back_pixel_transfer(gl, glu, glut):
+    """glPixelTransfer on depth and stencil read-back: depth scale and bias (beyond [0, 1], so
+    the result clamps; GL_UNSIGNED_INT takes Mesa's float path then), index shift (both ways)
+    and offset on stencil, cut to its 8 bits; glGet of what was set; a pname that is not a
+    transfer parameter is GL_INVALID_ENUM, glPixelTransferf inside glBegin/glEnd
+    GL_INVALID_OPERATION."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0), unmask_depth=True)
+    gl.glClearStencil(0xA5)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    ramp_rectangle(gl, 0.0, 0.0, 32.0, 32.0, RED, BLUE, 0.9, -0.9, along="x")
+    for scale, bias in ((2.0, 0.1), (-1.0, 0.5), (0.5, -0.25)):
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, scale)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, bias)
+        for name in ("GL_FLOAT", "GL_UNSIGNED_INT", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_BYTE", "GL_INT"):
+            gl.glReadPixels(0, 4, 32, 1, gl.GL_DEPTH_COMPONENT, getattr(gl, name))
+    gl.glGetFloatv(gl.GL_DEPTH_SCALE)
+    gl.glGetDoublev(gl.GL_DEPTH_BIAS)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+    for shift, offset in ((2, 3), (-3, -30), (0, 100)):
+        gl.glPixelTransferi(gl.GL_INDEX_SHIFT, shift)
+        gl.glPixelTransferi(gl.GL_INDEX_OFFSET, offset)
+        for name in ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_INT", "GL_FLOAT"):
+            gl.glReadPixels(0, 0, 2, 1, gl.GL_STENCIL_INDEX, getattr(gl, name))
+    gl.glPixelTransferf(gl.GL_INDEX_SHIFT, 1.7)
+    gl.glGetIntegerv(gl.GL_INDEX_SHIFT)
+    gl.glGetIntegerv(gl.GL_INDEX_OFFSET)
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 0)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 0)
+    _errors(gl)
+    gl.glPixelTransferf(gl.GL_ZOOM_X, 2.0)
+    _errors(gl)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 3.0)
+    gl.glEnd()
+    _errors(gl)
+    gl.glGetFloatv(gl.GL_DEPTH_SCALE)
