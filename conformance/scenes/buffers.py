@@ -346,3 +346,25 @@ def read_back_pixel_transfer(gl, glu, glut):
     gl.glEnd()
     _errors(gl)
     gl.glGetFloatv(gl.GL_DEPTH_SCALE)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def masked_clear_rounding(gl, glu, glut):
+    """The clear colour's conversion with and without a partial colour mask: 32 scissored
+    columns cleared to values at and 1e-4 either side of rounding points (k + 0.5) / 255, the
+    bottom half with every channel written, the top half with green masked off (Mesa clears a
+    partly masked buffer another way than a whole one)."""
+    setup_window(gl, W, H, (0.0, 0.5, 0.0, 1.0))
+    for k in range(W):
+        value = (8 * k + 0.5) / 255.0 + (k % 3 - 1) * 1e-4
+        _scissor(gl, k, 0, 1, 16)
+        gl.glClearColor(value, 1.0 - value, value * 0.5, 1.0 - 0.5 * value)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        _scissor(gl, k, 16, 1, 16)
+        gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE, gl.GL_TRUE)
+        gl.glClearColor(value, 1.0 - value, value * 0.5, 1.0 - 0.5 * value)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glReadPixels(0, 0, W, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glReadPixels(0, 20, W, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
