@@ -1,9 +1,8 @@
 """glReadPixels: the formats and types of OpenGL 1.x, converted as Mesa 22.3 converts them, in the
 shape PyOpenGL 3.1.10 returns.
 
-The framebuffer holds RGBA8 colour and 24-bit depth; the stencil buffer (8 bits in the reference
-context) is not written by anything yet, so it reads as cleared, 0. Measured on llvmpipe for all
-256 values of a channel (and a depth ramp):
+The framebuffer holds RGBA8 colour (alpha reads 255 in a context without alpha), 24-bit depth and
+8-bit stencil. Measured on llvmpipe for all 256 values of a channel (and a depth ramp):
 
 - colour to an integer type: unsigned types replicate the 8 bits (c * 257, c * 0x01010101),
   signed ones round c * max / 255; packed types round c * (2^n - 1) / 255, except 10-bit fields,
@@ -14,6 +13,11 @@ context) is not written by anything yet, so it reads as cleared, 0. Measured on 
 - depth: GL_FLOAT is float32(z / (2^24 - 1)); GL_UNSIGNED_INT widens z by replication; the
   others convert that float: GL_UNSIGNED_BYTE truncates z * 255, GL_UNSIGNED_SHORT rounds z * 65535
   in float32, GL_BYTE/GL_SHORT are ((int)(z * (2^n - 1)) - 1) / 2, GL_INT truncates z * (2^31 - 1).
+- stencil: the index as it is in every integer type but GL_BYTE, which keeps the low 7 bits;
+  GL_FLOAT and GL_HALF_FLOAT hold the index as a number. (GL_BITMAP, which Mesa accepts for stencil
+  in principle, sends Mesa 22.3 into an endless loop of "Unsupported format/type" warnings.)
+- reading depth or stencil from a context without that buffer is GL_INVALID_OPERATION, before the
+  type is checked (GL_DOUBLE too, which is GL_INVALID_ENUM where the buffer exists).
 """
 import numpy as np
 
@@ -96,8 +100,16 @@ def result_shape(format_, type_, width, height):
     return dims
 
 
-def read_error(format_, type_):
-    """The GL error Mesa gives for this format and type in an RGBA context, or None."""
+def read_error(format_, type_, framebuffer):
+    """The GL error Mesa gives for this format and type in an RGBA context with `framebuffer`'s
+    buffers, or None."""
+    if (format_ == C.GL_DEPTH_COMPONENT and not framebuffer.has_depth
+            or format_ == C.GL_STENCIL_INDEX and not framebuffer.has_stencil):
+        return C.GL_INVALID_OPERATION
+    return _format_type_error(format_, type_)
+
+
+def _format_type_error(format_, type_):
     if type_ not in BASIC_TYPES and type_ not in PACKED_TYPES:
         return C.GL_INVALID_ENUM
     fields = len(PACKED_TYPES[type_][1]) if type_ in PACKED_TYPES else None
@@ -168,11 +180,18 @@ def _pack(c: np.ndarray, type_) -> np.ndarray:
     return out
 
 
-def _depth_values(z24: np.ndarray, type_) -> np.ndarray:
+def _depth_values(z24: np.ndarray, type_, transfer=None) -> np.ndarray:
+    """Depth as `type_`; with a depth scale or bias (glPixelTransfer) Mesa takes the float path:
+    float32 z * scale + bias clamped to [0, 1], and GL_UNSIGNED_INT is (GLuint)(z * (2^32 - 1))."""
     z24 = z24.astype(np.int64)
-    if type_ == C.GL_UNSIGNED_INT:
+    scaled = transfer is not None and (transfer.depth_scale != 1.0 or transfer.depth_bias != 0.0)
+    if type_ == C.GL_UNSIGNED_INT and not scaled:
         return (z24 << 8) | (z24 >> 16)
     z = (z24 / 16777215.0).astype(F32)
+    if scaled:
+        z = np.clip(z * F32(transfer.depth_scale) + F32(transfer.depth_bias), F32(0.0), F32(1.0))
+    if type_ == C.GL_UNSIGNED_INT:
+        return np.trunc(z.astype(np.float64) * 4294967295.0).astype(np.int64)
     if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
         return z
     if type_ == C.GL_UNSIGNED_SHORT:
@@ -185,15 +204,26 @@ def _depth_values(z24: np.ndarray, type_) -> np.ndarray:
     return np.trunc((scaled - 1.0) / 2.0).astype(np.int64)       # C's division toward zero
 
 
-def pack(framebuffer, x, y, width, height, format_, type_) -> np.ndarray:
+def _stencil_values(s: np.ndarray, type_, transfer=None) -> np.ndarray:
+    """Stencil as `type_`: shifted and offset by the pixel transfer state and cut to the buffer's
+    8 bits, as Mesa does (a negative shift shifts right); GL_BYTE keeps 7 bits."""
+    s = s.astype(np.int64)
+    if transfer is not None and (transfer.index_shift or transfer.index_offset):
+        shift = transfer.index_shift
+        s = ((s << shift) if shift >= 0 else (s >> -shift)) + transfer.index_offset
+        s &= 0xFF
+    return s & 0x7F if type_ == C.GL_BYTE else s
+
+
+def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.ndarray:
     """The rectangle in `format_` and `type_`, flat in GL's order (rows bottom-up), as the dtype
-    of PyOpenGL's array. Pixels outside the framebuffer are 0 (GL leaves them unwritten and
-    PyOpenGL's array starts zeroed)."""
+    of PyOpenGL's array; `transfer` is the pixel transfer state (state.pixel_transfer). Pixels
+    outside the framebuffer are 0 (GL leaves them unwritten and PyOpenGL's array starts zeroed)."""
     dtype = result_dtype(type_)
     if format_ == C.GL_STENCIL_INDEX:
-        return np.zeros(width * height, dtype=dtype)
-    if format_ == C.GL_DEPTH_COMPONENT:
-        values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_)
+        values = _stencil_values(framebuffer.read(x, y, width, height, "stencil"), type_, transfer)
+    elif format_ == C.GL_DEPTH_COMPONENT:
+        values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_, transfer)
     else:
         rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)
         if format_ in LUMINANCE_FORMATS:

@@ -18,7 +18,7 @@ from softrender.state import attrib
 # pixel maps' sizes, the enables (each group lists its capabilities) with their mirrors, the
 # derived-state cache, and LightingState's bookkeeping of Mesa's current values (state/lighting.py).
 OUTSIDE_ALL_GROUPS = {
-    "stacks", "attrib_stack", "client_attrib_stack", "_derived", "lighting", "depth_test",
+    "stacks", "attrib_stack", "client_attrib_stack", "_derived", "lighting", "depth_test", "visual",
     "enabled", "select", "lists.mode", "lists.index", "pixel_transfer.map_sizes",
     "light.model", "light.color_material_on", "light.pending", "light.slots", "light.current_color",
     "light._current_given", "light.stored",

@@ -24,12 +24,17 @@ import numpy as np
 from .. import constants as C
 from . import pyopengl_glget
 from .gl_state import (CAPABILITIES, CLIENT_ARRAYS, GL_BLEND_EQUATION_ALPHA, GL_FOG_DISTANCE_MODE_NV,
-                       GL_FRAGMENT_SHADER_DERIVATIVE_HINT, IMPLEMENTATION)
+                       GL_FRAGMENT_SHADER_DERIVATIVE_HINT, IMPLEMENTATION, VISUAL_BITS)
 
 INT, FLOAT, NORM, DNORM, UINT = "int", "float", "norm", "dnorm", "uint"
 _STORAGE = {INT: np.float64, FLOAT: np.float32, NORM: np.float32, DNORM: np.float64, UINT: np.float64}
 GL_POLYGON_OFFSET_CLAMP = 0x8E1B
-STENCIL_MAX = 255       # the largest value of the 8-bit stencil buffer: glGet clamps the reference
+
+
+def stencil_max(state) -> int:
+    """The largest value the stencil buffer holds (0 without one): glGet clamps the reference."""
+    return (1 << state.visual["stencil_bits"]) - 1
+
 INT_MIN = -2147483648
 
 
@@ -173,7 +178,7 @@ def _table():
         C.GL_STENCIL_FUNC: (f("fragment", "stencil_func"), INT),
         C.GL_STENCIL_VALUE_MASK: (f("fragment", "stencil_value_mask"), UINT),
         # the reference as given, clamped to the stencil buffer's range when read
-        C.GL_STENCIL_REF: (lambda s: (min(max(s.fragment.stencil_ref[0], 0), STENCIL_MAX),), INT),
+        C.GL_STENCIL_REF: (lambda s: (min(max(s.fragment.stencil_ref[0], 0), stencil_max(s)),), INT),
         C.GL_STENCIL_FAIL: (f("fragment", "stencil_fail"), INT),
         C.GL_STENCIL_PASS_DEPTH_FAIL: (f("fragment", "stencil_depth_fail"), INT),
         C.GL_STENCIL_PASS_DEPTH_PASS: (f("fragment", "stencil_depth_pass"), INT),
@@ -240,6 +245,8 @@ def _table():
         t[pname] = ((lambda p: lambda s: (s.pixel_transfer.map_sizes[p],))(pname), INT)
     for pname, (values, kind) in IMPLEMENTATION.items():
         t[pname] = (_const(*values), kind)
+    for pname, name in VISUAL_BITS.items():
+        t[pname] = ((lambda n: lambda s: (s.visual[n],))(name), INT)
     for cap in CAPABILITIES | CLIENT_ARRAYS:
         if cap in pyopengl_glget.SCALARS:
             t[cap] = ((lambda c: lambda s: (s.is_enabled(c),))(cap), INT)
