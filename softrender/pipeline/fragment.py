@@ -90,14 +90,14 @@ def _build(state, fb):
     frag, bufs = state.fragment, state.buffers
     ivals = np.zeros(N_IVALS, dtype=np.int64)
     fvals = np.zeros(N_FVALS, dtype=np.float32)
-    depth_test = state.depth_test and getattr(fb, "has_depth", True)
+    depth_test = state.depth_test and fb.has_depth
     depth_func = state.depth_func - C.GL_NEVER
     ivals[I_DEPTH_FUNC] = depth_func
     depth_write = int(bool(depth_test and state.depth_mask))
     # GL_ALWAYS without writes changes nothing (GL_NEVER still discards)
     depth_test = int(bool(depth_test) and not (depth_func == 7 and not depth_write))
 
-    stencil = int(on(C.GL_STENCIL_TEST) and getattr(fb, "has_stencil", True))
+    stencil = int(on(C.GL_STENCIL_TEST) and fb.has_stencil)
     if stencil:
         ivals[I_STENCIL_FUNC] = frag.stencil_func[0] - C.GL_NEVER
         ivals[I_STENCIL_REF] = min(max(int(frag.stencil_ref[0]), 0), 255)
@@ -120,11 +120,11 @@ def _build(state, fb):
         _fog_values(state.fog, fvals)
 
     mask = tuple(bool(m) for m in bufs.color_writemask)
-    if not getattr(fb, "has_alpha", True):
+    if not fb.has_alpha:
         mask = mask[:3] + (False,)
     color_write = 2 if all(mask) else 1 if any(mask) else 0
     ivals[I_COLOR_MASK] = sum(0xFF << (8 * i) for i in range(4) if mask[i])
-    ivals[I_DST_ALPHA_ONE] = int(not getattr(fb, "has_alpha", True))
+    ivals[I_DST_ALPHA_ONE] = int(not fb.has_alpha)
 
     logic_op = int(on(C.GL_COLOR_LOGIC_OP) and frag.logic_op[0] != C.GL_COPY)
     ivals[I_LOGIC_OP] = frag.logic_op[0] - C.GL_CLEAR
