@@ -19,6 +19,8 @@ from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import DRAW_MODES
+from .pipeline.clip import transform_plane
+from .pipeline.lighting import invert
 from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
@@ -559,7 +561,8 @@ def glColor(*args):
 
 _POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
                                                   GL_HALF_FLOAT)),
-                  C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES))}
+                  C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES)),
+                  C.GL_EDGE_FLAG_ARRAY: ((1,), (C.GL_UNSIGNED_BYTE,))}
 
 
 def glEnableClientState(array):
@@ -714,6 +717,10 @@ def glArrayElement(i):
     enabled, then emits a vertex (so a colour array alone changes only the current colour)."""
     ctx = _ctx()
     state = ctx.state
+    if C.GL_EDGE_FLAG_ARRAY in state.client_enabled:
+        elements = state.pointers[C.GL_EDGE_FLAG_ARRAY].elements()
+        if elements is not None and 0 <= i < len(elements):
+            ctx.set_edge_flag(elements[i, 0] == 1)
     for array in (C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY):
         if array in state.client_enabled:
             elements = state.pointers[array].elements()
@@ -728,6 +735,104 @@ def glArrayElement(i):
         if elements is not None and 0 <= i < len(elements):
             x, y, z, w = tuple(float(v) for v in elements[i]) + (0.0, 1.0)[len(elements[i]) - 2:]
             ctx.vertex(x, y, z, w)
+
+
+def glEdgeFlagPointer(stride, pointer):
+    """GLboolean elements, one per vertex (PyOpenGL's signature: no size or type)."""
+    data = _pointer_data(C.GL_UNSIGNED_BYTE, pointer)
+    _set_pointer(C.GL_EDGE_FLAG_ARRAY, glEdgeFlagPointer, 1, C.GL_UNSIGNED_BYTE, stride, data)
+
+
+# ---------------------------------------------------------------------------------------------
+# user clip planes, edge flags and polygon state
+
+MAX_CLIP_PLANES = 8     # Mesa's GL_MAX_CLIP_PLANES
+
+
+def glClipPlane(plane, equation):
+    """The plane a*x + b*y + c*z + d*w >= 0, stored in eye space: Mesa converts the doubles to
+    float and multiplies the row vector by its inverse of the modelview current at the call."""
+    values = _arguments.fixed_array(equation, _arguments.GLdouble, 4)
+    ctx = _ctx()
+    if _outside(ctx, glClipPlane, (plane, equation)):
+        return
+    index = plane - C.GL_CLIP_PLANE0
+    if not 0 <= index < MAX_CLIP_PLANES:
+        return _error(ctx, GL_INVALID_ENUM, glClipPlane, (plane, equation))
+    with np.errstate(over="ignore"):
+        eye = transform_plane(values.astype(np.float32), invert(ctx.state.stacks[C.GL_MODELVIEW].top)[0])
+    ctx.state.clip_planes[index] = tuple(float(v) for v in eye)
+    ctx.state.touch()
+
+
+def glGetClipPlane(plane):
+    """The eye-space plane as float64 (4,), PyOpenGL's shape (zeros after an error)."""
+    ctx = _ctx()
+    result = np.zeros(4, dtype=np.float64)
+    if ctx.begin_mode is not None:
+        _error(ctx, GL_INVALID_OPERATION, glGetClipPlane, (plane,))
+        return result
+    index = plane - C.GL_CLIP_PLANE0
+    if not 0 <= index < MAX_CLIP_PLANES:
+        _error(ctx, GL_INVALID_ENUM, glGetClipPlane, (plane,))
+        return result
+    result[:] = ctx.state.clip_planes[index]
+    return result
+
+
+def glEdgeFlag(flag):
+    """A vertex attribute (allowed between glBegin and glEnd). Mesa keeps the GLboolean as a
+    float and takes only 1 as set: glEdgeFlag(2) hides the edge and reads back as GL_FALSE."""
+    _ctx().set_edge_flag(flag == 1)
+
+
+def glEdgeFlagv(flag):
+    glEdgeFlag(int(_arguments.fixed_array(flag, _arguments.GLboolean, 1)[0]))
+
+
+_FACES = (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK)
+_POLYGON_MODES = (C.GL_POINT, C.GL_LINE, C.GL_FILL)
+
+
+def glPolygonMode(face, mode):
+    ctx = _ctx()
+    if _outside(ctx, glPolygonMode, (face, mode)):
+        return
+    if mode not in _POLYGON_MODES or face not in _FACES:
+        return _error(ctx, GL_INVALID_ENUM, glPolygonMode, (face, mode))
+    front, back = ctx.state.polygon.mode
+    ctx.state.polygon.mode = (int(mode) if face != C.GL_BACK else front,
+                              int(mode) if face != C.GL_FRONT else back)
+    ctx.state.touch()
+
+
+def glCullFace(mode):
+    ctx = _ctx()
+    if _outside(ctx, glCullFace, (mode,)):
+        return
+    if mode not in _FACES:
+        return _error(ctx, GL_INVALID_ENUM, glCullFace, (mode,))
+    ctx.state.polygon.cull_face_mode = (int(mode),)
+    ctx.state.touch()
+
+
+def glFrontFace(mode):
+    ctx = _ctx()
+    if _outside(ctx, glFrontFace, (mode,)):
+        return
+    if mode not in (C.GL_CW, C.GL_CCW):
+        return _error(ctx, GL_INVALID_ENUM, glFrontFace, (mode,))
+    ctx.state.polygon.front_face = (int(mode),)
+    ctx.state.touch()
+
+
+def glPolygonOffset(factor, units):
+    ctx = _ctx()
+    if _outside(ctx, glPolygonOffset, (factor, units)):
+        return
+    ctx.state.polygon.offset_factor = (_as_float(factor),)
+    ctx.state.polygon.offset_units = (_as_float(units),)
+    ctx.state.touch()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1221,6 +1326,10 @@ _arguments.apply_signatures(globals(), {
     "glDrawArrays": (_A.GLenum, _A.GLint, _A.GLsizei), "glArrayElement": (_A.GLint,),
     "glPushMatrix": (), "glPopMatrix": (), "glLoadIdentity": (), "glFinish": (), "glFlush": (),
     "glGetError": (),
+    "glClipPlane": (_A.GLenum, None), "glGetClipPlane": (_A.GLenum,),
+    "glEdgeFlag": (_A.GLboolean,), "glEdgeFlagPointer": (_A.GLsizei, None),
+    "glPolygonMode": (_A.GLenum, _A.GLenum), "glCullFace": (_A.GLenum,), "glFrontFace": (_A.GLenum,),
+    "glPolygonOffset": (_A.GLfloat, _A.GLfloat),
 })
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
 glClearDepthf, glDepthRangef = glClearDepth, glDepthRange

@@ -182,6 +182,10 @@ class Context:
         # Likewise the first vertex after the batch's first glNormal inside glBegin/glEnd: the
         # vbo's vertex format grows there too, whether or not lighting reads the normal.
         self.per_vertex_normals_from = None
+        # Edge flags cost nothing per vertex: the flag at the batch's start and each change, as
+        # (first vertex, flag); only polygon mode LINE and POINT read them.
+        self.edge_flag_start = bool(self.state.current.edge_flag[0])
+        self.edge_flag_changes = []
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -248,6 +252,20 @@ class Context:
                 add_color(state.color)
         return lit_sink
 
+    def set_edge_flag(self, flag: bool):
+        """glEdgeFlag: the current edge flag, for the vertices given from now on."""
+        if flag != bool(self.state.current.edge_flag[0]):
+            self.state.current.edge_flag = (int(flag),)
+            self.edge_flag_changes.append((self.batch_count(), flag))
+
+    def _batch_edge_flags(self, count: int):
+        """One bool per batched vertex, or None when every flag is set."""
+        if not self.edge_flag_changes:
+            return None if self.edge_flag_start else np.zeros(count, dtype=bool)
+        firsts = [0] + [vertex for vertex, _ in self.edge_flag_changes] + [count]
+        flags = [self.edge_flag_start] + [flag for _, flag in self.edge_flag_changes]
+        return np.repeat(np.array(flags, dtype=bool), np.diff(firsts))
+
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:
             self._sink(x, y, z, w)
@@ -264,6 +282,7 @@ class Context:
         materials = light.take_pending(count) if light.pending else None
         prims = self.batch_prims
         constant_colors = count if self.per_vertex_colors_from is None else self.per_vertex_colors_from
+        edge_flags = self._batch_edge_flags(count)
         try:
             # to float32 as C converts: a double beyond float32's range becomes infinite
             with np.errstate(over="ignore", invalid="ignore"):
@@ -280,7 +299,7 @@ class Context:
                           np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
-        draw.run(self, positions, colors, normals, prims, materials, constant_colors)
+        draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags)
         light.flush_vertices(self.state.color)
 
     # -- vertex arrays ---------------------------------------------------------------------------
@@ -294,11 +313,31 @@ class Context:
             positions, colors, normals = self.array_elements(indices)
         if positions is None:
             return
+        edge_flags = self._array_edge_flags(indices, len(positions))
+        if edge_flags is False:
+            return
         prims = Primitives()
         prims.add(mode, 0, len(positions), indexed)
         # without a colour array the current colour is a constant of the draw
         constant_colors = 0 if C.GL_COLOR_ARRAY in self.state.client_enabled else len(positions)
-        draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors)
+        draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
+                 edge_flags=edge_flags)
+
+    def _array_edge_flags(self, indices, n: int):
+        """The edge flags of an array draw: from GL_EDGE_FLAG_ARRAY (a flag is set where the
+        element is 1, as for glEdgeFlag; an array without a pointer reads as zeros), else the
+        current flag; None when all are set, False when an index is past the array's end."""
+        state = self.state
+        if C.GL_EDGE_FLAG_ARRAY not in state.client_enabled:
+            return None if state.current.edge_flag[0] else np.zeros(n, dtype=bool)
+        pointer = state.pointers[C.GL_EDGE_FLAG_ARRAY]
+        if pointer.data is None:
+            return np.zeros(n, dtype=bool)
+        elements = _gather(pointer.elements(), indices)
+        if elements is None or len(elements) < n:
+            return False
+        flags = elements[:n, 0] == 1
+        return None if flags.all() else flags
 
     # Vertices of a draw without the vertex array that stand for all of them (see below): one
     # primitive of any mode.

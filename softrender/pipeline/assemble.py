@@ -11,6 +11,12 @@ does the same. In a draw that needs clipping, a GL_QUAD_STRIP quad v0 v1 v2 v3 k
 but its halves come as (v2, v0, v3) then (v0, v1, v3) (draw_decompose_tmp.h): the second half is
 drawn last, which decides the pixels where the two clipped halves overlap.
 
+In polygon mode LINE or POINT a triangle shows only its edges (corners) that are polygon edges and
+whose starting vertex has its edge flag set (`Primitives.edge_masks`): Mesa's draw module marks a
+triangle's edges by its primitive (draw_decompose_tmp.h: a quad's or polygon's inner diagonals
+are not edges; the halves are split as for clipping) and honours glEdgeFlag in every triangle
+mode, strips and fans included (measured on llvmpipe; OpenGL itself ignores it there).
+
 GL draws primitives in the order they were given, whatever their type. A batch keeps that order as
 a list of runs: consecutive primitives of one kind (points, line segments or triangles), each a
 range of that kind's index list; the batch is drawn run after run.
@@ -45,6 +51,7 @@ class Primitives:
         # (first triangle, first vertex, vertex count, indexed) of each GL_QUADS draw
         self.quad_blocks = []
         self.strip_blocks = []  # (first triangle, first vertex, vertex count) of each GL_QUAD_STRIP
+        self.tri_blocks = []    # (first triangle, triangle count, mode) of each triangle draw
 
     def add(self, mode: int, first: int, count: int, indexed: bool = False):
         if count <= 0:
@@ -67,6 +74,7 @@ class Primitives:
                     self._add_quad_block(first, count, indexed)
                 elif mode == C.GL_QUAD_STRIP:
                     self.strip_blocks.append((self.n_tris, first, count))
+                self.tri_blocks.append((self.n_tris, len(tris), mode))
                 self.tris.append(tris + first)
                 self.tris_provoking.append(provoking + first)
                 self._extend_run(TRIANGLES, self.n_tris, len(tris))
@@ -118,23 +126,47 @@ class Primitives:
                 self.strip_blocks[-1] = (first_tri, first, 2 * quads + 2)
                 self.strip_blocks.append((first_tri + 2 * quads, first + 2 * quads, count - 2 * quads))
 
-    def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool):
+    def resplit_quads(self, tris: np.ndarray, vertex_codes: np.ndarray, flat: bool,
+                      through_pipeline: bool = False):
         """Re-split, in place, the quads of every indexed GL_QUADS draw, of every one that has a
         vertex to clip, and of all of them when shading is flat; reorder the halves of every
         GL_QUAD_STRIP that has a vertex to clip. Only vertices of whole quads count: Mesa trims
-        an incomplete quad's vertices from the draw before it tests them."""
+        an incomplete quad's vertices from the draw before it tests them. `through_pipeline`
+        (polygon mode LINE or POINT: every draw goes through Mesa's draw stages) does both for all."""
         for first_tri, first, count, indexed in self.quad_blocks:
-            if flat or indexed or vertex_codes[first:first + count // 4 * 4].any():
+            if flat or indexed or through_pipeline or vertex_codes[first:first + count // 4 * 4].any():
                 q = first + np.arange(count // 4, dtype=np.int32) * 4
                 alternate = np.stack([np.stack([q, q + 1, q + 3], axis=1),
                                       np.stack([q + 1, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
                 tris[first_tri:first_tri + len(alternate)] = alternate
         for first_tri, first, count in self.strip_blocks:
-            if vertex_codes[first:first + count // 2 * 2].any():
+            if through_pipeline or vertex_codes[first:first + count // 2 * 2].any():
                 q = first + np.arange(count // 2 - 1, dtype=np.int32) * 2
                 halves = np.stack([np.stack([q + 2, q, q + 3], axis=1),
                                    np.stack([q, q + 1, q + 3], axis=1)], axis=1).reshape(-1, 3)
                 tris[first_tri:first_tri + len(halves)] = halves
+
+    def edge_masks(self, tris: np.ndarray, edge_flags) -> np.ndarray:
+        """Each triangle's edge mask (bit k: the edge from its vertex k to vertex k + 1 is shown
+        in polygon mode LINE), with quads and quad strips split as `resplit_quads` does through
+        the pipeline: the polygon's own edges, where the starting vertex's edge flag is set
+        (`edge_flags`: one bool per vertex of the batch, or None when all are set)."""
+        masks = np.full(len(tris), 7, dtype=np.uint8)
+        for first, count, mode in self.tri_blocks:
+            if mode in (C.GL_QUADS, C.GL_QUAD_STRIP):
+                # (a, b, d): edges a-b and d-a; (b, c, d): b-c and c-d
+                masks[first:first + count] = np.resize(np.array([5, 3], dtype=np.uint8), count)
+            elif mode == C.GL_POLYGON:
+                # (v[i], v[i+1], v0): the outer edge v[i]-v[i+1], the first also v0-v1, the last
+                # also v[n-1]-v0
+                polygon = np.ones(count, dtype=np.uint8)
+                polygon[0] |= 4
+                polygon[-1] |= 2
+                masks[first:first + count] = polygon
+        if edge_flags is not None:
+            flags = edge_flags[tris].astype(np.uint8)
+            masks &= flags[:, 0] | (flags[:, 1] << 1) | (flags[:, 2] << 2)
+        return masks
 
     def arrays(self):
         return (self._join(self.points, (0,)),

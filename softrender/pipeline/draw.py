@@ -9,6 +9,7 @@ import numpy as np
 
 from .. import constants as C
 from . import clip as clipping
+from . import unfilled
 from .assemble import LINES, TRIANGLES
 from .fragment import fragment_ops
 from .raster import raster_triangles
@@ -18,20 +19,24 @@ from .vertex import clipped_window, transform
 
 
 def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None,
-        constant_colors: int = 0) -> None:
+        constant_colors: int = 0, edge_flags=None) -> None:
     """Draw the batch. Its first `constant_colors` vertices take the colour as a constant of the
-    draw (the current colour), the others as a per-vertex attribute: Mesa clamps the two apart."""
+    draw (the current colour), the others as a per-vertex attribute: Mesa clamps the two apart.
+    `edge_flags`: one bool per vertex (glEdgeFlag), or None when every flag is set."""
     state = ctx.state
     fb = ctx.framebuffer
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()
     if not (len(points) or len(lines) or len(tris)):
         return
-    clip, win, codes = transform(positions, state.stacks[C.GL_MODELVIEW].top,
-                                 state.stacks[C.GL_PROJECTION].top, state.viewport,
-                                 state.depth_range, fb.height)
+    projection = state.stacks[C.GL_PROJECTION].top
+    clip, win, codes = transform(positions, state.stacks[C.GL_MODELVIEW].top, projection,
+                                 state.viewport, state.depth_range, fb.height)
+    planes = _user_planes(state, projection, clip, codes)
     flat = state.shade_model == C.GL_FLAT
+    polygon_modes = unfilled.active(state)
     if prims.quad_blocks or prims.strip_blocks:
-        prims.resplit_quads(tris, codes, flat)
+        prims.resplit_quads(tris, codes, flat, through_pipeline=polygon_modes)
+    edges = prims.edge_masks(tris, edge_flags) if polygon_modes and len(tris) else None
     back = None
     if state.lighting:
         # Lighting (pipeline/lighting.py) replaces the colours by lit ones, already clamped as Mesa
@@ -49,12 +54,24 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     for kind, first, end in prims.runs:
         if kind == TRIANGLES:
             _triangles(state, tri_vertices, tris[first:end],
-                       tris_provoking[first:end] if flat else None, bounds, fb, fops)
+                       tris_provoking[first:end] if flat else None, bounds, fb, fops, planes,
+                       edges[first:end] if edges is not None else None)
         elif kind == LINES:
             _lines(state, vertices, lines[first:end],
-                   lines_provoking[first:end] if flat else None, bounds, fb, fops)
+                   lines_provoking[first:end] if flat else None, bounds, fb, fops, planes)
         else:
             _points(state, vertices, points[first:end], bounds, fb, fops)
+
+
+def _user_planes(state, projection, clip, codes):
+    """The planes the clipper takes: (user planes in clip space, how many planes to test). With
+    user planes enabled their bits join the outcodes."""
+    user = clipping.user_planes(state, projection)
+    if user is None:
+        return clipping.NO_PLANES, clipping.N_PLANES
+    planes, enabled = user
+    clipping.user_outcodes(clip, planes, enabled, codes)
+    return planes, clipping.ALL_PLANES
 
 
 def _clamped_colors(colors, constant_colors):
@@ -120,44 +137,74 @@ def _flat(vertices, prims, provoking):
             np.arange(len(ids), dtype=np.int32).reshape(-1, per_prim))
 
 
-def _clipped(state, vertices, prims, clip_kernel, height):
-    """Primitives inside the frustum keep their vertices; crossing ones are clipped into new ones,
-    appended with their own window coordinates, each in its place among the others. Returns
-    (window coordinates, varyings, primitives)."""
+def _clipped(state, vertices, prims, clip_kernel, height, planes, edges=None):
+    """Primitives inside the frustum and user planes keep their vertices; crossing ones are
+    clipped into new ones, appended with their own window coordinates, each in its place among
+    the others. Returns (window coordinates, varyings, primitives, their edge masks)."""
     clip, win, codes, vary = vertices
     if not codes.any():
-        return win, vary, prims
-    new_clip, new_vary, prims = clip_kernel(clip, vary, np.ascontiguousarray(prims), codes, clip.shape[0])
+        return win, vary, prims, edges
+    args = (clip, vary, np.ascontiguousarray(prims), codes, clip.shape[0]) + planes
+    if clip_kernel is clipping.clip_triangles:
+        new_clip, new_vary, prims, new_edges = clip_kernel(
+            *args, edges if edges is not None else clipping.NO_EDGES)
+        edges = new_edges if edges is not None else None
+    else:
+        new_clip, new_vary, prims = clip_kernel(*args)
     if not len(new_clip):
-        return win, vary, prims
+        return win, vary, prims, edges
     new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
-    return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims
+    return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims, edges
 
 
-def _triangles(state, vertices, tris, provoking, bounds, fb, fops):
+def _triangles(state, vertices, tris, provoking, bounds, fb, fops, planes, edges):
+    """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
+    pipeline/unfilled.py, which turns them into the pieces to draw."""
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
-    win, vary, tris = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height)
+    win, vary, tris, edges = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
+                                      planes, edges)
     if len(tris) == 0:
         return
+    if edges is None:
+        _draw_triangles(win, vary, tris, bounds, fb, fops)
+        return
+    for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, edges, fb.height):
+        if kind == TRIANGLES:
+            _draw_triangles(piece_win, piece_vary, piece, bounds, fb, fops)
+        elif kind == LINES:
+            _draw_lines(state, piece_win, piece_vary, piece, bounds, fb, fops)
+        else:
+            _draw_points(state, piece_win[piece], piece_vary[piece], bounds, fb, fops)
+
+
+def _draw_triangles(win, vary, tris, bounds, fb, fops):
     persp = bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color32, fb.depth, fops)
 
 
-def _lines(state, vertices, segs, provoking, bounds, fb, fops):
+def _lines(state, vertices, segs, provoking, bounds, fb, fops, planes):
     if provoking is not None:
         vertices, segs = _flat(vertices, segs, provoking)
-    win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height)
+    win, vary, segs, _ = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
     if len(segs) == 0:
         return
+    _draw_lines(state, win, vary, segs, bounds, fb, fops)
+
+
+def _draw_lines(state, win, vary, segs, bounds, fb, fops):
     raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
                  fb.color32, fb.depth, fops, bounds)
 
 
 def _points(state, vertices, points, bounds, fb, fops):
-    """A point is kept or dropped whole, on its centre."""
+    """A point is kept or dropped whole, on its centre (by the frustum and the user planes)."""
     _, win, codes, vary = vertices
     inside = points[codes[points] == 0]
     if len(inside):
-        raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
-                      fb.color32, fb.depth, fops, bounds)
+        _draw_points(state, win[inside], vary[inside], bounds, fb, fops)
+
+
+def _draw_points(state, win, vary, bounds, fb, fops):
+    raster_points(win, np.ascontiguousarray(vary), float(state.point_size),
+                  fb.color32, fb.depth, fops, bounds)
