@@ -325,11 +325,12 @@ class Context:
 
     def _array_edge_flags(self, indices, n: int):
         """The edge flags of an array draw: from GL_EDGE_FLAG_ARRAY (a flag is set where the
-        element is 1, as for glEdgeFlag; an array without a pointer reads as zeros), else the
-        current flag; None when all are set, False when an index is past the array's end."""
+        element is 1, as for glEdgeFlag; an array without a pointer reads as zeros), else all set
+        (measured: Mesa's array draws do not take the current flag, glBegin/glEnd blocks do); None when all are set, False when an
+        index is past the array's end."""
         state = self.state
         if C.GL_EDGE_FLAG_ARRAY not in state.client_enabled:
-            return None if state.current.edge_flag[0] else np.zeros(n, dtype=bool)
+            return None
         pointer = state.pointers[C.GL_EDGE_FLAG_ARRAY]
         if pointer.data is None:
             return np.zeros(n, dtype=bool)

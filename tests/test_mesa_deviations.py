@@ -15,6 +15,11 @@ Mesa's vbo keeps a "size" per vertex attribute, the number of components the ver
   raises it again, so the alpha is no longer reset). OpenGL: glColor3 sets alpha to 1.0;
 - a GL_LINE_LOOP whose vertex format grows twice inside one glBegin/glEnd (each first glColor or
   glNormal inside, and a glVertex with more components than before, grows it) loses a segment.
+
+Mesa's edge flag array (glEdgeFlagPointer) is read wrongly by llvmpipe's draw path: in polygon
+mode GL_POINT or GL_LINE the flags it finds are not the array's (measured: with all ones, only
+some corners or none show, the pattern changing from one context to the next, with glDrawArrays,
+glDrawElements and any stride). OpenGL: vertex v takes element v.
 """
 from __future__ import annotations
 
@@ -23,7 +28,7 @@ import pytest
 
 from conformance.trace import Trace
 
-GL_POINTS, GL_LINE_STRIP = 0x0000, 0x0003
+GL_POINTS, GL_LINE_STRIP, GL_TRIANGLES = 0x0000, 0x0003, 0x0004
 SIZE = 32
 
 
@@ -93,3 +98,26 @@ def test_line_loop_loses_a_segment_when_its_vertex_format_grows_twice(pool, tmp_
     drawn = lambda colour: colour[..., :3].max(axis=-1) > 0   # noqa: E731
     assert drawn(grown["llvmpipe"]).sum() < drawn(whole["llvmpipe"]).sum(), "llvmpipe no longer deviates"
     assert np.array_equal(grown["softrender"], whole["llvmpipe"])
+
+
+def test_edge_flag_array_flags_only_even_vertices(pool, tmp_path):
+    """Two triangles from glDrawArrays in GL_POINT mode with an edge flag array of all ones:
+    OpenGL draws all six corners; llvmpipe leaves some or all of them out."""
+    GL_FRONT_AND_BACK, GL_POINT, GL_FLOAT, GL_UNSIGNED_BYTE = 0x0408, 0x1B00, 0x1406, 0x1401
+    GL_VERTEX_ARRAY, GL_EDGE_FLAG_ARRAY, GL_PROJECTION, GL_MODELVIEW = 0x8074, 0x8079, 0x1701, 0x1700
+    corners = np.array([(2.5, 2.5), (26.5, 2.5), (2.5, 26.5), (10.5, 10.5), (28.5, 12.5), (12.5, 28.5)],
+                       dtype=np.float32)
+    calls = [("glMatrixMode", (GL_PROJECTION,)), ("glLoadIdentity", ()),
+             ("glOrtho", (0.0, float(SIZE), 0.0, float(SIZE), -1.0, 1.0)),
+             ("glMatrixMode", (GL_MODELVIEW,)), ("glLoadIdentity", ()),
+             ("glPolygonMode", (GL_FRONT_AND_BACK, GL_POINT)), ("glColor3f", (1.0, 0.0, 0.0)),
+             ("glEnableClientState", (GL_VERTEX_ARRAY,)), ("glVertexPointer", (2, GL_FLOAT, 0, corners)),
+             ("glEnableClientState", (GL_EDGE_FLAG_ARRAY,)),
+             ("glEdgeFlagPointer", (0, np.ones(6, dtype=np.uint8))),
+             ("glDrawArrays", (GL_TRIANGLES, 0, 6))]
+    colours = _draw(pool, tmp_path, calls)
+
+    def shown(colour):     # rows bottom-up, as GL counts them
+        return [int(colour[int(y), int(x), 0] > 0) for x, y in corners]
+    assert shown(colours["llvmpipe"]) != [1] * 6, "llvmpipe no longer deviates"
+    assert shown(colours["softrender"]) == [1] * 6

@@ -5,12 +5,12 @@ module's stages after clipping (draw_pipe_validate.c: cull, offset, flat shading
 so does this module, for the triangles of such a batch:
 
 - Facing comes from the determinant of the clipped triangle in llvmpipe's y-down window space,
-  det = ex * fy - ey * fx with e = v0 - v2, f = v1 - v2, in float32 (draw_pipe_cull.c). Gallium's
-  window y runs down, so Mesa flips glFrontFace for it: a GL_CCW front face has det > 0.
+  det = ex * fy - ey * fx with e = v0 - v2, f = v1 - v2, in float32 (draw_pipe_cull.c): a face
+  counter-clockwise in GL's y-up window has det < 0 (measured).
 - Culling (GL_CULL_FACE): a triangle of the culled face is dropped; one of zero area counts as a
   back face. Without GL_CULL_FACE nothing is dropped, not even a zero-area triangle.
-- The polygon mode is the front face's when det >= 0 under GL_CCW (det < 0 under GL_CW)
-  (draw_pipe_unfilled.c; a zero-area triangle of a GL_CCW front is drawn in the front mode).
+- The polygon mode is the front face's when det < 0 under GL_CCW (det >= 0 under GL_CW)
+  (draw_pipe_unfilled.c; a zero-area triangle takes the back face's mode under GL_CCW).
 - Polygon offset for the face's mode (GL_POLYGON_OFFSET_FILL, _LINE, _POINT) moves the window z
   of the triangle's own copies of its vertices by units * 2 / (2^24 - 1) + factor * max(|dz/dx|,
   |dz/dy|), clamped to [0, 1] (draw_pipe_offset.c, float32). In this path llvmpipe leaves the
@@ -56,8 +56,8 @@ def determinants(win, tris, height) -> np.ndarray:
 
 
 def _front_ccw_down(state) -> bool:
-    """glFrontFace as Mesa hands it to gallium for a y-down window: the flip of GL_CCW."""
-    return state.polygon.front_face[0] != C.GL_CCW
+    """Whether front faces have det < 0 in this y-down space: under GL_CCW (measured)."""
+    return state.polygon.front_face[0] == C.GL_CCW
 
 
 def culled(state, det) -> np.ndarray:
