@@ -23,6 +23,11 @@ pop), and some groups only in part. OpenGL restores every group the push saved, 
 - popping GL_ENABLE_BIT leaves the GL_LIGHTi enables as they are;
 - popping GL_HINT_BIT leaves GL_GENERATE_MIPMAP_HINT and GL_FRAGMENT_SHADER_DERIVATIVE_HINT;
 - popping GL_FOG_BIT leaves GL_FOG_COORD_SRC.
+
+Mesa's edge flag array (glEdgeFlagPointer) is read wrongly by llvmpipe's draw path: in polygon
+mode GL_POINT or GL_LINE the flags it finds are not the array's (measured: with all ones, only
+some corners or none show, the pattern changing from one context to the next, with glDrawArrays,
+glDrawElements and any stride). OpenGL: vertex v takes element v.
 """
 from __future__ import annotations
 
@@ -31,7 +36,7 @@ import pytest
 
 from conformance.trace import Trace
 
-GL_POINTS, GL_LINE_STRIP = 0x0000, 0x0003
+GL_POINTS, GL_LINE_STRIP, GL_TRIANGLES = 0x0000, 0x0003, 0x0004
 SIZE = 32
 
 
@@ -143,3 +148,25 @@ def test_pop_attrib_restores_what_the_push_saved(pool, tmp_path, calls, query, s
     values = _query(pool, tmp_path, calls + [query])
     assert values["llvmpipe"] == mesa, f"llvmpipe no longer deviates: {values['llvmpipe']}"
     assert values["softrender"] == spec
+
+def test_edge_flag_array_flags_only_even_vertices(pool, tmp_path):
+    """Two triangles from glDrawArrays in GL_POINT mode with an edge flag array of all ones:
+    OpenGL draws all six corners; llvmpipe leaves some or all of them out."""
+    GL_FRONT_AND_BACK, GL_POINT, GL_FLOAT, GL_UNSIGNED_BYTE = 0x0408, 0x1B00, 0x1406, 0x1401
+    GL_VERTEX_ARRAY, GL_EDGE_FLAG_ARRAY, GL_PROJECTION, GL_MODELVIEW = 0x8074, 0x8079, 0x1701, 0x1700
+    corners = np.array([(2.5, 2.5), (26.5, 2.5), (2.5, 26.5), (10.5, 10.5), (28.5, 12.5), (12.5, 28.5)],
+                       dtype=np.float32)
+    calls = [("glMatrixMode", (GL_PROJECTION,)), ("glLoadIdentity", ()),
+             ("glOrtho", (0.0, float(SIZE), 0.0, float(SIZE), -1.0, 1.0)),
+             ("glMatrixMode", (GL_MODELVIEW,)), ("glLoadIdentity", ()),
+             ("glPolygonMode", (GL_FRONT_AND_BACK, GL_POINT)), ("glColor3f", (1.0, 0.0, 0.0)),
+             ("glEnableClientState", (GL_VERTEX_ARRAY,)), ("glVertexPointer", (2, GL_FLOAT, 0, corners)),
+             ("glEnableClientState", (GL_EDGE_FLAG_ARRAY,)),
+             ("glEdgeFlagPointer", (0, np.ones(6, dtype=np.uint8))),
+             ("glDrawArrays", (GL_TRIANGLES, 0, 6))]
+    colours = _draw(pool, tmp_path, calls)
+
+    def shown(colour):     # rows bottom-up, as GL counts them
+        return [int(colour[int(y), int(x), 0] > 0) for x, y in corners]
+    assert shown(colours["llvmpipe"]) != [1] * 6, "llvmpipe no longer deviates"
+    assert shown(colours["softrender"]) == [1] * 6
