@@ -787,51 +787,6 @@ def glEdgeFlagv(flag):
     glEdgeFlag(int(_arguments.fixed_array(flag, _arguments.GLboolean, 1)[0]))
 
 
-_FACES = (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK)
-_POLYGON_MODES = (C.GL_POINT, C.GL_LINE, C.GL_FILL)
-
-
-def glPolygonMode(face, mode):
-    ctx = _ctx()
-    if _outside(ctx, glPolygonMode, (face, mode)):
-        return
-    if mode not in _POLYGON_MODES or face not in _FACES:
-        return _error(ctx, GL_INVALID_ENUM, glPolygonMode, (face, mode))
-    front, back = ctx.state.polygon.mode
-    ctx.state.polygon.mode = (int(mode) if face != C.GL_BACK else front,
-                              int(mode) if face != C.GL_FRONT else back)
-    ctx.state.touch()
-
-
-def glCullFace(mode):
-    ctx = _ctx()
-    if _outside(ctx, glCullFace, (mode,)):
-        return
-    if mode not in _FACES:
-        return _error(ctx, GL_INVALID_ENUM, glCullFace, (mode,))
-    ctx.state.polygon.cull_face_mode = (int(mode),)
-    ctx.state.touch()
-
-
-def glFrontFace(mode):
-    ctx = _ctx()
-    if _outside(ctx, glFrontFace, (mode,)):
-        return
-    if mode not in (C.GL_CW, C.GL_CCW):
-        return _error(ctx, GL_INVALID_ENUM, glFrontFace, (mode,))
-    ctx.state.polygon.front_face = (int(mode),)
-    ctx.state.touch()
-
-
-def glPolygonOffset(factor, units):
-    ctx = _ctx()
-    if _outside(ctx, glPolygonOffset, (factor, units)):
-        return
-    ctx.state.polygon.offset_factor = (_as_float(factor),)
-    ctx.state.polygon.offset_units = (_as_float(units),)
-    ctx.state.touch()
-
-
 # ---------------------------------------------------------------------------------------------
 # read-back
 
