@@ -248,6 +248,16 @@ def glLineWidth(width):
     ctx.state.line_width = value
 
 
+def glLineStipple(factor, pattern):
+    """Mesa clamps the repeat factor to [1, 256] and keeps the pattern's low 16 bits; no errors."""
+    ctx = _ctx()
+    if _outside(ctx, glLineStipple, (factor, pattern)):
+        return
+    ctx.state.line.stipple_repeat = (min(max(int(factor), 1), 256),)
+    ctx.state.line.stipple_pattern = (int(pattern) & 0xFFFF,)
+    ctx.state.touch()
+
+
 # ---------------------------------------------------------------------------------------------
 # matrices
 

@@ -22,6 +22,7 @@ GRID = 4096.0           # coordinates are multiples of 1/GRID
 CLEAR_DEPTH = 0xFFFFFF
 
 POINTS, LINES, LINE_STRIP, LINE_LOOP = "points", "lines", "line_strip", "line_loop"
+NO_RESETS = np.zeros(0, np.uint8)      # no stipple
 
 
 def case(mode, xyzw, colors, size=1.0, flat=False, viewport=None, scissor=None, name="",
@@ -163,8 +164,8 @@ def soft_render(c):
             if c["mode"] == LINE_LOOP and n > 1:
                 seg.append((n - 1, 0))
         seg = np.array(seg, np.int32).reshape(-1, 2)
-        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], target, depth,
-                     fops, bounds, y_down)
+        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], (0, 0xFFFF),
+                     NO_RESETS, target, depth, fops, bounds, y_down)
     return color, depth
 
 

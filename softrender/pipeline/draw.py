@@ -14,6 +14,7 @@ from .fragment import fragment_ops
 from .raster import raster_triangles
 from .raster_lines import raster_lines
 from .raster_points import raster_points
+from .stipple import segment_resets
 from .vertex import clipped_window, transform
 
 
@@ -43,6 +44,8 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     bounds = _bounds(fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
+    stipple = _line_stipple(state)
+    resets = segment_resets(prims.lines) if stipple[0] else NO_RESETS
     if len(tris) and back is not None:      # two-sided lighting: each triangle picks its side's colours
         tri_vertices, tris, tris_provoking = _choose_faces(state, vertices, back, tris, tris_provoking)
     # GL's order: the runs one after another (a run is one kind of primitive; see assemble.py)
@@ -51,8 +54,9 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
             _triangles(state, tri_vertices, tris[first:end],
                        tris_provoking[first:end] if flat else None, bounds, fb, fops)
         elif kind == LINES:
-            _lines(state, vertices, lines[first:end],
-                   lines_provoking[first:end] if flat else None, bounds, fb, fops)
+            _lines(ctx, vertices, lines[first:end],
+                   lines_provoking[first:end] if flat else None, stipple,
+                   resets[first:end] if stipple[0] else resets, bounds, fb, fops)
         else:
             _points(state, vertices, points[first:end], bounds, fb, fops)
 
@@ -144,14 +148,51 @@ def _triangles(state, vertices, tris, provoking, bounds, fb, fops):
     raster_triangles(np.ascontiguousarray(tris), win, vary, persp, bounds, fb.color32, fb.depth, fops)
 
 
-def _lines(state, vertices, segs, provoking, bounds, fb, fops):
+NO_RESETS = np.zeros(0, dtype=np.uint8)
+
+
+def _line_stipple(state):
+    """(factor, pattern) for raster_lines; factor 0 while GL_LINE_STIPPLE is off."""
+    if C.GL_LINE_STIPPLE not in state.enabled:
+        return (0, 0xFFFF)
+    return (int(state.line.stipple_repeat[0]), int(state.line.stipple_pattern[0]))
+
+
+def _clipped_with_resets(state, vertices, segs, resets, height):
+    """_clipped for stippled lines, which also keeps the stipple reset flags of the segments that
+    survive (a segment clipped away takes its reset along, as in Mesa). A marker segment after
+    each one, at an added vertex inside the volume, is always kept: the markers count the input
+    segments off."""
+    clip, win, codes, vary = vertices
+    if not codes.any():
+        return win, vary, segs, resets
+    n = len(clip)
+    marked = np.full((2 * len(segs), 2), n, dtype=np.int32)
+    marked[0::2] = segs
+    inside = (np.concatenate([clip, [[0.0, 0.0, 0.0, 1.0]]]).astype(clip.dtype),
+              np.concatenate([win, win[:1] * 0]), np.concatenate([codes, codes[:1] * 0]),
+              np.concatenate([vary, vary[:1] * 0]))
+    win, vary, out = _clipped(state, inside, marked, clipping.clip_lines, height)
+    is_marker = (out[:, 0] == n) & (out[:, 1] == n)
+    source = np.cumsum(is_marker)[~is_marker]
+    return win, vary, out[~is_marker], resets[source]
+
+
+def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fops):
+    state = ctx.state
     if provoking is not None:
         vertices, segs = _flat(vertices, segs, provoking)
-    win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height)
+    if stipple[0]:
+        win, vary, segs, resets = _clipped_with_resets(state, vertices, segs, resets, fb.height)
+    else:
+        win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height)
     if len(segs) == 0:
         return
-    raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
-                 fb.color32, fb.depth, fops, bounds)
+    # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
+    # clipped away goes on from where the previous stippled line stopped
+    ctx.stipple_counter = raster_lines(win, vary, np.ascontiguousarray(segs), 0,
+                                       float(state.line_width), stipple, resets, fb.color32,
+                                       fb.depth, fops, bounds, 1, getattr(ctx, "stipple_counter", 0))
 
 
 def _points(state, vertices, points, bounds, fb, fops):

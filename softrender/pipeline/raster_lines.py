@@ -1,4 +1,4 @@
-"""Non-antialiased, non-stippled GL lines, rasterized as llvmpipe does (lp_setup_line.c).
+"""Non-antialiased GL lines (stippled ones as pieces, stipple.py), rasterized as llvmpipe does (lp_setup_line.c).
 
 llvmpipe turns every line segment into a four-sided polygon and hands it to the same fixed-point
 edge-function rasterizer that draws triangles (8 subpixel bits, exact integer edges):
@@ -32,6 +32,7 @@ import numpy as np
 from .fragment import write_fragment
 from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
+from .stipple import interpolate_end, segment_length, stipple_bit
 
 MAX_LINE_WIDTH = np.float32(255.0)   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
 
@@ -303,12 +304,65 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
 
 
 @kernel()
-def raster_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down=1):
+def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, fixed_width, color_fb,
+                   depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY,
+                   P, Q, SW, SC):
+    """Segment ia -> ib cut into the "on" pieces of the stipple pattern (see stipple.py), each
+    drawn by _line; returns the counter after the segment. P, Q: (2, 8) float32 scratch (x, y in
+    Gallium rows, z, 1/w, r, g, b, a of the ends); SW, SC: the piece as _line's win and colours."""
+    for e in range(2):
+        v = ia if e == 0 else ib
+        P[e, 0] = np.float32(win[v, 0])
+        P[e, 1] = np.float32(H - win[v, 1]) if y_down else np.float32(win[v, 1])
+        P[e, 2] = np.float32(win[v, 2])
+        P[e, 3] = np.float32(win[v, 3])
+        for k in range(4):
+            P[e, 4 + k] = colors[v, k]
+    n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1])
+    on = 0
+    start = 0
+    for i in range(n + 1):
+        bit = stipple_bit(counter + i, pattern, factor) if i < n else 0
+        if bit == on:
+            continue
+        if on:
+            # a run of "on" pixels [start, i) ends: draw it; the last one ends at the vertex
+            t0 = np.float32(np.float32(start) / length)
+            t1 = np.float32(np.float32(i) / length) if i < n else F1
+            if start > 0:
+                interpolate_end(Q[0], P[0], P[1], t0)
+            else:
+                Q[0, :] = P[0]
+            if t1 < F1:
+                interpolate_end(Q[1], P[0], P[1], t1)
+            else:
+                Q[1, :] = P[1]
+            for e in range(2):
+                SW[e, 0] = Q[e, 0]
+                SW[e, 1] = (H - np.float64(Q[e, 1])) if y_down else Q[e, 1]
+                SW[e, 2] = Q[e, 2]
+                SW[e, 3] = Q[e, 3]
+                for k in range(4):
+                    SC[e, k] = Q[e, 4 + k]
+            _line(SW, SC, 0, 1, flat, fixed_width, color_fb, depth_fb, fops,
+                  gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+        else:
+            start = i
+        on = bit
+    return counter + n
+
+
+@kernel()
+def raster_lines(win, colors, segments, flat, width, stipple, resets, color_fb, depth_fb, fops,
+                 bounds, y_down=1, counter=0):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
 
     win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1];
     segments: int32 (M, 2) vertex pairs, already clipped to the view volume; flat: 1 takes the
     whole segment's colour from its second vertex; width: the GL line width;
+    stipple: (factor, pattern), factor 0 when GL_LINE_STIPPLE is off; resets: uint8 (M,), 1 where
+    a segment restarts the stipple counter (stipple.py; read only while stippling); counter: the
+    stipple counter before the first segment. Returns the counter after the last one.
     color_fb, depth_fb, fops: passed to fragment.write_fragment unchanged (rows bottom-up);
     color_fb.shape[0] is the framebuffer height. bounds: (x0, y0, x1, y1), the half-open GL
     pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
@@ -338,6 +392,21 @@ def raster_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, b
     A0 = np.zeros(6, np.float32)
     ADX = np.zeros(6, np.float32)
     ADY = np.zeros(6, np.float32)
+    factor, pattern = stipple
+    if factor:
+        P = np.zeros((2, 8), np.float32)
+        Q = np.zeros((2, 8), np.float32)
+        SW = np.zeros((2, 4), np.float64)
+        SC = np.zeros((2, 4), np.float32)
+        for s in range(segments.shape[0]):
+            if resets[s]:
+                counter = 0
+            counter = _stippled_line(win, colors, segments[s, 0], segments[s, 1], counter, factor,
+                                     pattern, flat, fixed_width, color_fb, depth_fb, fops,
+                                     gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY,
+                                     P, Q, SW, SC)
+        return counter
     for s in range(segments.shape[0]):
         _line(win, colors, segments[s, 0], segments[s, 1], flat, fixed_width, color_fb,
               depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+    return counter

@@ -1,0 +1,55 @@
+"""Line stipple as llvmpipe applies it: Mesa's draw module cuts each stippled line into its "on"
+pieces (draw_pipe_stipple.c), after clipping, in window space, and llvmpipe draws every piece as
+a line of its own (with the diamond-exit rule at the piece's ends, and the full width).
+
+* The counter: reset to 0 by every GL_LINES segment and by the first segment of each
+  GL_LINE_STRIP / GL_LINE_LOOP (draw's DRAW_PIPE_RESET_STIPPLE flag, set in primitive assembly);
+  the later segments of a strip or loop go on counting. A segment clipped away entirely is never
+  seen, so its reset is lost and the counter does not advance for it.
+* A segment's length in pixels is max(|dx|, |dy|) in float32 window coordinates, and it advances
+  the counter by ceil(length) (0 for inf or NaN). Pixel i of the segment (i = 0 .. ceil - 1) is on
+  when bit ((counter + i) / factor) & 15 of the pattern is set.
+* An "on" run of pixels [i0, i1) becomes the piece from t0 = i0 / length to t1 = i1 / length (the
+  last run ends at t = 1); the piece's ends interpolate every attribute linearly in window space,
+  v0 + t (v1 - v0) in float32 (window x, y, z, 1/w and the colour), and an end at t = 0 or 1 is
+  the vertex itself.
+"""
+import numpy as np
+
+from .jit import kernel
+
+
+def segment_resets(parts) -> np.ndarray:
+    """Per segment, 1 where the stipple counter restarts: the first segment of each part (one
+    glBegin/glEnd or one array draw, assemble.Primitives.lines) and every segment that does not
+    start where the previous one ended (GL_LINES)."""
+    flags = []
+    for segs in parts:
+        f = np.ones(len(segs), dtype=np.uint8)
+        f[1:] = segs[1:, 0] != segs[:-1, 1]
+        flags.append(f)
+    return np.concatenate(flags) if flags else np.empty(0, dtype=np.uint8)
+
+
+@kernel(inline="always")
+def stipple_bit(counter, pattern, factor):
+    return (pattern >> ((counter // factor) & 15)) & 1
+
+
+@kernel(inline="always")
+def segment_length(x0, y0, x1, y1):
+    """ceil(max(|dx|, |dy|)) in float32 as the stipple stage measures it, and the length itself."""
+    dx = np.float32(abs(np.float32(x1 - x0)))
+    dy = np.float32(abs(np.float32(y1 - y0)))
+    length = dx if dx > dy else dy
+    if not np.isfinite(length):
+        return 0, length
+    return np.int64(np.ceil(length)), length
+
+
+@kernel(inline="always")
+def interpolate_end(dst, src0, src1, t):
+    """dst = src0 + t (src1 - src0) per component, in float32 (draw's screen_interp)."""
+    for k in range(dst.shape[0]):
+        a = np.float32(src0[k])
+        dst[k] = np.float32(a + np.float32(np.float32(t) * np.float32(np.float32(src1[k]) - a)))
