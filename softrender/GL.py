@@ -248,6 +248,55 @@ def glLineWidth(width):
     ctx.state.line_width = value
 
 
+GL_POINT_SPRITE_COORD_ORIGIN, GL_LOWER_LEFT, GL_UPPER_LEFT = 0x8CA0, 0x8CA1, 0x8CA2  # GL 2.0, as Mesa takes them
+_POINT_SIZE_LIMITS = {C.GL_POINT_SIZE_MIN: "size_min", C.GL_POINT_SIZE_MAX: "size_max",
+                      C.GL_POINT_FADE_THRESHOLD_SIZE: "fade_threshold"}
+
+
+def _set_point_parameter(func, pname, params, ints):
+    """glPointParameter* as Mesa's _mesa_PointParameterfv: integers become floats first; the size
+    limits and the fade threshold must not be negative (NaN passes); the scalar forms give the
+    distance attenuation (param, 0, 0)."""
+    raw = _params(params, 3, ints)      # PyOpenGL converts the array before GL runs
+    ctx = _ctx()
+    args = (pname, params)
+    if _outside(ctx, func, args):
+        return
+    values = raw.astype(np.float32)
+    point = ctx.state.point
+    if pname == C.GL_POINT_DISTANCE_ATTENUATION:
+        point.distance_attenuation = tuple(float(v) for v in values[:3])
+    elif pname in _POINT_SIZE_LIMITS:
+        if values[0] < 0.0:
+            return _error(ctx, GL_INVALID_VALUE, func, args)
+        setattr(point, _POINT_SIZE_LIMITS[pname], (float(values[0]),))
+    elif pname == GL_POINT_SPRITE_COORD_ORIGIN:
+        # (GLenum) of the float; nothing draws point sprites yet
+        origin = int(values[0]) if np.isfinite(values[0]) else 0
+        if origin not in (GL_LOWER_LEFT, GL_UPPER_LEFT):
+            return _error(ctx, GL_INVALID_VALUE, func, args)
+        point.sprite_coord_origin = origin
+    else:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+    ctx.state.touch()
+
+
+def glPointParameterf(pname, param):
+    _set_point_parameter(glPointParameterf, pname, param, False)
+
+
+def glPointParameterfv(pname, params):
+    _set_point_parameter(glPointParameterfv, pname, params, False)
+
+
+def glPointParameteri(pname, param):
+    _set_point_parameter(glPointParameteri, pname, param, True)
+
+
+def glPointParameteriv(pname, params):
+    _set_point_parameter(glPointParameteriv, pname, params, True)
+
+
 def glLineStipple(factor, pattern):
     """Mesa clamps the repeat factor to [1, 256] and keeps the pattern's low 16 bits; no errors."""
     ctx = _ctx()
@@ -1226,6 +1275,9 @@ _arguments.apply_signatures(globals(), {
     "glMatrixMode": (_A.GLenum,), "glClear": (_A.GLbitfield,),
     "glClearColor": (_A.GLfloat,) * 4, "glClearDepth": (_A.GLdouble,),
     "glDepthRange": (_A.GLdouble,) * 2, "glPointSize": (_A.GLfloat,), "glLineWidth": (_A.GLfloat,),
+    "glLineStipple": (_A.GLint, _A.GLushort),
+    "glPointParameterf": (_A.GLenum, _A.GLfloat), "glPointParameteri": (_A.GLenum, _A.GLint),
+    "glPointParameterfv": (_A.GLenum, None), "glPointParameteriv": (_A.GLenum, None),
     "glViewport": (_A.GLint, _A.GLint, _A.GLsizei, _A.GLsizei),
     "glOrtho": (_A.GLdouble,) * 6, "glFrustum": (_A.GLdouble,) * 6,
     "glDrawArrays": (_A.GLenum, _A.GLint, _A.GLsizei), "glArrayElement": (_A.GLint,),

@@ -13,7 +13,7 @@ from .assemble import LINES, TRIANGLES
 from .fragment import fragment_ops
 from .raster import raster_triangles
 from .raster_lines import raster_lines
-from .raster_points import raster_points
+from .raster_points import point_sizes, raster_points
 from .stipple import segment_resets
 from .vertex import clipped_window, transform
 
@@ -46,6 +46,7 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     tri_vertices = vertices
     stipple = _line_stipple(state)
     resets = segment_resets(prims.lines) if stipple[0] else NO_RESETS
+    sizes = None
     if len(tris) and back is not None:      # two-sided lighting: each triangle picks its side's colours
         tri_vertices, tris, tris_provoking = _choose_faces(state, vertices, back, tris, tris_provoking)
     # GL's order: the runs one after another (a run is one kind of primitive; see assemble.py)
@@ -58,7 +59,9 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                    lines_provoking[first:end] if flat else None, stipple,
                    resets[first:end] if stipple[0] else resets, bounds, fb, fops)
         else:
-            _points(state, vertices, points[first:end], bounds, fb, fops)
+            if sizes is None:
+                sizes = point_sizes(state, positions, state.stacks[C.GL_MODELVIEW].top)
+            _points(state, vertices, points[first:end], sizes, bounds, fb, fops)
 
 
 def _clamped_colors(colors, constant_colors):
@@ -195,10 +198,10 @@ def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fops):
                                        fb.depth, fops, bounds, 1, getattr(ctx, "stipple_counter", 0))
 
 
-def _points(state, vertices, points, bounds, fb, fops):
+def _points(state, vertices, points, sizes, bounds, fb, fops):
     """A point is kept or dropped whole, on its centre."""
     _, win, codes, vary = vertices
     inside = points[codes[points] == 0]
     if len(inside):
-        raster_points(win[inside], np.ascontiguousarray(vary[inside]), float(state.point_size),
-                      fb.color32, fb.depth, fops, bounds)
+        raster_points(win[inside], np.ascontiguousarray(vary[inside]),
+                      sizes[inside] if len(sizes) > 1 else sizes, fb.color32, fb.depth, fops, bounds)

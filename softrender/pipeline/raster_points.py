@@ -52,12 +52,55 @@ def point_origin(v, n, adj):
     return ((f + FIXED_ONE // 2) >> FIXED_ORDER) - n // 2
 
 
+def point_sizes(state, positions, modelview) -> np.ndarray:
+    """The point size as Mesa's fixed-function vertex program and state tracker give it: one size
+    for all points, CLAMP(size, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX), unless the distance
+    attenuation (a, b, c) differs from (1, 0, 0); then per vertex, in float32 (ffvertex_prog.c
+    build_pointsize): d = |z_eye|, size / sqrt(|a + d (b + d c)|) clamped to
+    [max(MIN, 1), min(MAX, 255)] (the implementation's point size range)."""
+    size = np.float32(state.point_size)
+    lo = np.float32(state.point.size_min[0])
+    hi = np.float32(state.point.size_max[0])
+    a, b, c = (np.float32(v) for v in state.point.distance_attenuation)
+    if (a, b, c) == (1.0, 0.0, 0.0):
+        return np.array([lo if size < lo else hi if size > hi else size], np.float32)
+    lo = lo if lo >= 1.0 else np.float32(1.0)
+    hi = hi if hi <= MAX_POINT_SIZE else MAX_POINT_SIZE
+    return _attenuated_sizes(np.ascontiguousarray(positions, dtype=np.float32),
+                             np.asarray(modelview, np.float32)[2].copy(), a, b, c, size, lo, hi)
+
+
 @kernel()
-def raster_points(win, colors, size, color_fb, depth_fb, fops, bounds, y_down=1):
+def _attenuated_sizes(positions, row, a, b, c, size, lo, hi):
+    """Per vertex: eye z as the vertex program's MUL/MAD chain (each step rounded), then the
+    attenuated, clamped size."""
+    n = positions.shape[0]
+    out = np.empty(n, np.float32)
+    dims = positions.shape[1]
+    for v in range(n):
+        z = np.float32(positions[v, 0] * row[0])
+        z = np.float32(z + np.float32(positions[v, 1] * row[1]))
+        if dims > 2:
+            z = np.float32(z + np.float32(positions[v, 2] * row[2]))
+        w = positions[v, 3] if dims > 3 else np.float32(1.0)
+        z = np.float32(z + np.float32(w * row[3]))
+        d = np.float32(abs(z))
+        f = np.float32(np.float32(d * c) + b)
+        f = np.float32(np.float32(d * f) + a)
+        s = np.float32(np.float32(F1 / np.float32(np.sqrt(np.float32(abs(f))))) * size)
+        s = s if s >= lo else lo         # MAX, MIN: a NaN size comes out as the bound
+        s = s if s <= hi else hi
+        out[v] = s
+    return out
+
+
+@kernel()
+def raster_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down=1):
     """Rasterize points and send every covered pixel to fragment.write_fragment.
 
     win: float64 (N, 4) window x, y, z and 1/w_clip (points already clipped: centres inside the
-    view volume); colors: float32 (N, 4) in [0, 1]; size: the GL point size;
+    view volume); colors: float32 (N, 4) in [0, 1]; sizes: float32 (N,) the point size per
+    vertex, or (1,) one size for all (point_sizes);
     color_fb, depth_fb, fops: passed to fragment.write_fragment unchanged (rows bottom-up);
     color_fb.shape[0] is the framebuffer height. bounds: (x0, y0, x1, y1), the half-open GL
     pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
@@ -65,12 +108,15 @@ def raster_points(win, colors, size, color_fb, depth_fb, fops, bounds, y_down=1)
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
     """
     H = color_fb.shape[0]
-    n = point_pixels(size)
+    per_vertex = sizes.shape[0] > 1
+    n = point_pixels(sizes[0])
     gx0 = np.int64(bounds[0])
     gx1 = np.int64(bounds[2])
     gy0 = np.int64(bounds[1])
     gy1 = np.int64(bounds[3])
     for v in range(win.shape[0]):
+        if per_vertex:
+            n = point_pixels(sizes[v])
         xf = np.float32(win[v, 0])
         yw = win[v, 1]
         if not (abs(xf) < np.float32(1e9) and abs(yw) < 1e9):
