@@ -155,7 +155,7 @@ def soft_render(c):
         bounds = np.array([0, 0, fw, fh], np.int32)
     n = len(xyzw)
     if c["mode"] == POINTS:
-        raster_points(win, c["colors"], np.array([c["size"]], np.float32), target, depth, fops, bounds, y_down)
+        raster_points(win, c["colors"], np.array([c["size"]], np.float32), 0, target, depth, fops, bounds, y_down)
     else:
         if c["mode"] == LINES:
             seg = [(i, i + 1) for i in range(0, n - 1, 2)]

@@ -204,4 +204,5 @@ def _points(state, vertices, points, sizes, bounds, fb, fops):
     inside = points[codes[points] == 0]
     if len(inside):
         raster_points(win[inside], np.ascontiguousarray(vary[inside]),
-                      sizes[inside] if len(sizes) > 1 else sizes, fb.color32, fb.depth, fops, bounds)
+                      np.concatenate([sizes[:1], sizes[1:][inside]]) if len(sizes) > 1 else sizes,
+                      int(C.GL_POINT_SMOOTH in state.enabled), fb.color32, fb.depth, fops, bounds)
