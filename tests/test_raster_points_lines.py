@@ -22,6 +22,7 @@ GRID = 4096.0           # coordinates are multiples of 1/GRID
 CLEAR_DEPTH = 0xFFFFFF
 
 POINTS, LINES, LINE_STRIP, LINE_LOOP = "points", "lines", "line_strip", "line_loop"
+NO_RESETS = np.zeros(0, np.uint8)      # no stipple
 
 
 def case(mode, xyzw, colors, size=1.0, flat=False, viewport=None, scissor=None, name="",
@@ -154,7 +155,7 @@ def soft_render(c):
         bounds = np.array([0, 0, fw, fh], np.int32)
     n = len(xyzw)
     if c["mode"] == POINTS:
-        raster_points(win, c["colors"], c["size"], target, depth, fops, bounds, y_down)
+        raster_points(win, c["colors"], np.array([c["size"]], np.float32), 0, target, depth, fops, bounds, y_down)
     else:
         if c["mode"] == LINES:
             seg = [(i, i + 1) for i in range(0, n - 1, 2)]
@@ -163,8 +164,8 @@ def soft_render(c):
             if c["mode"] == LINE_LOOP and n > 1:
                 seg.append((n - 1, 0))
         seg = np.array(seg, np.int32).reshape(-1, 2)
-        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], target, depth,
-                     fops, bounds, y_down)
+        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], (0, 0xFFFF),
+                     NO_RESETS, target, depth, fops, bounds, y_down)
     return color, depth
 
 

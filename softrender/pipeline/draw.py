@@ -14,7 +14,8 @@ from .assemble import LINES, TRIANGLES
 from .fragment import fragment_state, line_point_ops
 from .raster import CULL_CCW, CULL_CW, NO_OFFSET, raster_triangles
 from .raster_lines import raster_lines
-from .raster_points import raster_points
+from .raster_points import point_sizes, raster_points
+from .stipple import segment_resets
 from .vertex import clipped_window, transform
 
 
@@ -53,19 +54,24 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     bounds = _bounds(state, fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
+    stipple = _line_stipple(state)
+    resets = segment_resets(prims.lines) if stipple[0] else NO_RESETS
+    sizes = None
     if len(tris) and back is not None:      # two-sided lighting: each triangle picks its side's colours
         tri_vertices, tris, tris_provoking = _choose_faces(state, vertices, back, tris, tris_provoking)
     # GL's order: the runs one after another (a run is one kind of primitive; see assemble.py)
     for kind, first, end in prims.runs:
         if kind == TRIANGLES:
-            _triangles(state, tri_vertices, tris[first:end],
+            _triangles(ctx, tri_vertices, tris[first:end],
                        tris_provoking[first:end] if flat else None, bounds, fb, fragment, planes,
                        edges[first:end] if edges is not None else None)
         elif kind == LINES:
-            _lines(state, vertices, lines[first:end],
-                   lines_provoking[first:end] if flat else None, bounds, fb, fragment, planes)
+            _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
+                   stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes)
         else:
-            _points(state, vertices, points[first:end], bounds, fb, fragment)
+            if sizes is None:
+                sizes = point_sizes(state, positions, state.stacks[C.GL_MODELVIEW].top)
+            _points(state, vertices, points[first:end], sizes, bounds, fb, fragment)
 
 
 def _user_planes(state, projection, clip, codes):
@@ -207,9 +213,10 @@ def _clipped(state, vertices, prims, clip_kernel, height, planes, edges=None):
     return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims, edges
 
 
-def _triangles(state, vertices, tris, provoking, bounds, fb, fragment, planes, edges):
+def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges):
     """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
     pipeline/unfilled.py, which turns them into the pieces to draw (culled there already)."""
+    state = ctx.state
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
     win, vary, tris, edges = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
@@ -223,10 +230,11 @@ def _triangles(state, vertices, tris, provoking, bounds, fb, fragment, planes, e
     for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, edges, fb.height):
         if kind == TRIANGLES:
             _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, offset)
-        elif kind == LINES:
-            _draw_lines(state, piece_win, piece_vary, piece, bounds, fb, fragment)
+        elif kind == LINES:   # polygon edges: not stippled (as a gap: Mesa's stipple stage follows)
+            _draw_lines(ctx, piece_win, piece_vary, piece, NO_STIPPLE, NO_RESETS, bounds, fb, fragment)
         else:
-            _draw_points(state, piece_win[piece], piece_vary[piece], bounds, fb, fragment)
+            size = point_sizes(state, piece_win[:0, :3], state.stacks[C.GL_MODELVIEW].top)[:1]
+            _draw_points(state, piece_win[piece], piece_vary[piece], size, bounds, fb, fragment)
 
 
 def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset):
@@ -235,28 +243,68 @@ def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset):
                      fragment, state.polygon.stipple, cull, offset)
 
 
-def _lines(state, vertices, segs, provoking, bounds, fb, fragment, planes):
+NO_RESETS = np.zeros(0, dtype=np.uint8)
+NO_STIPPLE = (0, 0xFFFF)
+
+
+def _line_stipple(state):
+    """(factor, pattern) for raster_lines; factor 0 while GL_LINE_STIPPLE is off."""
+    if C.GL_LINE_STIPPLE not in state.enabled:
+        return NO_STIPPLE
+    return (int(state.line.stipple_repeat[0]), int(state.line.stipple_pattern[0]))
+
+
+def _clipped_with_resets(state, vertices, segs, resets, height, planes):
+    """_clipped for stippled lines, which also keeps the stipple reset flags of the segments that
+    survive (a segment clipped away takes its reset along, as in Mesa). A marker segment after
+    each one, at an added vertex at the clip-space origin (inside the frustum), is kept: the
+    markers count the input segments off."""
+    clip, win, codes, vary = vertices
+    if not codes.any():
+        return win, vary, segs, resets
+    n = len(clip)
+    marked = np.full((2 * len(segs), 2), n, dtype=np.int32)
+    marked[0::2] = segs
+    inside = (np.concatenate([clip, [[0.0, 0.0, 0.0, 1.0]]]).astype(clip.dtype),
+              np.concatenate([win, win[:1] * 0]), np.concatenate([codes, codes[:1] * 0]),
+              np.concatenate([vary, vary[:1] * 0]))
+    win, vary, out, _ = _clipped(state, inside, marked, clipping.clip_lines, height, planes)
+    is_marker = (out[:, 0] == n) & (out[:, 1] == n)
+    source = np.cumsum(is_marker)[~is_marker]
+    return win, vary, out[~is_marker], resets[source]
+
+
+def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment, planes):
+    state = ctx.state
     if provoking is not None:
         vertices, segs = _flat(vertices, segs, provoking)
-    win, vary, segs, _ = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
+    if stipple[0]:
+        win, vary, segs, resets = _clipped_with_resets(state, vertices, segs, resets, fb.height, planes)
+    else:
+        win, vary, segs, _ = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
     if len(segs) == 0:
         return
-    _draw_lines(state, win, vary, segs, bounds, fb, fragment)
+    _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment)
 
 
-def _draw_lines(state, win, vary, segs, bounds, fb, fragment):
-    raster_lines(win, vary, np.ascontiguousarray(segs), 0, float(state.line_width),
-                 fb.color32, fb.depth, line_point_ops(fragment, fb), bounds)
+def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
+    # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
+    # clipped away goes on from where the previous stippled line stopped
+    ctx.stipple_counter = raster_lines(win, vary, np.ascontiguousarray(segs), 0,
+                                       float(ctx.state.line_width), stipple, resets, fb.color32,
+                                       fb.depth, line_point_ops(fragment, fb), bounds, 1,
+                                       getattr(ctx, "stipple_counter", 0))
 
 
-def _points(state, vertices, points, bounds, fb, fragment):
+def _points(state, vertices, points, sizes, bounds, fb, fragment):
     """A point is kept or dropped whole, on its centre (by the frustum and the user planes)."""
     _, win, codes, vary = vertices
     inside = points[codes[points] == 0]
     if len(inside):
-        _draw_points(state, win[inside], vary[inside], bounds, fb, fragment)
+        sizes = np.concatenate([sizes[:1], sizes[1:][inside]]) if len(sizes) > 1 else sizes
+        _draw_points(state, win[inside], vary[inside], sizes, bounds, fb, fragment)
 
 
-def _draw_points(state, win, vary, bounds, fb, fragment):
-    raster_points(win, np.ascontiguousarray(vary), float(state.point_size),
+def _draw_points(state, win, vary, sizes, bounds, fb, fragment):
+    raster_points(win, np.ascontiguousarray(vary), sizes, int(C.GL_POINT_SMOOTH in state.enabled),
                   fb.color32, fb.depth, line_point_ops(fragment, fb), bounds)
