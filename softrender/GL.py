@@ -1372,8 +1372,6 @@ _arguments.apply_signatures(globals(), {
     "glGetError": (),
     "glClipPlane": (_A.GLenum, None), "glGetClipPlane": (_A.GLenum,),
     "glEdgeFlag": (_A.GLboolean,), "glEdgeFlagPointer": (_A.GLsizei, None),
-    "glPolygonMode": (_A.GLenum, _A.GLenum), "glCullFace": (_A.GLenum,), "glFrontFace": (_A.GLenum,),
-    "glPolygonOffset": (_A.GLfloat, _A.GLfloat),
 })
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
 glClearDepthf, glDepthRangef = glClearDepth, glDepthRange

@@ -131,8 +131,13 @@ def mesa_render(cases):
 def _fragment_target(color):
     """The colour buffer view and fragment state that fragment.write_fragment takes: one uint32
     per pixel (R in the low byte); depth test on, GL_LESS, depth writes on."""
-    from softrender.pipeline import fragment
-    return color.view(np.uint32).reshape(color.shape[:2]), fragment.FragmentOps(1, 1, 1)
+    from softrender.pipeline.fragment import fragment_state, line_point_ops
+    from softrender.pipeline.framebuffer import Framebuffer
+    from softrender.state.gl_state import State
+    height, width = color.shape[:2]
+    state, fb = State(width, height), Framebuffer(width, height)
+    state.set_enabled(0x0B71, True)      # GL_DEPTH_TEST
+    return color.view(np.uint32).reshape(color.shape[:2]), line_point_ops(fragment_state(state, fb), fb)
 
 
 def soft_render(c):
