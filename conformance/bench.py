@@ -182,6 +182,19 @@ CASES += [
 ]
 
 
+# The fragment stage (issue 8), 640x480: blending, alpha test, a stencil pass, fog on a lit mesh.
+CASES += [
+    TraceCase("blended_large_triangles", "200 large triangles at alpha 0.5 (about 15 M fragments), "
+              "SRC_ALPHA/ONE_MINUS_SRC_ALPHA, depth test off, 640x480",
+              scene="stress_blended_large_triangles"),
+    TraceCase("alpha_tested_triangles", "200 large triangles with per-vertex alpha, "
+              "glAlphaFunc(GL_GREATER, 0.5), depth test, 640x480", scene="stress_alpha_tested_triangles"),
+    TraceCase("stencil_pass", "60 large triangles writing stencil parity (colour writes off), then 200 "
+              "large triangles drawn where it is odd, depth test, 640x480", scene="stress_stencil_pass"),
+    TraceCase("fogged_lit_mesh", "96x72-cell terrain (13,824 triangles, glDrawElements), one light with "
+              "specular, GL_EXP fog, depth test, 640x480", scene="stress_fogged_lit_mesh"),
+]
+
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame
 

@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
-from .common import setup_window, vertex_colour_arrays
+from .common import (clear, enable_blend, enable_fog, load_frustum, set_depth_test, setup_window,
+                     vertex_colour_arrays)
 
 FEATURE = "stress"
 WIDTH, HEIGHT = 640, 480
@@ -159,3 +160,110 @@ def stress_immediate(gl, glu, glut):
         gl.glColor4f(*c)
         gl.glVertex3f(*p)
     gl.glEnd()
+
+
+# ---------------------------------------------------------------------------------------------
+# the fragment stage under load (issue 8's bench cases)
+
+def _with_alpha(colours, alpha):
+    """A copy of `colours` (float32, N x 4) with alpha set to `alpha` (a number or an N-array)."""
+    out = colours.copy()
+    out[:, 3] = alpha
+    return out
+
+
+@scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
+def stress_blended_large_triangles(gl, glu, glut):
+    """The 200 huge triangles of stress_large_triangles at alpha 0.5, SRC_ALPHA/ONE_MINUS_SRC_ALPHA blended in order, depth test off (~15 M blended fragments): translucent layers of colour."""
+    _setup(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    enable_blend(gl, gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    positions, colours = large_triangles_data(2)
+    _draw_arrays(gl, gl.GL_TRIANGLES, positions, _with_alpha(colours, 0.5))
+    gl.glDisable(gl.GL_BLEND)
+
+
+@scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
+def stress_alpha_tested_triangles(gl, glu, glut):
+    """The 200 huge triangles with a random alpha per vertex, glAlphaFunc(GL_GREATER, 0.5), depth tested: each triangle keeps the part of it where the interpolated alpha exceeds one half, cut along a straight line. softpipe interpolates alpha a little differently: 1.2% of the pixels, along the cuts, differ from llvmpipe."""
+    _setup(gl)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    positions, colours = large_triangles_data(2)
+    alpha = np.random.default_rng(7).uniform(0.0, 1.0, size=len(colours)).astype(np.float32)
+    _draw_arrays(gl, gl.GL_TRIANGLES, positions, _with_alpha(colours, alpha))
+    gl.glDisable(gl.GL_ALPHA_TEST)
+
+
+@scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
+def stress_stencil_pass(gl, glu, glut):
+    """A stencil pass: 60 huge triangles write the stencil (GL_INVERT, colour and depth writes off, so each pixel holds the parity of its coverage), then the 200 huge triangles of stress_large_triangles are drawn depth tested where the parity is odd (glStencilFunc(GL_EQUAL, 1, 1)): a pattern of cut-out facets."""
+    _setup(gl)
+    gl.glClearStencil(0)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INVERT)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glDepthMask(gl.GL_FALSE)
+    masks, mask_colours = large_triangles_data(6, count=60)
+    _draw_arrays(gl, gl.GL_TRIANGLES, masks, mask_colours)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glDepthMask(gl.GL_TRUE)
+    gl.glStencilFunc(gl.GL_EQUAL, 1, 1)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    positions, colours = large_triangles_data(2)
+    _draw_arrays(gl, gl.GL_TRIANGLES, positions, colours)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+def lit_mesh_data(nx=96, ny=72):
+    """A wavy height field y = h(x, z) over x in [-8, 8], z in [-2, -26], as indexed triangles.
+
+    Returns (positions float32 (V, 3), normals float32 (V, 3), indices uint32 (6 nx ny,)); the
+    normals are the height field's analytic normals, unit length.
+    """
+    xs = np.linspace(-8.0, 8.0, nx + 1)
+    zs = np.linspace(-2.0, -26.0, ny + 1)
+    gx, gz = np.meshgrid(xs, zs)
+    gy = -1.5 + 0.4 * np.sin(gx * 1.3) * np.cos(gz * 0.7)
+    dydx = 0.4 * 1.3 * np.cos(gx * 1.3) * np.cos(gz * 0.7)
+    dydz = -0.4 * 0.7 * np.sin(gx * 1.3) * np.sin(gz * 0.7)
+    normals = np.stack([-dydx, np.ones_like(gx), -dydz], axis=-1)
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    positions = np.stack([gx, gy, gz], axis=-1)
+    i, j = np.meshgrid(np.arange(nx), np.arange(ny))
+    a = (j * (nx + 1) + i).reshape(-1)
+    b, c, d = a + 1, a + nx + 2, a + nx + 1
+    # a near left, b near right, c far right, d far left: both triangles counter-clockwise from above
+    indices = np.stack([a, b, c, a, c, d], axis=1).reshape(-1).astype(np.uint32)
+    return (positions.reshape(-1, 3).astype(np.float32), normals.reshape(-1, 3).astype(np.float32),
+            indices)
+
+
+@scene(feature=FEATURE, width=WIDTH, height=HEIGHT)
+def stress_fogged_lit_mesh(gl, glu, glut):
+    """A 96x72-cell wavy terrain (13,824 triangles, glDrawElements with vertex and normal arrays) in perspective, one directional light with specular highlights, GL_EXP fog (density 0.06) towards a grey horizon, depth tested."""
+    gl.glViewport(0, 0, WIDTH, HEIGHT)
+    clear(gl, (0.7, 0.72, 0.75, 1.0), unmask_depth=True)
+    load_frustum(gl, -0.8, 0.8, -0.6, 0.6, 1.0, 40.0)
+    set_depth_test(gl, True, gl.GL_LESS)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [0.3, 1.0, -0.6, 0.0])
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, [0.25, 0.5, 0.2, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [0.9, 0.9, 0.8, 1.0])
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 16.0)
+    enable_fog(gl, gl.GL_EXP, (0.7, 0.72, 0.75, 1.0), density=0.06)
+    positions, normals, indices = lit_mesh_data()
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+    gl.glDrawElements(gl.GL_TRIANGLES, len(indices), gl.GL_UNSIGNED_INT, indices)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisable(gl.GL_FOG)
+    gl.glDisable(gl.GL_LIGHTING)
