@@ -135,7 +135,7 @@ def cull_near_plane_crossing(gl, glu, glut):
 
 
 def _polygon_shapes(gl, ox, clockwise):
-    """A quad, a quad strip, a triangle fan, a polygon and a bow-tie quad stacked in a 32 px column."""
+    """A quad, a quad strip, a triangle fan, a polygon and a triangle strip in a 32 px wide column."""
     def emit(mode, points, colour):
         pts = points
         if clockwise and mode in (gl.GL_QUADS, gl.GL_POLYGON):

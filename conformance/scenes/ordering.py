@@ -67,8 +67,8 @@ def _immediate_orders(gl, blended):
 def order_line_then_triangle(gl, glu, glut):
     """The first report: red GL_LINES, then a green GL_TRIANGLES over them in the same batch (no state change between), depth test off: green wins where they overlap (left). At the right the triangle comes first and the red lines cross it."""
     setup_window(gl, 64, 32, (0.0, 0.0, 0.0, 1.0))
-    for ox, first in ((0.0, "lines"), (32.0, "triangle")):
-        for part in ((first, "triangle" if first == "lines" else "lines")):
+    for ox, parts in ((0.0, ("lines", "triangle")), (32.0, ("triangle", "lines"))):
+        for part in parts:
             if part == "lines":
                 gl.glBegin(gl.GL_LINES)
                 gl.glColor3f(1.0, 0.0, 0.0)
