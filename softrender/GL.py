@@ -618,7 +618,8 @@ def glColor(*args):
 _POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
                                                   GL_HALF_FLOAT)),
                   C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES)),
-                  C.GL_EDGE_FLAG_ARRAY: ((1,), (C.GL_UNSIGNED_BYTE,))}
+                  C.GL_EDGE_FLAG_ARRAY: ((1,), (C.GL_UNSIGNED_BYTE,)),
+                  C.GL_FOG_COORD_ARRAY: ((1,), (C.GL_FLOAT, C.GL_DOUBLE, GL_HALF_FLOAT))}
 
 
 def glEnableClientState(array):
@@ -844,6 +845,29 @@ def glEdgeFlag(flag):
 
 def glEdgeFlagv(flag):
     glEdgeFlag(int(_arguments.fixed_array(flag, _arguments.GLboolean, 1)[0]))
+
+
+def glFogCoordf(coord):
+    """A vertex attribute (allowed between glBegin and glEnd): the fog coordinate that fog uses
+    while GL_FOG_COORD_SRC is GL_FOG_COORD."""
+    _ctx().set_fog_coord(_as_float(coord))
+
+
+glFogCoordd = glFogCoordf
+
+
+def glFogCoordfv(coord):
+    glFogCoordf(float(_arguments.fixed_array(coord, _arguments.GLfloat, 1)[0]))
+
+
+def glFogCoorddv(coord):
+    glFogCoordf(float(_arguments.fixed_array(coord, _arguments.GLdouble, 1)[0]))
+
+
+def glFogCoordPointer(type, stride, pointer):
+    data = _pointer_data(type, pointer)
+    type, stride = _arguments.convert_all((type, stride), _POINTER_C_TYPES[1:])
+    _set_pointer(C.GL_FOG_COORD_ARRAY, glFogCoordPointer, 1, type, stride, data)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1372,6 +1396,7 @@ _arguments.apply_signatures(globals(), {
     "glGetError": (),
     "glClipPlane": (_A.GLenum, None), "glGetClipPlane": (_A.GLenum,),
     "glEdgeFlag": (_A.GLboolean,), "glEdgeFlagPointer": (_A.GLsizei, None),
+    "glFogCoordf": (_A.GLfloat,), "glFogCoordd": (_A.GLdouble,),
 })
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
 glClearDepthf, glDepthRangef = glClearDepth, glDepthRange

@@ -126,6 +126,25 @@ class BatchValueError(TypeError):
                          f"were dropped.")
 
 
+class AttributeChanges:
+    """A vertex attribute that costs nothing per vertex: its value at the batch's start and each
+    change as (first vertex, value), expanded to one value per vertex only at the flush."""
+
+    def __init__(self, start):
+        self.start, self.changes = start, []
+
+    def change(self, vertex: int, value):
+        self.changes.append((vertex, value))
+
+    def per_vertex(self, count: int, dtype):
+        """One value per vertex, or None when the value never changed."""
+        if not self.changes:
+            return None
+        firsts = [0] + [vertex for vertex, _ in self.changes] + [count]
+        values = [self.start] + [value for _, value in self.changes]
+        return np.repeat(np.array(values, dtype=dtype), np.diff(firsts))
+
+
 class Context:
     """A framebuffer of width x height pixels and its GL state.
 
@@ -191,10 +210,10 @@ class Context:
         # Likewise the first vertex after the batch's first glNormal inside glBegin/glEnd: the
         # vbo's vertex format grows there too, whether or not lighting reads the normal.
         self.per_vertex_normals_from = None
-        # Edge flags cost nothing per vertex: the flag at the batch's start and each change, as
-        # (first vertex, flag); only polygon mode LINE and POINT read them.
-        self.edge_flag_start = bool(self.state.current.edge_flag[0])
-        self.edge_flag_changes = []
+        # Edge flags (read by polygon mode LINE and POINT only) and fog coordinates (read by fog
+        # with GL_FOG_COORD_SRC = GL_FOG_COORD) cost nothing per vertex: changes are noted.
+        self.edge_flags = AttributeChanges(bool(self.state.current.edge_flag[0]))
+        self.fog_coords = AttributeChanges(float(self.state.current.fog_coord[0]))
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -265,15 +284,20 @@ class Context:
         """glEdgeFlag: the current edge flag, for the vertices given from now on."""
         if flag != bool(self.state.current.edge_flag[0]):
             self.state.current.edge_flag = (int(flag),)
-            self.edge_flag_changes.append((self.batch_count(), flag))
+            self.edge_flags.change(self.batch_count(), flag)
+
+    def set_fog_coord(self, value: float):
+        """glFogCoord: the current fog coordinate, for the vertices given from now on."""
+        if value != self.state.current.fog_coord[0]:
+            self.state.current.fog_coord = (value,)
+            self.fog_coords.change(self.batch_count(), value)
 
     def _batch_edge_flags(self, count: int):
         """One bool per batched vertex, or None when every flag is set."""
-        if not self.edge_flag_changes:
-            return None if self.edge_flag_start else np.zeros(count, dtype=bool)
-        firsts = [0] + [vertex for vertex, _ in self.edge_flag_changes] + [count]
-        flags = [self.edge_flag_start] + [flag for _, flag in self.edge_flag_changes]
-        return np.repeat(np.array(flags, dtype=bool), np.diff(firsts))
+        flags = self.edge_flags.per_vertex(count, bool)
+        if flags is None and not self.edge_flags.start:
+            return np.zeros(count, dtype=bool)
+        return flags
 
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:
@@ -292,6 +316,7 @@ class Context:
         prims = self.batch_prims
         constant_colors = count if self.per_vertex_colors_from is None else self.per_vertex_colors_from
         edge_flags = self._batch_edge_flags(count)
+        fog_coords = self.fog_coords.per_vertex(count, np.float32)
         try:
             # to float32 as C converts: a double beyond float32's range becomes infinite
             with np.errstate(over="ignore", invalid="ignore"):
@@ -308,7 +333,8 @@ class Context:
                           np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
-        draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags)
+        draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags,
+                 fog_coords)
         light.flush_vertices(self.state.color)
 
     # -- vertex arrays ---------------------------------------------------------------------------
@@ -330,7 +356,21 @@ class Context:
         # without a colour array the current colour is a constant of the draw
         constant_colors = 0 if C.GL_COLOR_ARRAY in self.state.client_enabled else len(positions)
         draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
-                 edge_flags=edge_flags)
+                 edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)))
+
+    def _array_fog_coords(self, indices, n: int):
+        """The fog coordinates of an array draw from GL_FOG_COORD_ARRAY (zeros without a
+        pointer), or None for the current one."""
+        state = self.state
+        if C.GL_FOG_COORD_ARRAY not in state.client_enabled:
+            return None
+        elements = state.pointers[C.GL_FOG_COORD_ARRAY].elements()
+        if elements is None:
+            return np.zeros(n, dtype=np.float32)
+        gathered = _gather(elements, indices)
+        if gathered is None or len(gathered) < n:
+            return np.zeros(n, dtype=np.float32)
+        return np.ascontiguousarray(gathered[:n, 0], dtype=np.float32)
 
     def _array_edge_flags(self, indices, n: int):
         """The edge flags of an array draw: from GL_EDGE_FLAG_ARRAY (a flag is set where the

@@ -20,10 +20,11 @@ from .vertex import clipped_window, transform
 
 
 def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None,
-        constant_colors: int = 0, edge_flags=None) -> None:
+        constant_colors: int = 0, edge_flags=None, fog_coords=None) -> None:
     """Draw the batch. Its first `constant_colors` vertices take the colour as a constant of the
     draw (the current colour), the others as a per-vertex attribute: Mesa clamps the two apart.
-    `edge_flags`: one bool per vertex (glEdgeFlag), or None when every flag is set."""
+    `edge_flags`: one bool per vertex (glEdgeFlag), or None when every flag is set;
+    `fog_coords`: one fog coordinate per vertex (glFogCoord), or None for the current one."""
     state = ctx.state
     fb = ctx.framebuffer
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()
@@ -47,7 +48,7 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         vary = _clamped_colors(colors, constant_colors)
     fragment = fragment_state(state, fb)
     if fragment[0].fog:
-        fogc = _fog_coordinates(state, positions)
+        fogc = _fog_coordinates(state, positions, fog_coords)
         vary = np.concatenate([vary, fogc], axis=1)
         if back is not None:
             back = np.concatenate([back, fogc], axis=1)
@@ -146,12 +147,13 @@ def _bounds(state, fb) -> np.ndarray:
     return state.derived("bounds", build)
 
 
-def _fog_coordinates(state, positions):
+def _fog_coordinates(state, positions, fog_coords):
     """Each vertex's fog coordinate (N, 1), as Mesa's fixed-function vertex program computes it:
     |z| in eye space (GL_EYE_PLANE_ABSOLUTE_NV, Mesa's default distance mode), or |fog
     coordinate| when GL_FOG_COORD_SRC is GL_FOG_COORD; float32."""
     if state.fog.coord_source[0] == C.GL_FOG_COORD:
-        fogc = np.full(len(positions), abs(np.float32(state.current.fog_coord[0])), dtype=np.float32)
+        fogc = np.abs(fog_coords if fog_coords is not None else np.full(
+            len(positions), np.float32(state.current.fog_coord[0]), dtype=np.float32))
     else:
         row = state.stacks[C.GL_MODELVIEW].top[2].astype(np.float32)     # eye z = row 2 . position
         size = positions.shape[1]
