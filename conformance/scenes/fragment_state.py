@@ -24,6 +24,8 @@ GL_FILL_RECTANGLE_NV = 0x933C
 GL_CLIP_VOLUME_CLIPPING_HINT_EXT = 0x80F0
 GL_MULTIPLY_KHR, GL_HSL_LUMINOSITY_KHR = 0x9294, 0x92B0
 GL_POLYGON_OFFSET_CLAMP = 0x8E1B
+# GL_STENCIL_BACK_FUNC, _FAIL, _PASS_DEPTH_FAIL, _PASS_DEPTH_PASS, _REF, _VALUE_MASK, _WRITEMASK
+STENCIL_BACK = (0x8800, 0x8801, 0x8802, 0x8803, 0x8CA3, 0x8CA4, 0x8CA5)
 
 
 def _setup(gl, size=SIZE):
@@ -260,9 +262,9 @@ def fs_fog_state_queries(gl, glu, glut):
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def fs_fragment_state_queries(gl, glu, glut):
-    """Scissor, alpha test (reference clamped, NaN as 0), stencil (reference clamped to 0..255 when read, masks unsigned: Integerv gives at most INT_MAX), clear stencil, blend factors, colour (clamped) and equations, logic op, colour mask (any non-zero is true), index mask and clear index (truncated) in the four glGet forms."""
+    """Scissor, alpha test (reference clamped, NaN as 0), stencil (reference clamped to 0..255 when read, masks unsigned: Integerv gives at most INT_MAX; the back face's queries read what glStencilFunc/Op/Mask set for both), clear stencil, blend factors, colour (clamped) and equations, logic op, colour mask (any non-zero is true), index mask and clear index (truncated) in the four glGet forms."""
     _setup(gl)
-    _get_all(gl, gl.GL_STENCIL_VALUE_MASK, gl.GL_STENCIL_WRITEMASK, gl.GL_INDEX_WRITEMASK)
+    _get_all(gl, gl.GL_STENCIL_VALUE_MASK, gl.GL_STENCIL_WRITEMASK, gl.GL_INDEX_WRITEMASK, *STENCIL_BACK)
     gl.glScissor(-3, 2, 40000, 4)
     gl.glAlphaFunc(gl.GL_GEQUAL, 2.0)
     gl.glStencilFunc(gl.GL_NOTEQUAL, 300, 0x1FF)
@@ -283,7 +285,7 @@ def fs_fragment_state_queries(gl, glu, glut):
              gl.GL_BLEND_SRC, gl.GL_BLEND_DST, gl.GL_BLEND_SRC_RGB, gl.GL_BLEND_DST_RGB,
              gl.GL_BLEND_SRC_ALPHA, gl.GL_BLEND_DST_ALPHA, gl.GL_BLEND_COLOR, gl.GL_BLEND_EQUATION,
              gl.GL_BLEND_EQUATION_ALPHA, gl.GL_LOGIC_OP_MODE, gl.GL_COLOR_WRITEMASK,
-             gl.GL_INDEX_WRITEMASK, gl.GL_INDEX_CLEAR_VALUE)
+             gl.GL_INDEX_WRITEMASK, gl.GL_INDEX_CLEAR_VALUE, *STENCIL_BACK)
     gl.glAlphaFunc(gl.GL_LESS, NAN)
     gl.glStencilFunc(gl.GL_LESS, -5, 0xFFFFFFFF)
     gl.glBlendEquation(gl.GL_FUNC_REVERSE_SUBTRACT)

@@ -103,6 +103,9 @@ _PIXEL_TRANSFER = {C.GL_MAP_COLOR: ("map_color", INT), C.GL_MAP_STENCIL: ("map_s
                    C.GL_ALPHA_SCALE: ("alpha_scale", FLOAT), C.GL_ALPHA_BIAS: ("alpha_bias", FLOAT),
                    C.GL_DEPTH_SCALE: ("depth_scale", FLOAT), C.GL_DEPTH_BIAS: ("depth_bias", FLOAT),
                    C.GL_ZOOM_X: ("zoom_x", FLOAT), C.GL_ZOOM_Y: ("zoom_y", FLOAT)}
+_STENCIL_BACK = {0x8800: C.GL_STENCIL_FUNC, 0x8801: C.GL_STENCIL_FAIL, 0x8802: C.GL_STENCIL_PASS_DEPTH_FAIL,
+                 0x8803: C.GL_STENCIL_PASS_DEPTH_PASS, 0x8CA3: C.GL_STENCIL_REF,
+                 0x8CA4: C.GL_STENCIL_VALUE_MASK, 0x8CA5: C.GL_STENCIL_WRITEMASK}
 _PIXEL_MAP_SIZES = range(C.GL_PIXEL_MAP_I_TO_I_SIZE, C.GL_PIXEL_MAP_A_TO_A_SIZE + 1)
 
 
@@ -217,6 +220,10 @@ def _table():
         C.GL_ATTRIB_STACK_DEPTH: (lambda s: (len(s.attrib_stack),), INT),
         C.GL_CLIENT_ATTRIB_STACK_DEPTH: (lambda s: (len(s.client_attrib_stack),), INT),
     }
+    # Two-sided stencil is not implemented: glStencilFunc/Op/Mask set both faces, so the back
+    # face's queries (OpenGL 2.0) read the same fields
+    for back, front in _STENCIL_BACK.items():
+        t[back] = t[front]
     for pname, (mode, transpose) in _MATRICES.items():
         t[pname] = (_matrix(mode, transpose), NORM)
     for pname, mode in _STACK_DEPTHS.items():
