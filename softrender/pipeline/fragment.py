@@ -144,9 +144,11 @@ def _blend_values(state, ivals) -> bool:
     eq_rgb = frag.blend_equation[0]
     eq_alpha = getattr(frag, "blend_equation_alpha", frag.blend_equation)[0]
     factors = (frag.blend_src_rgb[0], frag.blend_dst_rgb[0], frag.blend_src_alpha[0], frag.blend_dst_alpha[0])
-    ivals[I_BLEND_SRC_RGB:I_BLEND_DST_ALPHA + 1] = [BLEND_FACTORS[f] for f in factors]
-    ivals[I_BLEND_EQ_RGB] = BLEND_EQUATIONS[eq_rgb]
-    ivals[I_BLEND_EQ_ALPHA] = BLEND_EQUATIONS[eq_alpha]
+    ivals[I_BLEND_SRC_RGB:I_BLEND_DST_ALPHA + 1] = [BLEND_FACTORS.get(f, 0) for f in factors]
+    # glBlendEquation stores the KHR advanced modes too, which draw nothing special without
+    # their shader support: taken as ADD
+    ivals[I_BLEND_EQ_RGB] = BLEND_EQUATIONS.get(eq_rgb, 0)
+    ivals[I_BLEND_EQ_ALPHA] = BLEND_EQUATIONS.get(eq_alpha, 0)
     r, g, b, a = (unorm8(c) for c in frag.blend_color)
     ivals[I_BLEND_COLOR] = r | (g << 8) | (b << 16) | (a << 24)
     copies = lambda eq, src, dst: eq in (C.GL_FUNC_ADD, C.GL_FUNC_SUBTRACT) and src == C.GL_ONE and dst == C.GL_ZERO
