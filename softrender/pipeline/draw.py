@@ -37,7 +37,7 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     flat = state.shade_model == C.GL_FLAT
     polygon_modes = unfilled.active(state)
     if prims.quad_blocks or prims.strip_blocks:
-        prims.resplit_quads(tris, codes, flat, through_pipeline=polygon_modes)
+        prims.resplit_quads(tris, codes, flat, through_pipeline=polygon_modes or _through_draw_stages(state))
     edges = prims.edge_masks(tris, edge_flags) if polygon_modes and len(tris) else None
     back = None
     if state.lighting:
@@ -84,6 +84,15 @@ def _user_planes(state, projection, clip, codes):
     planes, enabled = user
     clipping.user_outcodes(clip, planes, enabled, codes)
     return planes, clipping.ALL_PLANES
+
+
+def _through_draw_stages(state) -> bool:
+    """Whether Mesa sends every triangle through its draw module's stages (draw_need_pipeline),
+    which split quads as a clipped draw does: polygon stipple (llvmpipe installs draw's stipple
+    stage), point or line polygon offset, two-sided lighting (unfilled modes are asked apart)."""
+    on = state.enabled.__contains__
+    return (on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
+            or bool(state.lighting and state.light.two_side))
 
 
 def _clamped_colors(colors, constant_colors):

@@ -73,11 +73,10 @@ def _span(a, r, threshold, lo, hi):
 
 
 @kernel(inline="always")
-def _depth_plane(win, j0, j1, j2, height, z0, z1, z2):
+def _depth_plane(win, j0, j1, j2, height):
     """Window z as llvmpipe's triangle setup builds it (lp_state_setup.c), in float32 and in its
     y-down window space: the value at the origin and the gradients over pixel indices. Depth is
-    evaluated exactly this way, because a depth test compares bits, not colours within a unit.
-    z0, z1, z2: the float32 window z of j0, j1, j2 (after any polygon offset)."""
+    evaluated exactly this way, because a depth test compares bits, not colours within a unit."""
     x0 = np.float32(win[j0, 0])
     y0 = np.float32(height - win[j0, 1])
     dx01 = x0 - np.float32(win[j1, 0])
@@ -85,8 +84,9 @@ def _depth_plane(win, j0, j1, j2, height, z0, z1, z2):
     dx20 = np.float32(win[j2, 0]) - x0
     dy20 = np.float32(height - win[j2, 1]) - y0
     ooa = F1 / (dx01 * dy20 - dy01 * dx20)
-    dz01 = z0 - z1
-    dz20 = z2 - z0
+    z0 = np.float32(win[j0, 2])
+    dz01 = z0 - np.float32(win[j1, 2])
+    dz20 = np.float32(win[j2, 2]) - z0
     dzdx = dz01 * (dy20 * ooa) - dz20 * (dy01 * ooa)
     dzdy = dz20 * (dx01 * ooa) - dz01 * (dx20 * ooa)
     return z0 - (dzdx * (x0 - FHALF) + dzdy * (y0 - FHALF)), dzdx, dzdy
@@ -98,10 +98,10 @@ def _depth_plane(win, j0, j1, j2, height, z0, z1, z2):
 I_PX_LO, I_PX_HI, I_EDGES = 0, 1, 2   # edges: 3 x (a, b, c, t)
 N_INT = I_EDGES + 12
 # floats: x0, y0 (plane origin), z plane (origin value, d/dx, d/dy in llvmpipe's y-down space),
-# 1/w plane and the varying planes (value at vertex 0, d/dx, d/dy): colour r, g, b, a, then the
-# fog coordinate when fog is on
-F_X0, F_Y0, F_Z, F_Q = 0, 1, 2, 5
-F_VARY = 8
+# 1/w plane, the polygon offset, and the varying planes (value at vertex 0, d/dx, d/dy): colour
+# r, g, b, a, then the fog coordinate when fog is on
+F_X0, F_Y0, F_Z, F_Q, F_ZOFF = 0, 1, 2, 5, 8
+F_VARY = 9
 F_FOG = F_VARY + 12
 
 # Culling: which signs of the snapped area are dropped (bit 1: counter-clockwise, 2: clockwise)
@@ -109,24 +109,22 @@ CULL_CCW, CULL_CW = 1, 2
 
 
 @kernel(inline="always")
-def _offset_z(win, i0, i1, i2, height, units, factor):
-    """The window z of the three vertices moved by glPolygonOffset, as llvmpipe's set-up does it
-    (lp_do_offset_tri): the slope max(|dz/dx|, |dz/dy|) from the cross product of two edges,
-    units * factor' + slope * factor, added to each z and clamped to [0, 1]."""
+def _polygon_offset(win, i0, i1, i2, height, units, factor):
+    """glPolygonOffset's depth offset as llvmpipe's triangle set-up computes it (lp_do_offset_tri):
+    the slope max(|dz/dx|, |dz/dy|) from the cross product of two edges in its y-down float32
+    window space, then units + slope * factor, each step rounded. The fragment shader adds it to
+    every fragment's interpolated depth."""
     ex = np.float32(win[i0, 0]) - np.float32(win[i1, 0])
     ey = np.float32(height - win[i0, 1]) - np.float32(height - win[i1, 1])
     ez = np.float32(win[i0, 2]) - np.float32(win[i1, 2])
     fx = np.float32(win[i2, 0]) - np.float32(win[i0, 0])
     fy = np.float32(height - win[i2, 1]) - np.float32(height - win[i0, 1])
     fz = np.float32(win[i2, 2]) - np.float32(win[i0, 2])
-    inv_det = np.float32(1.0) / np.float32(ex * fy - ey * fx)
-    dzdx = abs(np.float32(np.float32(ey * fz - ez * fy) * inv_det))
-    dzdy = abs(np.float32(np.float32(ez * fx - ex * fz) * inv_det))
-    offset = fma32_fast(max(dzdx, dzdy), factor, units)
-    z0 = min(max(np.float32(win[i0, 2]) + offset, np.float32(0.0)), np.float32(1.0))
-    z1 = min(max(np.float32(win[i1, 2]) + offset, np.float32(0.0)), np.float32(1.0))
-    z2 = min(max(np.float32(win[i2, 2]) + offset, np.float32(0.0)), np.float32(1.0))
-    return z0, z1, z2
+    inv_det = np.float32(1.0) / np.float32(np.float32(ex * fy) - np.float32(ey * fx))
+    dzdx = abs(np.float32(np.float32(np.float32(ey * fz) - np.float32(ez * fy)) * inv_det))
+    dzdy = abs(np.float32(np.float32(np.float32(ez * fx) - np.float32(ex * fz)) * inv_det))
+    slope = dzdx if dzdx > dzdy or dzdy != dzdy else dzdy     # an unordered compare, as LLVM's UGT
+    return np.float32(units + np.float32(slope * factor))
 
 
 @kernel()
@@ -186,12 +184,8 @@ def _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, flo
 
         floats[t, F_X0] = x0
         floats[t, F_Y0] = y0
-        if len(offset):
-            zj0, zj1, z2 = _offset_z(win, j0, j1, i2, height, offset[0], offset[1])
-        else:
-            zj0, zj1, z2 = np.float32(win[j0, 2]), np.float32(win[j1, 2]), np.float32(win[i2, 2])
-        floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(
-            win, j0, j1, i2, height, zj0, zj1, z2)
+        floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(win, j0, j1, i2, height)
+        floats[t, F_ZOFF] = _polygon_offset(win, j0, j1, i2, height, offset[0], offset[1]) if len(offset) else 0.0
         # 1/w and varying planes in float64 from the unsnapped positions: within one unit of
         # llvmpipe's float32 planes.
         inv = 1.0 / det
@@ -235,11 +229,12 @@ def _varyings(key, floats, t, persp, px, py):
 
 
 @kernel(inline="always")
-def _depth_span(zspan, zo, zdx, zdy, py_down, lo, hi):
-    """Depth for a whole span first: a loop without branches, which the compiler runs several
-    pixels at a time."""
+def _depth_span(zspan, zo, zdx, zdy, zoff, py_down, lo, hi):
+    """Depth for a whole span first (with the polygon offset, 0 without): a loop without
+    branches, which the compiler runs several pixels at a time."""
     for i in range(hi - lo + 1):
-        zspan[i] = depth_to_fixed(fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo)))
+        z = fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo))
+        zspan[i] = depth_to_fixed(np.float32(z + zoff))
 
 
 @kernel(inline="always")
@@ -270,13 +265,14 @@ def _band_two_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, ste
         zo = np.float32(floats[t, F_Z])
         zdx = np.float32(floats[t, F_Z + 1])
         zdy = np.float32(floats[t, F_Z + 2])
+        zoff = np.float32(floats[t, F_ZOFF])
         for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
             lo, hi = _row_span(ints, t, py)
             if lo > hi:
                 continue
             orow = owner[py]
             if tests:
-                _depth_span(zspan, zo, zdx, zdy, np.float32(height - 1 - py), lo, hi)
+                _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
             passed = False
             for px in range(lo, hi + 1):
                 if key.stipple and not stipple[py & 31, px & 31]:
@@ -316,12 +312,13 @@ def _band_one_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, ste
         zo = np.float32(floats[t, F_Z])
         zdx = np.float32(floats[t, F_Z + 1])
         zdy = np.float32(floats[t, F_Z + 2])
+        zoff = np.float32(floats[t, F_ZOFF])
         for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
             lo, hi = _row_span(ints, t, py)
             if lo > hi:
                 continue
             if tests:
-                _depth_span(zspan, zo, zdx, zdy, np.float32(height - 1 - py), lo, hi)
+                _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
             for px in range(lo, hi + 1):
                 if key.stipple and not stipple[py & 31, px & 31]:
                     continue
