@@ -15,9 +15,9 @@ A context has by default an RGBA8 colour buffer, a 24-bit depth buffer and an 8-
 buffer, no accumulation buffer and no multisampling. A scene may ask for another configuration
 (MesaEngine's alpha_bits, depth_bits, stencil_bits, accum_bits: what OSMesaCreateContextExt takes;
 no alpha only on EGL, whose XRGB8888 configs draw right where OSMesa's RGB formats do not).
-Without depth and stencil buffers llvmpipe
-switches to its "linear" rasterizer, which interpolates differently (see shared/MESA_RULES.md), so
-scenes keep one of the two. EGL configs have no accumulation buffer.
+Without depth and stencil buffers llvmpipe switches to its "linear" rasterizer, which interpolates
+differently (see shared/MESA_RULES.md), so scenes keep one of the two. EGL configs have no
+accumulation buffer.
 
 PyOpenGL runs with OpenGL.ERROR_CHECKING = False, so a GL error never raises: it stays pending in
 the driver until the trace's own glGetError call reads it, exactly as in C.
