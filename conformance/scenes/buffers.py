@@ -14,6 +14,7 @@ W = H = 32
 
 RED, GREEN, BLUE = (1.0, 0.2, 0.1), (0.1, 0.9, 0.2), (0.2, 0.3, 1.0)
 YELLOW, CYAN = (1.0, 0.9, 0.1), (0.1, 0.8, 0.9)
+GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
 # every type glReadPixels takes for depth and stencil (GL_HALF_FLOAT included, which Mesa allows)
 READ_TYPES = ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_UNSIGNED_INT",
               "GL_INT", "GL_FLOAT", "GL_HALF_FLOAT")
@@ -258,7 +259,8 @@ def scissored_masked_clears(gl, glu, glut):
 def stencil_clears_read_back(gl, glu, glut):
     """Stencil contents made by clears: the whole buffer to 0x5A, a scissored clear to 0xC3
     through write mask 0x0F, another to 0xFF through 0xF0, read back over the edges of both boxes
-    in every type (GL_BYTE keeps 7 bits); a region partly outside the window reads zeros there."""
+    in every type (GL_BYTE keeps 7 bits); a region partly outside the window reads zeros there;
+    GL_DEPTH_STENCIL is refused by PyOpenGL itself."""
     setup_window(gl, W, H, (0.1, 0.1, 0.1, 1.0))
     gl.glClearStencil(0x5A)
     gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
@@ -279,6 +281,11 @@ def stencil_clears_read_back(gl, glu, glut):
     gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_SHORT_5_6_5)
     _errors(gl)
     gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, gl.GL_DOUBLE)
+    _errors(gl)
+    # GL_DEPTH_STENCIL and its types: PyOpenGL 3.1.10 knows neither (ValueError, KeyError)
+    gl.glReadPixels(0, 0, 2, 2, GL_DEPTH_STENCIL, gl.GL_UNSIGNED_BYTE)
+    gl.glReadPixels(0, 0, 2, 2, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_STENCIL_INDEX, GL_UNSIGNED_INT_24_8)
     _errors(gl)
 
 
