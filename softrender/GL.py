@@ -778,9 +778,9 @@ _PIXEL_TRANSFER = {
 
 
 def glPixelTransferf(pname, param):
-    """Pixel transfer state; glReadPixels applies the depth scale and bias and the index shift
-    and offset (of stencil) as Mesa does. The colour scales and biases and the maps are stored
-    (glGet answers) but not applied to read-back yet."""
+    """Pixel transfer state, which glReadPixels applies as Mesa does (pixel_pack.py): colour
+    scales and biases, depth scale and bias, index shift and offset, and the maps (OpenGL's
+    initial ones: glPixelMap is not implemented)."""
     ctx = _ctx()
     if _outside(ctx, glPixelTransferf, (pname, param)):
         return

@@ -16,6 +16,13 @@ The framebuffer holds RGBA8 colour (alpha reads 255 in a context without alpha),
 - stencil: the index as it is in every integer type but GL_BYTE, which keeps the low 7 bits;
   GL_FLOAT and GL_HALF_FLOAT hold the index as a number. (GL_BITMAP, which Mesa accepts for stencil
   in principle, sends Mesa 22.3 into an endless loop of "Unsupported format/type" warnings.)
+- with glPixelTransfer's colour scales and biases (or GL_MAP_COLOR) colour goes through Mesa's
+  float path: c * (1/255) * scale + bias in float32, then unsigned types clamp and round
+  float32 f * max half to even (1.0 in 32 bits wraps as for luminance), signed ones likewise in
+  [-1, 1], GL_FLOAT keeps the value unclamped, luminance sums the clamped components, packed
+  fields round half to even in 8 bits and half up in narrower ones. Depth scale and bias and the
+  stencil index shift and offset apply too; the maps are OpenGL's initial ones (one entry, 0),
+  glPixelMap not being implemented.
 - reading depth or stencil from a context without that buffer is GL_INVALID_OPERATION, before the
   type is checked (GL_DOUBLE too, which is GL_INVALID_ENUM where the buffer exists).
 """
@@ -159,6 +166,67 @@ def _float_values(v: np.ndarray, type_) -> np.ndarray:
     return np.floor(v.astype(np.float64) * m + 0.5).astype(np.int64)
 
 
+_UNORM_MAX = {C.GL_UNSIGNED_BYTE: 255, C.GL_UNSIGNED_SHORT: 65535, C.GL_UNSIGNED_INT: 4294967295}
+_SNORM_MAX = {C.GL_BYTE: 127, C.GL_SHORT: 32767, C.GL_INT: 2147483647}
+
+
+def _float_to_type(f: np.ndarray, type_) -> np.ndarray:
+    """float32 colours as `type_` the way Mesa packs a float colour (_mesa_float_to_unorm and
+    _snorm): outside [0, 1] (signed: [-1, 1]) the limit, else float32 f * max rounded half to
+    even; the float of 2^32 - 1 is 2^32, so exactly 1.0 wraps to 0 (GL_INT: to -2^31). Floats
+    are kept as they are, unclamped."""
+    if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
+        return f
+    signed = type_ in _SNORM_MAX
+    top = _SNORM_MAX[type_] if signed else _UNORM_MAX[type_]
+    low = -1.0 if signed else 0.0
+    scaled = np.rint((f * F32(top)).astype(np.float64))
+    wrapped = (scaled.astype(np.int64) + 2 ** 31) % 2 ** 32 - 2 ** 31 if signed else scaled.astype(np.int64) % 2 ** 32
+    return np.where(f > 1.0, top, np.where(f < low, -top if signed else 0, wrapped))
+
+
+def _transferred(rgba: np.ndarray, transfer) -> np.ndarray:
+    """The colour scales and biases of glPixelTransfer applied to 8-bit colours in float32."""
+    scale = np.array([transfer.red_scale, transfer.green_scale, transfer.blue_scale,
+                      transfer.alpha_scale], dtype=F32)
+    bias = np.array([transfer.red_bias, transfer.green_bias, transfer.blue_bias,
+                     transfer.alpha_bias], dtype=F32)
+    return rgba.astype(F32) * _INV_255 * scale + bias
+
+
+def _colour_transfer(transfer) -> bool:
+    """Whether glPixelTransfer changes colour read-back (Mesa then takes its float path)."""
+    if transfer is None:
+        return False
+    return bool(transfer.map_color) or any(
+        getattr(transfer, f"{c}_scale") != 1.0 or getattr(transfer, f"{c}_bias") != 0.0
+        for c in ("red", "green", "blue", "alpha"))
+
+
+def _pack_fields(fields: np.ndarray, type_) -> np.ndarray:
+    """(..., n) field values, already scaled to their widths, packed in `type_`'s order."""
+    _, bits, reverse = PACKED_TYPES[type_]
+    out = np.zeros(fields.shape[:-1], dtype=np.int64)
+    shift = 0 if reverse else sum(bits)
+    for k, b in enumerate(bits):
+        if reverse:
+            out |= fields[..., k] << shift
+            shift += b
+        else:
+            shift -= b
+            out |= fields[..., k] << shift
+    return out
+
+
+def _float_fields(f: np.ndarray, type_) -> np.ndarray:
+    """Float colours as the fields of a packed type: each clamped, float32 f * (2^n - 1) rounded
+    half to even in 8-bit fields (as the unpacked types), half up in the others (measured on
+    llvmpipe: 170.5 -> 171 in a 10-bit field, 2.5 -> 3 in a 4-bit one, 26.5 -> 26 in 8 bits)."""
+    bits = np.array(PACKED_TYPES[type_][1], dtype=F32)
+    product = np.clip(f, F32(0.0), F32(1.0)) * (F32(2.0) ** bits - F32(1.0))
+    return np.where(bits == 8, np.rint(product), np.floor(product + F32(0.5))).astype(np.int64)
+
+
 def _pack(c: np.ndarray, type_) -> np.ndarray:
     """(..., fields) 8-bit channels in field order packed into one integer per pixel."""
     _, bits, reverse = PACKED_TYPES[type_]
@@ -212,6 +280,8 @@ def _stencil_values(s: np.ndarray, type_, transfer=None) -> np.ndarray:
         shift = transfer.index_shift
         s = ((s << shift) if shift >= 0 else (s >> -shift)) + transfer.index_offset
         s &= 0xFF
+    if transfer is not None and transfer.map_stencil:
+        s = np.zeros_like(s)     # the initial GL_PIXEL_MAP_S_TO_S: one entry, 0 (no glPixelMap)
     return s & 0x7F if type_ == C.GL_BYTE else s
 
 
@@ -226,7 +296,9 @@ def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.
         values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_, transfer)
     else:
         rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)
-        if format_ in LUMINANCE_FORMATS:
+        if _colour_transfer(transfer):
+            values = _transferred_values(rgba, format_, type_, transfer)
+        elif format_ in LUMINANCE_FORMATS:
             channels = rgba.astype(F32) * _INV_255
             luminance = np.minimum(channels[..., 0] + channels[..., 1] + channels[..., 2], F32(1.0))
             parts = [luminance] if format_ == C.GL_LUMINANCE else [luminance, channels[..., 3]]
@@ -236,3 +308,21 @@ def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.
         else:
             values = _color_values(rgba[..., list(COLOR_FORMATS[format_])], type_)
     return values.astype(dtype).reshape(-1)
+
+
+def _transferred_values(rgba: np.ndarray, format_, type_, transfer) -> np.ndarray:
+    """Colour read with glPixelTransfer's scales and biases, through Mesa's float path: the
+    components scaled and biased in float32, luminance from the clamped components."""
+    f = _transferred(rgba, transfer)
+    if transfer.map_color:
+        # glPixelMap is not implemented: the maps are OpenGL's initial ones, one entry of 0
+        f = np.zeros_like(f)
+    if format_ in LUMINANCE_FORMATS:
+        f = np.clip(f, F32(0.0), F32(1.0))
+        luminance = np.minimum(f[..., 0] + f[..., 1] + f[..., 2], F32(1.0))
+        parts = [luminance] if format_ == C.GL_LUMINANCE else [luminance, f[..., 3]]
+        return _float_to_type(np.stack(parts, axis=-1), type_)
+    channels = f[..., list(COLOR_FORMATS[format_])]
+    if type_ in PACKED_TYPES:
+        return _pack_fields(_float_fields(channels, type_), type_)
+    return _float_to_type(channels, type_)

@@ -317,7 +317,8 @@ def depth_read_back_types(gl, glu, glut):
 def read_back_pixel_transfer(gl, glu, glut):
     """glPixelTransfer on depth and stencil read-back: depth scale and bias (beyond [0, 1], so
     the result clamps; GL_UNSIGNED_INT takes Mesa's float path then), index shift (both ways)
-    and offset on stencil, cut to its 8 bits; glGet of what was set; a pname that is not a
+    and offset on stencil, cut to its 8 bits, GL_MAP_STENCIL with the initial map; glGet of what
+    was set; a pname that is not a
     transfer parameter is GL_INVALID_ENUM, glPixelTransferf inside glBegin/glEnd
     GL_INVALID_OPERATION."""
     setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0), unmask_depth=True)
@@ -340,6 +341,9 @@ def read_back_pixel_transfer(gl, glu, glut):
         gl.glPixelTransferi(gl.GL_INDEX_OFFSET, offset)
         for name in ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_INT", "GL_FLOAT"):
             gl.glReadPixels(0, 0, 2, 1, gl.GL_STENCIL_INDEX, getattr(gl, name))
+    gl.glPixelTransferi(gl.GL_MAP_STENCIL, 1)    # the initial map: every index 0
+    gl.glReadPixels(0, 0, 2, 1, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+    gl.glPixelTransferi(gl.GL_MAP_STENCIL, 0)
     gl.glPixelTransferf(gl.GL_INDEX_SHIFT, 1.7)
     gl.glGetIntegerv(gl.GL_INDEX_SHIFT)
     gl.glGetIntegerv(gl.GL_INDEX_OFFSET)
@@ -375,3 +379,45 @@ def masked_clear_rounding(gl, glu, glut):
     gl.glDisable(gl.GL_SCISSOR_TEST)
     gl.glReadPixels(0, 0, W, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     gl.glReadPixels(0, 20, W, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def read_back_colour_transfer(gl, glu, glut):
+    """glPixelTransfer's colour scales and biases on colour read-back, through Mesa's float
+    path: 32 columns of exact colours (scissored clears) read with four scale/bias sets, ties at
+    half units included, in unsigned and signed types, GL_FLOAT (unclamped), luminance (from the
+    clamped components) and packed types (8-bit fields round half to even, narrower ones half
+    up); GL_MAP_COLOR with the initial maps."""
+    setup_window(gl, W, H, (0.0, 0.0, 0.0, 1.0))
+    for k in range(W):
+        _scissor(gl, k, 0, 1, H)
+        gl.glClearColor(8 * k / 255.0, 1.0 - 8 * k / 255.0, 4 * k / 255.0, 200 / 255.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    reads = (("GL_RGBA", "GL_UNSIGNED_BYTE"), ("GL_RGBA", "GL_SHORT"), ("GL_RGBA", "GL_FLOAT"),
+             ("GL_RGBA", "GL_UNSIGNED_INT"), ("GL_LUMINANCE_ALPHA", "GL_UNSIGNED_BYTE"),
+             ("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4"), ("GL_BGRA", "GL_UNSIGNED_INT_8_8_8_8_REV"),
+             ("GL_RGBA", "GL_UNSIGNED_INT_10_10_10_2"), ("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5"))
+    sets = ((0.5, 0.1, 1.0, 0.0, 2.0, -0.3), (1.7, -0.2, 0.3, 0.33, 1.0, 0.0),
+            (1.0, 0.5 / 255.0, 1.0, -0.5 / 255.0, 0.25, 0.0), (-1.0, 1.0, 0.5, 0.5 / 255.0, 1.0, 0.0))
+    for red_scale, red_bias, green_scale, green_bias, alpha_scale, alpha_bias in sets:
+        gl.glPixelTransferf(gl.GL_RED_SCALE, red_scale)
+        gl.glPixelTransferf(gl.GL_RED_BIAS, red_bias)
+        gl.glPixelTransferf(gl.GL_GREEN_SCALE, green_scale)
+        gl.glPixelTransferf(gl.GL_GREEN_BIAS, green_bias)
+        gl.glPixelTransferf(gl.GL_ALPHA_SCALE, alpha_scale)
+        gl.glPixelTransferf(gl.GL_ALPHA_BIAS, alpha_bias)
+        for format_, type_ in reads:
+            gl.glReadPixels(0, 3, W, 1, getattr(gl, format_), getattr(gl, type_))
+    gl.glGetFloatv(gl.GL_RED_BIAS)
+    gl.glGetIntegerv(gl.GL_ALPHA_SCALE)
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)      # the initial maps: every channel 0
+    gl.glReadPixels(0, 3, 4, 1, gl.GL_RGBA, gl.GL_FLOAT)
+    gl.glReadPixels(0, 3, 4, 1, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE)
+    gl.glGetBooleanv(gl.GL_MAP_COLOR)
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+    for pname in ("GL_RED_SCALE", "GL_GREEN_SCALE", "GL_ALPHA_SCALE"):
+        gl.glPixelTransferf(getattr(gl, pname), 1.0)
+    for pname in ("GL_RED_BIAS", "GL_GREEN_BIAS", "GL_ALPHA_BIAS"):
+        gl.glPixelTransferf(getattr(gl, pname), 0.0)
+    _errors(gl)
