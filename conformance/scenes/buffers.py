@@ -421,3 +421,21 @@ def read_back_colour_transfer(gl, glu, glut):
     for pname in ("GL_RED_BIAS", "GL_GREEN_BIAS", "GL_ALPHA_BIAS"):
         gl.glPixelTransferf(getattr(gl, pname), 0.0)
     _errors(gl)
+
+
+@scene(feature=FEATURE, width=W, height=H, framebuffer=dict(depth=0, stencil=0))
+def no_depth_no_stencil(gl, glu, glut):
+    """A context with colour only (llvmpipe may take its "linear" rasterizer here): a smooth
+    triangle and a flat quad, with the depth test on (it passes)."""
+    setup_window(gl, W, H, (0.1, 0.1, 0.1, 1.0), depth_test=True, depth_func=gl.GL_LESS)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(*RED)
+    gl.glVertex3f(2.0, 3.0, 0.5)
+    gl.glColor3f(*GREEN)
+    gl.glVertex3f(29.0, 7.0, -0.5)
+    gl.glColor3f(*BLUE)
+    gl.glVertex3f(11.0, 30.0, 0.0)
+    gl.glEnd()
+    rectangle(gl, gl.GL_QUADS, 16.0, 2.0, 30.0, 12.0, YELLOW, 0.9)
+    gl.glGetIntegerv(gl.GL_DEPTH_BITS)
+    gl.glGetIntegerv(gl.GL_STENCIL_BITS)

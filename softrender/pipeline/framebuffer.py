@@ -29,7 +29,7 @@ class Framebuffer:
                                     ("depth_bits", depth_bits, DEPTH_BITS),
                                     ("stencil_bits", stencil_bits, STENCIL_BITS),
                                     ("accum_bits", accum_bits, ACCUM_BITS)):
-            if isinstance(bits, bool) or bits not in allowed:
+            if not isinstance(bits, int) or isinstance(bits, bool) or bits not in allowed:
                 raise ValueError(f"{name} must be one of {allowed}, not {bits!r}")
         self.width, self.height = width, height
         self.alpha_bits, self.depth_bits = alpha_bits, depth_bits
