@@ -8,9 +8,10 @@ glReadPixels returns it.
 A context may lack alpha, depth, stencil or accumulation (`Framebuffer(..., depth_bits=0)`, as an
 OSMesa context can be made). The depth and stencil arrays exist anyway, so the per-fragment
 kernels need no branch on them; `has_depth` and `has_stencil` say whether the buffers are real
-(without one, OpenGL's depth or stencil test passes and writes nothing). Without alpha the
-colour buffer's alpha byte holds 255 everywhere (clears and glAccum keep it so), which is what
-destination alpha and read-back see.
+(without one, OpenGL's depth or stencil test passes and writes nothing). Without alpha
+(`has_alpha` false) destination alpha is 1: the colour buffer starts with alpha 255 and clears and
+glAccum keep it so; the per-fragment stage must too (write 255, or mask alpha off). Read-back
+gives 255 whatever the byte holds.
 """
 import numpy as np
 
