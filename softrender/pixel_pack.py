@@ -8,8 +8,8 @@ The framebuffer holds RGBA8 colour (alpha reads 255 in a context without alpha),
   signed ones round c * max / 255; packed types round c * (2^n - 1) / 255, except 10-bit fields,
   which replicate (c << 2 | c >> 6); GL_FLOAT is c * (1/255) in float32.
 - GL_LUMINANCE (R + G + B, clamped to 1) and GL_LUMINANCE_ALPHA go through float: float32 L * max,
-  rounded; for the 32-bit types the product is rounded to float32 first, so 1.0 becomes 2^32
-  (GL_UNSIGNED_INT: 0) or 2^31 (GL_INT: -2147483648).
+  rounded half to even; in the 32-bit types that product makes 1.0 into 2^32 (GL_UNSIGNED_INT: 0)
+  or 2^31 (GL_INT: -2147483648).
 - depth: GL_FLOAT is float32(z / (2^24 - 1)); GL_UNSIGNED_INT widens z by replication; the
   others convert that float: GL_UNSIGNED_BYTE truncates z * 255, GL_UNSIGNED_SHORT rounds z * 65535
   in float32, GL_BYTE/GL_SHORT are ((int)(z * (2^n - 1)) - 1) / 2, GL_INT truncates z * (2^31 - 1).
@@ -153,19 +153,6 @@ def _color_values(c: np.ndarray, type_) -> np.ndarray:
     return c if m is None else _round_div(c * m, 255)
 
 
-def _float_values(v: np.ndarray, type_) -> np.ndarray:
-    """float32 values in [0, 1] as `type_`, as Mesa packs luminance: float32 v * max, rounded."""
-    if type_ == C.GL_FLOAT or type_ == GL_HALF_FLOAT:
-        return v
-    if type_ in (C.GL_UNSIGNED_INT, C.GL_INT):
-        limit = 2.0 ** 32 if type_ == C.GL_UNSIGNED_INT else 2.0 ** 31
-        product = (v * F32(limit - 1.0)).astype(np.float64)      # rounded to float32 first
-        overflow = 0 if type_ == C.GL_UNSIGNED_INT else -2 ** 31
-        return np.where(product >= limit, overflow, np.floor(product + 0.5)).astype(np.int64)
-    m = {C.GL_UNSIGNED_BYTE: 255, C.GL_BYTE: 127, C.GL_UNSIGNED_SHORT: 65535, C.GL_SHORT: 32767}[type_]
-    return np.floor(v.astype(np.float64) * m + 0.5).astype(np.int64)
-
-
 _UNORM_MAX = {C.GL_UNSIGNED_BYTE: 255, C.GL_UNSIGNED_SHORT: 65535, C.GL_UNSIGNED_INT: 4294967295}
 _SNORM_MAX = {C.GL_BYTE: 127, C.GL_SHORT: 32767, C.GL_INT: 2147483647}
 
@@ -185,13 +172,13 @@ def _float_to_type(f: np.ndarray, type_) -> np.ndarray:
     return np.where(f > 1.0, top, np.where(f < low, -top if signed else 0, wrapped))
 
 
-def _transferred(rgba: np.ndarray, transfer) -> np.ndarray:
-    """The colour scales and biases of glPixelTransfer applied to 8-bit colours in float32."""
+def _transferred(f: np.ndarray, transfer) -> np.ndarray:
+    """The colour scales and biases of glPixelTransfer applied to float32 colours."""
     scale = np.array([transfer.red_scale, transfer.green_scale, transfer.blue_scale,
                       transfer.alpha_scale], dtype=F32)
     bias = np.array([transfer.red_bias, transfer.green_bias, transfer.blue_bias,
                      transfer.alpha_bias], dtype=F32)
-    return rgba.astype(F32) * _INV_255 * scale + bias
+    return f * scale + bias
 
 
 def _colour_transfer(transfer) -> bool:
@@ -296,13 +283,9 @@ def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.
         values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_, transfer)
     else:
         rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)
-        if _colour_transfer(transfer):
-            values = _transferred_values(rgba, format_, type_, transfer)
-        elif format_ in LUMINANCE_FORMATS:
-            channels = rgba.astype(F32) * _INV_255
-            luminance = np.minimum(channels[..., 0] + channels[..., 1] + channels[..., 2], F32(1.0))
-            parts = [luminance] if format_ == C.GL_LUMINANCE else [luminance, channels[..., 3]]
-            values = _float_values(np.stack(parts, axis=-1), type_)
+        transferred = _colour_transfer(transfer)
+        if transferred or format_ in LUMINANCE_FORMATS:
+            values = _float_path_values(rgba, format_, type_, transfer if transferred else None)
         elif type_ in PACKED_TYPES:
             values = _pack(rgba[..., list(COLOR_FORMATS[format_])], type_)
         else:
@@ -310,13 +293,16 @@ def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.
     return values.astype(dtype).reshape(-1)
 
 
-def _transferred_values(rgba: np.ndarray, format_, type_, transfer) -> np.ndarray:
-    """Colour read with glPixelTransfer's scales and biases, through Mesa's float path: the
-    components scaled and biased in float32, luminance from the clamped components."""
-    f = _transferred(rgba, transfer)
-    if transfer.map_color:
-        # glPixelMap is not implemented: the maps are OpenGL's initial ones, one entry of 0
-        f = np.zeros_like(f)
+def _float_path_values(rgba: np.ndarray, format_, type_, transfer=None) -> np.ndarray:
+    """Colour read through Mesa's float path, which luminance always takes and every format
+    takes under glPixelTransfer (`transfer`, else None): 8-bit components as float32 c / 255,
+    scaled and biased, luminance from the clamped components."""
+    f = rgba.astype(F32) * _INV_255
+    if transfer is not None:
+        f = _transferred(f, transfer)
+        if transfer.map_color:
+            # glPixelMap is not implemented: the maps are OpenGL's initial ones, one entry of 0
+            f = np.zeros_like(f)
     if format_ in LUMINANCE_FORMATS:
         f = np.clip(f, F32(0.0), F32(1.0))
         luminance = np.minimum(f[..., 0] + f[..., 1] + f[..., 2], F32(1.0))
