@@ -64,7 +64,7 @@ class Framebuffer:
         if len(channels) == 4 or (len(channels) == 3 and not self.has_alpha):
             if not self.has_alpha:
                 value |= 0xFF000000
-            self.color32[y0:y1, x0:x1] = value
+            self.color32[y0:y1, x0:x1].fill(value)
             return
         for k in channels:
             self.color[y0:y1, x0:x1, k] = (value >> (8 * k)) & 0xFF
@@ -72,7 +72,7 @@ class Framebuffer:
     def clear_depth(self, value: float, region=None):
         if self.has_depth:
             x0, y0, x1, y1 = region or self.whole()
-            self.depth[y0:y1, x0:x1] = depth24(value)
+            self.depth[y0:y1, x0:x1].fill(depth24(value))
 
     def clear_stencil(self, value: int, writemask: int, region=None):
         """Only the bits of the stencil write mask change (GL: the mask applies to clears too)."""
