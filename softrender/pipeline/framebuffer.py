@@ -8,9 +8,10 @@ glReadPixels returns it.
 A context may lack alpha, depth, stencil or accumulation (`Framebuffer(..., depth_bits=0)`, as an
 OSMesa context can be made). The depth and stencil arrays exist anyway, so the per-fragment
 kernels need no branch on them; `has_depth` and `has_stencil` say whether the buffers are real
-(without one, OpenGL's depth or stencil test passes and writes nothing). Without alpha the
-colour buffer's alpha byte holds 255 everywhere (clears and glAccum keep it so), which is what
-destination alpha and read-back see.
+(without one, OpenGL's depth or stencil test passes and writes nothing). Without alpha
+(`has_alpha` false) destination alpha is 1: the colour buffer starts with alpha 255 and clears and
+glAccum keep it so; the per-fragment stage must too (write 255, or mask alpha off). Read-back
+gives 255 whatever the byte holds.
 """
 import numpy as np
 
@@ -29,7 +30,7 @@ class Framebuffer:
                                     ("depth_bits", depth_bits, DEPTH_BITS),
                                     ("stencil_bits", stencil_bits, STENCIL_BITS),
                                     ("accum_bits", accum_bits, ACCUM_BITS)):
-            if isinstance(bits, bool) or bits not in allowed:
+            if not isinstance(bits, int) or isinstance(bits, bool) or bits not in allowed:
                 raise ValueError(f"{name} must be one of {allowed}, not {bits!r}")
         self.width, self.height = width, height
         self.alpha_bits, self.depth_bits = alpha_bits, depth_bits
@@ -63,7 +64,7 @@ class Framebuffer:
         if len(channels) == 4 or (len(channels) == 3 and not self.has_alpha):
             if not self.has_alpha:
                 value |= 0xFF000000
-            self.color32[y0:y1, x0:x1] = value
+            self.color32[y0:y1, x0:x1].fill(value)
             return
         for k in channels:
             self.color[y0:y1, x0:x1, k] = (value >> (8 * k)) & 0xFF
@@ -71,7 +72,7 @@ class Framebuffer:
     def clear_depth(self, value: float, region=None):
         if self.has_depth:
             x0, y0, x1, y1 = region or self.whole()
-            self.depth[y0:y1, x0:x1] = depth24(value)
+            self.depth[y0:y1, x0:x1].fill(depth24(value))
 
     def clear_stencil(self, value: int, writemask: int, region=None):
         """Only the bits of the stencil write mask change (GL: the mask applies to clears too)."""
