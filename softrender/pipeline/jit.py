@@ -18,15 +18,16 @@ from numba import njit
 from numba.core.caching import CompileResultCacheImpl, FunctionCache
 
 
-def _sources_hash() -> str:
+def sources_hash(folder: Path) -> str:
+    """A hash of every Python source in `folder`: names and contents."""
     digest = hashlib.sha256()
-    for path in sorted(Path(__file__).parent.glob("*.py")):
+    for path in sorted(folder.glob("*.py")):
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 
 
-SOURCES_HASH = _sources_hash()
+SOURCES_HASH = sources_hash(Path(__file__).parent)
 
 
 class _PipelineCacheImpl(CompileResultCacheImpl):
