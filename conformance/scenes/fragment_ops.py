@@ -392,7 +392,7 @@ def colour_mask_channels(gl, glu, glut):
 
 @scene(feature=FEATURE, width=64, height=64)
 def dither_on_off(gl, glu, glut):
-    """GL_DITHER (on by default, queried) on and off over smooth gradients: Mesa does not dither 8-bit colour buffers, so the top half (dither on) equals the bottom half (off) row for row."""
+    """GL_DITHER (on by default, queried) on and off over the same smooth gradient: Mesa does not dither 8-bit colour buffers, so the top half (dither on) shows no dither pattern and matches the bottom half (off) up to one level on 0.2% of the pixels (rounding of the colour planes at other rows). A dither of one level would stay within the pass rule; this scene checks the state and that dithering changes nothing more."""
     setup_window(gl, 64, 64, BLACK)
     gl.glIsEnabled(gl.GL_DITHER)
     for half, enabled in enumerate((False, True)):
