@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from . import scene
 from .common import rectangle, setup_window
+from .stipple import CHECKER_4
 
 FEATURE = "fragment_ops"
 BLACK = (0.0, 0.0, 0.0, 1.0)
@@ -491,3 +492,31 @@ def logic_op_with_blend_lines_points(gl, glu, glut):
     gl.glVertex2f(48.3, 62.3)
     gl.glEnd()
     gl.glDisable(gl.GL_COLOR_LOGIC_OP)
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def discards_before_stencil_and_depth(gl, glu, glut):
+    """GL's order of fragment operations: scissor, polygon stipple and alpha test come before the stencil and depth tests, so fragments they discard change neither buffer. A quad with stencil ops REPLACE 1 on every outcome is drawn with the scissor box (4, 4, 44, 56), a 4-pixel checker stipple over its top half and an alpha ramp tested with GL_GREATER 0.4, writing depth 0.25; the stencil then shows in yellow where it was written, and a blue quad at depth 0.5 drawn afterwards with GL_LESS everywhere shows where depth was not written."""
+    _window(gl, 64, 64, NAVY, depth_test=True)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(4, 4, 44, 56)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.4)
+    gl.glPolygonStipple(CHECKER_4)
+    for y0, y1, stippled in ((0.0, 32.0, False), (32.0, 64.0, True)):
+        if stippled:
+            gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y, alpha in ((0.0, y0, 0.0), (64.0, y0, 1.0), (64.0, y1, 1.0), (0.0, y1, 0.0)):
+            gl.glColor4f(0.9, 0.3, 0.2, alpha)
+            gl.glVertex3f(x, y, 0.5)
+        gl.glEnd()
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    _show_stencil(gl, 0.0, 0.0, 64.0, 64.0, ((1, (1.0, 0.9, 0.2)),))
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    rectangle(gl, gl.GL_QUADS, 0.0, 0.0, 64.0, 64.0, (0.2, 0.4, 1.0), 0.0)
