@@ -139,7 +139,7 @@ def blend_func_separate(gl, glu, glut):
 
 @scene(feature=FEATURE, width=W, height=H)
 def blend_color_sweep(gl, glu, glut):
-    """glBlendColor values in turn, each for one column blended with (CONSTANT_COLOR, ONE_MINUS_CONSTANT_ALPHA): (0, 0, 0, 0), (1, 1, 1, 1), (0.25, 0.5, 0.75, 0.5), (0.9, 0.1, 0.5, 0.2), and one out of range, (-0.5, 1.5, 0.5, 2) (clamped when it is used with an 8-bit buffer); the last blend colour is queried."""
+    """glBlendColor values in turn, each for one column blended with (CONSTANT_COLOR, ONE_MINUS_CONSTANT_ALPHA): (0, 0, 0, 0), (1, 1, 1, 1), (0.25, 0.5, 0.75, 0.5), (0.9, 0.1, 0.5, 0.2), and one out of range, (-0.5, 1.5, 0.5, 2), which Mesa clamps: the query returns (0, 1, 0.5, 1)."""
     _window(gl)
     _destination(gl, 0.0, 0.0, float(W), float(H))
     gl.glEnable(gl.GL_BLEND)
