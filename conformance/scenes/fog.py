@@ -267,7 +267,7 @@ def _specular_sphere(gl, x, z):
 
 @scene(feature=FEATURE, width=W, height=H)
 def fog_lit_specular_spheres(gl, glu, glut):
-    """Three lit spheres with a bright specular highlight (shininess 20) at distances 4, 9 and 18, under GL_EXP fog (density 0.09): fog applies to the summed lit colour, highlight included, so the far sphere's highlight is fogged as much as its body."""
+    """Three lit spheres with a bright specular highlight (shininess 20) at distances 4, 9 and 18, under GL_EXP fog (density 0.09): fog applies to the summed lit colour, highlight included, so the far sphere's highlight is fogged as much as its body. softpipe differs from llvmpipe on 1.2% of the pixels (up to 19 levels, on the sphere outlines and highlights)."""
     gl.glViewport(0, 0, W, H)
     gl.glClearColor(*FOG)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
