@@ -284,3 +284,23 @@ def fog_lit_specular_spheres(gl, glu, glut):
     enable_fog(gl, gl.GL_EXP, FOG, density=0.09)
     for x, z in ((-1.6, -4.0), (0.9, -9.0), (4.5, -18.0)):
         _specular_sphere(gl, x, z)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def fog_distance_is_eye_z(gl, glu, glut):
+    """The fog distance is |z_eye|, not the radial distance: under a wide frustum (about 110 degrees across) a flat wall at z = -8 facing the eye is fogged uniformly (GL_EXP, density 0.15), although its top corners lie nearly twice as far from the eye as its nearest point; a second wall turned 60 degrees about y, whose z varies, fades across."""
+    setup_window(gl, W, H, SKY, depth_test=True, depth_func=gl.GL_LESS, unmask_depth=True)
+    load_frustum(gl, -1.4, 1.4, -0.95, 0.95, 1.0, 40.0)
+    enable_fog(gl, gl.GL_EXP, FOG, density=0.15)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(1.0, 0.3, 0.2)
+    for x, y in ((-12.0, 0.5), (12.0, 0.5), (12.0, 8.0), (-12.0, 8.0)):
+        gl.glVertex3f(x, y, -8.0)
+    gl.glEnd()
+    gl.glTranslatef(0.0, -3.0, -8.0)
+    gl.glRotatef(60.0, 0.0, 1.0, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.2, 0.5, 1.0)
+    for x, y in ((-10.0, -4.0), (10.0, -4.0), (10.0, 2.5), (-10.0, 2.5)):
+        gl.glVertex3f(x, y, 0.0)
+    gl.glEnd()
