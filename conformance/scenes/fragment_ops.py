@@ -520,3 +520,24 @@ def discards_before_stencil_and_depth(gl, glu, glut):
     _show_stencil(gl, 0.0, 0.0, 64.0, 64.0, ((1, (1.0, 0.9, 0.2)),))
     gl.glEnable(gl.GL_DEPTH_TEST)
     rectangle(gl, gl.GL_QUADS, 0.0, 0.0, 64.0, 64.0, (0.2, 0.4, 1.0), 0.0)
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def stencil_counts_overlaps_in_one_batch(gl, glu, glut):
+    """Six overlapping triangles in one glBegin(GL_TRIANGLES) with GL_INCR on depth pass (colour writes off, depth test GL_ALWAYS): every fragment must see the stencil left by the triangles before it in the same batch, so each pixel counts how many triangles cover it; counts 0 to 6 shown as a colour ramp."""
+    _window(gl, 64, 64, NAVY, depth_test=True)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(6):
+        dx, dy = 5.0 * (k % 3), 6.0 * (k // 3)
+        gl.glVertex2f(2.3 + dx, 3.7 + dy)
+        gl.glVertex2f(50.1 + dx, 9.9 + dy)
+        gl.glVertex2f(20.6 + dx * 1.5, 52.2 + dy)
+    gl.glEnd()
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    _show_stencil(gl, 0.0, 0.0, 64.0, 64.0,
+                  [(n, (n / 6.0, 0.3 + 0.1 * n, 1.0 - n / 6.0)) for n in range(7)])
