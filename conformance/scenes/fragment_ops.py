@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from . import scene
 from .common import rectangle, setup_window
+from .stipple import CHECKER_4
 
 FEATURE = "fragment_ops"
 BLACK = (0.0, 0.0, 0.0, 1.0)
@@ -392,7 +393,7 @@ def colour_mask_channels(gl, glu, glut):
 
 @scene(feature=FEATURE, width=64, height=64)
 def dither_on_off(gl, glu, glut):
-    """GL_DITHER (on by default, queried) on and off over smooth gradients: Mesa does not dither 8-bit colour buffers, so the top half (dither on) equals the bottom half (off) row for row."""
+    """GL_DITHER (on by default, queried) on and off over the same smooth gradient: Mesa does not dither 8-bit colour buffers, so the top half (dither on) shows no dither pattern and matches the bottom half (off) up to one level on 0.2% of the pixels (rounding of the colour planes at other rows). A dither of one level would stay within the pass rule; this scene checks the state and that dithering changes nothing more."""
     setup_window(gl, 64, 64, BLACK)
     gl.glIsEnabled(gl.GL_DITHER)
     for half, enabled in enumerate((False, True)):
@@ -491,3 +492,52 @@ def logic_op_with_blend_lines_points(gl, glu, glut):
     gl.glVertex2f(48.3, 62.3)
     gl.glEnd()
     gl.glDisable(gl.GL_COLOR_LOGIC_OP)
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def discards_before_stencil_and_depth(gl, glu, glut):
+    """GL's order of fragment operations: scissor, polygon stipple and alpha test come before the stencil and depth tests, so fragments they discard change neither buffer. A quad with stencil ops REPLACE 1 on every outcome is drawn with the scissor box (4, 4, 44, 56), a 4-pixel checker stipple over its top half and an alpha ramp tested with GL_GREATER 0.4, writing depth 0.25; the stencil then shows in yellow where it was written, and a blue quad at depth 0.5 drawn afterwards with GL_LESS everywhere shows where depth was not written."""
+    _window(gl, 64, 64, NAVY, depth_test=True)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(4, 4, 44, 56)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.4)
+    gl.glPolygonStipple(CHECKER_4)
+    for y0, y1, stippled in ((0.0, 32.0, False), (32.0, 64.0, True)):
+        if stippled:
+            gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y, alpha in ((0.0, y0, 0.0), (64.0, y0, 1.0), (64.0, y1, 1.0), (0.0, y1, 0.0)):
+            gl.glColor4f(0.9, 0.3, 0.2, alpha)
+            gl.glVertex3f(x, y, 0.5)
+        gl.glEnd()
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    _show_stencil(gl, 0.0, 0.0, 64.0, 64.0, ((1, (1.0, 0.9, 0.2)),))
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    rectangle(gl, gl.GL_QUADS, 0.0, 0.0, 64.0, 64.0, (0.2, 0.4, 1.0), 0.0)
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def stencil_counts_overlaps_in_one_batch(gl, glu, glut):
+    """Six overlapping triangles in one glBegin(GL_TRIANGLES) with GL_INCR on depth pass (colour writes off, depth test GL_ALWAYS): every fragment must see the stencil left by the triangles before it in the same batch, so each pixel counts how many triangles cover it; counts 0 to 6 shown as a colour ramp."""
+    _window(gl, 64, 64, NAVY, depth_test=True)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(6):
+        dx, dy = 5.0 * (k % 3), 6.0 * (k // 3)
+        gl.glVertex2f(2.3 + dx, 3.7 + dy)
+        gl.glVertex2f(50.1 + dx, 9.9 + dy)
+        gl.glVertex2f(20.6 + dx * 1.5, 52.2 + dy)
+    gl.glEnd()
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    _show_stencil(gl, 0.0, 0.0, 64.0, 64.0,
+                  [(n, (n / 6.0, 0.3 + 0.1 * n, 1.0 - n / 6.0)) for n in range(7)])
