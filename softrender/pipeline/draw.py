@@ -89,10 +89,10 @@ def _user_planes(state, projection, clip, codes):
 def _through_draw_stages(state) -> bool:
     """Whether Mesa sends every triangle through its draw module's stages (draw_need_pipeline),
     which split quads as a clipped draw does: polygon stipple (llvmpipe installs draw's stipple
-    stage), point or line polygon offset, two-sided lighting (unfilled modes are asked apart)."""
+    stage), point or line polygon offset (unfilled modes are asked apart). Two-sided lighting,
+    which draw_need_pipeline also names, does not change llvmpipe's split (measured)."""
     on = state.enabled.__contains__
-    return (on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
-            or bool(state.lighting and state.light.two_side))
+    return on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
 
 
 def _clamped_colors(colors, constant_colors):
@@ -240,7 +240,8 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
         return
     for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, edges, fb.height):
         if kind == TRIANGLES:
-            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, offset)
+            # culled and offset per vertex by the draw stages already, as in Mesa
+            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET)
         elif kind == LINES:   # polygon edges: not stippled (as a gap: Mesa's stipple stage follows)
             _draw_lines(ctx, piece_win, piece_vary, piece, NO_STIPPLE, NO_RESETS, bounds, fb, fragment)
         else:
