@@ -1,4 +1,5 @@
-"""Runs one batch of vertices through the stages: vertex -> assemble -> clip -> raster -> fragment.
+"""Runs one batch of vertices through the stages: vertex -> assemble -> clip -> raster -> fragment
+(with polygon mode GL_LINE or GL_POINT, clipped triangles go through pipeline/unfilled.py first).
 
 Inputs arrive as arrays: positions (N, 4) float32 in object space, colours (N, 4) float32, normals
 (N, 3) float32 (only while lighting is enabled, else None) and the primitive index lists of
@@ -137,24 +138,20 @@ def _flat(vertices, prims, provoking):
             np.arange(len(ids), dtype=np.int32).reshape(-1, per_prim))
 
 
-def _clipped(state, vertices, prims, clip_kernel, height, planes, edges=None):
+def _clipped(state, vertices, prims, clip_kernel, height, planes, *per_prim):
     """Primitives inside the frustum and user planes keep their vertices; crossing ones are
     clipped into new ones, appended with their own window coordinates, each in its place among
-    the others. Returns (window coordinates, varyings, primitives, their edge masks)."""
+    the others. `per_prim`: arrays of one value per primitive that the kernel carries along (the
+    edge masks of clip_triangles). Returns (window coordinates, varyings, primitives, *per_prim)."""
     clip, win, codes, vary = vertices
     if not codes.any():
-        return win, vary, prims, edges
-    args = (clip, vary, np.ascontiguousarray(prims), codes, clip.shape[0]) + planes
-    if clip_kernel is clipping.clip_triangles:
-        new_clip, new_vary, prims, new_edges = clip_kernel(
-            *args, edges if edges is not None else clipping.NO_EDGES)
-        edges = new_edges if edges is not None else None
-    else:
-        new_clip, new_vary, prims = clip_kernel(*args)
-    if not len(new_clip):
-        return win, vary, prims, edges
-    new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
-    return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims, edges
+        return (win, vary, prims) + per_prim
+    new_clip, new_vary, *clipped = clip_kernel(clip, vary, np.ascontiguousarray(prims), codes,
+                                              clip.shape[0], *planes, *per_prim)
+    if len(new_clip):
+        new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
+        win, vary = np.concatenate([win, new_win]), np.concatenate([vary, new_vary])
+    return (win, vary, *clipped)
 
 
 def _triangles(state, vertices, tris, provoking, bounds, fb, fops, planes, edges):
@@ -162,14 +159,15 @@ def _triangles(state, vertices, tris, provoking, bounds, fb, fops, planes, edges
     pipeline/unfilled.py, which turns them into the pieces to draw."""
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
-    win, vary, tris, edges = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
-                                      planes, edges)
+    masks = clipping.NO_EDGES if edges is None else edges
+    win, vary, tris, masks = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
+                                      planes, masks)
     if len(tris) == 0:
         return
     if edges is None:
         _draw_triangles(win, vary, tris, bounds, fb, fops)
         return
-    for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, edges, fb.height):
+    for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, masks, fb.height):
         if kind == TRIANGLES:
             _draw_triangles(piece_win, piece_vary, piece, bounds, fb, fops)
         elif kind == LINES:
@@ -186,7 +184,7 @@ def _draw_triangles(win, vary, tris, bounds, fb, fops):
 def _lines(state, vertices, segs, provoking, bounds, fb, fops, planes):
     if provoking is not None:
         vertices, segs = _flat(vertices, segs, provoking)
-    win, vary, segs, _ = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
+    win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
     if len(segs) == 0:
         return
     _draw_lines(state, win, vary, segs, bounds, fb, fops)
