@@ -191,3 +191,59 @@ def clip_plane_queries_and_errors(gl, glu, glut):
     gl.glClipPlane(gl.GL_CLIP_PLANE1, None)
     gl.glGetError()
     gl.glGetClipPlane(gl.GL_CLIP_PLANE1)
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def clip_planes_vertices_on_the_planes(gl, glu, glut):
+    """Perspective, a rotated and translated modelview: a fan of thin smooth triangles whose corners lie on or next to two user planes (and their crossing), so that which side each corner is on, and where the cuts fall, show the arithmetic of the distances."""
+    gl.glViewport(0, 0, 64, 64)
+    clear(gl, BACKGROUND)
+    load_frustum(gl, left=-0.6, right=0.6, bottom=-0.6, top=0.6, near=1.0, far=10.0)
+    set_depth_test(gl, False)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glTranslatef(0.1, -0.05, -3.0)
+    gl.glRotatef(17.0, 0.3, 1.0, 0.2)
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.0, 0.0, -0.1))     # x >= 0.1 in these coordinates
+    gl.glClipPlane(gl.GL_CLIP_PLANE1, (0.0, 1.0, 0.0, 0.3))      # y >= -0.3
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+    gl.glEnable(gl.GL_CLIP_PLANE1)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(24):
+        angle = 2.0 * math.pi * k / 24
+        x1, y1 = 0.1 + 1.4 * math.cos(angle), -0.3 + 1.4 * math.sin(angle)
+        x2, y2 = 0.1 + 1.4 * math.cos(angle + 0.2), -0.3 + 1.4 * math.sin(angle + 0.2)
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glVertex3f(0.1, -0.3 + 0.01 * (k % 3 - 1), 0.05 * (k % 5))
+        gl.glColor3f(1.0, 0.2 * (k % 5), 0.0)
+        gl.glVertex3f(x1, y1, 0.0)
+        gl.glColor3f(0.0, 0.3, 1.0)
+        gl.glVertex3f(x2 if k % 4 else 0.1, y2, -0.2)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINES)
+    for k in range(12):
+        gl.glColor3f(0.0, 1.0, 0.4)
+        gl.glVertex3f(0.1, -1.2 + 0.2 * k, 0.1)
+        gl.glColor3f(1.0, 1.0, 0.0)
+        gl.glVertex3f(-0.9 + 0.18 * k, -0.3, 0.3)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def clip_plane_points_on_the_plane(gl, glu, glut):
+    """A grid of points lying on a user plane (in object space, under a rotated modelview and a perspective projection): each is drawn or dropped by the sign its distance to the plane gets in Mesa's arithmetic (the plane carried into clip space, multiply-adds fused)."""
+    gl.glViewport(0, 0, 64, 64)
+    clear(gl, BACKGROUND)
+    load_frustum(gl, left=-0.7, right=0.7, bottom=-0.7, top=0.7, near=1.0, far=10.0)
+    set_depth_test(gl, False)
+    gl.glTranslatef(0.05, 0.1, -3.0)
+    gl.glRotatef(23.0, 0.4, 1.0, 0.3)
+    a, b, c, d = 0.3, -0.5, 0.8, 0.17
+    gl.glClipPlane(gl.GL_CLIP_PLANE2, (a, b, c, d))
+    gl.glEnable(gl.GL_CLIP_PLANE2)
+    gl.glBegin(gl.GL_POINTS)
+    for j in range(30):
+        for i in range(30):
+            x, y = -1.45 + 0.1 * i, -1.45 + 0.1 * j
+            gl.glColor3f(0.3 + 0.02 * i, 1.0, 0.3 + 0.02 * j)
+            gl.glVertex3f(x, y, -(a * x + b * y + d) / c)
+    gl.glEnd()
