@@ -183,9 +183,11 @@ class Context:
         # vbo's vertex format grows there too, whether or not lighting reads the normal.
         self.per_vertex_normals_from = None
         # Edge flags cost nothing per vertex: the flag at the batch's start and each change, as
-        # (first vertex, flag); only polygon mode LINE and POINT read them.
+        # (first vertex, flag); only polygon mode LINE and POINT read them. The first glEdgeFlag
+        # inside glBegin/glEnd grows the vbo's vertex format as glColor's does (a cut).
         self.edge_flag_start = bool(self.state.current.edge_flag[0])
         self.edge_flag_changes = []
+        self.per_vertex_edge_flags_from = None
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -203,7 +205,7 @@ class Context:
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
-        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from)
+        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from, self.per_vertex_edge_flags_from)
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
         _publish_sink(ignore_vertex)
@@ -254,6 +256,8 @@ class Context:
 
     def set_edge_flag(self, flag: bool):
         """glEdgeFlag: the current edge flag, for the vertices given from now on."""
+        if self.begin_mode is not None and self.per_vertex_edge_flags_from is None:
+            self.per_vertex_edge_flags_from = self.batch_count()
         if flag != bool(self.state.current.edge_flag[0]):
             self.state.current.edge_flag = (int(flag),)
             self.edge_flag_changes.append((self.batch_count(), flag))
