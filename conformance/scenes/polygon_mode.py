@@ -411,3 +411,28 @@ def quad_split_after_first_edge_flag_call(gl, glu, glut):
     gl.glColor3f(1.0, 1.0, 1.0)
     gl.glVertex2f(-0.375, 0.351)
     gl.glEnd()
+
+
+@scene(feature=FEATURE, width=64, height=64)
+def polygon_mode_fill_offset_beside_line_faces(gl, glu, glut):
+    """With back faces in GL_LINE, front faces filled and GL_POLYGON_OFFSET_FILL: llvmpipe leaves the offset of the filled faces to Mesa's draw module too (per vertex, before rasterization); a tilted grid drawn twice, the second time offset towards the eye, wins the depth test everywhere."""
+    setup_window(gl, 64, 64, BACKGROUND, depth_test=True, depth_func=gl.GL_LESS)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0.0, 64.0, 0.0, 64.0, -50.0, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+
+    def tilted_grid(colour):
+        gl.glColor3f(*colour)
+        gl.glBegin(gl.GL_QUADS)
+        for j in range(3):
+            for i in range(3):
+                for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                    x, y = 3.5 + 19.1 * (i + di), 3.5 + 18.7 * (j + dj)
+                    gl.glVertex3f(x, y, 0.35 * x - 0.5 * y + 0.01 * x * y)
+        gl.glEnd()
+    gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+    tilted_grid((0.8, 0.2, 0.2))
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(-1.0, -1.0)
+    tilted_grid((0.2, 0.9, 0.3))
