@@ -752,7 +752,8 @@ MAX_CLIP_PLANES = 8     # Mesa's GL_MAX_CLIP_PLANES
 def glClipPlane(plane, equation):
     """The plane a*x + b*y + c*z + d*w >= 0, stored in eye space: Mesa converts the doubles to
     float and multiplies the row vector by its inverse of the modelview current at the call."""
-    values = _arguments.fixed_array(equation, _arguments.GLdouble, 4)
+    values = _arguments.fixed_array(equation, _arguments.GLdouble, 4)   # PyOpenGL's array first,
+    plane = _arguments.convert(plane, _arguments.GLenum, 1)           # then ctypes' scalar
     ctx = _ctx()
     if _outside(ctx, glClipPlane, (plane, equation)):
         return
@@ -1326,7 +1327,7 @@ _arguments.apply_signatures(globals(), {
     "glDrawArrays": (_A.GLenum, _A.GLint, _A.GLsizei), "glArrayElement": (_A.GLint,),
     "glPushMatrix": (), "glPopMatrix": (), "glLoadIdentity": (), "glFinish": (), "glFlush": (),
     "glGetError": (),
-    "glClipPlane": (_A.GLenum, None), "glGetClipPlane": (_A.GLenum,),
+    "glClipPlane": (None, None), "glGetClipPlane": (_A.GLenum,),
     "glEdgeFlag": (_A.GLboolean,), "glEdgeFlagPointer": (_A.GLsizei, None),
     "glPolygonMode": (_A.GLenum, _A.GLenum), "glCullFace": (_A.GLenum,), "glFrontFace": (_A.GLenum,),
     "glPolygonOffset": (_A.GLfloat, _A.GLfloat),

@@ -157,7 +157,7 @@ def clip_planes_all_eight(gl, glu, glut):
 
 @scene(feature=FEATURE, width=16, height=16)
 def clip_plane_queries_and_errors(gl, glu, glut):
-    """glGetClipPlane after planes set under a rotated and translated modelview (Mesa's float arithmetic, PyOpenGL's float64 array), glIsEnabled, and the errors: a plane past GL_CLIP_PLANE7, inside glBegin/glEnd, equations of the wrong length or type."""
+    """glGetClipPlane after planes set under a rotated and translated modelview (Mesa's float arithmetic, PyOpenGL's float64 array), glIsEnabled, and the errors: a plane past GL_CLIP_PLANE7, inside glBegin/glEnd, equations of the wrong length or type, a plane that is not an enum (the equation is converted first), an extra argument (passed on by ctypes)."""
     clear(gl, BACKGROUND)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
@@ -189,6 +189,9 @@ def clip_plane_queries_and_errors(gl, glu, glut):
     gl.glClipPlane(gl.GL_CLIP_PLANE1, [1.0, 2.0, 3.0, 4.0, 5.0])
     gl.glClipPlane(gl.GL_CLIP_PLANE1, 5)
     gl.glClipPlane(gl.GL_CLIP_PLANE1, None)
+    gl.glClipPlane("plane", (1.0, 2.0, 3.0))
+    gl.glClipPlane("plane", (1.0, 2.0, 3.0, 4.0))
+    gl.glClipPlane(gl.GL_CLIP_PLANE1, (0.5, 0.25, 0.125, 2.0), 7)
     gl.glGetError()
     gl.glGetClipPlane(gl.GL_CLIP_PLANE1)
 
