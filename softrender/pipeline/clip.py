@@ -70,8 +70,8 @@ def outcode(pos):
 @kernel()
 def user_outcodes(clip, planes, enabled, codes):
     """Add bit 6 + i to the outcode of each vertex outside enabled user plane i: the plane's
-    distance below 0, from multiply-adds fused as in draw's compiled vertex code (a NaN distance
-    is not outside there)."""
+    distance below 0, from multiply-adds fused as in draw's compiled vertex code (measured: points
+    lying on a plane, scene clip_plane_points_on_the_plane; a NaN distance is not outside there)."""
     for v in range(clip.shape[0]):
         x = np.float64(clip[v, 0])
         y = np.float64(clip[v, 1])
