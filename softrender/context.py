@@ -210,19 +210,11 @@ class Context:
         # Likewise the first vertex after the batch's first glNormal inside glBegin/glEnd: the
         # vbo's vertex format grows there too, whether or not lighting reads the normal.
         self.per_vertex_normals_from = None
-<<<<<<< HEAD
         # Edge flags (read by polygon mode LINE and POINT only) and fog coordinates (read by fog
         # with GL_FOG_COORD_SRC = GL_FOG_COORD) cost nothing per vertex: changes are noted.
         self.edge_flags = AttributeChanges(bool(self.state.current.edge_flag[0]))
         self.fog_coords = AttributeChanges(float(self.state.current.fog_coord[0]))
-=======
-        # Edge flags cost nothing per vertex: the flag at the batch's start and each change, as
-        # (first vertex, flag); only polygon mode LINE and POINT read them. The first glEdgeFlag
-        # inside glBegin/glEnd grows the vbo's vertex format as glColor's does (a cut).
-        self.edge_flag_start = bool(self.state.current.edge_flag[0])
-        self.edge_flag_changes = []
-        self.per_vertex_edge_flags_from = None
->>>>>>> geometry
+        self.per_vertex_edge_flags_from = None     # the first glEdgeFlag inside glBegin/glEnd: a cut
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
