@@ -164,7 +164,7 @@ def soft_render(c):
             if c["mode"] == LINE_LOOP and n > 1:
                 seg.append((n - 1, 0))
         seg = np.array(seg, np.int32).reshape(-1, 2)
-        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], (0, 0xFFFF),
+        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], 0, (0, 0xFFFF),
                      NO_RESETS, target, depth, fops, bounds, y_down)
     return color, depth
 

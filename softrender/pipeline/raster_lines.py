@@ -27,11 +27,14 @@ floor() of those coordinates, so the kernel repeats them in that space, in float
 Rendering into a GL framebuffer object is not flipped (y_down=0).
 """
 
+import math
+
 import numpy as np
 
 from .fragment import write_fragment
 from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
+from .raster_points import triangle_plane
 from .stipple import interpolate_end, segment_length, stipple_bit
 
 MAX_LINE_WIDTH = np.float32(255.0)   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
@@ -204,6 +207,47 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         Y[2] = Y[1]
         Y[3] = Y[0]
 
+    # Attribute planes a = a0 + dadx * px + dady * py over pixel indices, built on the first
+    # vertex in float32 and evaluated with fused multiply-adds, as llvmpipe's setup and its
+    # fragment shader do: colour as c/w and 1/w (perspective-correct), depth affine.
+    ox = np.float32(x1 - FHALF)
+    oy = np.float32(y1 - FHALF)
+    for k in range(6):
+        if k < 4:
+            if flat:
+                A0[0, k] = colors[ib, k]
+                ADX[0, k] = F0
+                ADY[0, k] = F0
+                continue
+            a1 = np.float32(np.float32(colors[ia, k]) * w1)
+            a2 = np.float32(np.float32(colors[ib, k]) * w2)
+        elif k == 4:
+            a1 = w1
+            a2 = w2
+        else:
+            a1 = z1
+            a2 = z2
+        da = np.float32(a1 - a2)
+        dadx = np.float32(np.float32(da * pdx) * oneoverarea)
+        dady = np.float32(np.float32(da * pdy) * oneoverarea)
+        ADX[0, k] = dadx
+        ADY[0, k] = dady
+        A0[0, k] = np.float32(a1 - np.float32(np.float32(dadx * ox) + np.float32(dady * oy)))
+
+    _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 0, color_fb, depth_fb, fops,
+               gx0, gy0, gx1, gy1, y_down, H)
+
+
+@kernel()
+def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, color_fb, depth_fb, fops,
+               gx0, gy0, gx1, gy1, y_down, H):
+    """Every pixel of the four-sided polygon X, Y (corners in 1/256 pixel, Gallium rows, in
+    the winding the edge rule expects) through fragment.write_fragment, with llvmpipe's coverage
+    rule. A0, ADX, ADY: the attribute planes (r, g, b, a as c/w, 1/w, z, and for smooth lines
+    the coverage attribute as u/w, 4 values), row 0 for the whole polygon, or, with `smooth`,
+    rows 0 and 1 for the two triangles of an antialiased line (_smooth_quad), split by the
+    diagonal X[3], Y[3] -> X[1], Y[1]."""
+    bottom_rule = y_down
     # Pixel bounding box; the +adj moves rows by one subpixel for the bottom-edge fill rule.
     adj = 1 if bottom_rule else 0
     xmin = min(min(X[0], X[1]), min(X[2], X[3]))
@@ -238,33 +282,6 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         DX[i] = dcdx * FIXED_ONE
         DY[i] = dcdy * FIXED_ONE
 
-    # Attribute planes a = a0 + dadx * px + dady * py over pixel indices, built on the first
-    # vertex in float32 and evaluated with fused multiply-adds, as llvmpipe's setup and its
-    # fragment shader do: colour as c/w and 1/w (perspective-correct), depth affine.
-    ox = np.float32(x1 - FHALF)
-    oy = np.float32(y1 - FHALF)
-    for k in range(6):
-        if k < 4:
-            if flat:
-                A0[k] = colors[ib, k]
-                ADX[k] = F0
-                ADY[k] = F0
-                continue
-            a1 = np.float32(np.float32(colors[ia, k]) * w1)
-            a2 = np.float32(np.float32(colors[ib, k]) * w2)
-        elif k == 4:
-            a1 = w1
-            a2 = w2
-        else:
-            a1 = z1
-            a2 = z2
-        da = np.float32(a1 - a2)
-        dadx = np.float32(np.float32(da * pdx) * oneoverarea)
-        dady = np.float32(np.float32(da * pdy) * oneoverarea)
-        ADX[k] = dadx
-        ADY[k] = dady
-        A0[k] = np.float32(a1 - np.float32(np.float32(dadx * ox) + np.float32(dady * oy)))
-
     for py in range(by0, by1):
         # The covered pixels of a row form one span: narrow [lo, hi) edge by edge.
         lo = bx0
@@ -288,25 +305,148 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         fy = np.float32(py)
         for px in range(lo, hi):
             fx = np.float32(px)
-            z = fma32(ADY[5], fy, fma32(ADX[5], fx, A0[5]))
+            t = 0
+            if smooth and (X[1] - X[3]) * (py * FIXED_ONE - Y[3]) - (Y[1] - Y[3]) * (px * FIXED_ONE - X[3]) > 0:
+                t = 1
+            z = fma32(ADY[t, 5], fy, fma32(ADX[t, 5], fx, A0[t, 5]))
             if flat:
-                r_ = A0[0]
-                g_ = A0[1]
-                b_ = A0[2]
-                a_ = A0[3]
+                r_ = A0[t, 0]
+                g_ = A0[t, 1]
+                b_ = A0[t, 2]
+                a_ = A0[t, 3]
+                inv = F1
             else:
-                inv = np.float32(F1 / fma32(ADY[4], fy, fma32(ADX[4], fx, A0[4])))
-                r_ = np.float32(fma32(ADY[0], fy, fma32(ADX[0], fx, A0[0])) * inv)
-                g_ = np.float32(fma32(ADY[1], fy, fma32(ADX[1], fx, A0[1])) * inv)
-                b_ = np.float32(fma32(ADY[2], fy, fma32(ADX[2], fx, A0[2])) * inv)
-                a_ = np.float32(fma32(ADY[3], fy, fma32(ADX[3], fx, A0[3])) * inv)
+                inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
+                r_ = np.float32(fma32(ADY[t, 0], fy, fma32(ADX[t, 0], fx, A0[t, 0])) * inv)
+                g_ = np.float32(fma32(ADY[t, 1], fy, fma32(ADX[t, 1], fx, A0[t, 1])) * inv)
+                b_ = np.float32(fma32(ADY[t, 2], fy, fma32(ADX[t, 2], fx, A0[t, 2])) * inv)
+                a_ = np.float32(fma32(ADY[t, 3], fy, fma32(ADX[t, 3], fx, A0[t, 3])) * inv)
+            if smooth:
+                a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
             write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_)
 
 
+@kernel(inline="always")
+def _saturate(v):
+    return v if v < F1 else F1 if v >= F0 else F0     # NaN -> 0 as well
+
+
+@kernel(inline="always")
+def _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv):
+    """The antialiased line's coverage at a pixel, as nir_lower_aaline_fs computes it from the
+    attribute (u, hw, v, hl): saturate(hw - |u|) * saturate(hl - |v|)."""
+    u = np.float32(fma32(ADY[t, 6], fy, fma32(ADX[t, 6], fx, A0[t, 6])) * inv)
+    hw = np.float32(fma32(ADY[t, 7], fy, fma32(ADX[t, 7], fx, A0[t, 7])) * inv)
+    v = np.float32(fma32(ADY[t, 8], fy, fma32(ADX[t, 8], fx, A0[t, 8])) * inv)
+    hl = np.float32(fma32(ADY[t, 9], fy, fma32(ADX[t, 9], fx, A0[t, 9])) * inv)
+    return np.float32(_saturate(np.float32(hw - abs(u))) * _saturate(np.float32(hl - abs(v))))
+
+
 @kernel()
-def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, fixed_width, color_fb,
-                   depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY,
-                   P, Q, SW, SC):
+def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops,
+                 gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V):
+    """An antialiased segment as Mesa's aaline stage draws it (draw_pipe_aaline.c): a rectangle
+    half_width either side of the segment and half a pixel longer at each end, corners
+    v0, v1 at the first vertex (left and right of the direction), v2, v3 at the second, as the
+    triangles (v2, v1, v0) and (v3, v1, v2); the attribute (u, hw, v, hl) runs from -hw to hw
+    across and -hl to hl along (hl = length / 2 + 1/2, or the length itself when under 1), and
+    the coverage (_smooth_coverage)
+    multiplies the fragment's alpha. V: (4, 12) float32 scratch (x, y, then the attributes)."""
+    x0 = np.float32(win[ia, 0])
+    x1 = np.float32(win[ib, 0])
+    y0 = np.float32(H - win[ia, 1]) if y_down else np.float32(win[ia, 1])
+    y1 = np.float32(H - win[ib, 1]) if y_down else np.float32(win[ib, 1])
+    if not (abs(x0) + abs(y0) + abs(x1) + abs(y1) < np.float32(1e9)):
+        return
+    dx = np.float32(x1 - x0)
+    dy = np.float32(y1 - y0)
+    angle = np.float32(math.atan2(dy, dx))          # atan2f, cosf, sinf of the C library
+    ca = np.float32(math.cos(angle))
+    sa = np.float32(math.sin(angle))
+    length = np.float32(math.sqrt(np.float32(np.float32(dx * dx) + np.float32(dy * dy))))
+    hl = np.float32(np.float32(FHALF * length) + FHALF)
+    if length < F1:
+        # measured: a segment shorter than a pixel (a short stipple piece) takes its length as
+        # the attribute's half length, so its coverage shrinks with it
+        hl = length
+    lc = np.float32(FHALF * ca)
+    ls = np.float32(FHALF * sa)
+    wc = np.float32(half_width * ca)
+    ws = np.float32(half_width * sa)
+    for c in range(4):
+        end = c >> 1
+        side = F1 if c & 1 else np.float32(-1.0)     # v1, v3: the other side
+        v = ib if end else ia
+        along = F1 if end else np.float32(-1.0)
+        V[c, 0] = np.float32((x1 if end else x0) + np.float32(np.float32(along * lc) + np.float32(side * ws)))
+        V[c, 1] = np.float32((y1 if end else y0) + np.float32(np.float32(along * ls) - np.float32(side * wc)))
+        q = np.float32(win[v, 3])
+        for k in range(4):
+            V[c, 2 + k] = colors[v, k] if flat else np.float32(np.float32(colors[v, k]) * q)
+        V[c, 6] = q
+        V[c, 7] = np.float32(win[v, 2])
+        V[c, 8] = np.float32(np.float32(side * half_width) * q)
+        V[c, 9] = np.float32(half_width * q)
+        V[c, 10] = np.float32(np.float32(along * hl) * q)
+        V[c, 11] = np.float32(hl * q)
+    # the outline v0 -> v2 -> v3 -> v1, in the winding the edge rule expects (as _line's)
+    order = (0, 2, 3, 1)
+    xs = np.empty(4, np.int64)
+    ys = np.empty(4, np.int64)
+    for i in range(4):
+        xs[i] = snap(np.float32(V[order[i], 0] - FHALF))
+        ys[i] = snap(np.float32(V[order[i], 1] - FHALF))
+    winding = 0
+    for i in range(4):
+        j = (i + 1) & 3
+        winding += xs[i] * ys[j] - xs[j] * ys[i]
+    if winding == 0:
+        return
+    for i in range(4):
+        src = i if winding < 0 else (4 - i) & 3     # reversed: v0, v1, v3, v2
+        X[i] = xs[src]
+        Y[i] = ys[src]
+    # which side of the diagonal X[3] -> X[1] (v1 <-> v2) triangle (v2, v1, v0) lies on
+    s0 = (X[1] - X[3]) * (snap(np.float32(V[0, 1] - FHALF)) - Y[3]) \
+        - (Y[1] - Y[3]) * (snap(np.float32(V[0, 0] - FHALF)) - X[3])
+    first = 1 if s0 > 0 else 0
+    for t in range(2):
+        a, b, c = (2, 1, 0) if t == 0 else (3, 1, 2)
+        # llvmpipe sets a triangle that is clockwise in GL up from its second vertex
+        ya = (H - V[a, 1]) if y_down else V[a, 1]
+        yb = (H - V[b, 1]) if y_down else V[b, 1]
+        yc = (H - V[c, 1]) if y_down else V[c, 1]
+        if (V[b, 0] - V[a, 0]) * (yc - ya) - (V[c, 0] - V[a, 0]) * (yb - ya) < 0:
+            a, b = b, a
+        row = first if t == 0 else 1 - first
+        for k in range(10):
+            if flat and k < 4:
+                A0[row, k] = V[2 if t == 0 else 3, 2 + k]
+                ADX[row, k] = F0
+                ADY[row, k] = F0
+                continue
+            A0[row, k], ADX[row, k], ADY[row, k] = triangle_plane(
+                V[a, 0], V[a, 1], V[a, 2 + k], V[b, 0], V[b, 1], V[b, 2 + k],
+                V[c, 0], V[c, 1], V[c, 2 + k])
+    _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 1, color_fb, depth_fb, fops,
+               gx0, gy0, gx1, gy1, y_down, H)
+
+
+@kernel()
+def _segment(win, colors, ia, ib, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
+             fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V):
+    if smooth:
+        _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops,
+                     gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
+    else:
+        _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
+              gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+
+
+@kernel()
+def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, smooth, fixed_width,
+                   half_width, color_fb, depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
+                   X, Y, C, DX, DY, A0, ADX, ADY, V, P, Q, SW, SC):
     """Segment ia -> ib cut into the "on" pieces of the stipple pattern (see stipple.py), each
     drawn by _line; returns the counter after the segment. P, Q: (2, 8) float32 scratch (x, y in
     Gallium rows, z, 1/w, r, g, b, a of the ends); SW, SC: the piece as _line's win and colours."""
@@ -318,7 +458,7 @@ def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, fixed_wi
         P[e, 3] = np.float32(win[v, 3])
         for k in range(4):
             P[e, 4 + k] = colors[v, k]
-    n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1])
+    n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1], smooth)
     on = 0
     start = 0
     for i in range(n + 1):
@@ -344,8 +484,8 @@ def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, fixed_wi
                 SW[e, 3] = Q[e, 3]
                 for k in range(4):
                     SC[e, k] = Q[e, 4 + k]
-            _line(SW, SC, 0, 1, flat, fixed_width, color_fb, depth_fb, fops,
-                  gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+            _segment(SW, SC, 0, 1, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
+                     fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
         else:
             start = i
         on = bit
@@ -353,13 +493,14 @@ def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, fixed_wi
 
 
 @kernel()
-def raster_lines(win, colors, segments, flat, width, stipple, resets, color_fb, depth_fb, fops,
-                 bounds, y_down=1, counter=0):
+def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, color_fb,
+                 depth_fb, fops, bounds, y_down=1, counter=0):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
 
     win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1];
     segments: int32 (M, 2) vertex pairs, already clipped to the view volume; flat: 1 takes the
-    whole segment's colour from its second vertex; width: the GL line width;
+    whole segment's colour from its second vertex; width: the GL line width; smooth: 1 for
+    GL_LINE_SMOOTH (_smooth_line);
     stipple: (factor, pattern), factor 0 when GL_LINE_STIPPLE is off; resets: uint8 (M,), 1 where
     a segment restarts the stipple counter (stipple.py; read only while stippling); counter: the
     stipple counter before the first segment. Returns the counter after the last one.
@@ -376,6 +517,8 @@ def raster_lines(win, colors, segments, flat, width, stipple, resets, color_fb, 
     if wf > MAX_LINE_WIDTH:
         wf = MAX_LINE_WIDTH
     fixed_width = iround(wf) * FIXED_ONE
+    half_width = F1 if wf <= F1 else np.float32(np.float32(FHALF * wf) + FHALF)   # smooth lines
+    V = np.zeros((4, 12), np.float32)
     gx0 = np.int64(bounds[0])
     gx1 = np.int64(bounds[2])
     if y_down:
@@ -389,9 +532,9 @@ def raster_lines(win, colors, segments, flat, width, stipple, resets, color_fb, 
     C = np.zeros(4, np.int64)
     DX = np.zeros(4, np.int64)
     DY = np.zeros(4, np.int64)
-    A0 = np.zeros(6, np.float32)
-    ADX = np.zeros(6, np.float32)
-    ADY = np.zeros(6, np.float32)
+    A0 = np.zeros((2, 10), np.float32)
+    ADX = np.zeros((2, 10), np.float32)
+    ADY = np.zeros((2, 10), np.float32)
     factor, pattern = stipple
     if factor:
         P = np.zeros((2, 8), np.float32)
@@ -402,11 +545,12 @@ def raster_lines(win, colors, segments, flat, width, stipple, resets, color_fb, 
             if resets[s]:
                 counter = 0
             counter = _stippled_line(win, colors, segments[s, 0], segments[s, 1], counter, factor,
-                                     pattern, flat, fixed_width, color_fb, depth_fb, fops,
-                                     gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY,
-                                     P, Q, SW, SC)
+                                     pattern, flat, smooth, fixed_width, half_width, color_fb,
+                                     depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
+                                     X, Y, C, DX, DY, A0, ADX, ADY, V, P, Q, SW, SC)
         return counter
     for s in range(segments.shape[0]):
-        _line(win, colors, segments[s, 0], segments[s, 1], flat, fixed_width, color_fb,
-              depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+        _segment(win, colors, segments[s, 0], segments[s, 1], flat, smooth, fixed_width,
+                 half_width, color_fb, depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
+                 X, Y, C, DX, DY, A0, ADX, ADY, V)
     return counter

@@ -97,7 +97,7 @@ def _attenuated_sizes(positions, row, a, b, c, size, lo, hi):
 
 
 @kernel(inline="always")
-def _plane(x0, y0, a0, x1, y1, a1, x2, y2, a2):
+def triangle_plane(x0, y0, a0, x1, y1, a1, x2, y2, a2):
     """An attribute plane as llvmpipe's triangle setup builds it (lp_state_setup.c), float32: the
     value at pixel index (0, 0) and the gradients over pixel indices, from the corners in the
     set-up order."""
@@ -135,9 +135,9 @@ def _smooth_setup(x, y, q, radius, P):
         else:
             ax, ay, au, av = xr, yb, q, q
             cx, cy, cu, cv = xl, yb, m, q
-        P[t, 0], P[t, 1], P[t, 2] = _plane(ax, ay, au, xl, yt, m, cx, cy, cu)
-        P[t, 3], P[t, 4], P[t, 5] = _plane(ax, ay, av, xl, yt, m, cx, cy, cv)
-        P[t, 6], P[t, 7], P[t, 8] = _plane(ax, ay, q, xl, yt, q, cx, cy, q)
+        P[t, 0], P[t, 1], P[t, 2] = triangle_plane(ax, ay, au, xl, yt, m, cx, cy, cu)
+        P[t, 3], P[t, 4], P[t, 5] = triangle_plane(ax, ay, av, xl, yt, m, cx, cy, cv)
+        P[t, 6], P[t, 7], P[t, 8] = triangle_plane(ax, ay, q, xl, yt, q, cx, cy, q)
     return snap(np.float32(xl - FHALF)), snap(np.float32(xr - FHALF)), \
         snap(np.float32(yt - FHALF)), snap(np.float32(yb - FHALF))
 

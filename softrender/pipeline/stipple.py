@@ -37,11 +37,17 @@ def stipple_bit(counter, pattern, factor):
 
 
 @kernel(inline="always")
-def segment_length(x0, y0, x1, y1):
-    """ceil(max(|dx|, |dy|)) in float32 as the stipple stage measures it, and the length itself."""
-    dx = np.float32(abs(np.float32(x1 - x0)))
-    dy = np.float32(abs(np.float32(y1 - y0)))
-    length = dx if dx > dy else dy
+def segment_length(x0, y0, x1, y1, euclidean):
+    """ceil(length) and the length in float32 as the stipple stage measures it: max(|dx|, |dy|),
+    or sqrt(dx^2 + dy^2) for a smooth line (a "rectangular" one)."""
+    if euclidean:
+        dx = np.float32(x1 - x0)
+        dy = np.float32(y1 - y0)
+        length = np.float32(np.sqrt(np.float32(np.float32(dx * dx) + np.float32(dy * dy))))
+    else:
+        dx = np.float32(abs(np.float32(x1 - x0)))
+        dy = np.float32(abs(np.float32(y1 - y0)))
+        length = dx if dx > dy else dy
     if not np.isfinite(length):
         return 0, length
     return np.int64(np.ceil(length)), length
