@@ -26,16 +26,17 @@ NO_RESETS = np.zeros(0, np.uint8)      # no stipple
 
 
 def case(mode, xyzw, colors, size=1.0, flat=False, viewport=None, scissor=None, name="",
-         fb=(W, H), fbo=False):
+         fb=(W, H), fbo=False, smooth=False, stipple=None):
     """xyzw: (n, 4) window x, y, z in [0, 1] and clip w (the colour interpolation weight).
     x, y and z are rounded to multiples of 1/GRID. fb: framebuffer (width, height); fbo: draw
-    into a GL framebuffer object instead of OSMesa's own buffer."""
+    into a GL framebuffer object instead of OSMesa's own buffer; smooth: GL_POINT_SMOOTH /
+    GL_LINE_SMOOTH; stipple: (factor, pattern) with GL_LINE_STIPPLE on."""
     xyzw = np.array(xyzw, np.float64).reshape(-1, 4)
     xyzw[:, :3] = np.round(xyzw[:, :3] * GRID) / GRID
     return dict(mode=mode, xyzw=xyzw,
                 colors=np.asarray(colors, np.float32), size=float(size), flat=bool(flat),
                 viewport=viewport or (0, 0) + tuple(fb), scissor=scissor, name=name,
-                fb=tuple(fb), fbo=bool(fbo))
+                fb=tuple(fb), fbo=bool(fbo), smooth=bool(smooth), stipple=stipple)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -97,6 +98,13 @@ def _mesa_render(cases):
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glLoadIdentity()
         gl.glShadeModel(gl.GL_FLAT if c["flat"] else gl.GL_SMOOTH)
+        for cap in (gl.GL_POINT_SMOOTH, gl.GL_LINE_SMOOTH):
+            (gl.glEnable if c.get("smooth") else gl.glDisable)(cap)
+        if c.get("stipple"):
+            gl.glEnable(gl.GL_LINE_STIPPLE)
+            gl.glLineStipple(*c["stipple"])
+        else:
+            gl.glDisable(gl.GL_LINE_STIPPLE)
         gl.glPointSize(c["size"])
         gl.glLineWidth(c["size"])
         gl.glBegin(prims[c["mode"]])
@@ -138,6 +146,7 @@ def _fragment_target(color):
 def soft_render(c):
     from softrender.pipeline.raster_lines import raster_lines
     from softrender.pipeline.raster_points import raster_points
+    from softrender.pipeline.stipple import segment_resets
     fw, fh = c["fb"]
     y_down = 0 if c["fbo"] else 1
     color = np.zeros((fh, fw, 4), np.uint8)
@@ -155,7 +164,8 @@ def soft_render(c):
         bounds = np.array([0, 0, fw, fh], np.int32)
     n = len(xyzw)
     if c["mode"] == POINTS:
-        raster_points(win, c["colors"], np.array([c["size"]], np.float32), 0, target, depth, fops, bounds, y_down)
+        raster_points(win, c["colors"], np.array([c["size"]], np.float32),
+                      int(c.get("smooth", False)), target, depth, fops, bounds, y_down)
     else:
         if c["mode"] == LINES:
             seg = [(i, i + 1) for i in range(0, n - 1, 2)]
@@ -164,8 +174,11 @@ def soft_render(c):
             if c["mode"] == LINE_LOOP and n > 1:
                 seg.append((n - 1, 0))
         seg = np.array(seg, np.int32).reshape(-1, 2)
-        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"], 0, (0, 0xFFFF),
-                     NO_RESETS, target, depth, fops, bounds, y_down)
+        stipple = c.get("stipple") or (0, 0xFFFF)
+        raster_lines(win, c["colors"], seg, 1 if c["flat"] else 0, c["size"],
+                     int(c.get("smooth", False)), stipple,
+                     segment_resets([seg]) if stipple[0] else NO_RESETS, target, depth, fops,
+                     bounds, y_down)
     return color, depth
 
 
@@ -373,6 +386,27 @@ def test_other_framebuffer_shapes_and_fbo():
         cs += random_point_cases(40, fb, fbo, seed=k + 1)
     cs += [dict(c, fbo=True) for c in named_line_cases() + named_point_cases()]
     check(cs)
+
+
+def test_smooth_and_stippled_on_both_surfaces():
+    """Smooth points, smooth lines and stippled (smooth or aliased) lines on a framebuffer object
+    as on a window-system surface: their triangles' orientation, set-up order and fill rule follow
+    Gallium's axes, and the scenes show only the window surface."""
+    rng = _rng(7)
+    # one Mesa context per surface: Mesa's draw module caches the rasterizer state of its smooth
+    # primitives' triangles (draw_get_rasterizer_no_cull) with the bottom-edge rule of the surface
+    # of the first draw that needed it, and keeps it for the other surface
+    for k, (fb, fbo) in enumerate((((64, 64), True), ((32, 128), True), ((32, 128), False))):
+        cs = []
+        for c in random_line_cases(40, fb, fbo, seed=k + 11):
+            stipple = (int(rng.integers(1, 4)), int(rng.integers(0, 0x10000))) if rng.random() < 0.6 else None
+            smooth = bool(rng.random() < 0.7)
+            # not flat when smooth and stippled: after such a draw Mesa 22.3 shades the next
+            # stippled aliased line wrongly (a state leak in its draw module, measured)
+            flat = c["flat"] and not (smooth and stipple)
+            cs.append(dict(c, smooth=smooth, stipple=stipple, flat=flat))
+        cs += [dict(c, smooth=True) for c in random_point_cases(30, fb, fbo, seed=k + 11)]
+        check(cs)
 
 
 def test_mesa_rules_lines():

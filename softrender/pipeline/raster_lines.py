@@ -56,7 +56,6 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
     """One segment from vertex ia to vertex ib. (gx0, gy0, gx1, gy1): the writable pixel
     rectangle in Gallium rows, half-open. X .. ADY: scratch arrays (polygon corners, edge
     functions, attribute planes for r, g, b, a, 1/w, z)."""
-    bottom_rule = y_down
     # v1, v2: the two ends in Gallium window space, float32.
     x1 = np.float32(win[ia, 0])
     x2 = np.float32(win[ib, 0])
@@ -234,20 +233,21 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         ADY[0, k] = dady
         A0[0, k] = np.float32(a1 - np.float32(np.float32(dadx * ox) + np.float32(dady * oy)))
 
-    _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 0, color_fb, depth_fb, fops,
+    _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 0, y_down, color_fb, depth_fb, fops,
                gx0, gy0, gx1, gy1, y_down, H)
 
 
 @kernel()
-def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, color_fb, depth_fb, fops,
-               gx0, gy0, gx1, gy1, y_down, H):
+def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_fb, depth_fb,
+               fops, gx0, gy0, gx1, gy1, y_down, H):
     """Every pixel of the four-sided polygon X, Y (corners in 1/256 pixel, Gallium rows, in
     the winding the edge rule expects) through fragment.write_fragment, with llvmpipe's coverage
     rule. A0, ADX, ADY: the attribute planes (r, g, b, a as c/w, 1/w, z, and for smooth lines
     the coverage attribute as u/w, 4 values), row 0 for the whole polygon, or, with `smooth`,
     rows 0 and 1 for the two triangles of an antialiased line (_smooth_quad), split by the
-    diagonal X[3], Y[3] -> X[1], Y[1]."""
-    bottom_rule = y_down
+    diagonal X[3], Y[3] -> X[1], Y[1]. bottom_rule: 1 when a centre on the polygon's
+    horizontal edge at the GL bottom is in (llvmpipe's bottom_edge_rule on a window-system
+    surface), 0 for the top-left rule in Gallium's axes (a framebuffer object)."""
     # Pixel bounding box; the +adj moves rows by one subpixel for the bottom-edge fill rule.
     adj = 1 if bottom_rule else 0
     xmin = min(min(X[0], X[1]), min(X[2], X[3]))
@@ -309,14 +309,15 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, color_fb, depth_fb, 
             if smooth and (X[1] - X[3]) * (py * FIXED_ONE - Y[3]) - (Y[1] - Y[3]) * (px * FIXED_ONE - X[3]) > 0:
                 t = 1
             z = fma32(ADY[t, 5], fy, fma32(ADX[t, 5], fx, A0[t, 5]))
+            inv = F1
+            if smooth or not flat:
+                inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
             if flat:
                 r_ = A0[t, 0]
                 g_ = A0[t, 1]
                 b_ = A0[t, 2]
                 a_ = A0[t, 3]
-                inv = F1
             else:
-                inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
                 r_ = np.float32(fma32(ADY[t, 0], fy, fma32(ADX[t, 0], fx, A0[t, 0])) * inv)
                 g_ = np.float32(fma32(ADY[t, 1], fy, fma32(ADX[t, 1], fx, A0[t, 1])) * inv)
                 b_ = np.float32(fma32(ADY[t, 2], fy, fma32(ADX[t, 2], fx, A0[t, 2])) * inv)
@@ -412,11 +413,9 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
     first = 1 if s0 > 0 else 0
     for t in range(2):
         a, b, c = (2, 1, 0) if t == 0 else (3, 1, 2)
-        # llvmpipe sets a triangle that is clockwise in GL up from its second vertex
-        ya = (H - V[a, 1]) if y_down else V[a, 1]
-        yb = (H - V[b, 1]) if y_down else V[b, 1]
-        yc = (H - V[c, 1]) if y_down else V[c, 1]
-        if (V[b, 0] - V[a, 0]) * (yc - ya) - (V[c, 0] - V[a, 0]) * (yb - ya) < 0:
+        # llvmpipe sets up a triangle of positive area in Gallium's axes (clockwise on a
+        # window-system surface) from its second vertex
+        if (V[b, 0] - V[a, 0]) * (V[c, 1] - V[a, 1]) - (V[c, 0] - V[a, 0]) * (V[b, 1] - V[a, 1]) > 0:
             a, b = b, a
         row = first if t == 0 else 1 - first
         for k in range(10):
@@ -428,7 +427,7 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
             A0[row, k], ADX[row, k], ADY[row, k] = triangle_plane(
                 V[a, 0], V[a, 1], V[a, 2 + k], V[b, 0], V[b, 1], V[b, 2 + k],
                 V[c, 0], V[c, 1], V[c, 2 + k])
-    _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 1, color_fb, depth_fb, fops,
+    _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 1, y_down, color_fb, depth_fb, fops,
                gx0, gy0, gx1, gy1, y_down, H)
 
 
@@ -483,7 +482,7 @@ def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, smooth, 
                 SW[e, 2] = Q[e, 2]
                 SW[e, 3] = Q[e, 3]
                 for k in range(4):
-                    SC[e, k] = Q[e, 4 + k]
+                    SC[e, k] = P[1, 4 + k] if flat else Q[e, 4 + k]
             _segment(SW, SC, 0, 1, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
                      fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
         else:

@@ -202,7 +202,8 @@ def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, 
             gy = np.float32(H - yw) if y_down else np.float32(yw)
             X0, X2, Y0, Y2 = _smooth_setup(xf, gy, w, radius, P)
             # centres on the left edge are in, on the right edge out; in y the edge at the GL
-            # bottom is in (llvmpipe's bottom_edge_rule on a window-system surface)
+            # bottom is in on a window-system surface (llvmpipe's bottom_edge_rule), the Gallium
+            # top edge in a framebuffer object
             x0 = -((-X0) // FIXED_ONE)
             x1 = -((-X2) // FIXED_ONE)
             if y_down:
