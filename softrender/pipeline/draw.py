@@ -301,8 +301,9 @@ def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
     # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
     # clipped away goes on from where the previous stippled line stopped
     ctx.stipple_counter = raster_lines(win, vary, np.ascontiguousarray(segs), 0,
-                                       float(ctx.state.line_width), stipple, resets, fb.color32,
-                                       fb.depth, line_point_ops(fragment, fb), bounds, 1,
+                                       float(ctx.state.line_width),
+                                       int(C.GL_LINE_SMOOTH in ctx.state.enabled), stipple, resets,
+                                       fb.color32, fb.depth, line_point_ops(fragment, fb), bounds, 1,
                                        getattr(ctx, "stipple_counter", 0))
 
 
