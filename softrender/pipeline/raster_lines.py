@@ -37,7 +37,10 @@ from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
 from .raster_points import triangle_plane
 from .stipple import interpolate_end, segment_length, stipple_bit
 
-MAX_LINE_WIDTH = np.float32(255.0)   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
+MAX_LINE_WIDTH = np.float32(255.0)
+# With fog on, colors has a fifth column, the fog coordinate; its plane is A0/ADX/ADY[:, 10]
+FOG_COLUMN = 4
+FOG_PLANE = 10   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
 
 
 @kernel(inline="always")
@@ -232,6 +235,13 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         ADX[0, k] = dadx
         ADY[0, k] = dady
         A0[0, k] = np.float32(a1 - np.float32(np.float32(dadx * ox) + np.float32(dady * oy)))
+    if colors.shape[1] > FOG_COLUMN:      # the fog coordinate: like a colour, but never flat
+        a1 = np.float32(np.float32(colors[ia, FOG_COLUMN]) * w1)
+        da = np.float32(a1 - np.float32(np.float32(colors[ib, FOG_COLUMN]) * w2))
+        ADX[0, FOG_PLANE] = np.float32(np.float32(da * pdx) * oneoverarea)
+        ADY[0, FOG_PLANE] = np.float32(np.float32(da * pdy) * oneoverarea)
+        A0[0, FOG_PLANE] = np.float32(a1 - np.float32(np.float32(ADX[0, FOG_PLANE] * ox)
+                                                      + np.float32(ADY[0, FOG_PLANE] * oy)))
 
     _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 0, y_down, color_fb, depth_fb, fops,
                gx0, gy0, gx1, gy1, y_down, H)
@@ -310,7 +320,8 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
                 t = 1
             z = fma32(ADY[t, 5], fy, fma32(ADX[t, 5], fx, A0[t, 5]))
             inv = F1
-            if smooth or not flat:
+            fog = fops[0].fog != 0
+            if smooth or not flat or fog:
                 inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
             if flat:
                 r_ = A0[t, 0]
@@ -324,7 +335,8 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
                 a_ = np.float32(fma32(ADY[t, 3], fy, fma32(ADX[t, 3], fx, A0[t, 3])) * inv)
             if smooth:
                 a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
-            write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_)
+            fogc = np.float32(fma32(ADY[t, FOG_PLANE], fy, fma32(ADX[t, FOG_PLANE], fx, A0[t, FOG_PLANE])) * inv) if fog else F0
+            write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_, fogc)
 
 
 @kernel(inline="always")
@@ -390,6 +402,8 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
         V[c, 9] = np.float32(half_width * q)
         V[c, 10] = np.float32(np.float32(along * hl) * q)
         V[c, 11] = np.float32(hl * q)
+        if colors.shape[1] > FOG_COLUMN:
+            V[c, 2 + FOG_PLANE] = np.float32(np.float32(colors[v, FOG_COLUMN]) * q)
     # the outline v0 -> v2 -> v3 -> v1, in the winding the edge rule expects (as _line's)
     order = (0, 2, 3, 1)
     xs = np.empty(4, np.int64)
@@ -418,7 +432,7 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
         if (V[b, 0] - V[a, 0]) * (V[c, 1] - V[a, 1]) - (V[c, 0] - V[a, 0]) * (V[b, 1] - V[a, 1]) > 0:
             a, b = b, a
         row = first if t == 0 else 1 - first
-        for k in range(10):
+        for k in range(FOG_PLANE + 1 if colors.shape[1] > FOG_COLUMN else FOG_PLANE):
             if flat and k < 4:
                 A0[row, k] = V[2 if t == 0 else 3, 2 + k]
                 ADX[row, k] = F0
@@ -455,7 +469,7 @@ def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, smooth, 
         P[e, 1] = np.float32(H - win[v, 1]) if y_down else np.float32(win[v, 1])
         P[e, 2] = np.float32(win[v, 2])
         P[e, 3] = np.float32(win[v, 3])
-        for k in range(4):
+        for k in range(colors.shape[1]):
             P[e, 4 + k] = colors[v, k]
     n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1], smooth)
     on = 0
@@ -481,8 +495,8 @@ def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, smooth, 
                 SW[e, 1] = (H - np.float64(Q[e, 1])) if y_down else Q[e, 1]
                 SW[e, 2] = Q[e, 2]
                 SW[e, 3] = Q[e, 3]
-                for k in range(4):
-                    SC[e, k] = P[1, 4 + k] if flat else Q[e, 4 + k]
+                for k in range(colors.shape[1]):
+                    SC[e, k] = P[1, 4 + k] if flat and k < 4 else Q[e, 4 + k]
             _segment(SW, SC, 0, 1, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
                      fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
         else:
@@ -496,7 +510,8 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
                  depth_fb, fops, bounds, y_down=1, counter=0):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
 
-    win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1];
+    win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1], or (N, 5)
+    with the fog coordinate while fog is on;
     segments: int32 (M, 2) vertex pairs, already clipped to the view volume; flat: 1 takes the
     whole segment's colour from its second vertex; width: the GL line width; smooth: 1 for
     GL_LINE_SMOOTH (_smooth_line);
@@ -517,7 +532,7 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
         wf = MAX_LINE_WIDTH
     fixed_width = iround(wf) * FIXED_ONE
     half_width = F1 if wf <= F1 else np.float32(np.float32(FHALF * wf) + FHALF)   # smooth lines
-    V = np.zeros((4, 12), np.float32)
+    V = np.zeros((4, 3 + FOG_PLANE), np.float32)
     gx0 = np.int64(bounds[0])
     gx1 = np.int64(bounds[2])
     if y_down:
@@ -531,15 +546,15 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     C = np.zeros(4, np.int64)
     DX = np.zeros(4, np.int64)
     DY = np.zeros(4, np.int64)
-    A0 = np.zeros((2, 10), np.float32)
-    ADX = np.zeros((2, 10), np.float32)
-    ADY = np.zeros((2, 10), np.float32)
+    A0 = np.zeros((2, FOG_PLANE + 1), np.float32)
+    ADX = np.zeros((2, FOG_PLANE + 1), np.float32)
+    ADY = np.zeros((2, FOG_PLANE + 1), np.float32)
     factor, pattern = stipple
     if factor:
-        P = np.zeros((2, 8), np.float32)
-        Q = np.zeros((2, 8), np.float32)
+        P = np.zeros((2, 4 + colors.shape[1]), np.float32)
+        Q = np.zeros((2, 4 + colors.shape[1]), np.float32)
         SW = np.zeros((2, 4), np.float64)
-        SC = np.zeros((2, 4), np.float32)
+        SC = np.zeros((2, colors.shape[1]), np.float32)
         for s in range(segments.shape[0]):
             if resets[s]:
                 counter = 0

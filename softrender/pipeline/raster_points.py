@@ -239,6 +239,7 @@ def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, 
         g = np.float32(np.float32(np.float32(colors[v, 1]) * w) * inv)
         b = np.float32(np.float32(np.float32(colors[v, 2]) * w) * inv)
         a = np.float32(np.float32(np.float32(colors[v, 3]) * w) * inv)
+        fogc = np.float32(np.float32(np.float32(colors[v, 4]) * w) * inv) if colors.shape[1] > 4 else np.float32(0.0)
         for py in range(ya, yb):
             for px in range(xa, xb):
                 alpha = a
@@ -247,4 +248,4 @@ def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, 
                     if cover < F0:
                         continue
                     alpha = np.float32(a * cover)
-                write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, alpha)
+                write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, alpha, fogc)
