@@ -237,7 +237,7 @@ def stencil_op(op, value, ref):
     return (value - 1) & 0xFF
 
 
-@kernel()
+@kernel(inline="always")
 def stencil_update(stencil, x, y, op, ivals):
     if op != 0:
         old = np.int64(stencil[y, x])
@@ -360,7 +360,7 @@ def _blend_channel(eq, s, d, sf, df):
     return max(b - a, 0)
 
 
-@kernel()
+@kernel(inline="always")
 def blended(ivals, src, dst):
     """The packed RGBA8 result of blending packed colour src over dst."""
     const = ivals[I_BLEND_COLOR]
