@@ -237,7 +237,7 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
                gx0, gy0, gx1, gy1, y_down, H)
 
 
-@kernel()
+@kernel(inline="always")
 def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_fb, depth_fb,
                fops, gx0, gy0, gx1, gy1, y_down, H):
     """Every pixel of the four-sided polygon X, Y (corners in 1/256 pixel, Gallium rows, in
@@ -282,36 +282,72 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
         DX[i] = dcdx * FIXED_ONE
         DY[i] = dcdy * FIXED_ONE
 
+    if smooth:
+        _smooth_rows(X, Y, C, DX, DY, A0, ADX, ADY, flat, bx0, bx1, by0, by1, y_down, H,
+                     color_fb, depth_fb, fops)
+        return
     for py in range(by0, by1):
-        # The covered pixels of a row form one span: narrow [lo, hi) edge by edge.
-        lo = bx0
-        hi = bx1
-        for i in range(4):
-            r = C[i] + DY[i] * py          # need r - DX * px > 0
-            d = DX[i]
-            if d > 0:
-                last = (r - 1) // d + 1    # px < r / d
-                if last < hi:
-                    hi = last
-            elif d < 0:
-                first = (-r) // (-d) + 1   # px > r / d
-                if first > lo:
-                    lo = first
-            elif r <= 0:
-                hi = lo
+        lo, hi = _row_span(C, DX, DY, py, bx0, bx1)
         if lo >= hi:
             continue
         gl_y = (H - 1 - py) if y_down else py
         fy = np.float32(py)
         for px in range(lo, hi):
             fx = np.float32(px)
+            z = fma32(ADY[0, 5], fy, fma32(ADX[0, 5], fx, A0[0, 5]))
+            if flat:
+                r_ = A0[0, 0]
+                g_ = A0[0, 1]
+                b_ = A0[0, 2]
+                a_ = A0[0, 3]
+            else:
+                inv = np.float32(F1 / fma32(ADY[0, 4], fy, fma32(ADX[0, 4], fx, A0[0, 4])))
+                r_ = np.float32(fma32(ADY[0, 0], fy, fma32(ADX[0, 0], fx, A0[0, 0])) * inv)
+                g_ = np.float32(fma32(ADY[0, 1], fy, fma32(ADX[0, 1], fx, A0[0, 1])) * inv)
+                b_ = np.float32(fma32(ADY[0, 2], fy, fma32(ADX[0, 2], fx, A0[0, 2])) * inv)
+                a_ = np.float32(fma32(ADY[0, 3], fy, fma32(ADX[0, 3], fx, A0[0, 3])) * inv)
+            write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_)
+
+
+@kernel(inline="always")
+def _row_span(C, DX, DY, py, bx0, bx1):
+    """The covered pixels [lo, hi) of row py: the bounding box narrowed edge by edge
+    (E = C - DX * px + DY * py > 0 for each of the four edges)."""
+    lo = bx0
+    hi = bx1
+    for i in range(4):
+        r = C[i] + DY[i] * py          # need r - DX * px > 0
+        d = DX[i]
+        if d > 0:
+            last = (r - 1) // d + 1    # px < r / d
+            if last < hi:
+                hi = last
+        elif d < 0:
+            first = (-r) // (-d) + 1   # px > r / d
+            if first > lo:
+                lo = first
+        elif r <= 0:
+            hi = lo
+    return lo, hi
+
+
+@kernel()
+def _smooth_rows(X, Y, C, DX, DY, A0, ADX, ADY, flat, bx0, bx1, by0, by1, y_down, H,
+                 color_fb, depth_fb, fops):
+    """_fill_quad's rows for a smooth line: each pixel from the planes of its triangle (the side
+    of the diagonal X[3] -> X[1]), alpha times the coverage. Loops of their own: the per-pixel
+    choice would cost the aliased loop a third of its speed."""
+    for py in range(by0, by1):
+        lo, hi = _row_span(C, DX, DY, py, bx0, bx1)
+        gl_y = (H - 1 - py) if y_down else py
+        fy = np.float32(py)
+        for px in range(lo, hi):
+            fx = np.float32(px)
             t = 0
-            if smooth and (X[1] - X[3]) * (py * FIXED_ONE - Y[3]) - (Y[1] - Y[3]) * (px * FIXED_ONE - X[3]) > 0:
+            if (X[1] - X[3]) * (py * FIXED_ONE - Y[3]) - (Y[1] - Y[3]) * (px * FIXED_ONE - X[3]) > 0:
                 t = 1
             z = fma32(ADY[t, 5], fy, fma32(ADX[t, 5], fx, A0[t, 5]))
-            inv = F1
-            if smooth or not flat:
-                inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
+            inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
             if flat:
                 r_ = A0[t, 0]
                 g_ = A0[t, 1]
@@ -322,8 +358,7 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
                 g_ = np.float32(fma32(ADY[t, 1], fy, fma32(ADX[t, 1], fx, A0[t, 1])) * inv)
                 b_ = np.float32(fma32(ADY[t, 2], fy, fma32(ADX[t, 2], fx, A0[t, 2])) * inv)
                 a_ = np.float32(fma32(ADY[t, 3], fy, fma32(ADX[t, 3], fx, A0[t, 3])) * inv)
-            if smooth:
-                a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
+            a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
             write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_)
 
 
@@ -431,7 +466,7 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
                gx0, gy0, gx1, gy1, y_down, H)
 
 
-@kernel()
+@kernel(inline="always")
 def _segment(win, colors, ia, ib, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
              fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V):
     if smooth:

@@ -163,6 +163,16 @@ def _coverage(P, X0, Y0, X2, Y2, px, py, k):
     return F1
 
 
+@kernel(inline="always")
+def _point_colour(colors, v, w):
+    """The vertex colour through llvmpipe's perspective path: (c * q) * (1 / q), q = 1/w_clip."""
+    inv = np.float32(F1 / w)
+    return (np.float32(np.float32(np.float32(colors[v, 0]) * w) * inv),
+            np.float32(np.float32(np.float32(colors[v, 1]) * w) * inv),
+            np.float32(np.float32(np.float32(colors[v, 2]) * w) * inv),
+            np.float32(np.float32(np.float32(colors[v, 3]) * w) * inv))
+
+
 @kernel()
 def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, y_down=1):
     """Rasterize points and send every covered pixel to fragment.write_fragment.
@@ -170,81 +180,91 @@ def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, 
     win: float64 (N, 4) window x, y, z and 1/w_clip (points already clipped: centres inside the
     view volume); colors: float32 (N, 4) in [0, 1]; sizes: float32 (N + 1,): the point size per
     vertex from the vertex program, or (1,) the rasterizer's one size for all (point_sizes: sizes[0]
-    is unused when sizes[1:] are given); smooth: 1 for GL_POINT_SMOOTH (the colour's
-    alpha times the coverage, see _coverage);
+    is unused when sizes[1:] are given); smooth: 1 for GL_POINT_SMOOTH (_smooth_points);
     color_fb, depth_fb, fops: passed to fragment.write_fragment unchanged (rows bottom-up);
     color_fb.shape[0] is the framebuffer height. bounds: (x0, y0, x1, y1), the half-open GL
     pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
     and lines to the viewport);
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
     """
+    if smooth:
+        _smooth_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down)
+        return
     H = color_fb.shape[0]
     per_vertex = sizes.shape[0] > 1
     n = point_pixels(sizes[0])
-    # smooth points: the square's half side and the coverage threshold k = (1 - 1/radius)^2
-    radius = F1 if sizes[0] <= np.float32(2.0) else np.float32(FHALF * sizes[0])
-    P = np.zeros((2, 9), np.float32)
     gx0 = np.int64(bounds[0])
     gx1 = np.int64(bounds[2])
     gy0 = np.int64(bounds[1])
     gy1 = np.int64(bounds[3])
+    for v in range(win.shape[0]):
+        if per_vertex:
+            n = point_pixels(sizes[v + 1])
+        xf = np.float32(win[v, 0])
+        yw = win[v, 1]
+        if not (abs(xf) < np.float32(1e9) and abs(yw) < 1e9):
+            continue
+        x0 = point_origin(xf, n, 0)
+        if y_down:
+            # Gallium rows grow downwards; the one-subpixel nudge is the bottom-edge fill rule.
+            g0 = point_origin(np.float32(H - yw), n, 1)
+            y0 = H - (g0 + n)               # lowest GL row of the square
+        else:
+            y0 = point_origin(np.float32(yw), n, 0)
+        xa = max(x0, gx0)
+        xb = min(x0 + n, gx1)
+        ya = max(y0, gy0)
+        yb = min(y0 + n, gy1)
+        if xa >= xb or ya >= yb:
+            continue
+        z = np.float32(win[v, 2])
+        r, g, b, a = _point_colour(colors, v, np.float32(win[v, 3]))
+        for py in range(ya, yb):
+            for px in range(xa, xb):
+                write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, a)
+
+
+@kernel()
+def _smooth_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down):
+    """raster_points for GL_POINT_SMOOTH: each point's square of two triangles (_smooth_setup),
+    its fragments' alpha times the coverage (_coverage). Loops of their own: the per-pixel
+    coverage in the aliased loop would cost it half its speed."""
+    H = color_fb.shape[0]
+    per_vertex = sizes.shape[0] > 1
+    # the square's half side: 1 up to size 2, else size / 2; with attenuation the vertex's size / 2
+    radius = F1 if sizes[0] <= np.float32(2.0) else np.float32(FHALF * sizes[0])
+    P = np.zeros((2, 9), np.float32)
     for v in range(win.shape[0]):
         xf = np.float32(win[v, 0])
         yw = win[v, 1]
         if not (abs(xf) < np.float32(1e9) and abs(yw) < 1e9):
             continue
         w = np.float32(win[v, 3])
-        if smooth:
-            if per_vertex:
-                radius = np.float32(FHALF * sizes[v + 1])
-            k = np.float32(F1 / radius)
-            k = np.float32(np.float32(F1 - np.float32(np.float32(2.0) * k)) + np.float32(k * k))
-            gy = np.float32(H - yw) if y_down else np.float32(yw)
-            X0, X2, Y0, Y2 = _smooth_setup(xf, gy, w, radius, P)
-            # centres on the left edge are in, on the right edge out; in y the edge at the GL
-            # bottom is in on a window-system surface (llvmpipe's bottom_edge_rule), the Gallium
-            # top edge in a framebuffer object
-            x0 = -((-X0) // FIXED_ONE)
-            x1 = -((-X2) // FIXED_ONE)
-            if y_down:
-                g0 = Y0 // FIXED_ONE + 1
-                g1 = Y2 // FIXED_ONE + 1
-                y0 = H - g1
-                y1 = H - g0
-            else:
-                y0 = -((-Y0) // FIXED_ONE)
-                y1 = -((-Y2) // FIXED_ONE)
+        if per_vertex:
+            radius = np.float32(FHALF * sizes[v + 1])
+        # the coverage threshold k = (1 - 1/radius)^2, as Mesa computes it
+        k = np.float32(F1 / radius)
+        k = np.float32(np.float32(F1 - np.float32(np.float32(2.0) * k)) + np.float32(k * k))
+        gy = np.float32(H - yw) if y_down else np.float32(yw)
+        X0, X2, Y0, Y2 = _smooth_setup(xf, gy, w, radius, P)
+        # centres on the left edge are in, on the right edge out; in y the edge at the GL
+        # bottom is in on a window-system surface (llvmpipe's bottom_edge_rule), the Gallium
+        # top edge in a framebuffer object
+        xa = max(-((-X0) // FIXED_ONE), bounds[0])
+        xb = min(-((-X2) // FIXED_ONE), bounds[2])
+        if y_down:
+            ya = max(H - (Y2 // FIXED_ONE + 1), bounds[1])
+            yb = min(H - (Y0 // FIXED_ONE + 1), bounds[3])
         else:
-            if per_vertex:
-                n = point_pixels(sizes[v + 1])
-            x0 = point_origin(xf, n, 0)
-            if y_down:
-                # Gallium rows grow downwards; the one-subpixel nudge is the bottom-edge fill rule.
-                g0 = point_origin(np.float32(H - yw), n, 1)
-                y0 = H - (g0 + n)               # lowest GL row of the square
-            else:
-                y0 = point_origin(np.float32(yw), n, 0)
-            x1 = x0 + n
-            y1 = y0 + n
-        xa = max(x0, gx0)
-        xb = min(x1, gx1)
-        ya = max(y0, gy0)
-        yb = min(y1, gy1)
+            ya = max(-((-Y0) // FIXED_ONE), bounds[1])
+            yb = min(-((-Y2) // FIXED_ONE), bounds[3])
         if xa >= xb or ya >= yb:
             continue
         z = np.float32(win[v, 2])
-        # Colour takes llvmpipe's perspective path: (c * q) * (1 / q), q = 1/w_clip.
-        inv = np.float32(F1 / w)
-        r = np.float32(np.float32(np.float32(colors[v, 0]) * w) * inv)
-        g = np.float32(np.float32(np.float32(colors[v, 1]) * w) * inv)
-        b = np.float32(np.float32(np.float32(colors[v, 2]) * w) * inv)
-        a = np.float32(np.float32(np.float32(colors[v, 3]) * w) * inv)
+        r, g, b, a = _point_colour(colors, v, w)
         for py in range(ya, yb):
             for px in range(xa, xb):
-                alpha = a
-                if smooth:
-                    cover = _coverage(P, X0, Y0, X2, Y2, px, (H - 1 - py) if y_down else py, k)
-                    if cover < F0:
-                        continue
-                    alpha = np.float32(a * cover)
-                write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, alpha)
+                cover = _coverage(P, X0, Y0, X2, Y2, px, (H - 1 - py) if y_down else py, k)
+                if cover >= F0:
+                    write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b,
+                                   np.float32(a * cover))
