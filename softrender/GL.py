@@ -248,7 +248,8 @@ def glLineWidth(width):
     ctx.state.line_width = value
 
 
-GL_POINT_SPRITE_COORD_ORIGIN, GL_LOWER_LEFT, GL_UPPER_LEFT = 0x8CA0, 0x8CA1, 0x8CA2  # GL 2.0, as Mesa takes them
+# GL 2.0's point sprite origin, which Mesa's glPointParameter takes
+GL_POINT_SPRITE_COORD_ORIGIN, GL_LOWER_LEFT, GL_UPPER_LEFT = 0x8CA0, 0x8CA1, 0x8CA2
 _POINT_SIZE_LIMITS = {C.GL_POINT_SIZE_MIN: "size_min", C.GL_POINT_SIZE_MAX: "size_max",
                       C.GL_POINT_FADE_THRESHOLD_SIZE: "fade_threshold"}
 

@@ -193,10 +193,11 @@ def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fops):
         return
     # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
     # clipped away goes on from where the previous stippled line stopped
+    smooth = int(C.GL_LINE_SMOOTH in state.enabled)
     ctx.stipple_counter = raster_lines(win, vary, np.ascontiguousarray(segs), 0,
-                                       float(state.line_width),
-                                       int(C.GL_LINE_SMOOTH in state.enabled), stipple, resets, fb.color32,
-                                       fb.depth, fops, bounds, 1, getattr(ctx, "stipple_counter", 0))
+                                       float(state.line_width), smooth, stipple, resets,
+                                       fb.color32, fb.depth, fops, bounds, 1,
+                                       getattr(ctx, "stipple_counter", 0))
 
 
 def _points(state, vertices, points, sizes, bounds, fb, fops):

@@ -1,4 +1,6 @@
-"""Non-antialiased GL lines (stippled ones as pieces, stipple.py), rasterized as llvmpipe does (lp_setup_line.c).
+"""GL lines rasterized as llvmpipe draws them: aliased ones by its own line setup
+(lp_setup_line.c, below), stippled ones cut into pieces first (stipple.py, _stippled_line),
+smooth ones as Mesa's draw module widens them into two triangles (_smooth_line).
 
 llvmpipe turns every line segment into a four-sided polygon and hands it to the same fixed-point
 edge-function rasterizer that draws triangles (8 subpixel bits, exact integer edges):

@@ -6,7 +6,8 @@ a line of its own (with the diamond-exit rule at the piece's ends, and the full 
   GL_LINE_STRIP / GL_LINE_LOOP (draw's DRAW_PIPE_RESET_STIPPLE flag, set in primitive assembly);
   the later segments of a strip or loop go on counting. A segment clipped away entirely is never
   seen, so its reset is lost and the counter does not advance for it.
-* A segment's length in pixels is max(|dx|, |dy|) in float32 window coordinates, and it advances
+* A segment's length in pixels is max(|dx|, |dy|) in float32 window coordinates (its Euclidean
+  length for a smooth line, which Mesa treats as "rectangular"), and it advances
   the counter by ceil(length) (0 for inf or NaN). Pixel i of the segment (i = 0 .. ceil - 1) is on
   when bit ((counter + i) / factor) & 15 of the pattern is set.
 * An "on" run of pixels [i0, i1) becomes the piece from t0 = i0 / length to t1 = i1 / length (the
