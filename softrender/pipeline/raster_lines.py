@@ -1,5 +1,5 @@
 """GL lines rasterized as llvmpipe draws them: aliased ones by its own line setup
-(lp_setup_line.c, below), stippled ones cut into pieces first (stipple.py, _stippled_line),
+(lp_setup_line.c, below), stippled ones cut into pieces first (stipple.py),
 smooth ones as Mesa's draw module widens them into two triangles (_smooth_line).
 
 llvmpipe turns every line segment into a four-sided polygon and hands it to the same fixed-point
@@ -37,7 +37,7 @@ from .fragment import write_fragment
 from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
 from .raster_points import triangle_plane
-from .stipple import interpolate_end, segment_length, stipple_bit
+from .stipple import stipple_pieces
 
 MAX_LINE_WIDTH = np.float32(255.0)   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
 
@@ -468,67 +468,6 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
                gx0, gy0, gx1, gy1, y_down, H)
 
 
-@kernel(inline="always")
-def _segment(win, colors, ia, ib, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
-             fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V):
-    if smooth:
-        _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops,
-                     gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
-    else:
-        _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
-              gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
-
-
-@kernel()
-def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, smooth, fixed_width,
-                   half_width, color_fb, depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
-                   X, Y, C, DX, DY, A0, ADX, ADY, V, P, Q, SW, SC):
-    """Segment ia -> ib cut into the "on" pieces of the stipple pattern (see stipple.py), each
-    drawn by _line; returns the counter after the segment. P, Q: (2, 8) float32 scratch (x, y in
-    Gallium rows, z, 1/w, r, g, b, a of the ends); SW, SC: the piece as _line's win and colours."""
-    for e in range(2):
-        v = ia if e == 0 else ib
-        P[e, 0] = np.float32(win[v, 0])
-        P[e, 1] = np.float32(H - win[v, 1]) if y_down else np.float32(win[v, 1])
-        P[e, 2] = np.float32(win[v, 2])
-        P[e, 3] = np.float32(win[v, 3])
-        for k in range(4):
-            P[e, 4 + k] = colors[v, k]
-    n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1], smooth)
-    on = 0
-    start = 0
-    for i in range(n + 1):
-        bit = stipple_bit(counter + i, pattern, factor) if i < n else 0
-        if bit == on:
-            continue
-        if on:
-            # a run of "on" pixels [start, i) ends: draw it; the last one ends at the vertex
-            t0 = np.float32(np.float32(start) / length)
-            t1 = np.float32(np.float32(i) / length) if i < n else F1
-            if start > 0:
-                interpolate_end(Q[0], P[0], P[1], t0)
-            else:
-                Q[0, :] = P[0]
-            if t1 < F1:
-                interpolate_end(Q[1], P[0], P[1], t1)
-            else:
-                Q[1, :] = P[1]
-            for e in range(2):
-                SW[e, 0] = Q[e, 0]
-                SW[e, 1] = (H - np.float64(Q[e, 1])) if y_down else Q[e, 1]
-                SW[e, 2] = Q[e, 2]
-                SW[e, 3] = Q[e, 3]
-                for k in range(4):
-                    SC[e, k] = P[1, 4 + k] if flat else Q[e, 4 + k]
-            _segment(SW, SC, 0, 1, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
-                     fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
-        else:
-            start = i
-        on = bit
-    return counter + n
-
-
-@kernel()
 def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, color_fb,
                  depth_fb, fops, bounds, y_down=1, counter=0):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
@@ -545,16 +484,31 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
     and lines to the viewport);
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
+
+    One compiled loop per kind (aliased, smooth) and the stipple pieces as a pass before it, so
+    a feature not in use costs neither time nor compilation.
     """
-    H = color_fb.shape[0]
+    factor, pattern = stipple
+    if factor:
+        win, colors, segments, counter = stipple_pieces(
+            win, colors, segments, resets, counter, factor, pattern, smooth, flat,
+            color_fb.shape[0], y_down)
+    draw = _smooth_lines if smooth else _aliased_lines
+    draw(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down)
+    return counter
+
+
+@kernel(inline="always")
+def _line_setup(width, bounds, H, y_down):
+    """The width in 1/256 pixel (aliased lines), the half width of a smooth line, and the
+    writable pixel rectangle in Gallium rows, half-open."""
     wf = np.float32(width)
     if not (wf >= F1):          # also NaN
         wf = F1
     if wf > MAX_LINE_WIDTH:
         wf = MAX_LINE_WIDTH
     fixed_width = iround(wf) * FIXED_ONE
-    half_width = F1 if wf <= F1 else np.float32(np.float32(FHALF * wf) + FHALF)   # smooth lines
-    V = np.zeros((4, 12), np.float32)
+    half_width = F1 if wf <= F1 else np.float32(np.float32(FHALF * wf) + FHALF)
     gx0 = np.int64(bounds[0])
     gx1 = np.int64(bounds[2])
     if y_down:
@@ -563,6 +517,13 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     else:
         gy0 = np.int64(bounds[1])
         gy1 = np.int64(bounds[3])
+    return fixed_width, half_width, gx0, gy0, gx1, gy1
+
+
+@kernel()
+def _aliased_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down):
+    H = color_fb.shape[0]
+    fixed_width, _, gx0, gy0, gx1, gy1 = _line_setup(width, bounds, H, y_down)
     X = np.zeros(4, np.int64)
     Y = np.zeros(4, np.int64)
     C = np.zeros(4, np.int64)
@@ -571,22 +532,25 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     A0 = np.zeros((2, 10), np.float32)
     ADX = np.zeros((2, 10), np.float32)
     ADY = np.zeros((2, 10), np.float32)
-    factor, pattern = stipple
-    if factor:
-        P = np.zeros((2, 8), np.float32)
-        Q = np.zeros((2, 8), np.float32)
-        SW = np.zeros((2, 4), np.float64)
-        SC = np.zeros((2, 4), np.float32)
-        for s in range(segments.shape[0]):
-            if resets[s]:
-                counter = 0
-            counter = _stippled_line(win, colors, segments[s, 0], segments[s, 1], counter, factor,
-                                     pattern, flat, smooth, fixed_width, half_width, color_fb,
-                                     depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
-                                     X, Y, C, DX, DY, A0, ADX, ADY, V, P, Q, SW, SC)
-        return counter
     for s in range(segments.shape[0]):
-        _segment(win, colors, segments[s, 0], segments[s, 1], flat, smooth, fixed_width,
-                 half_width, color_fb, depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
-                 X, Y, C, DX, DY, A0, ADX, ADY, V)
-    return counter
+        _line(win, colors, segments[s, 0], segments[s, 1], flat, fixed_width, color_fb,
+              depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+
+
+@kernel()
+def _smooth_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down):
+    H = color_fb.shape[0]
+    _, half_width, gx0, gy0, gx1, gy1 = _line_setup(width, bounds, H, y_down)
+    X = np.zeros(4, np.int64)
+    Y = np.zeros(4, np.int64)
+    C = np.zeros(4, np.int64)
+    DX = np.zeros(4, np.int64)
+    DY = np.zeros(4, np.int64)
+    A0 = np.zeros((2, 10), np.float32)
+    ADX = np.zeros((2, 10), np.float32)
+    ADY = np.zeros((2, 10), np.float32)
+    V = np.zeros((4, 12), np.float32)
+    for s in range(segments.shape[0]):
+        _smooth_line(win, colors, segments[s, 0], segments[s, 1], flat, half_width, color_fb,
+                     depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX,
+                     ADY, V)

@@ -173,7 +173,6 @@ def _point_colour(colors, v, w):
             np.float32(np.float32(np.float32(colors[v, 3]) * w) * inv))
 
 
-@kernel()
 def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, y_down=1):
     """Rasterize points and send every covered pixel to fragment.write_fragment.
 
@@ -186,10 +185,16 @@ def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, 
     pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
     and lines to the viewport);
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
+
+    One compiled loop per kind (aliased, smooth), so smooth points cost the aliased ones nothing,
+    compilation included.
     """
-    if smooth:
-        _smooth_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down)
-        return
+    draw = _smooth_points if smooth else _aliased_points
+    draw(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down)
+
+
+@kernel()
+def _aliased_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down):
     H = color_fb.shape[0]
     per_vertex = sizes.shape[0] > 1
     n = point_pixels(sizes[0])
@@ -227,8 +232,7 @@ def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, 
 @kernel()
 def _smooth_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down):
     """raster_points for GL_POINT_SMOOTH: each point's square of two triangles (_smooth_setup),
-    its fragments' alpha times the coverage (_coverage). Loops of their own: the per-pixel
-    coverage in the aliased loop would cost it half its speed."""
+    its fragments' alpha times the coverage (_coverage)."""
     H = color_fb.shape[0]
     per_vertex = sizes.shape[0] > 1
     # the square's half side: 1 up to size 2, else size / 2; with attenuation the vertex's size / 2

@@ -60,3 +60,74 @@ def interpolate_end(dst, src0, src1, t):
     for k in range(dst.shape[0]):
         a = np.float32(src0[k])
         dst[k] = np.float32(a + np.float32(np.float32(t) * np.float32(np.float32(src1[k]) - a)))
+
+
+@kernel(inline="always")
+def _ends(win, colors, ia, ib, H, y_down, P):
+    """P[0], P[1]: the segment's ends as the stage sees them, float32: x, y (Gallium rows), z,
+    1/w, r, g, b, a."""
+    for e in range(2):
+        v = ia if e == 0 else ib
+        P[e, 0] = np.float32(win[v, 0])
+        P[e, 1] = np.float32(H - win[v, 1]) if y_down else np.float32(win[v, 1])
+        P[e, 2] = np.float32(win[v, 2])
+        P[e, 3] = np.float32(win[v, 3])
+        for k in range(4):
+            P[e, 4 + k] = colors[v, k]
+
+
+@kernel()
+def stipple_pieces(win, colors, segments, resets, counter, factor, pattern, euclidean, flat, H,
+                   y_down):
+    """The stipple stage: every segment cut into its "on" pieces. Returns the pieces as new
+    vertices (window coordinates in win's layout, colours) and segments, and the counter after
+    the last segment. flat: the pieces keep the segment's second (provoking) colour."""
+    P = np.zeros((2, 8), np.float32)
+    Q = np.zeros((2, 8), np.float32)
+    most = 0                                   # pieces at most: one per two counter values
+    for s in range(segments.shape[0]):
+        _ends(win, colors, segments[s, 0], segments[s, 1], H, y_down, P)
+        n, _ = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1], euclidean)
+        most += n // 2 + 1
+    out_win = np.empty((2 * most, 4), np.float64)
+    out_colors = np.empty((2 * most, 4), np.float32)
+    out_segments = np.empty((most, 2), np.int32)
+    m = 0
+    for s in range(segments.shape[0]):
+        if resets[s]:
+            counter = 0
+        _ends(win, colors, segments[s, 0], segments[s, 1], H, y_down, P)
+        n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1], euclidean)
+        on = 0
+        start = 0
+        for i in range(n + 1):
+            bit = stipple_bit(counter + i, pattern, factor) if i < n else 0
+            if bit == on:
+                continue
+            if on:
+                # a run of "on" values [start, i) ends: a piece; the last one ends at the vertex
+                t1 = np.float32(np.float32(i) / length) if i < n else np.float32(1.0)
+                if start > 0:
+                    interpolate_end(Q[0], P[0], P[1], np.float32(np.float32(start) / length))
+                else:
+                    Q[0, :] = P[0]
+                if t1 < np.float32(1.0):
+                    interpolate_end(Q[1], P[0], P[1], t1)
+                else:
+                    Q[1, :] = P[1]
+                for e in range(2):
+                    row = 2 * m + e
+                    out_win[row, 0] = Q[e, 0]
+                    out_win[row, 1] = (H - np.float64(Q[e, 1])) if y_down else Q[e, 1]
+                    out_win[row, 2] = Q[e, 2]
+                    out_win[row, 3] = Q[e, 3]
+                    for k in range(4):
+                        out_colors[row, k] = P[1, 4 + k] if flat else Q[e, 4 + k]
+                out_segments[m, 0] = 2 * m
+                out_segments[m, 1] = 2 * m + 1
+                m += 1
+            else:
+                start = i
+            on = bit
+        counter += n
+    return out_win[:2 * m], out_colors[:2 * m], out_segments[:m], counter
