@@ -1,4 +1,6 @@
-"""Non-antialiased GL lines (stippled ones as pieces, stipple.py), rasterized as llvmpipe does (lp_setup_line.c).
+"""GL lines rasterized as llvmpipe draws them: aliased ones by its own line setup
+(lp_setup_line.c, below), stippled ones cut into pieces first (stipple.py),
+smooth ones as Mesa's draw module widens them into two triangles (_smooth_line).
 
 llvmpipe turns every line segment into a four-sided polygon and hands it to the same fixed-point
 edge-function rasterizer that draws triangles (8 subpixel bits, exact integer edges):
@@ -35,7 +37,7 @@ from .fragment import write_fragment
 from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
 from .raster_points import triangle_plane
-from .stipple import interpolate_end, segment_length, stipple_bit
+from .stipple import stipple_pieces
 
 MAX_LINE_WIDTH = np.float32(255.0)
 # With fog on, colors has a fifth column, the fog coordinate; its plane is A0/ADX/ADY[:, 10]
@@ -247,7 +249,7 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
                gx0, gy0, gx1, gy1, y_down, H)
 
 
-@kernel()
+@kernel(inline="always")
 def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_fb, depth_fb,
                fops, gx0, gy0, gx1, gy1, y_down, H):
     """Every pixel of the four-sided polygon X, Y (corners in 1/256 pixel, Gallium rows, in
@@ -292,37 +294,83 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
         DX[i] = dcdx * FIXED_ONE
         DY[i] = dcdy * FIXED_ONE
 
+    if smooth:
+        _smooth_rows(X, Y, C, DX, DY, A0, ADX, ADY, flat, bx0, bx1, by0, by1, y_down, H,
+                     color_fb, depth_fb, fops)
+        return
     for py in range(by0, by1):
-        # The covered pixels of a row form one span: narrow [lo, hi) edge by edge.
-        lo = bx0
-        hi = bx1
-        for i in range(4):
-            r = C[i] + DY[i] * py          # need r - DX * px > 0
-            d = DX[i]
-            if d > 0:
-                last = (r - 1) // d + 1    # px < r / d
-                if last < hi:
-                    hi = last
-            elif d < 0:
-                first = (-r) // (-d) + 1   # px > r / d
-                if first > lo:
-                    lo = first
-            elif r <= 0:
-                hi = lo
+        lo, hi = _row_span(C, DX, DY, py, bx0, bx1)
         if lo >= hi:
             continue
         gl_y = (H - 1 - py) if y_down else py
         fy = np.float32(py)
         for px in range(lo, hi):
             fx = np.float32(px)
+            z = fma32(ADY[0, 5], fy, fma32(ADX[0, 5], fx, A0[0, 5]))
+            fogc = _fog_coordinate(fops, A0, ADX, ADY, 0, fx, fy)
+            if flat:
+                r_ = A0[0, 0]
+                g_ = A0[0, 1]
+                b_ = A0[0, 2]
+                a_ = A0[0, 3]
+            else:
+                inv = np.float32(F1 / fma32(ADY[0, 4], fy, fma32(ADX[0, 4], fx, A0[0, 4])))
+                r_ = np.float32(fma32(ADY[0, 0], fy, fma32(ADX[0, 0], fx, A0[0, 0])) * inv)
+                g_ = np.float32(fma32(ADY[0, 1], fy, fma32(ADX[0, 1], fx, A0[0, 1])) * inv)
+                b_ = np.float32(fma32(ADY[0, 2], fy, fma32(ADX[0, 2], fx, A0[0, 2])) * inv)
+                a_ = np.float32(fma32(ADY[0, 3], fy, fma32(ADX[0, 3], fx, A0[0, 3])) * inv)
+            write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_, fogc)
+
+
+@kernel(inline="always")
+def _fog_coordinate(fops, A0, ADX, ADY, t, fx, fy):
+    """The fog coordinate at (fx, fy) from plane t's FOG_PLANE (perspective-correct), while fog
+    is on; else 0."""
+    if not fops[0].fog:
+        return F0
+    inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
+    return np.float32(fma32(ADY[t, FOG_PLANE], fy, fma32(ADX[t, FOG_PLANE], fx, A0[t, FOG_PLANE])) * inv)
+
+
+@kernel(inline="always")
+def _row_span(C, DX, DY, py, bx0, bx1):
+    """The covered pixels [lo, hi) of row py: the bounding box narrowed edge by edge
+    (E = C - DX * px + DY * py > 0 for each of the four edges)."""
+    lo = bx0
+    hi = bx1
+    for i in range(4):
+        r = C[i] + DY[i] * py          # need r - DX * px > 0
+        d = DX[i]
+        if d > 0:
+            last = (r - 1) // d + 1    # px < r / d
+            if last < hi:
+                hi = last
+        elif d < 0:
+            first = (-r) // (-d) + 1   # px > r / d
+            if first > lo:
+                lo = first
+        elif r <= 0:
+            hi = lo
+    return lo, hi
+
+
+@kernel()
+def _smooth_rows(X, Y, C, DX, DY, A0, ADX, ADY, flat, bx0, bx1, by0, by1, y_down, H,
+                 color_fb, depth_fb, fops):
+    """_fill_quad's rows for a smooth line: each pixel from the planes of its triangle (the side
+    of the diagonal X[3] -> X[1]), alpha times the coverage. Loops of their own: the per-pixel
+    choice would cost the aliased loop a third of its speed."""
+    for py in range(by0, by1):
+        lo, hi = _row_span(C, DX, DY, py, bx0, bx1)
+        gl_y = (H - 1 - py) if y_down else py
+        fy = np.float32(py)
+        for px in range(lo, hi):
+            fx = np.float32(px)
             t = 0
-            if smooth and (X[1] - X[3]) * (py * FIXED_ONE - Y[3]) - (Y[1] - Y[3]) * (px * FIXED_ONE - X[3]) > 0:
+            if (X[1] - X[3]) * (py * FIXED_ONE - Y[3]) - (Y[1] - Y[3]) * (px * FIXED_ONE - X[3]) > 0:
                 t = 1
             z = fma32(ADY[t, 5], fy, fma32(ADX[t, 5], fx, A0[t, 5]))
-            inv = F1
-            fog = fops[0].fog != 0
-            if smooth or not flat or fog:
-                inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
+            inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
             if flat:
                 r_ = A0[t, 0]
                 g_ = A0[t, 1]
@@ -333,9 +381,8 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
                 g_ = np.float32(fma32(ADY[t, 1], fy, fma32(ADX[t, 1], fx, A0[t, 1])) * inv)
                 b_ = np.float32(fma32(ADY[t, 2], fy, fma32(ADX[t, 2], fx, A0[t, 2])) * inv)
                 a_ = np.float32(fma32(ADY[t, 3], fy, fma32(ADX[t, 3], fx, A0[t, 3])) * inv)
-            if smooth:
-                a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
-            fogc = np.float32(fma32(ADY[t, FOG_PLANE], fy, fma32(ADX[t, FOG_PLANE], fx, A0[t, FOG_PLANE])) * inv) if fog else F0
+            a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
+            fogc = _fog_coordinate(fops, A0, ADX, ADY, t, fx, fy)
             write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_, fogc)
 
 
@@ -445,73 +492,12 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
                gx0, gy0, gx1, gy1, y_down, H)
 
 
-@kernel()
-def _segment(win, colors, ia, ib, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
-             fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V):
-    if smooth:
-        _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops,
-                     gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
-    else:
-        _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
-              gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
-
-
-@kernel()
-def _stippled_line(win, colors, ia, ib, counter, factor, pattern, flat, smooth, fixed_width,
-                   half_width, color_fb, depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
-                   X, Y, C, DX, DY, A0, ADX, ADY, V, P, Q, SW, SC):
-    """Segment ia -> ib cut into the "on" pieces of the stipple pattern (see stipple.py), each
-    drawn by _line; returns the counter after the segment. P, Q: (2, 8) float32 scratch (x, y in
-    Gallium rows, z, 1/w, r, g, b, a of the ends); SW, SC: the piece as _line's win and colours."""
-    for e in range(2):
-        v = ia if e == 0 else ib
-        P[e, 0] = np.float32(win[v, 0])
-        P[e, 1] = np.float32(H - win[v, 1]) if y_down else np.float32(win[v, 1])
-        P[e, 2] = np.float32(win[v, 2])
-        P[e, 3] = np.float32(win[v, 3])
-        for k in range(colors.shape[1]):
-            P[e, 4 + k] = colors[v, k]
-    n, length = segment_length(P[0, 0], P[0, 1], P[1, 0], P[1, 1], smooth)
-    on = 0
-    start = 0
-    for i in range(n + 1):
-        bit = stipple_bit(counter + i, pattern, factor) if i < n else 0
-        if bit == on:
-            continue
-        if on:
-            # a run of "on" pixels [start, i) ends: draw it; the last one ends at the vertex
-            t0 = np.float32(np.float32(start) / length)
-            t1 = np.float32(np.float32(i) / length) if i < n else F1
-            if start > 0:
-                interpolate_end(Q[0], P[0], P[1], t0)
-            else:
-                Q[0, :] = P[0]
-            if t1 < F1:
-                interpolate_end(Q[1], P[0], P[1], t1)
-            else:
-                Q[1, :] = P[1]
-            for e in range(2):
-                SW[e, 0] = Q[e, 0]
-                SW[e, 1] = (H - np.float64(Q[e, 1])) if y_down else Q[e, 1]
-                SW[e, 2] = Q[e, 2]
-                SW[e, 3] = Q[e, 3]
-                for k in range(colors.shape[1]):
-                    SC[e, k] = P[1, 4 + k] if flat and k < 4 else Q[e, 4 + k]
-            _segment(SW, SC, 0, 1, flat, smooth, fixed_width, half_width, color_fb, depth_fb,
-                     fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY, V)
-        else:
-            start = i
-        on = bit
-    return counter + n
-
-
-@kernel()
 def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, color_fb,
                  depth_fb, fops, bounds, y_down=1, counter=0):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
 
-    win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1], or (N, 5)
-    with the fog coordinate while fog is on;
+    win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1], or
+    (N, 5) with the fog coordinate while fog is on;
     segments: int32 (M, 2) vertex pairs, already clipped to the view volume; flat: 1 takes the
     whole segment's colour from its second vertex; width: the GL line width; smooth: 1 for
     GL_LINE_SMOOTH (_smooth_line);
@@ -523,16 +509,31 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     pixel rectangle that may be written: framebuffer ∩ scissor (llvmpipe does not cut points
     and lines to the viewport);
     y_down: 1 for a window-system surface (OSMesa, EGL pbuffer: Gallium flips y), 0 for an FBO.
+
+    One compiled loop per kind (aliased, smooth) and the stipple pieces as a pass before it, so
+    a feature not in use costs neither time nor compilation.
     """
-    H = color_fb.shape[0]
+    factor, pattern = stipple
+    if factor:
+        win, colors, segments, counter = stipple_pieces(
+            win, colors, segments, resets, counter, factor, pattern, smooth, flat,
+            color_fb.shape[0], y_down)
+    draw = _smooth_lines if smooth else _aliased_lines
+    draw(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down)
+    return counter
+
+
+@kernel(inline="always")
+def _line_setup(width, bounds, H, y_down):
+    """The width in 1/256 pixel (aliased lines), the half width of a smooth line, and the
+    writable pixel rectangle in Gallium rows, half-open."""
     wf = np.float32(width)
     if not (wf >= F1):          # also NaN
         wf = F1
     if wf > MAX_LINE_WIDTH:
         wf = MAX_LINE_WIDTH
     fixed_width = iround(wf) * FIXED_ONE
-    half_width = F1 if wf <= F1 else np.float32(np.float32(FHALF * wf) + FHALF)   # smooth lines
-    V = np.zeros((4, 3 + FOG_PLANE), np.float32)
+    half_width = F1 if wf <= F1 else np.float32(np.float32(FHALF * wf) + FHALF)
     gx0 = np.int64(bounds[0])
     gx1 = np.int64(bounds[2])
     if y_down:
@@ -541,6 +542,13 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     else:
         gy0 = np.int64(bounds[1])
         gy1 = np.int64(bounds[3])
+    return fixed_width, half_width, gx0, gy0, gx1, gy1
+
+
+@kernel()
+def _aliased_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down):
+    H = color_fb.shape[0]
+    fixed_width, _, gx0, gy0, gx1, gy1 = _line_setup(width, bounds, H, y_down)
     X = np.zeros(4, np.int64)
     Y = np.zeros(4, np.int64)
     C = np.zeros(4, np.int64)
@@ -549,22 +557,25 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
     A0 = np.zeros((2, FOG_PLANE + 1), np.float32)
     ADX = np.zeros((2, FOG_PLANE + 1), np.float32)
     ADY = np.zeros((2, FOG_PLANE + 1), np.float32)
-    factor, pattern = stipple
-    if factor:
-        P = np.zeros((2, 4 + colors.shape[1]), np.float32)
-        Q = np.zeros((2, 4 + colors.shape[1]), np.float32)
-        SW = np.zeros((2, 4), np.float64)
-        SC = np.zeros((2, colors.shape[1]), np.float32)
-        for s in range(segments.shape[0]):
-            if resets[s]:
-                counter = 0
-            counter = _stippled_line(win, colors, segments[s, 0], segments[s, 1], counter, factor,
-                                     pattern, flat, smooth, fixed_width, half_width, color_fb,
-                                     depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
-                                     X, Y, C, DX, DY, A0, ADX, ADY, V, P, Q, SW, SC)
-        return counter
     for s in range(segments.shape[0]):
-        _segment(win, colors, segments[s, 0], segments[s, 1], flat, smooth, fixed_width,
-                 half_width, color_fb, depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H,
-                 X, Y, C, DX, DY, A0, ADX, ADY, V)
-    return counter
+        _line(win, colors, segments[s, 0], segments[s, 1], flat, fixed_width, color_fb,
+              depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
+
+
+@kernel()
+def _smooth_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, bounds, y_down):
+    H = color_fb.shape[0]
+    _, half_width, gx0, gy0, gx1, gy1 = _line_setup(width, bounds, H, y_down)
+    X = np.zeros(4, np.int64)
+    Y = np.zeros(4, np.int64)
+    C = np.zeros(4, np.int64)
+    DX = np.zeros(4, np.int64)
+    DY = np.zeros(4, np.int64)
+    A0 = np.zeros((2, FOG_PLANE + 1), np.float32)
+    ADX = np.zeros((2, FOG_PLANE + 1), np.float32)
+    ADY = np.zeros((2, FOG_PLANE + 1), np.float32)
+    V = np.zeros((4, 3 + FOG_PLANE), np.float32)
+    for s in range(segments.shape[0]):
+        _smooth_line(win, colors, segments[s, 0], segments[s, 1], flat, half_width, color_fb,
+                     depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX,
+                     ADY, V)
