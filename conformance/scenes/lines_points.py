@@ -8,16 +8,11 @@ over other primitives. Depth is compared too: the lines carry depth ramps.
 """
 from __future__ import annotations
 
-import softrender.GL as _softrender_gl
-
 from . import scene
 from .common import PALETTE, setup_window
 
 FEATURE = "lines_points"
 BACKGROUND = (0.12, 0.12, 0.12, 1.0)
-# softrender's blending arrives with the fragment stage; the blended scenes join the catalogue once
-# its GL module has glBlendFunc (llvmpipe has it all along)
-_BLENDING = hasattr(_softrender_gl, "glBlendFunc")
 
 
 def _segments(gl, mode, vertices, first_colour=0, alpha=1.0):
@@ -193,26 +188,26 @@ def smooth_lines_stippled(gl, glu, glut):
     _segments(gl, gl.GL_LINE_STRIP, [(4.0, 60.0, 0.0), (25.5, 44.3, 0.0), (40.0, 61.0, 0.0), (61.2, 45.8, 0.0)], 6, 0.8)
 
 
-if _BLENDING:
-    @scene(feature=FEATURE, width=96, height=64)
-    def smooth_points_blended(gl, glu, glut):
-        """Smooth points blended over a striped background (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), as
-        programs draw them."""
-        setup_window(gl, 96, 64, BACKGROUND)
-        _stripes(gl, 96, 64)
-        gl.glEnable(gl.GL_POINT_SMOOTH)
-        _blend_over(gl)
-        _smooth_points(gl, 0.8)
+@scene(feature=FEATURE, width=96, height=64)
+def smooth_points_blended(gl, glu, glut):
+    """Smooth points blended over a striped background (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), as
+    programs draw them."""
+    setup_window(gl, 96, 64, BACKGROUND)
+    _stripes(gl, 96, 64)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    _blend_over(gl)
+    _smooth_points(gl, 0.8)
 
-    @scene(feature=FEATURE, width=96, height=64)
-    def smooth_lines_blended(gl, glu, glut):
-        """Smooth lines blended over a striped background (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), as
-        programs draw them."""
-        setup_window(gl, 96, 64, BACKGROUND)
-        _stripes(gl, 96, 64)
-        gl.glEnable(gl.GL_LINE_SMOOTH)
-        _blend_over(gl)
-        _smooth_lines(gl, 1.0)
+
+@scene(feature=FEATURE, width=96, height=64)
+def smooth_lines_blended(gl, glu, glut):
+    """Smooth lines blended over a striped background (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), as
+    programs draw them."""
+    setup_window(gl, 96, 64, BACKGROUND)
+    _stripes(gl, 96, 64)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    _blend_over(gl)
+    _smooth_lines(gl, 1.0)
 
 
 def _stripes(gl, w, h):
