@@ -5,11 +5,11 @@ evaluated exactly in 64-bit integers at pixel centres (x + 0.5, y + 0.5). A cent
 edge belongs to the triangle when that edge is a left edge or a bottom edge (GL window coordinates,
 y up), so triangles sharing an edge never both or neither claim a pixel on it.
 
-Attributes: plane equations built from the unsnapped window positions. Depth, which a depth test
-compares bit for bit, is built and evaluated exactly as llvmpipe does it (float32 setup in its
-y-down window space, fused multiply-adds per pixel); colour and 1/w planes are float64, within one
-unit of llvmpipe's float32 ones. Depth is affine in window space; every varying is interpolated
-perspective-correctly as v/w and 1/w, then divided.
+Attributes: plane equations built from the unsnapped window positions, exactly as llvmpipe builds
+and evaluates them (float32 setup in its y-down window space, fused multiply-adds per pixel), for
+depth, 1/w, colour and the fog coordinate alike: a colour rounds to the same 8 bits as llvmpipe's
+even where it lies on a rounding tie. Depth is affine in window space; every varying is
+interpolated perspective-correctly as v/w and 1/w, then divided.
 
 Culling (glCullFace) and the polygon offset of filled triangles happen here too, in set-up, as
 llvmpipe does them: the facing is the sign of the snapped triangle's area, after clipping.
@@ -73,10 +73,11 @@ def _span(a, r, threshold, lo, hi):
 
 
 @kernel(inline="always")
-def _depth_plane(win, j0, j1, j2, height):
-    """Window z as llvmpipe's triangle setup builds it (lp_state_setup.c), in float32 and in its
-    y-down window space: the value at the origin and the gradients over pixel indices. Depth is
-    evaluated exactly this way, because a depth test compares bits, not colours within a unit."""
+def _plane(win, j0, j1, j2, height, a0, a1, a2):
+    """The plane of an attribute with values a0, a1, a2 at vertices j0, j1, j2 as llvmpipe's
+    triangle setup builds it (lp_state_setup.c), in float32 and in its y-down window space: the
+    value at the origin and the gradients over pixel indices. Evaluated as llvmpipe's fragment
+    shader does (fused multiply-adds, x first), it gives llvmpipe's values bit for bit."""
     x0 = np.float32(win[j0, 0])
     y0 = np.float32(height - win[j0, 1])
     dx01 = x0 - np.float32(win[j1, 0])
@@ -84,12 +85,25 @@ def _depth_plane(win, j0, j1, j2, height):
     dx20 = np.float32(win[j2, 0]) - x0
     dy20 = np.float32(height - win[j2, 1]) - y0
     ooa = F1 / (dx01 * dy20 - dy01 * dx20)
-    z0 = np.float32(win[j0, 2])
-    dz01 = z0 - np.float32(win[j1, 2])
-    dz20 = np.float32(win[j2, 2]) - z0
-    dzdx = dz01 * (dy20 * ooa) - dz20 * (dy01 * ooa)
-    dzdy = dz20 * (dx01 * ooa) - dz01 * (dx20 * ooa)
-    return z0 - (dzdx * (x0 - FHALF) + dzdy * (y0 - FHALF)), dzdx, dzdy
+    a0 = np.float32(a0)
+    da01 = a0 - np.float32(a1)
+    da20 = np.float32(a2) - a0
+    dadx = da01 * (dy20 * ooa) - da20 * (dy01 * ooa)
+    dady = da20 * (dx01 * ooa) - da01 * (dx20 * ooa)
+    return a0 - (dadx * (x0 - FHALF) + dady * (y0 - FHALF)), dadx, dady
+
+
+@kernel(inline="always")
+def _depth_plane(win, j0, j1, j2, height):
+    """Window z's plane: depth, which a depth test compares bit for bit."""
+    return _plane(win, j0, j1, j2, height, win[j0, 2], win[j1, 2], win[j2, 2])
+
+
+@kernel(inline="always")
+def _at(floats, f, px, py_down):
+    """Plane f (origin value, d/dx, d/dy) at pixel (px, py_down) as llvmpipe evaluates it."""
+    return fma32_fast(np.float32(floats[f + 2]), py_down,
+                      fma32_fast(np.float32(floats[f + 1]), px, np.float32(floats[f])))
 
 
 # Per-triangle setup records: the rows it may cover (py_lo, py_hi; (0, -1) for none) in a table
@@ -186,22 +200,17 @@ def _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, flo
         floats[t, F_Y0] = y0
         floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(win, j0, j1, i2, height)
         floats[t, F_ZOFF] = _polygon_offset(win, j0, j1, i2, height, offset[0], offset[1]) if len(offset) else 0.0
-        # 1/w and varying planes in float64 from the unsnapped positions: within one unit of
-        # llvmpipe's float32 planes.
-        inv = 1.0 / det
-        q0 = win[i0, 3] if persp else 1.0
-        q1 = win[i1, 3] if persp else 1.0
-        q2 = win[i2, 3] if persp else 1.0
-        for j in range(-1, n_vary):
-            if j < 0:
-                v0, v1, v2, f = q0, q1, q2, F_Q
-            else:
-                v0, v1, v2, f = vary[i0, j] * q0, vary[i1, j] * q1, vary[i2, j] * q2, F_VARY + 3 * j
-            d1 = v1 - v0
-            d2 = v2 - v0
-            floats[t, f] = v0
-            floats[t, f + 1] = (d1 * ey2 - d2 * ey1) * inv
-            floats[t, f + 2] = (d2 * ex1 - d1 * ex2) * inv
+        # 1/w and varying planes as llvmpipe's: float32, varyings times 1/w at each vertex
+        q0 = np.float32(win[i0, 3]) if persp else F1
+        q1 = np.float32(win[i1, 3]) if persp else F1
+        q2 = np.float32(win[i2, 3]) if persp else F1
+        qj0, qj1 = (q1, q0) if area < 0 else (q0, q1)
+        floats[t, F_Q], floats[t, F_Q + 1], floats[t, F_Q + 2] = _plane(win, j0, j1, i2, height, qj0, qj1, q2)
+        for j in range(n_vary):
+            f = F_VARY + 3 * j
+            floats[t, f], floats[t, f + 1], floats[t, f + 2] = _plane(
+                win, j0, j1, i2, height, np.float32(vary[j0, j]) * qj0, np.float32(vary[j1, j]) * qj1,
+                np.float32(vary[i2, j]) * q2)
 
 
 @kernel(parallel=True)
@@ -213,18 +222,20 @@ def _setup_all(tris, win, vary, persp, bounds, height, cull, offset, rows, ints,
 
 
 @kernel(inline="always")
-def _varyings(key, floats, t, persp, px, py):
-    """Triangle t's colour and fog coordinate at the centre of pixel (px, py): its varying planes
-    divided by its 1/w plane (perspective-correct)."""
-    cx = px + 0.5 - floats[t, F_X0]
-    cy = py + 0.5 - floats[t, F_Y0]
+def _varyings(key, floats, t, persp, px, py_down):
+    """Triangle t's colour and fog coordinate at the centre of pixel px of row py_down (counted
+    from the top), as llvmpipe's fragment shader interpolates them: each varying's plane (of
+    v/w) times 1 / (the 1/w plane)."""
+    x = np.float32(px)
+    y = np.float32(py_down)
+    ft = floats[t]
+    w = F1 / _at(ft, F_Q, x, y) if persp else F1
     c = F_VARY
-    w = 1.0 / ((floats[t, F_Q] + floats[t, F_Q + 2] * cy) + floats[t, F_Q + 1] * cx) if persp else 1.0
-    r = ((floats[t, c] + floats[t, c + 2] * cy) + floats[t, c + 1] * cx) * w
-    g = ((floats[t, c + 3] + floats[t, c + 5] * cy) + floats[t, c + 4] * cx) * w
-    b = ((floats[t, c + 6] + floats[t, c + 8] * cy) + floats[t, c + 7] * cx) * w
-    a = ((floats[t, c + 9] + floats[t, c + 11] * cy) + floats[t, c + 10] * cx) * w
-    fogc = ((floats[t, F_FOG] + floats[t, F_FOG + 2] * cy) + floats[t, F_FOG + 1] * cx) * w if key.fog else 0.0
+    r = np.float32(_at(ft, c, x, y) * w)
+    g = np.float32(_at(ft, c + 3, x, y) * w)
+    b = np.float32(_at(ft, c + 6, x, y) * w)
+    a = np.float32(_at(ft, c + 9, x, y) * w)
+    fogc = np.float32(_at(ft, F_FOG, x, y) * w) if key.fog else np.float32(0.0)
     return r, g, b, a, fogc
 
 
@@ -293,7 +304,7 @@ def _band_two_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, ste
         for px in range(first[r], last[r] + 1):
             t = orow[px] - base
             if t >= 0:
-                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, py)
+                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, height - 1 - py)
                 write_color(key, color, ivals, px, py, shade(key, fvals, cr, cg, cb, ca, fogc))
 
 
@@ -322,7 +333,7 @@ def _band_one_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, ste
             for px in range(lo, hi + 1):
                 if key.stipple and not stipple[py & 31, px & 31]:
                     continue
-                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, py)
+                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, height - 1 - py)
                 packed = shade(key, fvals, cr, cg, cb, ca, fogc)
                 if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
                     continue
