@@ -65,7 +65,8 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         if kind == TRIANGLES:
             _triangles(ctx, tri_vertices, tris[first:end],
                        tris_provoking[first:end] if flat else None, bounds, fb, fragment, planes,
-                       edges[first:end] if edges is not None else None)
+                       edges[first:end] if edges is not None else None,
+                       constant_colour=not state.lighting and constant_colors >= len(positions))
         elif kind == LINES:
             _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
                    stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes)
@@ -224,9 +225,11 @@ def _clipped(state, vertices, prims, clip_kernel, height, planes, edges=None):
     return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims, edges
 
 
-def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges):
+def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False):
     """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
-    pipeline/unfilled.py, which turns them into the pieces to draw (culled there already)."""
+    pipeline/unfilled.py, which turns them into the pieces to draw (culled there already).
+    `constant_colour`: every vertex has the current colour, unlit (no glColor inside
+    glBegin/glEnd, no colour array): llvmpipe draws it unchanged, not interpolated through 1/w."""
     state = ctx.state
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
@@ -236,11 +239,11 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
         return
     cull, offset = _cull_and_offset(state)
     if edges is None:
-        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset)
+        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
         return
     for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, edges, fb.height):
         if kind == TRIANGLES:
-            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, offset)
+            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, offset, constant_colour)
         elif kind == LINES:   # polygon edges: not stippled (as a gap: Mesa's stipple stage follows)
             _draw_lines(ctx, piece_win, piece_vary, piece, NO_STIPPLE, NO_RESETS, bounds, fb, fragment)
         else:
@@ -248,10 +251,11 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
             _draw_points(state, piece_win[piece], piece_vary[piece], size, bounds, fb, fragment)
 
 
-def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset):
+def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False):
     persp = bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, np.ascontiguousarray(vary), persp, bounds, fb,
-                     fragment, state.polygon.stipple, cull, offset)
+                     fragment, state.polygon.stipple, cull, offset,
+                     flat=constant_colour or state.shade_model == C.GL_FLAT)
 
 
 NO_RESETS = np.zeros(0, dtype=np.uint8)

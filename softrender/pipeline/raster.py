@@ -118,6 +118,12 @@ F_X0, F_Y0, F_Z, F_Q, F_ZOFF = 0, 1, 2, 5, 8
 F_VARY = 9
 F_FOG = F_VARY + 12
 
+# How varyings are interpolated (bits): PERSPECTIVE divides by the 1/w plane (1/w differs
+# between vertices); FLAT keeps the colour constant over the triangle, as llvmpipe draws flat
+# shading and an unlit current colour (measured: exact, no 1/w round trip); the fog coordinate
+# stays smooth
+PERSPECTIVE, FLAT = 1, 2
+
 # Culling: which signs of the snapped area are dropped (bit 1: counter-clockwise, 2: clockwise)
 CULL_CCW, CULL_CW = 1, 2
 
@@ -142,7 +148,7 @@ def _polygon_offset(win, i0, i1, i2, height, units, factor):
 
 
 @kernel()
-def _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, floats, first, last):
+def _setup(tris, win, vary, interp, bounds, height, cull, offset, rows, ints, floats, first, last):
     """Coverage and plane equations of triangles first..last-1, once, before the bands share
     them out. `offset`: (units, factor) of the polygon offset, or an empty array."""
     n_vary = vary.shape[1]
@@ -201,40 +207,45 @@ def _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, flo
         floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(win, j0, j1, i2, height)
         floats[t, F_ZOFF] = _polygon_offset(win, j0, j1, i2, height, offset[0], offset[1]) if len(offset) else 0.0
         # 1/w and varying planes as llvmpipe's: float32, varyings times 1/w at each vertex
-        q0 = np.float32(win[i0, 3]) if persp else F1
-        q1 = np.float32(win[i1, 3]) if persp else F1
-        q2 = np.float32(win[i2, 3]) if persp else F1
+        perspective = interp & PERSPECTIVE
+        q0 = np.float32(win[i0, 3]) if perspective else F1
+        q1 = np.float32(win[i1, 3]) if perspective else F1
+        q2 = np.float32(win[i2, 3]) if perspective else F1
         qj0, qj1 = (q1, q0) if area < 0 else (q0, q1)
         floats[t, F_Q], floats[t, F_Q + 1], floats[t, F_Q + 2] = _plane(win, j0, j1, i2, height, qj0, qj1, q2)
         for j in range(n_vary):
             f = F_VARY + 3 * j
+            if j < 4 and interp & FLAT:     # llvmpipe's constant coefficients: no 1/w round trip
+                floats[t, f], floats[t, f + 1], floats[t, f + 2] = np.float32(vary[j0, j]), 0.0, 0.0
+                continue
             floats[t, f], floats[t, f + 1], floats[t, f + 2] = _plane(
                 win, j0, j1, i2, height, np.float32(vary[j0, j]) * qj0, np.float32(vary[j1, j]) * qj1,
                 np.float32(vary[i2, j]) * q2)
 
 
 @kernel(parallel=True)
-def _setup_all(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, floats):
+def _setup_all(tris, win, vary, interp, bounds, height, cull, offset, rows, ints, floats):
     n = tris.shape[0]
     for part in prange(MAX_PARTS):      # set-up in parallel: a third of the time for small triangles
         first, last = part_bounds(n, MAX_PARTS, part)
-        _setup(tris, win, vary, persp, bounds, height, cull, offset, rows, ints, floats, first, last)
+        _setup(tris, win, vary, interp, bounds, height, cull, offset, rows, ints, floats, first, last)
 
 
 @kernel(inline="always")
-def _varyings(key, floats, t, persp, px, py_down):
+def _varyings(key, floats, t, interp, px, py_down):
     """Triangle t's colour and fog coordinate at the centre of pixel px of row py_down (counted
     from the top), as llvmpipe's fragment shader interpolates them: each varying's plane (of
     v/w) times 1 / (the 1/w plane)."""
     x = np.float32(px)
     y = np.float32(py_down)
     ft = floats[t]
-    w = F1 / _at(ft, F_Q, x, y) if persp else F1
+    w = F1 / _at(ft, F_Q, x, y) if interp & PERSPECTIVE else F1
+    wc = F1 if interp & FLAT else w
     c = F_VARY
-    r = np.float32(_at(ft, c, x, y) * w)
-    g = np.float32(_at(ft, c + 3, x, y) * w)
-    b = np.float32(_at(ft, c + 6, x, y) * w)
-    a = np.float32(_at(ft, c + 9, x, y) * w)
+    r = np.float32(_at(ft, c, x, y) * wc)
+    g = np.float32(_at(ft, c + 3, x, y) * wc)
+    b = np.float32(_at(ft, c + 6, x, y) * wc)
+    a = np.float32(_at(ft, c + 9, x, y) * wc)
     fogc = np.float32(_at(ft, F_FOG, x, y) * w) if key.fog else np.float32(0.0)
     return r, g, b, a, fogc
 
@@ -257,7 +268,7 @@ def _row_span(ints, t, py):
 
 
 @kernel(inline="always")
-def _band_two_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base,
+def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base,
                    ivals, fvals, stipple):
     """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes: coverage,
     stipple, stencil and depth, marking in `owner` each pixel's last triangle t whose fragment
@@ -304,12 +315,12 @@ def _band_two_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, ste
         for px in range(first[r], last[r] + 1):
             t = orow[px] - base
             if t >= 0:
-                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, height - 1 - py)
+                cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
                 write_color(key, color, ivals, px, py, shade(key, fvals, cr, cg, cb, ca, fogc))
 
 
 @kernel(inline="always")
-def _band_one_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, ivals, fvals,
+def _band_one_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals,
                    stipple):
     """Rows y_lo..y_hi-1 of every triangle, in submission order, each fragment shaded and taken
     through the whole chain as it comes: alpha test, stencil and depth, blend or logic op, mask."""
@@ -333,7 +344,7 @@ def _band_one_pass(key, rows, ints, floats, persp, y_lo, y_hi, color, depth, ste
             for px in range(lo, hi + 1):
                 if key.stipple and not stipple[py & 31, px & 31]:
                     continue
-                cr, cg, cb, ca, fogc = _varyings(key, floats, t, persp, px, height - 1 - py)
+                cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
                 packed = shade(key, fvals, cr, cg, cb, ca, fogc)
                 if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
                     continue
@@ -349,16 +360,16 @@ def _band_kernel(key: FragmentKey):
     depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on = (int(v) for v in key)
 
     @kernel(nogil=True)
-    def one_pass(rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
+    def one_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
                         color_write, stipple_on)
-        _band_one_pass(k, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, ivals, fvals, stipple)
+        _band_one_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals, stipple)
 
     @kernel(nogil=True)
-    def two_pass(rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
+    def two_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
                         color_write, stipple_on)
-        _band_two_pass(k, rows, ints, floats, persp, y_lo, y_hi, color, depth, stencil, owner, base,
+        _band_two_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base,
                        ivals, fvals, stipple)
 
     return one_pass if key.one_pass else two_pass
@@ -403,21 +414,24 @@ _OWNERS = _Owners()
 NO_OFFSET = np.zeros(0, dtype=np.float32)
 
 
-def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull=0, offset=NO_OFFSET):
+def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull=0, offset=NO_OFFSET,
+                     flat=False):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K): colour, then the fog coordinate when fog is on) into the framebuffer `fb`
     within `bounds` (x0, y0, x1, y1). `fragment`: (key, ivals, fvals) of fragment.fragment_state;
     `stipple`: the 32x32 polygon stipple mask; `cull`: CULL_* bits; `offset`: the polygon offset
-    (units in depth-buffer units scaled to [0, 1], factor) as float32, or empty."""
+    (units in depth-buffer units scaled to [0, 1], factor) as float32, or empty; `flat`: every
+    vertex holds its triangle's colour (flat shading, or an unlit current colour)."""
     key, ivals, fvals = fragment
     n = tris.shape[0]
     rows = scratch("raster.rows", n, 2, np.int32)
     ints = scratch("raster.ints", n, N_INT, np.int64)
     floats = scratch("raster.floats", n, F_VARY + 3 * vary.shape[1], np.float64)
-    _setup_all(tris, win, vary, persp, bounds, fb.height, cull, offset, rows, ints, floats)
+    interp = (PERSPECTIVE if persp else 0) | (FLAT if flat else 0)
+    _setup_all(tris, win, vary, interp, bounds, fb.height, cull, offset, rows, ints, floats)
     owner, base = _OWNERS.take(fb.color32.shape, n) if not key.one_pass else (_NO_OWNER, 0)
     band = band_kernel(key)
-    args = (rows, ints, floats, persp)
+    args = (rows, ints, floats, interp)
     buffers = (fb.color32, fb.depth, fb.stencil, owner, base, ivals, fvals, stipple)
     y0, y1 = int(bounds[1]), int(bounds[3])
     if _covered_estimate(rows, ints) < PARALLEL_MIN_PIXELS:
