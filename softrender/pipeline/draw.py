@@ -63,10 +63,14 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     # GL's order: the runs one after another (a run is one kind of primitive; see assemble.py)
     for kind, first, end in prims.runs:
         if kind == TRIANGLES:
-            _triangles(ctx, tri_vertices, tris[first:end],
-                       tris_provoking[first:end] if flat else None, bounds, fb, fragment, planes,
-                       edges[first:end] if edges is not None else None,
-                       constant_colour=not state.lighting and constant_colors >= len(positions))
+            # llvmpipe draws the blocks before the first glColor inside glBegin/glEnd apart, in
+            # their constant colour: those triangles (a leading share of the run) go first
+            constant = 0 if state.lighting else _leading_constant(tris[first:end], constant_colors)
+            for lo, hi in ((first, first + constant), (first + constant, end)):
+                if hi > lo:
+                    _triangles(ctx, tri_vertices, tris[lo:hi], tris_provoking[lo:hi] if flat else None,
+                               bounds, fb, fragment, planes, edges[lo:hi] if edges is not None else None,
+                               constant_colour=lo == first and constant > 0)
         elif kind == LINES:
             _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
                    stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes)
@@ -94,6 +98,15 @@ def _through_draw_stages(state) -> bool:
     on = state.enabled.__contains__
     return (on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
             or bool(state.lighting and state.light.two_side))
+
+
+def _leading_constant(tris, constant_colors) -> int:
+    """How many of the leading triangles use only the first `constant_colors` vertices (those
+    with the constant current colour)."""
+    if not constant_colors or not len(tris):
+        return 0
+    per_vertex = tris.max(axis=1) >= constant_colors
+    return len(tris) if not per_vertex.any() else int(np.argmax(per_vertex))
 
 
 def _clamped_colors(colors, constant_colors):
