@@ -18,7 +18,9 @@ Both are built once per state change (State.derived / touch).
 Colour arithmetic is llvmpipe's for RGBA8 buffers: the fragment colour is converted to 8 bits
 first, then blended in 8-bit normalised integers (a * b / 255 as (t + (t >> 8) + 128) >> 8 with
 t = a * b, saturating sums), as its generated blend code computes it; measured exact over every
-source, alpha and destination value.
+source, alpha and destination value. tools/probe_fragment.py measures every step against llvmpipe
+(the conversion around every rounding tie, every blend factor pair and equation, the alpha
+functions, the fog modes, the interpolated colour): all bit-identical.
 """
 import math
 from typing import NamedTuple
