@@ -1,7 +1,9 @@
 """The fragment stage's colour arithmetic against llvmpipe in the same run: tools/probe_fragment.py
 (in a child process, as PyOpenGL on Mesa runs apart from softrender's tests) draws smooth random
 triangles, orthographic and perspective, and the blending scenes' destination gradient split along
-either diagonal, and a small share of every blend factor pair, on both; every pixel must be equal.
+either diagonal, perspective quads, strips, fans and polygons in a colour on rounding ties (as
+the current colour and per vertex), and a small share of every blend factor pair, on both; every
+pixel must be equal.
 Float64 colour planes put 0.1% to 0.3% of these pixels one unit off (values on rounding ties)."""
 from __future__ import annotations
 

@@ -12,8 +12,9 @@
   references at ties and random.
 - fog: GL_LINEAR, GL_EXP and GL_EXP2 on random colours at random eye distances (0 to 40,
   linear start 12, end 30, density 0.07).
-- interpolation: smooth random triangles (orthographic and perspective), and the blending
-  scenes' destination gradient as two triangles split along either diagonal.
+- interpolation: smooth random triangles (orthographic and perspective); perspective quads,
+  strips, fans and polygons in a colour on rounding ties, as the current colour and per vertex
+  in one batch; the blending scenes' destination gradient split along either diagonal.
 
 Prints the fraction of identical pixels per probe; exits 1 when one differs. --quick runs a
 small share of each (the test suite runs `interpolation --quick`).
@@ -247,6 +248,25 @@ def _triangle_draw(positions, colours, perspective):
     return draw
 
 
+def _tie_colour_draw(primitive, positions):
+    def draw(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-1, 1, -1, 1, 1, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glColor4f(0.9, 0.4, 0.2, 1.0)
+        gl.glBegin(getattr(gl, primitive))      # the current colour
+        for p in positions[:, :3] * [0.5, 0.5, 1.0]:
+            gl.glVertex3f(*p)
+        gl.glEnd()
+        gl.glBegin(getattr(gl, primitive))      # the same colour per vertex, further right
+        for p in positions[:, :3] * [0.5, 0.5, 1.0] + [0.5 * -positions[0, 2], 0.0, 0.0]:
+            gl.glColor4f(0.9, 0.4, 0.2, 1.0)
+            gl.glVertex3f(*p)
+        gl.glEnd()
+    return draw
+
+
 def probe_interpolation(rng, quick):
     w = h = 64
     tally = Tally("interpolation")
@@ -262,6 +282,19 @@ def probe_interpolation(rng, quick):
         # alpha is never 0 exactly where drawn (random colours): what is 0 in both was not drawn
         if tally.add(soft, mesa, (soft != 0).any(-1) | (mesa != 0).any(-1)).any():
             print("  differs: triangle", trial, positions.tolist(), colours.tolist())
+    # perspective quads, strips, fans and polygons in a colour on rounding ties (0.9 * 255 = 229.5):
+    # the current colour set before glBegin (one block; then a block with glColor per vertex
+    # after it in the same batch), where llvmpipe keeps the colour constant, and per vertex
+    for trial in range(4 if quick else 20):
+        primitive = ("GL_QUADS", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_POLYGON")[trial % 4]
+        z = -rng.uniform(2, 6, 4)
+        corners = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * 0.8 + rng.uniform(-0.15, 0.15, (4, 2))
+        if primitive == "GL_TRIANGLE_STRIP":
+            corners = corners[[0, 1, 3, 2]]
+        soft, mesa = render_both(_tie_colour_draw(primitive, np.concatenate(
+            [corners * -z[:, None], z[:, None]], 1)), w, h)
+        if tally.add(soft, mesa, (soft != 0).any(-1) | (mesa != 0).any(-1)).any():
+            print("  differs: tie colour", primitive, trial)
     # the blending scenes' destination gradient, split along either diagonal
     from conformance.scenes.blending import DST_DX, DST_DY, DST_ORIGIN, H, W
     corners = [(fx * W, fy * H, 0.0) for fx, fy in ((0, 0), (1, 0), (1, 1), (0, 1))]
