@@ -4,7 +4,7 @@ triangles, orthographic and perspective, and the blending scenes' destination gr
 either diagonal, perspective quads, strips, fans and polygons in a colour on rounding ties (as
 the current colour and per vertex), and a small share of every blend factor pair, on both; every
 pixel must be equal.
-Float64 colour planes put 0.1% to 0.3% of these pixels one unit off (values on rounding ties)."""
+The former float64 colour planes left 10.7% of the full interpolation probe one unit off (rounding ties)."""
 from __future__ import annotations
 
 import subprocess
