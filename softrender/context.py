@@ -214,6 +214,7 @@ class Context:
         # with GL_FOG_COORD_SRC = GL_FOG_COORD) cost nothing per vertex: changes are noted.
         self.edge_flags = AttributeChanges(bool(self.state.current.edge_flag[0]))
         self.fog_coords = AttributeChanges(float(self.state.current.fog_coord[0]))
+        self.per_vertex_edge_flags_from = None     # the first glEdgeFlag inside glBegin/glEnd: a cut
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -231,7 +232,7 @@ class Context:
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
-        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from)
+        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from, self.per_vertex_edge_flags_from)
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
         _publish_sink(ignore_vertex)
@@ -282,6 +283,8 @@ class Context:
 
     def set_edge_flag(self, flag: bool):
         """glEdgeFlag: the current edge flag, for the vertices given from now on."""
+        if self.begin_mode is not None and self.per_vertex_edge_flags_from is None:
+            self.per_vertex_edge_flags_from = self.batch_count()
         if flag != bool(self.state.current.edge_flag[0]):
             self.state.current.edge_flag = (int(flag),)
             self.edge_flags.change(self.batch_count(), flag)

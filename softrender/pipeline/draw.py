@@ -1,4 +1,5 @@
-"""Runs one batch of vertices through the stages: vertex -> assemble -> clip -> raster -> fragment.
+"""Runs one batch of vertices through the stages: vertex -> assemble -> clip -> raster -> fragment
+(with polygon mode GL_LINE or GL_POINT, clipped triangles go through pipeline/unfilled.py first).
 
 Inputs arrive as arrays: positions (N, 4) float32 in object space, colours (N, 4) float32, normals
 (N, 3) float32 (only while lighting is enabled, else None) and the primitive index lists of
@@ -94,10 +95,10 @@ def _user_planes(state, projection, clip, codes):
 def _through_draw_stages(state) -> bool:
     """Whether Mesa sends every triangle through its draw module's stages (draw_need_pipeline),
     which split quads as a clipped draw does: polygon stipple (llvmpipe installs draw's stipple
-    stage), point or line polygon offset, two-sided lighting (unfilled modes are asked apart)."""
+    stage), point or line polygon offset (unfilled modes are asked apart). Two-sided lighting,
+    which draw_need_pipeline also names, does not change llvmpipe's split (measured)."""
     on = state.enabled.__contains__
-    return (on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
-            or bool(state.lighting and state.light.two_side))
+    return on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
 
 
 def _leading_constant(tris, constant_colors) -> int:
@@ -218,24 +219,20 @@ def _flat(vertices, prims, provoking):
             np.arange(len(ids), dtype=np.int32).reshape(-1, per_prim))
 
 
-def _clipped(state, vertices, prims, clip_kernel, height, planes, edges=None):
+def _clipped(state, vertices, prims, clip_kernel, height, planes, *per_prim):
     """Primitives inside the frustum and user planes keep their vertices; crossing ones are
     clipped into new ones, appended with their own window coordinates, each in its place among
-    the others. Returns (window coordinates, varyings, primitives, their edge masks)."""
+    the others. `per_prim`: arrays of one value per primitive that the kernel carries along (the
+    edge masks of clip_triangles). Returns (window coordinates, varyings, primitives, *per_prim)."""
     clip, win, codes, vary = vertices
     if not codes.any():
-        return win, vary, prims, edges
-    args = (clip, vary, np.ascontiguousarray(prims), codes, clip.shape[0]) + planes
-    if clip_kernel is clipping.clip_triangles:
-        new_clip, new_vary, prims, new_edges = clip_kernel(
-            *args, edges if edges is not None else clipping.NO_EDGES)
-        edges = new_edges if edges is not None else None
-    else:
-        new_clip, new_vary, prims = clip_kernel(*args)
-    if not len(new_clip):
-        return win, vary, prims, edges
-    new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
-    return np.concatenate([win, new_win]), np.concatenate([vary, new_vary]), prims, edges
+        return (win, vary, prims) + per_prim
+    new_clip, new_vary, *clipped = clip_kernel(clip, vary, np.ascontiguousarray(prims), codes,
+                                              clip.shape[0], *planes, *per_prim)
+    if len(new_clip):
+        new_win = clipped_window(new_clip, state.viewport, state.depth_range, height)
+        win, vary = np.concatenate([win, new_win]), np.concatenate([vary, new_vary])
+    return (win, vary, *clipped)
 
 
 def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False):
@@ -246,17 +243,20 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
     state = ctx.state
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
-    win, vary, tris, edges = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
-                                      planes, edges)
+    masks = clipping.NO_EDGES if edges is None else edges
+    win, vary, tris, masks = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
+                                      planes, masks)
     if len(tris) == 0:
         return
     cull, offset = _cull_and_offset(state)
     if edges is None:
         _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
         return
-    for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, edges, fb.height):
+    for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, masks, fb.height):
         if kind == TRIANGLES:
-            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, offset, constant_colour)
+            # culled and offset per vertex by the draw stages already, as in Mesa
+            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET,
+                            constant_colour)
         elif kind == LINES:   # polygon edges: not stippled (as a gap: Mesa's stipple stage follows)
             _draw_lines(ctx, piece_win, piece_vary, piece, NO_STIPPLE, NO_RESETS, bounds, fb, fragment)
         else:
@@ -296,7 +296,7 @@ def _clipped_with_resets(state, vertices, segs, resets, height, planes):
     inside = (np.concatenate([clip, [[0.0, 0.0, 0.0, 1.0]]]).astype(clip.dtype),
               np.concatenate([win, win[:1] * 0]), np.concatenate([codes, codes[:1] * 0]),
               np.concatenate([vary, vary[:1] * 0]))
-    win, vary, out, _ = _clipped(state, inside, marked, clipping.clip_lines, height, planes)
+    win, vary, out = _clipped(state, inside, marked, clipping.clip_lines, height, planes)
     is_marker = (out[:, 0] == n) & (out[:, 1] == n)
     source = np.cumsum(is_marker)[~is_marker]
     return win, vary, out[~is_marker], resets[source]
@@ -309,7 +309,7 @@ def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment
     if stipple[0]:
         win, vary, segs, resets = _clipped_with_resets(state, vertices, segs, resets, fb.height, planes)
     else:
-        win, vary, segs, _ = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
+        win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
     if len(segs) == 0:
         return
     _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment)
@@ -318,9 +318,10 @@ def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment
 def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
     # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
     # clipped away goes on from where the previous stippled line stopped
+    smooth = int(C.GL_LINE_SMOOTH in ctx.state.enabled)
     ctx.stipple_counter = raster_lines(win, vary, np.ascontiguousarray(segs), 0,
-                                       float(ctx.state.line_width), stipple, resets, fb.color32,
-                                       fb.depth, line_point_ops(fragment, fb), bounds, 1,
+                                       float(ctx.state.line_width), smooth, stipple, resets,
+                                       fb.color32, fb.depth, line_point_ops(fragment, fb), bounds, 1,
                                        getattr(ctx, "stipple_counter", 0))
 
 
