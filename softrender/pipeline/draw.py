@@ -64,9 +64,14 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     # GL's order: the runs one after another (a run is one kind of primitive; see assemble.py)
     for kind, first, end in prims.runs:
         if kind == TRIANGLES:
-            _triangles(ctx, tri_vertices, tris[first:end],
-                       tris_provoking[first:end] if flat else None, bounds, fb, fragment, planes,
-                       edges[first:end] if edges is not None else None)
+            # llvmpipe draws the blocks before the first glColor inside glBegin/glEnd apart, in
+            # their constant colour: those triangles (a leading share of the run) go first
+            constant = 0 if state.lighting else _leading_constant(tris[first:end], constant_colors)
+            for lo, hi in ((first, first + constant), (first + constant, end)):
+                if hi > lo:
+                    _triangles(ctx, tri_vertices, tris[lo:hi], tris_provoking[lo:hi] if flat else None,
+                               bounds, fb, fragment, planes, edges[lo:hi] if edges is not None else None,
+                               constant_colour=lo == first and constant > 0)
         elif kind == LINES:
             _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
                    stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes)
@@ -94,6 +99,15 @@ def _through_draw_stages(state) -> bool:
     which draw_need_pipeline also names, does not change llvmpipe's split (measured)."""
     on = state.enabled.__contains__
     return on(C.GL_POLYGON_STIPPLE) or on(C.GL_POLYGON_OFFSET_POINT) or on(C.GL_POLYGON_OFFSET_LINE)
+
+
+def _leading_constant(tris, constant_colors) -> int:
+    """How many of the leading triangles use only the first `constant_colors` vertices (those
+    with the constant current colour)."""
+    if not constant_colors or not len(tris):
+        return 0
+    per_vertex = tris.max(axis=1) >= constant_colors
+    return len(tris) if not per_vertex.any() else int(np.argmax(per_vertex))
 
 
 def _clamped_colors(colors, constant_colors):
@@ -221,9 +235,11 @@ def _clipped(state, vertices, prims, clip_kernel, height, planes, *per_prim):
     return (win, vary, *clipped)
 
 
-def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges):
+def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False):
     """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
-    pipeline/unfilled.py, which turns them into the pieces to draw (culled there already)."""
+    pipeline/unfilled.py, which turns them into the pieces to draw (culled there already).
+    `constant_colour`: every vertex has the current colour, unlit (no glColor inside
+    glBegin/glEnd, no colour array): llvmpipe draws it unchanged, not interpolated through 1/w."""
     state = ctx.state
     if provoking is not None:
         vertices, tris = _flat(vertices, tris, provoking)
@@ -234,12 +250,13 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
         return
     cull, offset = _cull_and_offset(state)
     if edges is None:
-        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset)
+        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
         return
     for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, masks, fb.height):
         if kind == TRIANGLES:
             # culled and offset per vertex by the draw stages already, as in Mesa
-            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET)
+            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET,
+                            constant_colour)
         elif kind == LINES:   # polygon edges: not stippled (as a gap: Mesa's stipple stage follows)
             _draw_lines(ctx, piece_win, piece_vary, piece, NO_STIPPLE, NO_RESETS, bounds, fb, fragment)
         else:
@@ -247,10 +264,11 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
             _draw_points(state, piece_win[piece], piece_vary[piece], size, bounds, fb, fragment)
 
 
-def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset):
+def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False):
     persp = bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, np.ascontiguousarray(vary), persp, bounds, fb,
-                     fragment, state.polygon.stipple, cull, offset)
+                     fragment, state.polygon.stipple, cull, offset,
+                     flat=constant_colour or state.shade_model == C.GL_FLAT)
 
 
 NO_RESETS = np.zeros(0, dtype=np.uint8)
