@@ -11,6 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from .lighting import N_LIGHTS, LightingState
+from .texture import TextureState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -217,6 +218,8 @@ class State:
                                        index_clear=(0,), stencil_clear=(0,),
                                        accum_clear=(0.0, 0.0, 0.0, 0.0))
         self.multisample = SimpleNamespace(coverage_value=(1.0,))
+        # texture objects and units (state/texture.py); `texture` keeps the queried bindings
+        self.textures = TextureState()
         self.texture = SimpleNamespace(binding_1d=(0,), binding_2d=(0,), binding_3d=(0,),
                                        binding_cube_map=(0,), active=(C.GL_TEXTURE0,),
                                        client_active=(C.GL_TEXTURE0,))

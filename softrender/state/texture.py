@@ -1,0 +1,208 @@
+"""Texture state: texture objects with their images and parameters, and the texture units
+(enables, bindings, environment, texture coordinate generation, matrix stack), with OpenGL's
+initial values (OpenGL 1.5 tables 6.19-6.21).
+
+This module is the data model every texturing stage shares: the API (softrender/gl_texture_calls.py)
+fills it, the vertex stage (pipeline/texcoord.py) reads the units' texgen and matrices, the
+fragment stage (pipeline/texture.py) reads the objects' texels and parameters and the units'
+environments. `enabled_units(state)` says which units texture a draw.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import constants as C
+from .transform import MatrixStack
+
+MAX_TEXTURE_UNITS = 8           # GL_MAX_TEXTURE_UNITS as Mesa's llvmpipe reports it
+TEXTURE_STACK_DEPTH = 10        # Mesa's MAX_TEXTURE_STACK_DEPTH
+TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP)
+# OpenGL's priority when several targets of a unit are enabled: cube map, then 3D, 2D, 1D
+TARGET_PRIORITY = (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
+TEXGEN_COORDS = (C.GL_S, C.GL_T, C.GL_R, C.GL_Q)
+TEXGEN_ENABLES = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
+
+
+@dataclass
+class TextureImage:
+    """One mipmap level as the sampler reads it.
+
+    `texels`: uint8 (depth, height, width, 4), RGBA, holding what llvmpipe's sampler returns
+    for each texel of the stored format (already quantised to the internal format's precision,
+    and expanded by the base format as Mesa swizzles it: LUMINANCE (L, L, L, 1), ALPHA
+    (0, 0, 0, A), INTENSITY (I, I, I, I), LUMINANCE_ALPHA (L, L, L, A), RGB (R, G, B, 1)). A 1D
+    image has depth = height = 1, a 2D image depth = 1. The sizes include the border (0 or 1
+    texel on each side: width = 2 * border + w).
+    """
+    width: int
+    height: int
+    depth: int
+    border: int
+    internal_format: int        # as the application gave it (1-4, GL_RGBA8, ...)
+    base_format: int            # GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA
+    texels: np.ndarray
+
+
+@dataclass
+class TextureObject:
+    """A texture object (glGenTextures/glBindTexture); name 0 is a unit's default object."""
+    name: int
+    target: int
+    levels: list = field(default_factory=list)      # TextureImage or None per level
+    min_filter: int = C.GL_NEAREST_MIPMAP_LINEAR
+    mag_filter: int = C.GL_LINEAR
+    wrap_s: int = C.GL_REPEAT
+    wrap_t: int = C.GL_REPEAT
+    wrap_r: int = C.GL_REPEAT
+    border_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
+    base_level: int = 0
+    max_level: int = 1000
+    lod_bias: float = 0.0                 # GL_TEXTURE_LOD_BIAS of the object
+    priority: float = 1.0
+    generate_mipmap: bool = False
+    version: int = 0                      # bumped on every change, for caches of packed texels
+
+    def changed(self):
+        self.version += 1
+
+    def image(self, level: int):
+        return self.levels[level] if 0 <= level < len(self.levels) else None
+
+    def uses_mipmaps(self) -> bool:
+        return self.min_filter not in (C.GL_NEAREST, C.GL_LINEAR)
+
+    def last_level(self) -> int:
+        """The last level a mipmapped sampling may reach (OpenGL 1.5 section 3.8.8: q)."""
+        base = self.image(self.base_level)
+        if base is None:
+            return self.base_level
+        size = max(base.width - 2 * base.border, base.height - 2 * base.border,
+                   base.depth - 2 * base.border if self.target == C.GL_TEXTURE_3D else 1)
+        return min(self.base_level + max(int(size).bit_length() - 1, 0), self.max_level)
+
+    def complete(self) -> bool:
+        """Texture completeness as OpenGL 1.5 defines it (section 3.8.10): a base level image
+        of positive size; with a mipmap filter every level from base to q, each half the size
+        of the one before (at least 1), with the base's internal format and border."""
+        base = self.image(self.base_level)
+        if base is None or base.width <= 2 * base.border or self.base_level > self.max_level:
+            return False
+        if self.target == C.GL_TEXTURE_CUBE_MAP:
+            return False        # cube maps are not drawn yet
+        if not self.uses_mipmaps():
+            return True
+        w, h, d = (base.width - 2 * base.border, base.height - 2 * base.border,
+                   base.depth - 2 * base.border)
+        for level in range(self.base_level + 1, self.last_level() + 1):
+            w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+            img = self.image(level)
+            if img is None or img.internal_format != base.internal_format or img.border != base.border:
+                return False
+            size = (img.width - 2 * img.border, img.height - 2 * img.border, img.depth - 2 * img.border)
+            want = (w, h if self.target != C.GL_TEXTURE_1D else 1, d if self.target == C.GL_TEXTURE_3D else 1)
+            if size != want:
+                return False
+        return True
+
+
+@dataclass
+class TexGen:
+    """glTexGen state of one coordinate (S, T, R or Q)."""
+    mode: int = C.GL_EYE_LINEAR
+    object_plane: tuple = (0.0, 0.0, 0.0, 0.0)
+    eye_plane: tuple = (0.0, 0.0, 0.0, 0.0)      # in eye space: transformed by the modelview inverse at the call
+
+
+def _default_texgen():
+    # OpenGL's initial planes: S (1, 0, 0, 0), T (0, 1, 0, 0), R and Q zero
+    planes = {C.GL_S: (1.0, 0.0, 0.0, 0.0), C.GL_T: (0.0, 1.0, 0.0, 0.0),
+              C.GL_R: (0.0, 0.0, 0.0, 0.0), C.GL_Q: (0.0, 0.0, 0.0, 0.0)}
+    return {coord: TexGen(object_plane=plane, eye_plane=plane) for coord, plane in planes.items()}
+
+
+@dataclass
+class TextureEnv:
+    """glTexEnv state of one unit (GL_TEXTURE_ENV) and its GL_TEXTURE_LOD_BIAS
+    (GL_TEXTURE_FILTER_CONTROL)."""
+    mode: int = C.GL_MODULATE
+    color: tuple = (0.0, 0.0, 0.0, 0.0)
+    combine_rgb: int = C.GL_MODULATE
+    combine_alpha: int = C.GL_MODULATE
+    source_rgb: tuple = (C.GL_TEXTURE, C.GL_PREVIOUS, C.GL_CONSTANT)
+    source_alpha: tuple = (C.GL_TEXTURE, C.GL_PREVIOUS, C.GL_CONSTANT)
+    operand_rgb: tuple = (C.GL_SRC_COLOR, C.GL_SRC_COLOR, C.GL_SRC_ALPHA)
+    operand_alpha: tuple = (C.GL_SRC_ALPHA, C.GL_SRC_ALPHA, C.GL_SRC_ALPHA)
+    rgb_scale: float = 1.0
+    alpha_scale: float = 1.0
+    lod_bias: float = 0.0
+
+
+@dataclass
+class TextureUnit:
+    """One texture unit: which targets are enabled (glEnable(GL_TEXTURE_2D) while it is the
+    active unit), the object bound to each target, its environment, texgen and matrix stack,
+    and the current texture coordinates (glTexCoord / glMultiTexCoord)."""
+    index: int
+    enabled: set = field(default_factory=set)               # GL_TEXTURE_1D/2D/3D/CUBE_MAP
+    bound: dict = field(default_factory=dict)               # target -> TextureObject
+    env: TextureEnv = field(default_factory=TextureEnv)
+    texgen_enabled: set = field(default_factory=set)        # GL_TEXTURE_GEN_S/T/R/Q
+    texgen: dict = field(default_factory=_default_texgen)   # GL_S/T/R/Q -> TexGen
+    matrix_stack: MatrixStack = field(default_factory=lambda: MatrixStack(TEXTURE_STACK_DEPTH))
+    current_texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+
+    def target(self):
+        """The target this unit textures with (OpenGL's priority), or None."""
+        for target in TARGET_PRIORITY:
+            if target in self.enabled:
+                return target
+        return None
+
+
+class TextureState:
+    """The texture objects (by name) and the units. Each unit's default objects (name 0) are
+    shared by all units, one per target, as in OpenGL."""
+
+    def __init__(self):
+        self.defaults = {target: TextureObject(0, target) for target in TARGETS}
+        self.objects: dict[int, TextureObject] = {}
+        self.units = [TextureUnit(i, bound=dict(self.defaults)) for i in range(MAX_TEXTURE_UNITS)]
+        self.active = 0              # glActiveTexture, as an index
+        self.client_active = 0       # glClientActiveTexture, as an index
+
+    @property
+    def unit(self) -> TextureUnit:
+        return self.units[self.active]
+
+
+def enabled_units(state) -> list:
+    """The units that texture a draw, in unit order: (unit index, target, TextureObject) for
+    each unit with an enabled target whose bound object is complete (an incomplete texture
+    disables its unit, as Mesa's fixed-function path does). Built once per state change."""
+    def build(state):
+        found = []
+        for unit in state.textures.units:
+            target = unit.target()
+            if target is None:
+                continue
+            obj = unit.bound[target]
+            if obj.complete():
+                found.append((unit.index, target, obj))
+        return tuple(found)
+    return state.derived("texture_units", build)
+
+
+def color_sum(state) -> bool:
+    """Whether the fragment stage adds a secondary colour after texturing (OpenGL 1.4 section
+    3.9): while lighting with GL_SEPARATE_SPECULAR_COLOR, or unlit with GL_COLOR_SUM on. Only
+    then does the secondary colour travel as a varying of its own; without textures the sum is
+    taken per vertex (interpolation is linear, so it gives the same colour)."""
+    if not enabled_units(state):
+        return False
+    if state.lighting:
+        return state.light.color_control == C.GL_SEPARATE_SPECULAR_COLOR
+    return C.GL_COLOR_SUM in state.enabled
