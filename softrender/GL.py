@@ -25,6 +25,7 @@ from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
 from . import gl_base as _base
+from . import gl_texture_calls as _texture
 from .gl_base import (NoContextError, _as_float, _clamp01, _ctx, _error,  # noqa: F401
                       _int_to_float, _outside)
 
@@ -177,6 +178,9 @@ def _set_capability(cap, on, func):
         return
     if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
         return _error(ctx, GL_INVALID_ENUM, func, (cap,))
+    code = _texture.capability_error(ctx.state, cap)
+    if code:
+        return _error(ctx, code, func, (cap,))
     ctx.state.set_enabled(cap, on)
 
 
@@ -185,8 +189,10 @@ def glIsEnabled(cap):
     if ctx.begin_mode is not None:
         _error(ctx, GL_INVALID_OPERATION, glIsEnabled, (cap,))
         return 0
-    if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
-        _error(ctx, GL_INVALID_ENUM, glIsEnabled, (cap,))
+    code = GL_INVALID_ENUM if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS else (
+        _texture.capability_error(ctx.state, cap))
+    if code:
+        _error(ctx, code, glIsEnabled, (cap,))
         return 0
     return int(ctx.state.is_enabled(cap))
 
@@ -316,7 +322,7 @@ def glMatrixMode(mode):
     ctx = _ctx()
     if _outside(ctx, glMatrixMode, (mode,)):
         return
-    if mode not in ctx.state.stacks:
+    if mode not in transform.STACK_DEPTHS:
         return _error(ctx, GL_INVALID_ENUM, glMatrixMode, (mode,))
     ctx.state.matrix_mode = int(mode)
 
@@ -953,6 +959,8 @@ def _get(pname, func, form):
         pass
     elif pname not in queries.TABLE:
         _error(ctx, GL_INVALID_ENUM, func, (pname,))
+    elif _texture.query_error(ctx.state, pname):
+        _error(ctx, _texture.query_error(ctx.state, pname), func, (pname,))
     else:
         try:
             stored, kind = queries.values(ctx.state, pname)
@@ -1406,6 +1414,8 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
+# Texture objects, images, parameters, environments, texgen and units
+from .gl_texture_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

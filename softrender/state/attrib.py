@@ -19,6 +19,7 @@ from typing import NamedTuple
 
 from .. import constants as C
 from .gl_state import CAPABILITIES
+from .texture import TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS
 
 MAX_ATTRIB_STACK_DEPTH = 16            # Mesa's, for both stacks
 N_LIGHTS = 8
@@ -29,8 +30,8 @@ MAPS = (C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_VERTEX_3, C.GL_MAP2_VE
         C.GL_MAP2_INDEX, C.GL_MAP1_TEXTURE_COORD_1, C.GL_MAP1_TEXTURE_COORD_2,
         C.GL_MAP1_TEXTURE_COORD_3, C.GL_MAP1_TEXTURE_COORD_4, C.GL_MAP2_TEXTURE_COORD_1,
         C.GL_MAP2_TEXTURE_COORD_2, C.GL_MAP2_TEXTURE_COORD_3, C.GL_MAP2_TEXTURE_COORD_4)
-TEXTURE_ENABLES = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP,
-                   C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
+# Texture enables are per unit: the groups save every unit's (state.textures.enables / .attrib)
+TEXTURE_ENABLES = (*TEXTURE_TARGETS, *TEXGEN_ENABLES)
 _PIXEL_TRANSFER = ("map_color", "map_stencil", "index_shift", "index_offset", "red_scale", "red_bias",
                    "green_scale", "green_bias", "blue_scale", "blue_bias", "alpha_scale", "alpha_bias",
                    "depth_scale", "depth_bias", "zoom_x", "zoom_y")
@@ -57,7 +58,7 @@ GROUPS = (
           (C.GL_ALPHA_TEST, C.GL_BLEND, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP, C.GL_DITHER)),
     Group(C.GL_CURRENT_BIT, ("color", "normal", "current", "raster")),
     Group(C.GL_DEPTH_BUFFER_BIT, ("depth_func", "clear_depth", "depth_mask"), (C.GL_DEPTH_TEST,)),
-    Group(C.GL_ENABLE_BIT, (), tuple(sorted(CAPABILITIES))),
+    Group(C.GL_ENABLE_BIT, ("textures.enables",), tuple(sorted(CAPABILITIES - set(TEXTURE_ENABLES)))),
     Group(C.GL_EVAL_BIT, ("evaluators",), (*MAPS, C.GL_AUTO_NORMAL)),
     Group(C.GL_FOG_BIT, ("fog",), (C.GL_FOG,)),
     Group(C.GL_HINT_BIT, ("hints",)),
@@ -83,8 +84,7 @@ GROUPS = (
           (C.GL_STENCIL_TEST,)),
     Group(C.GL_TRANSFORM_BIT, ("matrix_mode", "clip_planes"),
           (*CLIP_PLANES, C.GL_NORMALIZE, C.GL_RESCALE_NORMAL)),
-    Group(C.GL_TEXTURE_BIT, _each("texture", "binding_1d", "binding_2d", "binding_3d", "binding_cube_map",
-                                  "active"), TEXTURE_ENABLES),
+    Group(C.GL_TEXTURE_BIT, ("textures.attrib",)),
     Group(C.GL_VIEWPORT_BIT, ("viewport", "depth_range")),
     Group(C.GL_MULTISAMPLE_BIT, ("multisample",),
           (C.GL_MULTISAMPLE, C.GL_SAMPLE_COVERAGE, C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE)),
@@ -93,7 +93,7 @@ GROUPS = (
 CLIENT_GROUPS = (
     Group(C.GL_CLIENT_PIXEL_STORE_BIT, ("pack", "unpack")),
     # the client array enables are the State's own set (glEnableClientState), saved as a field
-    Group(C.GL_CLIENT_VERTEX_ARRAY_BIT, ("pointers", "client_enabled", "texture.client_active")),
+    Group(C.GL_CLIENT_VERTEX_ARRAY_BIT, ("pointers", "client_enabled", "textures.client_active")),
 )
 
 

@@ -11,7 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from .lighting import N_LIGHTS, LightingState
-from .texture import TextureState
+from .texture import TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS, TextureState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -149,7 +149,9 @@ class State:
         self.point_size = 1.0
         self.line_width = 1.0
         self.matrix_mode = C.GL_MODELVIEW
-        self.stacks = {mode: MatrixStack(depth) for mode, depth in STACK_DEPTHS.items()}
+        # the texture matrix stacks are the units' (state.textures; matrix_stack(GL_TEXTURE))
+        self.stacks = {mode: MatrixStack(depth) for mode, depth in STACK_DEPTHS.items()
+                       if mode != C.GL_TEXTURE}
         self.color = (1.0, 1.0, 1.0, 1.0)      # the current colour
         self.normal = (0.0, 0.0, 1.0)          # the current normal
         self.lighting = 0                      # GL_LIGHTING, mirrored for the per-vertex paths
@@ -218,11 +220,8 @@ class State:
                                        index_clear=(0,), stencil_clear=(0,),
                                        accum_clear=(0.0, 0.0, 0.0, 0.0))
         self.multisample = SimpleNamespace(coverage_value=(1.0,))
-        # texture objects and units (state/texture.py); `texture` keeps the queried bindings
+        # texture objects and units (state/texture.py)
         self.textures = TextureState()
-        self.texture = SimpleNamespace(binding_1d=(0,), binding_2d=(0,), binding_3d=(0,),
-                                       binding_cube_map=(0,), active=(C.GL_TEXTURE0,),
-                                       client_active=(C.GL_TEXTURE0,))
         self.hints = SimpleNamespace(perspective_correction=C.GL_DONT_CARE, point_smooth=C.GL_DONT_CARE,
                                      line_smooth=C.GL_DONT_CARE, polygon_smooth=C.GL_DONT_CARE,
                                      fog=C.GL_DONT_CARE, generate_mipmap=C.GL_DONT_CARE,
@@ -244,15 +243,38 @@ class State:
 
     @property
     def stack(self) -> MatrixStack:
-        return self.stacks[self.matrix_mode]
+        return self.matrix_stack(self.matrix_mode)
+
+    def matrix_stack(self, mode: int) -> MatrixStack:
+        """The stack of matrix mode `mode`: GL_TEXTURE's is the active texture unit's."""
+        return self.textures.unit.matrix_stack if mode == C.GL_TEXTURE else self.stacks[mode]
+
+    def _enable_set(self, cap: int):
+        """The set that holds capability `cap`: texture targets and texgen enables are the
+        active unit's (None past the fixed-function units, where glEnable changes nothing)."""
+        if cap in CLIENT_ARRAYS:
+            return self.client_enabled
+        if cap in TEXTURE_TARGETS or cap in TEXGEN_ENABLES:
+            if not self.textures.fixed_function:
+                return None
+            unit = self.textures.unit
+            return unit.enabled if cap in TEXTURE_TARGETS else unit.texgen_enabled
+        return self.enabled
 
     def is_enabled(self, cap: int) -> bool:
         """glIsEnabled: a capability, or a client array (Mesa's compatibility profile takes both)."""
-        return cap in (self.client_enabled if cap in CLIENT_ARRAYS else self.enabled)
+        found = self._enable_set(cap)
+        return found is not None and cap in found
 
     def set_enabled(self, cap: int, on: bool):
         if cap in CLIENT_ARRAYS:     # glEnable(GL_VERTEX_ARRAY) is glEnableClientState in Mesa
             (self.client_enabled.add if on else self.client_enabled.discard)(cap)
+            return
+        if cap in TEXTURE_TARGETS or cap in TEXGEN_ENABLES:
+            found = self._enable_set(cap)
+            if found is not None:
+                (found.add if on else found.discard)(cap)
+                self.touch()
             return
         if on:
             self.enabled.add(cap)

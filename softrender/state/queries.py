@@ -40,7 +40,7 @@ INT_MIN = -2147483648
 
 def _matrix(mode, transpose=False):
     # PyOpenGL reads GL's column-major memory row by row: the transpose of the maths matrix
-    return lambda s: s.stacks[mode].top if transpose else s.stacks[mode].top.T
+    return lambda s: s.matrix_stack(mode).top if transpose else s.matrix_stack(mode).top.T
 
 
 def _const(*values):
@@ -111,6 +111,14 @@ _PIXEL_TRANSFER = {C.GL_MAP_COLOR: ("map_color", INT), C.GL_MAP_STENCIL: ("map_s
 _STENCIL_BACK = {0x8800: C.GL_STENCIL_FUNC, 0x8801: C.GL_STENCIL_FAIL, 0x8802: C.GL_STENCIL_PASS_DEPTH_FAIL,
                  0x8803: C.GL_STENCIL_PASS_DEPTH_PASS, 0x8CA3: C.GL_STENCIL_REF,
                  0x8CA4: C.GL_STENCIL_VALUE_MASK, 0x8CA5: C.GL_STENCIL_WRITEMASK}
+_TEXTURE_BINDINGS = {C.GL_TEXTURE_BINDING_1D: C.GL_TEXTURE_1D, C.GL_TEXTURE_BINDING_2D: C.GL_TEXTURE_2D,
+                     C.GL_TEXTURE_BINDING_3D: C.GL_TEXTURE_3D,
+                     C.GL_TEXTURE_BINDING_CUBE_MAP: C.GL_TEXTURE_CUBE_MAP}
+# What glGet answers with GL_INVALID_OPERATION while the active unit is past the fixed-function
+# units (Mesa's get.c: EXTRA_VALID_TEXTURE_UNIT)
+FIXED_UNIT_PNAMES = frozenset({C.GL_TEXTURE_MATRIX, C.GL_TRANSPOSE_TEXTURE_MATRIX, C.GL_TEXTURE_STACK_DEPTH,
+                               C.GL_CURRENT_TEXTURE_COORDS, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T,
+                               C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q})
 _PIXEL_MAP_SIZES = range(C.GL_PIXEL_MAP_I_TO_I_SIZE, C.GL_PIXEL_MAP_A_TO_A_SIZE + 1)
 
 
@@ -121,7 +129,7 @@ def _table():
         C.GL_CURRENT_COLOR: (lambda s: s.color, NORM),
         C.GL_CURRENT_INDEX: (f("current", "index"), FLOAT),
         C.GL_CURRENT_NORMAL: (lambda s: s.normal, NORM),
-        C.GL_CURRENT_TEXTURE_COORDS: (f("current", "texcoord"), FLOAT),
+        C.GL_CURRENT_TEXTURE_COORDS: (lambda s: s.textures.unit.current_texcoord, FLOAT),
         C.GL_CURRENT_SECONDARY_COLOR: (f("current", "secondary_color"), NORM),
         C.GL_CURRENT_FOG_COORD: (f("current", "fog_coord"), FLOAT),
         C.GL_EDGE_FLAG: (f("current", "edge_flag"), INT),
@@ -167,13 +175,9 @@ def _table():
         C.GL_POLYGON_OFFSET_UNITS: (f("polygon", "offset_units"), FLOAT),
         GL_POLYGON_OFFSET_CLAMP: (_const(0.0), FLOAT),     # glPolygonOffsetClamp: not implemented
         C.GL_SAMPLE_COVERAGE_VALUE: (f("multisample", "coverage_value"), FLOAT),
-        # texturing
-        C.GL_TEXTURE_BINDING_1D: (f("texture", "binding_1d"), INT),
-        C.GL_TEXTURE_BINDING_2D: (f("texture", "binding_2d"), INT),
-        C.GL_TEXTURE_BINDING_3D: (f("texture", "binding_3d"), INT),
-        C.GL_TEXTURE_BINDING_CUBE_MAP: (f("texture", "binding_cube_map"), INT),
-        C.GL_ACTIVE_TEXTURE: (f("texture", "active"), INT),
-        C.GL_CLIENT_ACTIVE_TEXTURE: (f("texture", "client_active"), INT),
+        # texturing: the bindings of the active unit
+        C.GL_ACTIVE_TEXTURE: (lambda s: (C.GL_TEXTURE0 + s.textures.active,), INT),
+        C.GL_CLIENT_ACTIVE_TEXTURE: (lambda s: (C.GL_TEXTURE0 + s.textures.client_active,), INT),
         # pixel operations
         C.GL_SCISSOR_BOX: (f("fragment", "scissor_box"), INT),
         C.GL_ALPHA_TEST_FUNC: (f("fragment", "alpha_func"), INT),
@@ -232,9 +236,11 @@ def _table():
     for pname, (mode, transpose) in _MATRICES.items():
         t[pname] = (_matrix(mode, transpose), NORM)
     for pname, mode in _STACK_DEPTHS.items():
-        t[pname] = ((lambda m: lambda s: (len(s.stacks[m].matrices),))(mode), INT)
+        t[pname] = ((lambda m: lambda s: (len(s.matrix_stack(m).matrices),))(mode), INT)
     for pname, mode in _MAX_STACK_DEPTHS.items():
-        t[pname] = ((lambda m: lambda s: (s.stacks[m].max_depth,))(mode), INT)
+        t[pname] = ((lambda m: lambda s: (s.matrix_stack(m).max_depth,))(mode), INT)
+    for pname, target in _TEXTURE_BINDINGS.items():
+        t[pname] = ((lambda g: lambda s: (s.textures.unit.bound[g].name,))(target), INT)
     for array, pnames in _ARRAYS.items():
         for pname, attribute in zip(pnames, ("size", "type", "stride")):
             if pname is not None:

@@ -9,20 +9,37 @@ environments. `enabled_units(state)` says which units texture a draw.
 """
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from .. import constants as C
 from .transform import MatrixStack
 
-MAX_TEXTURE_UNITS = 8           # GL_MAX_TEXTURE_UNITS as Mesa's llvmpipe reports it
+MAX_TEXTURE_UNITS = 8           # GL_MAX_TEXTURE_UNITS (= GL_MAX_TEXTURE_COORDS) as llvmpipe reports it
+# glActiveTexture takes GL_TEXTURE0 + GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS - 1 at most; the units
+# past the fixed-function ones only bind textures (and, below Mesa's MAX_TEXTURE_UNITS, 32,
+# keep a texture matrix stack nothing reads)
+MAX_COMBINED_TEXTURE_IMAGE_UNITS = 192
 TEXTURE_STACK_DEPTH = 10        # Mesa's MAX_TEXTURE_STACK_DEPTH
 TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP)
+# Targets glBindTexture also takes in Mesa's compatibility profile (objects are kept and bound,
+# no images or sampling): rectangle, 1D/2D arrays, buffer, cube map array, 2D multisample (array)
+OTHER_BIND_TARGETS = (0x84F5, 0x8C18, 0x8C1A, 0x8C2A, 0x9009, 0x9100, 0x9102)
+BIND_TARGETS = TARGETS + OTHER_BIND_TARGETS
+CUBE_FACES = tuple(range(C.GL_TEXTURE_CUBE_MAP_POSITIVE_X, C.GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6))
 # OpenGL's priority when several targets of a unit are enabled: cube map, then 3D, 2D, 1D
 TARGET_PRIORITY = (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
 TEXGEN_COORDS = (C.GL_S, C.GL_T, C.GL_R, C.GL_Q)
 TEXGEN_ENABLES = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
+
+
+# TextureObject's glTexParameter fields
+OBJECT_PARAMETERS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color",
+                     "min_lod", "max_lod", "base_level", "max_level", "lod_bias", "priority",
+                     "generate_mipmap", "compare_mode", "compare_func", "depth_mode")
 
 
 @dataclass
@@ -42,15 +59,17 @@ class TextureImage:
     border: int
     internal_format: int        # as the application gave it (1-4, GL_RGBA8, ...)
     base_format: int            # GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA
-    texels: np.ndarray
+    texels: np.ndarray | None   # None for a proxy target's image (sizes only)
 
 
 @dataclass
 class TextureObject:
     """A texture object (glGenTextures/glBindTexture); name 0 is a unit's default object."""
     name: int
-    target: int
+    target: int                 # 0 for a name glGenTextures made that was never bound
     levels: list = field(default_factory=list)      # TextureImage or None per level
+    # cube maps: face target -> its levels (`levels` is the +X face's list)
+    faces: dict = field(default_factory=dict)
     min_filter: int = C.GL_NEAREST_MIPMAP_LINEAR
     mag_filter: int = C.GL_LINEAR
     wrap_s: int = C.GL_REPEAT
@@ -64,13 +83,41 @@ class TextureObject:
     lod_bias: float = 0.0                 # GL_TEXTURE_LOD_BIAS of the object
     priority: float = 1.0
     generate_mipmap: bool = False
+    compare_mode: int = C.GL_NONE         # ARB_shadow (OpenGL 1.4): kept and answered
+    compare_func: int = C.GL_LEQUAL
+    depth_mode: int = C.GL_LUMINANCE      # GL_DEPTH_TEXTURE_MODE
     version: int = 0                      # bumped on every change, for caches of packed texels
 
     def changed(self):
         self.version += 1
 
-    def image(self, level: int):
-        return self.levels[level] if 0 <= level < len(self.levels) else None
+    def parameters(self) -> dict:
+        """The glTexParameter state (what glPushAttrib(GL_TEXTURE_BIT) saves of the object)."""
+        return {name: getattr(self, name) for name in OBJECT_PARAMETERS}
+
+    def restore_parameters(self, parameters: dict):
+        for name, value in parameters.items():
+            setattr(self, name, value)
+        self.changed()
+
+    def image(self, level: int, face: int | None = None):
+        levels = self.levels if face is None else self.face_levels(face)
+        return levels[level] if 0 <= level < len(levels) else None
+
+    def face_levels(self, face: int) -> list:
+        """The levels list of cube face `face` (any other target: the object's own)."""
+        if face not in CUBE_FACES:
+            return self.levels
+        if not self.faces:
+            self.faces = {f: [] for f in CUBE_FACES}
+            self.faces[CUBE_FACES[0]] = self.levels
+        return self.faces[face]
+
+    def set_image(self, level: int, image, face: int | None = None):
+        levels = self.levels if face is None else self.face_levels(face)
+        levels.extend([None] * (level + 1 - len(levels)))
+        levels[level] = image
+        self.changed()
 
     def uses_mipmaps(self) -> bool:
         return self.min_filter not in (C.GL_NEAREST, C.GL_LINEAR)
@@ -139,6 +186,7 @@ class TextureEnv:
     rgb_scale: float = 1.0
     alpha_scale: float = 1.0
     lod_bias: float = 0.0
+    coord_replace: bool = False      # glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE): kept, not drawn
 
 
 @dataclass
@@ -165,18 +213,112 @@ class TextureUnit:
 
 class TextureState:
     """The texture objects (by name) and the units. Each unit's default objects (name 0) are
-    shared by all units, one per target, as in OpenGL."""
+    shared by all units, one per target, as in OpenGL. `units` are the fixed-function units
+    (the ones that texture); units past them exist once glActiveTexture selects one, to bind
+    textures only. Proxy targets have one object each, whose levels hold images without texels."""
 
     def __init__(self):
-        self.defaults = {target: TextureObject(0, target) for target in TARGETS}
+        self.defaults = {target: TextureObject(0, target) for target in BIND_TARGETS}
         self.objects: dict[int, TextureObject] = {}
         self.units = [TextureUnit(i, bound=dict(self.defaults)) for i in range(MAX_TEXTURE_UNITS)]
+        self.image_units: dict[int, TextureUnit] = {}    # units past MAX_TEXTURE_UNITS
+        self.proxies: dict[int, TextureObject] = {}      # proxy target -> its object
         self.active = 0              # glActiveTexture, as an index
         self.client_active = 0       # glClientActiveTexture, as an index
 
     @property
     def unit(self) -> TextureUnit:
-        return self.units[self.active]
+        return self.unit_at(self.active)
+
+    def unit_at(self, index: int) -> TextureUnit:
+        if index < MAX_TEXTURE_UNITS:
+            return self.units[index]
+        if index not in self.image_units:
+            self.image_units[index] = TextureUnit(index, bound=dict(self.defaults))
+        return self.image_units[index]
+
+    def all_units(self):
+        return [*self.units, *self.image_units.values()]
+
+    @property
+    def fixed_function(self) -> bool:
+        """Whether the active unit has fixed-function state (environment, texgen, enables)."""
+        return self.active < MAX_TEXTURE_UNITS
+
+    # glPushAttrib(GL_ENABLE_BIT) saves every unit's enables (state/attrib.py): a tuple, so the
+    # attribute stack restores it through the setter
+    @property
+    def enables(self) -> tuple:
+        return tuple((frozenset(u.enabled), frozenset(u.texgen_enabled)) for u in self.units)
+
+    @enables.setter
+    def enables(self, saved: tuple):
+        for unit, (targets, texgen) in zip(self.units, saved):
+            unit.enabled, unit.texgen_enabled = set(targets), set(texgen)
+
+    def bind(self, unit: TextureUnit, target: int, name: int):
+        """glBindTexture on `unit`: the object named `name` (created on its first bind, with
+        this target), or None when the name belongs to another target."""
+        if name == 0:
+            obj = self.defaults[target]
+        else:
+            obj = self.objects.get(name)
+            if obj is None:
+                obj = self.objects[name] = TextureObject(name, target)
+            elif obj.target == 0:
+                obj.target = target
+            elif obj.target != target:
+                return None
+        unit.bound[target] = obj
+        return obj
+
+    def delete(self, name: int):
+        """glDeleteTextures of one name: every unit bound to it goes back to the default object."""
+        obj = self.objects.pop(name, None)
+        if obj is None:
+            return
+        for unit in self.all_units():
+            for target, bound in unit.bound.items():
+                if bound is obj:
+                    unit.bound[target] = self.defaults[target]
+
+    # glPushAttrib(GL_TEXTURE_BIT): the active unit, every fixed-function unit's enables,
+    # environment and texgen, and every unit's bindings with the bound objects' parameters
+    @property
+    def attrib(self) -> "TextureAttrib":
+        fixed = tuple((frozenset(u.enabled), frozenset(u.texgen_enabled), copy.deepcopy(u.env),
+                       copy.deepcopy(u.texgen)) for u in self.units)
+        bindings = {u.index: {target: (obj.name, obj.parameters()) for target, obj in u.bound.items()}
+                    for u in self.all_units()}
+        return TextureAttrib(self.active, fixed, bindings)
+
+    @attrib.setter
+    def attrib(self, saved: "TextureAttrib"):
+        """glPopAttrib as Mesa 22.3 does it (attrib.c): the fixed-function state, then each unit
+        rebound to the saved names (a deleted name binds anew) and, where the bound object is
+        still the saved one, its parameters restored; units first used after the push go back
+        to the default objects."""
+        for unit, (targets, texgen_enabled, env, texgen) in zip(self.units, saved.units):
+            unit.enabled, unit.texgen_enabled = set(targets), set(texgen_enabled)
+            unit.env, unit.texgen = copy.deepcopy(env), copy.deepcopy(texgen)
+        for unit in self.all_units():
+            bindings = saved.bindings.get(unit.index, {})
+            for target in unit.bound:
+                name, parameters = bindings.get(target, (0, None))
+                if target in (0x9100, 0x9102):        # multisample bindings are not in the group
+                    continue
+                obj = unit.bound[target]
+                if obj.name != name:
+                    obj = self.bind(unit, target, name) or obj
+                if obj.name == name and parameters is not None:
+                    obj.restore_parameters(parameters)
+        self.active = saved.active
+
+
+class TextureAttrib(NamedTuple):
+    active: int
+    units: tuple          # per fixed-function unit: enables, texgen enables, TextureEnv, texgen
+    bindings: dict        # unit index -> {target: (bound name, its parameters)}
 
 
 def enabled_units(state) -> list:
