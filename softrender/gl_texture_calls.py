@@ -235,9 +235,11 @@ def capability_error(state, cap) -> int:
 
 
 def query_error(state, pname) -> int:
-    """The error glGet gives for `pname` in this state (texture-unit state past the fixed units)."""
+    """The error glGet gives for `pname` in this state (texture-unit state past the fixed units:
+    Mesa's get.c answers the texgen enables with GL_INVALID_VALUE, the rest of it with
+    GL_INVALID_OPERATION)."""
     if pname in queries.FIXED_UNIT_PNAMES and not state.textures.fixed_function:
-        return GL_INVALID_OPERATION
+        return queries.FIXED_UNIT_PNAMES[pname]
     return 0
 
 
@@ -341,18 +343,21 @@ class _StrippedUnpack:
         return getattr(self._state, name)
 
 
-def _unpack_state(state, border, dims, width, height):
-    if not border:
-        return state
+def _strip_border(state, width, height, depth):
+    """Mesa's strip_texture_border: the sizes without the border (the width always; the height
+    and depth where they are at least 3) and the unpack state that skips it."""
     unpack = copy.copy(state.unpack)
     unpack.row_length = unpack.row_length or width
     unpack.image_height = unpack.image_height or height
-    unpack.skip_pixels += border
-    if dims > 1:
-        unpack.skip_rows += border
-    if dims > 2:
-        unpack.skip_images += border
-    return _StrippedUnpack(state, unpack)
+    unpack.skip_pixels += 1
+    width -= 2
+    if height >= 3:
+        unpack.skip_rows += 1
+        height -= 2
+    if depth >= 3:
+        unpack.skip_images += 1
+        depth -= 2
+    return _StrippedUnpack(state, unpack), width, height, depth
 
 
 def _store(state, dims, internal_format, width, height, depth, format_, type_, pixels, func,
@@ -404,12 +409,9 @@ def _tex_image(func, dims, args, target, level, internal_format, width, height, 
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if not fine:
         return _error(ctx, GL_OUT_OF_MEMORY, func, args)
-    unpack_state = _unpack_state(state, border, dims, width, height)
-    width -= 2 * border
-    if dims > 1:
-        height -= 2 * border
-    if dims > 2:
-        depth -= 2 * border
+    unpack_state = state
+    if border:
+        unpack_state, width, height, depth = _strip_border(state, width, height, depth)
     base, texels = _store(state, dims, internal_format, width, height, depth, format_, type_,
                           pixels, func, unpack_state)
     obj.set_image(level, TextureImage(width, height, depth, 0, internal_format, base, texels),
@@ -632,22 +634,24 @@ FLOAT_PARAMETERS = {C.GL_TEXTURE_MIN_LOD: "min_lod", C.GL_TEXTURE_MAX_LOD: "max_
 PARAMETER_TARGETS = TARGETS
 
 
-def _float_to_gl_int(value: float) -> int:
-    """Mesa's (GLint) of a float parameter for an integer pname: INT_MAX above it, else the C
-    cast (truncation; NaN and what is below INT_MIN give INT_MIN)."""
-    if value > INT_MAX:
-        return INT_MAX
-    return queries.c_int(value).item()
+def _rounded_int(value: float) -> int:
+    """glTexParameterf's integer of a float for an integer pname (Mesa's _mesa_texture_parameterf):
+    rounded half away from zero, clamped to the GLint range (NaN: INT_MIN, the C cast)."""
+    if value > 0:
+        return INT_MAX if value > INT_MAX else math.trunc(value + 0.5)
+    if value < -INT_MAX - 1:
+        return -INT_MAX - 1
+    return queries.c_int(value - 0.5).item()
 
 
-def _set_parameter(ctx, func, args, target, pname, values, integer):
-    """Mesa's set_tex_parameter{i,f}: `values` four floats (the scalar forms pad with 0),
-    `integer` whether they came as integers (then enum values are exact)."""
+def _set_parameter(ctx, func, args, target, pname, values, to_int):
+    """Mesa's set_tex_parameter{i,f}: `values` four numbers (the scalar forms pad with 0),
+    `to_int` how the first becomes the integer of an integer pname."""
     if target not in PARAMETER_TARGETS:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     obj = ctx.state.textures.unit.bound[target]
     first = values[0]
-    ivalue = int(first) if integer else _float_to_gl_int(first)
+    ivalue = to_int(first)
     if pname in ENUM_PARAMETERS:
         name, choices = ENUM_PARAMETERS[pname]
         if ivalue not in choices:
@@ -670,6 +674,11 @@ def _set_parameter(ctx, func, args, target, pname, values, integer):
     ctx.state.touch()
 
 
+def _truncated_int(value: float) -> int:
+    """The C cast (GLint) of a float (glTexParameterfv): NaN and what does not fit: INT_MIN."""
+    return queries.c_int(value).item()
+
+
 def _scalar_parameter(func, target, pname, param, integer):
     args = (target, pname, param)
     ctx = _setter(func, args)
@@ -678,7 +687,7 @@ def _scalar_parameter(func, target, pname, param, integer):
     if pname == C.GL_TEXTURE_BORDER_COLOR and target in PARAMETER_TARGETS:
         return _error(ctx, GL_INVALID_ENUM, func, args)        # not a scalar pname
     value = int(param) if integer else _as_float(param)
-    _set_parameter(ctx, func, args, target, pname, [value, 0, 0, 0], integer)
+    _set_parameter(ctx, func, args, target, pname, [value, 0, 0, 0], int if integer else _rounded_int)
 
 
 def glTexParameteri(target, pname, param):
@@ -699,7 +708,7 @@ def glTexParameterfv(target, pname, params):
     args = (target, pname, params)
     ctx = _setter(glTexParameterfv, args)
     if ctx is not None:
-        _set_parameter(ctx, glTexParameterfv, args, target, pname, _padded(values), False)
+        _set_parameter(ctx, glTexParameterfv, args, target, pname, _padded(values), _truncated_int)
 
 
 def glTexParameteriv(target, pname, params):
@@ -712,11 +721,11 @@ def glTexParameteriv(target, pname, params):
         return
     if pname == C.GL_TEXTURE_BORDER_COLOR:
         values = [_int_to_float(v) for v in values]
-        return _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), False)
+        return _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), _truncated_int)
     if pname in FLOAT_PARAMETERS:
         return _set_parameter(ctx, glTexParameteriv, args, target, pname,
-                              _padded([_as_float(v) for v in values]), False)
-    _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), True)
+                              _padded([_as_float(v) for v in values]), _truncated_int)
+    _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), int)
 
 
 def glTexParameter(target, pname, parameter):
@@ -786,6 +795,10 @@ _SIZE_PNAMES = (C.GL_TEXTURE_RED_SIZE, C.GL_TEXTURE_GREEN_SIZE, C.GL_TEXTURE_BLU
                 C.GL_TEXTURE_DEPTH_SIZE)
 
 
+LEVEL_PNAMES = (C.GL_TEXTURE_WIDTH, C.GL_TEXTURE_HEIGHT, C.GL_TEXTURE_DEPTH, C.GL_TEXTURE_INTERNAL_FORMAT,
+                C.GL_TEXTURE_BORDER, *_SIZE_PNAMES, C.GL_TEXTURE_COMPRESSED)
+
+
 def _level_value(image, pname):
     if pname == C.GL_TEXTURE_WIDTH:
         return image.width
@@ -806,7 +819,7 @@ def _level_value(image, pname):
 
 def _get_level_parameter(func, target, level, pname, form):
     """glGetTexLevelParameter: one value (PyOpenGL's scalar). A level without an image answers
-    0, and GL_RGBA for its internal format, whatever the pname (Mesa checks it only then)."""
+    0, and GL_RGBA for its internal format."""
     args = (target, level, pname)
     value = 0
     ctx = _query_context(func, args)
@@ -818,13 +831,12 @@ def _get_level_parameter(func, target, level, pname, form):
             _error(ctx, GL_INVALID_VALUE, func, args)
         else:
             image = _image_object(ctx.state, int(target)).image(level, _face(target))
-            if image is None:
+            if pname not in LEVEL_PNAMES:
+                _error(ctx, GL_INVALID_ENUM, func, args)
+            elif image is None:
                 value = C.GL_RGBA if pname == C.GL_TEXTURE_INTERNAL_FORMAT else 0
             else:
                 value = _level_value(image, pname)
-                if value is None:
-                    value = 0
-                    _error(ctx, GL_INVALID_ENUM, func, args)
     return np.float32(value) if form == "f" else np.int32(value)
 
 

@@ -114,11 +114,12 @@ _STENCIL_BACK = {0x8800: C.GL_STENCIL_FUNC, 0x8801: C.GL_STENCIL_FAIL, 0x8802: C
 _TEXTURE_BINDINGS = {C.GL_TEXTURE_BINDING_1D: C.GL_TEXTURE_1D, C.GL_TEXTURE_BINDING_2D: C.GL_TEXTURE_2D,
                      C.GL_TEXTURE_BINDING_3D: C.GL_TEXTURE_3D,
                      C.GL_TEXTURE_BINDING_CUBE_MAP: C.GL_TEXTURE_CUBE_MAP}
-# What glGet answers with GL_INVALID_OPERATION while the active unit is past the fixed-function
-# units (Mesa's get.c: EXTRA_VALID_TEXTURE_UNIT)
-FIXED_UNIT_PNAMES = frozenset({C.GL_TEXTURE_MATRIX, C.GL_TRANSPOSE_TEXTURE_MATRIX, C.GL_TEXTURE_STACK_DEPTH,
-                               C.GL_CURRENT_TEXTURE_COORDS, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T,
-                               C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q})
+# The error glGet answers while the active unit is past the fixed-function units (Mesa's get.c:
+# EXTRA_VALID_TEXTURE_UNIT, and LOC_TEXUNIT for the texgen enables)
+FIXED_UNIT_PNAMES = {**dict.fromkeys((C.GL_TEXTURE_MATRIX, C.GL_TRANSPOSE_TEXTURE_MATRIX,
+                                      C.GL_TEXTURE_STACK_DEPTH, C.GL_CURRENT_TEXTURE_COORDS), 0x0502),
+                     **dict.fromkeys((C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R,
+                                      C.GL_TEXTURE_GEN_Q), 0x0501)}
 _PIXEL_MAP_SIZES = range(C.GL_PIXEL_MAP_I_TO_I_SIZE, C.GL_PIXEL_MAP_A_TO_A_SIZE + 1)
 
 
@@ -235,6 +236,9 @@ def _table():
         t[back] = t[front]
     for pname, (mode, transpose) in _MATRICES.items():
         t[pname] = (_matrix(mode, transpose), NORM)
+    # Mesa 22.3 answers GL_TRANSPOSE_TEXTURE_MATRIX from the first unit's stack whatever unit is
+    # active (get_hash_params.py points it at TextureMatrixStack[0])
+    t[C.GL_TRANSPOSE_TEXTURE_MATRIX] = (lambda s: s.textures.units[0].matrix_stack.top, NORM)
     for pname, mode in _STACK_DEPTHS.items():
         t[pname] = ((lambda m: lambda s: (len(s.matrix_stack(m).matrices),))(mode), INT)
     for pname, mode in _MAX_STACK_DEPTHS.items():
