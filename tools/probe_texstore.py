@@ -1,0 +1,260 @@
+"""Texture uploads on llvmpipe against softrender/pixel_unpack.py: client images of every format
+and type under pixel-store states, stored in every internal format of OpenGL 1.x, read back with
+glGetTexImage (GL_FLOAT, which recovers each stored value exactly) and sampled by a drawn quad
+(GL_REPLACE, GL_NEAREST, one texel per pixel), compared with unpack_image + store.
+
+    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [--quick]
+
+Prints one line per check ("<name>: N identical of M") and a summary of every mismatch; exits 1
+on any mismatch. Runs Mesa in this process (PyOpenGL), softrender's pure functions beside it.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from reference.mesa import MesaEngine  # noqa: E402
+
+from softrender import constants as C  # noqa: E402
+from softrender import pixel_unpack as pu  # noqa: E402
+from softrender.pixel_pack import PACKED_TYPES  # noqa: E402
+
+RNG = np.random.default_rng(9)
+SIZE = 16
+
+# (format, type) pairs covering every format, type and packed type
+SOURCES = [
+    (C.GL_RGBA, C.GL_UNSIGNED_BYTE), (C.GL_RGB, C.GL_UNSIGNED_BYTE), (C.GL_BGR, C.GL_UNSIGNED_BYTE),
+    (C.GL_BGRA, C.GL_UNSIGNED_BYTE), (C.GL_LUMINANCE, C.GL_UNSIGNED_BYTE),
+    (C.GL_LUMINANCE_ALPHA, C.GL_UNSIGNED_BYTE), (C.GL_ALPHA, C.GL_UNSIGNED_BYTE),
+    (C.GL_RED, C.GL_UNSIGNED_BYTE), (C.GL_GREEN, C.GL_UNSIGNED_BYTE), (C.GL_BLUE, C.GL_UNSIGNED_BYTE),
+    (C.GL_RGBA, C.GL_BYTE), (C.GL_RGBA, C.GL_UNSIGNED_SHORT), (C.GL_RGBA, C.GL_SHORT),
+    (C.GL_RGBA, C.GL_UNSIGNED_INT), (C.GL_RGBA, C.GL_INT), (C.GL_RGBA, C.GL_FLOAT),
+    (C.GL_LUMINANCE_ALPHA, C.GL_FLOAT), (C.GL_BGR, C.GL_SHORT), (C.GL_LUMINANCE, C.GL_UNSIGNED_SHORT),
+    *[((C.GL_RGB if len(bits) == 3 else C.GL_RGBA), t) for t, (_, bits, _) in PACKED_TYPES.items()],
+    *[(C.GL_BGRA, t) for t, (_, bits, _) in PACKED_TYPES.items() if len(bits) == 4],
+]
+STORES = [
+    dict(),
+    dict(alignment=1), dict(alignment=8, row_length=SIZE + 3, skip_pixels=2, skip_rows=1),
+    dict(swap_bytes=1), dict(alignment=2, skip_pixels=1),
+]
+
+
+def unpack_state(**changes):
+    store = dict(swap_bytes=0, lsb_first=0, row_length=0, skip_rows=0, skip_pixels=0, alignment=4,
+                 skip_images=0, image_height=0)
+    store.update(changes)
+    transfer = SimpleNamespace(map_color=0, map_stencil=0, index_shift=0, index_offset=0,
+                               red_scale=1.0, red_bias=0.0, green_scale=1.0, green_bias=0.0,
+                               blue_scale=1.0, blue_bias=0.0, alpha_scale=1.0, alpha_bias=0.0,
+                               depth_scale=1.0, depth_bias=0.0)
+    return SimpleNamespace(unpack=SimpleNamespace(**store), pixel_transfer=transfer)
+
+
+_PNAMES = dict(swap_bytes=C.GL_UNPACK_SWAP_BYTES, lsb_first=C.GL_UNPACK_LSB_FIRST,
+               row_length=C.GL_UNPACK_ROW_LENGTH, skip_rows=C.GL_UNPACK_SKIP_ROWS,
+               skip_pixels=C.GL_UNPACK_SKIP_PIXELS, alignment=C.GL_UNPACK_ALIGNMENT,
+               skip_images=C.GL_UNPACK_SKIP_IMAGES, image_height=C.GL_UNPACK_IMAGE_HEIGHT)
+
+
+def set_unpack(gl, state):
+    for name, pname in _PNAMES.items():
+        gl.glPixelStorei(pname, getattr(state.unpack, name))
+
+
+def random_data(format_, type_, width, height, store) -> bytes:
+    """Random bytes enough for the image, with edge values (0, max, float ties) mixed in."""
+    need = pu.image_size(store, width, height, 1, format_, type_) + 16
+    if type_ == C.GL_FLOAT:
+        n = need // 4 + 1
+        values = RNG.uniform(-0.2, 1.2, n).astype(np.float32)
+        ties = (RNG.integers(0, 255, n) + 0.5) / 255.0
+        values = np.where(RNG.random(n) < 0.4, ties.astype(np.float32), values)
+        return values.tobytes()[:need]
+    raw = RNG.integers(0, 256, need, dtype=np.uint8)
+    edges = RNG.random(need) < 0.15
+    raw[edges] = RNG.choice(np.array([0, 255, 0x7F, 0x80], dtype=np.uint8), int(edges.sum()))
+    return raw.tobytes()
+
+
+def upload(gl, internal, width, height, format_, type_, data, state):
+    set_unpack(gl, state)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, width, height, 0, format_, type_, data)
+    error = gl.glGetError()
+    set_unpack(gl, unpack_state())
+    return error
+
+
+def read_stored(gl, internal, width, height):
+    """The stored channels recovered from glGetTexImage(GL_FLOAT) in the base format."""
+    base, bits = pu.INTERNAL_FORMATS[internal]
+    fmt = {C.GL_ALPHA: C.GL_ALPHA, C.GL_LUMINANCE: C.GL_RED, C.GL_INTENSITY: C.GL_RED,
+           C.GL_LUMINANCE_ALPHA: C.GL_LUMINANCE_ALPHA, C.GL_RGB: C.GL_RGB, C.GL_RGBA: C.GL_RGBA}[base]
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+    raw = gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, fmt, gl.GL_FLOAT)
+    f = np.frombuffer(raw if isinstance(raw, bytes) else np.ascontiguousarray(raw).tobytes(),
+                      dtype=np.float32).reshape(1, height, width, len(bits))
+    tops = np.array([(1 << b) - 1 for b in bits], dtype=np.float64)
+    return np.rint(f.astype(np.float64) * tops).astype(np.int64)
+
+
+def draw_sampled(gl, width, height):
+    """The texture drawn one texel per pixel, GL_REPLACE, GL_NEAREST: (1, h, w, 4) uint8."""
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glViewport(0, 0, width, height)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, width, 0, height, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glClearColor(0.3, 0.3, 0.3, 0.3)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_QUADS)
+    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(s * width, t * height)
+    gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+    raw = gl.glReadPixels(0, 0, width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(raw, dtype=np.uint8).reshape(1, height, width, 4)
+
+
+class Tally:
+    def __init__(self):
+        self.failures = []
+
+    def check(self, name, total_equal, total, detail=""):
+        print(f"{name}: {total_equal} identical of {total}")
+        if total_equal != total:
+            self.failures.append(f"{name}: {total - total_equal} differ {detail}")
+
+
+def _first_difference(ours, mesa):
+    where = np.argwhere(ours != mesa)
+    if not len(where):
+        return ""
+    at = tuple(where[0][:-1])
+    return f"first at {at}: ours {ours[at].tolist()} mesa {mesa[at].tolist()}"
+
+
+def probe_unpack(gl, tally, quick):
+    """Every source format/type under every pixel-store state, stored as GL_RGBA16 (16 bits:
+    the unpacked value itself, to 1/65535) and as GL_RGBA8."""
+    equal = total = 0
+    details = []
+    stores = STORES[:2] if quick else STORES
+    for format_, type_ in SOURCES:
+        for changes in stores:
+            state = unpack_state(**changes)
+            data = random_data(format_, type_, SIZE, SIZE // 2, state.unpack)
+            for internal in (C.GL_RGBA16, C.GL_RGBA8):
+                if upload(gl, internal, SIZE, SIZE // 2, format_, type_, data, state):
+                    details.append(f"GL error for {format_:#x}/{type_:#x}")
+                    continue
+                mesa = read_stored(gl, internal, SIZE, SIZE // 2)
+                rgba = pu.unpack_image(state, SIZE, SIZE // 2, 1, format_, type_, data)
+                ours = pu.store(internal, rgba)[2]
+                same = np.all(ours == mesa, axis=-1)
+                equal += int(same.sum())
+                total += same.size
+                if not same.all() and len(details) < 12:
+                    details.append(f"{format_:#x}/{type_:#x} {changes} -> {internal:#x}: "
+                                   f"{int((~same).sum())} {_first_difference(ours, mesa)}")
+    tally.check("unpack (every format/type and pixel-store state)", equal, total, "; ".join(details))
+
+
+STORE_SOURCES = [(C.GL_RGBA, C.GL_UNSIGNED_BYTE), (C.GL_RGBA, C.GL_FLOAT),
+                 (C.GL_LUMINANCE_ALPHA, C.GL_UNSIGNED_BYTE), (C.GL_RGB, C.GL_UNSIGNED_SHORT),
+                 (C.GL_RGBA, C.GL_UNSIGNED_SHORT_4_4_4_4), (C.GL_RGBA, C.GL_UNSIGNED_INT_10_10_10_2),
+                 (C.GL_BGRA, C.GL_UNSIGNED_SHORT_1_5_5_5_REV), (C.GL_RGBA, C.GL_BYTE)]
+
+
+def probe_store(gl, tally, quick, sample):
+    """Every internal format from a few sources: stored values (glGetTexImage) and, with
+    `sample`, the texels as the sampler returns them."""
+    for what in (("store", "sample") if sample else ("store",)):
+        equal = total = 0
+        details = []
+        for internal in pu.INTERNAL_FORMATS:
+            for format_, type_ in (STORE_SOURCES[:3] if quick else STORE_SOURCES):
+                state = unpack_state()
+                data = random_data(format_, type_, SIZE, SIZE, state.unpack)
+                if upload(gl, internal, SIZE, SIZE, format_, type_, data, state):
+                    details.append(f"GL error for {internal:#x}")
+                    continue
+                base, texels, stored, _ = pu.store(internal, pu.unpack_image(state, SIZE, SIZE, 1, format_, type_, data))
+                if what == "store":
+                    ours, mesa = stored, read_stored(gl, internal, SIZE, SIZE)
+                else:
+                    ours, mesa = texels, draw_sampled(gl, SIZE, SIZE)
+                same = np.all(ours == mesa, axis=-1)
+                equal += int(same.sum())
+                total += same.size
+                if not same.all() and len(details) < 16:
+                    details.append(f"{internal:#x} from {format_:#x}/{type_:#x}: {int((~same).sum())} "
+                                   f"{_first_difference(ours, mesa)}")
+        tally.check(f"{what} (every internal format)", equal, total, "; ".join(details))
+
+
+FORMATS = [C.GL_RGBA, C.GL_RGB, C.GL_BGR, C.GL_BGRA, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPHA,
+           C.GL_RED, C.GL_GREEN, C.GL_BLUE, C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX, C.GL_DEPTH_COMPONENT,
+           C.GL_INTENSITY, C.GL_BITMAP, 0x1900, 0x8D99, C.GL_DEPTH_STENCIL if hasattr(C, "GL_DEPTH_STENCIL") else 0x84F9]
+TYPES = [C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT, C.GL_INT,
+         C.GL_FLOAT, C.GL_BITMAP, C.GL_DOUBLE, 0x140B, *PACKED_TYPES, 0x1234]
+
+
+def probe_errors(gl, tally, quick):
+    """check_format_type against glTexImage2D(GL_RGBA) and glDrawPixels for every pair."""
+    equal = total = 0
+    details = []
+    data = bytes(4096)
+    for what in ("glTexImage2D", "glDrawPixels"):
+        for format_ in FORMATS:
+            for type_ in TYPES:
+                gl.glGetError()
+                if what == "glTexImage2D":
+                    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, format_, type_, data)
+                else:
+                    gl.glRasterPos2f(0, 0)
+                    gl.glDrawPixels(2, 2, format_, type_, data)
+                mesa = gl.glGetError()
+                ours = pu.check_format_type(format_, type_, what)
+                total += 1
+                equal += int(ours == mesa)
+                if ours != mesa and len(details) < 30:
+                    details.append(f"{what} {format_:#x}/{type_:#x}: ours {ours:#x} mesa {mesa:#x}")
+    tally.check("format/type errors", equal, total, "; ".join(details))
+
+
+def main(argv):
+    quick = "--quick" in argv
+    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors"]
+    engine = MesaEngine(SIZE, SIZE)
+    gl = engine.gl
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    tally = Tally()
+    if "unpack" in wanted:
+        probe_unpack(gl, tally, quick)
+    if "store" in wanted or "sample" in wanted:
+        probe_store(gl, tally, quick, "sample" in wanted)
+    if "errors" in wanted:
+        probe_errors(gl, tally, quick)
+    engine.close()
+    for line in tally.failures:
+        print("MISMATCH", line)
+    return 1 if tally.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
