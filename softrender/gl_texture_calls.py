@@ -27,6 +27,7 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
+from . import pixel_pack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside
 from .pipeline.clip import transform_plane
@@ -520,6 +521,21 @@ def _framebuffer_rgba(ctx, x, y, width, height) -> np.ndarray:
     return _pixel_unpack().transfer_colour(rgba, ctx.state.pixel_transfer)
 
 
+def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
+    """Mesa's _mesa_clip_copytexsubimage: the source rectangle cut to the framebuffer, the
+    destination offsets moved with it; None when nothing is left."""
+    fb_width, fb_height = ctx.framebuffer.width, ctx.framebuffer.height
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, fb_width), min(y + height, fb_height)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    offsets = list(offsets)
+    offsets[0] += x0 - x
+    if len(offsets) > 1:
+        offsets[1] += y0 - y
+    return x0, y0, x1 - x0, y1 - y0, offsets
+
+
 def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, width, height, border):
     ctx = _setter(func, args)
     if ctx is None:
@@ -585,7 +601,11 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if width == 0 or height == 0:
         return
-    rgba = _framebuffer_rgba(ctx, x, y, width, height if dims > 1 else 1)
+    clipped = _clip_to_framebuffer(ctx, int(x), int(y), width, height if dims > 1 else 1, offsets)
+    if clipped is None:
+        return
+    x, y, width, height, offsets = clipped
+    rgba = _framebuffer_rgba(ctx, x, y, width, height)
     _, texels = _pixel_unpack().store_texels(image.internal_format, rgba)
     _write_region(state, obj, target, level, image, offsets, texels)
 
@@ -846,6 +866,95 @@ def glGetTexLevelParameteriv(target, level, pname):
 
 def glGetTexLevelParameterfv(target, level, pname):
     return _get_level_parameter(glGetTexLevelParameterfv, target, level, pname, "f")
+
+
+# ---------------------------------------------------------------------------------------------
+# reading images back
+
+GET_IMAGE_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, *CUBE_FACES)
+# client format -> the RGBA channels it reads from a texel (luminance is the red channel, as
+# Mesa's glGetTexImage reads it, not glReadPixels' sum)
+_READ_CHANNELS = {**pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE: (0,), C.GL_LUMINANCE_ALPHA: (0, 3)}
+
+
+def _rebased(image) -> np.ndarray:
+    """The image's texels as int64 RGBA as glGetTexImage reads them: luminance, intensity and
+    luminance-alpha images give (L, 0, 0, A) (Mesa's rebase), intensity's alpha 1."""
+    rgba = image.texels.astype(np.int64)
+    if image.base_format in (C.GL_LUMINANCE, C.GL_INTENSITY, C.GL_LUMINANCE_ALPHA):
+        rgba[..., 1:3] = 0
+        if image.base_format == C.GL_INTENSITY:
+            rgba[..., 3] = 255
+    return rgba
+
+
+def _place(buffer: np.ndarray, values: np.ndarray, layout):
+    """Write `values` (d, h, w, bytes per pixel, uint8) into `buffer` (uint8) at the pack
+    layout's offsets; what falls past the end of PyOpenGL's array is dropped, as nothing
+    holds it."""
+    first, image, row, pixel = layout
+    d, h, w, n = values.shape
+    offsets = (first + np.arange(d)[:, None, None, None] * image + np.arange(h)[None, :, None, None] * row
+               + np.arange(w)[None, None, :, None] * pixel + np.arange(n)[None, None, None, :])
+    inside = offsets < buffer.size
+    buffer[offsets[inside]] = values[inside]
+
+
+def _texture_dims(target, level) -> list:
+    """The sizes PyOpenGL's glGetTexImage asks for (width; height unless 1D; depth unless 2D),
+    through glGetTexLevelParameteriv, whose errors count as GL's."""
+    dims = [int(glGetTexLevelParameteriv(target, level, C.GL_TEXTURE_WIDTH))]
+    if target != C.GL_TEXTURE_1D:
+        dims.append(int(glGetTexLevelParameteriv(target, level, C.GL_TEXTURE_HEIGHT)))
+        if target != C.GL_TEXTURE_2D:
+            dims.append(int(glGetTexLevelParameteriv(target, level, C.GL_TEXTURE_DEPTH)))
+    return dims
+
+
+def _get_image_error(target, level, format_, type_, image) -> int:
+    if target not in GET_IMAGE_TARGETS:
+        return GL_INVALID_ENUM
+    if level < 0 or level >= _max_levels(target):
+        return GL_INVALID_VALUE
+    code = _pixel_unpack().check_format_type(format_, type_, "glGetTexImage")
+    if code:
+        return code
+    if image is not None and format_ not in _READ_CHANNELS and format_ != C.GL_COLOR_INDEX:
+        return GL_INVALID_OPERATION          # depth or stencil out of a colour texture
+    return 0
+
+
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
+    """The level's image in `format` and `type`, as PyOpenGL 3.1.10 returns it: bytes for
+    GL_UNSIGNED_BYTE, else an array of shape (width[, height[, depth]][, components]) holding
+    GL's order; sized from glGetTexLevelParameter, so a missing level gives an empty result.
+    PyOpenGL sets the pack alignment to 1 (and the rank's row or image parameters to 0) first.
+    Texels are packed as glReadPixels packs colour, without pixel transfer (as Mesa)."""
+    dtype = pixel_pack.result_dtype(type)                  # KeyError, as PyOpenGL
+    ctx = _ctx()
+    dims = _texture_dims(target, level)
+    pixel_pack.result_shape(format, type, dims[0], 1)        # ValueError, as PyOpenGL
+    count = pixel_pack.PYOPENGL_FORMATS[format]
+    shape = tuple(dims) + ((count,) if count > 1 and type not in pixel_pack.PACKED_TYPES else ())
+    values = np.zeros(shape, dtype=dtype)
+    args = (target, level, format, type)
+    if not _outside(ctx, glGetTexImage, args):
+        state = ctx.state
+        _pixel_unpack().pyopengl_image_input(state, len(dims) + 1)
+        image = None
+        if target in GET_IMAGE_TARGETS and 0 <= level < _max_levels(target):
+            image = _image_object(state, int(target)).image(int(level), _face(target))
+        code = _get_image_error(int(target), int(level), format, type, image)
+        if code:
+            _error(ctx, code, glGetTexImage, args)
+        elif image is not None and values.size and format in _READ_CHANNELS:
+            packed = pixel_pack.colour_values(_rebased(image), _READ_CHANNELS[format], type)
+            packed = np.ascontiguousarray(packed.astype(dtype))
+            pixel_bytes = packed.view(np.uint8).reshape(image.depth, image.height, image.width, -1)
+            layout = _pixel_unpack().layout(state.pack, image.width, image.height, image.depth,
+                                            format, type, three_d=len(dims) == 3)
+            _place(values.view(np.uint8).reshape(-1), pixel_bytes, layout)
+    return values.tobytes() if type == C.GL_UNSIGNED_BYTE and outputType is bytes else values
 
 
 # ---------------------------------------------------------------------------------------------

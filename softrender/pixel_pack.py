@@ -286,11 +286,16 @@ def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.
         transferred = _colour_transfer(transfer)
         if transferred or format_ in LUMINANCE_FORMATS:
             values = _float_path_values(rgba, format_, type_, transfer if transferred else None)
-        elif type_ in PACKED_TYPES:
-            values = _pack(rgba[..., list(COLOR_FORMATS[format_])], type_)
         else:
-            values = _color_values(rgba[..., list(COLOR_FORMATS[format_])], type_)
+            values = colour_values(rgba, COLOR_FORMATS[format_], type_)
     return values.astype(dtype).reshape(-1)
+
+
+def colour_values(rgba: np.ndarray, channels, type_) -> np.ndarray:
+    """The 8-bit colour `channels` (indices into the last axis of int64 `rgba`) converted to
+    `type_` as Mesa packs them without pixel transfer (glReadPixels; glGetTexImage too)."""
+    picked = rgba[..., list(channels)]
+    return _pack(picked, type_) if type_ in PACKED_TYPES else _color_values(picked, type_)
 
 
 def _float_path_values(rgba: np.ndarray, format_, type_, transfer=None) -> np.ndarray:

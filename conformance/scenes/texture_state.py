@@ -650,3 +650,108 @@ def ts_attrib(gl, glu, glut):
     gl.glGetIntegerv(gl.GL_CLIENT_ACTIVE_TEXTURE)
     gl.glGetError()
     _mark(gl)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def ts_get_tex_image(gl, glu, glut):
+    """glGetTexImage in PyOpenGL's shapes (bytes for GL_UNSIGNED_BYTE) for 1D, 2D, 3D and cube-face images of RGBA, RGB, luminance, intensity, luminance-alpha and alpha textures, read as every colour format (luminance is the red channel, Mesa's rebase gives L, 0, 0) and several types (packed ones too), the pack alignment PyOpenGL resets, without pixel transfer; errors for targets, levels, formats and depth from a colour texture; missing levels."""
+    _setup(gl)
+    src = _rgba(3, 2, seed=5)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    for internal in (gl.GL_RGBA, gl.GL_RGB, gl.GL_LUMINANCE, gl.GL_INTENSITY, gl.GL_LUMINANCE_ALPHA,
+                     gl.GL_ALPHA, gl.GL_RGBA4):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 3, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, src)
+        for fmt in (gl.GL_RGBA, gl.GL_RGB, gl.GL_BGRA, gl.GL_LUMINANCE, gl.GL_LUMINANCE_ALPHA,
+                    gl.GL_ALPHA, gl.GL_GREEN):
+            gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, fmt, gl.GL_UNSIGNED_BYTE)
+        gl.glGetError()
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 3, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, src)
+    for fmt, typ in ((gl.GL_RGBA, gl.GL_FLOAT), (gl.GL_RGB, gl.GL_UNSIGNED_SHORT), (gl.GL_RGBA, gl.GL_BYTE),
+                     (gl.GL_BGR, gl.GL_INT), (gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5),
+                     (gl.GL_BGRA, gl.GL_UNSIGNED_INT_8_8_8_8_REV), (gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_4_4_4_4),
+                     (gl.GL_LUMINANCE, gl.GL_FLOAT), (gl.GL_RED, gl.GL_UNSIGNED_INT)):
+        gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, fmt, typ)
+    gl.glGetError()
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_FLOAT)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    # PyOpenGL sets the pack alignment to 1 before reading (pack skips or a row length would
+    # make Mesa write past PyOpenGL's array, so none is set here)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 8)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+    gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)
+    gl.glGetError()
+    _checked(gl,
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, -1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 15, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_CUBE_MAP, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_5_6_5),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_DOUBLE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, 0x1234, gl.GL_UNSIGNED_BYTE),
+             lambda: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 0x1234))
+    gl.glBindTexture(gl.GL_TEXTURE_1D, 2)
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGB, 5, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _rgba(5, seed=2))
+    gl.glGetTexImage(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glGetTexImage(gl.GL_TEXTURE_1D, 0, gl.GL_RGB, gl.GL_FLOAT)
+    gl.glBindTexture(gl.GL_TEXTURE_3D, 3)
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_LUMINANCE_ALPHA, 2, 3, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    _rgba(2, 3, 2, seed=3))
+    gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 4)
+    gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_NEGATIVE_X, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    _rgba(2, 2, seed=4))
+    gl.glGetTexImage(gl.GL_TEXTURE_CUBE_MAP_NEGATIVE_X, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glGetTexImage(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glGetError()
+    _mark(gl)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def ts_subimage_and_copy_contents(gl, glu, glut):
+    """What glTexSubImage2D/1D/3D and glCopyTexImage2D/glCopyTexSubImage2D store, read back with glGetTexImage: sub-rectangles with unpack row length and skips, a copy of the framebuffer into RGB and luminance textures, a copy with a border, a copy reaching outside the window, a 3D slice copied."""
+    _setup(gl)
+    rectangle(gl, gl.GL_QUADS, 0, 0, 8, 8, (1.0, 0.5, 0.25))
+    rectangle(gl, gl.GL_QUADS, 8, 0, 16, 8, (0.2, 0.9, 0.6))
+    rectangle(gl, gl.GL_QUADS, 0, 8, 8, 16, (0.0, 0.3, 1.0))
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _rgba(4, 4))
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 5)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 1)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 2, 3, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _rgba(5, 4, seed=9))
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 0)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 2, 1, gl.GL_LUMINANCE, gl.GL_FLOAT, [0.25, 0.75])
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 6, 6, 4, 4, 0)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    # (with pixel transfer on, llvmpipe's copy fallback garbles rows past the first: not compared)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_LUMINANCE, 6, 6, 4, 3, 0)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 2, gl.GL_RGBA, 5, 5, 6, 6, 1)
+    _levels(gl, gl.GL_TEXTURE_2D, 2, (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_BORDER))
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 7, 7, 2, 2)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 14, 14, 4, 4)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glBindTexture(gl.GL_TEXTURE_1D, 2)
+    gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 4, 7, 8, 0)
+    gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 2, 2, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, [255, 0, 0, 0, 255, 0])
+    gl.glCopyTexSubImage1D(gl.GL_TEXTURE_1D, 0, 5, 1, 9, 2)
+    gl.glGetTexImage(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glBindTexture(gl.GL_TEXTURE_3D, 3)
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 2, 2, 3, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _rgba(2, 2, 3))
+    gl.glTexSubImage3D(gl.GL_TEXTURE_3D, 0, 1, 0, 1, 1, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _rgba(1, 2, 2, seed=7))
+    gl.glCopyTexSubImage3D(gl.GL_TEXTURE_3D, 0, 0, 0, 2, 7, 7, 2, 2)
+    gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glGetError()
+    _mark(gl)
