@@ -384,9 +384,19 @@ def _generate_mipmaps(obj, level):
         mipmap.generate_mipmaps(obj, level)
 
 
+def _pyopengl_image_input(func, args, type_, rank):
+    """PyOpenGL's image converter, before GL: KeyError for a type it has no array type for,
+    then its pack pixel-store settings. The context, or None inside glBegin/glEnd."""
+    pixel_pack.result_dtype(type_)
+    ctx = _setter(func, args)
+    if ctx is not None:
+        _pixel_unpack().pyopengl_image_input(ctx.state, rank)
+    return ctx
+
+
 def _tex_image(func, dims, args, target, level, internal_format, width, height, depth, border,
                format_, type_, pixels):
-    ctx = _setter(func, args)
+    ctx = _pyopengl_image_input(func, args, type_, dims + 1)
     if ctx is None:
         return
     state = ctx.state
@@ -467,7 +477,7 @@ def _write_region(state, obj, target, level, image, offsets, texels):
 
 
 def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, type_, pixels):
-    ctx = _setter(func, args)
+    ctx = _pyopengl_image_input(func, args, type_, dims + 1)
     if ctx is None:
         return
     state = ctx.state
@@ -840,6 +850,7 @@ def _level_value(image, pname):
 def _get_level_parameter(func, target, level, pname, form):
     """glGetTexLevelParameter: one value (PyOpenGL's scalar). A level without an image answers
     0, and GL_RGBA for its internal format."""
+    queries.shape(pname)                 # KeyError for a pname PyOpenGL does not know
     args = (target, level, pname)
     value = 0
     ctx = _query_context(func, args)
