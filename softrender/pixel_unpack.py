@@ -40,7 +40,8 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
-from .pixel_pack import BASIC_TYPES, COLOR_FORMATS, GL_HALF_FLOAT, LUMINANCE_FORMATS, PACKED_TYPES
+from .pixel_pack import (BASIC_TYPES, COLOR_FORMATS, GL_HALF_FLOAT, INTEGER_FORMATS, LUMINANCE_FORMATS,
+                         PACKED_TYPES)
 
 F32 = np.float32
 _INV_255 = F32(1.0 / 255.0)
@@ -55,20 +56,23 @@ _CTYPES = {C.GL_UNSIGNED_BYTE: _arguments.GLubyte, C.GL_BYTE: _arguments.GLbyte,
            C.GL_UNSIGNED_SHORT: _arguments.GLushort, C.GL_SHORT: _arguments.GLshort,
            C.GL_UNSIGNED_INT: _arguments.GLuint, C.GL_INT: _arguments.GLint,
            C.GL_FLOAT: _arguments.GLfloat, GL_HALF_FLOAT: _arguments.GLhalf,
-           C.GL_BITMAP: _arguments.GLubyte}
+           C.GL_BITMAP: _arguments.GLubyte, C.GL_DOUBLE: _arguments.GLdouble}
 # the packed types' C types: by the size of their element
 _PACKED_CTYPES = {1: _arguments.GLubyte, 2: _arguments.GLushort, 4: _arguments.GLuint}
 
+GL_ABGR_EXT = 0x8000
+# colour format -> the RGBA channels of its components: glReadPixels' and EXT_abgr's
+UNPACK_COLOR_FORMATS = {**COLOR_FORMATS, GL_ABGR_EXT: (3, 2, 1, 0)}
 # formats an image of each kind may have
 INDEX_FORMATS = (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
-IMAGE_FORMATS = (*COLOR_FORMATS, *LUMINANCE_FORMATS, C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX,
+IMAGE_FORMATS = (*UNPACK_COLOR_FORMATS, *LUMINANCE_FORMATS, C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX,
                  C.GL_DEPTH_COMPONENT)
 
 
 def components(format_) -> int:
     """Components per pixel of a client image format."""
-    if format_ in COLOR_FORMATS:
-        return len(COLOR_FORMATS[format_])
+    if format_ in UNPACK_COLOR_FORMATS:
+        return len(UNPACK_COLOR_FORMATS[format_])
     if format_ in LUMINANCE_FORMATS:
         return LUMINANCE_FORMATS[format_]
     return 1
@@ -82,24 +86,57 @@ def element_size(type_) -> int:
 
 
 def check_format_type(format_, type_, what="glTexImage2D") -> int:
-    """The GL error Mesa gives for client image `format_` and `type_` in call `what` (0 if none):
-    GL_INVALID_ENUM for a type or format OpenGL 1.x does not know here (GL_BITMAP with any
-    format but COLOR_INDEX or STENCIL_INDEX, and for glTexImage/glTexSubImage even with those),
-    GL_INVALID_OPERATION for a packed type whose fields do not match the format's components
-    (three fields: RGB; four: RGBA or BGRA) or a depth/stencil format where a colour
-    image is wanted (glTexImage with colour internal formats: the caller checks that pairing)."""
-    if type_ not in BASIC_TYPES and type_ not in PACKED_TYPES and type_ != C.GL_BITMAP:
-        return C.GL_INVALID_ENUM
-    if format_ not in IMAGE_FORMATS:
-        return C.GL_INVALID_ENUM
+    """The GL error Mesa 22.3 gives for a client image of `format_` and `type_` in call `what`
+    (glTexImage*, glTexSubImage*, glDrawPixels, ...), 0 if none (_mesa_error_check_format_and_type,
+    measured for every pair): for glDrawPixels an integer format is GL_INVALID_OPERATION whatever
+    the type (no integer colour buffer); GL_BITMAP takes only COLOR_INDEX and STENCIL_INDEX
+    (else GL_INVALID_ENUM); a packed type whose fields do not fit the format (three fields: RGB;
+    four: RGBA, BGRA, and ABGR for the 4_4_4_4 and 8_8_8_8 types; or an integer format of as
+    many components) is GL_INVALID_OPERATION whatever the format but GL_DEPTH_STENCIL
+    (GL_INVALID_ENUM); other unknown types and formats, and a floating-point type with an
+    integer format, are GL_INVALID_ENUM. (For a texture, check_tex_image then rejects the
+    integer formats.)"""
+    if not what.startswith("glTex") and format_ in _INTEGER_FORMATS:
+        return C.GL_INVALID_OPERATION
     if type_ == C.GL_BITMAP:
-        if format_ not in INDEX_FORMATS:
-            return C.GL_INVALID_ENUM
-        return 0
+        return 0 if format_ in INDEX_FORMATS else C.GL_INVALID_ENUM
     if type_ in PACKED_TYPES:
-        fields = len(PACKED_TYPES[type_][1])
-        if format_ not in ((C.GL_RGB,) if fields == 3 else (C.GL_RGBA, C.GL_BGRA)):
-            return C.GL_INVALID_OPERATION
+        if format_ == _GL_DEPTH_STENCIL:
+            return C.GL_INVALID_ENUM
+        return 0 if format_ in _packed_formats(type_) else C.GL_INVALID_OPERATION
+    if type_ not in BASIC_TYPES:
+        return C.GL_INVALID_ENUM
+    if format_ in _INTEGER_FORMATS:
+        return C.GL_INVALID_ENUM if type_ in (C.GL_FLOAT, GL_HALF_FLOAT) else 0
+    return 0 if format_ in IMAGE_FORMATS else C.GL_INVALID_ENUM
+
+
+_GL_DEPTH_STENCIL = 0x84F9
+_GL_RGB_INTEGER, _GL_RGBA_INTEGER, _GL_BGRA_INTEGER = 0x8D98, 0x8D99, 0x8D9B
+_INTEGER_FORMATS = (*INTEGER_FORMATS, 0x8D9A, _GL_BGRA_INTEGER)      # and GL_BGR/BGRA_INTEGER
+
+
+def _packed_formats(type_):
+    """The formats a packed type may hold."""
+    bits = PACKED_TYPES[type_][1]
+    if len(bits) == 3:
+        return (C.GL_RGB, _GL_RGB_INTEGER)
+    abgr = (GL_ABGR_EXT,) if bits in ((4, 4, 4, 4), (8, 8, 8, 8)) else ()
+    return (C.GL_RGBA, C.GL_BGRA, *abgr, _GL_RGBA_INTEGER, _GL_BGRA_INTEGER)
+
+
+def check_tex_image(internal_format, format_, type_, what="glTexImage2D") -> int:
+    """The GL error of glTexImage* for these formats and type, in Mesa's order: the format and
+    type (check_format_type), GL_INVALID_VALUE for an internal format Mesa does not take, then
+    GL_INVALID_OPERATION where internal format and format disagree (a colour texture from
+    depth, stencil or integer data; GL_COLOR_INDEX data is mapped to colour)."""
+    code = check_format_type(format_, type_, what)
+    if code:
+        return code
+    if internal_format not in INTERNAL_FORMATS:
+        return C.GL_INVALID_VALUE
+    if format_ in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX, *_INTEGER_FORMATS):
+        return C.GL_INVALID_OPERATION
     return 0
 
 
@@ -107,19 +144,45 @@ def check_format_type(format_, type_, what="glTexImage2D") -> int:
 # the bytes of the data argument
 
 def data_bytes(data, type_) -> bytes | None:
-    """The memory PyOpenGL would hand to GL for `data` and `type_` (None for None)."""
+    """The memory PyOpenGL hands to GL for image `data` of `type_` (None for None): numpy arrays
+    cast to the type's C type, lists and tuples converted element by element (TypeError for a
+    float in an integer list), ctypes arrays and bytes as they are, text encoded. KeyError, as
+    PyOpenGL's, for a type it has no array type for."""
+    if type_ in PACKED_TYPES:
+        ctype = _PACKED_CTYPES[element_size(type_)]
+    elif type_ in _CTYPES:
+        ctype = _CTYPES[type_]
+    else:
+        raise KeyError(type_)
     if data is None:
         return None
-    ctype = _PACKED_CTYPES[element_size(type_)] if type_ in PACKED_TYPES else _CTYPES.get(type_, _arguments.GLubyte)
     if isinstance(data, (bytes, bytearray, memoryview)):
         return bytes(data)
     if isinstance(data, str):
         return data.encode("utf-8")
     if isinstance(data, (np.ndarray, np.generic)):
-        return np.ascontiguousarray(np.asarray(data).astype(ctype.dtype, copy=False)).tobytes()
+        with np.errstate(invalid="ignore", over="ignore"):
+            return np.ascontiguousarray(np.asarray(data).astype(ctype.dtype)).tobytes()
     if isinstance(data, ctypes.Array):
         return bytes(memoryview(data).cast("B"))
     return _arguments.as_array(data, ctype).tobytes()
+
+
+def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
+    """The pixels argument of glTexImage1D/2D/3D, glTexSubImage* and glDrawPixels as PyOpenGL
+    converts it, before GL sees the call (OpenGL/GL/images.py ImageInputConverter): first the
+    pack pixel-store parameters it sets with glPixelStorei (no pack byte swapping or LSB first;
+    for `rank`, the image's dimensions + 1, 2: row length and skipped rows 0, 3: skipped images
+    and image height 0; each: pack alignment 1), then the data (data_bytes: KeyError for an
+    unknown type)."""
+    pack = state.pack
+    pack.swap_bytes = pack.lsb_first = 0
+    if rank == 2:
+        pack.row_length = pack.skip_rows = 0
+    elif rank == 3:
+        pack.skip_images = pack.image_height = 0
+    pack.alignment = 1
+    return data_bytes(data, type_)
 
 
 def layout(store, width, height, depth, format_, type_, three_d=False):
@@ -224,8 +287,11 @@ class Source(NamedTuple):
 
 class UnpackedImage(np.ndarray):
     """unpack_image's float RGBA, carrying its `source` (a Source, or None after pixel transfer)
-    so that store() converts integers as Mesa does, not through float."""
+    so that store() converts integers as Mesa does, not through float, and `client`, the
+    image's (format, type, swap bytes), from which Mesa chooses the stored format of an unsized
+    internal format."""
     source = None
+    client = None
 
 
 def _source(elements: np.ndarray, format_, type_) -> Source:
@@ -262,7 +328,7 @@ def _format_channels(format_):
     """The RGBA channels each component of `format_` fills (luminance: R, G and B)."""
     if format_ in LUMINANCE_FORMATS:
         return ((0, 1, 2), (3,))[:LUMINANCE_FORMATS[format_]]
-    return tuple((c,) for c in COLOR_FORMATS[format_])
+    return tuple((c,) for c in UNPACK_COLOR_FORMATS[format_])
 
 
 def source_to_float(source: Source) -> np.ndarray:
@@ -277,12 +343,16 @@ def source_to_float(source: Source) -> np.ndarray:
     return np.maximum(source.values.astype(F32) * (F32(1.0) / top).astype(F32), F32(-1.0))
 
 
-def _colour(elements: np.ndarray, format_, type_) -> UnpackedImage:
-    """Elements as float RGBA (..., 4): missing colour channels 0, alpha 1; with its Source."""
+def _colour(elements: np.ndarray, format_, type_, transfer, swapped) -> UnpackedImage:
+    """Elements as float RGBA (..., 4), missing colour channels 0, alpha 1, through pixel
+    transfer; with its Source (None when transfer changed it) and client format and type."""
     source = _source(elements, format_, type_)
-    rgba = source_to_float(source).view(UnpackedImage)
-    rgba.source = source
-    return rgba
+    rgba = source_to_float(source)
+    transferred = transfer_colour(rgba, transfer)
+    image = np.asarray(transferred).view(UnpackedImage)
+    image.source = source if transferred is rgba else None
+    image.client = (format_, type_, swapped)
+    return image
 
 
 def _indices(elements: np.ndarray, type_) -> np.ndarray:
@@ -371,7 +441,7 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
     store = state.unpack
     three_d = "3D" in what
     pixel_transfer = state.pixel_transfer if transfer else None
-    raw = data_bytes(data, type_)
+    raw = data if isinstance(data, bytes) else data_bytes(data, type_)
     need = image_size(store, width, height, depth, format_, type_, three_d)
     if raw is None:
         raw = bytes(need)
@@ -382,7 +452,7 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
             f"the array holds {len(raw)}")
     if width <= 0 or height <= 0 or depth <= 0:
         shape = (max(depth, 0), max(height, 0), max(width, 0))
-        return np.zeros(shape + ((4,) if format_ in COLOR_FORMATS or format_ in LUMINANCE_FORMATS
+        return np.zeros(shape + ((4,) if format_ in UNPACK_COLOR_FORMATS or format_ in LUMINANCE_FORMATS
                                  or format_ == C.GL_COLOR_INDEX else ()), dtype=F32)
     if type_ == C.GL_BITMAP:
         values = _bits(raw, store, width, height, depth, three_d)
@@ -394,26 +464,12 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
         if format_ == C.GL_DEPTH_COMPONENT:
             return transfer_depth(normalized(elements[..., 0], type_), pixel_transfer)
         if format_ not in INDEX_FORMATS:
-            return transfer_colour(_colour(elements, format_, type_), pixel_transfer)
+            return _colour(elements, format_, type_, pixel_transfer, bool(store.swap_bytes))
         indices = _indices(elements[..., 0], type_)
     indices = shift_offset(indices, pixel_transfer)
     if format_ == C.GL_STENCIL_INDEX:
         return map_stencil(indices, pixel_transfer)
     return index_to_rgba(indices, pixel_transfer)
-
-
-def pyopengl_image_input(state, rank):
-    """The pack pixel-store parameters PyOpenGL's image-input wrappers (glTexImage1D/2D/3D,
-    glTexSubImage*, glDrawPixels) set with glPixelStorei before each call (OpenGL/GL/images.py):
-    no pack byte swapping or LSB first, and for `rank` (the image's dimensions + 1) 2: row
-    length and skipped rows 0, 3: skipped images and image height 0; each: pack alignment 1."""
-    pack = state.pack
-    pack.swap_bytes = pack.lsb_first = 0
-    if rank == 2:
-        pack.row_length = pack.skip_rows = 0
-    elif rank == 3:
-        pack.skip_images = pack.image_height = 0
-    pack.alignment = 1
 
 
 # ---------------------------------------------------------------------------------------------
@@ -446,6 +502,46 @@ INTERNAL_FORMATS = {
     C.GL_RGB10_A2: (_RGBA, (10, 10, 10, 2)), C.GL_RGBA12: (_RGBA, (16, 16, 16, 16)),
     C.GL_RGBA16: (_RGBA, (16, 16, 16, 16)),
 }
+GL_RGB565 = 0x8D62           # the stored format of GL_RGB images given as GL_UNSIGNED_SHORT_5_6_5
+_STORED_FORMATS = {**INTERNAL_FORMATS, GL_RGB565: (_RGB, (5, 6, 5))}
+_UNSIZED = (_A, _L, _LA, _I, _RGB, _RGBA)
+# For an unsized internal format llvmpipe stores an image of an unsigned type in the format
+# that matches its format and type, when one has the internal format's base (st_format.c
+# st_ChooseTextureFormat); measured with glGetTexLevelParameter: (internal format, format,
+# type) -> the sized format it then is. Not with GL_UNPACK_SWAP_BYTES (no format matches).
+_MATCHING = {
+    (_RGBA, C.GL_RGBA, C.GL_UNSIGNED_SHORT): C.GL_RGBA16,
+    **{(_RGBA, f, t): sized for f in (C.GL_RGBA, C.GL_BGRA) for t, sized in (
+        (C.GL_UNSIGNED_SHORT_4_4_4_4, C.GL_RGBA4), (C.GL_UNSIGNED_SHORT_4_4_4_4_REV, C.GL_RGBA4),
+        (C.GL_UNSIGNED_SHORT_1_5_5_5_REV, C.GL_RGB5_A1), (C.GL_UNSIGNED_INT_10_10_10_2, C.GL_RGB10_A2))},
+    (_RGB, C.GL_RGB, C.GL_UNSIGNED_BYTE_3_3_2): C.GL_R3_G3_B2,
+    (_RGB, C.GL_RGB, C.GL_UNSIGNED_BYTE_2_3_3_REV): C.GL_R3_G3_B2,
+    (_RGB, C.GL_RGB, C.GL_UNSIGNED_SHORT_5_6_5): GL_RGB565,
+    (_RGB, C.GL_RGB, C.GL_UNSIGNED_SHORT_5_6_5_REV): GL_RGB565,
+    (_L, _L, C.GL_UNSIGNED_SHORT): C.GL_LUMINANCE16,
+    (_LA, _LA, C.GL_UNSIGNED_SHORT): C.GL_LUMINANCE16_ALPHA16,
+    (_A, _A, C.GL_UNSIGNED_SHORT): C.GL_ALPHA16,
+}
+# ... and whatever the swap: GL_UNSIGNED_SHORT_5_5_5_1 and GL_UNSIGNED_INT_2_10_10_10_REV
+# images make GL_RGB and GL_RGBA into RGB5/RGB5_A1 and RGB10/RGB10_A2
+_RETYPED = {(_RGB, C.GL_UNSIGNED_SHORT_5_5_5_1): C.GL_RGB5, (_RGBA, C.GL_UNSIGNED_SHORT_5_5_5_1): C.GL_RGB5_A1,
+            (_RGB, C.GL_UNSIGNED_INT_2_10_10_10_REV): C.GL_RGB10,
+            (_RGBA, C.GL_UNSIGNED_INT_2_10_10_10_REV): C.GL_RGB10_A2}
+
+
+def stored_format(internal_format, format_=None, type_=None, swap_bytes=False):
+    """The sized format llvmpipe stores an image of `internal_format` in when it is given as
+    `format_` and `type_` (GL_RGB565 for a GL_RGB image of 5_6_5 pixels): the internal format
+    itself but for the unsized ones (_MATCHING, _RETYPED). glTexSubImage keeps the image's."""
+    retyped = _RETYPED.get((internal_format, type_))
+    if retyped is not None:
+        return retyped
+    single_byte = type_ in (C.GL_UNSIGNED_BYTE_3_3_2, C.GL_UNSIGNED_BYTE_2_3_3_REV)
+    if internal_format in _UNSIZED and (not swap_bytes or single_byte):
+        return _MATCHING.get((internal_format, format_, type_), internal_format)
+    return internal_format
+
+
 # base format -> the RGBA channels its stored channels come from (luminance and intensity: R)
 _STORED_FROM = {_A: (3,), _L: (0,), _LA: (0, 3), _I: (0,), _RGB: (0, 1, 2), _RGBA: (0, 1, 2, 3)}
 
@@ -456,16 +552,17 @@ def base_format(internal_format):
     return entry[0] if entry else None
 
 
-def texel_sizes(internal_format) -> dict:
+def texel_sizes(internal_format, format_=None, type_=None, swap_bytes=False) -> dict:
     """GL_TEXTURE_{RED,GREEN,BLUE,ALPHA,LUMINANCE,INTENSITY,DEPTH}_SIZE as Mesa reports them
-    for an image of `internal_format` (all 0 for a format Mesa does not take)."""
+    for an image of `internal_format` given as `format_` and `type_` (see stored_format), all 0
+    for a format Mesa does not take."""
     names = (C.GL_TEXTURE_RED_SIZE, C.GL_TEXTURE_GREEN_SIZE, C.GL_TEXTURE_BLUE_SIZE,
              C.GL_TEXTURE_ALPHA_SIZE, C.GL_TEXTURE_LUMINANCE_SIZE, C.GL_TEXTURE_INTENSITY_SIZE,
              C.GL_TEXTURE_DEPTH_SIZE)
     sizes = dict.fromkeys(names, 0)
     if internal_format not in INTERNAL_FORMATS:
         return sizes
-    base, bits = INTERNAL_FORMATS[internal_format]
+    base, bits = _STORED_FORMATS[stored_format(internal_format, format_, type_, swap_bytes)]
     slots = {_A: (3,), _L: (4,), _LA: (4, 3), _I: (5,), _RGB: (0, 1, 2), _RGBA: (0, 1, 2, 3)}[base]
     for slot, b in zip(slots, bits):
         sizes[names[slot]] = b
@@ -475,7 +572,7 @@ def texel_sizes(internal_format) -> dict:
 # internal format -> the layout of the format llvmpipe stores it in, as _mesa_format_convert
 # tells them apart: 'RGBA8' (R8G8B8A8_UNORM), 'array' (8- or 16-bit channels), 'packed'
 _PACKED_STORES = (C.GL_LUMINANCE4_ALPHA4, C.GL_R3_G3_B2, C.GL_RGB4, C.GL_RGB5, C.GL_RGB10,
-                  C.GL_RGBA2, C.GL_RGBA4, C.GL_RGB5_A1, C.GL_RGB10_A2)
+                  C.GL_RGBA2, C.GL_RGBA4, C.GL_RGB5_A1, C.GL_RGB10_A2, GL_RGB565)
 _RGBA8_STORES = (4, C.GL_RGBA, C.GL_RGBA8)
 
 
@@ -515,7 +612,7 @@ def float_to_ubyte(f: np.ndarray) -> np.ndarray:
     """Gallium's float_to_ubyte: 0 below (and NaN), 255 from 1, else the low byte of float32
     f * (255/256) + 32768 (the mantissa's rounding, half to even, in two float32 steps)."""
     f = np.nan_to_num(f.astype(F32), nan=0.0)
-    t = (f * F32(255.0 / 256.0)).astype(F32) + F32(32768.0)
+    t = (np.clip(f, F32(0.0), F32(1.0)) * F32(255.0 / 256.0)).astype(F32) + F32(32768.0)
     byte = ((t.astype(np.float64) - 32768.0) * 256.0).astype(np.int64) & 0xFF
     return np.where(f > 0.0, np.where(f >= 1.0, 255, byte), 0)
 
@@ -559,30 +656,46 @@ def _stored_channel(source: Source, channel: int, bits: int, layout_: str, wides
 
 
 def sampled_8bit(values: np.ndarray, bits: int) -> np.ndarray:
-    """`bits`-bit stored values as the 8-bit colour the sampler's result becomes: v * 255 /
-    (2^bits - 1) rounded (exact for 8 bits or fewer; no value lies halfway)."""
-    if bits == 8:
-        return values.astype(np.uint8)
+    """`bits`-bit stored values as the 8-bit colour llvmpipe's sampler makes of them (drawn
+    with GL_REPLACE into the RGBA8 framebuffer): narrower channels widened by replicating
+    their bits (EXTEND_NORMALIZED_INT: 5 bits 24 -> 198, where 24 * 255 / 31 rounds to 197),
+    wider ones v * 255 / (2^bits - 1) rounded (no value lies halfway)."""
+    if bits <= 8:
+        return unorm_to_unorm(values, bits, 8).astype(np.uint8)
     top = (1 << bits) - 1
     return ((values * 510 + top) // (2 * top)).astype(np.uint8)
 
 
-def store(internal_format, rgba: np.ndarray):
-    """What Mesa stores for RGBA (d, h, w, 4) (unpack_image's result: its Source when it has
-    one, else the float values, as after pixel transfer) in an image of `internal_format`:
-    (base format, texels uint8 (d, h, w, 4) as the sampler returns them (TextureImage.texels),
-    stored values int64 (d, h, w, k) of the k stored channels, their bits).
-    Formats of more than 8 bits a channel keep the exact values in `stored` (glGetTexImage
-    reads them); their texels hold the 8-bit colour each value samples to, so filtering and
-    texture environments work with 8-bit precision where llvmpipe has 16 (or 10) bits."""
-    base, bits = INTERNAL_FORMATS[internal_format]
+class StoredImage(NamedTuple):
+    """What store() gives: the image's base format and its texels as the sampler returns them
+    (TextureImage.base_format and .texels), the sized format it is stored in, the stored values
+    int64 (d, h, w, k) of its k channels and their bits."""
+    base_format: int
+    texels: np.ndarray
+    stored_format: int
+    stored: np.ndarray
+    bits: tuple
+
+
+def store(internal_format, rgba: np.ndarray, stored_as=None) -> StoredImage:
+    """What Mesa stores for RGBA (d, h, w, 4), unpack_image's result (its Source when it has
+    one, else the float values, as after pixel transfer), in an image of `internal_format`;
+    `stored_as` is the stored format of the image a glTexSubImage updates (default: chosen
+    from the client format and type, as glTexImage does). Formats of more than 8 bits a
+    channel keep their exact values in `stored` (glGetTexImage reads them); their texels hold
+    the 8-bit colour each value samples to, so filtering and texture environments work with
+    8-bit precision where llvmpipe has 16 (or 10) bits."""
     source = getattr(rgba, "source", None)
+    client = getattr(rgba, "client", None) or (None, None, False)
+    sized = stored_as if stored_as is not None else stored_format(internal_format, *client)
+    base, bits = _STORED_FORMATS[sized]
+    base = INTERNAL_FORMATS[internal_format][0]
     if source is None:
         source = Source("float", np.asarray(rgba, dtype=F32), (32,) * 4, "RGBA32F")     # as Mesa
-    layout_ = _store_layout(internal_format)
+    layout_ = _store_layout(sized)
     stored = np.stack([_stored_channel(source, channel, b, layout_, max(bits))
                        for channel, b in zip(_STORED_FROM[base], bits)], axis=-1)
-    return base, expand(base, stored, bits), stored, bits
+    return StoredImage(base, expand(base, stored, bits), sized, stored, bits)
 
 
 def expand(base, stored: np.ndarray, bits) -> np.ndarray:
@@ -607,5 +720,5 @@ def expand(base, stored: np.ndarray, bits) -> np.ndarray:
 def store_texels(internal_format, rgba: np.ndarray):
     """(base format, texels uint8 (d, h, w, 4)) of float RGBA stored in `internal_format`: the
     TextureImage's base_format and texels (see `store`)."""
-    base, texels, _, _ = store(internal_format, rgba)
-    return base, texels
+    stored = store(internal_format, rgba)
+    return stored.base_format, stored.texels

@@ -36,7 +36,9 @@ SOURCES = [
     (C.GL_RED, C.GL_UNSIGNED_BYTE), (C.GL_GREEN, C.GL_UNSIGNED_BYTE), (C.GL_BLUE, C.GL_UNSIGNED_BYTE),
     (C.GL_RGBA, C.GL_BYTE), (C.GL_RGBA, C.GL_UNSIGNED_SHORT), (C.GL_RGBA, C.GL_SHORT),
     (C.GL_RGBA, C.GL_UNSIGNED_INT), (C.GL_RGBA, C.GL_INT), (C.GL_RGBA, C.GL_FLOAT),
-    (C.GL_LUMINANCE_ALPHA, C.GL_FLOAT), (C.GL_BGR, C.GL_SHORT), (C.GL_LUMINANCE, C.GL_UNSIGNED_SHORT),
+    (C.GL_LUMINANCE_ALPHA, C.GL_FLOAT), (C.GL_BGR, C.GL_SHORT), (pu.GL_ABGR_EXT, C.GL_UNSIGNED_BYTE),
+    (pu.GL_ABGR_EXT, C.GL_UNSIGNED_SHORT_4_4_4_4), (pu.GL_ABGR_EXT, C.GL_UNSIGNED_INT_8_8_8_8),
+    (C.GL_RGBA, 0x140B), (C.GL_LUMINANCE, C.GL_UNSIGNED_SHORT),
     *[((C.GL_RGB if len(bits) == 3 else C.GL_RGBA), t) for t, (_, bits, _) in PACKED_TYPES.items()],
     *[(C.GL_BGRA, t) for t, (_, bits, _) in PACKED_TYPES.items() if len(bits) == 4],
 ]
@@ -92,9 +94,9 @@ def upload(gl, internal, width, height, format_, type_, data, state):
     return error
 
 
-def read_stored(gl, internal, width, height):
-    """The stored channels recovered from glGetTexImage(GL_FLOAT) in the base format."""
-    base, bits = pu.INTERNAL_FORMATS[internal]
+def read_stored(gl, internal, width, height, bits):
+    """The stored channels of `bits` recovered from glGetTexImage(GL_FLOAT) in the base format."""
+    base = pu.INTERNAL_FORMATS[internal][0]
     fmt = {C.GL_ALPHA: C.GL_ALPHA, C.GL_LUMINANCE: C.GL_RED, C.GL_INTENSITY: C.GL_RED,
            C.GL_LUMINANCE_ALPHA: C.GL_LUMINANCE_ALPHA, C.GL_RGB: C.GL_RGB, C.GL_RGBA: C.GL_RGBA}[base]
     gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
@@ -162,9 +164,9 @@ def probe_unpack(gl, tally, quick):
                 if upload(gl, internal, SIZE, SIZE // 2, format_, type_, data, state):
                     details.append(f"GL error for {format_:#x}/{type_:#x}")
                     continue
-                mesa = read_stored(gl, internal, SIZE, SIZE // 2)
                 rgba = pu.unpack_image(state, SIZE, SIZE // 2, 1, format_, type_, data)
-                ours = pu.store(internal, rgba)[2]
+                stored = pu.store(internal, rgba)
+                ours, mesa = stored.stored, read_stored(gl, internal, SIZE, SIZE // 2, stored.bits)
                 same = np.all(ours == mesa, axis=-1)
                 equal += int(same.sum())
                 total += same.size
@@ -177,13 +179,18 @@ def probe_unpack(gl, tally, quick):
 STORE_SOURCES = [(C.GL_RGBA, C.GL_UNSIGNED_BYTE), (C.GL_RGBA, C.GL_FLOAT),
                  (C.GL_LUMINANCE_ALPHA, C.GL_UNSIGNED_BYTE), (C.GL_RGB, C.GL_UNSIGNED_SHORT),
                  (C.GL_RGBA, C.GL_UNSIGNED_SHORT_4_4_4_4), (C.GL_RGBA, C.GL_UNSIGNED_INT_10_10_10_2),
-                 (C.GL_BGRA, C.GL_UNSIGNED_SHORT_1_5_5_5_REV), (C.GL_RGBA, C.GL_BYTE)]
+                 (C.GL_BGRA, C.GL_UNSIGNED_SHORT_1_5_5_5_REV), (C.GL_RGBA, C.GL_BYTE),
+                 (C.GL_RGB, C.GL_UNSIGNED_SHORT_5_6_5), (C.GL_RGBA, C.GL_UNSIGNED_SHORT),
+                 (C.GL_LUMINANCE, C.GL_UNSIGNED_SHORT), (C.GL_RGBA, C.GL_UNSIGNED_SHORT_5_5_5_1),
+                 (C.GL_RGB, C.GL_UNSIGNED_BYTE_2_3_3_REV), (C.GL_LUMINANCE_ALPHA, C.GL_UNSIGNED_SHORT),
+                 (C.GL_ALPHA, C.GL_UNSIGNED_SHORT), (C.GL_BGRA, C.GL_UNSIGNED_INT_2_10_10_10_REV),
+                 (C.GL_RGBA, C.GL_UNSIGNED_INT)]
 
 
 def probe_store(gl, tally, quick, sample):
     """Every internal format from a few sources: stored values (glGetTexImage) and, with
     `sample`, the texels as the sampler returns them."""
-    for what in (("store", "sample") if sample else ("store",)):
+    for what in (("sizes", "store", "sample") if sample else ("sizes", "store")):
         equal = total = 0
         details = []
         for internal in pu.INTERNAL_FORMATS:
@@ -193,15 +200,21 @@ def probe_store(gl, tally, quick, sample):
                 if upload(gl, internal, SIZE, SIZE, format_, type_, data, state):
                     details.append(f"GL error for {internal:#x}")
                     continue
-                base, texels, stored, _ = pu.store(internal, pu.unpack_image(state, SIZE, SIZE, 1, format_, type_, data))
+                image = pu.store(internal, pu.unpack_image(state, SIZE, SIZE, 1, format_, type_, data))
                 if what == "store":
-                    ours, mesa = stored, read_stored(gl, internal, SIZE, SIZE)
+                    ours, mesa = image.stored, read_stored(gl, internal, SIZE, SIZE, image.bits)
+                elif what == "sizes":
+                    sizes = pu.texel_sizes(internal, format_, type_)
+                    ours = np.array([[[list(sizes.values())]]])
+                    mesa = np.array([[[[int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0, p)) for p in sizes]]]])
                 else:
-                    ours, mesa = texels, draw_sampled(gl, SIZE, SIZE)
+                    ours, mesa = image.texels.copy(), draw_sampled(gl, SIZE, SIZE)
+                    if image.base_format == C.GL_ALPHA:
+                        ours[..., :3] = 255      # GL_REPLACE keeps the fragment's (white) colour
                 same = np.all(ours == mesa, axis=-1)
                 equal += int(same.sum())
                 total += same.size
-                if not same.all() and len(details) < 16:
+                if not same.all() and len(details) < 40:
                     details.append(f"{internal:#x} from {format_:#x}/{type_:#x}: {int((~same).sum())} "
                                    f"{_first_difference(ours, mesa)}")
         tally.check(f"{what} (every internal format)", equal, total, "; ".join(details))
@@ -209,7 +222,7 @@ def probe_store(gl, tally, quick, sample):
 
 FORMATS = [C.GL_RGBA, C.GL_RGB, C.GL_BGR, C.GL_BGRA, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPHA,
            C.GL_RED, C.GL_GREEN, C.GL_BLUE, C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX, C.GL_DEPTH_COMPONENT,
-           C.GL_INTENSITY, C.GL_BITMAP, 0x1900, 0x8D99, C.GL_DEPTH_STENCIL if hasattr(C, "GL_DEPTH_STENCIL") else 0x84F9]
+           C.GL_INTENSITY, C.GL_BITMAP, 0x8D99, 0x8D94, 0x8D9A, 0x8D9B, 0x84F9, pu.GL_ABGR_EXT, 0x1234]
 TYPES = [C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT, C.GL_INT,
          C.GL_FLOAT, C.GL_BITMAP, C.GL_DOUBLE, 0x140B, *PACKED_TYPES, 0x1234]
 
@@ -218,22 +231,27 @@ def probe_errors(gl, tally, quick):
     """check_format_type against glTexImage2D(GL_RGBA) and glDrawPixels for every pair."""
     equal = total = 0
     details = []
+    from OpenGL.raw.GL.VERSION.GL_1_0 import glDrawPixels, glTexImage2D
     data = bytes(4096)
-    for what in ("glTexImage2D", "glDrawPixels"):
+    for what, internal in (("glTexImage2D", C.GL_RGBA), ("glTexImage2D", C.GL_LUMINANCE8),
+                           ("glTexImage2D", 0x1234), ("glTexImage2D", 5), ("glDrawPixels", None)):
         for format_ in FORMATS:
             for type_ in TYPES:
+                if what == "glDrawPixels" and (format_, type_) == (C.GL_STENCIL_INDEX, C.GL_BITMAP):
+                    continue        # Mesa 22.3 loops forever on "Unsupported format/type" warnings
                 gl.glGetError()
                 if what == "glTexImage2D":
-                    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, format_, type_, data)
+                    glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 2, 2, 0, format_, type_, data)
                 else:
                     gl.glRasterPos2f(0, 0)
-                    gl.glDrawPixels(2, 2, format_, type_, data)
+                    glDrawPixels(2, 2, format_, type_, data)
                 mesa = gl.glGetError()
-                ours = pu.check_format_type(format_, type_, what)
+                ours = (pu.check_tex_image(internal, format_, type_, what) if internal
+                        else pu.check_format_type(format_, type_, what))
                 total += 1
                 equal += int(ours == mesa)
-                if ours != mesa and len(details) < 30:
-                    details.append(f"{what} {format_:#x}/{type_:#x}: ours {ours:#x} mesa {mesa:#x}")
+                if ours != mesa and len(details) < 300:
+                    details.append(f"{what} {internal} {format_:#x}/{type_:#x}: ours {ours:#x} mesa {mesa:#x}")
     tally.check("format/type errors", equal, total, "; ".join(details))
 
 
