@@ -14,7 +14,8 @@ Mesa raises; the facts below were measured on llvmpipe through PyOpenGL:
 - The units past GL_MAX_TEXTURE_UNITS (8) up to GL_TEXTURE0 + 191 bind textures; glEnable of a
   texture target and glTexEnv do nothing there, texgen and the texture matrix queries are
   GL_INVALID_OPERATION.
-Image data is read by softrender/pixel_unpack.py (unpack_image, store_texels); storing an image
+Image data is read and stored by softrender/pixel_unpack.py (pyopengl_pixels, check_tex_image,
+unpack_image, store, texel_sizes); storing an image
 calls obj.changed() and state.touch(), and with GL_GENERATE_MIPMAP a base-level upload rebuilds
 the mipmaps (softrender/mipmap.py).
 """
@@ -47,8 +48,6 @@ IMAGE_TARGETS = {1: (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D),
                  3: (C.GL_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D)}
 LP_MAX_TEXTURE_SIZE = 2 << 30          # llvmpipe's largest resource, in bytes
 LP_CACHELINE = 64
-DEPTH_FORMATS = (C.GL_DEPTH_COMPONENT, C.GL_DEPTH_COMPONENT16, C.GL_DEPTH_COMPONENT24,
-                 C.GL_DEPTH_COMPONENT32)
 
 
 def _pixel_unpack():
@@ -297,20 +296,10 @@ def _fits(target, internal_format, width, height, depth) -> bool:
     return True
 
 
-def _format_pairing_error(internal_format, format_) -> int:
-    """GL_INVALID_OPERATION where a depth internal format meets a colour format or back."""
-    depth_internal = internal_format in DEPTH_FORMATS
-    if depth_internal != (format_ == C.GL_DEPTH_COMPONENT):
-        return GL_INVALID_OPERATION
-    if format_ == C.GL_STENCIL_INDEX:
-        return GL_INVALID_OPERATION
-    return 0
-
-
 def _teximage_error(dims, target, level, internal_format, width, height, depth, border,
                     format_, type_) -> int:
-    """texture_error_check's order: target, level, border, sizes < 0, format and type, internal
-    format, their pairing."""
+    """texture_error_check's order: target, level, border, sizes < 0, then the format, type and
+    internal format (pixel_unpack.check_tex_image)."""
     if target not in IMAGE_TARGETS[dims]:
         return GL_INVALID_ENUM
     if level < 0 or level >= _max_levels(target):
@@ -319,12 +308,7 @@ def _teximage_error(dims, target, level, internal_format, width, height, depth, 
         return GL_INVALID_VALUE
     if width < 0 or height < 0 or depth < 0:
         return GL_INVALID_VALUE
-    code = _pixel_unpack().check_format_type(format_, type_, f"glTexImage{dims}D")
-    if code:
-        return code
-    if not _known_internal_format(internal_format):
-        return GL_INVALID_VALUE
-    return _format_pairing_error(internal_format, format_)
+    return _pixel_unpack().check_tex_image(internal_format, format_, type_, f"glTexImage{dims}D")
 
 
 def _known_internal_format(internal_format) -> bool:
@@ -361,20 +345,27 @@ def _strip_border(state, width, height, depth):
     return _StrippedUnpack(state, unpack), width, height, depth
 
 
-def _store(state, dims, internal_format, width, height, depth, format_, type_, pixels, func,
-           unpack_state=None):
-    """(base format, texels) of the client image, or of zeros for data None (GL leaves that
-    image undefined; zeros take no memory until written)."""
+def _new_image(state, internal_format, width, height, depth, format_, type_, pixels, func,
+               unpack_state) -> TextureImage:
+    """The TextureImage of a client image (`pixels` as PyOpenGL converted it), stored as Mesa
+    stores it; data None gives an image of zero texels (GL leaves it undefined; zeros take no
+    memory until written)."""
     unpack = _pixel_unpack()
+    swapped = bool(state.unpack.swap_bytes)
+    sizes = unpack.texel_sizes(internal_format, format_, type_, swapped)
     if pixels is None:
-        base, texel = unpack.store_texels(internal_format, np.zeros((1, 1, 1, 4), np.float32))
+        zero = unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
         texels = np.zeros((depth, height, width, 4), dtype=np.uint8)
-        if texel.any():
-            texels[...] = texel.reshape(4)
-        return base, texels
-    rgba = unpack.unpack_image(unpack_state or state, width, height, depth, format_, type_, pixels,
+        if zero.texels.any():
+            texels[...] = zero.texels.reshape(4)
+        stored = unpack.stored_format(internal_format, format_, type_, swapped)
+        return TextureImage(width, height, depth, 0, internal_format, zero.base_format, texels,
+                            stored, sizes)
+    rgba = unpack.unpack_image(unpack_state, width, height, depth, format_, type_, pixels,
                                what=func.__name__)
-    return unpack.store_texels(internal_format, rgba)
+    stored = unpack.store(internal_format, rgba)
+    return TextureImage(width, height, depth, 0, internal_format, stored.base_format, stored.texels,
+                        stored.stored_format, sizes)
 
 
 def _generate_mipmaps(obj, level):
@@ -384,19 +375,21 @@ def _generate_mipmaps(obj, level):
         mipmap.generate_mipmaps(obj, level)
 
 
-def _pyopengl_image_input(func, args, type_, rank):
-    """PyOpenGL's image converter, before GL: KeyError for a type it has no array type for,
-    then its pack pixel-store settings. The context, or None inside glBegin/glEnd."""
-    pixel_pack.result_dtype(type_)
-    ctx = _setter(func, args)
-    if ctx is not None:
-        _pixel_unpack().pyopengl_image_input(ctx.state, rank)
-    return ctx
+def _converted_pixels(func, args, type_, pixels, rank):
+    """(context or None inside glBegin/glEnd, the pixels as PyOpenGL's image converter hands
+    them to GL: its pack settings made, KeyError for a type it has no array type for)."""
+    ctx = _ctx()
+    if ctx.begin_mode is not None:      # PyOpenGL's glPixelStorei calls fail there: no pack change
+        _pixel_unpack().data_bytes(pixels, type_)
+        _outside(ctx, func, args)
+        return None, None
+    pixels = _pixel_unpack().pyopengl_pixels(ctx.state, rank, pixels, type_)
+    return (None if _outside(ctx, func, args) else ctx), pixels
 
 
 def _tex_image(func, dims, args, target, level, internal_format, width, height, depth, border,
                format_, type_, pixels):
-    ctx = _pyopengl_image_input(func, args, type_, dims + 1)
+    ctx, pixels = _converted_pixels(func, args, type_, pixels, dims + 1)
     if ctx is None:
         return
     state = ctx.state
@@ -412,8 +405,12 @@ def _tex_image(func, dims, args, target, level, internal_format, width, height, 
     if target in PROXIES:
         image = None
         if fine:
-            base = _pixel_unpack().base_format(internal_format)
-            image = TextureImage(width, height, depth, border, internal_format, base, None)
+            unpack = _pixel_unpack()
+            swapped = bool(state.unpack.swap_bytes)
+            image = TextureImage(width, height, depth, border, internal_format,
+                                 unpack.base_format(internal_format), None,
+                                 unpack.stored_format(internal_format, format_, type_, swapped),
+                                 unpack.texel_sizes(internal_format, format_, type_, swapped))
         obj.set_image(level, image)
         return
     if not _legal_dimensions(target, level, width, height, depth, border):
@@ -423,10 +420,9 @@ def _tex_image(func, dims, args, target, level, internal_format, width, height, 
     unpack_state = state
     if border:
         unpack_state, width, height, depth = _strip_border(state, width, height, depth)
-    base, texels = _store(state, dims, internal_format, width, height, depth, format_, type_,
-                          pixels, func, unpack_state)
-    obj.set_image(level, TextureImage(width, height, depth, 0, internal_format, base, texels),
-                  _face(target))
+    image = _new_image(state, internal_format, width, height, depth, format_, type_, pixels, func,
+                       unpack_state)
+    obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
 
@@ -477,7 +473,7 @@ def _write_region(state, obj, target, level, image, offsets, texels):
 
 
 def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, type_, pixels):
-    ctx = _pyopengl_image_input(func, args, type_, dims + 1)
+    ctx, pixels = _converted_pixels(func, args, type_, pixels, dims + 1)
     if ctx is None:
         return
     state = ctx.state
@@ -493,8 +489,7 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
     image = obj.image(level, _face(target))
     if image is None:
         return _error(ctx, GL_INVALID_OPERATION, func, args)
-    code = _pixel_unpack().check_format_type(format_, type_, func.__name__)
-    code = code or _format_pairing_error(image.internal_format, format_)
+    code = _pixel_unpack().check_tex_image(image.internal_format, format_, type_, func.__name__)
     code = code or _subimage_region_error(dims, image, offsets, sizes)
     if code:
         return _error(ctx, code, func, args)
@@ -502,8 +497,8 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
     if w == 0 or h == 0 or d == 0:
         return
     rgba = _pixel_unpack().unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
-    _, texels = _pixel_unpack().store_texels(image.internal_format, rgba)
-    _write_region(state, obj, target, level, image, offsets, texels)
+    stored = _pixel_unpack().store(image.internal_format, rgba, image.stored_format)
+    _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 
 def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
@@ -559,10 +554,8 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if border not in (0, 1):
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    if not _known_internal_format(internal_format) and internal_format not in DEPTH_FORMATS:
+    if _pixel_unpack().base_format(internal_format) is None:
         return _error(ctx, GL_INVALID_ENUM, func, args)
-    if internal_format in DEPTH_FORMATS:
-        return _error(ctx, GL_INVALID_OPERATION, func, args)       # no depth textures here
     if not _legal_dimensions(target, level, width, height, 1, border):
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if not _fits(target, internal_format, width, height, 1):
@@ -571,10 +564,11 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     width -= 2 * border
     if dims > 1:
         height -= 2 * border
-    rgba = _framebuffer_rgba(ctx, x, y, width, height)
-    base, texels = _pixel_unpack().store_texels(internal_format, rgba)
+    stored = _pixel_unpack().store(internal_format, _framebuffer_rgba(ctx, x, y, width, height))
     obj = _image_object(state, target)
-    obj.set_image(level, TextureImage(width, height, 1, 0, internal_format, base, texels), _face(target))
+    image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
+                         stored.stored_format, _pixel_unpack().texel_sizes(internal_format))
+    obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
 
@@ -615,9 +609,9 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
     if clipped is None:
         return
     x, y, width, height, offsets = clipped
-    rgba = _framebuffer_rgba(ctx, x, y, width, height)
-    _, texels = _pixel_unpack().store_texels(image.internal_format, rgba)
-    _write_region(state, obj, target, level, image, offsets, texels)
+    stored = _pixel_unpack().store(image.internal_format, _framebuffer_rgba(ctx, x, y, width, height),
+                                   image.stored_format)
+    _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 
 def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
@@ -841,7 +835,7 @@ def _level_value(image, pname):
     if pname == C.GL_TEXTURE_BORDER:
         return image.border
     if pname in _SIZE_PNAMES:
-        return _pixel_unpack().texel_sizes(image.internal_format)[pname]
+        return image.sizes[pname]
     if pname == C.GL_TEXTURE_COMPRESSED:
         return 0
     return None
@@ -951,7 +945,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     args = (target, level, format, type)
     if not _outside(ctx, glGetTexImage, args):
         state = ctx.state
-        _pixel_unpack().pyopengl_image_input(state, len(dims) + 1)
+        _pixel_unpack().pyopengl_pixels(state, len(dims) + 1, None, C.GL_UNSIGNED_BYTE)
         image = None
         if target in GET_IMAGE_TARGETS and 0 <= level < _max_levels(target):
             image = _image_object(state, int(target)).image(int(level), _face(target))

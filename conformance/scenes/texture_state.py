@@ -311,6 +311,15 @@ def ts_level_parameters(gl, glu, glut):
     _levels(gl, gl.GL_TEXTURE_2D, 0)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 0, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
     _levels(gl, gl.GL_TEXTURE_2D, 0)
+    # the sizes of unsized formats follow the client type, as llvmpipe chooses the stored format
+    for internal, fmt, typ in ((gl.GL_RGB, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5),
+                               (gl.GL_RGBA, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_4_4_4_4),
+                               (4, gl.GL_RGBA, gl.GL_FLOAT), (gl.GL_RGBA, gl.GL_BGRA, gl.GL_UNSIGNED_SHORT_1_5_5_5_REV)):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 2, 2, 0, fmt, typ, None)
+        _levels(gl, gl.GL_TEXTURE_2D, 0, (gl.GL_TEXTURE_RED_SIZE, gl.GL_TEXTURE_GREEN_SIZE,
+                                          gl.GL_TEXTURE_BLUE_SIZE, gl.GL_TEXTURE_ALPHA_SIZE))
+        gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, internal, 2, 2, 0, fmt, typ, None)
+        _levels(gl, gl.GL_PROXY_TEXTURE_2D, 0, (gl.GL_TEXTURE_RED_SIZE, gl.GL_TEXTURE_GREEN_SIZE))
     gl.glBindTexture(gl.GL_TEXTURE_1D, 2)
     gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_LUMINANCE_ALPHA, 9, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _rgba(9))
     _levels(gl, gl.GL_TEXTURE_1D, 0)

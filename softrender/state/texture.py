@@ -60,6 +60,8 @@ class TextureImage:
     internal_format: int        # as the application gave it (1-4, GL_RGBA8, ...)
     base_format: int            # GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA
     texels: np.ndarray | None   # None for a proxy target's image (sizes only)
+    stored_format: int = 0      # the sized format Mesa stores it in (pixel_unpack.stored_format)
+    sizes: dict = field(default_factory=dict)   # GL_TEXTURE_*_SIZE -> bits, as Mesa reports them
 
 
 @dataclass
