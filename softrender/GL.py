@@ -19,8 +19,6 @@ from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import DRAW_MODES
-from .pipeline.clip import transform_plane
-from .pipeline.lighting import invert
 from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
@@ -824,9 +822,7 @@ def glClipPlane(plane, equation):
     index = plane - C.GL_CLIP_PLANE0
     if not 0 <= index < MAX_CLIP_PLANES:
         return _error(ctx, GL_INVALID_ENUM, glClipPlane, (plane, equation))
-    with np.errstate(over="ignore"):
-        eye = transform_plane(values.astype(np.float32), invert(ctx.state.stacks[C.GL_MODELVIEW].top)[0])
-    ctx.state.clip_planes[index] = tuple(float(v) for v in eye)
+    ctx.state.clip_planes[index] = _base.eye_plane(ctx.state, values)
     ctx.state.touch()
 
 

@@ -1,5 +1,6 @@
 """What every GL entry point module shares: the current context, GL errors as PyOpenGL raises
-them, the prologue of state-changing calls, and Mesa's conversions of float arguments.
+them, the prologue of state-changing calls, Mesa's conversions of float arguments, and planes
+given in object coordinates stored in eye coordinates.
 
 softrender.GL and the modules whose calls it re-exports (gl_state_calls.py) import these.
 """
@@ -7,6 +8,7 @@ import numpy as np
 
 import softrender as _softrender
 
+from . import constants as _C
 from . import context as _context
 from .errors import GL_INVALID_OPERATION, GLError
 
@@ -64,3 +66,15 @@ def _int_to_float(c):
     """Mesa's INT_TO_FLOAT: (2c + 1) / (2^32 - 2), the sum in float, the scale in double."""
     f32 = np.float32
     return float(f32(float(f32(f32(2.0) * f32(c) + f32(1.0))) * (1.0 / 4294967294.0)))
+
+
+def eye_plane(state, plane) -> tuple:
+    """A plane (a, b, c, d) given in object coordinates, in eye coordinates as glClipPlane and
+    glTexGen(GL_EYE_PLANE) store it: Mesa converts it to float and multiplies the row vector by
+    its inverse of the modelview matrix current at the call."""
+    from .pipeline.clip import transform_plane
+    from .pipeline.lighting import invert
+    with np.errstate(over="ignore", invalid="ignore"):
+        inverse = invert(state.stacks[_C.GL_MODELVIEW].top)[0]
+        eye = transform_plane(np.asarray(plane, dtype=np.float32), inverse)
+    return tuple(float(v) for v in eye)

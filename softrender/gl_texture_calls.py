@@ -30,9 +30,7 @@ from . import arguments as _arguments
 from . import constants as C
 from . import pixel_pack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
-from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside
-from .pipeline.clip import transform_plane
-from .pipeline.lighting import invert
+from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
 from .state import queries
 from .state.texture import (BIND_TARGETS, CUBE_FACES, MAX_COMBINED_TEXTURE_IMAGE_UNITS,
                             MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage)
@@ -1171,11 +1169,7 @@ def _tex_gen(func, coord, pname, values, args):
     elif pname == C.GL_OBJECT_PLANE:
         texgen.object_plane = tuple(float(np.float32(v)) for v in values[:4])
     elif pname == C.GL_EYE_PLANE:
-        # the row vector times Mesa's inverse of the modelview at the call, as glClipPlane
-        with np.errstate(over="ignore", invalid="ignore"):
-            inverse = invert(ctx.state.stacks[C.GL_MODELVIEW].top)[0]
-            eye = transform_plane(np.asarray(values[:4], dtype=np.float32), inverse)
-        texgen.eye_plane = tuple(float(v) for v in eye)
+        texgen.eye_plane = eye_plane(ctx.state, values[:4])
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     ctx.state.touch()

@@ -419,7 +419,12 @@ def _jsonable(value):
 
 class _Recorder:
     """Stands for a GL module: each gl* call runs and its outcome is appended to `outcomes`:
-    ["glX", "ok"], ["glGetX", value], ["glX", "GLError 1280"] or ["glX", "raised ValueError"]."""
+    ["glX", "ok"], ["glGetX", value], ["glX", "GLError 1280"] or ["glX", "raised ValueError"].
+    A subclass may describe results otherwise (`describe`)."""
+
+    @staticmethod
+    def describe(name, result):
+        return _jsonable(result) if name.startswith("glGet") else "ok"
 
     def __init__(self, gl):
         self._gl = gl
@@ -438,7 +443,7 @@ class _Recorder:
                 self.outcomes.append([name, f"GLError {int(err)}" if type(exc).__name__ == "GLError"
                                       else f"raised {type(exc).__name__}"])
                 return
-            self.outcomes.append([name, _jsonable(result) if name.startswith("glGet") else "ok"])
+            self.outcomes.append([name, self.describe(name, result)])
         return call
 
     def note(self, query):
@@ -449,7 +454,7 @@ class _Recorder:
 # ---------------------------------------------------------------------------------------------
 # child side: PyOpenGL over OSMesa llvmpipe
 
-def mesa_outcomes(checking: bool) -> dict:
+def mesa_outcomes(checking: bool, cases=None, recorder=_Recorder) -> dict:
     os.environ["PYOPENGL_PLATFORM"] = "osmesa"
     os.environ["GALLIUM_DRIVER"] = "llvmpipe"
     os.environ["LIBGL_ALWAYS_SOFTWARE"] = "1"
@@ -457,14 +462,14 @@ def mesa_outcomes(checking: bool) -> dict:
     OpenGL.ERROR_CHECKING = checking
     from OpenGL import GL, osmesa
     found, kept = {}, []
-    for name, case in CASES.items():
+    for name, case in (cases or CASES).items():
         context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
         buffer = np.zeros((H, W, 4), dtype=np.uint8)
         if not context or not osmesa.OSMesaMakeCurrent(context, buffer, GL.GL_UNSIGNED_BYTE, W, H):
             raise RuntimeError("cannot make an OSMesa llvmpipe context")
-        recorder = _Recorder(GL)
-        case(recorder)
-        found[name] = recorder.outcomes
+        recording = recorder(GL)
+        case(recording)
+        found[name] = recording.outcomes
         # kept, not destroyed: OSMesaDestroyContext of a current context crashes in Mesa 22.3
         # after some of these cases; the process ends right after
         kept.append((context, buffer))
@@ -474,24 +479,25 @@ def mesa_outcomes(checking: bool) -> dict:
 # ---------------------------------------------------------------------------------------------
 # parent side
 
-def softrender_outcomes(case, checking: bool) -> list:
+def softrender_outcomes(case, checking: bool, recorder=_Recorder) -> list:
     import softrender
     from softrender import GL
     softrender.ERROR_CHECKING = checking
     try:
         softrender.Context(W, H).make_current()
-        recorder = _Recorder(GL)
-        case(recorder)
-        return recorder.outcomes
+        recording = recorder(GL)
+        case(recording)
+        return recording.outcomes
     finally:
         softrender.ERROR_CHECKING = True
 
 
-@pytest.fixture(scope="module")
-def mesa():
+def mesa_children(script) -> dict:
+    """Each checking mode's Mesa outcomes, from `script` run as a child process (which prints
+    mesa_outcomes' JSON for the mode given as its argument)."""
     env = dict(os.environ)
     env["PYTHONPATH"] = str(ROOT) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    children = {checking: subprocess.Popen([sys.executable, __file__, str(int(checking))],
+    children = {checking: subprocess.Popen([sys.executable, str(script), str(int(checking))],
                                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                            env=env, cwd=str(ROOT))
                 for checking in (True, False)}
@@ -501,6 +507,11 @@ def mesa():
         assert child.returncode == 0, f"Mesa child failed: {err.decode()[-2000:]}"
         found[checking] = json.loads(out.decode().strip().splitlines()[-1])
     return found
+
+
+@pytest.fixture(scope="module")
+def mesa():
+    return mesa_children(__file__)
 
 
 @pytest.mark.parametrize("checking", (True, False), ids=("checking-on", "checking-off"))

@@ -1,8 +1,8 @@
 """The texture state API (softrender/gl_texture_calls.py) against PyOpenGL on Mesa llvmpipe, call by
 call, where the conformance scenes (conformance/scenes/texture_state.py, which compare the GL
 errors and the queried values) cannot look: the Python types, dtypes and shapes PyOpenGL returns,
-the exceptions it raises before GL is called, and GLError with error checking on. Mesa runs in a
-child process (this file as a script), as in test_argument_handling.py.
+the exceptions it raises before GL is called, and GLError with error checking on. Mesa runs in
+child processes (this file as a script) through test_argument_handling.py's harness.
 
 And what has no Mesa counterpart: a data array shorter than its image is a clear error (C would
 read past it), a texture as large as Mesa allows takes no memory until written, and each setter
@@ -11,14 +11,14 @@ renews the derived state the pipeline reads (enabled_units).
 from __future__ import annotations
 
 import json
-import os
 import resource
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from test_argument_handling import _Recorder, mesa_children, mesa_outcomes, softrender_outcomes
 
 ROOT = Path(__file__).resolve().parent.parent
 W = H = 8
@@ -110,89 +110,27 @@ def _describe(value):
     from conformance.trace import to_jsonable
     if isinstance(value, np.ndarray):
         return ["ndarray", str(value.dtype), list(value.shape), to_jsonable(value)]
-    if isinstance(value, np.generic):
-        return [type(value).__name__, to_jsonable(value)]
     return [type(value).__name__, to_jsonable(value)]
 
 
-class _Recorder:
-    """Stands for a GL module: records, per gl* call, its result described, "GLError <code>" or
-    "raised <exception type>"."""
+class _TypedRecorder(_Recorder):
+    """Records every call's result with its type (None: "ok")."""
 
-    def __init__(self, gl):
-        self._gl = gl
-        self.outcomes = []
-
-    def __getattr__(self, name):
-        target = getattr(self._gl, name)
-        if not name.startswith("gl"):
-            return target
-
-        def call(*args):
-            try:
-                result = target(*args)
-            except Exception as exc:
-                err = getattr(exc, "err", None)
-                self.outcomes.append([name, f"GLError {int(err)}" if type(exc).__name__ == "GLError"
-                                      else f"raised {type(exc).__name__}"])
-                return
-            self.outcomes.append([name, _describe(result) if result is not None else "ok"])
-        return call
-
-
-def mesa_outcomes(checking: bool) -> dict:
-    os.environ["PYOPENGL_PLATFORM"] = "osmesa"
-    os.environ["GALLIUM_DRIVER"] = "llvmpipe"
-    import OpenGL
-    OpenGL.ERROR_CHECKING = checking
-    from OpenGL import GL, osmesa
-    found, kept = {}, []
-    for name, case in CASES.items():
-        context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
-        buffer = np.zeros((H, W, 4), dtype=np.uint8)
-        if not context or not osmesa.OSMesaMakeCurrent(context, buffer, GL.GL_UNSIGNED_BYTE, W, H):
-            raise RuntimeError("cannot make an OSMesa llvmpipe context")
-        recorder = _Recorder(GL)
-        case(recorder)
-        found[name] = recorder.outcomes
-        kept.append((context, buffer))      # not destroyed: the process ends right after
-    return found
-
-
-def softrender_outcomes(case, checking: bool) -> list:
-    import softrender
-    from softrender import GL
-    softrender.ERROR_CHECKING = checking
-    try:
-        softrender.Context(W, H).make_current()
-        recorder = _Recorder(GL)
-        case(recorder)
-        return recorder.outcomes
-    finally:
-        softrender.ERROR_CHECKING = True
+    @staticmethod
+    def describe(name, result):
+        return "ok" if result is None else _describe(result)
 
 
 @pytest.fixture(scope="module")
 def mesa():
-    env = dict(os.environ)
-    env["PYTHONPATH"] = str(ROOT) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    children = {checking: subprocess.Popen([sys.executable, __file__, str(int(checking))],
-                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                           env=env, cwd=str(ROOT))
-                for checking in (True, False)}
-    found = {}
-    for checking, child in children.items():
-        out, err = child.communicate(timeout=300)
-        assert child.returncode == 0, f"Mesa child failed: {err.decode()[-2000:]}"
-        found[checking] = json.loads(out.decode().strip().splitlines()[-1])
-    return found
+    return mesa_children(__file__)
 
 
 @pytest.mark.parametrize("checking", (True, False), ids=("checking-on", "checking-off"))
 @pytest.mark.parametrize("name", list(CASES))
 def test_same_outcome_call_by_call(mesa, name, checking):
     expected = mesa[checking][name]
-    got = softrender_outcomes(CASES[name], checking)
+    got = softrender_outcomes(CASES[name], checking, _TypedRecorder)
     differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
                    for i, (e, g) in enumerate(zip(expected, got)) if e != g]
     assert len(got) == len(expected)
@@ -282,4 +220,4 @@ def test_texture_matrix_is_the_active_units(gl):
 
 if __name__ == "__main__":
     sys.path.insert(0, str(ROOT))
-    sys.stdout.write(json.dumps(mesa_outcomes(sys.argv[1] == "1")) + "\n")
+    sys.stdout.write(json.dumps(mesa_outcomes(sys.argv[1] == "1", CASES, _TypedRecorder)) + "\n")
