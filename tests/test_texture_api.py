@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 from test_argument_handling import _Recorder, mesa_children, mesa_outcomes, softrender_outcomes
+from test_result_types import _describe as describe_type
 
 ROOT = Path(__file__).resolve().parent.parent
 W = H = 8
@@ -105,12 +106,10 @@ CASES = {f.__name__: f for f in (returns, raising)}
 
 
 def _describe(value):
-    """A call's result as type, dtype, shape and values, so that bytes, numpy scalars and arrays
-    of each dtype are told apart."""
+    """A call's result as test_result_types describes it (type, dtype, shape) and its values, so
+    that bytes, numpy scalars and arrays of each dtype are told apart."""
     from conformance.trace import to_jsonable
-    if isinstance(value, np.ndarray):
-        return ["ndarray", str(value.dtype), list(value.shape), to_jsonable(value)]
-    return [type(value).__name__, to_jsonable(value)]
+    return [*describe_type(value), to_jsonable(value)]
 
 
 class _TypedRecorder(_Recorder):
