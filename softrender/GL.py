@@ -25,8 +25,8 @@ from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
 from . import gl_base as _base
-from .gl_base import (NoContextError, _as_float, _clamp01, _ctx, _error,  # noqa: F401
-                      _int_to_float, _outside)
+from .gl_base import (NoContextError, _as_float, _byte_to_float, _clamp01, _ctx, _error,  # noqa: F401
+                      _int_to_float, _outside, _short_to_float)
 
 DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
 CLEAR_BITS = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
@@ -620,7 +620,11 @@ _POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLO
                                                   GL_HALF_FLOAT)),
                   C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES)),
                   C.GL_EDGE_FLAG_ARRAY: ((1,), (C.GL_UNSIGNED_BYTE,)),
-                  C.GL_FOG_COORD_ARRAY: ((1,), (C.GL_FLOAT, C.GL_DOUBLE, GL_HALF_FLOAT))}
+                  C.GL_FOG_COORD_ARRAY: ((1,), (C.GL_FLOAT, C.GL_DOUBLE, GL_HALF_FLOAT)),
+                  # measured: BYTE and UNSIGNED_BYTE are GL_INVALID_ENUM for texture coordinates
+                  C.GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
+                                                            GL_HALF_FLOAT)),
+                  C.GL_SECONDARY_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES))}
 
 
 def glEnableClientState(array):
@@ -637,7 +641,7 @@ def _client_state(array, on, func):
         return
     if array not in CLIENT_ARRAYS:
         return _error(ctx, GL_INVALID_ENUM, func, (array,))
-    (ctx.state.client_enabled.add if on else ctx.state.client_enabled.discard)(array)
+    ctx.state.set_enabled(array, on)
 
 
 # The array type PyOpenGL converts a pointer's data to, by the GL type given (its
@@ -674,7 +678,7 @@ def _set_pointer(array, func, size, type_, stride, pointer):
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if size not in sizes:
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    target = ctx.state.pointers[array]
+    target = ctx.state.pointers[ctx.state.array_key(array)]
     target.size, target.type, target.stride, target.data = size, type_, stride, pointer
     if bad_stride:
         _error(ctx, GL_INVALID_VALUE, func, args)      # raised after the change, as PyOpenGL
@@ -690,6 +694,19 @@ def glColorPointer(size, type, stride, pointer):
     data = _pointer_data(type, pointer)
     size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
     _set_pointer(C.GL_COLOR_ARRAY, glColorPointer, size, type, stride, data)
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    """The texture coordinate array of the client-active unit (glClientActiveTexture)."""
+    data = _pointer_data(type, pointer)
+    size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
+    _set_pointer(C.GL_TEXTURE_COORD_ARRAY, glTexCoordPointer, size, type, stride, data)
+
+
+def glSecondaryColorPointer(size, type, stride, pointer):
+    data = _pointer_data(type, pointer)
+    size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
+    _set_pointer(C.GL_SECONDARY_COLOR_ARRAY, glSecondaryColorPointer, size, type, stride, data)
 
 
 def _typed_pointer(name, func, array, type_, default_size):
@@ -717,6 +734,10 @@ for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s
                      ("us", C.GL_UNSIGNED_SHORT)):
     globals()["glColorPointer" + _name] = _typed_pointer(
         "glColorPointer" + _name, glColorPointer, C.GL_COLOR_ARRAY, _type, 3)
+for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s", C.GL_SHORT),
+                     ("b", C.GL_BYTE)):      # PyOpenGL's glTexCoordPointerb passes GL_BYTE
+    globals()["glTexCoordPointer" + _name] = _typed_pointer(
+        "glTexCoordPointer" + _name, glTexCoordPointer, C.GL_TEXTURE_COORD_ARRAY, _type, 2)
 
 
 # Beyond the draw modes (assemble.DRAW_MODES, which has the adjacency modes), GL_PATCHES: without
@@ -788,11 +809,28 @@ def glArrayElement(i):
                     _color_target.color = values + (1.0,) * (4 - len(values))
                 else:
                     _normal_target.normal = values
+    for unit in range(len(state.textures.units)):
+        values = _array_element(state, (C.GL_TEXTURE_COORD_ARRAY, unit), i)
+        if values is not None:
+            ctx.set_texcoord(unit, values + (0.0, 0.0, 0.0, 1.0)[len(values):])
+    values = _array_element(state, C.GL_SECONDARY_COLOR_ARRAY, i)
+    if values is not None:
+        ctx.set_secondary_color(values[:3] + (1.0,))
     if C.GL_VERTEX_ARRAY in state.client_enabled:
         elements = state.pointers[C.GL_VERTEX_ARRAY].elements()
         if elements is not None and 0 <= i < len(elements):
             x, y, z, w = tuple(float(v) for v in elements[i]) + (0.0, 1.0)[len(elements[i]) - 2:]
             ctx.vertex(x, y, z, w)
+
+
+def _array_element(state, key, i):
+    """Element i of the enabled array `key` as floats, or None (disabled, unset, past the end)."""
+    if key not in state.client_enabled:
+        return None
+    elements = state.pointers[key].elements()
+    if elements is None or not 0 <= i < len(elements):
+        return None
+    return tuple(float(v) for v in elements[i])
 
 
 def glEdgeFlagPointer(stride, pointer):
@@ -1014,15 +1052,6 @@ def glNormal3dv(v):
 
 glNormal3d = glNormal3f
 glNormal = glNormal3f   # PyOpenGL's glNormal is glNormal3d
-
-
-def _byte_to_float(c):
-    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
-    return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 255.0))
-
-
-def _short_to_float(c):
-    return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 65535.0))
 
 
 def glNormal3b(nx, ny, nz):
@@ -1406,6 +1435,8 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
+# Texture coordinates and the secondary colour
+from .gl_texcoord_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

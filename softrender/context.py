@@ -17,6 +17,7 @@ from .pipeline import draw
 from .pipeline.assemble import Primitives
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import State
+from .state.texture import color_sum, enabled_units
 
 _current = None
 # Functions to tell which callable receives glVertex* now (softrender.GL registers one): the
@@ -68,6 +69,7 @@ def current_context():
     return _current
 
 
+_TEXCOORD_PAD = (0.0, 0.0, 0.0, 1.0)     # what a short texture coordinate or colour is completed with
 _VERTEX = struct.Struct("4d")          # an unlit immediate-mode vertex: x, y, z, w
 _LIT_VERTEX = struct.Struct("7d")      # a lit immediate-mode vertex: x, y, z, w, nx, ny, nz
 # Packing is the argument check: struct's "d" takes exactly what ctypes' GLdouble takes (anything
@@ -142,7 +144,7 @@ class AttributeChanges:
             return None
         firsts = [0] + [vertex for vertex, _ in self.changes] + [count]
         values = [self.start] + [value for _, value in self.changes]
-        return np.repeat(np.array(values, dtype=dtype), np.diff(firsts))
+        return np.repeat(np.array(values, dtype=dtype), np.diff(firsts), axis=0)
 
 
 class Context:
@@ -215,6 +217,12 @@ class Context:
         self.edge_flags = AttributeChanges(bool(self.state.current.edge_flag[0]))
         self.fog_coords = AttributeChanges(float(self.state.current.fog_coord[0]))
         self.per_vertex_edge_flags_from = None     # the first glEdgeFlag inside glBegin/glEnd: a cut
+        # Texture coordinates (per unit) and the secondary colour likewise: changes noted, made
+        # at the first change; the first call inside glBegin/glEnd grows Mesa's vertex format
+        # (a cut, as for glColor), noted per attribute (a unit index, or "secondary").
+        self.texcoords = {}
+        self.secondary_colors = None
+        self.attribute_cuts = {}
 
     def batch_count(self) -> int:
         """Vertices in the current batch."""
@@ -232,7 +240,8 @@ class Context:
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
         self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
-        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from, self.per_vertex_edge_flags_from)
+        cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from, self.per_vertex_edge_flags_from,
+                *self.attribute_cuts.values())
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
         _publish_sink(ignore_vertex)
@@ -295,6 +304,40 @@ class Context:
             self.state.current.fog_coord = (value,)
             self.fog_coords.change(self.batch_count(), value)
 
+    def set_texcoord(self, unit: int, value: tuple):
+        """glTexCoord / glMultiTexCoord: unit's current (s, t, r, q), for the vertices given from
+        now on. Nothing per vertex: the batch notes the change (see flush)."""
+        texture_unit = self.state.textures.units[unit]
+        if self.begin_mode is not None and unit not in self.attribute_cuts:
+            self.attribute_cuts[unit] = self.batch_count()
+        if value != texture_unit.current_texcoord:
+            changes = self.texcoords.get(unit)
+            if changes is None:
+                changes = self.texcoords[unit] = AttributeChanges(texture_unit.current_texcoord)
+            changes.change(self.batch_count(), value)
+            texture_unit.current_texcoord = value
+
+    def set_secondary_color(self, value: tuple):
+        """glSecondaryColor: the current secondary colour (r, g, b, 1), for the vertices given
+        from now on."""
+        current = self.state.current
+        if self.begin_mode is not None and "secondary" not in self.attribute_cuts:
+            self.attribute_cuts["secondary"] = self.batch_count()
+        if value != current.secondary_color:
+            if self.secondary_colors is None:
+                self.secondary_colors = AttributeChanges(current.secondary_color)
+            self.secondary_colors.change(self.batch_count(), value)
+            current.secondary_color = value
+
+    def _batch_texcoords(self, count: int) -> dict:
+        """unit -> (count, 4) float32 texture coordinates of the batch's vertices, for the
+        texturing units whose coordinates changed within it (the others: the current ones)."""
+        if not self.texcoords:
+            return {}
+        with np.errstate(over="ignore", invalid="ignore"):
+            return {index: changes.per_vertex(count, np.float32) for index, _, _ in enabled_units(self.state)
+                    if (changes := self.texcoords.get(index)) is not None and changes.changes}
+
     def _batch_edge_flags(self, count: int):
         """One bool per batched vertex, or None when every flag is set."""
         flags = self.edge_flags.per_vertex(count, bool)
@@ -320,6 +363,11 @@ class Context:
         constant_colors = count if self.per_vertex_colors_from is None else self.per_vertex_colors_from
         edge_flags = self._batch_edge_flags(count)
         fog_coords = self.fog_coords.per_vertex(count, np.float32)
+        texcoords = self._batch_texcoords(count)
+        secondary = None
+        if self.secondary_colors is not None and color_sum(self.state):
+            with np.errstate(over="ignore", invalid="ignore"):
+                secondary = self.secondary_colors.per_vertex(count, np.float32)
         try:
             # to float32 as C converts: a double beyond float32's range becomes infinite
             with np.errstate(over="ignore", invalid="ignore"):
@@ -337,7 +385,7 @@ class Context:
         finally:
             self._reset_batch()
         draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags,
-                 fog_coords)
+                 fog_coords, texcoords, secondary)
         light.flush_vertices(self.state.color)
 
     # -- vertex arrays ---------------------------------------------------------------------------
@@ -358,8 +406,49 @@ class Context:
         prims.add(mode, 0, len(positions), indexed)
         # without a colour array the current colour is a constant of the draw
         constant_colors = 0 if C.GL_COLOR_ARRAY in self.state.client_enabled else len(positions)
+        texcoords, secondary = self._array_texture_attributes(indices, len(positions))
+        if texcoords is None:
+            return
         draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
-                 edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)))
+                 edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)),
+                 texcoords=texcoords, secondary_colors=secondary)
+
+    def _array_attribute(self, key, indices, n: int, width: int, pad):
+        """(n, width) float32 elements of the enabled array `key` at `indices`, short elements
+        completed from `pad`; zeros for an array without a pointer (as Mesa reads it); None
+        when not enabled; False when an index is past its end."""
+        state = self.state
+        if key not in state.client_enabled:
+            return None
+        pointer = state.pointers[key]
+        if pointer.data is None:
+            return np.zeros((n, width), dtype=np.float32)
+        elements = _gather(pointer.elements(), indices)
+        if elements is None or len(elements) < n:
+            return False
+        values = np.empty((n, width), dtype=np.float32)
+        size = min(elements.shape[1], width)
+        values[:, size:] = pad[size:]
+        values[:, :size] = elements[:n, :size]
+        return values
+
+    def _array_texture_attributes(self, indices, n: int):
+        """The texture coordinates of an array draw, unit -> (n, 4), for the texturing units
+        whose client array is enabled, and the secondary colours (n, 4) while the fragment stage
+        adds them (None: the current one); (None, None) when an index is past an array's end."""
+        state = self.state
+        texcoords, secondary = {}, None
+        for index, _, _ in enabled_units(state):
+            values = self._array_attribute((C.GL_TEXTURE_COORD_ARRAY, index), indices, n, 4, _TEXCOORD_PAD)
+            if values is False:
+                return None, None
+            if values is not None:
+                texcoords[index] = values
+        if color_sum(state):
+            secondary = self._array_attribute(C.GL_SECONDARY_COLOR_ARRAY, indices, n, 4, _TEXCOORD_PAD)
+            if secondary is False:
+                return None, None
+        return texcoords, secondary
 
     def _array_fog_coords(self, indices, n: int):
         """The fog coordinates of an array draw from GL_FOG_COORD_ARRAY (zeros without a

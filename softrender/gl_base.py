@@ -64,3 +64,14 @@ def _int_to_float(c):
     """Mesa's INT_TO_FLOAT: (2c + 1) / (2^32 - 2), the sum in float, the scale in double."""
     f32 = np.float32
     return float(f32(float(f32(f32(2.0) * f32(c) + f32(1.0))) * (1.0 / 4294967294.0)))
+
+
+def _byte_to_float(c):
+    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
+    f32 = np.float32
+    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 255.0))
+
+
+def _short_to_float(c):
+    f32 = np.float32
+    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 65535.0))

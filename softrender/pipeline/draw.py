@@ -16,16 +16,23 @@ from .fragment import fragment_state, line_point_ops
 from .raster import CULL_CCW, CULL_CW, NO_OFFSET, raster_triangles
 from .raster_lines import raster_lines
 from .raster_points import point_sizes, raster_points
+from . import varyings
 from .stipple import segment_resets
+from .texcoord import texture_coordinates
 from .vertex import clipped_window, transform
+from ..state.texture import color_sum, enabled_units
 
 
 def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None,
-        constant_colors: int = 0, edge_flags=None, fog_coords=None) -> None:
+        constant_colors: int = 0, edge_flags=None, fog_coords=None, texcoords=None,
+        secondary_colors=None) -> None:
     """Draw the batch. Its first `constant_colors` vertices take the colour as a constant of the
     draw (the current colour), the others as a per-vertex attribute: Mesa clamps the two apart.
     `edge_flags`: one bool per vertex (glEdgeFlag), or None when every flag is set;
-    `fog_coords`: one fog coordinate per vertex (glFogCoord), or None for the current one."""
+    `fog_coords`: one fog coordinate per vertex (glFogCoord), or None for the current one;
+    `texcoords`: unit -> (N, 4) texture coordinates per vertex, for the texturing units whose
+    coordinates are not the current ones; `secondary_colors`: (N, 3+) per vertex (glSecondaryColor,
+    the array) or None for the current one, read while reads_secondary_color(state)."""
     state = ctx.state
     fb = ctx.framebuffer
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()
@@ -41,18 +48,34 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         prims.resplit_quads(tris, codes, flat, through_pipeline=polygon_modes or _through_draw_stages(state))
     edges = prims.edge_masks(tris, edge_flags) if polygon_modes and len(tris) else None
     back = None
+    units = enabled_units(state)
     if state.lighting:
         # Lighting (pipeline/lighting.py) replaces the colours by lit ones, already clamped as Mesa
-        # clamps them; with two-sided lighting `back` holds the back faces' colours.
+        # clamps them; with two-sided lighting `back` holds the back faces' colours; with colour
+        # sum (textures on) the secondary colour follows in columns 4-6.
         vary, back = _lit_colors(state, positions, colors, normals, materials)
+        if color_sum(state) and vary.shape[1] == 4:     # the course's lighting has no secondary
+            vary = np.concatenate([vary, np.zeros((len(vary), 3), dtype=np.float32)], axis=1)
     else:
         vary = _clamped_colors(colors, constant_colors)
+        if reads_secondary_color(state):
+            secondary = _secondary_colors(state, secondary_colors, len(positions))
+            if color_sum(state):
+                vary = np.concatenate([vary, secondary], axis=1)
+            else:       # no textures: the sum per vertex (interpolation is linear)
+                vary[:, :3] += secondary
     fragment = fragment_state(state, fb)
-    if fragment[0].fog:
-        fogc = _fog_coordinates(state, positions, fog_coords)
-        vary = np.concatenate([vary, fogc], axis=1)
+    has_fog = fragment[0].fog
+    layout = varyings.layout(color_sum(state), has_fog, len(units))
+    extra = []
+    if has_fog:
+        extra.append(_fog_coordinates(state, positions, fog_coords))
+    if units:       # both faces carry the same texture coordinates
+        extra.append(texture_coordinates(state, units, positions, normals, texcoords or {}))
+    if extra:
+        vary = np.concatenate([vary, *extra], axis=1)
         if back is not None:
-            back = np.concatenate([back, fogc], axis=1)
+            back = np.concatenate([back, *extra], axis=1)
     bounds = _bounds(state, fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
@@ -71,10 +94,12 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                 if hi > lo:
                     _triangles(ctx, tri_vertices, tris[lo:hi], tris_provoking[lo:hi] if flat else None,
                                bounds, fb, fragment, planes, edges[lo:hi] if edges is not None else None,
-                               constant_colour=lo == first and constant > 0)
+                               constant_colour=lo == first and constant > 0,
+                               flat_columns=layout.flat_columns)
         elif kind == LINES:
             _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
-                   stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes)
+                   stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes,
+                   layout.flat_columns)
         else:
             if sizes is None:
                 sizes = point_sizes(state, positions, state.stacks[C.GL_MODELVIEW].top)
@@ -119,6 +144,21 @@ def _clamped_colors(colors, constant_colors):
         head = colors[:constant_colors]
         clamped[:constant_colors][np.isnan(head)] = 0.0
     return clamped
+
+
+def reads_secondary_color(state) -> bool:
+    """Whether a draw reads the secondary colour attribute: unlit with GL_COLOR_SUM (lit, the
+    secondary colour is the specular term lighting computes)."""
+    return not state.lighting and C.GL_COLOR_SUM in state.enabled
+
+
+def _secondary_colors(state, secondary_colors, n: int) -> np.ndarray:
+    """(n, 3) secondary colours clamped to [0, 1] as the primary colour is, from the per-vertex
+    ones or the current one."""
+    if secondary_colors is None:
+        secondary_colors = np.broadcast_to(
+            np.asarray(state.current.secondary_color[:3], dtype=np.float32), (n, 3))
+    return _clamped_colors(np.asarray(secondary_colors, dtype=np.float32)[:, :3], 0)
 
 
 # -- lighting ------------------------------------------------------------------------------------
@@ -209,12 +249,17 @@ def _cull_and_offset(state):
 OFFSET_UNIT = 2.0 / 16777215.0
 
 
-def _flat(vertices, prims, provoking):
-    """Give each primitive its own vertices, all in its provoking vertex's colour."""
+def _flat(vertices, prims, provoking, flat_columns: int):
+    """Give each primitive its own vertices, all in its provoking vertex's colours (the leading
+    `flat_columns` of `vary`; the fog and texture coordinates stay the vertices' own)."""
     clip, win, codes, vary = vertices
     ids = prims.reshape(-1)
     per_prim = prims.shape[1]
-    flat_vary = np.repeat(vary[provoking], per_prim, axis=0)
+    if flat_columns >= vary.shape[1]:
+        flat_vary = np.repeat(vary[provoking], per_prim, axis=0)
+    else:
+        flat_vary = vary[ids]
+        flat_vary[:, :flat_columns] = np.repeat(vary[provoking, :flat_columns], per_prim, axis=0)
     return ((clip[ids], win[ids], codes[ids], flat_vary),
             np.arange(len(ids), dtype=np.int32).reshape(-1, per_prim))
 
@@ -235,14 +280,15 @@ def _clipped(state, vertices, prims, clip_kernel, height, planes, *per_prim):
     return (win, vary, *clipped)
 
 
-def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False):
+def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False,
+               flat_columns=4):
     """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
     pipeline/unfilled.py, which turns them into the pieces to draw (culled there already).
     `constant_colour`: every vertex has the current colour, unlit (no glColor inside
     glBegin/glEnd, no colour array): llvmpipe draws it unchanged, not interpolated through 1/w."""
     state = ctx.state
     if provoking is not None:
-        vertices, tris = _flat(vertices, tris, provoking)
+        vertices, tris = _flat(vertices, tris, provoking, flat_columns)
     masks = clipping.NO_EDGES if edges is None else edges
     win, vary, tris, masks = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
                                       planes, masks)
@@ -302,10 +348,10 @@ def _clipped_with_resets(state, vertices, segs, resets, height, planes):
     return win, vary, out[~is_marker], resets[source]
 
 
-def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment, planes):
+def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment, planes, flat_columns=4):
     state = ctx.state
     if provoking is not None:
-        vertices, segs = _flat(vertices, segs, provoking)
+        vertices, segs = _flat(vertices, segs, provoking, flat_columns)
     if stipple[0]:
         win, vary, segs, resets = _clipped_with_resets(state, vertices, segs, resets, fb.height, planes)
     else:

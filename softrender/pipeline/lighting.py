@@ -33,7 +33,9 @@ feedback mode: equal bit for bit, except through llvmpipe's approximate pow). In
 - Two-sided lighting: the back colour uses the back material and the flipped normal (-n.VP,
   -n.h); draw.py picks the front or back colour per triangle by its window-space facing.
 - GL_SEPARATE_SPECULAR_COLOR: the primary (without specular) and secondary (specular) colours are
-  clamped separately; their sum is returned unclamped. Colour interpolation is linear, so
+  clamped separately. While a texture is on (state/texture.color_sum) they are returned apart,
+  the secondary in columns 4-6, for the fragment stage to add after texturing; otherwise their
+  sum is returned unclamped. Colour interpolation is linear, so
   interpolating the sum equals summing the interpolated colours, and the fragment stage clamps
   the sum when it converts to 8 bits: what Mesa's fragment colour sum does when nothing is textured.
 
@@ -47,6 +49,7 @@ from numba import prange
 
 from .. import constants as C
 from ..state.lighting import AMBIENT, DIFFUSE, EMISSION, SHININESS
+from ..state.texture import color_sum, texgen_needs_eye
 from .jit import kernel
 from .parts import part_bounds, part_count
 
@@ -59,6 +62,7 @@ PART_MIN = 1024     # vertices per part at least (a part costs a thread hand-off
 # the modelview's inverse, as m_matrix.c computes it
 
 _GENERAL, _IDENTITY, _3D_NO_ROT, _PERSPECTIVE, _2D, _2D_NO_ROT, _3D = range(7)
+IDENTITY = _IDENTITY        # classify's type of the identity matrix
 _F_GENERAL, _F_ROTATION, _F_TRANSLATION, _F_UNIFORM_SCALE = 0x1, 0x2, 0x4, 0x8
 _F_GENERAL_SCALE, _F_GENERAL_3D, _F_PERSPECTIVE = 0x10, 0x20, 0x40
 _LENGTH_PRESERVING = _F_ROTATION | _F_TRANSLATION
@@ -403,7 +407,7 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
     shininess_zero = all(not varies[f, SHININESS] and lstate.material[f, SHININESS, 0] == 0 for f in faces)
 
     need_eye = bool(separate or lstate.local_viewer or not info.length_preserving
-                    or any(l.positional or l.spot for _, l in lights))
+                    or any(l.positional or l.spot for _, l in lights) or texgen_needs_eye(state))
     need_eye_pos = need_eye and bool(lstate.local_viewer or any(l.positional for _, l in lights))
     if need_eye:
         eye_z = np.array([0.0, 0.0, 1.0], dtype=F32)
@@ -432,8 +436,11 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
 
     inv = np.ascontiguousarray(info.inverse[:3, :3], dtype=F32)
     rescale = F32(info.inv_scale) if (need_eye and C.GL_RESCALE_NORMAL in state.enabled) else F32(1.0)
-    front = np.empty((n, 4), dtype=F32)
-    back = np.empty((n, 4), dtype=F32) if two_side else np.empty((1, 4), dtype=F32)
+    # with colour sum (textures on), the secondary colour goes apart into columns 4-6
+    split = bool(separate and color_sum(state))
+    width = 7 if split else 4
+    front = np.empty((n, width), dtype=F32)
+    back = np.empty((n, width), dtype=F32) if two_side else np.empty((1, width), dtype=F32)
     kernel = _light_parts if n >= 2 * PART_MIN else _light_kernel
     kernel(np.ascontiguousarray(positions, dtype=F32), normals, need_eye, need_eye_pos,
            np.ascontiguousarray(info.matrix, dtype=F32), inv,
@@ -442,6 +449,56 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
            np.ascontiguousarray(lstate.model_ambient, dtype=F32),
            np.ascontiguousarray(lstate.material, dtype=F32), source, pv, fused, front, back)
     return front, (back if two_side else None)
+
+
+def eye_normals(state, normals, n: int) -> np.ndarray:
+    """(n, 3) float32 eye-space normals as the vertex program computes them for texgen (its
+    get_transformed_normal, which lighting shares: texgen works in eye space); `normals` (n, 3)
+    object-space normals, or None for the current normal."""
+    if normals is None:
+        normals = np.broadcast_to(np.asarray(state.normal, dtype=F32), (n, 3))
+    info = modelview_info(state.stacks[C.GL_MODELVIEW].top)
+    rescale = F32(info.inv_scale) if C.GL_RESCALE_NORMAL in state.enabled else F32(1.0)
+    out = np.empty((3, n), dtype=F32)
+    _transform_normals(np.ascontiguousarray(normals, dtype=F32), True,
+                       np.ascontiguousarray(info.inverse[:3, :3], dtype=F32),
+                       C.GL_NORMALIZE in state.enabled, rescale, out[0], out[1], out[2])
+    return np.ascontiguousarray(out.T)
+
+
+@kernel()
+def _transform_normals(normals, need_eye, inv, normalize, rescale, nx, ny, nz):
+    """The normal step of Mesa's vertex program: through the inverse transpose of the modelview
+    (`inv`, the inverse's upper 3x3) when working in eye space, then GL_NORMALIZE (n * rsq(n.n))
+    or GL_RESCALE_NORMAL (n * rescale), into nx, ny, nz."""
+    n = normals.shape[0]
+    one = F32(1.0)
+    if need_eye:
+        i00, i01, i02 = F32(inv[0, 0]), F32(inv[0, 1]), F32(inv[0, 2])
+        i10, i11, i12 = F32(inv[1, 0]), F32(inv[1, 1]), F32(inv[1, 2])
+        i20, i21, i22 = F32(inv[2, 0]), F32(inv[2, 1]), F32(inv[2, 2])
+        for i in range(n):
+            a, b, c = F32(normals[i, 0]), F32(normals[i, 1]), F32(normals[i, 2])
+            nx[i] = a * i00 + (b * i10 + c * i20)
+            ny[i] = a * i01 + (b * i11 + c * i21)
+            nz[i] = a * i02 + (b * i12 + c * i22)
+    else:
+        for i in range(n):
+            nx[i] = normals[i, 0]
+            ny[i] = normals[i, 1]
+            nz[i] = normals[i, 2]
+    if normalize:
+        for i in range(n):
+            d = (nx[i]) * (nx[i]) + ((ny[i]) * (ny[i]) + (nz[i]) * (nz[i]))
+            r = one / np.sqrt(d)
+            nx[i] = nx[i] * r
+            ny[i] = ny[i] * r
+            nz[i] = nz[i] * r
+    elif rescale != one:
+        for i in range(n):
+            nx[i] = nx[i] * rescale
+            ny[i] = ny[i] * rescale
+            nz[i] = nz[i] * rescale
 
 
 @kernel(parallel=True)
@@ -481,32 +538,7 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
     nx = np.empty(n, np.float32)
     ny = np.empty(n, np.float32)
     nz = np.empty(n, np.float32)
-    if need_eye:
-        i00, i01, i02 = F32(inv[0, 0]), F32(inv[0, 1]), F32(inv[0, 2])
-        i10, i11, i12 = F32(inv[1, 0]), F32(inv[1, 1]), F32(inv[1, 2])
-        i20, i21, i22 = F32(inv[2, 0]), F32(inv[2, 1]), F32(inv[2, 2])
-        for i in range(n):
-            a, b, c = F32(normals[i, 0]), F32(normals[i, 1]), F32(normals[i, 2])
-            nx[i] = a * i00 + (b * i10 + c * i20)
-            ny[i] = a * i01 + (b * i11 + c * i21)
-            nz[i] = a * i02 + (b * i12 + c * i22)
-    else:
-        for i in range(n):
-            nx[i] = normals[i, 0]
-            ny[i] = normals[i, 1]
-            nz[i] = normals[i, 2]
-    if normalize:
-        for i in range(n):
-            d = (nx[i]) * (nx[i]) + ((ny[i]) * (ny[i]) + (nz[i]) * (nz[i]))
-            r = one / np.sqrt(d)
-            nx[i] = nx[i] * r
-            ny[i] = ny[i] * r
-            nz[i] = nz[i] * r
-    elif rescale != one:
-        for i in range(n):
-            nx[i] = nx[i] * rescale
-            ny[i] = ny[i] * rescale
-            nz[i] = nz[i] * rescale
+    _transform_normals(normals, need_eye, inv, normalize, rescale, nx, ny, nz)
     vx = np.empty(n, np.float32)        # eye-space position (positional lights, local viewer)
     vy = np.empty(n, np.float32)
     vz = np.empty(n, np.float32)
@@ -678,7 +710,10 @@ def _light_kernel(positions, normals, need_eye, need_eye_pos, mv, inv, normalize
                 if separate:
                     w = col1[f, c, i]
                     w = F32(1.0) if w != w else (zero if w < zero else (one if w > one else w))
-                    v = v + w
+                    if out.shape[1] > 4:
+                        out[i, 4 + c] = w
+                    else:
+                        v = v + w
                 out[i, c] = v
         for i in range(n):
             a = const[f, 1, 3] if sd < 0 else pv[sd, i, 3]

@@ -93,7 +93,8 @@ GROUPS = (
 CLIENT_GROUPS = (
     Group(C.GL_CLIENT_PIXEL_STORE_BIT, ("pack", "unpack")),
     # the client array enables are the State's own set (glEnableClientState), saved as a field
-    Group(C.GL_CLIENT_VERTEX_ARRAY_BIT, ("pointers", "client_enabled", "texture.client_active")),
+    Group(C.GL_CLIENT_VERTEX_ARRAY_BIT, ("pointers", "client_enabled", "texture.client_active",
+                                            "textures.client_active")),
 )
 
 

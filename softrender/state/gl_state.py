@@ -11,7 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from .lighting import N_LIGHTS, LightingState
-from .texture import TextureState
+from .texture import MAX_TEXTURE_UNITS, TextureState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -156,10 +156,13 @@ class State:
         self.client_enabled = set()
         self.pointers = {C.GL_VERTEX_ARRAY: ArrayPointer(4), C.GL_COLOR_ARRAY: ArrayPointer(4, normalize=True),
                          C.GL_NORMAL_ARRAY: ArrayPointer(3, normalize=True),
-                         C.GL_TEXTURE_COORD_ARRAY: ArrayPointer(4), C.GL_INDEX_ARRAY: ArrayPointer(1),
+                         C.GL_INDEX_ARRAY: ArrayPointer(1),
                          C.GL_EDGE_FLAG_ARRAY: ArrayPointer(1, C.GL_UNSIGNED_BYTE),
                          C.GL_FOG_COORD_ARRAY: ArrayPointer(1),
-                         C.GL_SECONDARY_COLOR_ARRAY: ArrayPointer(3, normalize=True)}
+                         C.GL_SECONDARY_COLOR_ARRAY: ArrayPointer(3, normalize=True),
+                         # one texture coordinate array per unit (glClientActiveTexture picks it)
+                         **{(C.GL_TEXTURE_COORD_ARRAY, unit): ArrayPointer(4)
+                            for unit in range(MAX_TEXTURE_UNITS)}}
         # lights, materials, light model, colour material (state/lighting.py)
         self.light = LightingState()
         # glPushAttrib / glPushClientAttrib: saved groups (state/attrib.py), the last on top
@@ -246,13 +249,23 @@ class State:
     def stack(self) -> MatrixStack:
         return self.stacks[self.matrix_mode]
 
+    def array_key(self, array: int):
+        """The key of `array` in `pointers` and `client_enabled`: the texture coordinate array
+        is one per unit, (GL_TEXTURE_COORD_ARRAY, unit), the client-active unit's."""
+        if array == C.GL_TEXTURE_COORD_ARRAY:
+            return (array, self.textures.client_active)
+        return array
+
     def is_enabled(self, cap: int) -> bool:
         """glIsEnabled: a capability, or a client array (Mesa's compatibility profile takes both)."""
-        return cap in (self.client_enabled if cap in CLIENT_ARRAYS else self.enabled)
+        if cap in CLIENT_ARRAYS:
+            return self.array_key(cap) in self.client_enabled
+        return cap in self.enabled
 
     def set_enabled(self, cap: int, on: bool):
         if cap in CLIENT_ARRAYS:     # glEnable(GL_VERTEX_ARRAY) is glEnableClientState in Mesa
-            (self.client_enabled.add if on else self.client_enabled.discard)(cap)
+            key = self.array_key(cap)
+            (self.client_enabled.add if on else self.client_enabled.discard)(key)
             return
         if on:
             self.enabled.add(cap)

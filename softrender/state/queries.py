@@ -52,7 +52,7 @@ def _field(group, name):
 
 
 def _pointer(array, attribute):
-    return lambda s: (getattr(s.pointers[array], attribute),)
+    return lambda s: (getattr(s.pointers[s.array_key(array)], attribute),)
 
 
 _MATRICES = {C.GL_MODELVIEW_MATRIX: (C.GL_MODELVIEW, False),
@@ -121,7 +121,7 @@ def _table():
         C.GL_CURRENT_COLOR: (lambda s: s.color, NORM),
         C.GL_CURRENT_INDEX: (f("current", "index"), FLOAT),
         C.GL_CURRENT_NORMAL: (lambda s: s.normal, NORM),
-        C.GL_CURRENT_TEXTURE_COORDS: (f("current", "texcoord"), FLOAT),
+        C.GL_CURRENT_TEXTURE_COORDS: (lambda s: s.textures.unit.current_texcoord, FLOAT),
         C.GL_CURRENT_SECONDARY_COLOR: (f("current", "secondary_color"), NORM),
         C.GL_CURRENT_FOG_COORD: (f("current", "fog_coord"), FLOAT),
         C.GL_EDGE_FLAG: (f("current", "edge_flag"), INT),

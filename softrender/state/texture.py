@@ -155,6 +155,11 @@ class TextureUnit:
     matrix_stack: MatrixStack = field(default_factory=lambda: MatrixStack(TEXTURE_STACK_DEPTH))
     current_texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
 
+    def generated(self) -> list:
+        """(component 0-3, mode) of each coordinate the unit generates (GL_TEXTURE_GEN_S...)."""
+        return [(j, self.texgen[coord].mode) for j, (coord, enable) in enumerate(zip(TEXGEN_COORDS, TEXGEN_ENABLES))
+                if enable in self.texgen_enabled]
+
     def target(self):
         """The target this unit textures with (OpenGL's priority), or None."""
         for target in TARGET_PRIORITY:
@@ -206,3 +211,17 @@ def color_sum(state) -> bool:
     if state.lighting:
         return state.light.color_control == C.GL_SEPARATE_SPECULAR_COLOR
     return C.GL_COLOR_SUM in state.enabled
+
+
+# texgen modes that read the eye-space position or normal (Mesa's TEXGEN_NEED_EYE_COORD)
+_EYE_TEXGEN = (C.GL_EYE_LINEAR, C.GL_SPHERE_MAP, C.GL_REFLECTION_MAP, C.GL_NORMAL_MAP)
+
+
+def texgen_needs_eye(state) -> bool:
+    """Whether a texturing unit generates coordinates from eye space: Mesa's vertex program then
+    works in eye space throughout (ctx->_NeedEyeCoords), lighting included."""
+    def build(state):
+        units = state.textures.units
+        return any(mode in _EYE_TEXGEN for index, _, _ in enabled_units(state)
+                   for _, mode in units[index].generated())
+    return state.derived("texgen_needs_eye", build)
