@@ -308,25 +308,29 @@ class Context:
         """glTexCoord / glMultiTexCoord: unit's current (s, t, r, q), for the vertices given from
         now on. Nothing per vertex: the batch notes the change (see flush)."""
         texture_unit = self.state.textures.units[unit]
+        count = self.batch_count()
         if self.begin_mode is not None and unit not in self.attribute_cuts:
-            self.attribute_cuts[unit] = self.batch_count()
+            self.attribute_cuts[unit] = count
         if value != texture_unit.current_texcoord:
-            changes = self.texcoords.get(unit)
-            if changes is None:
-                changes = self.texcoords[unit] = AttributeChanges(texture_unit.current_texcoord)
-            changes.change(self.batch_count(), value)
+            if count:       # (before the batch's first vertex the value is just the current one)
+                changes = self.texcoords.get(unit)
+                if changes is None:
+                    changes = self.texcoords[unit] = AttributeChanges(texture_unit.current_texcoord)
+                changes.change(count, value)
             texture_unit.current_texcoord = value
 
     def set_secondary_color(self, value: tuple):
         """glSecondaryColor: the current secondary colour (r, g, b, 1), for the vertices given
         from now on."""
         current = self.state.current
+        count = self.batch_count()
         if self.begin_mode is not None and "secondary" not in self.attribute_cuts:
-            self.attribute_cuts["secondary"] = self.batch_count()
+            self.attribute_cuts["secondary"] = count
         if value != current.secondary_color:
-            if self.secondary_colors is None:
-                self.secondary_colors = AttributeChanges(current.secondary_color)
-            self.secondary_colors.change(self.batch_count(), value)
+            if count:
+                if self.secondary_colors is None:
+                    self.secondary_colors = AttributeChanges(current.secondary_color)
+                self.secondary_colors.change(count, value)
             current.secondary_color = value
 
     def _batch_texcoords(self, count: int) -> dict:

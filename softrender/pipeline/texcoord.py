@@ -11,7 +11,8 @@ computes them (main/ffvertex_prog.c, build_texture_transform), in float32 with i
 - the normal is lighting's eye-space normal (pipeline/lighting.py: the inverse transpose of the
   modelview, then GL_NORMALIZE or GL_RESCALE_NORMAL);
 - SPHERE_MAP: u = the unit eye position, r = u - 2 (n.u) n, m = 1 / sqrt(r.x^2 + r.y^2 +
-  (r.z + 1)^2), coordinate = r * (m / 2) + 1/2; REFLECTION_MAP: r; NORMAL_MAP: n.
+  (r.z + 1)^2), coordinate = r * (m / 2) + 1/2; REFLECTION_MAP: r; NORMAL_MAP: n. (The compiler
+  of the program reassociates r.z + 1, see _Inputs.sphere.)
 
 Coordinates a unit does not generate are its texture coordinates as given (glTexCoord, the
 array), missing components (0, 0, 0, 1).
@@ -71,18 +72,21 @@ class _Inputs:
         return self._normal
 
     def reflection(self):
-        """u - 2 (n.u) n, as MAD(-(2 n.u), n, u)."""
+        """u - 2 (n.u) n, as MAD(-(2 n.u), n, u); and the products -(2 n.u) n alone."""
         if self._reflection is None:
             n, u = self.normal(), self.eye_hat()
             twice = _dot(n, u, 3)
             twice = twice + twice
-            self._reflection = (-twice)[:, None] * n + u
+            products = (-twice)[:, None] * n
+            self._reflection = (products, products + u)
         return self._reflection
 
     def sphere(self):
-        r = self.reflection()
+        products, r = self.reflection()
         shifted = r.copy()
-        shifted[:, 2] = shifted[:, 2] + F32(1.0)
+        # r.z + 1 as NIR reassociates the constant: (-(2 n.u) n.z + 1) + u.z (measured: bit for
+        # bit, where (r.z) + 1 differs in 5% of the vertices by a few ulps)
+        shifted[:, 2] = (products[:, 2] + F32(1.0)) + self.eye_hat()[:, 2]
         with np.errstate(divide="ignore"):
             inv_m = (F32(1.0) / np.sqrt(_dot(shifted, shifted, 3))) * _HALF
         return r * inv_m[:, None] + _HALF
@@ -101,7 +105,7 @@ def _texgen(unit, coords: np.ndarray, inputs: _Inputs) -> np.ndarray:
         elif mode == C.GL_SPHERE_MAP:
             out[:, j] = inputs.sphere()[:, j]
         elif mode == C.GL_REFLECTION_MAP:
-            out[:, j] = inputs.reflection()[:, j]
+            out[:, j] = inputs.reflection()[1][:, j]
         elif mode == C.GL_NORMAL_MAP:
             out[:, j] = inputs.normal()[:, j]
     return out

@@ -55,7 +55,7 @@ GROUPS = (
                                   "blend_src_alpha", "blend_dst_alpha", "blend_equation",
                                   "blend_equation_alpha", "blend_color", "logic_op")),
           (C.GL_ALPHA_TEST, C.GL_BLEND, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP, C.GL_DITHER)),
-    Group(C.GL_CURRENT_BIT, ("color", "normal", "current", "raster")),
+    Group(C.GL_CURRENT_BIT, ("color", "normal", "current", "raster", "textures.current_texcoords")),
     Group(C.GL_DEPTH_BUFFER_BIT, ("depth_func", "clear_depth", "depth_mask"), (C.GL_DEPTH_TEST,)),
     Group(C.GL_ENABLE_BIT, (), tuple(sorted(CAPABILITIES))),
     Group(C.GL_EVAL_BIT, ("evaluators",), (*MAPS, C.GL_AUTO_NORMAL)),

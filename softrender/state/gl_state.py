@@ -188,7 +188,8 @@ class State:
 
     def _init_undrawn_state(self, width: int, height: int):
         """State of features that do not draw yet, with OpenGL's initial values."""
-        self.current = SimpleNamespace(index=(1.0,), texcoord=(0.0, 0.0, 0.0, 1.0),
+        # (the current texture coordinates are the units', state/texture.py)
+        self.current = SimpleNamespace(index=(1.0,),
                                        secondary_color=(0.0, 0.0, 0.0, 1.0), fog_coord=(0.0,),
                                        edge_flag=(1,))
         self.raster = SimpleNamespace(position=(0.0, 0.0, 0.0, 1.0), distance=(0.0,),

@@ -183,6 +183,16 @@ class TextureState:
     def unit(self) -> TextureUnit:
         return self.units[self.active]
 
+    @property
+    def current_texcoords(self) -> tuple:
+        """Every unit's current texture coordinates (GL_CURRENT_BIT saves them all)."""
+        return tuple(unit.current_texcoord for unit in self.units)
+
+    @current_texcoords.setter
+    def current_texcoords(self, values):
+        for unit, value in zip(self.units, values):
+            unit.current_texcoord = value
+
 
 def enabled_units(state) -> list:
     """The units that texture a draw, in unit order: (unit index, target, TextureObject) for
