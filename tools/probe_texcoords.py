@@ -7,7 +7,9 @@ pipeline/texcoord.py (and pipeline/lighting.py for the lit cases) on the same st
     python tools/probe_texcoords.py [--quick] [--case NAME]
 
 First every form of glTexCoord*, glMultiTexCoord* and glSecondaryColor* on both engines, with
-extreme values: the current value each sets and the GL error must be equal. Then the cases:
+extreme values: the current value each sets and the GL error must be equal; then the cut Mesa's
+vbo makes where one of them is first called inside glBegin/glEnd (two quads, pixels equal). Then
+the cases:
 the given coordinates passed through; a general texture matrix; OBJECT_LINEAR and
 EYE_LINEAR planes on all four coordinates; SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP under
 modelviews that rotate, scale and translate, with GL_NORMALIZE, GL_RESCALE_NORMAL or neither;
@@ -279,6 +281,63 @@ def run_queries():
     return [("current values of every form", same, total, 0.0)]
 
 
+# -- the cut where an attribute first appears inside glBegin/glEnd -------------------------------
+
+CUT_ATTRIBUTES = {"glTexCoord2f": (0.5, 0.5), "glMultiTexCoord2f": (0x84C1, 0.5, 0.5),
+                  "glSecondaryColor3f": (0.5, 0.5, 0.5)}
+
+
+def _two_quads(gl, call):
+    """Two smooth quads in one GL_QUADS block, the second clipped (which makes Mesa re-split the
+    quads of its draw); `call` made between them, inside glBegin/glEnd."""
+    gl.glViewport(0, 0, SIZE * 2, SIZE * 2)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    colours = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+    gl.glBegin(gl.GL_QUADS)
+    for corners in ([(-0.9, -0.9), (0.0, -0.9), (0.0, 0.9), (-0.9, 0.9)],
+                    [(0.1, -0.5), (1.5, -0.5), (0.9, 0.5), (0.1, 0.5)]):
+        for colour, corner in zip(colours, corners):
+            gl.glColor3f(*colour)
+            gl.glVertex2f(*corner)
+        if call:
+            getattr(gl, call)(*CUT_ATTRIBUTES[call])
+            call = None
+    gl.glEnd()
+    data = gl.glReadPixels(0, 0, SIZE * 2, SIZE * 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data if isinstance(data, bytes) else np.asarray(data).tobytes(), np.uint8).copy()
+
+
+def run_cuts():
+    """Mesa's vbo draws the vertices before an attribute's first call inside glBegin/glEnd as a
+    draw of their own: here the first quad then keeps its own split. Each attribute on both
+    engines; the rows fail also when Mesa no longer shows the cut (softrender should follow)."""
+    import softrender
+    from softrender import GL
+    from reference.mesa import MesaEngine
+    rows = []
+    pictures = {}
+    for call in (None, *CUT_ATTRIBUTES):
+        engine = MesaEngine(SIZE * 2, SIZE * 2)
+        try:
+            pictures["mesa", call] = _two_quads(engine.gl, call)
+        finally:
+            engine.close()
+        softrender.Context(SIZE * 2, SIZE * 2).make_current()
+        pictures["softrender", call] = _two_quads(GL, call)
+    for call in CUT_ATTRIBUTES:
+        cut_shows = bool((pictures["mesa", call] != pictures["mesa", None]).any())
+        same = pictures["softrender", call] == pictures["mesa", call]
+        rows.append((f"cut at the first {call}" + ("" if cut_shows else " (llvmpipe shows no cut)"),
+                     int(same.sum()) if cut_shows else 0, same.size, 0.0))
+    return rows
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
@@ -288,7 +347,7 @@ def main(argv=None) -> int:
     configure("llvmpipe", "osmesa")
     n = 64 if args.quick else 1024
     failed = False
-    results = [] if args.case else run_queries()
+    results = [] if args.case else run_queries() + run_cuts()
     for seed, name in enumerate(args.case or CASES):
         results += run_case(name, n, seed)
     for label, same, total, worst in results:
