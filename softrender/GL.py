@@ -823,6 +823,32 @@ def glArrayElement(i):
             ctx.vertex(x, y, z, w)
 
 
+# glGetPointerv: pname -> the client array whose pointer it answers (None: a buffer pointer that
+# softrender's feedback and selection, not implemented, never set)
+_POINTER_PNAMES = {C.GL_VERTEX_ARRAY_POINTER: C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY_POINTER: C.GL_NORMAL_ARRAY,
+                   C.GL_COLOR_ARRAY_POINTER: C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY_POINTER: C.GL_INDEX_ARRAY,
+                   C.GL_TEXTURE_COORD_ARRAY_POINTER: C.GL_TEXTURE_COORD_ARRAY,
+                   C.GL_EDGE_FLAG_ARRAY_POINTER: C.GL_EDGE_FLAG_ARRAY,
+                   C.GL_FOG_COORD_ARRAY_POINTER: C.GL_FOG_COORD_ARRAY,
+                   C.GL_SECONDARY_COLOR_ARRAY_POINTER: C.GL_SECONDARY_COLOR_ARRAY,
+                   C.GL_FEEDBACK_BUFFER_POINTER: None, C.GL_SELECTION_BUFFER_POINTER: None}
+
+
+def glGetPointerv(pname):
+    """As PyOpenGL answers: the array its gl*Pointer call stored (the texture coordinates' of the
+    client-active unit), or a null ctypes.c_void_p where none was set."""
+    import ctypes
+    ctx = _ctx()
+    if _outside(ctx, glGetPointerv, (pname,)):
+        return ctypes.c_void_p()
+    if pname not in _POINTER_PNAMES:
+        _error(ctx, GL_INVALID_ENUM, glGetPointerv, (pname,))
+        return ctypes.c_void_p()
+    array = _POINTER_PNAMES[pname]
+    data = None if array is None else ctx.state.pointers[ctx.state.array_key(array)].data
+    return ctypes.c_void_p() if data is None else data
+
+
 def _array_element(state, key, i):
     """Element i of the enabled array `key` as floats, or None (disabled, unset, past the end)."""
     if key not in state.client_enabled:
@@ -1427,6 +1453,7 @@ _arguments.apply_signatures(globals(), {
     "glGetError": (),
     "glClipPlane": (None, None), "glGetClipPlane": (_A.GLenum,),
     "glEdgeFlag": (_A.GLboolean,), "glEdgeFlagPointer": (_A.GLsizei, None),
+    "glGetPointerv": (_A.GLenum,),
     "glFogCoordf": (_A.GLfloat,), "glFogCoordd": (_A.GLdouble,),
 })
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)

@@ -133,6 +133,18 @@ def test_texture_coordinate_arrays_are_per_client_active_unit(ctx, drawn):
     assert drawn[-1][:, 4:].tolist() == [[6, 7, 8, 1], [0, 1, 2, 1], [3, 4, 5, 1]]
 
 
+def test_get_pointer_answers_the_client_active_units_array(ctx):
+    data = np.zeros((4, 2), np.float32)
+    ctx.state.textures.client_active = 1
+    GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, data)
+    assert GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER) is not None
+    assert np.shares_memory(GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER), data)
+    ctx.state.textures.client_active = 0
+    assert GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER).value is None
+    with pytest.raises(softrender.GLError):
+        GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY)
+
+
 def test_array_element_sets_each_units_coordinates(ctx):
     ctx.state.textures.client_active = 3
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
