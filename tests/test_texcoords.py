@@ -67,7 +67,7 @@ def test_current_texture_coordinates_are_the_active_units(ctx):
     GL.glMultiTexCoord4f(GL.GL_TEXTURE2, 1.0, 2.0, 3.0, 4.0)
     GL.glTexCoord2f(5.0, 6.0)
     assert list(GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS)) == [5.0, 6.0, 0.0, 1.0]
-    ctx.state.textures.active = 2
+    GL.glActiveTexture(GL.GL_TEXTURE0 + 2)
     assert list(GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS)) == [1.0, 2.0, 3.0, 4.0]
 
 
@@ -117,12 +117,12 @@ def test_texture_coordinate_arrays_are_per_client_active_unit(ctx, drawn):
     textures = ctx.state.textures
     GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
     GL.glVertexPointer(2, GL.GL_FLOAT, 0, np.zeros((3, 2), np.float32))
-    textures.client_active = 1
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 1)
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
     GL.glTexCoordPointer(3, GL.GL_SHORT, 0, np.arange(9, dtype=np.int16))
     assert GL.glIsEnabled(GL.GL_TEXTURE_COORD_ARRAY)
     assert GL.glGetIntegerv(GL.GL_TEXTURE_COORD_ARRAY_SIZE) == 3
-    textures.client_active = 0
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 0)
     assert not GL.glIsEnabled(GL.GL_TEXTURE_COORD_ARRAY)
     assert GL.glGetIntegerv(GL.GL_TEXTURE_COORD_ARRAY_SIZE) == 4
     GL.glMultiTexCoord2f(GL.GL_TEXTURE0, 7.0, 8.0)
@@ -135,18 +135,18 @@ def test_texture_coordinate_arrays_are_per_client_active_unit(ctx, drawn):
 
 def test_get_pointer_answers_the_client_active_units_array(ctx):
     data = np.zeros((4, 2), np.float32)
-    ctx.state.textures.client_active = 1
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 1)
     GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, data)
     assert GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER) is not None
     assert np.shares_memory(GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER), data)
-    ctx.state.textures.client_active = 0
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 0)
     assert GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER).value is None
     with pytest.raises(softrender.GLError):
         GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY)
 
 
 def test_array_element_sets_each_units_coordinates(ctx):
-    ctx.state.textures.client_active = 3
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 3)
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
     GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, np.array([[1, 2], [3, 4]], np.float32))
     GL.glArrayElement(1)
@@ -169,11 +169,11 @@ def test_attribute_stacks_save_every_units_coordinates_and_arrays(ctx):
     GL.glMultiTexCoord2f(GL.GL_TEXTURE5, 3.0, 4.0)
     GL.glPopAttrib()
     assert ctx.state.textures.units[5].current_texcoord == (1.0, 2.0, 0.0, 1.0)
-    ctx.state.textures.client_active = 2
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 2)
     GL.glPushClientAttrib(GL.GL_CLIENT_VERTEX_ARRAY_BIT)
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
     GL.glTexCoordPointer(1, GL.GL_FLOAT, 0, [1.0])
-    ctx.state.textures.client_active = 0
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 0)
     GL.glPopClientAttrib()
     assert ctx.state.textures.client_active == 2
     assert not GL.glIsEnabled(GL.GL_TEXTURE_COORD_ARRAY)

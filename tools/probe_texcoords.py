@@ -82,9 +82,8 @@ def _case_data(rng, n, spec):
         texture_matrix=(rng.uniform(-2, 2, (4, 4)).astype(F32) if texmat else None))
 
 
-def _set_up(gl, data, softrender_state=None):
-    """The same state through GL calls (Mesa, and softrender where its API has them) and, for
-    softrender, set on its State where another part of the API provides it."""
+def _set_up(gl, data):
+    """The same state through the same GL calls on either engine."""
     gl.glViewport(0, 0, SIZE, SIZE)
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
@@ -99,16 +98,9 @@ def _set_up(gl, data, softrender_state=None):
         gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR
                          if data["lit"] == "separate" else gl.GL_SINGLE_COLOR)
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.5, 0.8, 0.0))
+        # shininess 0: llvmpipe's pow differs from an exact one (pipeline/lighting.py)
         gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 0.0)
         gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.6, 0.5, 0.4, 1.0))
-    if softrender_state is None:
-        _mesa_texture(gl, data)
-    else:
-        _softrender_texture(softrender_state, data)
-    gl.glLoadMatrixf(np.ascontiguousarray(data["modelview"].T))
-
-
-def _mesa_texture(gl, data):
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff" * 4)
@@ -124,27 +116,7 @@ def _mesa_texture(gl, data):
         gl.glMatrixMode(gl.GL_TEXTURE)
         gl.glLoadMatrixf(np.ascontiguousarray(data["texture_matrix"].T))
         gl.glMatrixMode(gl.GL_MODELVIEW)
-
-
-def _softrender_texture(state, data):
-    from softrender import constants as C
-    from softrender.state.texture import TextureImage
-    unit = state.textures.units[0]
-    obj = unit.bound[C.GL_TEXTURE_2D]
-    obj.levels = [TextureImage(1, 1, 1, 0, C.GL_RGBA, C.GL_RGBA, np.full((1, 1, 1, 4), 255, np.uint8))]
-    obj.min_filter = C.GL_NEAREST
-    unit.enabled.add(C.GL_TEXTURE_2D)
-    for j, mode in enumerate(data["modes"]):
-        if mode is None:
-            continue
-        gen = unit.texgen[COORDS[j]]
-        gen.mode = mode
-        plane = tuple(float(v) for v in data["planes"][j])
-        gen.object_plane, gen.eye_plane = (plane, gen.eye_plane) if mode == OBJECT_LINEAR else (gen.object_plane, plane)
-        unit.texgen_enabled.add(GEN_ENABLES[j])
-    if data["texture_matrix"] is not None:
-        unit.matrix_stack.load(data["texture_matrix"])
-    state.touch()
+    gl.glLoadMatrixf(np.ascontiguousarray(data["modelview"].T))
 
 
 def mesa_feedback(gl, data):
@@ -172,7 +144,7 @@ def softrender_values(data):
     from softrender.pipeline.texcoord import texture_coordinates
     from softrender.state.texture import enabled_units
     ctx = softrender.Context(SIZE, SIZE).make_current()
-    _set_up(GL, data, ctx.state)
+    _set_up(GL, data)
     n = len(data["positions"])
     positions = np.concatenate([data["positions"], np.ones((n, 1), F32)], axis=1)
     state = ctx.state
@@ -248,11 +220,16 @@ def _mesa_current(gl, what):
     return np.array(out[:4], dtype=F32)
 
 
-def _softrender_current(state, what):
-    with np.errstate(over="ignore"):
-        if what == "secondary":
+def _softrender_current(gl, state, what):
+    """As the query answers it; the secondary colour from the state, whole (PyOpenGL sizes
+    GL_CURRENT_SECONDARY_COLOR's result 1)."""
+    if what == "secondary":
+        with np.errstate(over="ignore"):
             return np.array(state.current.secondary_color, dtype=F32)
-        return np.array(state.textures.units[what].current_texcoord, dtype=F32)
+    gl.glActiveTexture(gl.GL_TEXTURE0 + what)
+    value = np.asarray(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS), dtype=F32)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    return value
 
 
 def run_queries():
@@ -273,7 +250,7 @@ def run_queries():
     same = total = 0
     for (name, args, what), (mesa_error, mesa_value) in zip(attribute_calls(), mesa):
         getattr(GL, name)(*args)
-        error, value = GL.glGetError(), _softrender_current(ctx.state, what)
+        error, value = GL.glGetError(), _softrender_current(GL, ctx.state, what)
         ok = error == mesa_error and (value.view(np.uint32) == mesa_value.view(np.uint32)).all()
         if not ok:
             print(f"  {name}{args}: softrender {value} error {error}, llvmpipe {mesa_value} error {mesa_error}")

@@ -285,7 +285,8 @@ def shape(pname):
 def values(state, pname):
     """The state of `pname` as stored (float32, float64 or integers as float64) and its type."""
     getter, kind = TABLE[pname]
-    return np.asarray(getter(state), dtype=_STORAGE[kind]).reshape(-1), kind
+    with np.errstate(over="ignore"):       # a current value beyond float32 (glTexCoord4d(1e300)) is inf
+        return np.asarray(getter(state), dtype=_STORAGE[kind]).reshape(-1), kind
 
 
 def lround_int(v) -> np.ndarray:
