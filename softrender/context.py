@@ -17,7 +17,7 @@ from .pipeline import draw
 from .pipeline.assemble import Primitives
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import State
-from .state.texture import color_sum, enabled_units
+from .state.texture import enabled_units
 
 _current = None
 # Functions to tell which callable receives glVertex* now (softrender.GL registers one): the
@@ -369,7 +369,7 @@ class Context:
         fog_coords = self.fog_coords.per_vertex(count, np.float32)
         texcoords = self._batch_texcoords(count)
         secondary = None
-        if self.secondary_colors is not None and color_sum(self.state):
+        if self.secondary_colors is not None and draw.reads_secondary_color(self.state):
             with np.errstate(over="ignore", invalid="ignore"):
                 secondary = self.secondary_colors.per_vertex(count, np.float32)
         try:
@@ -438,8 +438,8 @@ class Context:
 
     def _array_texture_attributes(self, indices, n: int):
         """The texture coordinates of an array draw, unit -> (n, 4), for the texturing units
-        whose client array is enabled, and the secondary colours (n, 4) while the fragment stage
-        adds them (None: the current one); (None, None) when an index is past an array's end."""
+        whose client array is enabled, and the secondary colours (n, 4) while the draw reads
+        them (None: the current one); (None, None) when an index is past an array's end."""
         state = self.state
         texcoords, secondary = {}, None
         for index, _, _ in enabled_units(state):
@@ -448,7 +448,7 @@ class Context:
                 return None, None
             if values is not None:
                 texcoords[index] = values
-        if color_sum(state):
+        if draw.reads_secondary_color(state):
             secondary = self._array_attribute(C.GL_SECONDARY_COLOR_ARRAY, indices, n, 4, _TEXCOORD_PAD)
             if secondary is False:
                 return None, None

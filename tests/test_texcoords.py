@@ -3,7 +3,7 @@
 Against llvmpipe (tools/probe_texcoords.py, in a child process: PyOpenGL on Mesa runs apart from
 softrender's tests): every form of glTexCoord*, glMultiTexCoord* and glSecondaryColor* sets the
 same current value with the same error; the first of them inside glBegin/glEnd cuts the
-draw as Mesa's vbo does; texgen (every mode) and the texture matrix give the
+draw as Mesa's vbo does; unlit GL_COLOR_SUM draws the same pixels; texgen (every mode) and the texture matrix give the
 texture coordinates Mesa's feedback mode returns, bit for bit, and lighting moves to eye space
 with an eye-space texgen as Mesa's does. Here, without Mesa: how a batch records the
 coordinates, the per-unit arrays, flat shading and the attribute stacks.
@@ -29,7 +29,7 @@ def test_texture_coordinates_bit_identical_to_llvmpipe():
     done = subprocess.run([sys.executable, "tools/probe_texcoords.py", "--quick"], cwd=ROOT,
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
-    assert done.stdout.count(" identical of ") == 18
+    assert done.stdout.count(" identical of ") == 22
 
 
 @pytest.fixture

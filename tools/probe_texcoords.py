@@ -8,8 +8,8 @@ pipeline/texcoord.py (and pipeline/lighting.py for the lit cases) on the same st
 
 First every form of glTexCoord*, glMultiTexCoord* and glSecondaryColor* on both engines, with
 extreme values: the current value each sets and the GL error must be equal; then the cut Mesa's
-vbo makes where one of them is first called inside glBegin/glEnd (two quads, pixels equal). Then
-the cases:
+vbo makes where one of them is first called inside glBegin/glEnd (two quads, pixels equal); and
+unlit GL_COLOR_SUM without textures (pixels equal). Then the cases:
 the given coordinates passed through; a general texture matrix; OBJECT_LINEAR and
 EYE_LINEAR planes on all four coordinates; SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP under
 modelviews that rotate, scale and translate, with GL_NORMALIZE, GL_RESCALE_NORMAL or neither;
@@ -315,6 +315,70 @@ def run_cuts():
     return rows
 
 
+# -- unlit GL_COLOR_SUM without textures --------------------------------------------------------
+
+_SUM_POINTS = [(-2, -2, -2), (2, -1.5, -4), (0, 2, -1.5), (-1, 1, -1.5), (1.5, 1.5, -3), (-1.5, 0, -2.5)]
+
+
+def _color_sum_scene(gl, variant):
+    """Two perspective triangles with GL_COLOR_SUM: the secondary colour per vertex (smooth or
+    flat), the current one, or from a GL_UNSIGNED_BYTE array; sums past 1 included."""
+    size = SIZE * 2
+    gl.glViewport(0, 0, size, size)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    gl.glShadeModel(gl.GL_FLAT if variant == "flat" else gl.GL_SMOOTH)
+    colours = [(0.9 - 0.15 * i, 0.1 * i, 0.5, 1.0) for i in range(6)]
+    secondary = [(0.07 * i, 0.5 - 0.05 * i, 0.9 if i % 2 else 0.1) for i in range(6)]
+    if variant == "array":
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.array(_SUM_POINTS, F32))
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, np.array(colours, F32))
+        gl.glSecondaryColorPointer(3, gl.GL_UNSIGNED_BYTE, 0, (np.array(secondary) * 255).astype(np.uint8))
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 6)
+    else:
+        if variant == "current":
+            gl.glSecondaryColor3f(0.3, 0.6, 0.9)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for point, colour, second in zip(_SUM_POINTS, colours, secondary):
+            gl.glColor4f(*colour)
+            if variant != "current":
+                gl.glSecondaryColor3f(*second)
+            gl.glVertex3f(*point)
+        gl.glEnd()
+    data = gl.glReadPixels(0, 0, size, size, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data if isinstance(data, bytes) else np.asarray(data).tobytes(), np.uint8).copy()
+
+
+def run_color_sum():
+    """Unlit GL_COLOR_SUM without textures (the sum taken per vertex) against llvmpipe's
+    fragment-stage sum: pixels equal."""
+    import softrender
+    from softrender import GL
+    from reference.mesa import MesaEngine
+    rows = []
+    for variant in ("smooth", "flat", "current", "array"):
+        engine = MesaEngine(SIZE * 2, SIZE * 2)
+        try:
+            mesa = _color_sum_scene(engine.gl, variant)
+        finally:
+            engine.close()
+        softrender.Context(SIZE * 2, SIZE * 2).make_current()
+        same = _color_sum_scene(GL, variant) == mesa
+        drawn = bool(mesa.reshape(-1, 4)[:, :3].any(axis=1).sum() > 100)
+        rows.append((f"colour sum, {variant} secondary colour" + ("" if drawn else " (nothing drawn)"),
+                     int(same.sum()) if drawn else 0, same.size, 0.0))
+    return rows
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
@@ -324,7 +388,7 @@ def main(argv=None) -> int:
     configure("llvmpipe", "osmesa")
     n = 64 if args.quick else 1024
     failed = False
-    results = [] if args.case else run_queries() + run_cuts()
+    results = [] if args.case else run_queries() + run_cuts() + run_color_sum()
     for seed, name in enumerate(args.case or CASES):
         results += run_case(name, n, seed)
     for label, same, total, worst in results:
