@@ -78,3 +78,14 @@ def eye_plane(state, plane) -> tuple:
         inverse = invert(state.stacks[_C.GL_MODELVIEW].top)[0]
         eye = transform_plane(np.asarray(plane, dtype=np.float32), inverse)
     return tuple(float(v) for v in eye)
+
+
+def _byte_to_float(c):
+    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
+    f32 = np.float32
+    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 255.0))
+
+
+def _short_to_float(c):
+    f32 = np.float32
+    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 65535.0))

@@ -11,7 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from .lighting import N_LIGHTS, LightingState
-from .texture import TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS, TextureState
+from .texture import MAX_TEXTURE_UNITS, TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS, TextureState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -158,10 +158,13 @@ class State:
         self.client_enabled = set()
         self.pointers = {C.GL_VERTEX_ARRAY: ArrayPointer(4), C.GL_COLOR_ARRAY: ArrayPointer(4, normalize=True),
                          C.GL_NORMAL_ARRAY: ArrayPointer(3, normalize=True),
-                         C.GL_TEXTURE_COORD_ARRAY: ArrayPointer(4), C.GL_INDEX_ARRAY: ArrayPointer(1),
+                         C.GL_INDEX_ARRAY: ArrayPointer(1),
                          C.GL_EDGE_FLAG_ARRAY: ArrayPointer(1, C.GL_UNSIGNED_BYTE),
                          C.GL_FOG_COORD_ARRAY: ArrayPointer(1),
-                         C.GL_SECONDARY_COLOR_ARRAY: ArrayPointer(3, normalize=True)}
+                         C.GL_SECONDARY_COLOR_ARRAY: ArrayPointer(3, normalize=True),
+                         # one texture coordinate array per unit (glClientActiveTexture picks it)
+                         **{(C.GL_TEXTURE_COORD_ARRAY, unit): ArrayPointer(4)
+                            for unit in range(MAX_TEXTURE_UNITS)}}
         # lights, materials, light model, colour material (state/lighting.py)
         self.light = LightingState()
         # glPushAttrib / glPushClientAttrib: saved groups (state/attrib.py), the last on top
@@ -187,7 +190,8 @@ class State:
 
     def _init_undrawn_state(self, width: int, height: int):
         """State of features that do not draw yet, with OpenGL's initial values."""
-        self.current = SimpleNamespace(index=(1.0,), texcoord=(0.0, 0.0, 0.0, 1.0),
+        # (the current texture coordinates are the units', state/texture.py)
+        self.current = SimpleNamespace(index=(1.0,),
                                        secondary_color=(0.0, 0.0, 0.0, 1.0), fog_coord=(0.0,),
                                        edge_flag=(1,))
         self.raster = SimpleNamespace(position=(0.0, 0.0, 0.0, 1.0), distance=(0.0,),
@@ -261,14 +265,24 @@ class State:
             return unit.enabled if cap in TEXTURE_TARGETS else unit.texgen_enabled
         return self.enabled
 
+    def array_key(self, array: int):
+        """The key of `array` in `pointers` and `client_enabled`: the texture coordinate array
+        is one per unit, (GL_TEXTURE_COORD_ARRAY, unit), the client-active unit's."""
+        if array == C.GL_TEXTURE_COORD_ARRAY:
+            return (array, self.textures.client_active)
+        return array
+
     def is_enabled(self, cap: int) -> bool:
         """glIsEnabled: a capability, or a client array (Mesa's compatibility profile takes both)."""
+        if cap in CLIENT_ARRAYS:
+            return self.array_key(cap) in self.client_enabled
         found = self._enable_set(cap)
         return found is not None and cap in found
 
     def set_enabled(self, cap: int, on: bool):
         if cap in CLIENT_ARRAYS:     # glEnable(GL_VERTEX_ARRAY) is glEnableClientState in Mesa
-            (self.client_enabled.add if on else self.client_enabled.discard)(cap)
+            key = self.array_key(cap)
+            (self.client_enabled.add if on else self.client_enabled.discard)(key)
             return
         if cap in TEXTURE_TARGETS or cap in TEXGEN_ENABLES:
             found = self._enable_set(cap)
