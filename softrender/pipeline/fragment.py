@@ -2,7 +2,8 @@
 
 A fragment (a pixel position, a window depth, a colour and a fog coordinate) goes through:
 scissor (done by the rasterizers: it narrows the rectangle they may write, so it costs nothing
-per fragment), polygon stipple (triangles), fog, alpha test, stencil test, depth test, stencil
+per fragment), polygon stipple (triangles), texturing and the colour sum (pipeline/texture.py,
+only in kernels whose key has texturing units), fog, alpha test, stencil test, depth test, stencil
 operations, blend or logic op, colour mask, write. Dithering does nothing on 8-bit colour
 buffers (llvmpipe ignores it).
 
@@ -28,8 +29,10 @@ from typing import NamedTuple
 import numpy as np
 
 from .. import constants as C
+from ..state.texture import color_sum
 from .jit import kernel
 from .rounding import fma32_fast
+from .texture import texture_state
 
 DEPTH_MAX = 16777215.0  # 2^24 - 1: the depth buffer holds 24-bit unsigned normalised values
 
@@ -44,6 +47,9 @@ class FragmentKey(NamedTuple):
     logic_op: int      # 1: a logic op other than COPY (it replaces blending)
     color_write: int   # 0: no channel written, 1: some (the mask is a value), 2: all
     stipple: int       # 1: polygon stipple (triangles only)
+    texture: int       # texturing units (0: no texturing; the units' state is in values)
+    tex_lod: int       # 1: some unit needs the level of detail (derivatives over each quad)
+    color_sum: int     # 1: the secondary colour is a varying of its own, added after texturing
 
     @property
     def one_pass(self) -> bool:
@@ -83,7 +89,8 @@ ONE_OVER_SQRT_LN2 = 1.201122408786449815
 # -- the state, normalised -----------------------------------------------------------------------
 
 def fragment_state(state, fb):
-    """(key, ivals, fvals) for the current state, rebuilt only after a state change."""
+    """(key, ivals, fvals, texture) for the current state, rebuilt only after a state change
+    (texture: the packed units of texture.texture_state)."""
     return state.derived("fragment", lambda s: _build(s, fb))
 
 
@@ -134,9 +141,10 @@ def _build(state, fb):
     if color_write == 0:      # nothing is written: the colour needs no computing
         blend = logic_op = fog = 0
     stipple = int(on(C.GL_POLYGON_STIPPLE) and not state.polygon.stipple.all())
+    tex = texture_state(state)
     key = FragmentKey(depth_test, depth_write, stencil, alpha_test, fog, blend, logic_op,
-                      color_write, stipple)
-    return key, ivals, fvals
+                      color_write, stipple, tex.n_units, int(tex.needs_lod), int(color_sum(state)))
+    return key, ivals, fvals, tex
 
 
 def _blend_values(state, ivals) -> bool:
@@ -177,6 +185,20 @@ def unorm8(value) -> int:
     value = float(value)
     value = min(value, 1.0) if value > 0.0 else 0.0
     return int(np.rint(np.float32(np.float32(value) * np.float32(255.0))))
+
+
+# -- the varyings' layout (pipeline/varyings.py) as the key fixes it -----------------------------
+
+@kernel(inline="always")
+def fog_column(key):
+    """The fog coordinate's column of the varyings."""
+    return 7 if key.color_sum else 4
+
+
+@kernel(inline="always")
+def texcoord_column(key):
+    """The first texturing unit's (s, t, r, q) column of the varyings."""
+    return fog_column(key) + (1 if key.fog else 0)
 
 
 # -- conversions -------------------------------------------------------------------------------
@@ -451,8 +473,8 @@ def shade(key, fvals, r, g, b, a, fogc):
 def write_fragment(color, depth, fops, x, y, z, r, g, b, a, fogc=0.0):
     """One fragment at pixel (x, y) with window depth z, colour (r, g, b, a) and fog coordinate
     fogc through every operation after rasterization (lines and points call this per pixel).
-    fops: (key, stencil buffer, ivals, fvals), from `line_point_ops`."""
-    key, stencil, ivals, fvals = fops
+    fops: (key, stencil buffer, ivals, fvals, texture ints, floats, texels), from `line_point_ops`."""
+    key, stencil, ivals, fvals = fops[0], fops[1], fops[2], fops[3]
     packed = shade(key, fvals, r, g, b, a, fogc)
     if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
         return
@@ -466,5 +488,5 @@ def line_point_ops(fragment, fb):
     """What the line and point rasterizers pass to write_fragment. They take the key as values,
     not as compiled constants: one kernel each for every state (lines and points are a small
     share of the fragments, and a family of variants per rasterizer would triple compile time)."""
-    key, ivals, fvals = fragment
-    return key, fb.stencil, ivals, fvals
+    key, ivals, fvals, tex = fragment
+    return (key, fb.stencil, ivals, fvals) + tex.arrays

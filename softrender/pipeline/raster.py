@@ -26,10 +26,11 @@ compiled once per fragment state key (fragment.FragmentKey), in one of two order
 import numpy as np
 from numba import prange
 
-from .fragment import (FragmentKey, compare, depth_stencil, depth_to_fixed,
+from .fragment import (FragmentKey, compare, depth_stencil, depth_to_fixed, fog_column, texcoord_column,
                        I_ALPHA_FUNC, I_ALPHA_REF, shade, write_color)
 from .jit import kernel
 from .rounding import F1, FHALF, fma32_fast
+from .texture import T_FIRST, T_NEEDS_LOD, environment, level_of_detail, sample
 from .parts import MAX_PARTS, part_bounds, workers
 from .scratch import scratch
 
@@ -112,17 +113,16 @@ def _at(floats, f, px, py_down):
 I_PX_LO, I_PX_HI, I_EDGES = 0, 1, 2   # edges: 3 x (a, b, c, t)
 N_INT = I_EDGES + 12
 # floats: x0, y0 (plane origin), z plane (origin value, d/dx, d/dy in llvmpipe's y-down space),
-# 1/w plane, the polygon offset, and the varying planes (value at vertex 0, d/dx, d/dy): colour
-# r, g, b, a, then the fog coordinate when fog is on
+# 1/w plane, the polygon offset, and the varying planes (value at vertex 0, d/dx, d/dy), one per
+# column of pipeline/varyings.py's layout (the key says which columns there are)
 F_X0, F_Y0, F_Z, F_Q, F_ZOFF = 0, 1, 2, 5, 8
 F_VARY = 9
-F_FOG = F_VARY + 12
 
 # How varyings are interpolated (bits): PERSPECTIVE divides by the 1/w plane (1/w differs
-# between vertices); FLAT keeps the colour constant over the triangle, as llvmpipe draws flat
-# shading and an unlit current colour (measured: exact, no 1/w round trip); the fog coordinate
-# stays smooth
-PERSPECTIVE, FLAT = 1, 2
+# between vertices); FLAT keeps the colours constant over the triangle, as llvmpipe draws flat
+# shading and an unlit current colour (measured: exact, no 1/w round trip): the primary colour,
+# and the secondary colour too with FLAT_SECONDARY; the fog and texture coordinates stay smooth
+PERSPECTIVE, FLAT, FLAT_SECONDARY = 1, 2, 4
 
 # Culling: which signs of the snapped area are dropped (bit 1: counter-clockwise, 2: clockwise)
 CULL_CCW, CULL_CW = 1, 2
@@ -213,9 +213,10 @@ def _setup(tris, win, vary, interp, bounds, height, cull, offset, rows, ints, fl
         q2 = np.float32(win[i2, 3]) if perspective else F1
         qj0, qj1 = (q1, q0) if area < 0 else (q0, q1)
         floats[t, F_Q], floats[t, F_Q + 1], floats[t, F_Q + 2] = _plane(win, j0, j1, i2, height, qj0, qj1, q2)
+        n_flat = (7 if interp & FLAT_SECONDARY else 4) if interp & FLAT else 0
         for j in range(n_vary):
             f = F_VARY + 3 * j
-            if j < 4 and interp & FLAT:     # llvmpipe's constant coefficients: no 1/w round trip
+            if j < n_flat:     # llvmpipe's constant coefficients: no 1/w round trip
                 floats[t, f], floats[t, f + 1], floats[t, f + 2] = np.float32(vary[j0, j]), 0.0, 0.0
                 continue
             floats[t, f], floats[t, f + 1], floats[t, f + 2] = _plane(
@@ -246,8 +247,57 @@ def _varyings(key, floats, t, interp, px, py_down):
     g = np.float32(_at(ft, c + 3, x, y) * wc)
     b = np.float32(_at(ft, c + 6, x, y) * wc)
     a = np.float32(_at(ft, c + 9, x, y) * wc)
-    fogc = np.float32(_at(ft, F_FOG, x, y) * w) if key.fog else np.float32(0.0)
+    fogc = np.float32(_at(ft, F_VARY + 3 * fog_column(key), x, y) * w) if key.fog else np.float32(0.0)
     return r, g, b, a, fogc
+
+
+@kernel(inline="always")
+def _texcoord(ft, c, interp, x, y):
+    """(s/q, t/q, r/q) from the planes of (s, t, r, q) starting at float c, at pixel (x, y):
+    perspective-correct, then multiplied by 1/q, as Mesa lowers TXP."""
+    w = F1 / _at(ft, F_Q, x, y) if interp & PERSPECTIVE else F1
+    s = np.float32(_at(ft, c, x, y) * w)
+    t = np.float32(_at(ft, c + 3, x, y) * w)
+    r = np.float32(_at(ft, c + 6, x, y) * w)
+    q = np.float32(_at(ft, c + 9, x, y) * w)
+    rq = np.float32(F1 / q)
+    return np.float32(s * rq), np.float32(t * rq), np.float32(r * rq)
+
+
+@kernel()
+def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_floats, texels, work):
+    """The colour after texturing and the colour sum for triangle t's fragment at (px, py_down):
+    each unit sampled at its coordinates, its level of detail from the 2x2 quad (aligned in
+    llvmpipe's y-down space) that holds the pixel, then the environments unit after unit."""
+    ft = floats[t]
+    x = np.float32(px)
+    y = np.float32(py_down)
+    qx = np.float32(px & ~1)
+    qy = np.float32(py_down & ~1)
+    for slot in range(key.texture):
+        ti = tex_ints[slot]
+        tf = tex_floats[slot]
+        c = F_VARY + 3 * (texcoord_column(key) + 4 * slot)
+        s, tc, rc = _texcoord(ft, c, interp, x, y)
+        level0 = level1 = ti[T_FIRST]
+        frac = np.float32(0.0)
+        minified = False
+        if key.tex_lod and ti[T_NEEDS_LOD]:
+            s0, t0, r0 = _texcoord(ft, c, interp, qx, qy)
+            s1, t1, r1 = _texcoord(ft, c, interp, qx + F1, qy)
+            s2, t2, r2 = _texcoord(ft, c, interp, qx, qy + F1)
+            level0, level1, frac, minified = level_of_detail(
+                ti, tf, np.float32(s1 - s0), np.float32(t1 - t0), np.float32(r1 - r0),
+                np.float32(s2 - s0), np.float32(t2 - t0), np.float32(r2 - r0))
+        work[slot, 0], work[slot, 1], work[slot, 2], work[slot, 3] = sample(
+            ti, tf, texels, s, tc, rc, level0, level1, frac, minified)
+    r, g, b, a = environment(tex_ints, tex_floats, work, key.texture, r, g, b, a)
+    if key.color_sum:
+        wc = F1 if interp & FLAT else (F1 / _at(ft, F_Q, x, y) if interp & PERSPECTIVE else F1)
+        r = np.float32(r + np.float32(_at(ft, F_VARY + 12, x, y) * wc))
+        g = np.float32(g + np.float32(_at(ft, F_VARY + 15, x, y) * wc))
+        b = np.float32(b + np.float32(_at(ft, F_VARY + 18, x, y) * wc))
+    return r, g, b, a
 
 
 @kernel(inline="always")
@@ -269,7 +319,7 @@ def _row_span(ints, t, py):
 
 @kernel(inline="always")
 def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base,
-                   ivals, fvals, stipple):
+                   ivals, fvals, stipple, tex_ints, tex_floats, texels):
     """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes: coverage,
     stipple, stencil and depth, marking in `owner` each pixel's last triangle t whose fragment
     passed (as base + t: values below `base` are older draws'); then each marked pixel's colour
@@ -309,6 +359,7 @@ def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
                 last[r] = max(last[r], hi)
     if key.color_write == 0:
         return
+    work = np.empty((key.texture + 3, 4), dtype=np.float32)
     for r in range(y_hi - y_lo):
         py = y_lo + r
         orow = owner[py]
@@ -316,17 +367,21 @@ def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
             t = orow[px] - base
             if t >= 0:
                 cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
+                if key.texture:
+                    cr, cg, cb, ca = _textured(key, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
+                                               tex_ints, tex_floats, texels, work)
                 write_color(key, color, ivals, px, py, shade(key, fvals, cr, cg, cb, ca, fogc))
 
 
 @kernel(inline="always")
 def _band_one_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals,
-                   stipple):
+                   stipple, tex_ints, tex_floats, texels):
     """Rows y_lo..y_hi-1 of every triangle, in submission order, each fragment shaded and taken
     through the whole chain as it comes: alpha test, stencil and depth, blend or logic op, mask."""
     height = color.shape[0]
     width = color.shape[1]
     zspan = np.empty(width + 1, dtype=np.uint32)
+    work = np.empty((key.texture + 3, 4), dtype=np.float32)
     tests = key.depth_test or key.stencil
     for t in range(rows.shape[0]):
         if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
@@ -345,6 +400,9 @@ def _band_one_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
                 if key.stipple and not stipple[py & 31, px & 31]:
                     continue
                 cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
+                if key.texture:
+                    cr, cg, cb, ca = _textured(key, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
+                                               tex_ints, tex_floats, texels, work)
                 packed = shade(key, fvals, cr, cg, cb, ca, fogc)
                 if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
                     continue
@@ -357,20 +415,24 @@ def _band_kernel(key: FragmentKey):
     """The band loop compiled for one fragment key, in the order the key needs (cached on disk
     per key: numba keys a closure's cache entry by the values it closes over, plain ints here).
     The operations a key leaves out are not in the compiled loop at all."""
-    depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on = (int(v) for v in key)
+    (depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on,
+     texture, tex_lod, csum) = (int(v) for v in key)
 
     @kernel(nogil=True)
-    def one_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
+    def one_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple,
+                 tex_ints, tex_floats, texels):
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
-                        color_write, stipple_on)
-        _band_one_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals, stipple)
+                        color_write, stipple_on, texture, tex_lod, csum)
+        _band_one_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals, stipple,
+                       tex_ints, tex_floats, texels)
 
     @kernel(nogil=True)
-    def two_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple):
+    def two_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple,
+                 tex_ints, tex_floats, texels):
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
-                        color_write, stipple_on)
+                        color_write, stipple_on, texture, tex_lod, csum)
         _band_two_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base,
-                       ivals, fvals, stipple)
+                       ivals, fvals, stipple, tex_ints, tex_floats, texels)
 
     return one_pass if key.one_pass else two_pass
 
@@ -417,22 +479,23 @@ NO_OFFSET = np.zeros(0, dtype=np.float32)
 def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull=0, offset=NO_OFFSET,
                      flat=False):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
-    `vary` (N, K): colour, then the fog coordinate when fog is on) into the framebuffer `fb`
-    within `bounds` (x0, y0, x1, y1). `fragment`: (key, ivals, fvals) of fragment.fragment_state;
+    `vary` (N, K): the columns of pipeline/varyings.py's layout) into the framebuffer `fb`
+    within `bounds` (x0, y0, x1, y1). `fragment`: (key, ivals, fvals, texture) of
+    fragment.fragment_state;
     `stipple`: the 32x32 polygon stipple mask; `cull`: CULL_* bits; `offset`: the polygon offset
     (units in depth-buffer units scaled to [0, 1], factor) as float32, or empty; `flat`: every
     vertex holds its triangle's colour (flat shading, or an unlit current colour)."""
-    key, ivals, fvals = fragment
+    key, ivals, fvals, tex = fragment
     n = tris.shape[0]
     rows = scratch("raster.rows", n, 2, np.int32)
     ints = scratch("raster.ints", n, N_INT, np.int64)
     floats = scratch("raster.floats", n, F_VARY + 3 * vary.shape[1], np.float64)
-    interp = (PERSPECTIVE if persp else 0) | (FLAT if flat else 0)
+    interp = (PERSPECTIVE if persp else 0) | (FLAT if flat else 0) | (FLAT_SECONDARY if key.color_sum else 0)
     _setup_all(tris, win, vary, interp, bounds, fb.height, cull, offset, rows, ints, floats)
     owner, base = _OWNERS.take(fb.color32.shape, n) if not key.one_pass else (_NO_OWNER, 0)
     band = band_kernel(key)
     args = (rows, ints, floats, interp)
-    buffers = (fb.color32, fb.depth, fb.stencil, owner, base, ivals, fvals, stipple)
+    buffers = (fb.color32, fb.depth, fb.stencil, owner, base, ivals, fvals, stipple) + tex.arrays
     y0, y1 = int(bounds[1]), int(bounds[3])
     if _covered_estimate(rows, ints) < PARALLEL_MIN_PIXELS:
         band(*args, y0, y1, *buffers)

@@ -33,16 +33,20 @@ import math
 
 import numpy as np
 
-from .fragment import write_fragment
+from .fragment import fog_column, texcoord_column, write_fragment
 from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, iround, snap
 from .raster_points import triangle_plane
 from .stipple import stipple_pieces
+from .texture import T_FIRST, T_NEEDS_LOD, environment, level_of_detail, sample
 
 MAX_LINE_WIDTH = np.float32(255.0)
-# With fog on, colors has a fifth column, the fog coordinate; its plane is A0/ADX/ADY[:, 10]
-FOG_COLUMN = 4
-FOG_PLANE = 10   # llvmpipe's GL_ALIASED_LINE_WIDTH_RANGE upper end
+# Planes A0/ADX/ADY[:, k]: colour 0-3, 1/w 4, z 5, a smooth line's coverage attribute 6-9, then
+# the varyings after the colour (pipeline/varyings.py: secondary colour, fog coordinate, texture
+# coordinates), column j >= 4 in plane EXTRA_PLANE + j - 4
+EXTRA_PLANE = 10
+
+
 
 
 @kernel(inline="always")
@@ -237,13 +241,19 @@ def _line(win, colors, ia, ib, flat, fixed_width, color_fb, depth_fb, fops,
         ADX[0, k] = dadx
         ADY[0, k] = dady
         A0[0, k] = np.float32(a1 - np.float32(np.float32(dadx * ox) + np.float32(dady * oy)))
-    if colors.shape[1] > FOG_COLUMN:      # the fog coordinate: like a colour, but never flat
-        a1 = np.float32(np.float32(colors[ia, FOG_COLUMN]) * w1)
-        da = np.float32(a1 - np.float32(np.float32(colors[ib, FOG_COLUMN]) * w2))
-        ADX[0, FOG_PLANE] = np.float32(np.float32(da * pdx) * oneoverarea)
-        ADY[0, FOG_PLANE] = np.float32(np.float32(da * pdy) * oneoverarea)
-        A0[0, FOG_PLANE] = np.float32(a1 - np.float32(np.float32(ADX[0, FOG_PLANE] * ox)
-                                                      + np.float32(ADY[0, FOG_PLANE] * oy)))
+    n_flat = 7 if fops[0].color_sum else 4
+    for j in range(4, colors.shape[1]):   # secondary colour (flat as the colour), fog, texcoords
+        p = EXTRA_PLANE + j - 4
+        if flat and j < n_flat:
+            A0[0, p] = colors[ib, j]
+            ADX[0, p] = F0
+            ADY[0, p] = F0
+            continue
+        a1 = np.float32(np.float32(colors[ia, j]) * w1)
+        da = np.float32(a1 - np.float32(np.float32(colors[ib, j]) * w2))
+        ADX[0, p] = np.float32(np.float32(da * pdx) * oneoverarea)
+        ADY[0, p] = np.float32(np.float32(da * pdy) * oneoverarea)
+        A0[0, p] = np.float32(a1 - np.float32(np.float32(ADX[0, p] * ox) + np.float32(ADY[0, p] * oy)))
 
     _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, 0, y_down, color_fb, depth_fb, fops,
                gx0, gy0, gx1, gy1, y_down, H)
@@ -319,17 +329,77 @@ def _fill_quad(X, Y, C, DX, DY, A0, ADX, ADY, flat, smooth, bottom_rule, color_f
                 g_ = np.float32(fma32(ADY[0, 1], fy, fma32(ADX[0, 1], fx, A0[0, 1])) * inv)
                 b_ = np.float32(fma32(ADY[0, 2], fy, fma32(ADX[0, 2], fx, A0[0, 2])) * inv)
                 a_ = np.float32(fma32(ADY[0, 3], fy, fma32(ADX[0, 3], fx, A0[0, 3])) * inv)
+            if fops[0].texture or fops[0].color_sum:
+                r_, g_, b_, a_ = _textured(fops, A0, ADX, ADY, 0, px, py, flat, r_, g_, b_, a_)
             write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_, fogc)
 
 
 @kernel(inline="always")
 def _fog_coordinate(fops, A0, ADX, ADY, t, fx, fy):
-    """The fog coordinate at (fx, fy) from plane t's FOG_PLANE (perspective-correct), while fog
+    """The fog coordinate at (fx, fy) from plane t's fog plane (perspective-correct), while fog
     is on; else 0."""
     if not fops[0].fog:
         return F0
+    return _varying(A0, ADX, ADY, t, EXTRA_PLANE + fog_column(fops[0]) - 4, fx, fy)
+
+
+@kernel(inline="always")
+def _varying(A0, ADX, ADY, t, p, fx, fy):
+    """Plane p of triangle t at (fx, fy), perspective-correct."""
     inv = np.float32(F1 / fma32(ADY[t, 4], fy, fma32(ADX[t, 4], fx, A0[t, 4])))
-    return np.float32(fma32(ADY[t, FOG_PLANE], fy, fma32(ADX[t, FOG_PLANE], fx, A0[t, FOG_PLANE])) * inv)
+    return np.float32(fma32(ADY[t, p], fy, fma32(ADX[t, p], fx, A0[t, p])) * inv)
+
+
+@kernel(inline="always")
+def _texcoord(A0, ADX, ADY, t, p, fx, fy):
+    """(s/q, t/q, r/q) from the planes p..p+3 at (fx, fy)."""
+    rq = np.float32(F1 / _varying(A0, ADX, ADY, t, p + 3, fx, fy))
+    return (np.float32(_varying(A0, ADX, ADY, t, p, fx, fy) * rq),
+            np.float32(_varying(A0, ADX, ADY, t, p + 1, fx, fy) * rq),
+            np.float32(_varying(A0, ADX, ADY, t, p + 2, fx, fy) * rq))
+
+
+@kernel()
+def _textured(fops, A0, ADX, ADY, t, px, py, flat, r, g, b, a):
+    """The colour after texturing and the colour sum of the fragment at pixel (px, py) (Gallium
+    rows), each unit's level of detail from the 2x2 quad holding it, as for triangles."""
+    key = fops[0]
+    ti_all, tf_all, texels = fops[4], fops[5], fops[6]
+    work = np.empty((key.texture + 3, 4), np.float32)
+    fx = np.float32(px)
+    fy = np.float32(py)
+    qx = np.float32(px & ~1)
+    qy = np.float32(py & ~1)
+    for slot in range(key.texture):
+        ti = ti_all[slot]
+        tf = tf_all[slot]
+        p = EXTRA_PLANE + texcoord_column(key) - 4 + 4 * slot
+        s, tc, rc = _texcoord(A0, ADX, ADY, t, p, fx, fy)
+        level0 = level1 = ti[T_FIRST]
+        frac = F0
+        minified = False
+        if key.tex_lod and ti[T_NEEDS_LOD]:
+            s0, t0, r0 = _texcoord(A0, ADX, ADY, t, p, qx, qy)
+            s1, t1, r1 = _texcoord(A0, ADX, ADY, t, p, qx + F1, qy)
+            s2, t2, r2 = _texcoord(A0, ADX, ADY, t, p, qx, qy + F1)
+            level0, level1, frac, minified = level_of_detail(
+                ti, tf, np.float32(s1 - s0), np.float32(t1 - t0), np.float32(r1 - r0),
+                np.float32(s2 - s0), np.float32(t2 - t0), np.float32(r2 - r0))
+        work[slot, 0], work[slot, 1], work[slot, 2], work[slot, 3] = sample(
+            ti, tf, texels, s, tc, rc, level0, level1, frac, minified)
+    if key.texture:
+        r, g, b, a = environment(ti_all, tf_all, work, key.texture, r, g, b, a)
+    if key.color_sum:
+        for k in range(3):
+            p = EXTRA_PLANE + k
+            v = A0[t, p] if flat else _varying(A0, ADX, ADY, t, p, fx, fy)
+            if k == 0:
+                r = np.float32(r + v)
+            elif k == 1:
+                g = np.float32(g + v)
+            else:
+                b = np.float32(b + v)
+    return r, g, b, a
 
 
 @kernel(inline="always")
@@ -381,6 +451,8 @@ def _smooth_rows(X, Y, C, DX, DY, A0, ADX, ADY, flat, bx0, bx1, by0, by1, y_down
                 g_ = np.float32(fma32(ADY[t, 1], fy, fma32(ADX[t, 1], fx, A0[t, 1])) * inv)
                 b_ = np.float32(fma32(ADY[t, 2], fy, fma32(ADX[t, 2], fx, A0[t, 2])) * inv)
                 a_ = np.float32(fma32(ADY[t, 3], fy, fma32(ADX[t, 3], fx, A0[t, 3])) * inv)
+            if fops[0].texture or fops[0].color_sum:
+                r_, g_, b_, a_ = _textured(fops, A0, ADX, ADY, t, px, py, flat, r_, g_, b_, a_)
             a_ = np.float32(a_ * _smooth_coverage(A0, ADX, ADY, t, fx, fy, inv))
             fogc = _fog_coordinate(fops, A0, ADX, ADY, t, fx, fy)
             write_fragment(color_fb, depth_fb, fops, px, gl_y, z, r_, g_, b_, a_, fogc)
@@ -449,8 +521,10 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
         V[c, 9] = np.float32(half_width * q)
         V[c, 10] = np.float32(np.float32(along * hl) * q)
         V[c, 11] = np.float32(hl * q)
-        if colors.shape[1] > FOG_COLUMN:
-            V[c, 2 + FOG_PLANE] = np.float32(np.float32(colors[v, FOG_COLUMN]) * q)
+        n_flat = 7 if fops[0].color_sum else 4
+        for j in range(4, colors.shape[1]):
+            V[c, 2 + EXTRA_PLANE + j - 4] = colors[v, j] if flat and j < n_flat else np.float32(
+                np.float32(colors[v, j]) * q)
     # the outline v0 -> v2 -> v3 -> v1, in the winding the edge rule expects (as _line's)
     order = (0, 2, 3, 1)
     xs = np.empty(4, np.int64)
@@ -479,8 +553,9 @@ def _smooth_line(win, colors, ia, ib, flat, half_width, color_fb, depth_fb, fops
         if (V[b, 0] - V[a, 0]) * (V[c, 1] - V[a, 1]) - (V[c, 0] - V[a, 0]) * (V[b, 1] - V[a, 1]) > 0:
             a, b = b, a
         row = first if t == 0 else 1 - first
-        for k in range(FOG_PLANE + 1 if colors.shape[1] > FOG_COLUMN else FOG_PLANE):
-            if flat and k < 4:
+        n_flat = 7 if fops[0].color_sum else 4
+        for k in range(EXTRA_PLANE + colors.shape[1] - 4):
+            if flat and (k < 4 or EXTRA_PLANE <= k < EXTRA_PLANE + n_flat - 4):
                 A0[row, k] = V[2 if t == 0 else 3, 2 + k]
                 ADX[row, k] = F0
                 ADY[row, k] = F0
@@ -496,8 +571,8 @@ def raster_lines(win, colors, segments, flat, width, smooth, stipple, resets, co
                  depth_fb, fops, bounds, y_down=1, counter=0):
     """Rasterize line segments and send every covered pixel to fragment.write_fragment.
 
-    win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, 4) in [0, 1], or
-    (N, 5) with the fog coordinate while fog is on;
+    win: float64 (N, 4) window x, y, z and 1/w_clip; colors: float32 (N, K): the varyings of
+    pipeline/varyings.py's layout (colour in [0, 1] first);
     segments: int32 (M, 2) vertex pairs, already clipped to the view volume; flat: 1 takes the
     whole segment's colour from its second vertex; width: the GL line width; smooth: 1 for
     GL_LINE_SMOOTH (_smooth_line);
@@ -554,9 +629,9 @@ def _aliased_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops,
     C = np.zeros(4, np.int64)
     DX = np.zeros(4, np.int64)
     DY = np.zeros(4, np.int64)
-    A0 = np.zeros((2, FOG_PLANE + 1), np.float32)
-    ADX = np.zeros((2, FOG_PLANE + 1), np.float32)
-    ADY = np.zeros((2, FOG_PLANE + 1), np.float32)
+    A0 = np.zeros((2, EXTRA_PLANE + max(colors.shape[1] - 4, 1)), np.float32)
+    ADX = np.zeros_like(A0)
+    ADY = np.zeros_like(A0)
     for s in range(segments.shape[0]):
         _line(win, colors, segments[s, 0], segments[s, 1], flat, fixed_width, color_fb,
               depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX, ADY)
@@ -571,10 +646,10 @@ def _smooth_lines(win, colors, segments, flat, width, color_fb, depth_fb, fops, 
     C = np.zeros(4, np.int64)
     DX = np.zeros(4, np.int64)
     DY = np.zeros(4, np.int64)
-    A0 = np.zeros((2, FOG_PLANE + 1), np.float32)
-    ADX = np.zeros((2, FOG_PLANE + 1), np.float32)
-    ADY = np.zeros((2, FOG_PLANE + 1), np.float32)
-    V = np.zeros((4, 3 + FOG_PLANE), np.float32)
+    A0 = np.zeros((2, EXTRA_PLANE + max(colors.shape[1] - 4, 1)), np.float32)
+    ADX = np.zeros_like(A0)
+    ADY = np.zeros_like(A0)
+    V = np.zeros((4, 2 + A0.shape[1]), np.float32)
     for s in range(segments.shape[0]):
         _smooth_line(win, colors, segments[s, 0], segments[s, 1], flat, half_width, color_fb,
                      depth_fb, fops, gx0, gy0, gx1, gy1, y_down, H, X, Y, C, DX, DY, A0, ADX,

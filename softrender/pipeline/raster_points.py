@@ -22,9 +22,10 @@ float32. y_down=0 gives the unflipped rules of a GL framebuffer object.
 """
 import numpy as np
 
-from .fragment import write_fragment
+from .fragment import fog_column, texcoord_column, write_fragment
 from .jit import kernel
 from .rounding import F0, F1, FHALF, FIXED_ONE, FIXED_ORDER, fma32, snap
+from .texture import texture_constant
 
 MAX_POINT_SIZE = np.float32(255.0)   # llvmpipe's GL_ALIASED_POINT_SIZE_RANGE upper end
 
@@ -164,15 +165,34 @@ def _coverage(P, X0, Y0, X2, Y2, px, py, k):
 
 
 @kernel(inline="always")
-def _point_colour(colors, v, w):
-    """The vertex colour and fog coordinate (0 while fog is off: colors has no fifth column)
-    through llvmpipe's perspective path: (c * q) * (1 / q), q = 1/w_clip."""
+def _constant(colors, v, j, w, inv):
+    """Varying j of vertex v through llvmpipe's perspective path: (c * q) * (1 / q), q = 1/w_clip."""
+    return np.float32(np.float32(np.float32(colors[v, j]) * w) * inv)
+
+
+@kernel(inline="always")
+def _point_colour(fops, colors, v, w, work, coords):
+    """The point's colour after texturing and the colour sum, and its fog coordinate (0 while
+    fog is off), each varying constant over the point."""
+    key = fops[0]
     inv = np.float32(F1 / w)
-    fogc = np.float32(np.float32(np.float32(colors[v, 4]) * w) * inv) if colors.shape[1] > 4 else np.float32(0.0)
-    return (np.float32(np.float32(np.float32(colors[v, 0]) * w) * inv),
-            np.float32(np.float32(np.float32(colors[v, 1]) * w) * inv),
-            np.float32(np.float32(np.float32(colors[v, 2]) * w) * inv),
-            np.float32(np.float32(np.float32(colors[v, 3]) * w) * inv), fogc)
+    fogc = _constant(colors, v, fog_column(key), w, inv) if key.fog else np.float32(0.0)
+    r = _constant(colors, v, 0, w, inv)
+    g = _constant(colors, v, 1, w, inv)
+    b = _constant(colors, v, 2, w, inv)
+    a = _constant(colors, v, 3, w, inv)
+    if key.texture:
+        for slot in range(key.texture):
+            c = texcoord_column(key) + 4 * slot
+            rq = np.float32(F1 / _constant(colors, v, c + 3, w, inv))
+            for k in range(3):
+                coords[slot, k] = np.float32(_constant(colors, v, c + k, w, inv) * rq)
+        r, g, b, a = texture_constant(fops[4], fops[5], fops[6], work, key.texture, coords, r, g, b, a)
+    if key.color_sum:
+        r = np.float32(r + _constant(colors, v, 4, w, inv))
+        g = np.float32(g + _constant(colors, v, 5, w, inv))
+        b = np.float32(b + _constant(colors, v, 6, w, inv))
+    return r, g, b, a, fogc
 
 
 def raster_points(win, colors, sizes, smooth, color_fb, depth_fb, fops, bounds, y_down=1):
@@ -204,6 +224,8 @@ def _aliased_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down
     gx1 = np.int64(bounds[2])
     gy0 = np.int64(bounds[1])
     gy1 = np.int64(bounds[3])
+    work = np.empty((fops[0].texture + 3, 4), np.float32)
+    coords = np.empty((fops[0].texture, 3), np.float32)
     for v in range(win.shape[0]):
         if per_vertex:
             n = point_pixels(sizes[v + 1])
@@ -225,7 +247,7 @@ def _aliased_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down
         if xa >= xb or ya >= yb:
             continue
         z = np.float32(win[v, 2])
-        r, g, b, a, fogc = _point_colour(colors, v, np.float32(win[v, 3]))
+        r, g, b, a, fogc = _point_colour(fops, colors, v, np.float32(win[v, 3]), work, coords)
         for py in range(ya, yb):
             for px in range(xa, xb):
                 write_fragment(color_fb, depth_fb, fops, px, py, z, r, g, b, a, fogc)
@@ -240,6 +262,8 @@ def _smooth_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down)
     # the square's half side: 1 up to size 2, else size / 2; with attenuation the vertex's size / 2
     radius = F1 if sizes[0] <= np.float32(2.0) else np.float32(FHALF * sizes[0])
     P = np.zeros((2, 9), np.float32)
+    work = np.empty((fops[0].texture + 3, 4), np.float32)
+    coords = np.empty((fops[0].texture, 3), np.float32)
     for v in range(win.shape[0]):
         xf = np.float32(win[v, 0])
         yw = win[v, 1]
@@ -267,7 +291,7 @@ def _smooth_points(win, colors, sizes, color_fb, depth_fb, fops, bounds, y_down)
         if xa >= xb or ya >= yb:
             continue
         z = np.float32(win[v, 2])
-        r, g, b, a, fogc = _point_colour(colors, v, w)
+        r, g, b, a, fogc = _point_colour(fops, colors, v, w, work, coords)
         for py in range(ya, yb):
             for px in range(xa, xb):
                 cover = _coverage(P, X0, Y0, X2, Y2, px, (H - 1 - py) if y_down else py, k)

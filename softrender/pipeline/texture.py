@@ -16,7 +16,7 @@ Packing (`texture_state`, once per state change; the texels once per object vers
 Which path llvmpipe takes (lp_build_sample_soa_code): the 8-bit AoS path for these 8-bit
 formats when every wrap of the target is REPEAT or CLAMP_TO_EDGE: NEAREST floors u*size; LINEAR
 rounds u*size*256 to an integer, subtracts 128 and splits it into a texel (>> 8) and an 8-bit
-weight (& 255), filtering as a + ((w * (b - a)) >> 8); the mipmap weight is trunc(frac*256).
+weight (& 255), filtering as a + ((w * (b - a) + 128) >> 8); the mipmap weight is trunc(frac*256).
 Otherwise (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT) the float SoA path: texels as c/255,
 LINEAR at u*size - 0.5 with float weights and fused lerps, the border colour as floats.
 The "linear" rasterizer (lp_linear*.c), which takes simple textured draws without a depth
@@ -299,8 +299,9 @@ def _mantissa(x):
 
 @kernel(inline="always")
 def _lerp8(w, a, b):
-    """llvmpipe's 8-bit lerp with a weight in 1/256: a + floor(w * (b - a) / 256)."""
-    return a + ((w * (b - a)) >> 8)
+    """llvmpipe's 8-bit lerp with a weight in 1/256, rounded as its pmulhrsw computes
+    (w * ((b - a) << 7) + 2^14) >> 15: a + floor((w * (b - a) + 128) / 256)."""
+    return a + ((w * (b - a) + 128) >> 8)
 
 
 @kernel(inline="always")
@@ -680,3 +681,38 @@ def environment(ti_all, tf_all, work, n_units, r, g, b, a):
         for k in range(4):
             work[prev, k] = work[out, k]
     return work[prev, 0], work[prev, 1], work[prev, 2], work[prev, 3]
+
+
+@kernel()
+def texture_constant(ti_all, tf_all, texels, work, n_units, coords, r, g, b, a):
+    """The colour after texturing a fragment whose coordinates do not vary over its primitive
+    (points, the raster position): coords (n_units, 3) holds each unit's s/q, t/q, r/q; the
+    derivatives are zero, so the level of detail is that of rho = 0."""
+    for slot in range(n_units):
+        ti = ti_all[slot]
+        tf = tf_all[slot]
+        level0 = level1 = ti[T_FIRST]
+        frac = np.float32(0.0)
+        minified = False
+        if ti[T_NEEDS_LOD]:
+            zero = np.float32(0.0)
+            level0, level1, frac, minified = level_of_detail(ti, tf, zero, zero, zero, zero, zero, zero)
+        work[slot, 0], work[slot, 1], work[slot, 2], work[slot, 3] = sample(
+            ti, tf, texels, coords[slot, 0], coords[slot, 1], coords[slot, 2], level0, level1, frac, minified)
+    return environment(ti_all, tf_all, work, n_units, r, g, b, a)
+
+
+def texture_fragment(tex, texcoords, color):
+    """The colour (r, g, b, a) of a fragment with texture coordinates `texcoords` (one (s, t, r,
+    q) per texturing unit, constant over its primitive: a bitmap's or pixel rectangle's
+    fragments take the raster position's) and colour `color` after texturing, for the packed
+    state `tex` of texture_state."""
+    if not tex.n_units:
+        return tuple(np.float32(c) for c in color)
+    coords = np.zeros((tex.n_units, 3), np.float32)
+    for slot, (s, t, r, q) in enumerate(np.asarray(texcoords, np.float32).reshape(-1, 4)[:tex.n_units]):
+        rq = np.float32(np.float32(1.0) / q)
+        coords[slot] = (np.float32(s * rq), np.float32(t * rq), np.float32(r * rq))
+    work = np.empty((tex.n_units + 3, 4), np.float32)
+    return texture_constant(tex.ints, tex.floats, tex.texels, work, tex.n_units, coords,
+                            *(np.float32(c) for c in color))
