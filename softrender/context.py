@@ -157,12 +157,14 @@ class Context:
 
     `lighting_model` chooses the lighting equation: "opengl" (the default: OpenGL's, computed as
     Mesa computes it) or "course" (the course text's simplified formulas, see
-    softrender.pipeline.lighting.course_colors).
+    softrender.pipeline.lighting.course_colors). `texture_model` likewise chooses the nearest
+    texel: "opengl" (floor(u * size)) or "course" (the course text's round(u * size); see
+    softrender.pipeline.texture).
     """
 
     def __init__(self, width: int, height: int, lighting_model: str = "opengl", *,
                  alpha_bits: int = 8, depth_bits: int = 24, stencil_bits: int = 8,
-                 accum_bits: int = 0):
+                 accum_bits: int = 0, texture_model: str = "opengl"):
         if not (isinstance(width, int) and isinstance(height, int) and 0 < width <= 16384
                 and 0 < height <= 16384):
             raise ValueError(f"Context size must be positive integers up to 16384, got {width}x{height}")
@@ -170,6 +172,7 @@ class Context:
         self.framebuffer = Framebuffer(width, height, alpha_bits, depth_bits, stencil_bits, accum_bits)
         self.state = State(width, height)
         self.state.light.set_model(lighting_model)
+        self.state.textures.set_model(texture_model)
         self.state.visual.update(alpha_bits=alpha_bits, depth_bits=depth_bits,
                                  stencil_bits=stencil_bits, accum_bits=accum_bits)
         self.error = GL_NO_ERROR

@@ -22,6 +22,10 @@ LINEAR at u*size - 0.5 with float weights and fused lerps, the border colour as 
 The "linear" rasterizer (lp_linear*.c), which takes simple textured draws without a depth
 buffer, never runs here: the reference context always has a 24-bit depth buffer.
 
+The course mode (softrender.Context(w, h, texture_model="course")): NEAREST picks the texel
+round(u * size) (halves up) instead of floor(u * size), as the course text states it; everything
+else stays OpenGL's.
+
 Level of detail (lp_build_lod_selector, per 2x2 quad: the derivatives are the differences of
 s/q, t/q, r/q between the quad's top-left pixel and its right and lower neighbours in llvmpipe's
 y-down window space): rho^2 = max((w ds/dx)^2 + (h dt/dx)^2 [+ (d dr/dx)^2], the same in y) (the
@@ -44,8 +48,8 @@ AOS_MAX_UNITS = 8
 # ints, per unit
 (T_DIMS, T_AOS, T_MIN, T_MAG, T_MIP, T_WRAP_S, T_WRAP_T, T_WRAP_R, T_FIRST, T_LAST, T_LOD_FAST,
  T_MIN_MAX_EQUAL, T_APPLY_MIN, T_APPLY_MAX, T_BIAS, T_NEEDS_LOD, T_MODE_RGB, T_MODE_A,
- T_SRC_RGB, T_OP_RGB, T_SRC_A, T_OP_A, T_LEVELS) = (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13,
-                                                     14, 15, 16, 17, 18, 21, 24, 27, 30)
+ T_SRC_RGB, T_OP_RGB, T_SRC_A, T_OP_A, T_COURSE, T_LEVELS) = (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
+                                                               13, 14, 15, 16, 17, 18, 21, 24, 27, 30, 31)
 N_INTS = T_LEVELS + 4 * MAX_LEVELS          # per level: width, height, depth, texel offset
 # floats, per unit
 F_BORDER, F_MIN_LOD, F_MAX_LOD, F_BIAS, F_ENV, F_RGB_SCALE, F_ALPHA_SCALE, N_FLOATS = 0, 4, 5, 6, 7, 11, 12, 13
@@ -113,6 +117,7 @@ def _pack(state) -> TextureState:
             chunks.append(texels.reshape(-1))
             offset += texels.size
         _sampler(ints[slot], floats[slot], target, obj, state.textures.units[index])
+        ints[slot, T_COURSE] = int(state.textures.model == "course")
         _environment(ints[slot], floats[slot], state.textures.units[index].env,
                      obj.image(obj.base_level).base_format, slots)
     texels = np.concatenate(chunks) if chunks else np.zeros(1, np.uint32)
@@ -396,6 +401,19 @@ def _channel(c, k):
     return np.int64((c >> (8 * k)) & 0xFF)
 
 
+@kernel(inline="always")
+def _course_nearest(s, size, wrap):
+    """The course text's nearest texel: u * size rounded (halves up) where OpenGL floors it,
+    then wrapped (REPEAT, MIRRORED_REPEAT) or clamped to the image."""
+    i = _ifloor(np.float32(np.float32(s * np.float32(size)) + np.float32(0.5)))
+    if wrap == W_REPEAT:
+        return i % size
+    if wrap == W_MIRROR:
+        i = i % (2 * size)
+        return i if i < size else 2 * size - 1 - i
+    return min(max(i, 0), size - 1)
+
+
 @kernel()
 def _aos_nearest_coord(s, size, wrap):
     """The texel index of a nearest sample on the AoS path (lp_build_sample_wrap_nearest_int)."""
@@ -434,6 +452,12 @@ def _aos_sample(ti, texels, level, linear, s, t, r):
     h = ti[lv + 1]
     d = ti[lv + 2]
     off = ti[lv + 3]
+    if not linear and ti[T_COURSE]:
+        x = _course_nearest(s, w, ti[T_WRAP_S])
+        y = _course_nearest(t, h, ti[T_WRAP_T]) if dims > 1 else 0
+        z = _course_nearest(r, d, ti[T_WRAP_R]) if dims > 2 else 0
+        c = _texel(texels, off, w, h, x, y, z)
+        return _channel(c, 0), _channel(c, 1), _channel(c, 2), _channel(c, 3)
     if not linear:
         x = _aos_nearest_coord(s, w, ti[T_WRAP_S])
         y = _aos_nearest_coord(t, h, ti[T_WRAP_T]) if dims > 1 else 0
@@ -550,6 +574,11 @@ def _soa_sample(ti, tf, texels, level, linear, s, t, r, k):
     h = ti[lv + 1]
     d = ti[lv + 2]
     off = ti[lv + 3]
+    if not linear and ti[T_COURSE]:
+        x = _course_nearest(s, w, ti[T_WRAP_S])
+        y = _course_nearest(t, h, ti[T_WRAP_T]) if dims > 1 else 0
+        z = _course_nearest(r, d, ti[T_WRAP_R]) if dims > 2 else 0
+        return _soa_texel(ti, tf, texels, off, w, h, d, x, y, z, k)
     if not linear:
         x = _soa_nearest_coord(s, w, ti[T_WRAP_S])
         y = _soa_nearest_coord(t, h, ti[T_WRAP_T]) if dims > 1 else 0
@@ -672,12 +701,13 @@ def environment(ti_all, tf_all, work, n_units, r, g, b, a):
         for k in range(3):
             v = _clamp01(_combine(ti, tf, work, slot, n_units, mode_rgb, T_SRC_RGB, T_OP_RGB, k))
             work[out, k] = _clamp01(np.float32(v * rs)) if rs != 1.0 else v
+        # DOT3_RGBA puts the dot product into alpha too, scaled by the alpha scale (measured)
         if mode_rgb == M_DOT3_RGBA:
-            work[out, 3] = work[out, 0]
+            v = _clamp01(_combine(ti, tf, work, slot, n_units, mode_rgb, T_SRC_RGB, T_OP_RGB, 0))
         else:
             v = _clamp01(_combine(ti, tf, work, slot, n_units, ti[T_MODE_A], T_SRC_A, T_OP_A, 3))
-            sa = np.float32(tf[F_ALPHA_SCALE])
-            work[out, 3] = _clamp01(np.float32(v * sa)) if sa != 1.0 else v
+        sa = np.float32(tf[F_ALPHA_SCALE])
+        work[out, 3] = _clamp01(np.float32(v * sa)) if sa != 1.0 else v
         for k in range(4):
             work[prev, k] = work[out, k]
     return work[prev, 0], work[prev, 1], work[prev, 2], work[prev, 3]

@@ -65,6 +65,7 @@ class TextureObject:
     priority: float = 1.0
     generate_mipmap: bool = False
     version: int = 0                      # bumped on every change, for caches of packed texels
+    packed: object = field(default=None, repr=False, compare=False)   # pipeline/texture.py's cache
 
     def changed(self):
         self.version += 1
@@ -178,6 +179,12 @@ class TextureState:
         self.units = [TextureUnit(i, bound=dict(self.defaults)) for i in range(MAX_TEXTURE_UNITS)]
         self.active = 0              # glActiveTexture, as an index
         self.client_active = 0       # glClientActiveTexture, as an index
+        self.model = "opengl"        # the nearest-texel rule: "opengl" or "course"
+
+    def set_model(self, model: str):
+        if model not in ("opengl", "course"):
+            raise ValueError(f'texture_model must be "opengl" or "course", got {model!r}')
+        self.model = model
 
     @property
     def unit(self) -> TextureUnit:
