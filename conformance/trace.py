@@ -67,7 +67,9 @@ def encode_arg(value: Any) -> Any:
     if isinstance(value, np.ndarray):
         data = [encode_arg(float(v)) if value.dtype.kind == "f" else v.item()
                 for v in value.reshape(-1)]
-        return {"ndarray": {"dtype": value.dtype.name, "shape": list(value.shape), "data": data}}
+        # a non-native byte order (">u2" data for GL_UNPACK_SWAP_BYTES) keeps its order: dtype.str
+        dtype = value.dtype.name if value.dtype.isnative else value.dtype.str
+        return {"ndarray": {"dtype": dtype, "shape": list(value.shape), "data": data}}
     if isinstance(value, np.generic):
         return encode_arg(value.item())
     if isinstance(value, (bytes, bytearray, memoryview)):
