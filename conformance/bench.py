@@ -195,6 +195,20 @@ CASES += [
               "specular, GL_EXP fog, depth test, 640x480", scene="stress_fogged_lit_mesh"),
 ]
 
+# Texturing (issue 9), 640x480: a trilinear floor, a NEAREST quad, a two-unit quad.
+from .scenes import textures as _tex, textures_mipmap as _mip, textures_multi as _multi  # noqa: E402
+
+CASES += [
+    TraceCase("trilinear_floor", "full-screen perspective floor, 256x256 texture with 9 explicit "
+              "levels, LINEAR_MIPMAP_LINEAR, REPLACE, 640x480", func=_mip.bench_trilinear_floor,
+              width=_mip.BENCH_W, height=_mip.BENCH_H),
+    TraceCase("nearest_textured_quad", "full-window quad, 64x64 checker, NEAREST, REPEAT, MODULATE, "
+              "640x480", func=_tex.bench_nearest_quad, width=_tex.BENCH_W, height=_tex.BENCH_H),
+    TraceCase("two_unit_quad", "full-window quad, two units: 64x64 checker NEAREST REPLACE and a "
+              "16x16 light map LINEAR MODULATE, 640x480", func=_multi.bench_two_unit_quad,
+              width=_multi.BENCH_W, height=_multi.BENCH_H),
+]
+
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame
 

@@ -1048,3 +1048,18 @@ def tex_unpack_swap_bytes(gl, glu, glut):
         set_params(gl, gl.GL_TEXTURE_2D, gl.GL_NEAREST, gl.GL_NEAREST)
         quad(gl, 2.0 + 32 * k, 2.0, 30.0 + 32 * k, 30.0)
     gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 0)
+
+
+# ---------------------------------------------------------------------------------------------
+# the bench (conformance/bench.py)
+
+BENCH_W, BENCH_H = 640, 480
+
+
+def bench_nearest_quad(gl, glu, glut):
+    """The bench's NEAREST-textured quad: 640x480, the 64x64 checker on a quad covering the
+    window (coordinates 0..4, REPEAT), MODULATE with per-corner colours."""
+    setup_window(gl, BENCH_W, BENCH_H, BACKGROUND)
+    texture_2d(gl, 1, checker_image(), gl.GL_NEAREST, gl.GL_NEAREST, gl.GL_REPEAT, env=gl.GL_MODULATE)
+    quad(gl, 0.0, 0.0, float(BENCH_W), float(BENCH_H), 0.0, 0.0, 4.0, 3.0,
+         colours=[CORNER_COLOURS[k] for k in (0, 3, 2, 1)])

@@ -68,11 +68,11 @@ def strip_view(gl, x, width):
     load_frustum(gl, -half, half, -0.4, 0.4, 1.0, 200.0)
 
 
-def floor(gl, repeats_s=8.0, repeats_t=20.0, half_width=40.0, far=150.0):
-    """The floor at y = -1 from distance 1 to `far`, 2 * half_width wide, texture coordinates
-    0..repeats_s across and 0..repeats_t deep."""
+def floor(gl, repeats_s=8.0, repeats_t=20.0, half_width=40.0, far=150.0, near=1.0):
+    """The floor at y = -1 from distance `near` (negative: behind the eye) to `far`, 2 *
+    half_width wide, texture coordinates 0..repeats_s across and 0..repeats_t deep."""
     gl.glBegin(gl.GL_QUADS)
-    for s, t, x, z in ((0.0, 0.0, -half_width, -1.0), (repeats_s, 0.0, half_width, -1.0),
+    for s, t, x, z in ((0.0, 0.0, -half_width, -near), (repeats_s, 0.0, half_width, -near),
                        (repeats_s, repeats_t, half_width, -far), (0.0, repeats_t, -half_width, -far)):
         gl.glTexCoord2f(s, t)
         gl.glVertex3f(x, -1.0, z)
@@ -260,3 +260,23 @@ def mip_levels_replaced(gl, glu, glut):
     strip_view(gl, W // 2, W // 2)
     floor(gl)
     gl.glViewport(0, 0, W, H)
+
+
+# ---------------------------------------------------------------------------------------------
+# the bench (conformance/bench.py)
+
+BENCH_W, BENCH_H = 640, 480
+
+
+def bench_trilinear_floor(gl, glu, glut):
+    """The bench's full-screen floor: 640x480, looking 40 degrees down at a floor (y = -1,
+    from behind the eye to distance 500) that fills the whole view, a 256x256 texture with all nine levels of
+    distinct colours given explicitly, LINEAR_MIPMAP_LINEAR, GL_REPLACE."""
+    gl.glViewport(0, 0, BENCH_W, BENCH_H)
+    gl.glClearColor(*BACKGROUND)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    load_frustum(gl, -0.5, 0.5, -0.375, 0.375, 0.5, 400.0)
+    gl.glRotatef(40.0, 1.0, 0.0, 0.0)
+    upload_levels(gl, 1, base_size=256, min_filter=gl.GL_LINEAR_MIPMAP_LINEAR)
+    floor(gl, 160.0, 100.0, half_width=400.0, far=500.0, near=-10.0)

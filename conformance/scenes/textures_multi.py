@@ -212,3 +212,20 @@ def multi_disabled_gap(gl, glu, glut):
         gl.glEnd()
     gl.glDisable(gl.GL_TEXTURE_1D)
     disable_units(gl, (3, 2))
+
+
+# ---------------------------------------------------------------------------------------------
+# the bench (conformance/bench.py)
+
+BENCH_W, BENCH_H = 640, 480
+
+
+def bench_two_unit_quad(gl, glu, glut):
+    """The bench's multitextured quad: 640x480, a quad covering the window with two units, the
+    64x64 checker (NEAREST, REPLACE, coordinates 0..4) and a 16x16 light map (LINEAR, MODULATE,
+    coordinates 0..2), glMultiTexCoord2f per corner."""
+    setup_window(gl, BENCH_W, BENCH_H, BACKGROUND)
+    unit_texture(gl, 0, 1, checker_image(), gl.GL_REPLACE, gl.GL_NEAREST)
+    unit_texture(gl, 1, 2, light_map(), gl.GL_MODULATE)
+    multi_quad(gl, 0.0, 0.0, float(BENCH_W), float(BENCH_H), [(0.0, 0.0, 4.0, 3.0), (0.0, 0.0, 2.0, 1.5)])
+    disable_units(gl, (1, 0))
