@@ -52,7 +52,7 @@ def _field(group, name):
 
 
 def _pointer(array, attribute):
-    return lambda s: (getattr(s.pointers[array], attribute),)
+    return lambda s: (getattr(s.pointers[s.array_key(array)], attribute),)
 
 
 _MATRICES = {C.GL_MODELVIEW_MATRIX: (C.GL_MODELVIEW, False),
