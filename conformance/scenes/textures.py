@@ -30,7 +30,7 @@ TEXEL_COLOURS = np.array([
     (128, 64, 0, 255), (0, 0, 0, 255), (128, 128, 128, 255), (255, 160, 192, 255),
 ], dtype=np.uint8)
 WRAPS = ("GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER", "GL_MIRRORED_REPEAT")
-BORDER = (1.0, 0.85, 0.1, 1.0)      # a yellow border colour, distinct from every texel
+BORDER = (0.55, 0.25, 0.75, 1.0)    # a purple border colour, distinct from the wrap scenes' texels
 
 
 # ---------------------------------------------------------------------------------------------
@@ -244,7 +244,7 @@ def tex_checker_replace_nested_lists(gl, glu, glut):
 # wraps and border colours
 
 def _wrap_grid(gl, filter_, w, h):
-    """A 2x2 texture (red, green / blue, yellow) with the yellow-orange BORDER colour in a 5x5
+    """A 2x2 texture (red, green / blue, yellow) with the purple BORDER colour in a 5x5
     grid: column = wrap S, row = wrap T (WRAPS order, from the bottom left), coordinates -1..2."""
     setup_window(gl, w, h, BACKGROUND)
     texture_2d(gl, 1, colour_grid(2, 2), filter_, filter_, env=gl.GL_REPLACE, border=BORDER)
@@ -256,7 +256,7 @@ def _wrap_grid(gl, filter_, w, h):
 
 @scene(feature=FEATURE, width=128, height=96)
 def tex_wrap_pairs_nearest(gl, glu, glut):
-    """Every pair of wraps (S by column, T by row: REPEAT, CLAMP, CLAMP_TO_EDGE, CLAMP_TO_BORDER, MIRRORED_REPEAT from the bottom left) on a 2x2 texture (red green / blue yellow) with coordinates -1..2, NEAREST: REPEAT shows three copies, MIRRORED_REPEAT alternates the order, CLAMP and CLAMP_TO_EDGE stretch the edge texels (NEAREST never reaches the border), CLAMP_TO_BORDER shows the yellow-orange border colour outside [0, 1]."""
+    """Every pair of wraps (S by column, T by row: REPEAT, CLAMP, CLAMP_TO_EDGE, CLAMP_TO_BORDER, MIRRORED_REPEAT from the bottom left) on a 2x2 texture (red green / blue yellow) with coordinates -1..2, NEAREST: REPEAT shows three copies, MIRRORED_REPEAT alternates the order, CLAMP and CLAMP_TO_EDGE stretch the edge texels (NEAREST never reaches the border), CLAMP_TO_BORDER shows the purple border colour outside [0, 1]."""
     _wrap_grid(gl, gl.GL_NEAREST, 128, 96)
 
 
@@ -268,7 +268,7 @@ def tex_wrap_pairs_linear(gl, glu, glut):
 
 @scene(feature=FEATURE, width=96, height=64)
 def tex_border_colour_clamp(gl, glu, glut):
-    """GL_CLAMP and GL_CLAMP_TO_BORDER with LINEAR filtering and three border colours (opaque yellow, half-transparent blue, and the default transparent black), the result blended over the grey background with SRC_ALPHA: the 4x4 texel grid in the middle of each quad (coordinates -0.5..1.5) is framed by its border colour, faded in at the texture's edge (CLAMP: from the edge texels, half a texel in)."""
+    """GL_CLAMP and GL_CLAMP_TO_BORDER with LINEAR filtering and three border colours (opaque purple, half-transparent blue, and the default transparent black), the result blended over the grey background with SRC_ALPHA: the 4x4 texel grid in the middle of each quad (coordinates -0.5..1.5) is framed by its border colour, faded in at the texture's edge (CLAMP: from the edge texels, half a texel in)."""
     setup_window(gl, 96, 64, (0.5, 0.5, 0.5, 1.0))
     enable_blend(gl, gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
     texture_2d(gl, 1, colour_grid(4, 4), gl.GL_LINEAR, gl.GL_LINEAR, env=gl.GL_REPLACE)
@@ -353,7 +353,7 @@ def _texture_3d(gl, name, size=4):
 
 @scene(feature=FEATURE, width=128, height=64)
 def tex_3d_slices(gl, glu, glut):
-    """A 4x4x4 3D texture (red along s, green along t, blue along r), drawn as slices with glTexCoord3f: top row NEAREST at r = 0.1, 0.35, 0.6, 0.85 (the four layers of blue), bottom row LINEAR at the same r (blue blends between layers, CLAMP_TO_EDGE) ; the last quad of each row cuts diagonally through the volume (r from 0 to 1 across it)."""
+    """A 4x4x4 3D texture (red along s, green along t, blue along r), drawn as slices with glTexCoord3f: top row NEAREST at r = 0.1, 0.35, 0.6, 0.85 (the four layers of blue), bottom row LINEAR at the same r (blue blends between layers, CLAMP_TO_EDGE); the last quad of each row cuts diagonally through the volume (r from 0 to 1 across it)."""
     setup_window(gl, 128, 64, BACKGROUND)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     _texture_3d(gl, 1)
@@ -1063,3 +1063,49 @@ def bench_nearest_quad(gl, glu, glut):
     texture_2d(gl, 1, checker_image(), gl.GL_NEAREST, gl.GL_NEAREST, gl.GL_REPEAT, env=gl.GL_MODULATE)
     quad(gl, 0.0, 0.0, float(BENCH_W), float(BENCH_H), 0.0, 0.0, 4.0, 3.0,
          colours=[CORNER_COLOURS[k] for k in (0, 3, 2, 1)])
+
+
+@scene(feature=FEATURE, width=96, height=64)
+def tex_copy_sub_image_1d_3d(gl, glu, glut):
+    """glCopyTexSubImage1D and glCopyTexSubImage3D: the drawn 32x32 picture's row 10 (16 pixels from x = 8) is copied into the middle of a 1D texture of 32 grey texels (texels 8..23, top strip), and the picture's 4x4 block at (10, 10) into layer 2 of the 4x4x4 volume (slices r = 0.6 drawn on the right, NEAREST, next to the untouched layer 1 at r = 0.35)."""
+    setup_window(gl, 96, 64, BACKGROUND)
+    _draw_copy_source(gl)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glBindTexture(gl.GL_TEXTURE_1D, 1)
+    grey = np.full((32, 4), 128, np.uint8)
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 32, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, grey)
+    gl.glCopyTexSubImage1D(gl.GL_TEXTURE_1D, 0, 8, 8, 10, 16)
+    set_params(gl, gl.GL_TEXTURE_1D, gl.GL_NEAREST, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_1D)
+    quad(gl, 34.0, 50.0, 94.0, 62.0)
+    gl.glDisable(gl.GL_TEXTURE_1D)
+    _texture_3d(gl, 2)
+    gl.glCopyTexSubImage3D(gl.GL_TEXTURE_3D, 0, 0, 0, 2, 10, 10, 4, 4)
+    set_params(gl, gl.GL_TEXTURE_3D, gl.GL_NEAREST, gl.GL_NEAREST, gl.GL_CLAMP_TO_EDGE)
+    for x0, r in ((34.0, 0.35), (66.0, 0.6)):
+        gl.glBegin(gl.GL_QUADS)
+        for x, y, s, t in ((x0, 4.0, 0, 0), (x0 + 28, 4.0, 1, 0), (x0 + 28, 44.0, 1, 1), (x0, 44.0, 0, 1)):
+            gl.glTexCoord3f(float(s), float(t), r)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_3D)
+
+
+@scene(feature=FEATURE, width=64, height=32)
+def tex_too_large_and_proxy(gl, glu, glut):
+    """Sizes past the limit: GL_MAX_TEXTURE_SIZE and GL_MAX_3D_TEXTURE_SIZE are queried; a glTexImage2D one texel wider than the limit (no data) is GL_INVALID_VALUE and leaves the checker in place (drawn on the left before, on the right after); GL_PROXY_TEXTURE_2D at the limit plus one reports width 0, at 64x64 reports 64, and a proxy query changes nothing drawn."""
+    setup_window(gl, 64, 32, BACKGROUND)
+    texture_2d(gl, 1, checker_image(16), gl.GL_NEAREST, gl.GL_NEAREST, env=gl.GL_REPLACE)
+    quad(gl, 2.0, 2.0, 30.0, 30.0)
+    gl.glGetIntegerv(gl.GL_MAX_TEXTURE_SIZE)
+    gl.glGetIntegerv(gl.GL_MAX_3D_TEXTURE_SIZE)
+    limit = 16384      # llvmpipe's GL_MAX_TEXTURE_SIZE (queried above, so a change shows)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, limit + 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    gl.glGetError()
+    for width in (limit + 1, 64):
+        gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, width, 64 if width == 64 else 1, 0,
+                        gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+        gl.glGetTexLevelParameteriv(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_TEXTURE_WIDTH)
+        gl.glGetError()
+    gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0, gl.GL_TEXTURE_WIDTH)
+    quad(gl, 34.0, 2.0, 62.0, 30.0)
