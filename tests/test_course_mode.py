@@ -193,3 +193,62 @@ def test_opengl_model_differs_from_the_course(ctx):
     course = course_colour(normal, [((0.0, 0.0, 1.0, 0.0), (1.0, 1.0, 1.0))])
     assert abs(round(course[0] * 255) - round(opengl * 255)) > 10
     ctx.make_current()
+
+
+# -- the nearest texel: softrender.Context(w, h, texture_model="course") ------------------------
+# OpenGL (and Mesa) take texel floor(u * size) for GL_NEAREST; the course text rounds u * size
+# to the nearest integer (halves up). A 4-texel ramp of distinct values across a 64-pixel quad
+# with coordinates 0..1 shows the difference: each pixel's texel by the course's formula.
+
+RAMP = np.array([10, 90, 170, 250], np.uint8)
+
+
+def _ramp_quad(model, wrap):
+    context = softrender.Context(W, H, texture_model=model)
+    context.make_current()
+    GL.glViewport(0, 0, W, H)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0.0, W, 0.0, H, -1.0, 1.0)
+    GL.glBindTexture(GL.GL_TEXTURE_1D, 1)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glTexImage1D(GL.GL_TEXTURE_1D, 0, GL.GL_LUMINANCE, 4, 0, GL.GL_LUMINANCE, GL.GL_UNSIGNED_BYTE, RAMP)
+    for pname, value in ((GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST), (GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST),
+                         (GL.GL_TEXTURE_WRAP_S, wrap)):
+        GL.glTexParameteri(GL.GL_TEXTURE_1D, pname, value)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glEnable(GL.GL_TEXTURE_1D)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y, s in ((0.0, 0.0, 0.0), (W, 0.0, 1.0), (W, H, 1.0), (0.0, H, 0.0)):
+        GL.glTexCoord1f(s)
+        GL.glVertex2f(x, y)
+    GL.glEnd()
+    data = GL.glReadPixels(0, 0, W, 1, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    return np.frombuffer(bytes(data), np.uint8).reshape(W, 4)[:, 0].astype(int)
+
+
+def _texels(rule, wrap):
+    s = (np.arange(W) + 0.5) / W                      # the coordinate at each pixel centre
+    i = rule(s * 4)
+    i = i % 4 if wrap == GL.GL_REPEAT else np.clip(i, 0, 3)
+    return RAMP[i].astype(int)
+
+
+@pytest.mark.parametrize("wrap", [GL.GL_REPEAT, GL.GL_CLAMP_TO_EDGE])
+def test_course_nearest_texel_rounds(wrap):
+    assert _ramp_quad("course", wrap).tolist() == _texels(lambda u: np.floor(u + 0.5).astype(int), wrap).tolist()
+
+
+@pytest.mark.parametrize("wrap", [GL.GL_REPEAT, GL.GL_CLAMP_TO_EDGE])
+def test_opengl_nearest_texel_floors(wrap):
+    assert _ramp_quad("opengl", wrap).tolist() == _texels(lambda u: np.floor(u).astype(int), wrap).tolist()
+
+
+def test_course_texel_rule_differs_from_opengl():
+    course, opengl = _ramp_quad("course", GL.GL_REPEAT), _ramp_quad("opengl", GL.GL_REPEAT)
+    assert (course != opengl).sum() >= W // 2          # half of each texel's pixels move on
+
+
+def test_texture_model_is_checked():
+    with pytest.raises(ValueError):
+        softrender.Context(4, 4, texture_model="rounded")

@@ -30,7 +30,7 @@ from .fragment import (FragmentKey, compare, depth_stencil, depth_to_fixed, fog_
                        I_ALPHA_FUNC, I_ALPHA_REF, shade, write_color)
 from .jit import kernel
 from .rounding import F1, FHALF, fma32_fast
-from .texture import T_FIRST, T_NEEDS_LOD, environment, level_of_detail, sample
+from .texture import T_AOS, T_FIRST, T_MAG, T_MIN, T_NEEDS_LOD, environment, level_of_detail, sample
 from .parts import MAX_PARTS, part_bounds, workers
 from .scratch import scratch
 
@@ -265,6 +265,17 @@ def _texcoord(ft, c, interp, x, y):
 
 
 @kernel()
+def _quad_lod(ft, c, interp, ti, tf, qx, qy):
+    """level_of_detail of the quad whose top-left pixel is (qx, qy): the differences of the
+    coordinates to its right and lower neighbours."""
+    s0, t0, r0 = _texcoord(ft, c, interp, qx, qy)
+    s1, t1, r1 = _texcoord(ft, c, interp, qx + F1, qy)
+    s2, t2, r2 = _texcoord(ft, c, interp, qx, qy + F1)
+    return level_of_detail(ti, tf, np.float32(s1 - s0), np.float32(t1 - t0), np.float32(r1 - r0),
+                           np.float32(s2 - s0), np.float32(t2 - t0), np.float32(r2 - r0))
+
+
+@kernel()
 def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_floats, texels, work):
     """The colour after texturing and the colour sum for triangle t's fragment at (px, py_down):
     each unit sampled at its coordinates, its level of detail from the 2x2 quad (aligned in
@@ -283,12 +294,11 @@ def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_flo
         frac = np.float32(0.0)
         minified = False
         if key.tex_lod and ti[T_NEEDS_LOD]:
-            s0, t0, r0 = _texcoord(ft, c, interp, qx, qy)
-            s1, t1, r1 = _texcoord(ft, c, interp, qx + F1, qy)
-            s2, t2, r2 = _texcoord(ft, c, interp, qx, qy + F1)
-            level0, level1, frac, minified = level_of_detail(
-                ti, tf, np.float32(s1 - s0), np.float32(t1 - t0), np.float32(r1 - r0),
-                np.float32(s2 - s0), np.float32(t2 - t0), np.float32(r2 - r0))
+            level0, level1, frac, minified = _quad_lod(ft, c, interp, ti, tf, qx, qy)
+            if px & 2 and ti[T_AOS] and ti[T_MIN] != ti[T_MAG]:
+                # llvmpipe's 8-wide vectors hold two quads side by side (4x4 blocks from the
+                # origin); its 8-bit sampler takes the min/mag choice for both from the first
+                minified = _quad_lod(ft, c, interp, ti, tf, qx - np.float32(2.0), qy)[3]
         work[slot, 0], work[slot, 1], work[slot, 2], work[slot, 3] = sample(
             ti, tf, texels, s, tc, rc, level0, level1, frac, minified)
     r, g, b, a = environment(tex_ints, tex_floats, work, key.texture, r, g, b, a)
