@@ -1272,6 +1272,7 @@ def _set_light_model(func, pname, params, ints):
             model.color_control = C.GL_SEPARATE_SPECULAR_COLOR
         else:
             return _error(ctx, GL_INVALID_ENUM, func, args)
+        ctx.state.touch()       # with textures on it decides the varyings' layout (colour sum)
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
 

@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-PROBES = ("magnify", "minify", "env", "multi", "points")
+PROBES = ("magnify", "minify", "env", "multi", "points", "lerp")
 
 
 def test_texturing_bit_identical_to_llvmpipe():

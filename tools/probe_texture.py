@@ -1,7 +1,7 @@
 """Probes of texture sampling and the texture environments: the same textured draws on
 softrender and on Mesa's llvmpipe (OSMesa, in this process), read back and compared pixel for pixel.
 
-    python tools/probe_texture.py [magnify] [minify] [env] [multi] [points] [--quick]
+    python tools/probe_texture.py [magnify] [minify] [env] [multi] [points] [lerp] [--quick]
 
 - magnify: random 8x8, 5x3 (not a power of two) and 4x4x4 textures on screen-aligned quads with
   coordinates from -0.6 to 1.7 and off the texel grid, under every wrap mode (with a random
@@ -13,6 +13,9 @@ softrender and on Mesa's llvmpipe (OSMesa, in this process), read back and compa
   COMBINE recipes (every mode, sources, operands, scales), over a smoothly coloured quad.
 - multi: two and four units at once, each with its own environment, and the crossbar.
 - points: textured points (constant coordinates).
+- lerp: INTERPOLATE (GL_BLEND on an intensity ramp) on exactly known inputs, every weight value
+  against many colours: llvmpipe computes a0 a2 + a1 (1 - a2) unfused (a fused form missed
+  2 to 4 of 393216 values).
 
 Prints the fraction of identical pixels and the largest channel difference per probe; exits 1
 when a probe is not identical. --quick runs a share of each (the test suite uses it).
@@ -341,8 +344,32 @@ def probe_points(rng, quick):
     return tally
 
 
+def probe_lerp(rng, quick):
+    """The environments' INTERPOLATE on exactly known inputs: a 256-texel intensity ramp
+    (NEAREST, one texel per pixel column) under GL_BLEND, flat-shaded rows of random colours and
+    a random environment colour: every value of the interpolation weight against many colours."""
+    tally = Tally("lerp")
+    ramp = np.arange(256, dtype=np.uint8).reshape(1, 1, 256, 1)
+    for trial in range(2 if quick else 6):
+        env_color = rng.random(4)
+        rows = rng.random((H, 4))
+
+        def draw(gl):
+            upload(gl, "GL_TEXTURE_2D", [ramp], "GL_INTENSITY", GL_TEXTURE_MIN_FILTER="GL_NEAREST",
+                   GL_TEXTURE_MAG_FILTER="GL_NEAREST")
+            _env(gl, "GL_BLEND", env_color)
+            gl.glShadeModel(gl.GL_FLAT)
+            for y in range(H):
+                quad(gl, [[0, y], [256, y], [256, y + 1], [0, y + 1]],
+                     np.array([[0, 0.5, 0, 1], [1, 0.5, 0, 1], [1, 0.5, 0, 1], [0, 0.5, 0, 1]], F32),
+                     np.repeat(rows[y:y + 1], 4, axis=0))
+            gl.glShadeModel(gl.GL_SMOOTH)
+        tally.add(*render_both(draw, 256, H), f"trial {trial}")
+    return tally
+
+
 PROBES = {"magnify": probe_magnify, "minify": probe_minify, "env": probe_env, "multi": probe_multi,
-          "points": probe_points}
+          "points": probe_points, "lerp": probe_lerp}
 
 
 def main(argv=None) -> int:

@@ -276,10 +276,12 @@ def _quad_lod(ft, c, interp, ti, tf, qx, qy):
 
 
 @kernel()
-def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_floats, texels, work):
+def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_floats, texels, work, lods):
     """The colour after texturing and the colour sum for triangle t's fragment at (px, py_down):
     each unit sampled at its coordinates, its level of detail from the 2x2 quad (aligned in
-    llvmpipe's y-down space) that holds the pixel, then the environments unit after unit."""
+    llvmpipe's y-down space) that holds the pixel, then the environments unit after unit.
+    `lods` (units, 7) keeps each unit's last quad (triangle, x, y) and its level of detail: the
+    next pixel of a row is mostly in the same quad."""
     ft = floats[t]
     x = np.float32(px)
     y = np.float32(py_down)
@@ -294,11 +296,18 @@ def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_flo
         frac = np.float32(0.0)
         minified = False
         if key.tex_lod and ti[T_NEEDS_LOD]:
-            level0, level1, frac, minified = _quad_lod(ft, c, interp, ti, tf, qx, qy)
-            if px & 2 and ti[T_AOS] and ti[T_MIN] != ti[T_MAG]:
-                # llvmpipe's 8-wide vectors hold two quads side by side (4x4 blocks from the
-                # origin); its 8-bit sampler takes the min/mag choice for both from the first
-                minified = _quad_lod(ft, c, interp, ti, tf, qx - np.float32(2.0), qy)[3]
+            cached = lods[slot]
+            if cached[0] == t and cached[1] == qx and cached[2] == qy:
+                level0, level1, frac, minified = (np.int64(cached[3]), np.int64(cached[4]),
+                                                  np.float32(cached[5]), cached[6] != 0.0)
+            else:
+                level0, level1, frac, minified = _quad_lod(ft, c, interp, ti, tf, qx, qy)
+                if px & 2 and ti[T_AOS] and ti[T_MIN] != ti[T_MAG]:
+                    # llvmpipe's 8-wide vectors hold two quads side by side (4x4 blocks from the
+                    # origin); its 8-bit sampler takes the min/mag choice for both from the first
+                    minified = _quad_lod(ft, c, interp, ti, tf, qx - np.float32(2.0), qy)[3]
+                cached[0], cached[1], cached[2] = t, qx, qy
+                cached[3], cached[4], cached[5], cached[6] = level0, level1, frac, 1.0 if minified else 0.0
         work[slot, 0], work[slot, 1], work[slot, 2], work[slot, 3] = sample(
             ti, tf, texels, s, tc, rc, level0, level1, frac, minified)
     r, g, b, a = environment(tex_ints, tex_floats, work, key.texture, r, g, b, a)
@@ -370,6 +379,7 @@ def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
     if key.color_write == 0:
         return
     work = np.empty((key.texture + 3, 4), dtype=np.float32)
+    lods = np.full((key.texture, 7), -1.0)
     for r in range(y_hi - y_lo):
         py = y_lo + r
         orow = owner[py]
@@ -379,7 +389,7 @@ def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
                 cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
                 if key.texture:
                     cr, cg, cb, ca = _textured(key, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
-                                               tex_ints, tex_floats, texels, work)
+                                               tex_ints, tex_floats, texels, work, lods)
                 write_color(key, color, ivals, px, py, shade(key, fvals, cr, cg, cb, ca, fogc))
 
 
@@ -392,6 +402,7 @@ def _band_one_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
     width = color.shape[1]
     zspan = np.empty(width + 1, dtype=np.uint32)
     work = np.empty((key.texture + 3, 4), dtype=np.float32)
+    lods = np.full((key.texture, 7), -1.0)
     tests = key.depth_test or key.stencil
     for t in range(rows.shape[0]):
         if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
@@ -412,7 +423,7 @@ def _band_one_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, st
                 cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
                 if key.texture:
                     cr, cg, cb, ca = _textured(key, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
-                                               tex_ints, tex_floats, texels, work)
+                                               tex_ints, tex_floats, texels, work, lods)
                 packed = shade(key, fvals, cr, cg, cb, ca, fogc)
                 if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
                     continue

@@ -303,13 +303,6 @@ def _mantissa(x):
 
 
 @kernel(inline="always")
-def _lerp8(w, a, b):
-    """llvmpipe's 8-bit lerp with a weight in 1/256, rounded as its pmulhrsw computes
-    (w * ((b - a) << 7) + 2^14) >> 15: a + floor((w * (b - a) + 128) / 256)."""
-    return a + ((w * (b - a) + 128) >> 8)
-
-
-@kernel(inline="always")
 def _lerpf(w, a, b):
     return fma32_fast(w, np.float32(b - a), a)
 
@@ -443,56 +436,67 @@ def _aos_linear_coord(s, size, wrap):
     return min(max(x0, 0), size - 1), min(max(x0 + 1, 0), size - 1), weight
 
 
+LANE_MASK = np.uint64(0x00FF00FF00FF00FF)
+LANE_HALF = np.uint64(0x0080008000800080)
+
+
+@kernel(inline="always")
+def _spread(c):
+    """RGBA8 packed in a uint32 to four 16-bit lanes of a uint64 (R lowest)."""
+    c = np.uint64(c)
+    return ((c & np.uint64(0xFF)) | ((c & np.uint64(0xFF00)) << np.uint64(8))
+            | ((c & np.uint64(0xFF0000)) << np.uint64(16)) | ((c & np.uint64(0xFF000000)) << np.uint64(24)))
+
+
+@kernel(inline="always")
+def _lerp_lanes(w, a, b):
+    """llvmpipe's 8-bit lerp with a weight w in 1/256 on the four lanes at once: its pmulhrsw
+    computes a + ((w ((b - a) << 7) + 2^14) >> 15) = a + floor((w (b - a) + 128) / 256), which
+    is (a (256 - w) + b w + 128) >> 8, where no lane overflows 16 bits."""
+    wu = np.uint64(w)
+    return ((a * (np.uint64(256) - wu) + b * wu + LANE_HALF) >> np.uint64(8)) & LANE_MASK
+
+
 @kernel()
 def _aos_sample(ti, texels, level, linear, s, t, r):
-    """One level on the 8-bit path: the four channels as ints 0..255."""
+    """One level on the 8-bit path: the filtered texel as four 16-bit lanes (_spread)."""
     dims = ti[T_DIMS]
     lv = T_LEVELS + 4 * level
     w = ti[lv]
     h = ti[lv + 1]
     d = ti[lv + 2]
     off = ti[lv + 3]
-    if not linear and ti[T_COURSE]:
-        x = _course_nearest(s, w, ti[T_WRAP_S])
-        y = _course_nearest(t, h, ti[T_WRAP_T]) if dims > 1 else 0
-        z = _course_nearest(r, d, ti[T_WRAP_R]) if dims > 2 else 0
-        c = _texel(texels, off, w, h, x, y, z)
-        return _channel(c, 0), _channel(c, 1), _channel(c, 2), _channel(c, 3)
     if not linear:
-        x = _aos_nearest_coord(s, w, ti[T_WRAP_S])
-        y = _aos_nearest_coord(t, h, ti[T_WRAP_T]) if dims > 1 else 0
-        z = _aos_nearest_coord(r, d, ti[T_WRAP_R]) if dims > 2 else 0
-        c = _texel(texels, off, w, h, x, y, z)
-        return _channel(c, 0), _channel(c, 1), _channel(c, 2), _channel(c, 3)
-    x0, x1, ws = _aos_linear_coord(s, w, ti[T_WRAP_S])
-    y0, y1, wt = _aos_linear_coord(t, h, ti[T_WRAP_T]) if dims > 1 else (0, 0, 0)
-    z0, z1, wr = _aos_linear_coord(r, d, ti[T_WRAP_R]) if dims > 2 else (0, 0, 0)
-    c000 = _texel(texels, off, w, h, x0, y0, z0)
-    c001 = _texel(texels, off, w, h, x1, y0, z0)
-    c010 = _texel(texels, off, w, h, x0, y1, z0)
-    c011 = _texel(texels, off, w, h, x1, y1, z0)
-    c100 = _texel(texels, off, w, h, x0, y0, z1)
-    c101 = _texel(texels, off, w, h, x1, y0, z1)
-    c110 = _texel(texels, off, w, h, x0, y1, z1)
-    c111 = _texel(texels, off, w, h, x1, y1, z1)
-    out0 = out1 = out2 = out3 = np.int64(0)
-    for k in range(4):
-        v = _lerp8(ws, _channel(c000, k), _channel(c001, k))
-        if dims > 1:
-            v = _lerp8(wt, v, _lerp8(ws, _channel(c010, k), _channel(c011, k)))
-        if dims > 2:
-            v1 = _lerp8(wt, _lerp8(ws, _channel(c100, k), _channel(c101, k)),
-                        _lerp8(ws, _channel(c110, k), _channel(c111, k)))
-            v = _lerp8(wr, v, v1)
-        if k == 0:
-            out0 = v
-        elif k == 1:
-            out1 = v
-        elif k == 2:
-            out2 = v
+        if ti[T_COURSE]:
+            x = _course_nearest(s, w, ti[T_WRAP_S])
+            y = _course_nearest(t, h, ti[T_WRAP_T]) if dims > 1 else 0
+            z = _course_nearest(r, d, ti[T_WRAP_R]) if dims > 2 else 0
         else:
-            out3 = v
-    return out0, out1, out2, out3
+            x = _aos_nearest_coord(s, w, ti[T_WRAP_S])
+            y = _aos_nearest_coord(t, h, ti[T_WRAP_T]) if dims > 1 else 0
+            z = _aos_nearest_coord(r, d, ti[T_WRAP_R]) if dims > 2 else 0
+        return _spread(_texel(texels, off, w, h, x, y, z))
+    x0, x1, ws = _aos_linear_coord(s, w, ti[T_WRAP_S])
+    if dims == 1:
+        return _lerp_lanes(ws, _spread(texels[off + x0]), _spread(texels[off + x1]))
+    y0, y1, wt = _aos_linear_coord(t, h, ti[T_WRAP_T])
+    z0, z1, wr = _aos_linear_coord(r, d, ti[T_WRAP_R]) if dims > 2 else (0, 0, 0)
+    v = _lerp_lanes(wt, _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y0, z0)),
+                                    _spread(_texel(texels, off, w, h, x1, y0, z0))),
+                    _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y1, z0)),
+                                _spread(_texel(texels, off, w, h, x1, y1, z0))))
+    if dims == 3:
+        v1 = _lerp_lanes(wt, _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y0, z1)),
+                                         _spread(_texel(texels, off, w, h, x1, y0, z1))),
+                         _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y1, z1)),
+                                     _spread(_texel(texels, off, w, h, x1, y1, z1))))
+        v = _lerp_lanes(wr, v, v1)
+    return v
+
+
+@kernel(inline="always")
+def _lane(v, k):
+    return np.float32(np.float32((v >> np.uint64(16 * k)) & np.uint64(0xFF)) * INV_255)
 
 
 @kernel()
@@ -610,14 +614,12 @@ def sample(ti, tf, texels, s, t, r, level0, level1, frac, minified):
     if not use_mip:
         level1 = level0 = ti[T_FIRST]
     if ti[T_AOS]:
-        r0, g0, b0, a0 = _aos_sample(ti, texels, level0, linear, s, t, r)
+        v = _aos_sample(ti, texels, level0, linear, s, t, r)
         if use_mip and ti[T_MIP] == 2 and level1 != level0:
             f8 = np.int64(np.float32(frac * np.float32(256.0)))
             if f8 > 0:
-                r1, g1, b1, a1 = _aos_sample(ti, texels, level1, linear, s, t, r)
-                r0, g0, b0, a0 = _lerp8(f8, r0, r1), _lerp8(f8, g0, g1), _lerp8(f8, b0, b1), _lerp8(f8, a0, a1)
-        return (np.float32(np.float32(r0) * INV_255), np.float32(np.float32(g0) * INV_255),
-                np.float32(np.float32(b0) * INV_255), np.float32(np.float32(a0) * INV_255))
+                v = _lerp_lanes(f8, v, _aos_sample(ti, texels, level1, linear, s, t, r))
+        return _lane(v, 0), _lane(v, 1), _lane(v, 2), _lane(v, 3)
     out = np.zeros(4, np.float32)
     for k in range(4):
         v = _soa_sample(ti, tf, texels, level0, linear, s, t, r, k)
@@ -672,8 +674,10 @@ def _combine(ti, tf, work, slot, n_units, mode, src_at, op_at, k):
     if mode == M_SUBTRACT:
         return np.float32(a0 - a1)
     if mode == M_INTERPOLATE:
+        # a0 a2 + a1 (1 - a2), each product and the sum rounded apart: how llvmpipe computes
+        # the fixed-function program's LRP (measured exact over 393216 values; fused forms differ)
         a2 = _argument(ti, tf, work, slot, n_units, ti[src_at + 2], ti[op_at + 2], k)
-        return _lerpf(a2, a1, a0)
+        return np.float32(np.float32(a1 * np.float32(np.float32(1.0) - a2)) + np.float32(a0 * a2))
     # DOT3: 4 ((a0 - 0.5) . (a1 - 0.5)) over the colour channels, as (2 a0 - 1) . (2 a1 - 1)
     dot = np.float32(0.0)
     for c in range(3):
