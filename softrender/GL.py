@@ -1406,6 +1406,8 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
+# The pixel path: raster position, bitmaps, pixel rectangles, zoom
+from .gl_pixel_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

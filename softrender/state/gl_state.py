@@ -11,7 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from .lighting import N_LIGHTS, LightingState
-from .texture import TextureState
+from .texture import MAX_TEXTURE_UNITS, TextureState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
 # recorded, so glIsEnabled answers and no valid call raises GL_INVALID_ENUM.
@@ -190,7 +190,9 @@ class State:
                                        edge_flag=(1,))
         self.raster = SimpleNamespace(position=(0.0, 0.0, 0.0, 1.0), distance=(0.0,),
                                       color=(1.0, 1.0, 1.0, 1.0), index=(1.0,),
-                                      texcoord=(0.0, 0.0, 0.0, 1.0), valid=(1,))
+                                      texcoord=(0.0, 0.0, 0.0, 1.0), valid=(1,),
+                                      texcoords=((0.0, 0.0, 0.0, 1.0),) * MAX_TEXTURE_UNITS,
+                                      secondary_color=(0.0, 0.0, 0.0, 1.0))
         self.point = SimpleNamespace(size_min=(0.0,), size_max=(255.0,), fade_threshold=(1.0,),
                                      distance_attenuation=(1.0, 0.0, 0.0))
         self.line = SimpleNamespace(stipple_pattern=(0xFFFF,), stipple_repeat=(1,))

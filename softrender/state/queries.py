@@ -127,7 +127,7 @@ def _table():
         C.GL_EDGE_FLAG: (f("current", "edge_flag"), INT),
         C.GL_CURRENT_RASTER_COLOR: (f("raster", "color"), NORM),
         C.GL_CURRENT_RASTER_INDEX: (f("raster", "index"), FLOAT),
-        C.GL_CURRENT_RASTER_TEXTURE_COORDS: (f("raster", "texcoord"), FLOAT),
+        C.GL_CURRENT_RASTER_TEXTURE_COORDS: (lambda s: s.raster.texcoords[s.textures.active], FLOAT),
         C.GL_CURRENT_RASTER_POSITION: (f("raster", "position"), FLOAT),
         C.GL_CURRENT_RASTER_POSITION_VALID: (f("raster", "valid"), INT),
         C.GL_CURRENT_RASTER_DISTANCE: (f("raster", "distance"), FLOAT),
