@@ -14,6 +14,7 @@ import softrender as _softrender
 
 from . import context as _context
 from . import pixel_pack
+from . import pixel_path
 from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
 from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
@@ -66,11 +67,15 @@ def glGetString(name):
 
 
 def glFinish():
-    _outside(_ctx(), glFinish, ())     # draws what is batched (or errs inside glBegin/glEnd)
+    ctx = _ctx()
+    if not _outside(ctx, glFinish, ()):    # draws what is batched (or errs inside glBegin/glEnd)
+        pixel_path.flush_bitmaps(ctx)
 
 
 def glFlush():
-    _outside(_ctx(), glFlush, ())
+    ctx = _ctx()
+    if not _outside(ctx, glFlush, ()):
+        pixel_path.flush_bitmaps(ctx)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -109,6 +114,7 @@ def glClear(mask):
         return
     if mask & ~CLEAR_BITS:
         return _error(ctx, GL_INVALID_VALUE, glClear, (mask,))
+    pixel_path.flush_bitmaps(ctx)
     state, fb = ctx.state, ctx.framebuffer
     # Mesa clears the draw buffer's bounds: the scissor box while the scissor test is on, each
     # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).
@@ -898,6 +904,7 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
         raise KeyError("GL_FIXED")
     values = np.zeros(shape, dtype=dtype)
     if not _outside(ctx, glReadPixels, args):
+        pixel_path.flush_bitmaps(ctx)
         code = pixel_pack.read_error(format, type, ctx.framebuffer)
         if code is not None:
             _error(ctx, code, glReadPixels, args)

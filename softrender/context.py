@@ -12,6 +12,7 @@ import numpy as np
 
 from . import arguments
 from . import constants as C
+from . import pixel_path
 from .errors import GL_NO_ERROR
 from .pipeline import draw
 from .pipeline.assemble import Primitives
@@ -172,6 +173,7 @@ class Context:
                                  stencil_bits=stencil_bits, accum_bits=accum_bits)
         self.error = GL_NO_ERROR
         self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
+        self.bitmap_cache = None        # glBitmap's waiting bitmaps (pixel_path.BitmapCache)
         self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")
         self._normal_watch = FirstCallWatch(self, "normal", "per_vertex_normals_from")
         self._reset_batch()
@@ -336,6 +338,7 @@ class Context:
                           np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
+        pixel_path.flush_bitmaps(self)        # Mesa draws the waiting bitmaps before a draw
         draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags,
                  fog_coords)
         light.flush_vertices(self.state.color)
@@ -358,6 +361,7 @@ class Context:
         prims.add(mode, 0, len(positions), indexed)
         # without a colour array the current colour is a constant of the draw
         constant_colors = 0 if C.GL_COLOR_ARRAY in self.state.client_enabled else len(positions)
+        pixel_path.flush_bitmaps(self)
         draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
                  edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)))
 

@@ -12,7 +12,8 @@ glCopyPixels, as Mesa 22.3 computes them on llvmpipe.
   at floor(raster + 0.0001 - origin), glDrawPixels and glCopyPixels at lround(raster), the quad's
   far corner x + width * zoom; in y Mesa flips to its top-down space through
   (int)(y + height * zoom_y), which moves a quad whose far edge is fractional. A pixel whose centre
-  the quad covers (edges on a centre: left and bottom included) reads image texel
+  the quad covers (edges on a centre: left and top included, as in Mesa's top-down space) reads
+  image texel
   floor((centre - origin) / zoom), clamped (NEAREST, CLAMP_TO_EDGE). The fragments take the
   raster position's depth (through the quad's [-1, 1] round trip) and the fragment stage; their
   fog coordinate is 0 (measured: llvmpipe's pixel quads carry none, the raster distance is
@@ -161,18 +162,21 @@ def window_pos(state, x, y, z, w=1.0) -> None:
 
 # -- the quad: which pixels, which texels ----------------------------------------------------------
 
-def _span(origin, zoom, count: int, lo_bound: int, hi_bound: int):
+def _span(origin, zoom, count: int, lo_bound: int, hi_bound: int, upper_edge: bool):
     """Along one axis: the window pixels whose centres the quad from `origin` to origin + count *
-    zoom covers (the lower edge included, the upper excluded), inside [lo_bound, hi_bound), and
-    the image texel each reads."""
+    zoom covers (a centre on the lower edge is in, on the upper one out; the other way round
+    with `upper_edge`), inside [lo_bound, hi_bound), and the image texel each reads."""
     origin = F32(origin)
     with np.errstate(all="ignore"):
         end = F32(origin + F32(F32(count) * F32(zoom)))
     lo, hi = (origin, end) if end >= origin else (end, origin)
     if not (math.isfinite(lo) and math.isfinite(hi)):
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    first = max(math.ceil(float(lo) - 0.5), lo_bound)
-    stop = min(math.ceil(float(hi) - 0.5), hi_bound)
+    if upper_edge:
+        first, stop = math.floor(float(lo) - 0.5) + 1, math.floor(float(hi) - 0.5) + 1
+    else:
+        first, stop = math.ceil(float(lo) - 0.5), math.ceil(float(hi) - 0.5)
+    first, stop = max(first, lo_bound), min(stop, hi_bound)
     pixels = np.arange(first, max(stop, first), dtype=np.int64)
     texels = np.floor((pixels + 0.5 - float(origin)) / float(zoom)).astype(np.int64)
     return pixels, np.clip(texels, 0, count - 1)
@@ -183,13 +187,13 @@ def _quad_spans(state, fb, x: int, y: int, width: int, height: int, zoom):
     zoom = (x, y), inside the framebuffer and the scissor box."""
     zx, zy = F32(zoom[0]), F32(zoom[1])
     x0, y0, x1, y1 = (int(v) for v in _bounds(state, fb))
-    cols, src_cols = _span(x, zx, width, x0, x1)
+    cols, src_cols = _span(x, zx, width, x0, x1, False)
     with np.errstate(all="ignore"):
         far = F32(F32(y) + F32(F32(height) * zy))
         # Mesa's y flip truncates the far edge to an integer and measures the quad back from it
         top = F32(int(far)) if math.isfinite(far) and abs(far) < 2 ** 31 else far
         origin = F32(top - F32(F32(height) * zy))
-    rows, src_rows = _span(origin, zy, height, y0, y1)
+    rows, src_rows = _span(origin, zy, height, y0, y1, True)
     return cols, src_cols, rows, src_rows
 
 
@@ -218,6 +222,49 @@ def _constant(shape, value) -> np.ndarray:
 
 
 # -- glBitmap ------------------------------------------------------------------------------------------
+# Mesa's state tracker gathers bitmaps in a cache (st_cb_bitmap.c) and draws them all as one quad
+# later: when a bitmap does not fit the cache's 512 x 32 window, has another raster colour or a
+# raster z more than 1e-6 away, and before any draw, clear, read-back, glDrawPixels, glCopyPixels,
+# glAccum, glFlush or glFinish. The quad is drawn with the state of that moment, not of the
+# glBitmap calls (an alpha test enabled after a glBitmap applies to it), and overlapping bitmaps
+# in one cache write each pixel once.
+
+CACHE_W, CACHE_H = 512, 32
+CACHE_Z_EPSILON = 1e-6
+
+
+class BitmapCache:
+    def __init__(self):
+        self.bits = np.zeros((CACHE_H, CACHE_W), dtype=np.uint8)
+        self.empty = True
+        self.x = self.y = 0
+        self.z = F32(0.0)
+        self.colour = (0.0, 0.0, 0.0, 0.0)
+
+    def fits(self, x, y, w, h, colour, z) -> bool:
+        px, py = x - self.x, y - self.y
+        return (0 <= px and px + w <= CACHE_W and 0 <= py and py + h <= CACHE_H
+                and tuple(colour) == self.colour and not abs(float(z) - float(self.z)) > CACHE_Z_EPSILON)
+
+    def add(self, x, y, bits, colour, z):
+        h, w = bits.shape
+        if self.empty:
+            self.x, self.y = x, y - (CACHE_H - h) // 2
+            self.z, self.colour, self.empty = z, tuple(colour), False
+        px, py = x - self.x, y - self.y
+        self.bits[py:py + h, px:px + w] |= bits
+
+
+def flush_bitmaps(ctx) -> None:
+    """Draw the bitmaps waiting in the cache, with the current state (st_flush_bitmap_cache)."""
+    cache = getattr(ctx, "bitmap_cache", None)
+    if cache is None or cache.empty:
+        return
+    colour = np.broadcast_to(np.asarray(cache.colour, dtype=F32), (CACHE_H, CACHE_W, 4))
+    _draw_fragments(ctx, cache.x, cache.y, colour, _constant((CACHE_H, CACHE_W), _quad_depth(cache.z)),
+                    cache.bits, NO_ZOOM)
+    ctx.bitmap_cache = BitmapCache()
+
 
 def bitmap(ctx, bits, xorig, yorig, xmove, ymove) -> None:
     """glBitmap of bits (height, width) uint8 (None: no image), then the raster position moves."""
@@ -231,8 +278,16 @@ def bitmap(ctx, bits, xorig, yorig, xmove, ymove) -> None:
             x = math.floor(F32(F32(rx + BITMAP_EPSILON) - F32(xorig)))
             y = math.floor(F32(F32(ry + BITMAP_EPSILON) - F32(yorig)))
         h, w = bits.shape
-        colour = np.broadcast_to(np.asarray(raster.color, dtype=F32), (h, w, 4))
-        _draw_fragments(ctx, x, y, colour, _constant((h, w), _quad_depth(rz)), bits, NO_ZOOM)
+        if w > CACHE_W or h > CACHE_H:       # drawn at once, the cache left as it is
+            colour = np.broadcast_to(np.asarray(raster.color, dtype=F32), (h, w, 4))
+            _draw_fragments(ctx, x, y, colour, _constant((h, w), _quad_depth(rz)), bits, NO_ZOOM)
+        else:
+            cache = getattr(ctx, "bitmap_cache", None) or BitmapCache()
+            ctx.bitmap_cache = cache
+            if not cache.empty and not cache.fits(x, y, w, h, raster.color, rz):
+                flush_bitmaps(ctx)
+                cache = ctx.bitmap_cache
+            cache.add(x, y, bits, raster.color, rz)
     with np.errstate(all="ignore"):
         raster.position = (float(F32(rx + F32(xmove))), float(F32(ry + F32(ymove))), float(rz), float(rw))
 
@@ -261,6 +316,7 @@ def draw_image(ctx, kind: str, image) -> None:
     state = ctx.state
     if not state.raster.valid[0] or image.shape[0] == 0 or image.shape[1] == 0:
         return
+    flush_bitmaps(ctx)
     x, y = _window_origin(state.raster)
     h, w = image.shape[:2]
     if kind == "stencil":
@@ -293,6 +349,7 @@ def copy_pixels(ctx, srcx, srcy, width, height, kind: str) -> None:
     state, fb = ctx.state, ctx.framebuffer
     if not state.raster.valid[0] or width == 0 or height == 0:
         return
+    flush_bitmaps(ctx)
     transfer = state.pixel_transfer
     if kind == "color":
         rgba = fb.read(srcx, srcy, width, height, "color").astype(F32) * F32(1.0 / 255.0)
