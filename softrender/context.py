@@ -12,6 +12,7 @@ import numpy as np
 
 from . import arguments
 from . import constants as C
+from . import pixel_path
 from .errors import GL_NO_ERROR
 from .pipeline import draw
 from .pipeline.assemble import Primitives
@@ -177,6 +178,7 @@ class Context:
                                  stencil_bits=stencil_bits, accum_bits=accum_bits)
         self.error = GL_NO_ERROR
         self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
+        self.bitmap_cache = None        # glBitmap's waiting bitmaps (pixel_path.BitmapCache)
         self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")
         self._normal_watch = FirstCallWatch(self, "normal", "per_vertex_normals_from")
         self._reset_batch()
@@ -391,6 +393,7 @@ class Context:
                           np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
+        pixel_path.flush_bitmaps(self)        # Mesa draws the waiting bitmaps before a draw
         draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags,
                  fog_coords, texcoords, secondary)
         light.flush_vertices(self.state.color)
@@ -416,6 +419,7 @@ class Context:
         texcoords, secondary = self._array_texture_attributes(indices, len(positions))
         if texcoords is None:
             return
+        pixel_path.flush_bitmaps(self)
         draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
                  edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)),
                  texcoords=texcoords, secondary_colors=secondary)
