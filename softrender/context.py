@@ -12,6 +12,7 @@ import numpy as np
 
 from . import arguments
 from . import constants as C
+from . import pixel_path
 from .errors import GL_NO_ERROR
 from .pipeline import draw
 from .pipeline.assemble import Primitives
@@ -157,12 +158,14 @@ class Context:
 
     `lighting_model` chooses the lighting equation: "opengl" (the default: OpenGL's, computed as
     Mesa computes it) or "course" (the course text's simplified formulas, see
-    softrender.pipeline.lighting.course_colors).
+    softrender.pipeline.lighting.course_colors). `texture_model` likewise chooses the nearest
+    texel: "opengl" (floor(u * size)) or "course" (the course text's round(u * size); see
+    softrender.pipeline.texture).
     """
 
     def __init__(self, width: int, height: int, lighting_model: str = "opengl", *,
                  alpha_bits: int = 8, depth_bits: int = 24, stencil_bits: int = 8,
-                 accum_bits: int = 0):
+                 accum_bits: int = 0, texture_model: str = "opengl"):
         if not (isinstance(width, int) and isinstance(height, int) and 0 < width <= 16384
                 and 0 < height <= 16384):
             raise ValueError(f"Context size must be positive integers up to 16384, got {width}x{height}")
@@ -170,10 +173,12 @@ class Context:
         self.framebuffer = Framebuffer(width, height, alpha_bits, depth_bits, stencil_bits, accum_bits)
         self.state = State(width, height)
         self.state.light.set_model(lighting_model)
+        self.state.textures.set_model(texture_model)
         self.state.visual.update(alpha_bits=alpha_bits, depth_bits=depth_bits,
                                  stencil_bits=stencil_bits, accum_bits=accum_bits)
         self.error = GL_NO_ERROR
         self.begin_mode = None          # the glBegin mode while inside glBegin/glEnd
+        self.bitmap_cache = None        # glBitmap's waiting bitmaps (pixel_path.BitmapCache)
         self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")
         self._normal_watch = FirstCallWatch(self, "normal", "per_vertex_normals_from")
         self._reset_batch()
@@ -388,6 +393,7 @@ class Context:
                           np.broadcast_to(np.asarray(self.state.color, dtype=np.float32), (count, 4)))
         finally:
             self._reset_batch()
+        pixel_path.flush_bitmaps(self)        # Mesa draws the waiting bitmaps before a draw
         draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags,
                  fog_coords, texcoords, secondary)
         light.flush_vertices(self.state.color)
@@ -413,6 +419,7 @@ class Context:
         texcoords, secondary = self._array_texture_attributes(indices, len(positions))
         if texcoords is None:
             return
+        pixel_path.flush_bitmaps(self)
         draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
                  edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)),
                  texcoords=texcoords, secondary_colors=secondary)

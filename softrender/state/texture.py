@@ -89,6 +89,7 @@ class TextureObject:
     compare_func: int = C.GL_LEQUAL
     depth_mode: int = C.GL_LUMINANCE      # GL_DEPTH_TEXTURE_MODE
     version: int = 0                      # bumped on every change, for caches of packed texels
+    packed: object = field(default=None, repr=False, compare=False)   # pipeline/texture.py's cache
 
     def changed(self):
         self.version += 1
@@ -232,6 +233,12 @@ class TextureState:
         self.proxies: dict[int, TextureObject] = {}      # proxy target -> its object
         self.active = 0              # glActiveTexture, as an index
         self.client_active = 0       # glClientActiveTexture, as an index
+        self.model = "opengl"        # the nearest-texel rule: "opengl" or "course"
+
+    def set_model(self, model: str):
+        if model not in ("opengl", "course"):
+            raise ValueError(f'texture_model must be "opengl" or "course", got {model!r}')
+        self.model = model
 
     @property
     def unit(self) -> TextureUnit:
