@@ -346,16 +346,14 @@ def _strip_border(state, width, height, depth):
 def _new_image(state, internal_format, width, height, depth, format_, type_, pixels, func,
                unpack_state) -> TextureImage:
     """The TextureImage of a client image (`pixels` as PyOpenGL converted it), stored as Mesa
-    stores it; data None gives an image of zero texels (GL leaves it undefined; zeros take no
-    memory until written)."""
+    stores it; data None gives an image of zeros as stored (GL leaves it undefined), one texel
+    broadcast, which takes no memory until a sub-image writes it (_write_region copies it)."""
     unpack = _pixel_unpack()
     swapped = bool(state.unpack.swap_bytes)
     sizes = unpack.texel_sizes(internal_format, format_, type_, swapped)
     if pixels is None:
         zero = unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
-        texels = np.zeros((depth, height, width, 4), dtype=np.uint8)
-        if zero.texels.any():
-            texels[...] = zero.texels.reshape(4)
+        texels = np.broadcast_to(zero.texels.reshape(4), (depth, height, width, 4))
         stored = unpack.stored_format(internal_format, format_, type_, swapped)
         return TextureImage(width, height, depth, 0, internal_format, zero.base_format, texels,
                             stored, sizes)

@@ -170,18 +170,30 @@ def test_short_data_is_a_clear_error_and_changes_nothing(gl):
 
 
 def test_the_largest_texture_takes_no_memory_until_written(gl):
-    """16384 x 16384 RGBA (1 GiB, which llvmpipe accepts) without data; RGBA16 of that size is
-    GL_OUT_OF_MEMORY as in Mesa, never an allocation."""
+    """16384 x 16384 RGBA and RGB (1 GiB each, which llvmpipe accepts) without data; RGBA16 of
+    that size is GL_OUT_OF_MEMORY as in Mesa, never an allocation."""
     from softrender.errors import GL_OUT_OF_MEMORY, GLError
     before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 16384, 16384, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
     assert gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0, gl.GL_TEXTURE_WIDTH) == 16384
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 16384, 16384, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, None)
+    assert gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0, gl.GL_TEXTURE_HEIGHT) == 16384
     with pytest.raises(GLError) as raised:
         gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA16, 16384, 16384, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
     assert raised.value.err == GL_OUT_OF_MEMORY
     grown_kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before
     assert grown_kib < 64 * 1024
+
+
+def test_an_image_without_data_takes_sub_images(gl):
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 3, 2, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, None)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 1, 1, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, b"\x10\x20\x30")
+    texels = np.frombuffer(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+    expected = np.tile([0, 0, 0, 255], 6)
+    expected[16:20] = [0x10, 0x20, 0x30, 255]
+    assert texels.tolist() == expected.tolist()
 
 
 def test_setters_renew_the_units_that_texture(gl):
