@@ -33,7 +33,7 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
 from .state import queries
 from .state.texture import (BIND_TARGETS, CUBE_FACES, MAX_COMBINED_TEXTURE_IMAGE_UNITS,
-                            MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage)
+                            MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage, TextureObject)
 
 INT_MAX = 2147483647
 # Mesa's level counts (llvmpipe: 16384 for 1D, 2D and cube maps, 2048 for 3D)
@@ -79,7 +79,6 @@ def _image_object(state, target: int):
     textures = state.textures
     if target in PROXIES:
         if target not in textures.proxies:
-            from .state.texture import TextureObject
             textures.proxies[target] = TextureObject(0, PROXIES[target])
         return textures.proxies[target]
     return textures.unit.bound[_base_target(target)]
@@ -102,7 +101,6 @@ def glGenTextures(n):
     names = np.zeros(n, dtype=np.uint32)
     if _outside(ctx, glGenTextures, (n,)):
         return names[0] if n == 1 else names
-    from .state.texture import TextureObject
     objects = ctx.state.textures.objects
     name = max(objects, default=0) + 1
     for i in range(n):
@@ -123,8 +121,8 @@ def glBindTexture(target, texture):
     ctx.state.touch()
 
 
-def _names(func, n, textures, args):
-    """glDeleteTextures / glPrioritizeTextures' name array: (n, names) or one array (PyOpenGL)."""
+def _names(n, textures):
+    """glDeleteTextures / glPrioritizeTextures' count and the first n names of their array."""
     values = _arguments.as_array(textures, _arguments.GLuint).reshape(-1)
     return int(n), values[:max(int(n), 0)]
 
@@ -138,7 +136,7 @@ def glDeleteTextures(n, textures=None):
     ctx = _setter(glDeleteTextures, args)
     if ctx is None:
         return
-    count, names = _names(glDeleteTextures, n, textures, args)
+    count, names = _names(n, textures)
     if count < 0:
         return _error(ctx, GL_INVALID_VALUE, glDeleteTextures, args)
     for name in names.tolist():
@@ -183,7 +181,7 @@ def glPrioritizeTextures(n, textures, priorities):
     ctx = _setter(glPrioritizeTextures, args)
     if ctx is None:
         return
-    count, names = _names(glPrioritizeTextures, n, textures, args)
+    count, names = _names(n, textures)
     if count < 0:
         return _error(ctx, GL_INVALID_VALUE, glPrioritizeTextures, args)
     values = _arguments.as_array(priorities, _arguments.GLfloat).reshape(-1)
