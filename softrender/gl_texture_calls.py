@@ -512,12 +512,27 @@ def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, dep
                    (width, height, depth), format, type, pixels)
 
 
-def _framebuffer_rgba(ctx, x, y, width, height) -> np.ndarray:
-    """The read buffer's colour in (x, y, width, height) as float32 RGBA (1, h, w, 4) after
-    pixel transfer, as glCopyTex* read it (pixels outside the framebuffer read as 0)."""
+# Stored formats whose channels llvmpipe's copy (a blit from the RGBA8 colour buffer) fills
+# with the top bits of each 8-bit value, where glTexImage rounds: measured for every 1.x
+# internal format over all 256 values. The others agree with glTexImage's conversion, but for
+# GL_R3_G3_B2, whose copy follows neither rule (24 of 256 values a channel differ from rounding).
+TRUNCATING_COPIES = {C.GL_RGB5_A1: (5, 5, 5, 1), C.GL_RGB5: (5, 5, 5, 8)}
+
+
+def _copied(ctx, internal_format, x, y, width, height, stored_as=None):
+    """The read buffer's colour in (x, y, width, height) stored as an image of
+    `internal_format` (or of a sub-image's `stored_as` format) as glCopyTex* stores it: pixels
+    outside the framebuffer read as 0; with pixel transfer on, Mesa's float path."""
     colour = ctx.framebuffer.read(int(x), int(y), int(width), int(height), "color")
-    rgba = colour.reshape(1, int(height), int(width), 4).astype(np.float32) * np.float32(1.0 / 255.0)
-    return _pixel_unpack().transfer_colour(rgba, ctx.state.pixel_transfer)
+    colour = colour.reshape(1, int(height), int(width), 4).astype(np.int64)
+    unpack, transfer = _pixel_unpack(), ctx.state.pixel_transfer
+    sized = stored_as or unpack.stored_format(internal_format)
+    if sized in TRUNCATING_COPIES and not pixel_pack.colour_transfer(transfer):
+        bits = np.array(TRUNCATING_COPIES[sized])
+        rgba = (colour >> (8 - bits)).astype(np.float32) / ((1 << bits) - 1).astype(np.float32)
+    else:
+        rgba = unpack.transfer_colour(colour.astype(np.float32) * np.float32(1.0 / 255.0), transfer)
+    return unpack.store(internal_format, rgba, stored_as)
 
 
 def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
@@ -558,7 +573,7 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     width -= 2 * border
     if dims > 1:
         height -= 2 * border
-    stored = _pixel_unpack().store(internal_format, _framebuffer_rgba(ctx, x, y, width, height))
+    stored = _copied(ctx, internal_format, x, y, width, height)
     obj = _image_object(state, target)
     image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
                          stored.stored_format, _pixel_unpack().texel_sizes(internal_format))
@@ -603,8 +618,7 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
     if clipped is None:
         return
     x, y, width, height, offsets = clipped
-    stored = _pixel_unpack().store(image.internal_format, _framebuffer_rgba(ctx, x, y, width, height),
-                                   image.stored_format)
+    stored = _copied(ctx, image.internal_format, x, y, width, height, image.stored_format)
     _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 

@@ -181,7 +181,7 @@ def _transferred(f: np.ndarray, transfer) -> np.ndarray:
     return f * scale + bias
 
 
-def _colour_transfer(transfer) -> bool:
+def colour_transfer(transfer) -> bool:
     """Whether glPixelTransfer changes colour read-back (Mesa then takes its float path)."""
     if transfer is None:
         return False
@@ -283,7 +283,7 @@ def pack(framebuffer, x, y, width, height, format_, type_, transfer=None) -> np.
         values = _depth_values(framebuffer.read(x, y, width, height, "depth"), type_, transfer)
     else:
         rgba = framebuffer.read(x, y, width, height, "color").astype(np.int64)
-        transferred = _colour_transfer(transfer)
+        transferred = colour_transfer(transfer)
         if transferred or format_ in LUMINANCE_FORMATS:
             values = _float_path_values(rgba, format_, type_, transfer if transferred else None)
         else:

@@ -723,7 +723,7 @@ def ts_get_tex_image(gl, glu, glut):
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def ts_subimage_and_copy_contents(gl, glu, glut):
-    """What glTexSubImage2D/1D/3D and glCopyTexImage2D/glCopyTexSubImage2D store, read back with glGetTexImage: sub-rectangles with unpack row length and skips, a copy of the framebuffer into RGB and luminance textures, a copy with a border, a copy reaching outside the window, a 3D slice copied."""
+    """What glTexSubImage2D/1D/3D and glCopyTexImage2D/glCopyTexSubImage2D store, read back with glGetTexImage: sub-rectangles with unpack row length and skips, a copy of the framebuffer into RGB, luminance and small sized formats (llvmpipe's copy truncates to 5-bit channels), a copy with a border, a copy reaching outside the window, a 3D slice copied."""
     _setup(gl)
     rectangle(gl, gl.GL_QUADS, 0, 0, 8, 8, (1.0, 0.5, 0.25))
     rectangle(gl, gl.GL_QUADS, 8, 0, 16, 8, (0.2, 0.9, 0.6))
@@ -745,6 +745,11 @@ def ts_subimage_and_copy_contents(gl, glu, glut):
     # (with pixel transfer on, llvmpipe's copy fallback garbles rows past the first: not compared)
     gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_LUMINANCE, 6, 6, 4, 3, 0)
     gl.glGetTexImage(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    for internal in (gl.GL_RGB5_A1, gl.GL_RGB5, gl.GL_RGBA4, gl.GL_RGB10_A2, gl.GL_LUMINANCE6_ALPHA2):
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 3, internal, 4, 5, 7, 6, 0)
+        gl.glGetTexImage(gl.GL_TEXTURE_2D, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 3, 1, 1, 8, 8, 3, 3)
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 2, gl.GL_RGBA, 5, 5, 6, 6, 1)
     _levels(gl, gl.GL_TEXTURE_2D, 2, (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_BORDER))
     gl.glGetTexImage(gl.GL_TEXTURE_2D, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
