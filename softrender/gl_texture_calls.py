@@ -15,9 +15,8 @@ Mesa raises; the facts below were measured on llvmpipe through PyOpenGL:
   texture target and glTexEnv do nothing there, texgen and the texture matrix queries are
   GL_INVALID_OPERATION.
 Image data is read and stored by softrender/pixel_unpack.py (pyopengl_pixels, check_tex_image,
-unpack_image, store, texel_sizes); storing an image
-calls obj.changed() and state.touch(), and with GL_GENERATE_MIPMAP a base-level upload rebuilds
-the mipmaps (softrender/mipmap.py).
+unpack_image, store, texel_sizes); storing an image calls obj.changed() and state.touch(), and
+with GL_GENERATE_MIPMAP a base-level upload rebuilds the mipmaps (softrender/mipmap.py).
 """
 from __future__ import annotations
 
@@ -28,7 +27,7 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
-from . import pixel_pack
+from . import pixel_pack, pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
 from .state import queries
@@ -46,11 +45,6 @@ IMAGE_TARGETS = {1: (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D),
                  3: (C.GL_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D)}
 LP_MAX_TEXTURE_SIZE = 2 << 30          # llvmpipe's largest resource, in bytes
 LP_CACHELINE = 64
-
-
-def _pixel_unpack():
-    from . import pixel_unpack      # the client-image side (tex-images' module)
-    return pixel_unpack
 
 
 def _setter(func, args):
@@ -260,7 +254,7 @@ def _legal_dimensions(target, level, width, height, depth, border) -> bool:
 
 def _texel_bytes(internal_format) -> int:
     """Bytes a texel takes in the format llvmpipe stores `internal_format` in (a power of two)."""
-    bits = sum(_pixel_unpack().texel_sizes(internal_format).values()) or 32
+    bits = sum(pixel_unpack.texel_sizes(internal_format).values()) or 32
     size = 1
     while size * 8 < bits:
         size *= 2
@@ -304,11 +298,11 @@ def _teximage_error(dims, target, level, internal_format, width, height, depth, 
         return GL_INVALID_VALUE
     if width < 0 or height < 0 or depth < 0:
         return GL_INVALID_VALUE
-    return _pixel_unpack().check_tex_image(internal_format, format_, type_, f"glTexImage{dims}D")
+    return pixel_unpack.check_tex_image(internal_format, format_, type_, f"glTexImage{dims}D")
 
 
 def _known_internal_format(internal_format) -> bool:
-    return _pixel_unpack().base_format(internal_format) is not None
+    return pixel_unpack.base_format(internal_format) is not None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -346,18 +340,17 @@ def _new_image(state, internal_format, width, height, depth, format_, type_, pix
     """The TextureImage of a client image (`pixels` as PyOpenGL converted it), stored as Mesa
     stores it; data None gives an image of zeros as stored (GL leaves it undefined), one texel
     broadcast, which takes no memory until a sub-image writes it (_write_region copies it)."""
-    unpack = _pixel_unpack()
     swapped = bool(state.unpack.swap_bytes)
-    sizes = unpack.texel_sizes(internal_format, format_, type_, swapped)
+    sizes = pixel_unpack.texel_sizes(internal_format, format_, type_, swapped)
     if pixels is None:
-        zero = unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
+        zero = pixel_unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
         texels = np.broadcast_to(zero.texels.reshape(4), (depth, height, width, 4))
-        stored = unpack.stored_format(internal_format, format_, type_, swapped)
+        stored = pixel_unpack.stored_format(internal_format, format_, type_, swapped)
         return TextureImage(width, height, depth, 0, internal_format, zero.base_format, texels,
                             stored, sizes)
-    rgba = unpack.unpack_image(unpack_state, width, height, depth, format_, type_, pixels,
-                               what=func.__name__)
-    stored = unpack.store(internal_format, rgba)
+    rgba = pixel_unpack.unpack_image(unpack_state, width, height, depth, format_, type_, pixels,
+                                     what=func.__name__)
+    stored = pixel_unpack.store(internal_format, rgba)
     return TextureImage(width, height, depth, 0, internal_format, stored.base_format, stored.texels,
                         stored.stored_format, sizes)
 
@@ -374,10 +367,10 @@ def _converted_pixels(func, args, type_, pixels, rank):
     them to GL: its pack settings made, KeyError for a type it has no array type for)."""
     ctx = _ctx()
     if ctx.begin_mode is not None:      # PyOpenGL's glPixelStorei calls fail there: no pack change
-        _pixel_unpack().data_bytes(pixels, type_)
+        pixel_unpack.data_bytes(pixels, type_)
         _outside(ctx, func, args)
         return None, None
-    pixels = _pixel_unpack().pyopengl_pixels(ctx.state, rank, pixels, type_)
+    pixels = pixel_unpack.pyopengl_pixels(ctx.state, rank, pixels, type_)
     return (None if _outside(ctx, func, args) else ctx), pixels
 
 
@@ -399,12 +392,11 @@ def _tex_image(func, dims, args, target, level, internal_format, width, height, 
     if target in PROXIES:
         image = None
         if fine:
-            unpack = _pixel_unpack()
             swapped = bool(state.unpack.swap_bytes)
             image = TextureImage(width, height, depth, border, internal_format,
-                                 unpack.base_format(internal_format), None,
-                                 unpack.stored_format(internal_format, format_, type_, swapped),
-                                 unpack.texel_sizes(internal_format, format_, type_, swapped))
+                                 pixel_unpack.base_format(internal_format), None,
+                                 pixel_unpack.stored_format(internal_format, format_, type_, swapped),
+                                 pixel_unpack.texel_sizes(internal_format, format_, type_, swapped))
         obj.set_image(level, image)
         return
     if not _legal_dimensions(target, level, width, height, depth, border):
@@ -483,15 +475,15 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
     image = obj.image(level, _face(target))
     if image is None:
         return _error(ctx, GL_INVALID_OPERATION, func, args)
-    code = _pixel_unpack().check_tex_image(image.internal_format, format_, type_, func.__name__)
+    code = pixel_unpack.check_tex_image(image.internal_format, format_, type_, func.__name__)
     code = code or _subimage_region_error(dims, image, offsets, sizes)
     if code:
         return _error(ctx, code, func, args)
     w, h, d = (sizes + [1, 1])[:3]
     if w == 0 or h == 0 or d == 0:
         return
-    rgba = _pixel_unpack().unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
-    stored = _pixel_unpack().store(image.internal_format, rgba, image.stored_format)
+    rgba = pixel_unpack.unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
+    stored = pixel_unpack.store(image.internal_format, rgba, image.stored_format)
     _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 
@@ -525,14 +517,14 @@ def _copied(ctx, internal_format, x, y, width, height, stored_as=None):
     outside the framebuffer read as 0; with pixel transfer on, Mesa's float path."""
     colour = ctx.framebuffer.read(int(x), int(y), int(width), int(height), "color")
     colour = colour.reshape(1, int(height), int(width), 4).astype(np.int64)
-    unpack, transfer = _pixel_unpack(), ctx.state.pixel_transfer
-    sized = stored_as or unpack.stored_format(internal_format)
+    transfer = ctx.state.pixel_transfer
+    sized = stored_as or pixel_unpack.stored_format(internal_format)
     if sized in TRUNCATING_COPIES and not pixel_pack.colour_transfer(transfer):
         bits = np.array(TRUNCATING_COPIES[sized])
         rgba = (colour >> (8 - bits)).astype(np.float32) / ((1 << bits) - 1).astype(np.float32)
     else:
-        rgba = unpack.transfer_colour(colour.astype(np.float32) * np.float32(1.0 / 255.0), transfer)
-    return unpack.store(internal_format, rgba, stored_as)
+        rgba = pixel_unpack.transfer_colour(colour.astype(np.float32) * np.float32(1.0 / 255.0), transfer)
+    return pixel_unpack.store(internal_format, rgba, stored_as)
 
 
 def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
@@ -563,7 +555,7 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if border not in (0, 1):
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    if _pixel_unpack().base_format(internal_format) is None:
+    if pixel_unpack.base_format(internal_format) is None:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if not _legal_dimensions(target, level, width, height, 1, border):
         return _error(ctx, GL_INVALID_VALUE, func, args)
@@ -576,7 +568,7 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     stored = _copied(ctx, internal_format, x, y, width, height)
     obj = _image_object(state, target)
     image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
-                         stored.stored_format, _pixel_unpack().texel_sizes(internal_format))
+                         stored.stored_format, pixel_unpack.texel_sizes(internal_format))
     obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
@@ -929,7 +921,7 @@ def _get_image_error(target, level, format_, type_, image) -> int:
         return GL_INVALID_ENUM
     if level < 0 or level >= _max_levels(target):
         return GL_INVALID_VALUE
-    code = _pixel_unpack().check_format_type(format_, type_, "glGetTexImage")
+    code = pixel_unpack.check_format_type(format_, type_, "glGetTexImage")
     if code:
         return code
     if image is not None and format_ not in _READ_CHANNELS and format_ != C.GL_COLOR_INDEX:
@@ -953,7 +945,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     args = (target, level, format, type)
     if not _outside(ctx, glGetTexImage, args):
         state = ctx.state
-        _pixel_unpack().pyopengl_pixels(state, len(dims) + 1, None, C.GL_UNSIGNED_BYTE)
+        pixel_unpack.pyopengl_pixels(state, len(dims) + 1, None, C.GL_UNSIGNED_BYTE)
         image = None
         if target in GET_IMAGE_TARGETS and 0 <= level < _max_levels(target):
             image = _image_object(state, int(target)).image(int(level), _face(target))
@@ -964,7 +956,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
             packed = pixel_pack.colour_values(_rebased(image), _READ_CHANNELS[format], type)
             packed = np.ascontiguousarray(packed.astype(dtype))
             pixel_bytes = packed.view(np.uint8).reshape(image.depth, image.height, image.width, -1)
-            layout = _pixel_unpack().layout(state.pack, image.width, image.height, image.depth,
+            layout = pixel_unpack.layout(state.pack, image.width, image.height, image.depth,
                                             format, type, three_d=len(dims) == 3)
             _place(values.view(np.uint8).reshape(-1), pixel_bytes, layout)
     return values.tobytes() if type == C.GL_UNSIGNED_BYTE and outputType is bytes else values
