@@ -940,6 +940,103 @@ def glPixelTransferi(pname, param):
     glPixelTransferf(pname, param)       # Mesa converts the GLint to a GLfloat
 
 
+# glPixelMap: the tables of state.pixel_transfer.maps, stored and read back as Mesa's pixel.c
+_PIXEL_MAPS = range(C.GL_PIXEL_MAP_I_TO_I, C.GL_PIXEL_MAP_A_TO_A + 1)
+_INDEX_MAPS = (C.GL_PIXEL_MAP_I_TO_I, C.GL_PIXEL_MAP_S_TO_S)      # hold indices, not colours
+_MAX_PIXEL_MAP = 256
+
+
+def _pixel_map(func, map_, mapsize, values, ctype, to_float):
+    """Store `mapsize` entries of `values` (PyOpenGL's array of `ctype`) in map `map_`:
+    GL_INVALID_VALUE for a size outside [1, 256] or, for S_TO_S and I_TO_*, not a power of two,
+    then GL_INVALID_ENUM for an unknown map; colour maps keep to_float(value) clamped to
+    [0, 1], I_TO_I the float value, S_TO_S it rounded (half away from zero)."""
+    args = (map_, mapsize, values)
+    array = _arguments.as_array(values, ctype)
+    ctx = _ctx()
+    if _outside(ctx, func, args):
+        return
+    mapsize = int(mapsize)
+    if not 1 <= mapsize <= _MAX_PIXEL_MAP or (
+            C.GL_PIXEL_MAP_S_TO_S <= map_ <= C.GL_PIXEL_MAP_I_TO_A and mapsize & (mapsize - 1)):
+        return _error(ctx, GL_INVALID_VALUE, func, args)
+    if map_ not in _PIXEL_MAPS:
+        return _error(ctx, GL_INVALID_ENUM, func, args)
+    if array.size < mapsize:    # C would read past the end of the array
+        raise ValueError(f"{func.__name__}: {mapsize} entries asked for, the array holds {array.size}")
+    raw = array[:mapsize]
+    if map_ in _INDEX_MAPS:
+        table = raw.astype(np.float32)
+        if map_ == C.GL_PIXEL_MAP_S_TO_S:
+            table = (np.sign(table) * np.floor(np.abs(table) + np.float32(0.5))).astype(np.float32)
+    else:
+        table = np.clip(to_float(raw), np.float32(0.0), np.float32(1.0)).astype(np.float32)
+    transfer = ctx.state.pixel_transfer
+    transfer.maps[map_] = table
+    transfer.map_sizes[map_ + (C.GL_PIXEL_MAP_I_TO_I_SIZE - C.GL_PIXEL_MAP_I_TO_I)] = mapsize
+    ctx.state.touch()
+
+
+def glPixelMapfv(map, mapsize, values):
+    _pixel_map(glPixelMapfv, map, mapsize, values, _arguments.GLfloat, lambda v: v.astype(np.float32))
+
+
+def glPixelMapuiv(map, mapsize, values):
+    # Mesa's UINT_TO_FLOAT: the product in double, then float
+    _pixel_map(glPixelMapuiv, map, mapsize, values, _arguments.GLuint,
+               lambda v: (v.astype(np.float64) * (1.0 / 4294967295.0)).astype(np.float32))
+
+
+def glPixelMapusv(map, mapsize, values):
+    _pixel_map(glPixelMapusv, map, mapsize, values, _arguments.GLushort,
+               lambda v: v.astype(np.float32) * np.float32(1.0 / 65535.0))
+
+
+def _get_pixel_map(func, map_, dtype, convert):
+    """glGetPixelMap*v(map): the map's entries as PyOpenGL returns them (an array of the map's
+    size, a numpy scalar for one entry; KeyError for a map PyOpenGL has no size for)."""
+    if map_ not in _PIXEL_MAPS:
+        raise KeyError(f"Unknown specifier {int(map_)}")
+    ctx = _ctx()
+    transfer = ctx.state.pixel_transfer
+    table = transfer.maps[map_]
+    values = np.zeros(table.size, dtype=dtype)
+    if not _outside(ctx, func, (map_,)):
+        values = convert(table, map_).astype(dtype)
+    return values[0] if values.size == 1 else values
+
+
+def _map_as_uint(table, map_):
+    """Mesa's glGetPixelMapuiv: S_TO_S's float bits as they are (a memcpy), the others
+    (GLuint)(value * (2^32 - 1)) in double, wrapping as the x86 conversion does (through a
+    64-bit integer: out of its range, 0)."""
+    if map_ == C.GL_PIXEL_MAP_S_TO_S:
+        return table.astype(np.float32).view(np.uint32)
+    product = np.trunc(table.astype(np.float64) * 4294967295.0)
+    in_range = np.abs(product) < 2.0 ** 63
+    return (np.where(in_range, product, 0.0).astype(np.int64) % (1 << 32)).astype(np.uint32)
+
+
+def _map_as_ushort(table, map_):
+    """Mesa's glGetPixelMapusv: index maps clamped to [0, 65535] and truncated, colour maps
+    rounded value * 65535."""
+    if map_ in _INDEX_MAPS:
+        return np.trunc(np.clip(table, 0.0, 65535.0))
+    return np.floor(table * np.float32(65535.0) + np.float32(0.5))
+
+
+def glGetPixelMapfv(map, values=None):
+    return _get_pixel_map(glGetPixelMapfv, map, np.float32, lambda table, _: table)
+
+
+def glGetPixelMapuiv(map, values=None):
+    return _get_pixel_map(glGetPixelMapuiv, map, np.uint32, _map_as_uint)
+
+
+def glGetPixelMapusv(map, values=None):
+    return _get_pixel_map(glGetPixelMapusv, map, np.uint16, _map_as_ushort)
+
+
 # ---------------------------------------------------------------------------------------------
 # state queries (the table and Mesa's conversions between the four forms: state/queries.py)
 
@@ -1387,6 +1484,8 @@ _arguments.apply_signatures(globals(), {
     "glClearColor": (_A.GLfloat,) * 4, "glClearDepth": (_A.GLdouble,),
     "glClearAccum": (_A.GLfloat,) * 4, "glAccum": (_A.GLenum, _A.GLfloat),
     "glPixelTransferf": (_A.GLenum, _A.GLfloat), "glPixelTransferi": (_A.GLenum, _A.GLint),
+    "glPixelMapfv": (_A.GLenum, _A.GLsizei, None), "glPixelMapuiv": (_A.GLenum, _A.GLsizei, None),
+    "glPixelMapusv": (_A.GLenum, _A.GLsizei, None),
     "glDepthRange": (_A.GLdouble,) * 2, "glPointSize": (_A.GLfloat,), "glLineWidth": (_A.GLfloat,),
     "glLineStipple": (_A.GLint, _A.GLushort),
     "glPointParameterf": (_A.GLenum, _A.GLfloat), "glPointParameteri": (_A.GLenum, _A.GLint),

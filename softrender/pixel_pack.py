@@ -21,8 +21,7 @@ The framebuffer holds RGBA8 colour (alpha reads 255 in a context without alpha),
   float32 f * max half to even (1.0 in 32 bits wraps as for luminance), signed ones likewise in
   [-1, 1], GL_FLOAT keeps the value unclamped, luminance sums the clamped components, packed
   fields round half to even in 8 bits and half up in narrower ones. Depth scale and bias and the
-  stencil index shift and offset apply too; the maps are OpenGL's initial ones (one entry, 0),
-  glPixelMap not being implemented.
+  stencil index shift and offset apply too, and glPixelMap's R_TO_R.. and S_TO_S maps.
 - reading depth or stencil from a context without that buffer is GL_INVALID_OPERATION, before the
   type is checked (GL_DOUBLE too, which is GL_INVALID_ENUM where the buffer exists).
 """
@@ -181,6 +180,34 @@ def _transferred(f: np.ndarray, transfer) -> np.ndarray:
     return f * scale + bias
 
 
+def pixel_map(transfer, pname) -> np.ndarray:
+    """The float32 entries of glPixelMap's map `pname` (GL_PIXEL_MAP_I_TO_I..A_TO_A) in the pixel
+    transfer state `transfer` (OpenGL's initial maps, one entry of 0, where it keeps none)."""
+    maps = getattr(transfer, "maps", None)
+    return maps[pname] if maps is not None and pname in maps else np.zeros(1, dtype=F32)
+
+
+_COLOUR_MAPS = (C.GL_PIXEL_MAP_R_TO_R, C.GL_PIXEL_MAP_G_TO_G, C.GL_PIXEL_MAP_B_TO_B, C.GL_PIXEL_MAP_A_TO_A)
+
+
+def map_colours(f: np.ndarray, transfer) -> np.ndarray:
+    """GL_MAP_COLOR on float32 RGBA (..., 4), as Mesa's _mesa_map_rgba: each component clamped to
+    [0, 1] and looked up at round(c * (size - 1)) (half to even) in R_TO_R, G_TO_G, B_TO_B, A_TO_A."""
+    out = np.empty(f.shape, dtype=F32)
+    for k, pname in enumerate(_COLOUR_MAPS):
+        table = pixel_map(transfer, pname)
+        c = np.clip(np.nan_to_num(f[..., k]), F32(0.0), F32(1.0))
+        out[..., k] = table[np.rint(c * F32(table.size - 1)).astype(np.int64)]
+    return out
+
+
+def map_indices(indices: np.ndarray, transfer, pname) -> np.ndarray:
+    """Integer indices looked up in map `pname` (I_TO_*, S_TO_S), the index masked by its size
+    minus one (the sizes of these maps are powers of two)."""
+    table = pixel_map(transfer, pname)
+    return table[indices & (table.size - 1)]
+
+
 def _colour_transfer(transfer) -> bool:
     """Whether glPixelTransfer changes colour read-back (Mesa then takes its float path)."""
     if transfer is None:
@@ -268,7 +295,7 @@ def _stencil_values(s: np.ndarray, type_, transfer=None) -> np.ndarray:
         s = ((s << shift) if shift >= 0 else (s >> -shift)) + transfer.index_offset
         s &= 0xFF
     if transfer is not None and transfer.map_stencil:
-        s = np.zeros_like(s)     # the initial GL_PIXEL_MAP_S_TO_S: one entry, 0 (no glPixelMap)
+        s = np.trunc(map_indices(s, transfer, C.GL_PIXEL_MAP_S_TO_S)).astype(np.int64) & 0xFF
     return s & 0x7F if type_ == C.GL_BYTE else s
 
 
@@ -301,8 +328,7 @@ def _float_path_values(rgba: np.ndarray, format_, type_, transfer=None) -> np.nd
     if transfer is not None:
         f = _transferred(f, transfer)
         if transfer.map_color:
-            # glPixelMap is not implemented: the maps are OpenGL's initial ones, one entry of 0
-            f = np.zeros_like(f)
+            f = map_colours(f, transfer)
     if format_ in LUMINANCE_FORMATS:
         f = np.clip(f, F32(0.0), F32(1.0))
         luminance = np.minimum(f[..., 0] + f[..., 1] + f[..., 2], F32(1.0))

@@ -41,7 +41,7 @@ import numpy as np
 from . import arguments as _arguments
 from . import constants as C
 from .pixel_pack import (BASIC_TYPES, COLOR_FORMATS, GL_HALF_FLOAT, INTEGER_FORMATS, LUMINANCE_FORMATS,
-                         PACKED_TYPES)
+                         PACKED_TYPES, map_colours, map_indices)
 
 F32 = np.float32
 _INV_255 = F32(1.0 / 255.0)
@@ -365,18 +365,9 @@ def _indices(elements: np.ndarray, type_) -> np.ndarray:
 # ---------------------------------------------------------------------------------------------
 # pixel transfer
 
-def pixel_map(transfer, pname) -> np.ndarray:
-    """The float32 entries of pixel map `pname` (GL_PIXEL_MAP_I_TO_I..A_TO_A)."""
-    maps = getattr(transfer, "maps", None)
-    if maps is None or pname not in maps:
-        return np.zeros(1, dtype=F32)           # OpenGL's initial maps: one entry, 0
-    return maps[pname]
-
-
 def transfer_colour(rgba: np.ndarray, transfer) -> np.ndarray:
     """glPixelTransfer on float RGBA, as Mesa's _mesa_apply_rgba_transfer_ops: scale and bias,
-    then under GL_MAP_COLOR each component clamped to [0, 1] and looked up at
-    round(c * (size - 1)) (half to even) in R_TO_R, G_TO_G, B_TO_B, A_TO_A."""
+    then GL_MAP_COLOR (pixel_pack.map_colours). Returns `rgba` itself when nothing applies."""
     if transfer is None:
         return rgba
     scale = np.array([transfer.red_scale, transfer.green_scale, transfer.blue_scale,
@@ -386,12 +377,7 @@ def transfer_colour(rgba: np.ndarray, transfer) -> np.ndarray:
     if np.any(scale != 1.0) or np.any(bias != 0.0):
         rgba = rgba * scale + bias
     if transfer.map_color:
-        rgba = rgba.copy()
-        for k, pname in enumerate((C.GL_PIXEL_MAP_R_TO_R, C.GL_PIXEL_MAP_G_TO_G,
-                                   C.GL_PIXEL_MAP_B_TO_B, C.GL_PIXEL_MAP_A_TO_A)):
-            table = pixel_map(transfer, pname)
-            c = np.clip(np.nan_to_num(rgba[..., k]), F32(0.0), F32(1.0))
-            rgba[..., k] = table[np.rint(c * F32(table.size - 1)).astype(np.int64)]
+        rgba = map_colours(rgba, transfer)
     return rgba
 
 
@@ -406,20 +392,16 @@ def shift_offset(indices: np.ndarray, transfer) -> np.ndarray:
 
 def index_to_rgba(indices: np.ndarray, transfer) -> np.ndarray:
     """Colour indices as RGBA through the I_TO_R/G/B/A maps (index masked by size - 1)."""
-    rgba = np.empty(indices.shape + (4,), dtype=F32)
-    for k, pname in enumerate((C.GL_PIXEL_MAP_I_TO_R, C.GL_PIXEL_MAP_I_TO_G,
-                               C.GL_PIXEL_MAP_I_TO_B, C.GL_PIXEL_MAP_I_TO_A)):
-        table = pixel_map(transfer, pname)
-        rgba[..., k] = table[indices & (table.size - 1)]
-    return rgba
+    return np.stack([map_indices(indices, transfer, pname).astype(F32) for pname in (
+        C.GL_PIXEL_MAP_I_TO_R, C.GL_PIXEL_MAP_I_TO_G, C.GL_PIXEL_MAP_I_TO_B, C.GL_PIXEL_MAP_I_TO_A)],
+        axis=-1)
 
 
 def map_stencil(indices: np.ndarray, transfer) -> np.ndarray:
     """Stencil indices through S_TO_S under GL_MAP_STENCIL (index masked by size - 1)."""
     if transfer is None or not transfer.map_stencil:
         return indices
-    table = pixel_map(transfer, C.GL_PIXEL_MAP_S_TO_S)
-    return table[indices & (table.size - 1)].astype(np.int64)
+    return np.trunc(map_indices(indices, transfer, C.GL_PIXEL_MAP_S_TO_S)).astype(np.int64)
 
 
 def transfer_depth(z: np.ndarray, transfer) -> np.ndarray:

@@ -235,7 +235,10 @@ class State:
             map_color=0, map_stencil=0, index_shift=0, index_offset=0, red_scale=1.0, red_bias=0.0,
             green_scale=1.0, green_bias=0.0, blue_scale=1.0, blue_bias=0.0, alpha_scale=1.0,
             alpha_bias=0.0, depth_scale=1.0, depth_bias=0.0, zoom_x=1.0, zoom_y=1.0,
-            map_sizes={pname: 1 for pname in range(C.GL_PIXEL_MAP_I_TO_I_SIZE, C.GL_PIXEL_MAP_A_TO_A_SIZE + 1)})
+            map_sizes={pname: 1 for pname in range(C.GL_PIXEL_MAP_I_TO_I_SIZE, C.GL_PIXEL_MAP_A_TO_A_SIZE + 1)},
+            # glPixelMap's tables (float32, as Mesa keeps them), each of map_sizes entries
+            maps={pname: np.zeros(1, dtype=np.float32)
+                  for pname in range(C.GL_PIXEL_MAP_I_TO_I, C.GL_PIXEL_MAP_A_TO_A + 1)})
         self.evaluators = SimpleNamespace(grid1_domain=(0.0, 1.0), grid1_segments=(1,),
                                           grid2_domain=(0.0, 1.0, 0.0, 1.0), grid2_segments=(1, 1))
         self.lists = SimpleNamespace(mode=(0,), base=(0,), index=(0,))
