@@ -168,13 +168,12 @@ def data_bytes(data, type_) -> bytes | None:
     return _arguments.as_array(data, ctype).tobytes()
 
 
-def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
-    """The pixels argument of glTexImage1D/2D/3D, glTexSubImage* and glDrawPixels as PyOpenGL
-    converts it, before GL sees the call (OpenGL/GL/images.py ImageInputConverter): first the
-    pack pixel-store parameters it sets with glPixelStorei (no pack byte swapping or LSB first;
-    for `rank`, the image's dimensions + 1, 2: row length and skipped rows 0, 3: skipped images
-    and image height 0; each: pack alignment 1), then the data (data_bytes: KeyError for an
-    unknown type)."""
+def pyopengl_image_input(state, rank):
+    """The pack pixel-store parameters PyOpenGL's image wrappers (glTexImage1D/2D/3D,
+    glTexSubImage*, glDrawPixels, glGetTexImage) set with glPixelStorei before each call
+    (OpenGL/GL/images.py): no pack byte swapping or LSB first, and for `rank` (the image's
+    dimensions + 1) 2: row length and skipped rows 0, 3: skipped images and image height 0;
+    each: pack alignment 1."""
     pack = state.pack
     pack.swap_bytes = pack.lsb_first = 0
     if rank == 2:
@@ -182,6 +181,13 @@ def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
     elif rank == 3:
         pack.skip_images = pack.image_height = 0
     pack.alignment = 1
+
+
+def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
+    """The pixels argument of glTexImage*, glTexSubImage* and glDrawPixels as PyOpenGL converts
+    it before GL sees the call (ImageInputConverter): first the pack parameters it sets
+    (pyopengl_image_input), then the data (data_bytes: KeyError for an unknown type)."""
+    pyopengl_image_input(state, rank)
     return data_bytes(data, type_)
 
 
@@ -356,10 +362,11 @@ def _colour(elements: np.ndarray, format_, type_, transfer, swapped) -> Unpacked
 
 
 def _indices(elements: np.ndarray, type_) -> np.ndarray:
-    """Colour or stencil indices as integers: integer types as they are, floats truncated."""
+    """Colour or stencil indices as Mesa's GLuint indices: integer types as they are (signed
+    ones wrapping), floats truncated."""
     if type_ in (C.GL_FLOAT, GL_HALF_FLOAT):
-        return np.trunc(np.nan_to_num(elements.astype(np.float64))).clip(-2**31, 2**31 - 1).astype(np.int64)
-    return elements.astype(np.int64)
+        elements = np.trunc(np.nan_to_num(elements.astype(np.float64))).clip(-2**31, 2**31 - 1)
+    return elements.astype(np.int64) & 0xFFFFFFFF
 
 
 # ---------------------------------------------------------------------------------------------
@@ -387,7 +394,7 @@ def shift_offset(indices: np.ndarray, transfer) -> np.ndarray:
         return indices
     shift = transfer.index_shift
     shifted = (indices << shift) if shift >= 0 else (indices >> -shift)
-    return shifted + transfer.index_offset
+    return (shifted + transfer.index_offset) & 0xFFFFFFFF           # GLuint arithmetic
 
 
 def index_to_rgba(indices: np.ndarray, transfer) -> np.ndarray:
@@ -451,7 +458,18 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
     indices = shift_offset(indices, pixel_transfer)
     if format_ == C.GL_STENCIL_INDEX:
         return map_stencil(indices, pixel_transfer)
-    return index_to_rgba(indices, pixel_transfer)
+    return _index_colours(index_to_rgba(indices, pixel_transfer), type_, bool(store.swap_bytes))
+
+
+def _index_colours(rgba: np.ndarray, type_, swapped) -> UnpackedImage:
+    """Colours looked up from indices, as Mesa's texture store takes them: clamped and rounded
+    to bytes (_mesa_unpack_color_index_to_rgba_ubyte), an RGBA/GL_UNSIGNED_BYTE image; no
+    colour scale, bias or map applies to them."""
+    values = quantize(rgba, 8)
+    image = (values.astype(F32) * _INV_255).view(UnpackedImage)
+    image.source = Source("unorm", values, (8,) * 4, "RGBA8")
+    image.client = (C.GL_COLOR_INDEX, type_, swapped)
+    return image
 
 
 # ---------------------------------------------------------------------------------------------
@@ -704,3 +722,21 @@ def store_texels(internal_format, rgba: np.ndarray):
     TextureImage's base_format and texels (see `store`)."""
     stored = store(internal_format, rgba)
     return stored.base_format, stored.texels
+
+
+def stored_bits(stored_format) -> tuple:
+    """The bits of each stored channel of a sized format store() chose."""
+    return _STORED_FORMATS[stored_format][1]
+
+
+def stored_channels(image) -> np.ndarray:
+    """The stored channels of a TextureImage that keeps only its 8-bit texels (stored None)."""
+    sized = image.stored_format or image.internal_format
+    bits = stored_bits(sized)
+    picked = image.texels[..., list(_STORED_FROM[image.base_format])].astype(np.int64)
+    return np.stack([unorm_to_unorm(picked[..., k], 8, b) for k, b in enumerate(bits)], axis=-1)
+
+
+def quantize_channels(f: np.ndarray, bits) -> np.ndarray:
+    """Float channels (..., k) as unsigned normalised integers of `bits` each (quantize)."""
+    return np.stack([quantize(f[..., k], b) for k, b in enumerate(bits)], axis=-1)

@@ -3,7 +3,7 @@ and type under pixel-store states, stored in every internal format of OpenGL 1.x
 glGetTexImage (GL_FLOAT, which recovers each stored value exactly) and sampled by a drawn quad
 (GL_REPLACE, GL_NEAREST, one texel per pixel), compared with unpack_image + store.
 
-    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [--quick]
+    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [generate] [--quick]
 
 Prints one line per check ("<name>: N identical of M") and a summary of every mismatch; exits 1
 on any mismatch. Runs Mesa in this process (PyOpenGL), softrender's pure functions beside it.
@@ -255,9 +255,84 @@ def probe_errors(gl, tally, quick):
     tally.check("format/type errors", equal, total, "; ".join(details))
 
 
+# formats whose generated levels llvmpipe makes by a path not modelled (mipmap.py's docstring)
+UNMODELLED_GENERATION = (C.GL_R3_G3_B2, C.GL_RGB10, C.GL_RGB10_A2)
+
+
+def _levels_of(gl, target, internal, dims, count):
+    """Levels 1.. of the bound texture as stored values (glGetTexImage GL_FLOAT)."""
+    from softrender import mipmap  # noqa: F401
+    base = pu.INTERNAL_FORMATS[internal][0]
+    fmt = {C.GL_ALPHA: C.GL_ALPHA, C.GL_LUMINANCE: C.GL_RED, C.GL_INTENSITY: C.GL_RED,
+           C.GL_LUMINANCE_ALPHA: C.GL_LUMINANCE_ALPHA, C.GL_RGB: C.GL_RGB, C.GL_RGBA: C.GL_RGBA}[base]
+    out = []
+    for level in range(1, count + 1):
+        raw = gl.glGetTexImage(target, level, fmt, gl.GL_FLOAT)
+        out.append(np.frombuffer(raw if isinstance(raw, bytes) else np.ascontiguousarray(raw).tobytes(),
+                                 dtype=np.float32))
+    return out
+
+
+def probe_generate(gl, tally, quick):
+    """GL_GENERATE_MIPMAP: every internal format (16x16 and 6x10 2D images), and RGBA8 1D and 3D
+    images of odd sizes, every level against mipmap.generate_mipmaps."""
+    from softrender import mipmap
+    from softrender.state.texture import TextureImage, TextureObject
+    cases = [(C.GL_TEXTURE_2D, internal, size) for internal in pu.INTERNAL_FORMATS
+             for size in ((16, 16, 1), (6, 10, 1))]
+    cases += [(C.GL_TEXTURE_1D, C.GL_RGBA8, (13, 1, 1)), (C.GL_TEXTURE_3D, C.GL_RGBA8, (4, 4, 4)),
+              (C.GL_TEXTURE_3D, C.GL_RGBA8, (5, 3, 6)), (C.GL_TEXTURE_3D, C.GL_LUMINANCE, (8, 2, 4))]
+    if quick:
+        cases = cases[::5] + cases[-4:]
+    equal = total = 0
+    details = []
+    approximate = {}          # (format, size) -> (texels differing, texels, largest difference)
+    for target, internal, (w, h, d) in cases:
+        data = RNG.integers(0, 256, w * h * d * 4, dtype=np.uint8).tobytes()
+        wide_odd = max(pu.INTERNAL_FORMATS[internal][1]) > 8 and (w, h) == (6, 10)
+        gl.glBindTexture(target, 100 + target)
+        gl.glTexParameteri(target, gl.GL_GENERATE_MIPMAP, 1)
+        state = unpack_state(alignment=1)
+        set_unpack(gl, state)
+        if target == C.GL_TEXTURE_1D:
+            gl.glTexImage1D(target, 0, internal, w, 0, C.GL_RGBA, C.GL_UNSIGNED_BYTE, data)
+        elif target == C.GL_TEXTURE_2D:
+            gl.glTexImage2D(target, 0, internal, w, h, 0, C.GL_RGBA, C.GL_UNSIGNED_BYTE, data)
+        else:
+            gl.glTexImage3D(target, 0, internal, w, h, d, 0, C.GL_RGBA, C.GL_UNSIGNED_BYTE, data)
+        set_unpack(gl, unpack_state())
+        image = pu.store(internal, pu.unpack_image(state, w, h, d, C.GL_RGBA, C.GL_UNSIGNED_BYTE, data,
+                                                   what="glTexImage3D" if d > 1 else "glTexImage2D"))
+        obj = TextureObject(1, target)
+        obj.set_image(0, TextureImage(w, h, d, 0, internal, image.base_format, image.texels,
+                                      image.stored_format, image.stored))
+        mipmap.generate_mipmaps(obj, 0)
+        count = len(obj.levels) - 1
+        tops = np.array([(1 << b) - 1 for b in image.bits], dtype=np.float64)
+        for level, mesa in enumerate(_levels_of(gl, target, internal, (w, h, d), count), 1):
+            ours = obj.image(level).stored.reshape(-1, len(image.bits))
+            mesa = np.rint(mesa.astype(np.float64).reshape(-1, len(image.bits)) * tops).astype(np.int64)
+            same = np.all(ours == mesa, axis=-1) if ours.shape == mesa.shape else np.zeros(len(mesa), bool)
+            if internal in UNMODELLED_GENERATION or wide_odd:
+                key = (internal, (w, h, d))
+                worst = int(np.abs(ours - mesa).max()) if ours.shape == mesa.shape else -1
+                old = approximate.get(key, (0, 0, 0))
+                approximate[key] = (old[0] + int((~same).sum()), old[1] + same.size, max(old[2], worst))
+                continue
+            equal += int(same.sum())
+            total += same.size
+            if not same.all() and len(details) < 12:
+                details.append(f"{target:#x} {internal:#x} {(w, h, d)} level {level}: {int((~same).sum())}")
+    gl.glBindTexture(C.GL_TEXTURE_2D, 0)
+    tally.check("generated mipmaps (GL_GENERATE_MIPMAP)", equal, total, "; ".join(details))
+    for (internal, size), (bad, count, worst) in approximate.items():
+        print(f"  not modelled exactly: {internal:#06x} {size}: {bad} of {count} texels differ, "
+              f"by at most {worst} in the format's units")
+
+
 def main(argv):
     quick = "--quick" in argv
-    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors"]
+    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors", "generate"]
     engine = MesaEngine(SIZE, SIZE)
     gl = engine.gl
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
@@ -268,6 +343,8 @@ def main(argv):
         probe_store(gl, tally, quick, "sample" in wanted)
     if "errors" in wanted:
         probe_errors(gl, tally, quick)
+    if "generate" in wanted:
+        probe_generate(gl, tally, quick)
     engine.close()
     for line in tally.failures:
         print("MISMATCH", line)

@@ -60,6 +60,11 @@ class TextureImage:
     internal_format: int        # as the application gave it (1-4, GL_RGBA8, ...)
     base_format: int            # GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA
     texels: np.ndarray | None   # None for a proxy target's image (sizes only)
+    # what Mesa stores (pixel_unpack.store): the sized format it chose (for glTexSubImage and
+    # the level's GL_TEXTURE_*_SIZE) and the exact stored channels (for glGetTexImage); None
+    # where the image was made otherwise (its 8-bit texels then hold everything)
+    stored_format: int | None = None
+    stored: np.ndarray | None = None
 
 
 @dataclass
