@@ -1,6 +1,7 @@
 """softrender.GLU: the GLU utility calls, built as libGLU builds them (double precision, then
 multiplied into the current matrix as glMultMatrixd does)."""
 from . import GL
+from . import constants as C
 from .constants import *  # noqa: F401,F403
 
 
@@ -57,6 +58,226 @@ def gluLookAt(eyex, eyey, eyez, centerx, centery, centerz, upx, upy, upz):
         m[4 * k + 2] = float(-forward[k])
     GL.glMultMatrixf(m)
     GL.glTranslated(-float(eyex), -float(eyey), -float(eyez))
+
+
+# -- images and mipmaps: libGLU's mipmap.c (the filters are in softrender/mipmap.py) -------------
+
+def _glu_bytes(data, position):
+    """A GLU image pointer (c_void_p) as PyOpenGL passes it: bytes and arrays as their memory
+    (a numpy array's own dtype, not converted); a list is ctypes' ArgumentError; None, which
+    libGLU would dereference, a clear error."""
+    import ctypes
+    import numpy as np
+    if data is None:
+        raise ValueError(f"argument {position}: the image data is None (libGLU would read a null pointer)")
+    if isinstance(data, (list, tuple)):
+        raise ctypes.ArgumentError(f"argument {position}: NotImplementedError: Haven't implemented "
+                                   f"type-inference for lists yet")
+    if isinstance(data, str):
+        return data.encode("utf-8")
+    if isinstance(data, np.ndarray):
+        return np.ascontiguousarray(data).tobytes()
+    return bytes(memoryview(data).cast("B"))
+
+
+class _GLCalls:
+    """GL calls made from inside GLU: as libGLU's C calls, they leave GL errors pending for the
+    application's glGetError (PyOpenGL checks none of them), and restore the unpack state."""
+
+    def __enter__(self):
+        import softrender
+        self.checking = softrender.ERROR_CHECKING
+        softrender.ERROR_CHECKING = False
+        self.unpack = dict(vars(GL._ctx().state.unpack))
+        return self
+
+    def __exit__(self, *exc):
+        import softrender
+        vars(GL._ctx().state.unpack).update(self.unpack)
+        softrender.ERROR_CHECKING = self.checking
+
+    @staticmethod
+    def store(**values):
+        """glPixelStorei of the named unpack parameters (row_length=0, alignment=1, ...)."""
+        vars(GL._ctx().state.unpack).update(values)
+
+
+_PROXIES = {C.GL_TEXTURE_1D: C.GL_PROXY_TEXTURE_1D, C.GL_TEXTURE_2D: C.GL_PROXY_TEXTURE_2D,
+            C.GL_PROXY_TEXTURE_1D: C.GL_PROXY_TEXTURE_1D, C.GL_PROXY_TEXTURE_2D: C.GL_PROXY_TEXTURE_2D,
+            C.GL_TEXTURE_3D: C.GL_PROXY_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D: C.GL_PROXY_TEXTURE_3D}
+
+
+def _closest_fit(target, sizes, internal_format, format_, type_):
+    """libGLU's closestFit: each size's nearestPower, halved together while a proxy texture of
+    their level 1 does not fit (1x1 that does not fit: clamped to GL_MAX_TEXTURE_SIZE)."""
+    from .mipmap import nearest_power
+    powers = [nearest_power(s) for s in sizes]
+    proxy = _PROXIES.get(target, C.GL_PROXY_TEXTURE_2D)
+    while True:
+        level_one = [p >> 1 if p > 1 else p for p in powers]
+        if len(sizes) == 1:
+            GL.glTexImage1D(proxy, 1, internal_format, level_one[0], 0, format_, type_, None)
+        elif len(sizes) == 2:
+            GL.glTexImage2D(proxy, 1, internal_format, *level_one, 0, format_, type_, None)
+        else:
+            GL.glTexImage3D(proxy, 1, internal_format, *level_one, 0, format_, type_, None)
+        if int(GL.glGetTexLevelParameteriv(proxy, 1, C.GL_TEXTURE_WIDTH)) != 0:
+            return powers
+        if all(p == 1 for p in powers):
+            limit = int(GL.glGetIntegerv(C.GL_MAX_TEXTURE_SIZE if len(sizes) < 3 else C.GL_MAX_3D_TEXTURE_SIZE))
+            return [min(nearest_power(s), limit) for s in sizes]
+        powers = level_one
+
+
+def _upload(dims, target, level, internal_format, sizes, format_, type_, elements):
+    data = elements.tobytes()
+    if dims == 1:
+        GL.glTexImage1D(target, level, internal_format, sizes[0], 0, format_, type_, data)
+    elif dims == 2:
+        GL.glTexImage2D(target, level, internal_format, sizes[0], sizes[1], 0, format_, type_, data)
+    else:
+        GL.glTexImage3D(target, level, internal_format, *sizes, 0, format_, type_, data)
+
+
+def gluScaleImage(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut):
+    """libGLU's gluScaleImage into `dataOut` (a writable array): the image through its 16-bit
+    intermediate, scaled by scale_internal's box filter, written under the pack state."""
+    import numpy as np
+    from . import mipmap
+    if 0 in (wIn, hIn, wOut, hOut):
+        return 0
+    if min(wIn, hIn, wOut, hOut) < 0:
+        return GLU_INVALID_VALUE
+    for type_ in (typeIn, typeOut):
+        code = mipmap.check_args(format, type_)
+        if code:
+            return code
+    if typeIn == C.GL_BITMAP or typeOut == C.GL_BITMAP:
+        raise NotImplementedError("gluScaleImage of GL_BITMAP images")
+    raw = _glu_bytes(dataIn, 5)
+    state = GL._ctx().state
+    index = format in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
+    cmpts = mipmap.components(format, 0)
+    before = mipmap.fill_image(mipmap.user_image(raw, state.unpack, wIn, hIn, format, typeIn), typeIn, index)
+    after = mipmap.scale_internal(before, cmpts, wIn, hIn, wOut, hOut)
+    elements = mipmap.empty_image(after, typeOut, index)
+    packed = mipmap.pack_user_image(elements, state.pack, wOut, hOut, mipmap.components(format, typeOut))
+    target = np.frombuffer(dataOut, dtype=np.uint8) if not isinstance(dataOut, np.ndarray) else dataOut.reshape(-1).view(np.uint8)
+    if target.size < len(packed):
+        raise ValueError(f"gluScaleImage: the output needs {len(packed)} bytes, dataOut holds {target.size}")
+    target[:len(packed)] = np.frombuffer(packed, dtype=np.uint8)
+    return 0
+
+
+def _mipmap_args(format_, type_) -> int:
+    """checkMipmapArgs: GLU_INVALID_ENUM also for GL_STENCIL_INDEX."""
+    from . import mipmap
+    return mipmap.check_args(format_, type_) or (GLU_INVALID_ENUM if format_ == C.GL_STENCIL_INDEX else 0)
+
+
+def _legal_levels(user_level, base_level, max_level, total) -> bool:
+    return not (base_level < 0 or base_level < user_level or max_level < base_level or total < max_level)
+
+
+def _build_1d(target, internal_format, width, power, format_, type_, user_level, base_level, max_level, data):
+    """gluBuild1DMipmapLevelsCore: the image as libGLU's 16-bit intermediate, each level
+    scale_internal of the one before, uploaded as GL_UNSIGNED_SHORT."""
+    from . import mipmap
+    if type_ == C.GL_BITMAP:
+        raise NotImplementedError("gluBuild1DMipmaps of GL_BITMAP images")
+    levels = mipmap.compute_log(power) + user_level
+    raw = _glu_bytes(data, 6)
+    with _GLCalls() as calls:
+        state = GL._ctx().state
+        index = format_ in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
+        cmpts = mipmap.components(format_, 0)
+        image = mipmap.fill_image(mipmap.user_image(raw, state.unpack, width, 1, format_, type_), type_, index)
+        calls.store(alignment=2, skip_rows=0, skip_pixels=0, row_length=0, swap_bytes=0)
+        image_width, size = width, power
+        for level in range(user_level, levels + 1):
+            if image_width != size:
+                image = mipmap.scale_internal(image, cmpts, image_width, 1, size, 1)
+                image_width = size
+            if base_level <= level <= max_level:
+                _upload(1, target, level, internal_format, (size,), format_, C.GL_UNSIGNED_SHORT, image)
+            size = max(size // 2, 1)
+    return 0
+
+
+def gluBuild1DMipmapLevels(target, internalFormat, width, format, type, level, base, max, data):
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if width < 1:
+        return GLU_INVALID_VALUE
+    from .mipmap import compute_log
+    if not _legal_levels(level, base, max, compute_log(width) + level):
+        return GLU_INVALID_VALUE
+    return _build_1d(target, internalFormat, width, width, format, type, level, base, max, data)
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if width < 1:
+        return GLU_INVALID_VALUE
+    with _GLCalls():
+        power = _closest_fit(target, (width,), internalFormat, format, type)[0]
+    from .mipmap import compute_log
+    return _build_1d(target, internalFormat, width, power, format, type, 0, 0, compute_log(power), data)
+
+
+def _build_2d(target, internal_format, width, height, powers, format_, type_, user_level, base_level,
+              max_level, data):
+    """gluBuild2DMipmapLevelsCore: the image scaled to `powers` by the type's own box filter
+    where it is not that size already, then halved level by level."""
+    from . import mipmap
+    if type_ == C.GL_BITMAP or type_ in mipmap.PACKED_TYPES:
+        raise NotImplementedError("gluBuild2DMipmaps of GL_BITMAP and packed-pixel images")
+    levels = max(mipmap.compute_log(powers[0]), mipmap.compute_log(powers[1])) + user_level
+    raw = _glu_bytes(data, 7 if user_level == 0 and max_level == levels else 10)
+    with _GLCalls() as calls:
+        state = GL._ctx().state
+        cmpts = mipmap.components(format_, type_)
+        image = mipmap.user_image(raw, state.unpack, width, height, format_, type_)
+        calls.store(alignment=1, skip_rows=0, skip_pixels=0, row_length=0, swap_bytes=0)
+        if (width, height) != tuple(powers):
+            image = mipmap.scale_typed(image, cmpts, powers[0], powers[1])
+        w, h = powers
+        for level in range(user_level, levels + 1):
+            if level > user_level:
+                image = mipmap.halve_typed(image, cmpts)
+                w, h = max(w // 2, 1), max(h // 2, 1)
+            if base_level <= level <= max_level:
+                _upload(2, target, level, internal_format, (w, h), format_, type_, image)
+    return 0
+
+
+def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, level, base, max, data):
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    from .mipmap import compute_log
+    levels = max(compute_log(width), compute_log(height)) + level
+    if not _legal_levels(level, base, max, levels):
+        return GLU_INVALID_VALUE
+    return _build_2d(target, internalFormat, width, height, (width, height), format, type, level, base, max, data)
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    with _GLCalls():
+        powers = _closest_fit(target, (width, height), internalFormat, format, type)
+    from .mipmap import compute_log
+    levels = max(compute_log(powers[0]), compute_log(powers[1]))
+    return _build_2d(target, internalFormat, width, height, powers, format, type, 0, 0, levels, data)
 
 
 __all__ = [name for name in globals() if name.startswith(("glu", "GLU_"))]

@@ -126,7 +126,7 @@ def generate_mipmaps(obj, level):
 # ---------------------------------------------------------------------------------------------
 # libGLU
 
-GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_INVALID_OPERATION = 100900, 100901, 100904
+GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_INVALID_OPERATION = C.GLU_INVALID_ENUM, C.GLU_INVALID_VALUE, C.GLU_INVALID_OPERATION
 _GLU_FORMATS = (C.GL_COLOR_INDEX, C.GL_DEPTH_COMPONENT, C.GL_RED, C.GL_GREEN, C.GL_BLUE,
                 C.GL_ALPHA, C.GL_RGB, C.GL_RGBA, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA,
                 C.GL_STENCIL_INDEX, C.GL_BGR, C.GL_BGRA)
@@ -185,9 +185,15 @@ def user_image(raw: bytes, store, width, height, format_, type_):
     if row % store.alignment:
         row += store.alignment - row % store.alignment
     start = store.skip_rows * row + store.skip_pixels * group
+    need = start + (height - 1) * row + width * group
+    if len(raw) < need:
+        from .pixel_unpack import ImageDataError
+        raise ImageDataError(f"the {width}x{height} image (format 0x{int(format_):04X}, type "
+                             f"0x{int(type_):04X}, with the unpack pixel-store state) needs {need} "
+                             f"bytes of data, the array holds {len(raw)}")
     buffer = np.frombuffer(raw, dtype=np.uint8)
     offsets = start + np.arange(height)[:, None] * row + np.arange(width * group)[None, :]
-    picked = buffer[np.minimum(offsets, buffer.size - 1)].reshape(height, width * cmpts, dtype.itemsize)
+    picked = buffer[offsets].reshape(height, width * cmpts, dtype.itemsize)
     if store.swap_bytes and dtype.itemsize > 1:
         picked = picked[..., ::-1]
     return np.ascontiguousarray(picked).view(dtype).reshape(height, width * cmpts)
@@ -315,6 +321,11 @@ def scale_typed(image: np.ndarray, cmpts, width_out, height_out) -> np.ndarray:
     return _to_type(out, image.dtype)
 
 
+def _c_divide(numerator: np.ndarray, divisor: int) -> np.ndarray:
+    """C's integer division: toward zero."""
+    return np.sign(numerator) * (np.abs(numerator) // divisor)
+
+
 def halve_typed(image: np.ndarray, cmpts) -> np.ndarray:
     """halveImage_<type>: each 2x2 block's (a + b + c + d + 2) / 4 in integers (floats: the sum
     / 4); a single row or column halve1Dimage_<type>: (a + b) / 2 (floats: / 2.0)."""
@@ -325,13 +336,13 @@ def halve_typed(image: np.ndarray, cmpts) -> np.ndarray:
     if width == 1 or height == 1:
         line = wide.reshape(-1, cmpts)
         pairs = line[0:(line.shape[0] // 2) * 2:2] + line[1::2][:line.shape[0] // 2]
-        halved = pairs / F32(2.0) if floating else pairs // 2
+        halved = pairs / F32(2.0) if floating else _c_divide(pairs, 2)
         shape = (max(height // 2, 1), max(width // 2, 1))
     else:
         h, w = height // 2, width // 2
         total = (wide[0:2 * h:2, 0:2 * w:2] + wide[0:2 * h:2, 1:2 * w:2]
                  + wide[1:2 * h:2, 0:2 * w:2] + wide[1:2 * h:2, 1:2 * w:2])
-        halved = total / F32(4.0) if floating else (total + 2) // 4
+        halved = total / F32(4.0) if floating else _c_divide(total + 2, 4)
         shape = (h, w)
     return halved.astype(image.dtype).reshape(shape[0], shape[1] * cmpts)
 
@@ -390,21 +401,21 @@ def _scale_internal(data, cmpts, widthin, heightin, widthout, heightout, out):
     halfconvy = np.float32(convy / np.float32(2.0))
     totals = np.zeros(4, dtype=np.float32)
     for i in range(heightout):
-        y = np.float32(convy * np.float32(i + 0.5))
+        y = np.float32(np.float64(convy) * (i + 0.5))          # C: float * double
         if heightin > heightout:
             highy = np.float32(y + halfconvy)
             lowy = np.float32(y - halfconvy)
         else:
-            highy = np.float32(y + np.float32(0.5))
-            lowy = np.float32(y - np.float32(0.5))
+            highy = np.float32(np.float64(y) + 0.5)
+            lowy = np.float32(np.float64(y) - 0.5)
         for j in range(widthout):
-            x = np.float32(convx * np.float32(j + 0.5))
+            x = np.float32(np.float64(convx) * (j + 0.5))
             if widthin > widthout:
                 highx = np.float32(x + halfconvx)
                 lowx = np.float32(x - halfconvx)
             else:
-                highx = np.float32(x + np.float32(0.5))
-                lowx = np.float32(x - np.float32(0.5))
+                highx = np.float32(np.float64(x) + 0.5)
+                lowx = np.float32(np.float64(x) - 0.5)
             for k in range(cmpts):
                 totals[k] = 0.0
             area = np.float32(0.0)
@@ -434,7 +445,7 @@ def _scale_internal(data, cmpts, widthin, heightin, widthout, heightout, out):
                 yint += 1
                 y = np.float32(yint)
             for k in range(cmpts):
-                value = np.float32(np.float32(totals[k] + np.float32(0.5)) / area)
+                value = (np.float64(totals[k]) + 0.5) / np.float64(area)      # in double, as C
                 out[(j + i * widthout) * cmpts + k] = int(value) & 0xFFFF
 
 

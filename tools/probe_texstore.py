@@ -3,7 +3,7 @@ and type under pixel-store states, stored in every internal format of OpenGL 1.x
 glGetTexImage (GL_FLOAT, which recovers each stored value exactly) and sampled by a drawn quad
 (GL_REPLACE, GL_NEAREST, one texel per pixel), compared with unpack_image + store.
 
-    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [generate] [--quick]
+    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [generate] [glu] [--quick]
 
 Prints one line per check ("<name>: N identical of M") and a summary of every mismatch; exits 1
 on any mismatch. Runs Mesa in this process (PyOpenGL), softrender's pure functions beside it.
@@ -330,9 +330,88 @@ def probe_generate(gl, tally, quick):
               f"by at most {worst} in the format's units")
 
 
+GLU_CASES = [  # (call, dims, sizes, format, type, internal format)
+    ("gluBuild2DMipmaps", 2, (48, 40), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
+    ("gluBuild2DMipmaps", 2, (16, 8), C.GL_RGB, C.GL_UNSIGNED_BYTE, C.GL_RGB),
+    ("gluBuild2DMipmaps", 2, (5, 7), C.GL_LUMINANCE, C.GL_UNSIGNED_BYTE, C.GL_LUMINANCE),
+    ("gluBuild2DMipmaps", 2, (33, 1), C.GL_RGBA, C.GL_FLOAT, C.GL_RGBA8),
+    ("gluBuild2DMipmaps", 2, (12, 20), C.GL_LUMINANCE_ALPHA, C.GL_UNSIGNED_SHORT, C.GL_LUMINANCE_ALPHA),
+    ("gluBuild2DMipmaps", 2, (6, 3), C.GL_BGRA, C.GL_BYTE, C.GL_RGBA),
+    ("gluBuild1DMipmaps", 1, (37,), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
+    ("gluBuild1DMipmaps", 1, (16,), C.GL_RGB, C.GL_FLOAT, C.GL_RGB8),
+    ("gluBuild1DMipmaps", 1, (6,), C.GL_LUMINANCE, C.GL_UNSIGNED_BYTE, C.GL_LUMINANCE),
+]
+SCALE_CASES = [((3, 3), (5, 2), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_BYTE),
+               ((17, 9), (6, 13), C.GL_RGB, C.GL_UNSIGNED_BYTE, C.GL_FLOAT),
+               ((8, 8), (4, 4), C.GL_LUMINANCE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_BYTE),
+               ((10, 4), (3, 9), C.GL_LUMINANCE_ALPHA, C.GL_FLOAT, C.GL_SHORT),
+               ((7, 5), (7, 5), C.GL_RGBA, C.GL_BYTE, C.GL_UNSIGNED_INT)]
+
+
+def _glu_levels(gl, target, count):
+    """Every level of the bound texture as RGBA bytes."""
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+    return [np.frombuffer(gl.glGetTexImage(target, level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+            for level in range(count)]
+
+
+def probe_glu(gl, glu, tally, quick):
+    """gluBuild1DMipmaps / gluBuild2DMipmaps against libGLU on llvmpipe (every level, read back
+    as RGBA bytes, compared byte for byte) and gluScaleImage's output bytes, softrender's GLU on
+    softrender's GL beside them."""
+    import softrender
+    from softrender import GL as sgl, GLU as sglu
+    context = softrender.Context(SIZE, SIZE)
+    context.make_current()
+    equal = total = 0
+    details = []
+    for case, (name, dims, sizes, format_, type_, internal) in enumerate(GLU_CASES[::3] if quick else GLU_CASES):
+        n = int(np.prod(sizes)) * {C.GL_RGBA: 4, C.GL_BGRA: 4, C.GL_RGB: 3, C.GL_LUMINANCE: 1,
+                                     C.GL_LUMINANCE_ALPHA: 2}[format_]
+        dtype = np.float32 if type_ == C.GL_FLOAT else pu.BASIC_TYPES[type_]
+        values = (RNG.random(n).astype(np.float32) if type_ == C.GL_FLOAT else
+                  RNG.integers(np.iinfo(dtype).min, np.iinfo(dtype).max, n, endpoint=True).astype(dtype))
+        target = C.GL_TEXTURE_1D if dims == 1 else C.GL_TEXTURE_2D
+        results = []
+        for api, glu_api in ((gl, glu), (sgl, sglu)):
+            api.glBindTexture(target, 200 + case)
+            api.glPixelStorei(C.GL_UNPACK_ALIGNMENT, 1)
+            rc = getattr(glu_api, name)(target, internal, *sizes, format_, type_, values)
+            count = 1 + max(int(np.log2(max(sizes) * 2)), 1)
+            levels = [lv for lv in _glu_levels(api, target, count + 2) if lv.size]
+            results.append((int(rc), levels))
+        (rc_m, mesa), (rc_s, ours) = results
+        same = rc_m == rc_s and len(mesa) == len(ours) and all(
+            a.shape == b.shape and (a == b).all() for a, b in zip(mesa, ours))
+        equal += int(same)
+        total += 1
+        if not same:
+            details.append(f"{name} {sizes} {format_:#x}/{type_:#x}: rc {rc_m}/{rc_s}, levels "
+                           f"{[lv.size for lv in mesa]}/{[lv.size for lv in ours]}, differing bytes "
+                           f"{[int((a != b).sum()) if a.shape == b.shape else -1 for a, b in zip(mesa, ours)]}")
+    for (wi, hi), (wo, ho), format_, type_in, type_out in SCALE_CASES:
+        n = wi * hi * {C.GL_RGBA: 4, C.GL_RGB: 3, C.GL_LUMINANCE: 1, C.GL_LUMINANCE_ALPHA: 2}[format_]
+        dtype = np.float32 if type_in == C.GL_FLOAT else pu.BASIC_TYPES[type_in]
+        values = (RNG.random(n).astype(np.float32) if type_in == C.GL_FLOAT else
+                  RNG.integers(np.iinfo(dtype).min, np.iinfo(dtype).max, n, endpoint=True).astype(dtype))
+        outs = []
+        for api, glu_api in ((gl, glu), (sgl, sglu)):
+            api.glPixelStorei(C.GL_UNPACK_ALIGNMENT, 1)
+            out = np.zeros(wo * ho * 4 * 4 + 64, dtype=np.uint8)
+            rc = glu_api.gluScaleImage(format_, wi, hi, type_in, values, wo, ho, type_out, out)
+            outs.append((int(rc), out))
+        same = outs[0][0] == outs[1][0] and (outs[0][1] == outs[1][1]).all()
+        equal += int(same)
+        total += 1
+        if not same:
+            details.append(f"gluScaleImage {(wi, hi)}->{(wo, ho)} {format_:#x} {type_in:#x}->{type_out:#x}: "
+                           f"{int((outs[0][1] != outs[1][1]).sum())} bytes differ")
+    tally.check("GLU mipmaps and gluScaleImage (cases)", equal, total, "; ".join(details))
+
+
 def main(argv):
     quick = "--quick" in argv
-    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors", "generate"]
+    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors", "generate", "glu"]
     engine = MesaEngine(SIZE, SIZE)
     gl = engine.gl
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
@@ -345,6 +424,9 @@ def main(argv):
         probe_errors(gl, tally, quick)
     if "generate" in wanted:
         probe_generate(gl, tally, quick)
+    if "glu" in wanted:
+        probe_glu(gl, engine.glu, tally, quick)
+        engine.make_current()
     engine.close()
     for line in tally.failures:
         print("MISMATCH", line)
