@@ -280,4 +280,72 @@ def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data)
     return _build_2d(target, internalFormat, width, height, powers, format, type, 0, 0, levels, data)
 
 
+def _build_3d(target, internal_format, sizes, powers, format_, type_, user_level, base_level, max_level, data):
+    """gluBuild3DMipmapLevelsCore: the image scaled to `powers` through the 16-bit intermediate
+    (gluScaleImage3D) where it is not that size, then halved in double level by level."""
+    import numpy as np
+    from . import mipmap
+    if type_ == C.GL_BITMAP or type_ in mipmap.PACKED_TYPES:
+        raise NotImplementedError("gluBuild3DMipmaps of GL_BITMAP and packed-pixel images")
+    levels = max(mipmap.compute_log(p) for p in powers) + user_level
+    raw = _glu_bytes(data, 8 if user_level == 0 and max_level == levels else 11)
+    w, h, d = sizes
+    with _GLCalls() as calls:
+        state = GL._ctx().state
+        store = state.unpack
+        cmpts = mipmap.components(format_, type_)
+        image_rows = store.image_height if store.image_height > 0 else h
+        per_line = store.row_length if store.row_length > 0 else w
+        dtype = np.dtype(mipmap.element_type(type_))
+        row = per_line * cmpts * dtype.itemsize
+        if row % store.alignment:
+            row += store.alignment - row % store.alignment
+        slices = [mipmap.user_image(raw[(store.skip_images + k) * image_rows * row:], store, w, h, format_, type_)
+                  for k in range(d)]
+        image = np.stack(slices)
+        calls.store(alignment=1, skip_rows=0, skip_pixels=0, row_length=0, swap_bytes=0, skip_images=0,
+                    image_height=0)
+        if tuple(sizes) != tuple(powers):
+            index = format_ in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
+            filled = mipmap.fill_image(image.reshape(d * h, -1), type_, index).reshape(d, h, -1)
+            scaled = mipmap.scale_internal_3d(filled, cmpts, sizes, powers)
+            image = mipmap.empty_image(scaled.reshape(powers[2] * powers[1], -1), type_, index).reshape(
+                powers[2], powers[1], -1)
+        w, h, d = powers
+        for level in range(user_level, levels + 1):
+            if level > user_level:
+                image = mipmap.halve_3d(image.reshape(d, h, w, cmpts)).reshape(max(d // 2, 1), max(h // 2, 1), -1)
+                w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+            if base_level <= level <= max_level:
+                _upload(3, target, level, internal_format, (w, h, d), format_, type_, image)
+    return 0
+
+
+def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format, type, level, base, max, data):
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if min(width, height, depth) < 1:
+        return GLU_INVALID_VALUE
+    from .mipmap import compute_log
+    levels = max(compute_log(width), compute_log(height), compute_log(depth)) + level
+    if not _legal_levels(level, base, max, levels):
+        return GLU_INVALID_VALUE
+    return _build_3d(target, internalFormat, (width, height, depth), (width, height, depth), format, type,
+                     level, base, max, data)
+
+
+def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type, data):
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if min(width, height, depth) < 1:
+        return GLU_INVALID_VALUE
+    with _GLCalls():
+        powers = _closest_fit(target, (width, height, depth), internalFormat, format, type)
+    from .mipmap import compute_log
+    levels = max(compute_log(p) for p in powers)
+    return _build_3d(target, internalFormat, (width, height, depth), powers, format, type, 0, 0, levels, data)
+
+
 __all__ = [name for name in globals() if name.startswith(("glu", "GLU_"))]

@@ -478,3 +478,91 @@ def pack_user_image(elements: np.ndarray, store, width, height, cmpts) -> bytes:
     offsets = start + np.arange(height)[:, None] * row + np.arange(width * group)[None, :]
     out[offsets] = data.reshape(height, -1)
     return out.tobytes()
+
+
+# -- gluBuild3DMipmaps: libGLU's 3D filters -------------------------------------------------
+
+def halve_3d(image: np.ndarray) -> np.ndarray:
+    """halveImage3D (and halveImageSlice): each 2x2x2 block of a (d, h, w, c) image (2x2 or 2
+    where a size is 1) averaged in double and stored truncated (shoveUbyte and alike); floats
+    are kept."""
+    values = image.astype(np.float64)
+    count = 1
+    for axis in range(3):
+        if values.shape[axis] > 1:
+            n = values.shape[axis] // 2
+            values = np.take(values, np.arange(0, 2 * n, 2), axis=axis) + np.take(values, np.arange(1, 2 * n, 2), axis=axis)
+            count *= 2
+    values = values / count
+    return values.astype(image.dtype) if image.dtype.kind == "f" else _to_type(values, image.dtype)
+
+
+@kernel()
+def _scale_internal_3d(data, cmpts, win, hin, din, wout, hout, dout, out):
+    """libGLU's scaleInternal3D: scale_internal's box filter with a third axis."""
+    convz = np.float32(np.float32(din) / np.float32(dout))
+    convy = np.float32(np.float32(hin) / np.float32(hout))
+    convx = np.float32(np.float32(win) / np.float32(wout))
+    halfconvx = np.float32(convx / np.float32(2.0))
+    halfconvy = np.float32(convy / np.float32(2.0))
+    halfconvz = np.float32(convz / np.float32(2.0))
+    totals = np.zeros(4, dtype=np.float32)
+    for d in range(dout):
+        z = np.float32(np.float64(convz) * (d + 0.5))
+        if din > dout:
+            highz, lowz = np.float32(z + halfconvz), np.float32(z - halfconvz)
+        else:
+            highz, lowz = np.float32(np.float64(z) + 0.5), np.float32(np.float64(z) - 0.5)
+        for i in range(hout):
+            y = np.float32(np.float64(convy) * (i + 0.5))
+            if hin > hout:
+                highy, lowy = np.float32(y + halfconvy), np.float32(y - halfconvy)
+            else:
+                highy, lowy = np.float32(np.float64(y) + 0.5), np.float32(np.float64(y) - 0.5)
+            for j in range(wout):
+                x = np.float32(np.float64(convx) * (j + 0.5))
+                if win > wout:
+                    highx, lowx = np.float32(x + halfconvx), np.float32(x - halfconvx)
+                else:
+                    highx, lowx = np.float32(np.float64(x) + 0.5), np.float32(np.float64(x) - 0.5)
+                for k in range(cmpts):
+                    totals[k] = 0.0
+                volume = np.float32(0.0)
+                z = lowz
+                zint = int(np.floor(z))
+                while z < highz:
+                    zindex = (zint + din) % din
+                    zpercent = np.float32(highz - z) if highz < zint + 1 else np.float32(np.float32(zint + 1) - z)
+                    y = lowy
+                    yint = int(np.floor(y))
+                    while y < highy:
+                        yindex = (yint + hin) % hin
+                        ypercent = np.float32(highy - y) if highy < yint + 1 else np.float32(np.float32(yint + 1) - y)
+                        x = lowx
+                        xint = int(np.floor(x))
+                        while x < highx:
+                            xindex = (xint + win) % win
+                            xpercent = np.float32(highx - x) if highx < xint + 1 else np.float32(np.float32(xint + 1) - x)
+                            percent = np.float32(np.float32(xpercent * ypercent) * zpercent)
+                            volume = np.float32(volume + percent)
+                            temp = (xindex + yindex * win + zindex * win * hin) * cmpts
+                            for k in range(cmpts):
+                                totals[k] = np.float32(totals[k] + np.float32(np.float32(data[temp + k]) * percent))
+                            xint += 1
+                            x = np.float32(xint)
+                        yint += 1
+                        y = np.float32(yint)
+                    zint += 1
+                    z = np.float32(zint)
+                for k in range(cmpts):
+                    value = (np.float64(totals[k]) + 0.5) / np.float64(volume)
+                    out[((d * hout + i) * wout + j) * cmpts + k] = int(value) & 0xFFFF
+
+
+def scale_internal_3d(values: np.ndarray, cmpts, size_in, size_out) -> np.ndarray:
+    """The 16-bit intermediate (d, h, w * cmpts) scaled to `size_out` (w, h, d)."""
+    (win, hin, din), (wout, hout, dout) = size_in, size_out
+    out = np.zeros(wout * hout * dout * cmpts, dtype=np.int64)
+    _scale_internal_3d(np.ascontiguousarray(values.reshape(-1).astype(np.int64)), cmpts, win, hin, din,
+                       wout, hout, dout, out)
+    return out.astype(np.uint16).reshape(dout, hout, wout * cmpts)

@@ -340,6 +340,10 @@ GLU_CASES = [  # (call, dims, sizes, format, type, internal format)
     ("gluBuild1DMipmaps", 1, (37,), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
     ("gluBuild1DMipmaps", 1, (16,), C.GL_RGB, C.GL_FLOAT, C.GL_RGB8),
     ("gluBuild1DMipmaps", 1, (6,), C.GL_LUMINANCE, C.GL_UNSIGNED_BYTE, C.GL_LUMINANCE),
+    ("gluBuild3DMipmaps", 3, (4, 4, 4), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
+    ("gluBuild3DMipmaps", 3, (8, 2, 4), C.GL_RGB, C.GL_UNSIGNED_BYTE, C.GL_RGB),
+    ("gluBuild3DMipmaps", 3, (5, 3, 6), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
+    ("gluBuild3DMipmaps", 3, (4, 4, 2), C.GL_LUMINANCE, C.GL_FLOAT, C.GL_LUMINANCE),
 ]
 SCALE_CASES = [((3, 3), (5, 2), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_BYTE),
                ((17, 9), (6, 13), C.GL_RGB, C.GL_UNSIGNED_BYTE, C.GL_FLOAT),
@@ -371,7 +375,7 @@ def probe_glu(gl, glu, tally, quick):
         dtype = np.float32 if type_ == C.GL_FLOAT else pu.BASIC_TYPES[type_]
         values = (RNG.random(n).astype(np.float32) if type_ == C.GL_FLOAT else
                   RNG.integers(np.iinfo(dtype).min, np.iinfo(dtype).max, n, endpoint=True).astype(dtype))
-        target = C.GL_TEXTURE_1D if dims == 1 else C.GL_TEXTURE_2D
+        target = {1: C.GL_TEXTURE_1D, 2: C.GL_TEXTURE_2D, 3: C.GL_TEXTURE_3D}[dims]
         results = []
         for api, glu_api in ((gl, glu), (sgl, sglu)):
             api.glBindTexture(target, 200 + case)
