@@ -740,3 +740,109 @@ def stored_channels(image) -> np.ndarray:
 def quantize_channels(f: np.ndarray, bits) -> np.ndarray:
     """Float channels (..., k) as unsigned normalised integers of `bits` each (quantize)."""
     return np.stack([quantize(f[..., k], b) for k, b in enumerate(bits)], axis=-1)
+
+
+# ---------------------------------------------------------------------------------------------
+# glGetTexImage: stored texels back out
+
+def _stored_layout_out(stored_format) -> str:
+    """The source cases of _mesa_format_convert for a texture's format."""
+    if stored_format in _RGBA8_STORES:
+        return "RGBA8"
+    return "packed" if stored_format in _PACKED_STORES else "array"
+
+
+def _dst_layout(format_, type_) -> str:
+    if (format_, type_) == (C.GL_RGBA, C.GL_FLOAT):
+        return "RGBA32F"
+    if (format_, type_) in ((C.GL_RGBA, C.GL_UNSIGNED_BYTE), (C.GL_RGBA, C.GL_UNSIGNED_INT_8_8_8_8_REV)):
+        return "RGBA8"
+    if type_ in PACKED_TYPES:
+        return "array" if PACKED_TYPES[type_][1] == (8, 8, 8, 8) else "packed"
+    return "array"
+
+
+def _rebased_source(image):
+    """The image's stored values as RGBA (d, h, w, 4) with each channel's bits, as glGetTexImage
+    reads them (Mesa's rebase: luminance and intensity (L, 0, 0, 1), luminance-alpha (L, 0, 0, A),
+    alpha (0, 0, 0, A), RGB alpha 1); and whether Mesa rebases (no fast paths then)."""
+    sized = image.stored_format or image.internal_format
+    bits = stored_bits(sized)
+    stored = image.stored if image.stored is not None else stored_channels(image)
+    base = image.base_format
+    rgba = np.zeros(stored.shape[:-1] + (4,), dtype=np.int64)
+    rgba_bits = [bits[0]] * 4
+    for channel, k in zip(_STORED_FROM[base], range(len(bits))):
+        rgba[..., channel] = stored[..., k]
+        rgba_bits[channel] = bits[k]
+    if base in (_I, _L, _LA):
+        rgba[..., 1:3] = 0
+        if base == _I:
+            rgba[..., 3] = 0
+    if 3 not in _STORED_FROM[base] or base == _I:
+        rgba_bits[3] = max(bits)
+        rgba[..., 3] = (1 << rgba_bits[3]) - 1
+    return rgba, tuple(rgba_bits), base in (_I, _L, _LA)
+
+
+def _to_dst_type(source: Source, channel: int, type_) -> np.ndarray:
+    """One channel converted to an array type as _mesa_swizzle_and_convert does."""
+    values = source.values[..., channel]
+    if type_ in (C.GL_FLOAT, GL_HALF_FLOAT):
+        return source_to_float(source)[..., channel]
+    dtype = np.dtype(BASIC_TYPES[type_])
+    bits = dtype.itemsize * 8 - (1 if dtype.kind == "i" else 0)
+    if source.kind == "float":
+        if dtype.kind == "u":
+            return quantize(values, bits)
+        f = np.clip(np.nan_to_num(values.astype(F32)), F32(-1.0), F32(1.0))
+        return np.rint(f * F32(2.0 ** bits - 1.0)).astype(np.int64)
+    return unorm_to_unorm(values, source.bits[channel], bits)
+
+
+def unstore(image, format_, type_) -> np.ndarray:
+    """glGetTexImage's values for a colour `format_` (RGBA, BGRA, RGB, BGR, RED.., LUMINANCE,
+    LUMINANCE_ALPHA) and `type_`, from the stored channels as Mesa converts them
+    (_mesa_format_convert from the texture's format, with glGetTexImage's rebase; luminance
+    through float): (d, h, w, n)
+    values, or (d, h, w) pixels of a packed type, in the type's numeric range (pixel_pack's
+    colour_values' shapes), no pixel transfer."""
+    rgba, bits, rebase = _rebased_source(image)
+    texture = _stored_layout_out(image.stored_format or image.internal_format)
+    source = Source("unorm", rgba, bits, texture)
+    channels = list(_READ_CHANNELS[format_])
+    dst = _dst_layout(format_, type_)
+    fields = PACKED_TYPES[type_][1] if type_ in PACKED_TYPES else None
+    if format_ in LUMINANCE_FORMATS:
+        # Mesa reads luminance through float (its clamp is a transfer operation): 5 bits 7 -> 58
+        f = Source("float", source_to_float(source), (32,) * 4, "RGBA32F")
+        out = [_to_dst_type(f, c, type_) for c in channels]
+    elif not rebase and dst == "RGBA32F":
+        out = [source_to_float(source)[..., c] for c in channels]
+    elif not rebase and dst == "RGBA8":
+        out = [unorm_to_unorm(rgba[..., c], bits[c], 8) for c in channels]
+    elif not rebase and fields is not None and dst == "packed" and texture == "RGBA8":
+        out = [unorm_to_unorm(rgba[..., c], 8, b) for c, b in zip(channels, fields)]
+    elif texture != "packed" and dst != "packed":
+        out = [_to_dst_type(source, c, type_) if fields is None else unorm_to_unorm(rgba[..., c], bits[c], 8)
+               for c in channels]
+    else:
+        widest = max(fields) if fields else np.dtype(BASIC_TYPES[type_]).itemsize * 8
+        signed = fields is None and np.dtype(BASIC_TYPES[type_]).kind in "if"
+        if signed or widest > 8:
+            f = source_to_float(source)
+            if fields is None:
+                out = [_to_dst_type(Source("float", f, (32,) * 4, "RGBA32F"), c, type_) for c in channels]
+            else:
+                out = [util_pack_float(f[..., c], b) for c, b in zip(channels, fields)]
+        else:
+            eight = [unorm_to_unorm(rgba[..., c], bits[c], 8) for c in channels]
+            out = eight if fields is None else [unorm_to_unorm(e, 8, b) for e, b in zip(eight, fields)]
+    values = np.stack(out, axis=-1)
+    if fields is not None:
+        from .pixel_pack import _pack_fields
+        return _pack_fields(values.astype(np.int64), type_)
+    return values
+
+
+_READ_CHANNELS = {**COLOR_FORMATS, C.GL_LUMINANCE: (0,), C.GL_LUMINANCE_ALPHA: (0, 3)}

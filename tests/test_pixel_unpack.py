@@ -24,7 +24,7 @@ def test_uploads_identical_to_llvmpipe():
     done = subprocess.run([sys.executable, "tools/probe_texstore.py", "--quick"], cwd=ROOT,
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
-    assert done.stdout.count(" identical of ") == 7
+    assert done.stdout.count(" identical of ") == 8
 
 
 def _state(**unpack):

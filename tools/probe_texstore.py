@@ -3,7 +3,7 @@ and type under pixel-store states, stored in every internal format of OpenGL 1.x
 glGetTexImage (GL_FLOAT, which recovers each stored value exactly) and sampled by a drawn quad
 (GL_REPLACE, GL_NEAREST, one texel per pixel), compared with unpack_image + store.
 
-    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [generate] [glu] [--quick]
+    python tools/probe_texstore.py [unpack] [store] [sample] [errors] [generate] [unstore] [glu] [--quick]
 
 Prints one line per check ("<name>: N identical of M") and a summary of every mismatch; exits 1
 on any mismatch. Runs Mesa in this process (PyOpenGL), softrender's pure functions beside it.
@@ -413,9 +413,48 @@ def probe_glu(gl, glu, tally, quick):
     tally.check("GLU mipmaps and gluScaleImage (cases)", equal, total, "; ".join(details))
 
 
+READBACKS = [(C.GL_RGBA, C.GL_UNSIGNED_BYTE), (C.GL_RGBA, C.GL_FLOAT), (C.GL_RGBA, C.GL_UNSIGNED_SHORT),
+             (C.GL_BGRA, C.GL_INT), (C.GL_RGB, C.GL_BYTE), (C.GL_LUMINANCE, C.GL_UNSIGNED_BYTE),
+             (C.GL_LUMINANCE_ALPHA, C.GL_FLOAT), (C.GL_RGB, C.GL_UNSIGNED_SHORT_5_6_5),
+             (C.GL_RGBA, C.GL_UNSIGNED_SHORT_4_4_4_4), (C.GL_BGRA, C.GL_UNSIGNED_INT_2_10_10_10_REV),
+             (C.GL_RGBA, C.GL_UNSIGNED_INT_8_8_8_8), (C.GL_ALPHA, C.GL_UNSIGNED_SHORT), (C.GL_RED, C.GL_SHORT)]
+
+
+def probe_unstore(gl, tally, quick):
+    """glGetTexImage of every internal format (from a few sources) in several formats and
+    types against pixel_unpack.unstore."""
+    equal = total = 0
+    details = []
+    gl.glBindTexture(C.GL_TEXTURE_2D, 300)
+    for internal in pu.INTERNAL_FORMATS:
+        for format_, type_ in (STORE_SOURCES[:2] if quick else STORE_SOURCES[:6]):
+            state = unpack_state()
+            data = random_data(format_, type_, SIZE, 4, state.unpack)
+            upload(gl, internal, SIZE, 4, format_, type_, data, state)
+            stored = pu.store(internal, pu.unpack_image(state, SIZE, 4, 1, format_, type_, data))
+            from softrender.state.texture import TextureImage
+            image = TextureImage(SIZE, 4, 1, 0, internal, stored.base_format, stored.texels,
+                                 stored.stored_format, stored.stored)
+            for out_format, out_type in READBACKS:
+                gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+                raw = gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, out_format, out_type)
+                dtype = np.dtype(PACKED_TYPES[out_type][0] if out_type in PACKED_TYPES else pu.BASIC_TYPES[out_type])
+                mesa = np.frombuffer(raw if isinstance(raw, bytes) else np.ascontiguousarray(raw).tobytes(), dtype=dtype)
+                ours = pu.unstore(image, out_format, out_type).astype(dtype).reshape(-1)
+                same = ours == mesa if ours.shape == mesa.shape else np.zeros(mesa.shape, bool)
+                equal += int(same.sum())
+                total += same.size
+                if not same.all() and len(details) < 20:
+                    at = int(np.argmin(same))
+                    details.append(f"{internal:#x} from {format_:#x}/{type_:#x} as {out_format:#x}/{out_type:#x}: "
+                                   f"{int((~same).sum())} (first ours {ours[at] if ours.shape == mesa.shape else ours.shape} "
+                                   f"mesa {mesa[at]})")
+    tally.check("glGetTexImage read-back (unstore)", equal, total, "; ".join(details))
+
+
 def main(argv):
     quick = "--quick" in argv
-    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors", "generate", "glu"]
+    wanted = [a for a in argv if not a.startswith("--")] or ["unpack", "store", "sample", "errors", "generate", "unstore", "glu"]
     engine = MesaEngine(SIZE, SIZE)
     gl = engine.gl
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
@@ -428,6 +467,8 @@ def main(argv):
         probe_errors(gl, tally, quick)
     if "generate" in wanted:
         probe_generate(gl, tally, quick)
+    if "unstore" in wanted:
+        probe_unstore(gl, tally, quick)
     if "glu" in wanted:
         probe_glu(gl, engine.glu, tally, quick)
         engine.make_current()
