@@ -14,20 +14,19 @@ import softrender as _softrender
 
 from . import context as _context
 from . import pixel_pack
+from . import pixel_path
 from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
 from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import DRAW_MODES
-from .pipeline.clip import transform_plane
-from .pipeline.lighting import invert
 from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
 from . import gl_base as _base
 from . import gl_texture_calls as _texture
-from .gl_base import (NoContextError, _as_float, _clamp01, _ctx, _error,  # noqa: F401
-                      _int_to_float, _outside)
+from .gl_base import (NoContextError, _as_float, _byte_to_float, _clamp01, _ctx, _error,  # noqa: F401
+                      _int_to_float, _outside, _short_to_float)
 
 DEPTH_FUNCS = range(C.GL_NEVER, C.GL_ALWAYS + 1)
 CLEAR_BITS = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
@@ -67,11 +66,15 @@ def glGetString(name):
 
 
 def glFinish():
-    _outside(_ctx(), glFinish, ())     # draws what is batched (or errs inside glBegin/glEnd)
+    ctx = _ctx()
+    if not _outside(ctx, glFinish, ()):    # draws what is batched (or errs inside glBegin/glEnd)
+        pixel_path.flush_bitmaps(ctx)
 
 
 def glFlush():
-    _outside(_ctx(), glFlush, ())
+    ctx = _ctx()
+    if not _outside(ctx, glFlush, ()):
+        pixel_path.flush_bitmaps(ctx)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -110,6 +113,7 @@ def glClear(mask):
         return
     if mask & ~CLEAR_BITS:
         return _error(ctx, GL_INVALID_VALUE, glClear, (mask,))
+    pixel_path.flush_bitmaps(ctx)
     state, fb = ctx.state, ctx.framebuffer
     # Mesa clears the draw buffer's bounds: the scissor box while the scissor test is on, each
     # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).
@@ -626,7 +630,11 @@ _POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLO
                                                   GL_HALF_FLOAT)),
                   C.GL_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES)),
                   C.GL_EDGE_FLAG_ARRAY: ((1,), (C.GL_UNSIGNED_BYTE,)),
-                  C.GL_FOG_COORD_ARRAY: ((1,), (C.GL_FLOAT, C.GL_DOUBLE, GL_HALF_FLOAT))}
+                  C.GL_FOG_COORD_ARRAY: ((1,), (C.GL_FLOAT, C.GL_DOUBLE, GL_HALF_FLOAT)),
+                  # measured: BYTE and UNSIGNED_BYTE are GL_INVALID_ENUM for texture coordinates
+                  C.GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
+                                                            GL_HALF_FLOAT)),
+                  C.GL_SECONDARY_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES))}
 
 
 def glEnableClientState(array):
@@ -643,7 +651,7 @@ def _client_state(array, on, func):
         return
     if array not in CLIENT_ARRAYS:
         return _error(ctx, GL_INVALID_ENUM, func, (array,))
-    (ctx.state.client_enabled.add if on else ctx.state.client_enabled.discard)(array)
+    ctx.state.set_enabled(array, on)
 
 
 # The array type PyOpenGL converts a pointer's data to, by the GL type given (its
@@ -680,7 +688,7 @@ def _set_pointer(array, func, size, type_, stride, pointer):
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if size not in sizes:
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    target = ctx.state.pointers[array]
+    target = ctx.state.pointers[ctx.state.array_key(array)]
     target.size, target.type, target.stride, target.data = size, type_, stride, pointer
     if bad_stride:
         _error(ctx, GL_INVALID_VALUE, func, args)      # raised after the change, as PyOpenGL
@@ -696,6 +704,19 @@ def glColorPointer(size, type, stride, pointer):
     data = _pointer_data(type, pointer)
     size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
     _set_pointer(C.GL_COLOR_ARRAY, glColorPointer, size, type, stride, data)
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    """The texture coordinate array of the client-active unit (glClientActiveTexture)."""
+    data = _pointer_data(type, pointer)
+    size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
+    _set_pointer(C.GL_TEXTURE_COORD_ARRAY, glTexCoordPointer, size, type, stride, data)
+
+
+def glSecondaryColorPointer(size, type, stride, pointer):
+    data = _pointer_data(type, pointer)
+    size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
+    _set_pointer(C.GL_SECONDARY_COLOR_ARRAY, glSecondaryColorPointer, size, type, stride, data)
 
 
 def _typed_pointer(name, func, array, type_, default_size):
@@ -723,6 +744,10 @@ for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s
                      ("us", C.GL_UNSIGNED_SHORT)):
     globals()["glColorPointer" + _name] = _typed_pointer(
         "glColorPointer" + _name, glColorPointer, C.GL_COLOR_ARRAY, _type, 3)
+for _name, _type in (("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT), ("s", C.GL_SHORT),
+                     ("b", C.GL_BYTE)):      # PyOpenGL's glTexCoordPointerb passes GL_BYTE
+    globals()["glTexCoordPointer" + _name] = _typed_pointer(
+        "glTexCoordPointer" + _name, glTexCoordPointer, C.GL_TEXTURE_COORD_ARRAY, _type, 2)
 
 
 # Beyond the draw modes (assemble.DRAW_MODES, which has the adjacency modes), GL_PATCHES: without
@@ -794,11 +819,54 @@ def glArrayElement(i):
                     _color_target.color = values + (1.0,) * (4 - len(values))
                 else:
                     _normal_target.normal = values
+    for unit in range(len(state.textures.units)):
+        values = _array_element(state, (C.GL_TEXTURE_COORD_ARRAY, unit), i)
+        if values is not None:
+            ctx.set_texcoord(unit, values + (0.0, 0.0, 0.0, 1.0)[len(values):])
+    values = _array_element(state, C.GL_SECONDARY_COLOR_ARRAY, i)
+    if values is not None:
+        ctx.set_secondary_color(values[:3] + (1.0,))
     if C.GL_VERTEX_ARRAY in state.client_enabled:
         elements = state.pointers[C.GL_VERTEX_ARRAY].elements()
         if elements is not None and 0 <= i < len(elements):
             x, y, z, w = tuple(float(v) for v in elements[i]) + (0.0, 1.0)[len(elements[i]) - 2:]
             ctx.vertex(x, y, z, w)
+
+
+# glGetPointerv: pname -> the client array whose pointer it answers (None: a buffer pointer that
+# softrender's feedback and selection, not implemented, never set)
+_POINTER_PNAMES = {C.GL_VERTEX_ARRAY_POINTER: C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY_POINTER: C.GL_NORMAL_ARRAY,
+                   C.GL_COLOR_ARRAY_POINTER: C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY_POINTER: C.GL_INDEX_ARRAY,
+                   C.GL_TEXTURE_COORD_ARRAY_POINTER: C.GL_TEXTURE_COORD_ARRAY,
+                   C.GL_EDGE_FLAG_ARRAY_POINTER: C.GL_EDGE_FLAG_ARRAY,
+                   C.GL_FOG_COORD_ARRAY_POINTER: C.GL_FOG_COORD_ARRAY,
+                   C.GL_SECONDARY_COLOR_ARRAY_POINTER: C.GL_SECONDARY_COLOR_ARRAY,
+                   C.GL_FEEDBACK_BUFFER_POINTER: None, C.GL_SELECTION_BUFFER_POINTER: None}
+
+
+def glGetPointerv(pname):
+    """As PyOpenGL answers: the array its gl*Pointer call stored (the texture coordinates' of the
+    client-active unit), or a null ctypes.c_void_p where none was set."""
+    import ctypes
+    ctx = _ctx()
+    if _outside(ctx, glGetPointerv, (pname,)):
+        return ctypes.c_void_p()
+    if pname not in _POINTER_PNAMES:
+        _error(ctx, GL_INVALID_ENUM, glGetPointerv, (pname,))
+        return ctypes.c_void_p()
+    array = _POINTER_PNAMES[pname]
+    data = None if array is None else ctx.state.pointers[ctx.state.array_key(array)].data
+    return ctypes.c_void_p() if data is None else data
+
+
+def _array_element(state, key, i):
+    """Element i of the enabled array `key` as floats, or None (disabled, unset, past the end)."""
+    if key not in state.client_enabled:
+        return None
+    elements = state.pointers[key].elements()
+    if elements is None or not 0 <= i < len(elements):
+        return None
+    return tuple(float(v) for v in elements[i])
 
 
 def glEdgeFlagPointer(stride, pointer):
@@ -824,9 +892,7 @@ def glClipPlane(plane, equation):
     index = plane - C.GL_CLIP_PLANE0
     if not 0 <= index < MAX_CLIP_PLANES:
         return _error(ctx, GL_INVALID_ENUM, glClipPlane, (plane, equation))
-    with np.errstate(over="ignore"):
-        eye = transform_plane(values.astype(np.float32), invert(ctx.state.stacks[C.GL_MODELVIEW].top)[0])
-    ctx.state.clip_planes[index] = tuple(float(v) for v in eye)
+    ctx.state.clip_planes[index] = _base.eye_plane(ctx.state, values)
     ctx.state.touch()
 
 
@@ -904,6 +970,7 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
         raise KeyError("GL_FIXED")
     values = np.zeros(shape, dtype=dtype)
     if not _outside(ctx, glReadPixels, args):
+        pixel_path.flush_bitmaps(ctx)
         code = pixel_pack.read_error(format, type, ctx.framebuffer)
         if code is not None:
             _error(ctx, code, glReadPixels, args)
@@ -1121,15 +1188,6 @@ glNormal3d = glNormal3f
 glNormal = glNormal3f   # PyOpenGL's glNormal is glNormal3d
 
 
-def _byte_to_float(c):
-    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
-    return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 255.0))
-
-
-def _short_to_float(c):
-    return float(_F32(_F32(2.0) * _F32(c) + _F32(1.0)) * _F32(1.0 / 65535.0))
-
-
 def glNormal3b(nx, ny, nz):
     _normal_target.normal = (_byte_to_float(nx), _byte_to_float(ny), _byte_to_float(nz))
 
@@ -1340,6 +1398,7 @@ def _set_light_model(func, pname, params, ints):
             model.color_control = C.GL_SEPARATE_SPECULAR_COLOR
         else:
             return _error(ctx, GL_INVALID_ENUM, func, args)
+        ctx.state.touch()       # with textures on it decides the varyings' layout (colour sum)
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
 
@@ -1505,6 +1564,7 @@ _arguments.apply_signatures(globals(), {
     "glGetError": (),
     "glClipPlane": (None, None), "glGetClipPlane": (_A.GLenum,),
     "glEdgeFlag": (_A.GLboolean,), "glEdgeFlagPointer": (_A.GLsizei, None),
+    "glGetPointerv": (_A.GLenum,),
     "glFogCoordf": (_A.GLfloat,), "glFogCoordd": (_A.GLdouble,),
 })
 glLight = glLightfv      # as PyOpenGL (bound after glLightfv took its signature)
@@ -1513,8 +1573,12 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
+# Texture coordinates and the secondary colour
+from .gl_texcoord_calls import *  # noqa: F401,F403,E402
 # Texture objects, images, parameters, environments, texgen and units
 from .gl_texture_calls import *  # noqa: F401,F403,E402
+# The pixel path: raster position, bitmaps, pixel rectangles, zoom
+from .gl_pixel_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

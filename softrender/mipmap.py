@@ -119,7 +119,7 @@ def generate_mipmaps(obj, level):
             stored = np.stack([_written(filtered[..., k], b, sized) for k, b in enumerate(bits)], axis=-1)
         texels = pixel_unpack.expand(image.base_format, stored, bits)
         image = TextureImage(size[2], size[1], size[0], 0, image.internal_format, image.base_format,
-                             texels, sized, stored)
+                             texels, stored_format=sized, sizes=dict(image.sizes), stored=stored)
         obj.set_image(next_level, image)
 
 

@@ -305,7 +305,7 @@ def probe_generate(gl, tally, quick):
                                                    what="glTexImage3D" if d > 1 else "glTexImage2D"))
         obj = TextureObject(1, target)
         obj.set_image(0, TextureImage(w, h, d, 0, internal, image.base_format, image.texels,
-                                      image.stored_format, image.stored))
+                                      stored_format=image.stored_format, stored=image.stored))
         mipmap.generate_mipmaps(obj, 0)
         count = len(obj.levels) - 1
         tops = np.array([(1 << b) - 1 for b in image.bits], dtype=np.float64)
@@ -434,7 +434,7 @@ def probe_unstore(gl, tally, quick):
             stored = pu.store(internal, pu.unpack_image(state, SIZE, 4, 1, format_, type_, data))
             from softrender.state.texture import TextureImage
             image = TextureImage(SIZE, 4, 1, 0, internal, stored.base_format, stored.texels,
-                                 stored.stored_format, stored.stored)
+                                 stored_format=stored.stored_format, stored=stored.stored)
             for out_format, out_type in READBACKS:
                 gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
                 raw = gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, out_format, out_type)

@@ -60,10 +60,10 @@ class TextureImage:
     internal_format: int        # as the application gave it (1-4, GL_RGBA8, ...)
     base_format: int            # GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA
     texels: np.ndarray | None   # None for a proxy target's image (sizes only)
-    # what Mesa stores (pixel_unpack.store): the sized format it chose (for glTexSubImage and
-    # the level's GL_TEXTURE_*_SIZE) and the exact stored channels (for glGetTexImage); None
-    # where the image was made otherwise (its 8-bit texels then hold everything)
-    stored_format: int | None = None
+    stored_format: int = 0      # the sized format Mesa stores it in (pixel_unpack.stored_format)
+    sizes: dict = field(default_factory=dict)   # GL_TEXTURE_*_SIZE -> bits, as Mesa reports them
+    # the exact stored channels (pixel_unpack.store; glGetTexImage reads them through
+    # pixel_unpack.unstore); None where only the 8-bit texels hold the image
     stored: np.ndarray | None = None
 
 
@@ -92,6 +92,7 @@ class TextureObject:
     compare_func: int = C.GL_LEQUAL
     depth_mode: int = C.GL_LUMINANCE      # GL_DEPTH_TEXTURE_MODE
     version: int = 0                      # bumped on every change, for caches of packed texels
+    packed: object = field(default=None, repr=False, compare=False)   # pipeline/texture.py's cache
 
     def changed(self):
         self.version += 1
@@ -208,6 +209,11 @@ class TextureUnit:
     matrix_stack: MatrixStack = field(default_factory=lambda: MatrixStack(TEXTURE_STACK_DEPTH))
     current_texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
 
+    def generated(self) -> list:
+        """(component 0-3, mode) of each coordinate the unit generates (GL_TEXTURE_GEN_S...)."""
+        return [(j, self.texgen[coord].mode) for j, (coord, enable) in enumerate(zip(TEXGEN_COORDS, TEXGEN_ENABLES))
+                if enable in self.texgen_enabled]
+
     def target(self):
         """The target this unit textures with (OpenGL's priority), or None."""
         for target in TARGET_PRIORITY:
@@ -230,6 +236,12 @@ class TextureState:
         self.proxies: dict[int, TextureObject] = {}      # proxy target -> its object
         self.active = 0              # glActiveTexture, as an index
         self.client_active = 0       # glClientActiveTexture, as an index
+        self.model = "opengl"        # the nearest-texel rule: "opengl" or "course"
+
+    def set_model(self, model: str):
+        if model not in ("opengl", "course"):
+            raise ValueError(f'texture_model must be "opengl" or "course", got {model!r}')
+        self.model = model
 
     @property
     def unit(self) -> TextureUnit:
@@ -244,6 +256,16 @@ class TextureState:
 
     def all_units(self):
         return [*self.units, *self.image_units.values()]
+
+    @property
+    def current_texcoords(self) -> tuple:
+        """Every unit's current texture coordinates (GL_CURRENT_BIT saves them all)."""
+        return tuple(unit.current_texcoord for unit in self.units)
+
+    @current_texcoords.setter
+    def current_texcoords(self, values):
+        for unit, value in zip(self.units, values):
+            unit.current_texcoord = value
 
     @property
     def fixed_function(self) -> bool:
@@ -353,3 +375,17 @@ def color_sum(state) -> bool:
     if state.lighting:
         return state.light.color_control == C.GL_SEPARATE_SPECULAR_COLOR
     return C.GL_COLOR_SUM in state.enabled
+
+
+# texgen modes that read the eye-space position or normal (Mesa's TEXGEN_NEED_EYE_COORD)
+_EYE_TEXGEN = (C.GL_EYE_LINEAR, C.GL_SPHERE_MAP, C.GL_REFLECTION_MAP, C.GL_NORMAL_MAP)
+
+
+def texgen_needs_eye(state) -> bool:
+    """Whether a texturing unit generates coordinates from eye space: Mesa's vertex program then
+    works in eye space throughout (ctx->_NeedEyeCoords), lighting included."""
+    def build(state):
+        units = state.textures.units
+        return any(mode in _EYE_TEXGEN for index, _, _ in enabled_units(state)
+                   for _, mode in units[index].generated())
+    return state.derived("texgen_needs_eye", build)
