@@ -352,7 +352,7 @@ def _new_image(state, internal_format, width, height, depth, format_, type_, pix
                                      what=func.__name__)
     stored = pixel_unpack.store(internal_format, rgba)
     return TextureImage(width, height, depth, 0, internal_format, stored.base_format, stored.texels,
-                        stored.stored_format, sizes)
+                        stored.stored_format, sizes, stored.stored)
 
 
 def _generate_mipmaps(obj, level):
@@ -446,13 +446,18 @@ def _subimage_region_error(dims, image, offsets, sizes) -> int:
     return 0
 
 
-def _write_region(state, obj, target, level, image, offsets, texels):
-    """Put `texels` (d, h, w, 4) into the image at (x, y, z) offsets (1D/2D pad with 0)."""
+def _write_region(state, obj, target, level, image, offsets, stored):
+    """Put a StoredImage (pixel_unpack.store) into the image at (x, y, z) offsets (1D/2D pad
+    with 0): its texels, and its stored channels where the image keeps them (an image made
+    without data gets them now, from its texels, so that glGetTexImage reads what was written)."""
     x, y, z = (list(offsets) + [0, 0])[:3]
-    d, h, w = texels.shape[:3]
+    d, h, w = stored.texels.shape[:3]
     if image.texels.flags.writeable is False:
         image.texels = image.texels.copy()
-    image.texels[z:z + d, y:y + h, x:x + w] = texels
+    image.texels[z:z + d, y:y + h, x:x + w] = stored.texels
+    if image.stored is None:
+        image.stored = pixel_unpack.stored_channels(image)
+    image.stored[z:z + d, y:y + h, x:x + w] = stored.stored
     obj.changed()
     _generate_mipmaps(obj, level)
     state.touch()
@@ -484,7 +489,7 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
         return
     rgba = pixel_unpack.unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
     stored = pixel_unpack.store(image.internal_format, rgba, image.stored_format)
-    _write_region(state, obj, target, level, image, offsets, stored.texels)
+    _write_region(state, obj, target, level, image, offsets, stored)
 
 
 def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
@@ -568,7 +573,7 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     stored = _copied(ctx, internal_format, x, y, width, height)
     obj = _image_object(state, target)
     image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
-                         stored.stored_format, pixel_unpack.texel_sizes(internal_format))
+                         stored.stored_format, pixel_unpack.texel_sizes(internal_format), stored.stored)
     obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
@@ -611,7 +616,7 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
         return
     x, y, width, height, offsets = clipped
     stored = _copied(ctx, image.internal_format, x, y, width, height, image.stored_format)
-    _write_region(state, obj, target, level, image, offsets, stored.texels)
+    _write_region(state, obj, target, level, image, offsets, stored)
 
 
 def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
@@ -877,20 +882,7 @@ def glGetTexLevelParameterfv(target, level, pname):
 # reading images back
 
 GET_IMAGE_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, *CUBE_FACES)
-# client format -> the RGBA channels it reads from a texel (luminance is the red channel, as
-# Mesa's glGetTexImage reads it, not glReadPixels' sum)
-_READ_CHANNELS = {**pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE: (0,), C.GL_LUMINANCE_ALPHA: (0, 3)}
-
-
-def _rebased(image) -> np.ndarray:
-    """The image's texels as int64 RGBA as glGetTexImage reads them: luminance, intensity and
-    luminance-alpha images give (L, 0, 0, A) (Mesa's rebase), intensity's alpha 1."""
-    rgba = image.texels.astype(np.int64)
-    if image.base_format in (C.GL_LUMINANCE, C.GL_INTENSITY, C.GL_LUMINANCE_ALPHA):
-        rgba[..., 1:3] = 0
-        if image.base_format == C.GL_INTENSITY:
-            rgba[..., 3] = 255
-    return rgba
+READ_FORMATS = (*pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA)
 
 
 def _place(buffer: np.ndarray, values: np.ndarray, layout):
@@ -924,7 +916,7 @@ def _get_image_error(target, level, format_, type_, image) -> int:
     code = pixel_unpack.check_format_type(format_, type_, "glGetTexImage")
     if code:
         return code
-    if image is not None and format_ not in _READ_CHANNELS and format_ != C.GL_COLOR_INDEX:
+    if image is not None and format_ not in READ_FORMATS and format_ != C.GL_COLOR_INDEX:
         return GL_INVALID_OPERATION          # depth or stencil out of a colour texture
     return 0
 
@@ -934,7 +926,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     GL_UNSIGNED_BYTE, else an array of shape (width[, height[, depth]][, components]) holding
     GL's order; sized from glGetTexLevelParameter, so a missing level gives an empty result.
     PyOpenGL sets the pack alignment to 1 (and the rank's row or image parameters to 0) first.
-    Texels are packed as glReadPixels packs colour, without pixel transfer (as Mesa)."""
+    The values are pixel_unpack.unstore's (Mesa's conversions from the stored format and its
+    rebase of luminance and intensity), without pixel transfer, as Mesa."""
     dtype = pixel_pack.result_dtype(type)                  # KeyError, as PyOpenGL
     ctx = _ctx()
     dims = _texture_dims(target, level)
@@ -952,9 +945,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         code = _get_image_error(int(target), int(level), format, type, image)
         if code:
             _error(ctx, code, glGetTexImage, args)
-        elif image is not None and values.size and format in _READ_CHANNELS:
-            packed = pixel_pack.colour_values(_rebased(image), _READ_CHANNELS[format], type)
-            packed = np.ascontiguousarray(packed.astype(dtype))
+        elif image is not None and values.size and format in READ_FORMATS:
+            packed = np.ascontiguousarray(pixel_unpack.unstore(image, format, type).astype(dtype))
             pixel_bytes = packed.view(np.uint8).reshape(image.depth, image.height, image.width, -1)
             layout = pixel_unpack.layout(state.pack, image.width, image.height, image.depth,
                                             format, type, three_d=len(dims) == 3)
