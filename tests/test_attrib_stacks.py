@@ -15,10 +15,10 @@ from softrender.state import attrib
 
 # State outside every attribute group, by OpenGL: the matrix stacks (glPushMatrix's), the
 # attribute stacks themselves, select and feedback state, the display-list mode and index, the
-# pixel maps and their sizes (Mesa keeps them outside ctx->Pixel), the enables (each group lists its capabilities) with their mirrors, the
-# derived-state cache, LightingState's bookkeeping of Mesa's current values (state/lighting.py),
-# and the texture objects and units, whose grouped parts the groups name as the TextureState's
-# `enables`, `attrib` and `client_active`.
+# pixel maps and their sizes (Mesa keeps them outside ctx->Pixel), the enables (each group lists
+# its capabilities) with their mirrors, the derived-state cache, LightingState's bookkeeping of
+# Mesa's current values (state/lighting.py), and the texture objects and units, whose grouped
+# parts the groups name as the TextureState's `enables`, `attrib` and `client_active`.
 OUTSIDE_ALL_GROUPS = {
     "stacks", "textures", "attrib_stack", "client_attrib_stack", "_derived", "lighting", "depth_test", "visual",
     "enabled", "select", "lists.mode", "lists.index", "pixel_transfer.map_sizes", "pixel_transfer.maps",
