@@ -10,11 +10,10 @@ glCopyPixels, as Mesa 22.3 computes them on llvmpipe.
   range, w 1, colours clamped, distance 0 (or the fog coordinate).
 - Pixel rectangles become one screen-aligned quad (st_cb_bitmap.c, st_cb_drawpixels.c): glBitmap
   at floor(raster + 0.0001 - origin), glDrawPixels and glCopyPixels at lround(raster), the quad's
-  far corner x + width * zoom; in y Mesa flips to its top-down space through
-  (int)(y + height * zoom_y), which moves a quad whose far edge is fractional. A pixel whose centre
-  the quad covers (edges on a centre: left and top included, as in Mesa's top-down space) reads
-  image texel
-  floor((centre - origin) / zoom), clamped (NEAREST, CLAMP_TO_EDGE). The fragments take the
+  far corner x + width * zoom, through clip coordinates into llvmpipe's y-down window space. A
+  pixel whose centre the quad covers (a centre on an edge: left and bottom included) reads the
+  image texel its interpolated texture coordinate selects (floor(t * size), clamped: NEAREST,
+  CLAMP_TO_EDGE), about floor((centre - origin) / zoom). The fragments take the
   raster position's depth (through the quad's [-1, 1] round trip) and the fragment stage; their
   fog coordinate is 0 (measured: llvmpipe's pixel quads carry none, the raster distance is
   unused), scissor and every per-fragment operation apply.
@@ -162,38 +161,97 @@ def window_pos(state, x, y, z, w=1.0) -> None:
 
 # -- the quad: which pixels, which texels ----------------------------------------------------------
 
-def _span(origin, zoom, count: int, lo_bound: int, hi_bound: int, upper_edge: bool):
-    """Along one axis: the window pixels whose centres the quad from `origin` to origin + count *
-    zoom covers (a centre on the lower edge is in, on the upper one out; the other way round
-    with `upper_edge`), inside [lo_bound, hi_bound), and the image texel each reads."""
-    origin = F32(origin)
-    with np.errstate(all="ignore"):
-        end = F32(origin + F32(F32(count) * F32(zoom)))
-    lo, hi = (origin, end) if end >= origin else (end, origin)
-    if not (math.isfinite(lo) and math.isfinite(hi)):
-        return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    if upper_edge:
-        first, stop = math.floor(float(lo) - 0.5) + 1, math.floor(float(hi) - 0.5) + 1
+def _fma(a, b, c):
+    """A float32 fused multiply-add (the float64 product of two float32 values is exact)."""
+    return F32(float(a) * float(b) + float(c))
+
+
+def _to_window(v, size: int, invert: bool):
+    """A quad corner through the clip coordinates Mesa gives it (v / size * 2 - 1) and llvmpipe's
+    viewport (one fused multiply-add), into Gallium's window space (y down when `invert`)."""
+    half = F32(size * 0.5)
+    clip = F32(F32(F32(F32(v) / F32(size)) * F32(2.0)) - F32(1.0))
+    return _fma(clip, -half if invert else half, half)
+
+
+def _plane(corners, values):
+    """An attribute's plane over a triangle of window corners as llvmpipe's set-up builds it
+    (pipeline/raster.py's _plane, float32): (value at pixel index (0, 0), d/dx, d/dy)."""
+    half = F32(0.5)
+    (x0, y0), (x1, y1), (x2, y2) = ((F32(x), F32(y)) for x, y in corners)
+    a0, a1, a2 = (F32(v) for v in values)
+    dx01, dy01 = F32(x0 - x1), F32(y0 - y1)
+    dx20, dy20 = F32(x2 - x0), F32(y2 - y0)
+    ooa = F32(F32(1.0) / F32(F32(dx01 * dy20) - F32(dy01 * dx20)))
+    da01, da20 = F32(a0 - a1), F32(a2 - a0)
+    dadx = F32(F32(da01 * F32(dy20 * ooa)) - F32(da20 * F32(dy01 * ooa)))
+    dady = F32(F32(da20 * F32(dx01 * ooa)) - F32(da01 * F32(dx20 * ooa)))
+    return F32(a0 - F32(F32(dadx * F32(x0 - half)) + F32(dady * F32(y0 - half)))), dadx, dady
+
+
+def _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height):
+    """The image texel (rows, columns: (len(g_rows), len(cols)) each) every covered pixel reads.
+    st_draw_quad draws a fan of corners v0 (gx0, gy1), v1 (gx1, gy1), v2 (gx1, gy0), v3 (gx0, gy0):
+    the triangles (v0, v1, v2) and (v0, v2, v3), whose planes llvmpipe builds from v0 and from v3
+    (the vertex orders that reproduce llvmpipe at the ties measured: 1.9999999 against 2.0 on the
+    two sides of the diagonal, 0.999999 on both); s runs from 0 at gx0 to 1 at gx1, t from 0 at
+    gy0 (the raster position's side) to 1 at gy1. The planes round apart, so a pixel takes its
+    own triangle's (the diagonal v0-v2 decides). Coordinates are evaluated with fused
+    multiply-adds, x first, then NEAREST: floor(coord * size), clamped to the edge."""
+    first = ((gx0, gy1), (gx1, gy1), (gx1, gy0))
+    second = ((gx0, gy0), (gx0, gy1), (gx1, gy0))
+    px = cols.astype(np.float64)[None, :]
+    py = g_rows.astype(np.float64)[:, None]
+    out = []
+    for size, values in ((width, ((0, 1, 1), (0, 0, 1))), (height, ((1, 1, 0), (0, 1, 0)))):
+        coords = []
+        for corners, vals in zip((first, second), values):
+            origin, dadx, dady = _plane(corners, vals)
+            along_x = (px * float(dadx) + float(origin)).astype(F32).astype(np.float64)
+            coords.append((py * float(dady) + along_x).astype(F32))
+        out.append((size, coords))
+    # the side of the diagonal from (gx0, gy1) to (gx1, gy0): the first triangle's corner (gx1, gy1)
+    # gives the sign of its pixels
+    dx, dy = float(gx1) - float(gx0), float(gy0) - float(gy1)
+    side = (px + 0.5 - float(gx0)) * dy - (py + 0.5 - float(gy1)) * dx
+    in_first = np.sign(side) == np.sign(dx * dy)
+    texels = []
+    for size, (c1, c2) in out:
+        coords = np.where(in_first, c1, c2)
+        texels.append(np.clip(np.floor(coords * F32(size)), 0, size - 1).astype(np.int64))
+    src_cols, src_rows = texels
+    return src_rows, src_cols
+
+
+def _covered(g0, g1, lower_edge_in: bool):
+    """Pixel indices whose centres lie between g0 and g1; a centre on an edge is in on the
+    larger side when `lower_edge_in` (Gallium's bottom edge rule for rows), else on the smaller."""
+    lo, hi = float(min(g0, g1)), float(max(g0, g1))
+    if lower_edge_in:
+        first, stop = math.floor(lo - 0.5) + 1, math.floor(hi - 0.5) + 1
     else:
-        first, stop = math.ceil(float(lo) - 0.5), math.ceil(float(hi) - 0.5)
-    first, stop = max(first, lo_bound), min(stop, hi_bound)
-    pixels = np.arange(first, max(stop, first), dtype=np.int64)
-    texels = np.floor((pixels + 0.5 - float(origin)) / float(zoom)).astype(np.int64)
-    return pixels, np.clip(texels, 0, count - 1)
+        first, stop = math.ceil(lo - 0.5), math.ceil(hi - 0.5)
+    return np.arange(first, max(stop, first), dtype=np.int64)
 
 
 def _quad_spans(state, fb, x: int, y: int, width: int, height: int, zoom):
     """(columns, source columns, rows, source rows) of the quad at window (x, y) zoomed by
-    zoom = (x, y), inside the framebuffer and the scissor box."""
-    zx, zy = F32(zoom[0]), F32(zoom[1])
-    x0, y0, x1, y1 = (int(v) for v in _bounds(state, fb))
-    cols, src_cols = _span(x, zx, width, x0, x1, False)
+    zoom = (x, y), inside the framebuffer and the scissor box (llvmpipe's y-down window space
+    turned back into GL rows); the source indices are (rows, columns) arrays."""
+    bx0, by0, bx1, by1 = (int(v) for v in _bounds(state, fb))
     with np.errstate(all="ignore"):
-        far = F32(F32(y) + F32(F32(height) * zy))
-        # Mesa's y flip truncates the far edge to an integer and measures the quad back from it
-        top = F32(int(far)) if math.isfinite(far) and abs(far) < 2 ** 31 else far
-        origin = F32(top - F32(F32(height) * zy))
-    rows, src_rows = _span(origin, zy, height, y0, y1, True)
+        far_x = F32(F32(x) + F32(F32(width) * F32(zoom[0])))
+        far_y = F32(F32(y) + F32(F32(height) * F32(zoom[1])))
+        gx0, gx1 = _to_window(x, fb.width, False), _to_window(far_x, fb.width, False)
+        gy0, gy1 = _to_window(y, fb.height, True), _to_window(far_y, fb.height, True)
+        if not all(math.isfinite(v) for v in (gx0, gx1, gy0, gy1)) or gx0 == gx1 or gy0 == gy1:
+            empty = np.zeros(0, np.int64)
+            return empty, empty, empty, empty
+        cols, g_rows = _covered(gx0, gx1, False), _covered(gy0, gy1, True)
+        rows = fb.height - 1 - g_rows
+        keep_c, keep_r = (cols >= bx0) & (cols < bx1), (rows >= by0) & (rows < by1)
+        cols, g_rows, rows = cols[keep_c], g_rows[keep_r], rows[keep_r]
+        src_rows, src_cols = _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height)
     return cols, src_cols, rows, src_rows
 
 
@@ -338,7 +396,7 @@ def _write_stencil(ctx, x, y, indices) -> None:
     if not len(cols) or not len(rows) or not fb.has_stencil:
         return
     mask = np.uint8(int(state.buffers.stencil_writemask[0]) & 0xFF)
-    values = (indices[np.ix_(src_rows, src_cols)] & 0xFF).astype(np.uint8)
+    values = (indices[src_rows, src_cols] & 0xFF).astype(np.uint8)
     area = fb.stencil[np.ix_(rows, cols)]
     fb.stencil[np.ix_(rows, cols)] = (area & ~mask) | (values & mask)
 
