@@ -27,7 +27,7 @@ import math
 import numpy as np
 
 from . import constants as C
-from . import pixel_pack
+from . import pixel_unpack
 from .pipeline import clip as clipping
 from .pipeline.draw import _bounds
 from .pipeline.fragment import fragment_state, line_point_ops
@@ -360,13 +360,6 @@ def _window_origin(raster):
     return lround(raster.position[0]), lround(raster.position[1])
 
 
-def _depth_transfer(depth, transfer) -> np.ndarray:
-    """glPixelTransfer's depth scale and bias, clamped to [0, 1]."""
-    with np.errstate(all="ignore"):
-        z = depth.astype(F32) * F32(transfer.depth_scale) + F32(transfer.depth_bias)
-    return np.clip(np.nan_to_num(z, nan=0.0), F32(0.0), F32(1.0)).astype(F32)
-
-
 def draw_image(ctx, kind: str, image) -> None:
     """Draw an unpacked image at the raster position: kind "color" (image (h, w, 4) float32
     colours), "depth" ((h, w) float32 depth after one pass of the depth transfer) or "stencil"
@@ -383,7 +376,7 @@ def draw_image(ctx, kind: str, image) -> None:
     z_quad = _quad_depth(state.raster.position[2])
     if kind == "depth":
         rgba = np.broadcast_to(np.asarray(state.raster.color, dtype=F32), (h, w, 4))
-        z = _depth_transfer(image, state.pixel_transfer)
+        z = pixel_unpack.transfer_depth(image.astype(F32), state.pixel_transfer).astype(F32)
     else:
         rgba, z = image, _constant((h, w), z_quad)
     _draw_fragments(ctx, x, y, rgba, z, np.ones((h, w), dtype=np.uint8), _zoom(state))
@@ -411,25 +404,11 @@ def copy_pixels(ctx, srcx, srcy, width, height, kind: str) -> None:
     transfer = state.pixel_transfer
     if kind == "color":
         rgba = fb.read(srcx, srcy, width, height, "color").astype(F32) * F32(1.0 / 255.0)
-        image = _colour_transfer(rgba, transfer)
+        image = pixel_unpack.transfer_colour(rgba, transfer).astype(F32)
     elif kind == "depth":
         z = (fb.read(srcx, srcy, width, height, "depth") / 16777215.0).astype(F32)
-        image = _depth_transfer(z, transfer)
+        image = pixel_unpack.transfer_depth(z, transfer).astype(F32)
     else:
-        image = index_transfer(fb.read(srcx, srcy, width, height, "stencil").astype(np.int64), transfer)
+        stencil = fb.read(srcx, srcy, width, height, "stencil").astype(np.int64)
+        image = pixel_unpack.map_stencil(pixel_unpack.shift_offset(stencil, transfer), transfer)
     draw_image(ctx, kind, image)
-
-
-def _colour_transfer(rgba, transfer) -> np.ndarray:
-    """Scale and bias (pixel_pack's), then GL_MAP_COLOR through OpenGL's initial maps."""
-    if transfer is None:
-        return rgba
-    out = pixel_pack._transferred(rgba, transfer)
-    return np.zeros_like(out) if transfer.map_color else out.astype(F32)
-
-
-def index_transfer(indices, transfer) -> np.ndarray:
-    """glPixelTransfer's index shift (negative: right) and offset."""
-    shift = transfer.index_shift
-    shifted = (indices << shift) if shift >= 0 else (indices >> -shift)
-    return shifted + transfer.index_offset
