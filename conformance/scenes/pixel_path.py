@@ -100,7 +100,7 @@ def pixel_bitmap_text(gl, glu, glut):
 
 @scene(feature=FEATURE, width=W, height=H)
 def pixel_bitmap_unpack_and_fragments(gl, glu, glut):
-    """glBitmap with unpack state: a 12-pixel wide bitmap with alignment 2, skip pixels and rows and a row length; then bitmaps through blending, the alpha test, a logic op and the scissor box."""
+    """glBitmap with unpack state: a 12-pixel wide bitmap with alignment 2 (rows of 20 pixels, 4 bytes), skip pixels and rows; then bitmaps through blending, the alpha test, a logic op and the scissor box."""
     _setup(gl)
     bits = np.zeros((10, 20), dtype=np.uint8)
     for j in range(10):
@@ -110,7 +110,7 @@ def pixel_bitmap_unpack_and_fragments(gl, glu, glut):
     gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 20)
     gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 3)
     gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 2)
-    data = np.packbits(np.pad(bits, ((0, 0), (0, 4))), axis=1).tobytes()
+    data = np.packbits(np.pad(bits, ((0, 0), (0, 12))), axis=1).tobytes()    # rows of 4 bytes
     gl.glColor3f(1.0, 1.0, 1.0)
     gl.glRasterPos2i(4, 4)
     gl.glBitmap(12, 7, 0.0, 0.0, 14.0, 0.0, data)
@@ -387,6 +387,7 @@ def pixel_raster_queries(gl, glu, glut):
 def pixel_errors(gl, glu, glut):
     """Mesa's errors of the pixel path: every call inside glBegin/glEnd, negative sizes (GL_INVALID_VALUE before an enum is checked), unknown formats and types, GL_BITMAP with a colour format, a packed type that does not fit, an integer format, glCopyPixels of a bad type; each followed by glGetError; a bitmap drawn at the end."""
     setup_window(gl, 32, 32, BACKGROUND)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     gl.glGetError()
     px = bytes(64)
     for call in (lambda: gl.glRasterPos2f(1.0, 1.0), lambda: gl.glWindowPos2f(1.0, 1.0),
