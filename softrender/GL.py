@@ -184,6 +184,8 @@ def _set_capability(cap, on, func):
         return
     if cap not in CAPABILITIES and cap not in CLIENT_ARRAYS:
         return _error(ctx, GL_INVALID_ENUM, func, (cap,))
+    if cap == C.GL_SCISSOR_TEST:
+        pixel_path.flush_bitmaps(ctx)    # Mesa draws waiting bitmaps with the old scissor test
     code = _texture.capability_error(ctx.state, cap)
     if code:
         return _error(ctx, code, func, (cap,))

@@ -12,6 +12,7 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
+from . import pixel_path as _pixel_path
 from .errors import GL_INVALID_ENUM, GL_INVALID_VALUE, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, Error
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside
 from .state import attrib as _attrib
@@ -229,6 +230,7 @@ def glScissor(x, y, width, height):
         return
     if width < 0 or height < 0:
         return _error(ctx, GL_INVALID_VALUE, glScissor, args)
+    _pixel_path.flush_bitmaps(ctx)       # Mesa draws waiting bitmaps in the old scissor box
     _store(ctx, ctx.state.fragment, scissor_box=(int(x), int(y), int(width), int(height)))
 
 

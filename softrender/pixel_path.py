@@ -283,9 +283,10 @@ def _constant(shape, value) -> np.ndarray:
 # Mesa's state tracker gathers bitmaps in a cache (st_cb_bitmap.c) and draws them all as one quad
 # later: when a bitmap does not fit the cache's 512 x 32 window, has another raster colour or a
 # raster z more than 1e-6 away, and before any draw, clear, read-back, glDrawPixels, glCopyPixels,
-# glAccum, glFlush or glFinish. The quad is drawn with the state of that moment, not of the
-# glBitmap calls (an alpha test enabled after a glBitmap applies to it), and overlapping bitmaps
-# in one cache write each pixel once.
+# glFlush or glFinish, and before a change of the scissor test or box (measured). The quad is
+# drawn with the state of that moment, not of the glBitmap calls (an alpha test enabled after a
+# glBitmap applies to it, a logic op disabled does not), and overlapping bitmaps in one cache
+# write each pixel once.
 
 CACHE_W, CACHE_H = 512, 32
 CACHE_Z_EPSILON = 1e-6
