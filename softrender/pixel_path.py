@@ -234,11 +234,11 @@ def _covered(g0, g1, lower_edge_in: bool):
     return np.arange(first, max(stop, first), dtype=np.int64)
 
 
-def _quad_spans(state, fb, x: int, y: int, width: int, height: int, zoom):
+def _quad_spans(bounds, fb, x: int, y: int, width: int, height: int, zoom):
     """(columns, source columns, rows, source rows) of the quad at window (x, y) zoomed by
-    zoom = (x, y), inside the framebuffer and the scissor box (llvmpipe's y-down window space
+    zoom = (x, y), inside `bounds` (the framebuffer and the scissor box; llvmpipe's y-down window space
     turned back into GL rows); the source indices are (rows, columns) arrays."""
-    bx0, by0, bx1, by1 = (int(v) for v in _bounds(state, fb))
+    bx0, by0, bx1, by1 = (int(v) for v in bounds)
     with np.errstate(all="ignore"):
         far_x = F32(F32(x) + F32(F32(width) * F32(zoom[0])))
         far_y = F32(F32(y) + F32(F32(height) * F32(zoom[1])))
@@ -262,17 +262,18 @@ def _quad_depth(z) -> np.float32:
         return F32(F32(F32(F32(z * F32(2.0)) - F32(1.0)) * F32(0.5)) + F32(0.5))
 
 
-def _draw_fragments(ctx, x, y, rgba, z, mask, zoom) -> None:
-    """The fragments of an image (rgba (h, w, 4), z (h, w), mask (h, w)) zoomed at (x, y)."""
+def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None) -> None:
+    """The fragments of an image (rgba (h, w, 4), z (h, w), mask (h, w)) zoomed at (x, y), with
+    the current state or the `validated` one ((fragment state, bounds))."""
     state, fb = ctx.state, ctx.framebuffer
+    fragment, bounds = validated or (fragment_state(state, fb), _bounds(state, fb))
     h, w = mask.shape
-    cols, src_cols, rows, src_rows = _quad_spans(state, fb, x, y, w, h, zoom)
+    cols, src_cols, rows, src_rows = _quad_spans(bounds, fb, x, y, w, h, zoom)
     if not len(cols) or not len(rows):
         return
-    ops = line_point_ops(fragment_state(state, fb), fb)
-    rectangle_fragments(fb.color32, fb.depth, ops, cols, src_cols, rows, src_rows,
-                        np.ascontiguousarray(rgba, dtype=F32), np.ascontiguousarray(z, dtype=F32),
-                        np.ascontiguousarray(mask, dtype=np.uint8))
+    rectangle_fragments(fb.color32, fb.depth, line_point_ops(fragment, fb), cols, src_cols, rows,
+                        src_rows, np.ascontiguousarray(rgba, dtype=F32),
+                        np.ascontiguousarray(z, dtype=F32), np.ascontiguousarray(mask, dtype=np.uint8))
 
 
 def _constant(shape, value) -> np.ndarray:
@@ -283,10 +284,11 @@ def _constant(shape, value) -> np.ndarray:
 # Mesa's state tracker gathers bitmaps in a cache (st_cb_bitmap.c) and draws them all as one quad
 # later: when a bitmap does not fit the cache's 512 x 32 window, has another raster colour or a
 # raster z more than 1e-6 away, and before any draw, clear, read-back, glDrawPixels, glCopyPixels,
-# glFlush or glFinish, and before a change of the scissor test or box (measured). The quad is
-# drawn with the state of that moment, not of the glBitmap calls (an alpha test enabled after a
-# glBitmap applies to it, a logic op disabled does not), and overlapping bitmaps in one cache
-# write each pixel once.
+# glFlush or glFinish, and before a change of the scissor test or box (measured). Drawn by the
+# next glBitmap, which brings Gallium's state up to date first, the quad has the current state (an
+# alpha test enabled after the bitmaps applies to them); drawn by anything else, it has the
+# state as the last glBitmap left it (a logic op disabled since still applies: measured).
+# Overlapping bitmaps in one cache write each pixel once.
 
 CACHE_W, CACHE_H = 512, 32
 CACHE_Z_EPSILON = 1e-6
@@ -299,29 +301,32 @@ class BitmapCache:
         self.x = self.y = 0
         self.z = F32(0.0)
         self.colour = (0.0, 0.0, 0.0, 0.0)
+        self.validated = None          # (fragment state, bounds) at the last glBitmap
 
     def fits(self, x, y, w, h, colour, z) -> bool:
         px, py = x - self.x, y - self.y
         return (0 <= px and px + w <= CACHE_W and 0 <= py and py + h <= CACHE_H
                 and tuple(colour) == self.colour and not abs(float(z) - float(self.z)) > CACHE_Z_EPSILON)
 
-    def add(self, x, y, bits, colour, z):
+    def add(self, x, y, bits, colour, z, validated):
         h, w = bits.shape
         if self.empty:
             self.x, self.y = x, y - (CACHE_H - h) // 2
             self.z, self.colour, self.empty = z, tuple(colour), False
         px, py = x - self.x, y - self.y
         self.bits[py:py + h, px:px + w] |= bits
+        self.validated = validated
 
 
-def flush_bitmaps(ctx) -> None:
-    """Draw the bitmaps waiting in the cache, with the current state (st_flush_bitmap_cache)."""
+def flush_bitmaps(ctx, current: bool = False) -> None:
+    """Draw the bitmaps waiting in the cache (st_flush_bitmap_cache), with the state the last
+    glBitmap validated, or the current one (`current`: a glBitmap's own flush)."""
     cache = getattr(ctx, "bitmap_cache", None)
     if cache is None or cache.empty:
         return
     colour = np.broadcast_to(np.asarray(cache.colour, dtype=F32), (CACHE_H, CACHE_W, 4))
     _draw_fragments(ctx, cache.x, cache.y, colour, _constant((CACHE_H, CACHE_W), _quad_depth(cache.z)),
-                    cache.bits, NO_ZOOM)
+                    cache.bits, NO_ZOOM, None if current else cache.validated)
     ctx.bitmap_cache = BitmapCache()
 
 
@@ -344,9 +349,10 @@ def bitmap(ctx, bits, xorig, yorig, xmove, ymove) -> None:
             cache = getattr(ctx, "bitmap_cache", None) or BitmapCache()
             ctx.bitmap_cache = cache
             if not cache.empty and not cache.fits(x, y, w, h, raster.color, rz):
-                flush_bitmaps(ctx)
+                flush_bitmaps(ctx, current=True)
                 cache = ctx.bitmap_cache
-            cache.add(x, y, bits, raster.color, rz)
+            cache.add(x, y, bits, raster.color, rz, (fragment_state(state, ctx.framebuffer),
+                                                     _bounds(state, ctx.framebuffer)))
     with np.errstate(all="ignore"):
         raster.position = (float(F32(rx + F32(xmove))), float(F32(ry + F32(ymove))), float(rz), float(rw))
 
@@ -386,7 +392,7 @@ def draw_image(ctx, kind: str, image) -> None:
 def _write_stencil(ctx, x, y, indices) -> None:
     state, fb = ctx.state, ctx.framebuffer
     h, w = indices.shape
-    cols, src_cols, rows, src_rows = _quad_spans(state, fb, x, y, w, h, _zoom(state))
+    cols, src_cols, rows, src_rows = _quad_spans(_bounds(state, fb), fb, x, y, w, h, _zoom(state))
     if not len(cols) or not len(rows) or not fb.has_stencil:
         return
     mask = np.uint8(int(state.buffers.stencil_writemask[0]) & 0xFF)
