@@ -189,24 +189,33 @@ def _plane(corners, values):
     return F32(a0 - F32(F32(dadx * F32(x0 - half)) + F32(dady * F32(y0 - half)))), dadx, dady
 
 
+def _setup_order(corners, tri):
+    """The vertex order llvmpipe sets a triangle up in: a clockwise one (in its y-down space) has
+    its first two vertices swapped (lp_setup_tri.c), which the ties of zoomed images show."""
+    (x0, y0), (x1, y1), (x2, y2) = (corners[i] for i in tri)
+    det = (float(x1) - float(x0)) * (float(y2) - float(y0)) - (float(x2) - float(x0)) * (float(y1) - float(y0))
+    return (tri[1], tri[0], tri[2]) if det > 0 else tri
+
+
 def _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height):
     """The image texel (rows, columns: (len(g_rows), len(cols)) each) every covered pixel reads.
     st_draw_quad draws a fan of corners v0 (gx0, gy1), v1 (gx1, gy1), v2 (gx1, gy0), v3 (gx0, gy0):
-    the triangles (v0, v1, v2) and (v0, v2, v3), whose planes llvmpipe builds from v0 and from v3
-    (the vertex orders that reproduce llvmpipe at the ties measured: 1.9999999 against 2.0 on the
-    two sides of the diagonal, 0.999999 on both); s runs from 0 at gx0 to 1 at gx1, t from 0 at
-    gy0 (the raster position's side) to 1 at gy1. The planes round apart, so a pixel takes its
-    own triangle's (the diagonal v0-v2 decides). Coordinates are evaluated with fused
+    the triangles (v0, v1, v2) and (v0, v2, v3), each set up from its first vertex in llvmpipe's
+    order (_setup_order); s runs from 0 at gx0 to 1 at gx1, t from 0 at gy0 (the raster
+    position's side) to 1 at gy1. The two triangles' planes round apart (measured at ties:
+    1.9999999 on one side of the diagonal, 2.0 on the other), so a pixel takes its own
+    triangle's (the diagonal v0-v2 decides). Coordinates are evaluated with fused
     multiply-adds, x first, then NEAREST: floor(coord * size), clamped to the edge."""
-    first = ((gx0, gy1), (gx1, gy1), (gx1, gy0))
-    second = ((gx0, gy0), (gx0, gy1), (gx1, gy0))
+    corners = ((gx0, gy1), (gx1, gy1), (gx1, gy0), (gx0, gy0))
+    s_values, t_values = (0, 1, 1, 0), (1, 1, 0, 0)
+    triangles = [_setup_order(corners, tri) for tri in ((0, 1, 2), (0, 2, 3))]
     px = cols.astype(np.float64)[None, :]
     py = g_rows.astype(np.float64)[:, None]
     out = []
-    for size, values in ((width, ((0, 1, 1), (0, 0, 1))), (height, ((1, 1, 0), (0, 1, 0)))):
+    for size, values in ((width, s_values), (height, t_values)):
         coords = []
-        for corners, vals in zip((first, second), values):
-            origin, dadx, dady = _plane(corners, vals)
+        for tri in triangles:
+            origin, dadx, dady = _plane([corners[i] for i in tri], [values[i] for i in tri])
             along_x = (px * float(dadx) + float(origin)).astype(F32).astype(np.float64)
             coords.append((py * float(dady) + along_x).astype(F32))
         out.append((size, coords))
