@@ -189,47 +189,37 @@ def _plane(corners, values):
     return F32(a0 - F32(F32(dadx * F32(x0 - half)) + F32(dady * F32(y0 - half)))), dadx, dady
 
 
-def _setup_order(corners, tri):
-    """The vertex order llvmpipe sets a triangle up in: a clockwise one (in its y-down space) has
-    its first two vertices swapped (lp_setup_tri.c), which the ties of zoomed images show."""
-    (x0, y0), (x1, y1), (x2, y2) = (corners[i] for i in tri)
-    det = (float(x1) - float(x0)) * (float(y2) - float(y0)) - (float(x2) - float(x0)) * (float(y1) - float(y0))
-    return (tri[1], tri[0], tri[2]) if det > 0 else tri
-
-
-def _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height):
+def _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height, flipped):
     """The image texel (rows, columns: (len(g_rows), len(cols)) each) every covered pixel reads.
-    st_draw_quad draws a fan of corners v0 (gx0, gy1), v1 (gx1, gy1), v2 (gx1, gy0), v3 (gx0, gy0):
-    the triangles (v0, v1, v2) and (v0, v2, v3), each set up from its first vertex in llvmpipe's
-    order (_setup_order); s runs from 0 at gx0 to 1 at gx1, t from 0 at gy0 (the raster
-    position's side) to 1 at gy1. The two triangles' planes round apart (measured at ties:
-    1.9999999 on one side of the diagonal, 2.0 on the other), so a pixel takes its own
-    triangle's (the diagonal v0-v2 decides). Coordinates are evaluated with fused
-    multiply-adds, x first, then NEAREST: floor(coord * size), clamped to the edge."""
+    st_draw_quad draws a fan of corners v0 (gx0, gy1), v1 (gx1, gy1), v2 (gx1, gy0), v3 (gx0, gy0)
+    (window corners snapped to llvmpipe's 1/256 pixel): s runs from 0 at gx0 to 1 at gx1, t from 0
+    at gy0 (the raster position's side) to 1 at gy1, or the other way round for a `flipped`
+    image (glCopyPixels reads its source upside down), whose row is then counted from the top.
+    llvmpipe sets the two triangles up as (v0, v1, v2) and (v3, v0, v2): the vertex orders that
+    reproduce every tie measured (a coordinate times the size exactly an integer: 1.9999999 on
+    one side of the diagonal v0-v2, 2.0 on the other). A pixel takes its own triangle's planes,
+    evaluated with fused multiply-adds, x first, then NEAREST: floor(coord * size), clamped."""
+    gx0, gx1, gy0, gy1 = (F32(np.rint(float(v) * 256.0) / 256.0) for v in (gx0, gx1, gy0, gy1))
     corners = ((gx0, gy1), (gx1, gy1), (gx1, gy0), (gx0, gy0))
-    s_values, t_values = (0, 1, 1, 0), (1, 1, 0, 0)
-    triangles = [_setup_order(corners, tri) for tri in ((0, 1, 2), (0, 2, 3))]
+    s_values, t_values = (0, 1, 1, 0), ((0, 0, 1, 1) if flipped else (1, 1, 0, 0))
+    triangles = ((0, 1, 2), (3, 0, 2))
     px = cols.astype(np.float64)[None, :]
     py = g_rows.astype(np.float64)[:, None]
-    out = []
+    # the side of the diagonal from v0 to v2: the first triangle's corner v1 gives the sign of its pixels
+    dx, dy = float(gx1) - float(gx0), float(gy0) - float(gy1)
+    side = (px + 0.5 - float(gx0)) * dy - (py + 0.5 - float(gy1)) * dx
+    in_first = np.sign(side) == np.sign(dx * dy)
+    texels = []
     for size, values in ((width, s_values), (height, t_values)):
         coords = []
         for tri in triangles:
             origin, dadx, dady = _plane([corners[i] for i in tri], [values[i] for i in tri])
             along_x = (px * float(dadx) + float(origin)).astype(F32).astype(np.float64)
             coords.append((py * float(dady) + along_x).astype(F32))
-        out.append((size, coords))
-    # the side of the diagonal from (gx0, gy1) to (gx1, gy0): the first triangle's corner (gx1, gy1)
-    # gives the sign of its pixels
-    dx, dy = float(gx1) - float(gx0), float(gy0) - float(gy1)
-    side = (px + 0.5 - float(gx0)) * dy - (py + 0.5 - float(gy1)) * dx
-    in_first = np.sign(side) == np.sign(dx * dy)
-    texels = []
-    for size, (c1, c2) in out:
-        coords = np.where(in_first, c1, c2)
-        texels.append(np.clip(np.floor(coords * F32(size)), 0, size - 1).astype(np.int64))
+        chosen = np.where(in_first, coords[0], coords[1])
+        texels.append(np.clip(np.floor(chosen * F32(size)), 0, size - 1).astype(np.int64))
     src_cols, src_rows = texels
-    return src_rows, src_cols
+    return (height - 1 - src_rows if flipped else src_rows), src_cols
 
 
 def _covered(g0, g1, lower_edge_in: bool):
@@ -243,7 +233,7 @@ def _covered(g0, g1, lower_edge_in: bool):
     return np.arange(first, max(stop, first), dtype=np.int64)
 
 
-def _quad_spans(bounds, fb, x: int, y: int, width: int, height: int, zoom):
+def _quad_spans(bounds, fb, x: int, y: int, width: int, height: int, zoom, flipped=False):
     """(columns, source columns, rows, source rows) of the quad at window (x, y) zoomed by
     zoom = (x, y), inside `bounds` (the framebuffer and the scissor box; llvmpipe's y-down window space
     turned back into GL rows); the source indices are (rows, columns) arrays."""
@@ -260,7 +250,7 @@ def _quad_spans(bounds, fb, x: int, y: int, width: int, height: int, zoom):
         rows = fb.height - 1 - g_rows
         keep_c, keep_r = (cols >= bx0) & (cols < bx1), (rows >= by0) & (rows < by1)
         cols, g_rows, rows = cols[keep_c], g_rows[keep_r], rows[keep_r]
-        src_rows, src_cols = _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height)
+        src_rows, src_cols = _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height, flipped)
     return cols, src_cols, rows, src_rows
 
 
@@ -271,13 +261,14 @@ def _quad_depth(z) -> np.float32:
         return F32(F32(F32(F32(z * F32(2.0)) - F32(1.0)) * F32(0.5)) + F32(0.5))
 
 
-def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None) -> None:
+def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None, flipped=False) -> None:
     """The fragments of an image (rgba (h, w, 4), z (h, w), mask (h, w)) zoomed at (x, y), with
-    the current state or the `validated` one ((fragment state, bounds))."""
+    the current state or the `validated` one ((fragment state, bounds)); `flipped`: see
+    _quad_texels."""
     state, fb = ctx.state, ctx.framebuffer
     fragment, bounds = validated or (fragment_state(state, fb), _bounds(state, fb))
     h, w = mask.shape
-    cols, src_cols, rows, src_rows = _quad_spans(bounds, fb, x, y, w, h, zoom)
+    cols, src_cols, rows, src_rows = _quad_spans(bounds, fb, x, y, w, h, zoom, flipped)
     if not len(cols) or not len(rows):
         return
     rectangle_fragments(fb.color32, fb.depth, line_point_ops(fragment, fb), cols, src_cols, rows,
@@ -376,10 +367,11 @@ def _window_origin(raster):
     return lround(raster.position[0]), lround(raster.position[1])
 
 
-def draw_image(ctx, kind: str, image) -> None:
+def draw_image(ctx, kind: str, image, flipped: bool = False) -> None:
     """Draw an unpacked image at the raster position: kind "color" (image (h, w, 4) float32
     colours), "depth" ((h, w) float32 depth after one pass of the depth transfer) or "stencil"
-    ((h, w) int64 indices after the index shift and offset)."""
+    ((h, w) int64 indices after the index shift and offset); `flipped` for glCopyPixels'
+    upside-down source (_quad_texels)."""
     state = ctx.state
     if not state.raster.valid[0] or image.shape[0] == 0 or image.shape[1] == 0:
         return
@@ -395,7 +387,7 @@ def draw_image(ctx, kind: str, image) -> None:
         z = pixel_unpack.transfer_depth(image.astype(F32), state.pixel_transfer).astype(F32)
     else:
         rgba, z = image, _constant((h, w), z_quad)
-    _draw_fragments(ctx, x, y, rgba, z, np.ones((h, w), dtype=np.uint8), _zoom(state))
+    _draw_fragments(ctx, x, y, rgba, z, np.ones((h, w), dtype=np.uint8), _zoom(state), flipped=flipped)
 
 
 def _write_stencil(ctx, x, y, indices) -> None:
@@ -427,4 +419,4 @@ def copy_pixels(ctx, srcx, srcy, width, height, kind: str) -> None:
     else:
         stencil = fb.read(srcx, srcy, width, height, "stencil").astype(np.int64)
         image = pixel_unpack.map_stencil(pixel_unpack.shift_offset(stencil, transfer), transfer)
-    draw_image(ctx, kind, image)
+    draw_image(ctx, kind, image, flipped=True)
