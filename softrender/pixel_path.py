@@ -189,20 +189,28 @@ def _plane(corners, values):
     return F32(a0 - F32(F32(dadx * F32(x0 - half)) + F32(dady * F32(y0 - half)))), dadx, dady
 
 
+def _setup_order(corners, tri):
+    """The vertex order llvmpipe sets a triangle up in: a clockwise one (in its y-down space) has
+    its first two vertices swapped (lp_setup_tri.c)."""
+    (x0, y0), (x1, y1), (x2, y2) = (corners[i] for i in tri)
+    det = (float(x1) - float(x0)) * (float(y2) - float(y0)) - (float(x2) - float(x0)) * (float(y1) - float(y0))
+    return (tri[1], tri[0], tri[2]) if det > 0 else tri
+
+
 def _quad_texels(gx0, gx1, gy0, gy1, cols, g_rows, width, height, flipped):
     """The image texel (rows, columns: (len(g_rows), len(cols)) each) every covered pixel reads.
-    st_draw_quad draws a fan of corners v0 (gx0, gy1), v1 (gx1, gy1), v2 (gx1, gy0), v3 (gx0, gy0)
-    (window corners snapped to llvmpipe's 1/256 pixel): s runs from 0 at gx0 to 1 at gx1, t from 0
-    at gy0 (the raster position's side) to 1 at gy1, or the other way round for a `flipped`
-    image (glCopyPixels reads its source upside down), whose row is then counted from the top.
-    llvmpipe sets the two triangles up as (v0, v1, v2) and (v3, v0, v2): the vertex orders that
-    reproduce every tie measured (a coordinate times the size exactly an integer: 1.9999999 on
-    one side of the diagonal v0-v2, 2.0 on the other). A pixel takes its own triangle's planes,
-    evaluated with fused multiply-adds, x first, then NEAREST: floor(coord * size), clamped."""
-    gx0, gx1, gy0, gy1 = (F32(np.rint(float(v) * 256.0) / 256.0) for v in (gx0, gx1, gy0, gy1))
+    st_draw_quad draws a fan of corners v0 (gx0, gy1), v1 (gx1, gy1), v2 (gx1, gy0), v3 (gx0, gy0):
+    s runs from 0 at gx0 to 1 at gx1, t from 0 at gy0 (the raster position's side) to 1 at gy1,
+    or the other way round for a `flipped` image (glCopyPixels reads its source upside down),
+    whose row is then counted from the top. The triangles (v0, v1, v2) and (v0, v2, v3) are set
+    up in llvmpipe's order (_setup_order), each from its first vertex: the orders that reproduce
+    every tie measured (a coordinate times the size exactly an integer: 1.9999999 on one side of
+    the diagonal v0-v2, 2.0 on the other, for each sign of the zoom factors). A pixel takes its
+    own triangle's planes, evaluated with fused multiply-adds, x first, then NEAREST:
+    floor(coord * size), clamped to the edge."""
     corners = ((gx0, gy1), (gx1, gy1), (gx1, gy0), (gx0, gy0))
     s_values, t_values = (0, 1, 1, 0), ((0, 0, 1, 1) if flipped else (1, 1, 0, 0))
-    triangles = ((0, 1, 2), (3, 0, 2))
+    triangles = [_setup_order(corners, tri) for tri in ((0, 1, 2), (0, 2, 3))]
     px = cols.astype(np.float64)[None, :]
     py = g_rows.astype(np.float64)[:, None]
     # the side of the diagonal from v0 to v2: the first triangle's corner v1 gives the sign of its pixels
