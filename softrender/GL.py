@@ -20,8 +20,6 @@ from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
                      GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import DRAW_MODES
-from .pipeline.clip import transform_plane
-from .pipeline.lighting import invert
 from . import arguments as _arguments
 from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
@@ -896,9 +894,7 @@ def glClipPlane(plane, equation):
     index = plane - C.GL_CLIP_PLANE0
     if not 0 <= index < MAX_CLIP_PLANES:
         return _error(ctx, GL_INVALID_ENUM, glClipPlane, (plane, equation))
-    with np.errstate(over="ignore"):
-        eye = transform_plane(values.astype(np.float32), invert(ctx.state.stacks[C.GL_MODELVIEW].top)[0])
-    ctx.state.clip_planes[index] = tuple(float(v) for v in eye)
+    ctx.state.clip_planes[index] = _base.eye_plane(ctx.state, values)
     ctx.state.touch()
 
 
@@ -1404,6 +1400,7 @@ def _set_light_model(func, pname, params, ints):
             model.color_control = C.GL_SEPARATE_SPECULAR_COLOR
         else:
             return _error(ctx, GL_INVALID_ENUM, func, args)
+        ctx.state.touch()       # with textures on it decides the varyings' layout (colour sum)
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
 
@@ -1578,10 +1575,10 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
-# Texture objects, images, parameters, environments, texgen and units
-from .gl_texture_calls import *  # noqa: F401,F403,E402
 # Texture coordinates and the secondary colour
 from .gl_texcoord_calls import *  # noqa: F401,F403,E402
+# Texture objects, images, parameters, environments, texgen and units
+from .gl_texture_calls import *  # noqa: F401,F403,E402
 # The pixel path: raster position, bitmaps, pixel rectangles, zoom
 from .gl_pixel_calls import *  # noqa: F401,F403,E402
 

@@ -60,6 +60,11 @@ class TextureImage:
     internal_format: int        # as the application gave it (1-4, GL_RGBA8, ...)
     base_format: int            # GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA
     texels: np.ndarray | None   # None for a proxy target's image (sizes only)
+    stored_format: int = 0      # the sized format Mesa stores it in (pixel_unpack.stored_format)
+    sizes: dict = field(default_factory=dict)   # GL_TEXTURE_*_SIZE -> bits, as Mesa reports them
+    # the exact stored channels (pixel_unpack.store; glGetTexImage reads them through
+    # pixel_unpack.unstore); None where only the 8-bit texels hold the image
+    stored: np.ndarray | None = None
 
 
 @dataclass
@@ -87,6 +92,7 @@ class TextureObject:
     compare_func: int = C.GL_LEQUAL
     depth_mode: int = C.GL_LUMINANCE      # GL_DEPTH_TEXTURE_MODE
     version: int = 0                      # bumped on every change, for caches of packed texels
+    packed: object = field(default=None, repr=False, compare=False)   # pipeline/texture.py's cache
 
     def changed(self):
         self.version += 1
@@ -230,6 +236,12 @@ class TextureState:
         self.proxies: dict[int, TextureObject] = {}      # proxy target -> its object
         self.active = 0              # glActiveTexture, as an index
         self.client_active = 0       # glClientActiveTexture, as an index
+        self.model = "opengl"        # the nearest-texel rule: "opengl" or "course"
+
+    def set_model(self, model: str):
+        if model not in ("opengl", "course"):
+            raise ValueError(f'texture_model must be "opengl" or "course", got {model!r}')
+        self.model = model
 
     @property
     def unit(self) -> TextureUnit:
