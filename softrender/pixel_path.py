@@ -6,7 +6,7 @@ glCopyPixels, as Mesa 22.3 computes them on llvmpipe.
   outside the near/far planes, the x/y frustum sides or an enabled user plane (the old position is
   kept), then the viewport; w is the clip w; the distance |eye| (or the fog coordinate); the colour
   is the current one, or lit (pipeline/lighting.py); the texture coordinates go through each
-  unit's texture matrix. glWindowPos sets it directly: z clamped to [0, 1] and mapped to the depth
+  unit's texgen and texture matrix (pipeline/texcoord.py). glWindowPos sets it directly: z clamped to [0, 1] and mapped to the depth
   range, w 1, colours clamped, distance 0 (or the fog coordinate).
 - Pixel rectangles become one screen-aligned quad (st_cb_bitmap.c, st_cb_drawpixels.c): glBitmap
   at floor(raster + 0.0001 - origin), glDrawPixels and glCopyPixels at lround(raster), the quad's
@@ -16,7 +16,8 @@ glCopyPixels, as Mesa 22.3 computes them on llvmpipe.
   CLAMP_TO_EDGE), about floor((centre - origin) / zoom). The fragments take the
   raster position's depth (through the quad's [-1, 1] round trip) and the fragment stage; their
   fog coordinate is 0 (measured: llvmpipe's pixel quads carry none, the raster distance is
-  unused), scissor and every per-fragment operation apply.
+  unused), scissor and every per-fragment operation apply; enabled textures sample at the raster
+  position's texture coordinates, the same texel for the whole image (measured).
 - Depth images write the image's depth with the raster colour; the depth scale and bias of
   glPixelTransfer apply twice (measured: 0.1 with scale 0.5, bias 0.1 writes 0.175). Stencil
   images bypass the fragment stage: zoomed and scissored, they replace the stencil values through
@@ -32,6 +33,9 @@ from .pipeline import clip as clipping
 from .pipeline.draw import _bounds
 from .pipeline.fragment import fragment_state, line_point_ops
 from .pipeline.pixels import rectangle_fragments
+from .pipeline.texcoord import texture_coordinates
+from .pipeline.texture import texture_fragment
+from .state.texture import enabled_units
 
 F32 = np.float32
 BITMAP_EPSILON = F32(0.0001)
@@ -105,15 +109,15 @@ def _lit_colour(state, obj):
     return tuple(float(c) for c in front[0])
 
 
-def _unit_texcoords(state, transform):
-    """Each unit's current texture coordinates, through its texture matrix when `transform`."""
-    coords = []
-    for unit in state.textures.units:
-        tc = np.asarray(unit.current_texcoord, dtype=F32)
-        if transform:
-            tc = _transform_point(unit.matrix_stack.top, tc)
-        coords.append(tuple(float(v) for v in tc))
-    return tuple(coords)
+def _unit_texcoords(state, positions=None):
+    """Each unit's texture coordinates: the current ones, or with `positions` (1, 4) those of a
+    vertex there (texgen and the texture matrix, pipeline/texcoord.py)."""
+    units = state.textures.units
+    if positions is None:
+        return tuple(tuple(float(v) for v in unit.current_texcoord) for unit in units)
+    every = [(unit.index, None, None) for unit in units]
+    coords = texture_coordinates(state, every, positions, None, {})[0].reshape(-1, 4)
+    return tuple(tuple(float(v) for v in row) for row in coords)
 
 
 def _store_raster(state, position, distance, colour, secondary, texcoords):
@@ -146,7 +150,7 @@ def raster_pos(state, obj) -> None:
     else:
         colour, secondary = state.color, state.current.secondary_color
     _store_raster(state, (*window, clip[3]), _raster_distance(state, eye), colour, secondary,
-                  _unit_texcoords(state, True))
+                  _unit_texcoords(state, obj[None, :]))
 
 
 def window_pos(state, x, y, z, w=1.0) -> None:
@@ -156,7 +160,7 @@ def window_pos(state, x, y, z, w=1.0) -> None:
     clamp = lambda c: tuple(min(max(float(v), 0.0), 1.0) for v in c)
     distance = state.current.fog_coord[0] if state.fog.coord_source[0] == C.GL_FOG_COORD else 0.0
     _store_raster(state, (F32(x), F32(y), z, F32(w)), distance, clamp(state.color),
-                  clamp(state.current.secondary_color), _unit_texcoords(state, False))
+                  clamp(state.current.secondary_color), _unit_texcoords(state))
 
 
 # -- the quad: which pixels, which texels ----------------------------------------------------------
@@ -275,6 +279,7 @@ def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None, flipped=Fals
     _quad_texels."""
     state, fb = ctx.state, ctx.framebuffer
     fragment, bounds = validated or (fragment_state(state, fb), _bounds(state, fb))
+    rgba = _textured(state, fragment[3], rgba)
     h, w = mask.shape
     cols, src_cols, rows, src_rows = _quad_spans(bounds, fb, x, y, w, h, zoom, flipped)
     if not len(cols) or not len(rows):
@@ -282,6 +287,19 @@ def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None, flipped=Fals
     rectangle_fragments(fb.color32, fb.depth, line_point_ops(fragment, fb), cols, src_cols, rows,
                         src_rows, np.ascontiguousarray(rgba, dtype=F32),
                         np.ascontiguousarray(z, dtype=F32), np.ascontiguousarray(mask, dtype=np.uint8))
+
+
+def _textured(state, tex, rgba):
+    """The image's colours after the enabled texture units, which sample at the raster
+    position's texture coordinates for every fragment (measured on llvmpipe: a whole glDrawPixels
+    image or bitmap takes the texel there), through pipeline/texture.py; once per distinct
+    colour."""
+    if not tex.n_units:
+        return rgba
+    coords = [state.raster.texcoords[index] for index, _, _ in enabled_units(state)]
+    colours, inverse = np.unique(np.asarray(rgba, dtype=F32).reshape(-1, 4), axis=0, return_inverse=True)
+    textured = np.array([texture_fragment(tex, coords, c) for c in colours], dtype=F32)
+    return textured[inverse.reshape(-1)].reshape(rgba.shape)
 
 
 def _constant(shape, value) -> np.ndarray:

@@ -436,3 +436,55 @@ def pixel_errors_no_stencil(gl, glu, glut):
     gl.glColor3f(0.2, 0.9, 0.4)
     gl.glDrawPixels(4, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, np.full(8, 0.25, np.float32).tobytes())
     gl.glGetError()
+
+
+def _checker_texture(gl):
+    """A 2 x 2 NEAREST texture on unit 0: red, green / blue, yellow, GL_MODULATE."""
+    texels = bytes([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255])
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def pixel_textured_rectangles(gl, glu, glut):
+    """Texturing of pixel fragments: with a 2x2 texture enabled every bitmap and glDrawPixels image takes the texel at the raster position's texture coordinates (one colour per image, modulated); the coordinates set by glTexCoord, through the texture matrix, and generated (GL_OBJECT_LINEAR) at glRasterPos, and kept by glWindowPos; queried each time."""
+    _setup(gl)
+    _checker_texture(gl)
+    image = _ramp_image(10, 6)
+    glyph = _glyph_bytes(8)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    for k, (s, t) in enumerate(((0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75))):
+        gl.glTexCoord2f(s, t)
+        gl.glRasterPos2i(2 + 12 * k, 4)
+        gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+        gl.glDrawPixels(10, 6, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+        gl.glRasterPos2i(2 + 12 * k, 14)
+        gl.glBitmap(GLYPH_W, GLYPH_H, 0.0, 0.0, 0.0, 0.0, glyph)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.0, 0.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTexCoord2f(0.25, 0.25)
+    gl.glRasterPos2i(2, 32)
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+    gl.glDrawPixels(10, 6, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (1.0 / 96.0, 0.0, 0.0, 0.0))
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    for k in range(4):
+        gl.glRasterPos2i(14 + 20 * k, 44)
+        gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+        gl.glBitmap(GLYPH_W, GLYPH_H, 0.0, 0.0, 0.0, 0.0, glyph)
+    gl.glDisable(gl.GL_TEXTURE_GEN_S)
+    gl.glTexCoord2f(0.75, 0.75)
+    gl.glWindowPos2i(60, 30)
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+    gl.glDrawPixels(10, 6, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glDisable(gl.GL_TEXTURE_2D)
