@@ -16,8 +16,9 @@ glCopyPixels, as Mesa 22.3 computes them on llvmpipe.
   CLAMP_TO_EDGE), about floor((centre - origin) / zoom). The fragments take the
   raster position's depth (through the quad's [-1, 1] round trip) and the fragment stage; their
   fog coordinate is 0 (measured: llvmpipe's pixel quads carry none, the raster distance is
-  unused), scissor and every per-fragment operation apply; enabled textures sample at the raster
-  position's texture coordinates, the same texel for the whole image (measured).
+  unused), scissor and every per-fragment operation apply; enabled textures sample at the
+  current texture coordinates (not the raster position's), one texel for the whole image
+  (measured).
 - Depth images write the image's depth with the raster colour; the depth scale and bias of
   glPixelTransfer apply twice (measured: 0.1 with scale 0.5, bias 0.1 writes 0.175). Stencil
   images bypass the fragment stage: zoomed and scissored, they replace the stencil values through
@@ -290,13 +291,14 @@ def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None, flipped=Fals
 
 
 def _textured(state, tex, rgba):
-    """The image's colours after the enabled texture units, which sample at the raster
-    position's texture coordinates for every fragment (measured on llvmpipe: a whole glDrawPixels
-    image or bitmap takes the texel there), through pipeline/texture.py; once per distinct
-    colour."""
+    """The image's colours after the enabled texture units, through pipeline/texture.py, once
+    per distinct colour. Every fragment samples at the unit's current texture coordinates
+    (glTexCoord, untransformed: Mesa's pixel shaders read the current attribute, not the raster
+    position's; measured with a texture matrix, and for cached bitmaps at their flush)."""
     if not tex.n_units:
         return rgba
-    coords = [state.raster.texcoords[index] for index, _, _ in enabled_units(state)]
+    units = state.textures.units
+    coords = [units[index].current_texcoord for index, _, _ in enabled_units(state)]
     colours, inverse = np.unique(np.asarray(rgba, dtype=F32).reshape(-1, 4), axis=0, return_inverse=True)
     textured = np.array([texture_fragment(tex, coords, c) for c in colours], dtype=F32)
     return textured[inverse.reshape(-1)].reshape(rgba.shape)

@@ -452,7 +452,7 @@ def _checker_texture(gl):
 
 @scene(feature=FEATURE, width=W, height=H)
 def pixel_textured_rectangles(gl, glu, glut):
-    """Texturing of pixel fragments: with a 2x2 texture enabled every bitmap and glDrawPixels image takes the texel at the raster position's texture coordinates (one colour per image, modulated); the coordinates set by glTexCoord, through the texture matrix, and generated (GL_OBJECT_LINEAR) at glRasterPos, and kept by glWindowPos; queried each time."""
+    """Texturing of pixel fragments: with a 2x2 texture enabled every glDrawPixels image and bitmap takes the texel at the current texture coordinates (one colour per image, modulated; llvmpipe reads the current coordinates, not the raster position's, and a cached bitmap those of its flush); the raster position's coordinates set by glTexCoord, through the texture matrix, generated (GL_OBJECT_LINEAR, texgen off again for the bitmap) and kept by glWindowPos, queried each time."""
     _setup(gl)
     _checker_texture(gl)
     image = _ramp_image(10, 6)
@@ -477,12 +477,14 @@ def pixel_textured_rectangles(gl, glu, glut):
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
     gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (1.0 / 96.0, 0.0, 0.0, 0.0))
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)
     for k in range(4):
+        # generated at glRasterPos; drawn with texgen off (with it on, llvmpipe textures pixel
+        # fragments from other coordinates: see the pixel path's report)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
         gl.glRasterPos2i(14 + 20 * k, 44)
+        gl.glDisable(gl.GL_TEXTURE_GEN_S)
         gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
         gl.glBitmap(GLYPH_W, GLYPH_H, 0.0, 0.0, 0.0, 0.0, glyph)
-    gl.glDisable(gl.GL_TEXTURE_GEN_S)
     gl.glTexCoord2f(0.75, 0.75)
     gl.glWindowPos2i(60, 30)
     gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
