@@ -128,7 +128,6 @@ def _store_raster(state, position, distance, colour, secondary, texcoords):
     raster.color = tuple(float(c) for c in colour)
     raster.secondary_color = tuple(float(c) for c in secondary)
     raster.texcoords = texcoords
-    raster.texcoord = texcoords[0]
     raster.valid = (1,)
 
 

@@ -196,7 +196,7 @@ class State:
                                        edge_flag=(1,))
         self.raster = SimpleNamespace(position=(0.0, 0.0, 0.0, 1.0), distance=(0.0,),
                                       color=(1.0, 1.0, 1.0, 1.0), index=(1.0,),
-                                      texcoord=(0.0, 0.0, 0.0, 1.0), valid=(1,),
+                                      valid=(1,),
                                       texcoords=((0.0, 0.0, 0.0, 1.0),) * MAX_TEXTURE_UNITS,
                                       secondary_color=(0.0, 0.0, 0.0, 1.0))
         self.point = SimpleNamespace(size_min=(0.0,), size_max=(255.0,), fade_threshold=(1.0,),
