@@ -34,6 +34,7 @@ from .pipeline import clip as clipping
 from .pipeline.draw import _bounds
 from .pipeline.fragment import fragment_state, line_point_ops
 from .pipeline.pixels import rectangle_fragments
+from .pipeline.raster import _plane as raster_plane
 from .pipeline.texcoord import texture_coordinates
 from .pipeline.texture import texture_fragment
 from .state.texture import enabled_units
@@ -41,6 +42,7 @@ from .state.texture import enabled_units
 F32 = np.float32
 BITMAP_EPSILON = F32(0.0001)
 NO_ZOOM = (1.0, 1.0)      # glBitmap ignores glPixelZoom
+PLANE_HEIGHT = 0.0        # raster._plane's y flip: height - y; 0 - (-y) gives y back exactly
 
 
 def _zoom(state):
@@ -179,18 +181,13 @@ def _to_window(v, size: int, invert: bool):
 
 
 def _plane(corners, values):
-    """An attribute's plane over a triangle of window corners as llvmpipe's set-up builds it
-    (pipeline/raster.py's _plane, float32): (value at pixel index (0, 0), d/dx, d/dy)."""
-    half = F32(0.5)
-    (x0, y0), (x1, y1), (x2, y2) = ((F32(x), F32(y)) for x, y in corners)
-    a0, a1, a2 = (F32(v) for v in values)
-    dx01, dy01 = F32(x0 - x1), F32(y0 - y1)
-    dx20, dy20 = F32(x2 - x0), F32(y2 - y0)
-    ooa = F32(F32(1.0) / F32(F32(dx01 * dy20) - F32(dy01 * dx20)))
-    da01, da20 = F32(a0 - a1), F32(a2 - a0)
-    dadx = F32(F32(da01 * F32(dy20 * ooa)) - F32(da20 * F32(dy01 * ooa)))
-    dady = F32(F32(da20 * F32(dx01 * ooa)) - F32(da01 * F32(dx20 * ooa)))
-    return F32(a0 - F32(F32(dadx * F32(x0 - half)) + F32(dady * F32(y0 - half)))), dadx, dady
+    """An attribute's plane over a triangle of window corners (y down), as llvmpipe's set-up
+    builds it: pipeline/raster.py's _plane, fed the corners as the GL-window rows it reads.
+    Returns (value at pixel index (0, 0), d/dx, d/dy)."""
+    win = np.zeros((3, 4), dtype=np.float64)
+    for k, (x, y) in enumerate(corners):
+        win[k, 0], win[k, 1] = float(x), PLANE_HEIGHT - float(y)
+    return raster_plane(win, 0, 1, 2, PLANE_HEIGHT, *(F32(v) for v in values))
 
 
 def _setup_order(corners, tri):
