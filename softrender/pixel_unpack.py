@@ -14,8 +14,9 @@ depth = 1; 2D: depth = 1), row 0 first (GL's bottom row):
   Values are not clamped (the caller stores them, clamping as its destination does).
 - GL_COLOR_INDEX: the same RGBA, from the indices shifted and offset (GL_INDEX_SHIFT/OFFSET)
   and looked up in the I_TO_R/G/B/A maps (an RGBA context always maps indices).
-- GL_DEPTH_COMPONENT: float32 (depth, height, width): the depth scaled, biased, clamped to [0, 1].
-- GL_STENCIL_INDEX: int64 (depth, height, width): indices shifted, offset, and mapped through
+- GL_DEPTH_COMPONENT: float32 (depth, height, width, 1): the depth scaled, biased, clamped to
+  [0, 1].
+- GL_STENCIL_INDEX: int64 (depth, height, width, 1): indices shifted, offset, and mapped through
   S_TO_S under GL_MAP_STENCIL.
 - type GL_BITMAP (glBitmap, glPolygonStipple, and COLOR_INDEX/STENCIL_INDEX images): the bits as
   indices 0/1 (then indexed as above), or with format GL_BITMAP the raw bits, uint8.
@@ -441,8 +442,8 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
             f"the array holds {len(raw)}")
     if width <= 0 or height <= 0 or depth <= 0:
         shape = (max(depth, 0), max(height, 0), max(width, 0))
-        return np.zeros(shape + ((4,) if format_ in UNPACK_COLOR_FORMATS or format_ in LUMINANCE_FORMATS
-                                 or format_ == C.GL_COLOR_INDEX else ()), dtype=F32)
+        channels = () if format_ == C.GL_BITMAP else (1,) if format_ in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX) else (4,)
+        return np.zeros(shape + channels, dtype=F32)
     if type_ == C.GL_BITMAP:
         values = _bits(raw, store, width, height, depth, three_d)
         if format_ == C.GL_BITMAP:
@@ -451,13 +452,13 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
     else:
         elements = _elements(raw, store, width, height, depth, format_, type_, three_d)
         if format_ == C.GL_DEPTH_COMPONENT:
-            return transfer_depth(normalized(elements[..., 0], type_), pixel_transfer)
+            return transfer_depth(normalized(elements, type_), pixel_transfer)
         if format_ not in INDEX_FORMATS:
             return _colour(elements, format_, type_, pixel_transfer, bool(store.swap_bytes))
         indices = _indices(elements[..., 0], type_)
     indices = shift_offset(indices, pixel_transfer)
     if format_ == C.GL_STENCIL_INDEX:
-        return map_stencil(indices, pixel_transfer)
+        return map_stencil(indices, pixel_transfer)[..., None]
     return _index_colours(index_to_rgba(indices, pixel_transfer), type_, bool(store.swap_bytes))
 
 

@@ -344,6 +344,11 @@ GLU_CASES = [  # (call, dims, sizes, format, type, internal format)
     ("gluBuild3DMipmaps", 3, (8, 2, 4), C.GL_RGB, C.GL_UNSIGNED_BYTE, C.GL_RGB),
     ("gluBuild3DMipmaps", 3, (5, 3, 6), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
     ("gluBuild3DMipmaps", 3, (4, 4, 2), C.GL_LUMINANCE, C.GL_FLOAT, C.GL_LUMINANCE),
+    # libGLU's error codes (no level made)
+    ("gluBuild2DMipmaps", 2, (4, 4), C.GL_RGB, C.GL_UNSIGNED_SHORT_4_4_4_4, C.GL_RGBA),
+    ("gluBuild2DMipmaps", 2, (4, 4), C.GL_STENCIL_INDEX, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
+    ("gluBuild1DMipmaps", 1, (0,), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_RGBA),
+    ("gluBuild3DMipmaps", 3, (2, 2, 2), C.GL_RGBA, 0x1234, C.GL_RGBA),
 ]
 SCALE_CASES = [((3, 3), (5, 2), C.GL_RGBA, C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_BYTE),
                ((17, 9), (6, 13), C.GL_RGB, C.GL_UNSIGNED_BYTE, C.GL_FLOAT),
@@ -370,9 +375,8 @@ def probe_glu(gl, glu, tally, quick):
     equal = total = 0
     details = []
     for case, (name, dims, sizes, format_, type_, internal) in enumerate(GLU_CASES[::3] if quick else GLU_CASES):
-        n = int(np.prod(sizes)) * {C.GL_RGBA: 4, C.GL_BGRA: 4, C.GL_RGB: 3, C.GL_LUMINANCE: 1,
-                                     C.GL_LUMINANCE_ALPHA: 2}[format_]
-        dtype = np.float32 if type_ == C.GL_FLOAT else pu.BASIC_TYPES[type_]
+        n = max(int(np.prod(sizes)), 1) * 4
+        dtype = np.float32 if type_ == C.GL_FLOAT else pu.BASIC_TYPES.get(type_, np.uint8)
         values = (RNG.random(n).astype(np.float32) if type_ == C.GL_FLOAT else
                   RNG.integers(np.iinfo(dtype).min, np.iinfo(dtype).max, n, endpoint=True).astype(dtype))
         target = {1: C.GL_TEXTURE_1D, 2: C.GL_TEXTURE_2D, 3: C.GL_TEXTURE_3D}[dims]
@@ -381,7 +385,7 @@ def probe_glu(gl, glu, tally, quick):
             api.glBindTexture(target, 200 + case)
             api.glPixelStorei(C.GL_UNPACK_ALIGNMENT, 1)
             rc = getattr(glu_api, name)(target, internal, *sizes, format_, type_, values)
-            count = 1 + max(int(np.log2(max(sizes) * 2)), 1)
+            count = 1 + max(int(np.log2(max(max(sizes), 1) * 2)), 1)
             levels = [lv for lv in _glu_levels(api, target, count + 2) if lv.size]
             results.append((int(rc), levels))
         (rc_m, mesa), (rc_s, ours) = results
