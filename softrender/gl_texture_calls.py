@@ -15,9 +15,8 @@ Mesa raises; the facts below were measured on llvmpipe through PyOpenGL:
   texture target and glTexEnv do nothing there, texgen and the texture matrix queries are
   GL_INVALID_OPERATION.
 Image data is read and stored by softrender/pixel_unpack.py (pyopengl_pixels, check_tex_image,
-unpack_image, store, texel_sizes); storing an image
-calls obj.changed() and state.touch(), and with GL_GENERATE_MIPMAP a base-level upload rebuilds
-the mipmaps (softrender/mipmap.py).
+unpack_image, store, texel_sizes); storing an image calls obj.changed() and state.touch(), and
+with GL_GENERATE_MIPMAP a base-level upload rebuilds the mipmaps (softrender/mipmap.py).
 """
 from __future__ import annotations
 
@@ -28,7 +27,7 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
-from . import pixel_pack
+from . import pixel_pack, pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
 from .state import queries
@@ -46,11 +45,6 @@ IMAGE_TARGETS = {1: (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D),
                  3: (C.GL_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D)}
 LP_MAX_TEXTURE_SIZE = 2 << 30          # llvmpipe's largest resource, in bytes
 LP_CACHELINE = 64
-
-
-def _pixel_unpack():
-    from . import pixel_unpack      # the client-image side (tex-images' module)
-    return pixel_unpack
 
 
 def _setter(func, args):
@@ -260,7 +254,7 @@ def _legal_dimensions(target, level, width, height, depth, border) -> bool:
 
 def _texel_bytes(internal_format) -> int:
     """Bytes a texel takes in the format llvmpipe stores `internal_format` in (a power of two)."""
-    bits = sum(_pixel_unpack().texel_sizes(internal_format).values()) or 32
+    bits = sum(pixel_unpack.texel_sizes(internal_format).values()) or 32
     size = 1
     while size * 8 < bits:
         size *= 2
@@ -304,11 +298,11 @@ def _teximage_error(dims, target, level, internal_format, width, height, depth, 
         return GL_INVALID_VALUE
     if width < 0 or height < 0 or depth < 0:
         return GL_INVALID_VALUE
-    return _pixel_unpack().check_tex_image(internal_format, format_, type_, f"glTexImage{dims}D")
+    return pixel_unpack.check_tex_image(internal_format, format_, type_, f"glTexImage{dims}D")
 
 
 def _known_internal_format(internal_format) -> bool:
-    return _pixel_unpack().base_format(internal_format) is not None
+    return pixel_unpack.base_format(internal_format) is not None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -346,20 +340,19 @@ def _new_image(state, internal_format, width, height, depth, format_, type_, pix
     """The TextureImage of a client image (`pixels` as PyOpenGL converted it), stored as Mesa
     stores it; data None gives an image of zeros as stored (GL leaves it undefined), one texel
     broadcast, which takes no memory until a sub-image writes it (_write_region copies it)."""
-    unpack = _pixel_unpack()
     swapped = bool(state.unpack.swap_bytes)
-    sizes = unpack.texel_sizes(internal_format, format_, type_, swapped)
+    sizes = pixel_unpack.texel_sizes(internal_format, format_, type_, swapped)
     if pixels is None:
-        zero = unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
+        zero = pixel_unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
         texels = np.broadcast_to(zero.texels.reshape(4), (depth, height, width, 4))
-        stored = unpack.stored_format(internal_format, format_, type_, swapped)
+        stored = pixel_unpack.stored_format(internal_format, format_, type_, swapped)
         return TextureImage(width, height, depth, 0, internal_format, zero.base_format, texels,
                             stored, sizes)
-    rgba = unpack.unpack_image(unpack_state, width, height, depth, format_, type_, pixels,
-                               what=func.__name__)
-    stored = unpack.store(internal_format, rgba)
+    rgba = pixel_unpack.unpack_image(unpack_state, width, height, depth, format_, type_, pixels,
+                                     what=func.__name__)
+    stored = pixel_unpack.store(internal_format, rgba)
     return TextureImage(width, height, depth, 0, internal_format, stored.base_format, stored.texels,
-                        stored.stored_format, sizes)
+                        stored.stored_format, sizes, stored.stored)
 
 
 def _generate_mipmaps(obj, level):
@@ -374,10 +367,10 @@ def _converted_pixels(func, args, type_, pixels, rank):
     them to GL: its pack settings made, KeyError for a type it has no array type for)."""
     ctx = _ctx()
     if ctx.begin_mode is not None:      # PyOpenGL's glPixelStorei calls fail there: no pack change
-        _pixel_unpack().data_bytes(pixels, type_)
+        pixel_unpack.data_bytes(pixels, type_)
         _outside(ctx, func, args)
         return None, None
-    pixels = _pixel_unpack().pyopengl_pixels(ctx.state, rank, pixels, type_)
+    pixels = pixel_unpack.pyopengl_pixels(ctx.state, rank, pixels, type_)
     return (None if _outside(ctx, func, args) else ctx), pixels
 
 
@@ -399,12 +392,11 @@ def _tex_image(func, dims, args, target, level, internal_format, width, height, 
     if target in PROXIES:
         image = None
         if fine:
-            unpack = _pixel_unpack()
             swapped = bool(state.unpack.swap_bytes)
             image = TextureImage(width, height, depth, border, internal_format,
-                                 unpack.base_format(internal_format), None,
-                                 unpack.stored_format(internal_format, format_, type_, swapped),
-                                 unpack.texel_sizes(internal_format, format_, type_, swapped))
+                                 pixel_unpack.base_format(internal_format), None,
+                                 pixel_unpack.stored_format(internal_format, format_, type_, swapped),
+                                 pixel_unpack.texel_sizes(internal_format, format_, type_, swapped))
         obj.set_image(level, image)
         return
     if not _legal_dimensions(target, level, width, height, depth, border):
@@ -454,13 +446,18 @@ def _subimage_region_error(dims, image, offsets, sizes) -> int:
     return 0
 
 
-def _write_region(state, obj, target, level, image, offsets, texels):
-    """Put `texels` (d, h, w, 4) into the image at (x, y, z) offsets (1D/2D pad with 0)."""
+def _write_region(state, obj, target, level, image, offsets, stored):
+    """Put a StoredImage (pixel_unpack.store) into the image at (x, y, z) offsets (1D/2D pad
+    with 0): its texels, and its stored channels where the image keeps them (an image made
+    without data gets them now, from its texels, so that glGetTexImage reads what was written)."""
     x, y, z = (list(offsets) + [0, 0])[:3]
-    d, h, w = texels.shape[:3]
+    d, h, w = stored.texels.shape[:3]
     if image.texels.flags.writeable is False:
         image.texels = image.texels.copy()
-    image.texels[z:z + d, y:y + h, x:x + w] = texels
+    image.texels[z:z + d, y:y + h, x:x + w] = stored.texels
+    if image.stored is None:
+        image.stored = pixel_unpack.stored_channels(image)
+    image.stored[z:z + d, y:y + h, x:x + w] = stored.stored
     obj.changed()
     _generate_mipmaps(obj, level)
     state.touch()
@@ -483,16 +480,16 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
     image = obj.image(level, _face(target))
     if image is None:
         return _error(ctx, GL_INVALID_OPERATION, func, args)
-    code = _pixel_unpack().check_tex_image(image.internal_format, format_, type_, func.__name__)
+    code = pixel_unpack.check_tex_image(image.internal_format, format_, type_, func.__name__)
     code = code or _subimage_region_error(dims, image, offsets, sizes)
     if code:
         return _error(ctx, code, func, args)
     w, h, d = (sizes + [1, 1])[:3]
     if w == 0 or h == 0 or d == 0:
         return
-    rgba = _pixel_unpack().unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
-    stored = _pixel_unpack().store(image.internal_format, rgba, image.stored_format)
-    _write_region(state, obj, target, level, image, offsets, stored.texels)
+    rgba = pixel_unpack.unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
+    stored = pixel_unpack.store(image.internal_format, rgba, image.stored_format)
+    _write_region(state, obj, target, level, image, offsets, stored)
 
 
 def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
@@ -512,12 +509,27 @@ def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, dep
                    (width, height, depth), format, type, pixels)
 
 
-def _framebuffer_rgba(ctx, x, y, width, height) -> np.ndarray:
-    """The read buffer's colour in (x, y, width, height) as float32 RGBA (1, h, w, 4) after
-    pixel transfer, as glCopyTex* read it (pixels outside the framebuffer read as 0)."""
+# Stored formats whose channels llvmpipe's copy (a blit from the RGBA8 colour buffer) fills
+# with the top bits of each 8-bit value, where glTexImage rounds: measured for every 1.x
+# internal format over all 256 values. The others agree with glTexImage's conversion, but for
+# GL_R3_G3_B2, whose copy follows neither rule (24 of 256 values a channel differ from rounding).
+TRUNCATING_COPIES = {C.GL_RGB5_A1: (5, 5, 5, 1), C.GL_RGB5: (5, 5, 5, 8)}
+
+
+def _copied(ctx, internal_format, x, y, width, height, stored_as=None):
+    """The read buffer's colour in (x, y, width, height) stored as an image of
+    `internal_format` (or of a sub-image's `stored_as` format) as glCopyTex* stores it: pixels
+    outside the framebuffer read as 0; with pixel transfer on, Mesa's float path."""
     colour = ctx.framebuffer.read(int(x), int(y), int(width), int(height), "color")
-    rgba = colour.reshape(1, int(height), int(width), 4).astype(np.float32) * np.float32(1.0 / 255.0)
-    return _pixel_unpack().transfer_colour(rgba, ctx.state.pixel_transfer)
+    colour = colour.reshape(1, int(height), int(width), 4).astype(np.int64)
+    transfer = ctx.state.pixel_transfer
+    sized = stored_as or pixel_unpack.stored_format(internal_format)
+    if sized in TRUNCATING_COPIES and not pixel_pack.colour_transfer(transfer):
+        bits = np.array(TRUNCATING_COPIES[sized])
+        rgba = (colour >> (8 - bits)).astype(np.float32) / ((1 << bits) - 1).astype(np.float32)
+    else:
+        rgba = pixel_unpack.transfer_colour(colour.astype(np.float32) * np.float32(1.0 / 255.0), transfer)
+    return pixel_unpack.store(internal_format, rgba, stored_as)
 
 
 def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
@@ -548,7 +560,7 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if border not in (0, 1):
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    if _pixel_unpack().base_format(internal_format) is None:
+    if pixel_unpack.base_format(internal_format) is None:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if not _legal_dimensions(target, level, width, height, 1, border):
         return _error(ctx, GL_INVALID_VALUE, func, args)
@@ -558,10 +570,10 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     width -= 2 * border
     if dims > 1:
         height -= 2 * border
-    stored = _pixel_unpack().store(internal_format, _framebuffer_rgba(ctx, x, y, width, height))
+    stored = _copied(ctx, internal_format, x, y, width, height)
     obj = _image_object(state, target)
     image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
-                         stored.stored_format, _pixel_unpack().texel_sizes(internal_format))
+                         stored.stored_format, pixel_unpack.texel_sizes(internal_format), stored.stored)
     obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
@@ -603,9 +615,8 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
     if clipped is None:
         return
     x, y, width, height, offsets = clipped
-    stored = _pixel_unpack().store(image.internal_format, _framebuffer_rgba(ctx, x, y, width, height),
-                                   image.stored_format)
-    _write_region(state, obj, target, level, image, offsets, stored.texels)
+    stored = _copied(ctx, image.internal_format, x, y, width, height, image.stored_format)
+    _write_region(state, obj, target, level, image, offsets, stored)
 
 
 def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
@@ -871,20 +882,7 @@ def glGetTexLevelParameterfv(target, level, pname):
 # reading images back
 
 GET_IMAGE_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, *CUBE_FACES)
-# client format -> the RGBA channels it reads from a texel (luminance is the red channel, as
-# Mesa's glGetTexImage reads it, not glReadPixels' sum)
-_READ_CHANNELS = {**pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE: (0,), C.GL_LUMINANCE_ALPHA: (0, 3)}
-
-
-def _rebased(image) -> np.ndarray:
-    """The image's texels as int64 RGBA as glGetTexImage reads them: luminance, intensity and
-    luminance-alpha images give (L, 0, 0, A) (Mesa's rebase), intensity's alpha 1."""
-    rgba = image.texels.astype(np.int64)
-    if image.base_format in (C.GL_LUMINANCE, C.GL_INTENSITY, C.GL_LUMINANCE_ALPHA):
-        rgba[..., 1:3] = 0
-        if image.base_format == C.GL_INTENSITY:
-            rgba[..., 3] = 255
-    return rgba
+READ_FORMATS = (*pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA)
 
 
 def _place(buffer: np.ndarray, values: np.ndarray, layout):
@@ -915,10 +913,10 @@ def _get_image_error(target, level, format_, type_, image) -> int:
         return GL_INVALID_ENUM
     if level < 0 or level >= _max_levels(target):
         return GL_INVALID_VALUE
-    code = _pixel_unpack().check_format_type(format_, type_, "glGetTexImage")
+    code = pixel_unpack.check_format_type(format_, type_, "glGetTexImage")
     if code:
         return code
-    if image is not None and format_ not in _READ_CHANNELS and format_ != C.GL_COLOR_INDEX:
+    if image is not None and format_ not in READ_FORMATS and format_ != C.GL_COLOR_INDEX:
         return GL_INVALID_OPERATION          # depth or stencil out of a colour texture
     return 0
 
@@ -928,7 +926,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     GL_UNSIGNED_BYTE, else an array of shape (width[, height[, depth]][, components]) holding
     GL's order; sized from glGetTexLevelParameter, so a missing level gives an empty result.
     PyOpenGL sets the pack alignment to 1 (and the rank's row or image parameters to 0) first.
-    Texels are packed as glReadPixels packs colour, without pixel transfer (as Mesa)."""
+    The values are pixel_unpack.unstore's (Mesa's conversions from the stored format and its
+    rebase of luminance and intensity), without pixel transfer, as Mesa."""
     dtype = pixel_pack.result_dtype(type)                  # KeyError, as PyOpenGL
     ctx = _ctx()
     dims = _texture_dims(target, level)
@@ -939,18 +938,17 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     args = (target, level, format, type)
     if not _outside(ctx, glGetTexImage, args):
         state = ctx.state
-        _pixel_unpack().pyopengl_pixels(state, len(dims) + 1, None, C.GL_UNSIGNED_BYTE)
+        pixel_unpack.pyopengl_pixels(state, len(dims) + 1, None, C.GL_UNSIGNED_BYTE)
         image = None
         if target in GET_IMAGE_TARGETS and 0 <= level < _max_levels(target):
             image = _image_object(state, int(target)).image(int(level), _face(target))
         code = _get_image_error(int(target), int(level), format, type, image)
         if code:
             _error(ctx, code, glGetTexImage, args)
-        elif image is not None and values.size and format in _READ_CHANNELS:
-            packed = pixel_pack.colour_values(_rebased(image), _READ_CHANNELS[format], type)
-            packed = np.ascontiguousarray(packed.astype(dtype))
+        elif image is not None and values.size and format in READ_FORMATS:
+            packed = np.ascontiguousarray(pixel_unpack.unstore(image, format, type).astype(dtype))
             pixel_bytes = packed.view(np.uint8).reshape(image.depth, image.height, image.width, -1)
-            layout = _pixel_unpack().layout(state.pack, image.width, image.height, image.depth,
+            layout = pixel_unpack.layout(state.pack, image.width, image.height, image.depth,
                                             format, type, three_d=len(dims) == 3)
             _place(values.view(np.uint8).reshape(-1), pixel_bytes, layout)
     return values.tobytes() if type == C.GL_UNSIGNED_BYTE and outputType is bytes else values
