@@ -30,7 +30,7 @@ from .fragment import (FragmentKey, compare, depth_stencil, depth_to_fixed, fog_
                        I_ALPHA_FUNC, I_ALPHA_REF, shade, write_color)
 from .jit import kernel
 from .rounding import F1, FHALF, fma32_fast
-from .texture import T_AOS, T_FIRST, T_MAG, T_MIN, T_NEEDS_LOD, environment, level_of_detail, sample
+from .texture import T_FIRST, T_NEEDS_LOD, environment, level_of_detail, sample
 from .parts import MAX_PARTS, part_bounds, workers
 from .scratch import scratch
 
@@ -264,7 +264,7 @@ def _texcoord(ft, c, interp, x, y):
     return np.float32(s * rq), np.float32(t * rq), np.float32(r * rq)
 
 
-@kernel()
+@kernel(inline="always")
 def _quad_lod(ft, c, interp, ti, tf, qx, qy):
     """level_of_detail of the quad whose top-left pixel is (qx, qy): the differences of the
     coordinates to its right and lower neighbours."""
@@ -275,7 +275,7 @@ def _quad_lod(ft, c, interp, ti, tf, qx, qy):
                            np.float32(s2 - s0), np.float32(t2 - t0), np.float32(r2 - r0))
 
 
-@kernel()
+@kernel(inline="always")
 def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_floats, texels, work, lods):
     """The colour after texturing and the colour sum for triangle t's fragment at (px, py_down):
     each unit sampled at its coordinates, its level of detail from the 2x2 quad (aligned in
@@ -302,10 +302,6 @@ def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_flo
                                                   np.float32(cached[5]), cached[6] != 0.0)
             else:
                 level0, level1, frac, minified = _quad_lod(ft, c, interp, ti, tf, qx, qy)
-                if px & 2 and ti[T_AOS] and ti[T_MIN] != ti[T_MAG]:
-                    # llvmpipe's 8-wide vectors hold two quads side by side (4x4 blocks from the
-                    # origin); its 8-bit sampler takes the min/mag choice for both from the first
-                    minified = _quad_lod(ft, c, interp, ti, tf, qx - np.float32(2.0), qy)[3]
                 cached[0], cached[1], cached[2] = t, qx, qy
                 cached[3], cached[4], cached[5], cached[6] = level0, level1, frac, 1.0 if minified else 0.0
         work[slot, 0], work[slot, 1], work[slot, 2], work[slot, 3] = sample(

@@ -31,7 +31,9 @@ s/q, t/q, r/q between the quad's top-left pixel and its right and lower neighbou
 y-down window space): rho^2 = max((w ds/dx)^2 + (h dt/dx)^2 [+ (d dr/dx)^2], the same in y) (the
 1D rho is max(|ds/dx|, |ds/dy|) * w); without bias or clamps and with no or nearest mipmapping
 the level is round(log2 rho) from the exponent bits; otherwise lambda = 0.5 * fast_log2(rho^2)
-(exponent plus mantissa - 1), plus the bias, clamped to [min, max] LOD; minified when lambda > 0.
+(exponent plus mantissa - 1), plus the bias, clamped to [min, max] LOD; minified when lambda > 0, each quad on its own (measured: taking the min/mag choice of the
+first quad of each 8-pixel vector for both, as lp_bld_sample_aos.c's FIXME suggests, puts 4
+pixels of the mipmap scenes off).
 """
 import math
 
@@ -48,8 +50,12 @@ AOS_MAX_UNITS = 8
 # ints, per unit
 (T_DIMS, T_AOS, T_MIN, T_MAG, T_MIP, T_WRAP_S, T_WRAP_T, T_WRAP_R, T_FIRST, T_LAST, T_LOD_FAST,
  T_MIN_MAX_EQUAL, T_APPLY_MIN, T_APPLY_MAX, T_BIAS, T_NEEDS_LOD, T_MODE_RGB, T_MODE_A,
- T_SRC_RGB, T_OP_RGB, T_SRC_A, T_OP_A, T_COURSE, T_LEVELS) = (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
-                                                               13, 14, 15, 16, 17, 18, 21, 24, 27, 30, 31)
+ T_SRC_RGB, T_OP_RGB, T_SRC_A, T_OP_A, T_COURSE, T_FAST_RGB, T_FAST_A, T_LEVELS) = (
+     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 21, 24, 27, 30, 31, 32, 33)
+# The common combine functions, computed without the general machinery: 0 none of these,
+# 1 the texture, 2 the previous colour, 3 their product (REPLACE and MODULATE as the legacy
+# modes give them, scales 1)
+FAST_TEXTURE, FAST_PREVIOUS, FAST_MODULATE = 1, 2, 3
 N_INTS = T_LEVELS + 4 * MAX_LEVELS          # per level: width, height, depth, texel offset
 # floats, per unit
 F_BORDER, F_MIN_LOD, F_MAX_LOD, F_BIAS, F_ENV, F_RGB_SCALE, F_ALPHA_SCALE, N_FLOATS = 0, 4, 5, 6, 7, 11, 12, 13
@@ -206,6 +212,19 @@ def _environment(ti, tf, env, base_format, slots):
         ti[T_OP_A + i] = OPERANDS.get(op_a[i], 2)
     tf[F_ENV:F_ENV + 4] = [min(max(float(c), 0.0), 1.0) for c in env.color]
     tf[F_RGB_SCALE], tf[F_ALPHA_SCALE] = rgb_scale, alpha_scale
+    ti[T_FAST_RGB] = _fast(ti[T_MODE_RGB], ti[T_SRC_RGB:T_SRC_RGB + 2], ti[T_OP_RGB:T_OP_RGB + 2], 0, rgb_scale)
+    ti[T_FAST_A] = _fast(ti[T_MODE_A], ti[T_SRC_A:T_SRC_A + 2], ti[T_OP_A:T_OP_A + 2], 2, alpha_scale)
+
+
+def _fast(mode, sources, operands, plain, scale) -> int:
+    """The FAST_* code of one combine function (0 when it needs the general evaluation)."""
+    if scale != 1.0 or operands[0] != plain:
+        return 0
+    if mode == M_REPLACE:
+        return {S_TEXTURE: FAST_TEXTURE, S_PREVIOUS: FAST_PREVIOUS}.get(int(sources[0]), 0)
+    if mode == M_MODULATE and operands[1] == plain and {int(sources[0]), int(sources[1])} == {S_TEXTURE, S_PREVIOUS}:
+        return FAST_MODULATE
+    return 0
 
 
 def _source(src, slots):
@@ -309,7 +328,7 @@ def _lerpf(w, a, b):
 
 # -- level of detail ----------------------------------------------------------------------------
 
-@kernel()
+@kernel(inline="always")
 def level_of_detail(ti, tf, ds_dx, dt_dx, dr_dx, ds_dy, dt_dy, dr_dy):
     """(level0, level1, mipmap weight as a float in [0, 1), minified) for one quad from the
     derivatives of its coordinates, as lp_build_lod_selector and the mip level selection
@@ -407,7 +426,7 @@ def _course_nearest(s, size, wrap):
     return min(max(i, 0), size - 1)
 
 
-@kernel()
+@kernel(inline="always")
 def _aos_nearest_coord(s, size, wrap):
     """The texel index of a nearest sample on the AoS path (lp_build_sample_wrap_nearest_int)."""
     if wrap == W_REPEAT:
@@ -417,7 +436,7 @@ def _aos_nearest_coord(s, size, wrap):
     return min(max(_ifloor(np.float32(s * np.float32(size))), 0), size - 1)
 
 
-@kernel()
+@kernel(inline="always")
 def _aos_linear_coord(s, size, wrap):
     """(texel 0, texel 1, weight in 1/256) of a linear sample on the AoS path."""
     if wrap == W_REPEAT and size & (size - 1) != 0:
@@ -457,7 +476,7 @@ def _lerp_lanes(w, a, b):
     return ((a * (np.uint64(256) - wu) + b * wu + LANE_HALF) >> np.uint64(8)) & LANE_MASK
 
 
-@kernel()
+@kernel(inline="always")
 def _aos_sample(ti, texels, level, linear, s, t, r):
     """One level on the 8-bit path: the filtered texel as four 16-bit lanes (_spread)."""
     dims = ti[T_DIMS]
@@ -499,7 +518,7 @@ def _lane(v, k):
     return np.float32(np.float32((v >> np.uint64(16 * k)) & np.uint64(0xFF)) * INV_255)
 
 
-@kernel()
+@kernel(inline="always")
 def _mirror(s):
     """lp_build_coord_mirror (positive only): |2 (s/2 - round(s/2))|."""
     c = np.float32(s * np.float32(0.5))
@@ -508,7 +527,7 @@ def _mirror(s):
     return m if m > 0.0 else np.float32(0.0)
 
 
-@kernel()
+@kernel(inline="always")
 def _soa_nearest_coord(s, size, wrap):
     """The texel index of a nearest sample on the float path; -1 or size for the border."""
     fs = np.float32(size)
@@ -523,7 +542,7 @@ def _soa_nearest_coord(s, size, wrap):
     return min(_itrunc(np.float32(_mirror(s) * fs)), size - 1)
 
 
-@kernel()
+@kernel(inline="always")
 def _soa_linear_coord(s, size, wrap):
     """(texel 0, texel 1, float weight) of a linear sample on the float path
     (lp_build_sample_wrap_linear); texels outside [0, size) take the border colour."""
@@ -605,7 +624,7 @@ def _soa_sample(ti, tf, texels, level, linear, s, t, r, k):
     return v
 
 
-@kernel()
+@kernel(inline="always")
 def sample(ti, tf, texels, s, t, r, level0, level1, frac, minified):
     """The filtered texel (float32 r, g, b, a) at (s, t, r) (already divided by q) with the
     quad's levels and mipmap weight from level_of_detail."""
@@ -637,7 +656,7 @@ def _clamp01(v):
     return v if v < 1.0 else np.float32(1.0)
 
 
-@kernel()
+@kernel(inline="always")
 def _argument(ti, tf, work, slot, n_units, src, op, k):
     """Combine argument channel k (0-2 colour, 3 alpha) with its operand. `work` rows: the
     units' texels, then the primary colour, then the previous unit's result."""
@@ -659,7 +678,7 @@ def _argument(ti, tf, work, slot, n_units, src, op, k):
     return np.float32(v)
 
 
-@kernel()
+@kernel(inline="always")
 def _combine(ti, tf, work, slot, n_units, mode, src_at, op_at, k):
     a0 = _argument(ti, tf, work, slot, n_units, ti[src_at], ti[op_at], k)
     if mode == M_REPLACE:
@@ -689,7 +708,7 @@ def _combine(ti, tf, work, slot, n_units, mode, src_at, op_at, k):
     return dot
 
 
-@kernel()
+@kernel(inline="always")
 def environment(ti_all, tf_all, work, n_units, r, g, b, a):
     """The fragment colour after every unit's environment, unit after unit (float32). `work`
     (n_units + 3, 4): the units' filtered texels in its first rows (from `sample`)."""
@@ -698,6 +717,16 @@ def environment(ti_all, tf_all, work, n_units, r, g, b, a):
     work[n_units, 0], work[n_units, 1], work[n_units, 2], work[n_units, 3] = r, g, b, a
     work[prev, 0], work[prev, 1], work[prev, 2], work[prev, 3] = r, g, b, a
     for slot in range(n_units):
+        fast_rgb = ti_all[slot, T_FAST_RGB]
+        fast_a = ti_all[slot, T_FAST_A]
+        if fast_rgb and fast_a:
+            for k in range(4):
+                code = fast_a if k == 3 else fast_rgb
+                if code == FAST_TEXTURE:
+                    work[prev, k] = work[slot, k]
+                elif code == FAST_MODULATE:
+                    work[prev, k] = np.float32(work[slot, k] * work[prev, k])
+            continue
         ti = ti_all[slot]
         tf = tf_all[slot]
         mode_rgb = ti[T_MODE_RGB]
