@@ -253,6 +253,16 @@ class TextureState:
         return [*self.units, *self.image_units.values()]
 
     @property
+    def current_texcoords(self) -> tuple:
+        """Every unit's current texture coordinates (GL_CURRENT_BIT saves them all)."""
+        return tuple(unit.current_texcoord for unit in self.units)
+
+    @current_texcoords.setter
+    def current_texcoords(self, values):
+        for unit, value in zip(self.units, values):
+            unit.current_texcoord = value
+
+    @property
     def fixed_function(self) -> bool:
         """Whether the active unit has fixed-function state (environment, texgen, enables)."""
         return self.active < MAX_TEXTURE_UNITS
@@ -331,16 +341,6 @@ class TextureAttrib(NamedTuple):
     active: int
     units: tuple          # per fixed-function unit: enables, texgen enables, TextureEnv, texgen
     bindings: dict        # unit index -> {target: (bound name, its parameters)}
-
-    @property
-    def current_texcoords(self) -> tuple:
-        """Every unit's current texture coordinates (GL_CURRENT_BIT saves them all)."""
-        return tuple(unit.current_texcoord for unit in self.units)
-
-    @current_texcoords.setter
-    def current_texcoords(self, values):
-        for unit, value in zip(self.units, values):
-            unit.current_texcoord = value
 
 
 def enabled_units(state) -> list:
