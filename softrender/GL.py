@@ -14,6 +14,7 @@ import softrender as _softrender
 
 from . import context as _context
 from . import pixel_pack
+from . import pixel_path
 from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
 from . import constants as C
 from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
@@ -67,11 +68,15 @@ def glGetString(name):
 
 
 def glFinish():
-    _outside(_ctx(), glFinish, ())     # draws what is batched (or errs inside glBegin/glEnd)
+    ctx = _ctx()
+    if not _outside(ctx, glFinish, ()):    # draws what is batched (or errs inside glBegin/glEnd)
+        pixel_path.flush_bitmaps(ctx)
 
 
 def glFlush():
-    _outside(_ctx(), glFlush, ())
+    ctx = _ctx()
+    if not _outside(ctx, glFlush, ()):
+        pixel_path.flush_bitmaps(ctx)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -110,6 +115,7 @@ def glClear(mask):
         return
     if mask & ~CLEAR_BITS:
         return _error(ctx, GL_INVALID_VALUE, glClear, (mask,))
+    pixel_path.flush_bitmaps(ctx)
     state, fb = ctx.state, ctx.framebuffer
     # Mesa clears the draw buffer's bounds: the scissor box while the scissor test is on, each
     # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).
@@ -968,6 +974,7 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
         raise KeyError("GL_FIXED")
     values = np.zeros(shape, dtype=dtype)
     if not _outside(ctx, glReadPixels, args):
+        pixel_path.flush_bitmaps(ctx)
         code = pixel_pack.read_error(format, type, ctx.framebuffer)
         if code is not None:
             _error(ctx, code, glReadPixels, args)
@@ -1298,6 +1305,7 @@ def _set_light_model(func, pname, params, ints):
             model.color_control = C.GL_SEPARATE_SPECULAR_COLOR
         else:
             return _error(ctx, GL_INVALID_ENUM, func, args)
+        ctx.state.touch()       # with textures on it decides the varyings' layout (colour sum)
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
 
@@ -1470,10 +1478,12 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
-# Texture objects, images, parameters, environments, texgen and units
-from .gl_texture_calls import *  # noqa: F401,F403,E402
 # Texture coordinates and the secondary colour
 from .gl_texcoord_calls import *  # noqa: F401,F403,E402
+# Texture objects, images, parameters, environments, texgen and units
+from .gl_texture_calls import *  # noqa: F401,F403,E402
+# The pixel path: raster position, bitmaps, pixel rectangles, zoom
+from .gl_pixel_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]
