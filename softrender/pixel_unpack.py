@@ -2,8 +2,14 @@
 glPolygonStipple read under the unpack pixel-store state (glPixelStore), converted to values
 and put through pixel transfer (glPixelTransfer, glPixelMap) as Mesa 22.3 does it.
 
-    code = check_format_type(format, type, "glTexImage2D")      # a GL error code, or 0
+    data = pyopengl_pixels(state, rank, pixels, type)       # PyOpenGL's side: pack state, bytes
+    code = check_tex_image(internal, format, type, "glTexImage2D")   # or check_format_type: 0 or
     rgba = unpack_image(state, width, height, depth, format, type, data, what="glTexImage2D")
+    image = store(internal, rgba)        # .base_format, .texels, .stored_format, .stored, .bits
+    texel_sizes(internal, format, type, swap_bytes)     # GL_TEXTURE_*_SIZE of that image
+    unstore(texture_image, format, type)                # glGetTexImage's values
+
+Every step is compared with llvmpipe by tools/probe_texstore.py (tests/test_pixel_unpack.py).
 
 `unpack_image` returns, for depth images of `height` rows of `width` pixels (1D: height =
 depth = 1; 2D: depth = 1), row 0 first (GL's bottom row):
