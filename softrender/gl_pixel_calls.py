@@ -10,18 +10,14 @@ packed type the format does not fit) and the buffer a depth or stencil image nee
 (GL_INVALID_ENUM), then the buffers. An invalid raster position draws nothing, without an error.
 A type PyOpenGL has no array type for raises its KeyError before GL is called.
 """
-import numpy as np
-
 from . import arguments as _arguments
 from . import constants as C
-from . import pixel_pack
 from . import pixel_path
+from . import pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .gl_base import _as_float, _ctx, _error, _outside
-from .gl_state_calls import _bitmap_bits
 
 COPY_TYPES = {C.GL_COLOR: "color", C.GL_DEPTH: "depth", C.GL_STENCIL: "stencil"}
-BITMAP_FORMATS = (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
 
 
 def _prologue(func, args):
@@ -83,35 +79,24 @@ def glPixelZoom(xfactor, yfactor):
 
 def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     args = (width, height, xorig, yorig, xmove, ymove, bitmap)
-    data = None if bitmap is None else _arguments.as_array(bitmap, _arguments.GLubyte)
+    data = pixel_unpack.data_bytes(bitmap, C.GL_BITMAP)
     ctx = _prologue(glBitmap, args)
     if ctx is None:
         return
     if width < 0 or height < 0:
         return _error(ctx, GL_INVALID_VALUE, glBitmap, args)
-    bits = None if data is None else _bitmap_bits(data, width, height, ctx.state.unpack)
+    bits = None if data is None else pixel_unpack.unpack_image(
+        ctx.state, width, height, 1, C.GL_BITMAP, C.GL_BITMAP, data, what="glBitmap")[0]
     pixel_path.bitmap(ctx, bits, _as_float(xorig), _as_float(yorig), _as_float(xmove), _as_float(ymove))
 
 
 # -- glDrawPixels ------------------------------------------------------------------------------------
 
-def _client_array(data, type_):
-    """The image as PyOpenGL hands it to GL: bytes as they are, other values converted to the
-    type's array; None stays None (a null pointer)."""
-    if data is None:
-        return None
-    dtype = pixel_pack.result_dtype(type_)
-    if isinstance(data, (bytes, bytearray, memoryview)):
-        return np.frombuffer(bytes(data), dtype=np.uint8)
-    return np.ascontiguousarray(np.asarray(data).astype(dtype, copy=False)).view(np.uint8).reshape(-1)
-
-
 def _draw_pixels_error(format_, type_, framebuffer):
-    """Mesa's glDrawPixels checks after the size (its error code, or None)."""
-    if format_ in pixel_pack.INTEGER_FORMATS:
-        return GL_INVALID_OPERATION
-    code = _format_type_error(format_, type_)
-    if code is not None:
+    """Mesa's glDrawPixels checks after the size (its error code, or None): the format and type
+    (pixel_unpack.check_format_type), then the buffer a depth or stencil image needs."""
+    code = pixel_unpack.check_format_type(format_, type_, "glDrawPixels")
+    if code:
         return code
     if (format_ == C.GL_DEPTH_COMPONENT and not framebuffer.has_depth
             or format_ == C.GL_STENCIL_INDEX and not framebuffer.has_stencil):
@@ -119,31 +104,11 @@ def _draw_pixels_error(format_, type_, framebuffer):
     return None
 
 
-def _format_type_error(format_, type_):
-    """_mesa_error_check_format_and_type for glDrawPixels, through the unpack module's check."""
-    try:
-        from .pixel_unpack import check_format_type
-    except ImportError:
-        return _fallback_format_type_error(format_, type_)
-    return check_format_type(format_, type_, "glDrawPixels") or None
-
-
-def _fallback_format_type_error(format_, type_):
-    if type_ == C.GL_BITMAP:
-        return None if format_ in BITMAP_FORMATS else GL_INVALID_ENUM
-    if format_ not in pixel_pack.PYOPENGL_FORMATS or format_ == C.GL_BITMAP:
-        return GL_INVALID_ENUM
-    code = pixel_pack._format_type_error(format_, type_)
-    if format_ == C.GL_COLOR_INDEX and code == GL_INVALID_OPERATION:
-        return None                    # drawn through the I_TO_* maps
-    if format_ in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX, C.GL_COLOR_INDEX) and type_ in pixel_pack.PACKED_TYPES:
-        return GL_INVALID_OPERATION
-    return code
-
-
 def glDrawPixels(width, height, format, type, pixels):
     args = (width, height, format, type, pixels)
-    data = _client_array(pixels, type)             # PyOpenGL's KeyError for an unknown type
+    ctx = _ctx()
+    # PyOpenGL's conversion first (its KeyError for a type it has no array type for)
+    data = pixel_unpack.pyopengl_pixels(ctx.state, 3, pixels, type)
     ctx = _prologue(glDrawPixels, args)
     if ctx is None:
         return
@@ -159,62 +124,10 @@ def glDrawPixels(width, height, format, type, pixels):
 
 
 def _unpacked(state, width, height, format_, type_, data):
-    """(kind, image) for pixel_path.draw_image, from the unpack module (pixel transfer applied)."""
+    """(kind, image) for pixel_path.draw_image: the image unpacked with pixel transfer applied."""
     kind = {C.GL_DEPTH_COMPONENT: "depth", C.GL_STENCIL_INDEX: "stencil"}.get(format_, "color")
-    try:
-        from .pixel_unpack import unpack_image
-    except ImportError:
-        unpack_image = _interim_unpack
-    rgba = unpack_image(state, width, height, 1, format_, type_, data, what="glDrawPixels")[0]
-    if kind == "depth":
-        return kind, rgba[..., 0].astype(np.float32)
-    if kind == "stencil":
-        return kind, rgba[..., 0].astype(np.int64)
-    return kind, rgba
-
-
-_UNSIGNED = {C.GL_UNSIGNED_BYTE: 255.0, C.GL_UNSIGNED_SHORT: 65535.0, C.GL_UNSIGNED_INT: 4294967295.0}
-_SIGNED = {C.GL_BYTE: 127.0, C.GL_SHORT: 32767.0, C.GL_INT: 2147483647.0}
-_CHANNELS = {**pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE: (0, 1, 2), C.GL_LUMINANCE_ALPHA: ((0, 1, 2), 3)}
-
-
-def _interim_unpack(state, width, height, depth, format_, type_, data, *, what):
-    """Stands in for pixel_unpack.unpack_image until that module exists: the unpacked (not packed)
-    types only, under glPixelStore's alignment, row length, skips and byte swapping, with the
-    pixel transfer's scales and biases; (1, height, width, 4) float32 (index or depth in channel
-    0). Data shorter than the image reads as zeros."""
-    store = state.unpack
-    dtype = np.dtype(pixel_pack.result_dtype(type_))
-    if type_ not in pixel_pack.BASIC_TYPES:
-        raise NotImplementedError(f"{what}: type {type_:#x} needs softrender.pixel_unpack")
-    count = 1 if format_ in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX, C.GL_COLOR_INDEX) else \
-        pixel_pack.PYOPENGL_FORMATS[format_]
-    row_pixels = store.row_length if store.row_length > 0 else width
-    group = count * dtype.itemsize
-    row_bytes = -(-row_pixels * group // store.alignment) * store.alignment if dtype.itemsize < store.alignment \
-        else row_pixels * group
-    start = store.skip_rows * row_bytes + store.skip_pixels * group
-    need = start + (height - 1) * row_bytes + width * group
-    raw = np.zeros(max(need, 0), dtype=np.uint8)
-    raw[:min(len(data), need)] = data[:need]
-    rows = [raw[start + r * row_bytes:start + r * row_bytes + width * group] for r in range(height)]
-    values = np.frombuffer(b"".join(r.tobytes() for r in rows), dtype=dtype.newbyteorder(
-        ">" if store.swap_bytes != (dtype.byteorder == ">") and dtype.itemsize > 1 else "="))
-    values = values.astype(np.float64).reshape(height, width, count)
-    out = np.zeros((1, height, width, 4), dtype=np.float32)
-    transfer = state.pixel_transfer
-    if count == 1 and format_ in (C.GL_STENCIL_INDEX, C.GL_COLOR_INDEX):
-        out[0, ..., 0] = pixel_path.index_transfer(values[..., 0].astype(np.int64), transfer)
-        return out
-    scale = _UNSIGNED.get(type_) or _SIGNED.get(type_)
-    f = values if scale is None else np.maximum(values / scale, -1.0)
-    if format_ == C.GL_DEPTH_COMPONENT:
-        out[0, ..., 0] = pixel_path._depth_transfer(f.astype(np.float32)[..., 0], transfer)
-        return out
-    out[0, ..., 3] = 1.0
-    for k, channel in enumerate(_CHANNELS[format_]):
-        out[0, ..., channel] = f[..., k, None] if isinstance(channel, tuple) else f[..., k]
-    return pixel_path._colour_transfer(out[0], transfer)[None]
+    return kind, pixel_unpack.unpack_image(state, width, height, 1, format_, type_, data,
+                                           what="glDrawPixels")[0]
 
 
 # -- glCopyPixels ------------------------------------------------------------------------------------

@@ -100,7 +100,7 @@ def pixel_bitmap_text(gl, glu, glut):
 
 @scene(feature=FEATURE, width=W, height=H)
 def pixel_bitmap_unpack_and_fragments(gl, glu, glut):
-    """glBitmap with unpack state: a 12-pixel wide bitmap with alignment 2, skip pixels and rows and a row length; then bitmaps through blending, the alpha test, a logic op and the scissor box."""
+    """glBitmap with unpack state: a 12-pixel wide bitmap with alignment 2 (rows of 20 pixels, 4 bytes), skip pixels and rows; then bitmaps through blending, the alpha test, a logic op and the scissor box."""
     _setup(gl)
     bits = np.zeros((10, 20), dtype=np.uint8)
     for j in range(10):
@@ -110,7 +110,7 @@ def pixel_bitmap_unpack_and_fragments(gl, glu, glut):
     gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 20)
     gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 3)
     gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 2)
-    data = np.packbits(np.pad(bits, ((0, 0), (0, 4))), axis=1).tobytes()
+    data = np.packbits(np.pad(bits, ((0, 0), (0, 12))), axis=1).tobytes()    # rows of 4 bytes
     gl.glColor3f(1.0, 1.0, 1.0)
     gl.glRasterPos2i(4, 4)
     gl.glBitmap(12, 7, 0.0, 0.0, 14.0, 0.0, data)
@@ -387,6 +387,7 @@ def pixel_raster_queries(gl, glu, glut):
 def pixel_errors(gl, glu, glut):
     """Mesa's errors of the pixel path: every call inside glBegin/glEnd, negative sizes (GL_INVALID_VALUE before an enum is checked), unknown formats and types, GL_BITMAP with a colour format, a packed type that does not fit, an integer format, glCopyPixels of a bad type; each followed by glGetError; a bitmap drawn at the end."""
     setup_window(gl, 32, 32, BACKGROUND)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     gl.glGetError()
     px = bytes(64)
     for call in (lambda: gl.glRasterPos2f(1.0, 1.0), lambda: gl.glWindowPos2f(1.0, 1.0),
@@ -435,3 +436,57 @@ def pixel_errors_no_stencil(gl, glu, glut):
     gl.glColor3f(0.2, 0.9, 0.4)
     gl.glDrawPixels(4, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, np.full(8, 0.25, np.float32).tobytes())
     gl.glGetError()
+
+
+def _checker_texture(gl):
+    """A 2 x 2 NEAREST texture on unit 0: red, green / blue, yellow, GL_MODULATE."""
+    texels = bytes([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255])
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def pixel_textured_rectangles(gl, glu, glut):
+    """Texturing of pixel fragments: with a 2x2 texture enabled every glDrawPixels image and bitmap takes the texel at the current texture coordinates (one colour per image, modulated; llvmpipe reads the current coordinates, not the raster position's, and a cached bitmap those of its flush); the raster position's coordinates set by glTexCoord, through the texture matrix, generated (GL_OBJECT_LINEAR, texgen off again for the bitmap) and kept by glWindowPos, queried each time."""
+    _setup(gl)
+    _checker_texture(gl)
+    image = _ramp_image(10, 6)
+    glyph = _glyph_bytes(8)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    for k, (s, t) in enumerate(((0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75))):
+        gl.glTexCoord2f(s, t)
+        gl.glRasterPos2i(2 + 12 * k, 4)
+        gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+        gl.glDrawPixels(10, 6, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+        gl.glRasterPos2i(2 + 12 * k, 14)
+        gl.glBitmap(GLYPH_W, GLYPH_H, 0.0, 0.0, 0.0, 0.0, glyph)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.0, 0.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTexCoord2f(0.25, 0.25)
+    gl.glRasterPos2i(2, 32)
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+    gl.glDrawPixels(10, 6, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (1.0 / 96.0, 0.0, 0.0, 0.0))
+    for k in range(4):
+        # generated at glRasterPos; drawn with texgen off (with it on, llvmpipe textures pixel
+        # fragments from other coordinates: see the pixel path's report)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glRasterPos2i(14 + 20 * k, 44)
+        gl.glDisable(gl.GL_TEXTURE_GEN_S)
+        gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+        gl.glBitmap(GLYPH_W, GLYPH_H, 0.0, 0.0, 0.0, 0.0, glyph)
+    gl.glTexCoord2f(0.75, 0.75)
+    gl.glWindowPos2i(60, 30)
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+    gl.glDrawPixels(10, 6, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glDisable(gl.GL_TEXTURE_2D)
