@@ -275,13 +275,15 @@ def _quad_lod(ft, c, interp, ti, tf, qx, qy):
                            np.float32(s2 - s0), np.float32(t2 - t0), np.float32(r2 - r0))
 
 
-@kernel(inline="always")
+@kernel()
 def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_floats, texels, work, lods):
     """The colour after texturing and the colour sum for triangle t's fragment at (px, py_down):
     each unit sampled at its coordinates, its level of detail from the 2x2 quad (aligned in
     llvmpipe's y-down space) that holds the pixel, then the environments unit after unit.
     `lods` (units, 7) keeps each unit's last quad (triangle, x, y) and its level of detail: the
-    next pixel of a row is mostly in the same quad."""
+    next pixel of a row is mostly in the same quad.
+    Not inlined: one compiled function serves every key's band loop (the key arrives as values
+    here), so a new key costs no recompilation of the sampler; its helpers are inlined in it."""
     ft = floats[t]
     x = np.float32(px)
     y = np.float32(py_down)
