@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
-from .common import load_frustum
+from .common import load_frustum, load_ortho
 from .textures import BACKGROUND, checker_image, colour_grid, set_params
 
 FEATURE = "mipmaps"
@@ -280,3 +280,68 @@ def bench_trilinear_floor(gl, glu, glut):
     gl.glRotatef(40.0, 1.0, 0.0, 0.0)
     upload_levels(gl, 1, base_size=256, min_filter=gl.GL_LINEAR_MIPMAP_LINEAR)
     floor(gl, 160.0, 100.0, half_width=400.0, far=500.0, near=-10.0)
+
+
+@scene(feature=FEATURE, width=96, height=64)
+def mip_ramp_every_filter(gl, glu, glut):
+    """The 4-texel ramp of MESA_RULES (0, 80, 160, 240) with explicit levels 2x1 (40, 200) and 1x1 (120, grey), under each of the six minification filters (rows, bottom to top: NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR), drawn with 1.5, 2 and 4 texels to a pixel (REPEAT, 9, 12 and 24 copies over a 24-pixel strip, left to right, a quarter pixel off the texel grid): the level of detail 0.58, 1 and 2 blends or picks levels 0 and 1, 1, and 2."""
+    gl.glViewport(0, 0, 96, 64)
+    gl.glClearColor(*BACKGROUND)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    load_ortho(gl, 0.0, 96.0, 0.0, 64.0, -1.0, 1.0)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    for level, values in enumerate(((0, 80, 160, 240), (40, 200), (120,))):
+        texels = np.array([[[v, v, v, 255] for v in values]], dtype=np.uint8)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, len(values), 1, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, texels)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    filters = ("GL_NEAREST", "GL_LINEAR") + MIPMAP_FILTERS
+    for row, name in enumerate(filters):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, name))
+        for column, copies in enumerate((9.0, 12.0, 24.0)):
+            x0, y0 = 4.25 + 31.0 * column, 2.0 + 10.5 * row
+            gl.glBegin(gl.GL_QUADS)
+            for s, t, x, y in ((0.0, 0.0, x0, y0), (copies, 0.0, x0 + 24, y0), (copies, 1.0, x0 + 24, y0 + 8),
+                               (0.0, 1.0, x0, y0 + 8)):
+                gl.glTexCoord2f(s, t)
+                gl.glVertex2f(x, y)
+            gl.glEnd()
+
+
+@scene(feature=FEATURE, width=96, height=64)
+def mip_glu_build_1d_3d(gl, glu, glut):
+    """gluBuild1DMipmaps of a 24-texel colour strip (scaled to 32, then halved to 1) on bars minified to 32, 12 and 5 pixels (left, LINEAR_MIPMAP_NEAREST: each bar averages more), and gluBuild3DMipmaps of a 4x4x4 volume (red along s, green along t, blue along r; levels 2x2x2 and 1x1x1) drawn as slices at r = 0.5 on quads of 16, 4 and 2 pixels (right, NEAREST_MIPMAP_NEAREST). Their results (0) are outputs."""
+    from .textures import _texture_3d
+    gl.glViewport(0, 0, 96, 64)
+    gl.glClearColor(*BACKGROUND)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    load_ortho(gl, 0.0, 96.0, 0.0, 64.0, -1.0, 1.0)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glBindTexture(gl.GL_TEXTURE_1D, 1)
+    strip = np.repeat(colour_grid(6, 1), 4, axis=1)[0]
+    glu.gluBuild1DMipmaps(gl.GL_TEXTURE_1D, gl.GL_RGBA, 24, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, strip)
+    set_params(gl, gl.GL_TEXTURE_1D, gl.GL_LINEAR_MIPMAP_NEAREST, gl.GL_LINEAR)
+    gl.glEnable(gl.GL_TEXTURE_1D)
+    for k, width in enumerate((32.0, 12.0, 5.0)):
+        gl.glBegin(gl.GL_QUADS)
+        for s, x, y in ((0.0, 4.0, 4.0 + 20 * k), (1.0, 4.0 + width, 4.0 + 20 * k),
+                        (1.0, 4.0 + width, 18.0 + 20 * k), (0.0, 4.0, 18.0 + 20 * k)):
+            gl.glTexCoord1f(s)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_1D)
+    r, t, s = np.meshgrid(*(np.linspace(0, 255, 4).round(),) * 3, indexing="ij")
+    volume = np.stack([s, t, r, np.full_like(s, 255)], axis=-1).astype(np.uint8)
+    gl.glBindTexture(gl.GL_TEXTURE_3D, 2)
+    glu.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA, 4, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, volume)
+    set_params(gl, gl.GL_TEXTURE_3D, gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST, gl.GL_CLAMP_TO_EDGE)
+    gl.glEnable(gl.GL_TEXTURE_3D)
+    for k, size in enumerate((16.0, 4.0, 2.0)):
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord3f(float(s), float(t), 0.5)
+            gl.glVertex2f(50.0 + 20 * k + s * size, 24.0 + t * size)
+        gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_3D)
