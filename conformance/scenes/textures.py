@@ -937,7 +937,7 @@ def tex_alpha_tested_foliage(gl, glu, glut):
         sign = -1.0 if half == 0 else 1.0
         # far to near, so blending composes back to front
         for k, z in enumerate((-12.0, -9.0, -6.5, -4.5, -3.0)):
-            x = sign * (0.35 + 0.08 * k) * -z * 0.5
+            x = sign * (0.2 + 0.15 * k) * -z * 0.6     # spread from the middle outwards
             gl.glColor3f(0.8 + 0.04 * k, 1.0, 0.7)
             quad(gl, x - 0.5, -1.2, x + 0.5, 1.0 - 0.1 * k, z=z)
     gl.glDisable(gl.GL_BLEND)
