@@ -14,7 +14,8 @@ Mesa raises; the facts below were measured on llvmpipe through PyOpenGL:
 - The units past GL_MAX_TEXTURE_UNITS (8) up to GL_TEXTURE0 + 191 bind textures; glEnable of a
   texture target and glTexEnv do nothing there, texgen and the texture matrix queries are
   GL_INVALID_OPERATION.
-Image data is read by softrender/pixel_unpack.py (unpack_image, store_texels); storing an image
+Image data is read and stored by softrender/pixel_unpack.py (pyopengl_pixels, check_tex_image,
+unpack_image, store, texel_sizes); storing an image
 calls obj.changed() and state.touch(), and with GL_GENERATE_MIPMAP a base-level upload rebuilds
 the mipmaps (softrender/mipmap.py).
 """
@@ -27,10 +28,9 @@ import numpy as np
 
 from . import arguments as _arguments
 from . import constants as C
+from . import pixel_pack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
-from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside
-from .pipeline.clip import transform_plane
-from .pipeline.lighting import invert
+from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
 from .state import queries
 from .state.texture import (BIND_TARGETS, CUBE_FACES, MAX_COMBINED_TEXTURE_IMAGE_UNITS,
                             MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage)
@@ -46,8 +46,6 @@ IMAGE_TARGETS = {1: (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D),
                  3: (C.GL_TEXTURE_3D, C.GL_PROXY_TEXTURE_3D)}
 LP_MAX_TEXTURE_SIZE = 2 << 30          # llvmpipe's largest resource, in bytes
 LP_CACHELINE = 64
-DEPTH_FORMATS = (C.GL_DEPTH_COMPONENT, C.GL_DEPTH_COMPONENT16, C.GL_DEPTH_COMPONENT24,
-                 C.GL_DEPTH_COMPONENT32)
 
 
 def _pixel_unpack():
@@ -235,9 +233,11 @@ def capability_error(state, cap) -> int:
 
 
 def query_error(state, pname) -> int:
-    """The error glGet gives for `pname` in this state (texture-unit state past the fixed units)."""
+    """The error glGet gives for `pname` in this state (texture-unit state past the fixed units:
+    Mesa's get.c answers the texgen enables with GL_INVALID_VALUE, the rest of it with
+    GL_INVALID_OPERATION)."""
     if pname in queries.FIXED_UNIT_PNAMES and not state.textures.fixed_function:
-        return GL_INVALID_OPERATION
+        return queries.FIXED_UNIT_PNAMES[pname]
     return 0
 
 
@@ -294,20 +294,10 @@ def _fits(target, internal_format, width, height, depth) -> bool:
     return True
 
 
-def _format_pairing_error(internal_format, format_) -> int:
-    """GL_INVALID_OPERATION where a depth internal format meets a colour format or back."""
-    depth_internal = internal_format in DEPTH_FORMATS
-    if depth_internal != (format_ == C.GL_DEPTH_COMPONENT):
-        return GL_INVALID_OPERATION
-    if format_ == C.GL_STENCIL_INDEX:
-        return GL_INVALID_OPERATION
-    return 0
-
-
 def _teximage_error(dims, target, level, internal_format, width, height, depth, border,
                     format_, type_) -> int:
-    """texture_error_check's order: target, level, border, sizes < 0, format and type, internal
-    format, their pairing."""
+    """texture_error_check's order: target, level, border, sizes < 0, then the format, type and
+    internal format (pixel_unpack.check_tex_image)."""
     if target not in IMAGE_TARGETS[dims]:
         return GL_INVALID_ENUM
     if level < 0 or level >= _max_levels(target):
@@ -316,12 +306,7 @@ def _teximage_error(dims, target, level, internal_format, width, height, depth, 
         return GL_INVALID_VALUE
     if width < 0 or height < 0 or depth < 0:
         return GL_INVALID_VALUE
-    code = _pixel_unpack().check_format_type(format_, type_, f"glTexImage{dims}D")
-    if code:
-        return code
-    if not _known_internal_format(internal_format):
-        return GL_INVALID_VALUE
-    return _format_pairing_error(internal_format, format_)
+    return _pixel_unpack().check_tex_image(internal_format, format_, type_, f"glTexImage{dims}D")
 
 
 def _known_internal_format(internal_format) -> bool:
@@ -341,34 +326,44 @@ class _StrippedUnpack:
         return getattr(self._state, name)
 
 
-def _unpack_state(state, border, dims, width, height):
-    if not border:
-        return state
+def _strip_border(state, width, height, depth):
+    """Mesa's strip_texture_border: the sizes without the border (the width always; the height
+    and depth where they are at least 3) and the unpack state that skips it."""
     unpack = copy.copy(state.unpack)
     unpack.row_length = unpack.row_length or width
     unpack.image_height = unpack.image_height or height
-    unpack.skip_pixels += border
-    if dims > 1:
-        unpack.skip_rows += border
-    if dims > 2:
-        unpack.skip_images += border
-    return _StrippedUnpack(state, unpack)
+    unpack.skip_pixels += 1
+    width -= 2
+    if height >= 3:
+        unpack.skip_rows += 1
+        height -= 2
+    if depth >= 3:
+        unpack.skip_images += 1
+        depth -= 2
+    return _StrippedUnpack(state, unpack), width, height, depth
 
 
-def _store(state, dims, internal_format, width, height, depth, format_, type_, pixels, func,
-           unpack_state=None):
-    """(base format, texels) of the client image, or of zeros for data None (GL leaves that
-    image undefined; zeros take no memory until written)."""
+def _new_image(state, internal_format, width, height, depth, format_, type_, pixels, func,
+               unpack_state) -> TextureImage:
+    """The TextureImage of a client image (`pixels` as PyOpenGL converted it), stored as Mesa
+    stores it; data None gives an image of zero texels (GL leaves it undefined; zeros take no
+    memory until written)."""
     unpack = _pixel_unpack()
+    swapped = bool(state.unpack.swap_bytes)
+    sizes = unpack.texel_sizes(internal_format, format_, type_, swapped)
     if pixels is None:
-        base, texel = unpack.store_texels(internal_format, np.zeros((1, 1, 1, 4), np.float32))
+        zero = unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
         texels = np.zeros((depth, height, width, 4), dtype=np.uint8)
-        if texel.any():
-            texels[...] = texel.reshape(4)
-        return base, texels
-    rgba = unpack.unpack_image(unpack_state or state, width, height, depth, format_, type_, pixels,
+        if zero.texels.any():
+            texels[...] = zero.texels.reshape(4)
+        stored = unpack.stored_format(internal_format, format_, type_, swapped)
+        return TextureImage(width, height, depth, 0, internal_format, zero.base_format, texels,
+                            stored, sizes)
+    rgba = unpack.unpack_image(unpack_state, width, height, depth, format_, type_, pixels,
                                what=func.__name__)
-    return unpack.store_texels(internal_format, rgba)
+    stored = unpack.store(internal_format, rgba)
+    return TextureImage(width, height, depth, 0, internal_format, stored.base_format, stored.texels,
+                        stored.stored_format, sizes)
 
 
 def _generate_mipmaps(obj, level):
@@ -378,9 +373,21 @@ def _generate_mipmaps(obj, level):
         mipmap.generate_mipmaps(obj, level)
 
 
+def _converted_pixels(func, args, type_, pixels, rank):
+    """(context or None inside glBegin/glEnd, the pixels as PyOpenGL's image converter hands
+    them to GL: its pack settings made, KeyError for a type it has no array type for)."""
+    ctx = _ctx()
+    if ctx.begin_mode is not None:      # PyOpenGL's glPixelStorei calls fail there: no pack change
+        _pixel_unpack().data_bytes(pixels, type_)
+        _outside(ctx, func, args)
+        return None, None
+    pixels = _pixel_unpack().pyopengl_pixels(ctx.state, rank, pixels, type_)
+    return (None if _outside(ctx, func, args) else ctx), pixels
+
+
 def _tex_image(func, dims, args, target, level, internal_format, width, height, depth, border,
                format_, type_, pixels):
-    ctx = _setter(func, args)
+    ctx, pixels = _converted_pixels(func, args, type_, pixels, dims + 1)
     if ctx is None:
         return
     state = ctx.state
@@ -396,24 +403,24 @@ def _tex_image(func, dims, args, target, level, internal_format, width, height, 
     if target in PROXIES:
         image = None
         if fine:
-            base = _pixel_unpack().base_format(internal_format)
-            image = TextureImage(width, height, depth, border, internal_format, base, None)
+            unpack = _pixel_unpack()
+            swapped = bool(state.unpack.swap_bytes)
+            image = TextureImage(width, height, depth, border, internal_format,
+                                 unpack.base_format(internal_format), None,
+                                 unpack.stored_format(internal_format, format_, type_, swapped),
+                                 unpack.texel_sizes(internal_format, format_, type_, swapped))
         obj.set_image(level, image)
         return
     if not _legal_dimensions(target, level, width, height, depth, border):
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if not fine:
         return _error(ctx, GL_OUT_OF_MEMORY, func, args)
-    unpack_state = _unpack_state(state, border, dims, width, height)
-    width -= 2 * border
-    if dims > 1:
-        height -= 2 * border
-    if dims > 2:
-        depth -= 2 * border
-    base, texels = _store(state, dims, internal_format, width, height, depth, format_, type_,
-                          pixels, func, unpack_state)
-    obj.set_image(level, TextureImage(width, height, depth, 0, internal_format, base, texels),
-                  _face(target))
+    unpack_state = state
+    if border:
+        unpack_state, width, height, depth = _strip_border(state, width, height, depth)
+    image = _new_image(state, internal_format, width, height, depth, format_, type_, pixels, func,
+                       unpack_state)
+    obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
 
@@ -464,7 +471,7 @@ def _write_region(state, obj, target, level, image, offsets, texels):
 
 
 def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, type_, pixels):
-    ctx = _setter(func, args)
+    ctx, pixels = _converted_pixels(func, args, type_, pixels, dims + 1)
     if ctx is None:
         return
     state = ctx.state
@@ -480,8 +487,7 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
     image = obj.image(level, _face(target))
     if image is None:
         return _error(ctx, GL_INVALID_OPERATION, func, args)
-    code = _pixel_unpack().check_format_type(format_, type_, func.__name__)
-    code = code or _format_pairing_error(image.internal_format, format_)
+    code = _pixel_unpack().check_tex_image(image.internal_format, format_, type_, func.__name__)
     code = code or _subimage_region_error(dims, image, offsets, sizes)
     if code:
         return _error(ctx, code, func, args)
@@ -489,8 +495,8 @@ def _tex_sub_image(func, dims, args, target, level, offsets, sizes, format_, typ
     if w == 0 or h == 0 or d == 0:
         return
     rgba = _pixel_unpack().unpack_image(state, w, h, d, format_, type_, pixels, what=func.__name__)
-    _, texels = _pixel_unpack().store_texels(image.internal_format, rgba)
-    _write_region(state, obj, target, level, image, offsets, texels)
+    stored = _pixel_unpack().store(image.internal_format, rgba, image.stored_format)
+    _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 
 def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
@@ -518,6 +524,21 @@ def _framebuffer_rgba(ctx, x, y, width, height) -> np.ndarray:
     return _pixel_unpack().transfer_colour(rgba, ctx.state.pixel_transfer)
 
 
+def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
+    """Mesa's _mesa_clip_copytexsubimage: the source rectangle cut to the framebuffer, the
+    destination offsets moved with it; None when nothing is left."""
+    fb_width, fb_height = ctx.framebuffer.width, ctx.framebuffer.height
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, fb_width), min(y + height, fb_height)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    offsets = list(offsets)
+    offsets[0] += x0 - x
+    if len(offsets) > 1:
+        offsets[1] += y0 - y
+    return x0, y0, x1 - x0, y1 - y0, offsets
+
+
 def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, width, height, border):
     ctx = _setter(func, args)
     if ctx is None:
@@ -531,10 +552,8 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if border not in (0, 1):
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    if not _known_internal_format(internal_format) and internal_format not in DEPTH_FORMATS:
+    if _pixel_unpack().base_format(internal_format) is None:
         return _error(ctx, GL_INVALID_ENUM, func, args)
-    if internal_format in DEPTH_FORMATS:
-        return _error(ctx, GL_INVALID_OPERATION, func, args)       # no depth textures here
     if not _legal_dimensions(target, level, width, height, 1, border):
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if not _fits(target, internal_format, width, height, 1):
@@ -543,10 +562,11 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     width -= 2 * border
     if dims > 1:
         height -= 2 * border
-    rgba = _framebuffer_rgba(ctx, x, y, width, height)
-    base, texels = _pixel_unpack().store_texels(internal_format, rgba)
+    stored = _pixel_unpack().store(internal_format, _framebuffer_rgba(ctx, x, y, width, height))
     obj = _image_object(state, target)
-    obj.set_image(level, TextureImage(width, height, 1, 0, internal_format, base, texels), _face(target))
+    image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
+                         stored.stored_format, _pixel_unpack().texel_sizes(internal_format))
+    obj.set_image(level, image, _face(target))
     _generate_mipmaps(obj, level)
     state.touch()
 
@@ -583,9 +603,13 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if width == 0 or height == 0:
         return
-    rgba = _framebuffer_rgba(ctx, x, y, width, height if dims > 1 else 1)
-    _, texels = _pixel_unpack().store_texels(image.internal_format, rgba)
-    _write_region(state, obj, target, level, image, offsets, texels)
+    clipped = _clip_to_framebuffer(ctx, int(x), int(y), width, height if dims > 1 else 1, offsets)
+    if clipped is None:
+        return
+    x, y, width, height, offsets = clipped
+    stored = _pixel_unpack().store(image.internal_format, _framebuffer_rgba(ctx, x, y, width, height),
+                                   image.stored_format)
+    _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 
 def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
@@ -632,22 +656,24 @@ FLOAT_PARAMETERS = {C.GL_TEXTURE_MIN_LOD: "min_lod", C.GL_TEXTURE_MAX_LOD: "max_
 PARAMETER_TARGETS = TARGETS
 
 
-def _float_to_gl_int(value: float) -> int:
-    """Mesa's (GLint) of a float parameter for an integer pname: INT_MAX above it, else the C
-    cast (truncation; NaN and what is below INT_MIN give INT_MIN)."""
-    if value > INT_MAX:
-        return INT_MAX
-    return queries.c_int(value).item()
+def _rounded_int(value: float) -> int:
+    """glTexParameterf's integer of a float for an integer pname (Mesa's _mesa_texture_parameterf):
+    rounded half away from zero, clamped to the GLint range (NaN: INT_MIN, the C cast)."""
+    if value > 0:
+        return INT_MAX if value > INT_MAX else math.trunc(value + 0.5)
+    if value < -INT_MAX - 1:
+        return -INT_MAX - 1
+    return queries.c_int(value - 0.5).item()
 
 
-def _set_parameter(ctx, func, args, target, pname, values, integer):
-    """Mesa's set_tex_parameter{i,f}: `values` four floats (the scalar forms pad with 0),
-    `integer` whether they came as integers (then enum values are exact)."""
+def _set_parameter(ctx, func, args, target, pname, values, to_int):
+    """Mesa's set_tex_parameter{i,f}: `values` four numbers (the scalar forms pad with 0),
+    `to_int` how the first becomes the integer of an integer pname."""
     if target not in PARAMETER_TARGETS:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     obj = ctx.state.textures.unit.bound[target]
     first = values[0]
-    ivalue = int(first) if integer else _float_to_gl_int(first)
+    ivalue = to_int(first)
     if pname in ENUM_PARAMETERS:
         name, choices = ENUM_PARAMETERS[pname]
         if ivalue not in choices:
@@ -670,6 +696,11 @@ def _set_parameter(ctx, func, args, target, pname, values, integer):
     ctx.state.touch()
 
 
+def _truncated_int(value: float) -> int:
+    """The C cast (GLint) of a float (glTexParameterfv): NaN and what does not fit: INT_MIN."""
+    return queries.c_int(value).item()
+
+
 def _scalar_parameter(func, target, pname, param, integer):
     args = (target, pname, param)
     ctx = _setter(func, args)
@@ -678,7 +709,7 @@ def _scalar_parameter(func, target, pname, param, integer):
     if pname == C.GL_TEXTURE_BORDER_COLOR and target in PARAMETER_TARGETS:
         return _error(ctx, GL_INVALID_ENUM, func, args)        # not a scalar pname
     value = int(param) if integer else _as_float(param)
-    _set_parameter(ctx, func, args, target, pname, [value, 0, 0, 0], integer)
+    _set_parameter(ctx, func, args, target, pname, [value, 0, 0, 0], int if integer else _rounded_int)
 
 
 def glTexParameteri(target, pname, param):
@@ -699,7 +730,7 @@ def glTexParameterfv(target, pname, params):
     args = (target, pname, params)
     ctx = _setter(glTexParameterfv, args)
     if ctx is not None:
-        _set_parameter(ctx, glTexParameterfv, args, target, pname, _padded(values), False)
+        _set_parameter(ctx, glTexParameterfv, args, target, pname, _padded(values), _truncated_int)
 
 
 def glTexParameteriv(target, pname, params):
@@ -712,11 +743,11 @@ def glTexParameteriv(target, pname, params):
         return
     if pname == C.GL_TEXTURE_BORDER_COLOR:
         values = [_int_to_float(v) for v in values]
-        return _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), False)
+        return _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), _truncated_int)
     if pname in FLOAT_PARAMETERS:
         return _set_parameter(ctx, glTexParameteriv, args, target, pname,
-                              _padded([_as_float(v) for v in values]), False)
-    _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), True)
+                              _padded([_as_float(v) for v in values]), _truncated_int)
+    _set_parameter(ctx, glTexParameteriv, args, target, pname, _padded(values), int)
 
 
 def glTexParameter(target, pname, parameter):
@@ -786,6 +817,10 @@ _SIZE_PNAMES = (C.GL_TEXTURE_RED_SIZE, C.GL_TEXTURE_GREEN_SIZE, C.GL_TEXTURE_BLU
                 C.GL_TEXTURE_DEPTH_SIZE)
 
 
+LEVEL_PNAMES = (C.GL_TEXTURE_WIDTH, C.GL_TEXTURE_HEIGHT, C.GL_TEXTURE_DEPTH, C.GL_TEXTURE_INTERNAL_FORMAT,
+                C.GL_TEXTURE_BORDER, *_SIZE_PNAMES, C.GL_TEXTURE_COMPRESSED)
+
+
 def _level_value(image, pname):
     if pname == C.GL_TEXTURE_WIDTH:
         return image.width
@@ -798,7 +833,7 @@ def _level_value(image, pname):
     if pname == C.GL_TEXTURE_BORDER:
         return image.border
     if pname in _SIZE_PNAMES:
-        return _pixel_unpack().texel_sizes(image.internal_format)[pname]
+        return image.sizes[pname]
     if pname == C.GL_TEXTURE_COMPRESSED:
         return 0
     return None
@@ -806,7 +841,8 @@ def _level_value(image, pname):
 
 def _get_level_parameter(func, target, level, pname, form):
     """glGetTexLevelParameter: one value (PyOpenGL's scalar). A level without an image answers
-    0, and GL_RGBA for its internal format, whatever the pname (Mesa checks it only then)."""
+    0, and GL_RGBA for its internal format."""
+    queries.shape(pname)                 # KeyError for a pname PyOpenGL does not know
     args = (target, level, pname)
     value = 0
     ctx = _query_context(func, args)
@@ -818,13 +854,12 @@ def _get_level_parameter(func, target, level, pname, form):
             _error(ctx, GL_INVALID_VALUE, func, args)
         else:
             image = _image_object(ctx.state, int(target)).image(level, _face(target))
-            if image is None:
+            if pname not in LEVEL_PNAMES:
+                _error(ctx, GL_INVALID_ENUM, func, args)
+            elif image is None:
                 value = C.GL_RGBA if pname == C.GL_TEXTURE_INTERNAL_FORMAT else 0
             else:
                 value = _level_value(image, pname)
-                if value is None:
-                    value = 0
-                    _error(ctx, GL_INVALID_ENUM, func, args)
     return np.float32(value) if form == "f" else np.int32(value)
 
 
@@ -834,6 +869,95 @@ def glGetTexLevelParameteriv(target, level, pname):
 
 def glGetTexLevelParameterfv(target, level, pname):
     return _get_level_parameter(glGetTexLevelParameterfv, target, level, pname, "f")
+
+
+# ---------------------------------------------------------------------------------------------
+# reading images back
+
+GET_IMAGE_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, *CUBE_FACES)
+# client format -> the RGBA channels it reads from a texel (luminance is the red channel, as
+# Mesa's glGetTexImage reads it, not glReadPixels' sum)
+_READ_CHANNELS = {**pixel_pack.COLOR_FORMATS, C.GL_LUMINANCE: (0,), C.GL_LUMINANCE_ALPHA: (0, 3)}
+
+
+def _rebased(image) -> np.ndarray:
+    """The image's texels as int64 RGBA as glGetTexImage reads them: luminance, intensity and
+    luminance-alpha images give (L, 0, 0, A) (Mesa's rebase), intensity's alpha 1."""
+    rgba = image.texels.astype(np.int64)
+    if image.base_format in (C.GL_LUMINANCE, C.GL_INTENSITY, C.GL_LUMINANCE_ALPHA):
+        rgba[..., 1:3] = 0
+        if image.base_format == C.GL_INTENSITY:
+            rgba[..., 3] = 255
+    return rgba
+
+
+def _place(buffer: np.ndarray, values: np.ndarray, layout):
+    """Write `values` (d, h, w, bytes per pixel, uint8) into `buffer` (uint8) at the pack
+    layout's offsets; what falls past the end of PyOpenGL's array is dropped, as nothing
+    holds it."""
+    first, image, row, pixel = layout
+    d, h, w, n = values.shape
+    offsets = (first + np.arange(d)[:, None, None, None] * image + np.arange(h)[None, :, None, None] * row
+               + np.arange(w)[None, None, :, None] * pixel + np.arange(n)[None, None, None, :])
+    inside = offsets < buffer.size
+    buffer[offsets[inside]] = values[inside]
+
+
+def _texture_dims(target, level) -> list:
+    """The sizes PyOpenGL's glGetTexImage asks for (width; height unless 1D; depth unless 2D),
+    through glGetTexLevelParameteriv, whose errors count as GL's."""
+    dims = [int(glGetTexLevelParameteriv(target, level, C.GL_TEXTURE_WIDTH))]
+    if target != C.GL_TEXTURE_1D:
+        dims.append(int(glGetTexLevelParameteriv(target, level, C.GL_TEXTURE_HEIGHT)))
+        if target != C.GL_TEXTURE_2D:
+            dims.append(int(glGetTexLevelParameteriv(target, level, C.GL_TEXTURE_DEPTH)))
+    return dims
+
+
+def _get_image_error(target, level, format_, type_, image) -> int:
+    if target not in GET_IMAGE_TARGETS:
+        return GL_INVALID_ENUM
+    if level < 0 or level >= _max_levels(target):
+        return GL_INVALID_VALUE
+    code = _pixel_unpack().check_format_type(format_, type_, "glGetTexImage")
+    if code:
+        return code
+    if image is not None and format_ not in _READ_CHANNELS and format_ != C.GL_COLOR_INDEX:
+        return GL_INVALID_OPERATION          # depth or stencil out of a colour texture
+    return 0
+
+
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
+    """The level's image in `format` and `type`, as PyOpenGL 3.1.10 returns it: bytes for
+    GL_UNSIGNED_BYTE, else an array of shape (width[, height[, depth]][, components]) holding
+    GL's order; sized from glGetTexLevelParameter, so a missing level gives an empty result.
+    PyOpenGL sets the pack alignment to 1 (and the rank's row or image parameters to 0) first.
+    Texels are packed as glReadPixels packs colour, without pixel transfer (as Mesa)."""
+    dtype = pixel_pack.result_dtype(type)                  # KeyError, as PyOpenGL
+    ctx = _ctx()
+    dims = _texture_dims(target, level)
+    pixel_pack.result_shape(format, type, dims[0], 1)        # ValueError, as PyOpenGL
+    count = pixel_pack.PYOPENGL_FORMATS[format]
+    shape = tuple(dims) + ((count,) if count > 1 and type not in pixel_pack.PACKED_TYPES else ())
+    values = np.zeros(shape, dtype=dtype)
+    args = (target, level, format, type)
+    if not _outside(ctx, glGetTexImage, args):
+        state = ctx.state
+        _pixel_unpack().pyopengl_pixels(state, len(dims) + 1, None, C.GL_UNSIGNED_BYTE)
+        image = None
+        if target in GET_IMAGE_TARGETS and 0 <= level < _max_levels(target):
+            image = _image_object(state, int(target)).image(int(level), _face(target))
+        code = _get_image_error(int(target), int(level), format, type, image)
+        if code:
+            _error(ctx, code, glGetTexImage, args)
+        elif image is not None and values.size and format in _READ_CHANNELS:
+            packed = pixel_pack.colour_values(_rebased(image), _READ_CHANNELS[format], type)
+            packed = np.ascontiguousarray(packed.astype(dtype))
+            pixel_bytes = packed.view(np.uint8).reshape(image.depth, image.height, image.width, -1)
+            layout = _pixel_unpack().layout(state.pack, image.width, image.height, image.depth,
+                                            format, type, three_d=len(dims) == 3)
+            _place(values.view(np.uint8).reshape(-1), pixel_bytes, layout)
+    return values.tobytes() if type == C.GL_UNSIGNED_BYTE and outputType is bytes else values
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1045,11 +1169,7 @@ def _tex_gen(func, coord, pname, values, args):
     elif pname == C.GL_OBJECT_PLANE:
         texgen.object_plane = tuple(float(np.float32(v)) for v in values[:4])
     elif pname == C.GL_EYE_PLANE:
-        # the row vector times Mesa's inverse of the modelview at the call, as glClipPlane
-        with np.errstate(over="ignore", invalid="ignore"):
-            inverse = invert(ctx.state.stacks[C.GL_MODELVIEW].top)[0]
-            eye = transform_plane(np.asarray(values[:4], dtype=np.float32), inverse)
-        texgen.eye_plane = tuple(float(v) for v in eye)
+        texgen.eye_plane = eye_plane(ctx.state, values[:4])
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     ctx.state.touch()
