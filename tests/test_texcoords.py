@@ -2,7 +2,8 @@
 
 Against llvmpipe (tools/probe_texcoords.py, in a child process: PyOpenGL on Mesa runs apart from
 softrender's tests): every form of glTexCoord*, glMultiTexCoord* and glSecondaryColor* sets the
-same current value with the same error; texgen (every mode) and the texture matrix give the
+same current value with the same error; the first of them inside glBegin/glEnd cuts the
+draw as Mesa's vbo does; unlit GL_COLOR_SUM draws the same pixels; texgen (every mode) and the texture matrix give the
 texture coordinates Mesa's feedback mode returns, bit for bit, and lighting moves to eye space
 with an eye-space texgen as Mesa's does. Here, without Mesa: how a batch records the
 coordinates, the per-unit arrays, flat shading and the attribute stacks.
@@ -28,7 +29,7 @@ def test_texture_coordinates_bit_identical_to_llvmpipe():
     done = subprocess.run([sys.executable, "tools/probe_texcoords.py", "--quick"], cwd=ROOT,
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
-    assert done.stdout.count(" identical of ") == 15
+    assert done.stdout.count(" identical of ") == 22
 
 
 @pytest.fixture
@@ -66,7 +67,7 @@ def test_current_texture_coordinates_are_the_active_units(ctx):
     GL.glMultiTexCoord4f(GL.GL_TEXTURE2, 1.0, 2.0, 3.0, 4.0)
     GL.glTexCoord2f(5.0, 6.0)
     assert list(GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS)) == [5.0, 6.0, 0.0, 1.0]
-    ctx.state.textures.active = 2
+    GL.glActiveTexture(GL.GL_TEXTURE0 + 2)
     assert list(GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS)) == [1.0, 2.0, 3.0, 4.0]
 
 
@@ -116,12 +117,12 @@ def test_texture_coordinate_arrays_are_per_client_active_unit(ctx, drawn):
     textures = ctx.state.textures
     GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
     GL.glVertexPointer(2, GL.GL_FLOAT, 0, np.zeros((3, 2), np.float32))
-    textures.client_active = 1
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 1)
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
     GL.glTexCoordPointer(3, GL.GL_SHORT, 0, np.arange(9, dtype=np.int16))
     assert GL.glIsEnabled(GL.GL_TEXTURE_COORD_ARRAY)
     assert GL.glGetIntegerv(GL.GL_TEXTURE_COORD_ARRAY_SIZE) == 3
-    textures.client_active = 0
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 0)
     assert not GL.glIsEnabled(GL.GL_TEXTURE_COORD_ARRAY)
     assert GL.glGetIntegerv(GL.GL_TEXTURE_COORD_ARRAY_SIZE) == 4
     GL.glMultiTexCoord2f(GL.GL_TEXTURE0, 7.0, 8.0)
@@ -132,8 +133,20 @@ def test_texture_coordinate_arrays_are_per_client_active_unit(ctx, drawn):
     assert drawn[-1][:, 4:].tolist() == [[6, 7, 8, 1], [0, 1, 2, 1], [3, 4, 5, 1]]
 
 
+def test_get_pointer_answers_the_client_active_units_array(ctx):
+    data = np.zeros((4, 2), np.float32)
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 1)
+    GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, data)
+    assert GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER) is not None
+    assert np.shares_memory(GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER), data)
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 0)
+    assert GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY_POINTER).value is None
+    with pytest.raises(softrender.GLError):
+        GL.glGetPointerv(GL.GL_TEXTURE_COORD_ARRAY)
+
+
 def test_array_element_sets_each_units_coordinates(ctx):
-    ctx.state.textures.client_active = 3
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 3)
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
     GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, np.array([[1, 2], [3, 4]], np.float32))
     GL.glArrayElement(1)
@@ -156,11 +169,11 @@ def test_attribute_stacks_save_every_units_coordinates_and_arrays(ctx):
     GL.glMultiTexCoord2f(GL.GL_TEXTURE5, 3.0, 4.0)
     GL.glPopAttrib()
     assert ctx.state.textures.units[5].current_texcoord == (1.0, 2.0, 0.0, 1.0)
-    ctx.state.textures.client_active = 2
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 2)
     GL.glPushClientAttrib(GL.GL_CLIENT_VERTEX_ARRAY_BIT)
     GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
     GL.glTexCoordPointer(1, GL.GL_FLOAT, 0, [1.0])
-    ctx.state.textures.client_active = 0
+    GL.glClientActiveTexture(GL.GL_TEXTURE0 + 0)
     GL.glPopClientAttrib()
     assert ctx.state.textures.client_active == 2
     assert not GL.glIsEnabled(GL.GL_TEXTURE_COORD_ARRAY)

@@ -7,7 +7,9 @@ pipeline/texcoord.py (and pipeline/lighting.py for the lit cases) on the same st
     python tools/probe_texcoords.py [--quick] [--case NAME]
 
 First every form of glTexCoord*, glMultiTexCoord* and glSecondaryColor* on both engines, with
-extreme values: the current value each sets and the GL error must be equal. Then the cases:
+extreme values: the current value each sets and the GL error must be equal; then the cut Mesa's
+vbo makes where one of them is first called inside glBegin/glEnd (two quads, pixels equal); and
+unlit GL_COLOR_SUM without textures (pixels equal). Then the cases:
 the given coordinates passed through; a general texture matrix; OBJECT_LINEAR and
 EYE_LINEAR planes on all four coordinates; SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP under
 modelviews that rotate, scale and translate, with GL_NORMALIZE, GL_RESCALE_NORMAL or neither;
@@ -80,9 +82,8 @@ def _case_data(rng, n, spec):
         texture_matrix=(rng.uniform(-2, 2, (4, 4)).astype(F32) if texmat else None))
 
 
-def _set_up(gl, data, softrender_state=None):
-    """The same state through GL calls (Mesa, and softrender where its API has them) and, for
-    softrender, set on its State where another part of the API provides it."""
+def _set_up(gl, data):
+    """The same state through the same GL calls on either engine."""
     gl.glViewport(0, 0, SIZE, SIZE)
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
@@ -97,16 +98,9 @@ def _set_up(gl, data, softrender_state=None):
         gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR
                          if data["lit"] == "separate" else gl.GL_SINGLE_COLOR)
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.5, 0.8, 0.0))
+        # shininess 0: llvmpipe's pow differs from an exact one (pipeline/lighting.py)
         gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 0.0)
         gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.6, 0.5, 0.4, 1.0))
-    if softrender_state is None:
-        _mesa_texture(gl, data)
-    else:
-        _softrender_texture(softrender_state, data)
-    gl.glLoadMatrixf(np.ascontiguousarray(data["modelview"].T))
-
-
-def _mesa_texture(gl, data):
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff" * 4)
@@ -122,27 +116,7 @@ def _mesa_texture(gl, data):
         gl.glMatrixMode(gl.GL_TEXTURE)
         gl.glLoadMatrixf(np.ascontiguousarray(data["texture_matrix"].T))
         gl.glMatrixMode(gl.GL_MODELVIEW)
-
-
-def _softrender_texture(state, data):
-    from softrender import constants as C
-    from softrender.state.texture import TextureImage
-    unit = state.textures.units[0]
-    obj = unit.bound[C.GL_TEXTURE_2D]
-    obj.levels = [TextureImage(1, 1, 1, 0, C.GL_RGBA, C.GL_RGBA, np.full((1, 1, 1, 4), 255, np.uint8))]
-    obj.min_filter = C.GL_NEAREST
-    unit.enabled.add(C.GL_TEXTURE_2D)
-    for j, mode in enumerate(data["modes"]):
-        if mode is None:
-            continue
-        gen = unit.texgen[COORDS[j]]
-        gen.mode = mode
-        plane = tuple(float(v) for v in data["planes"][j])
-        gen.object_plane, gen.eye_plane = (plane, gen.eye_plane) if mode == OBJECT_LINEAR else (gen.object_plane, plane)
-        unit.texgen_enabled.add(GEN_ENABLES[j])
-    if data["texture_matrix"] is not None:
-        unit.matrix_stack.load(data["texture_matrix"])
-    state.touch()
+    gl.glLoadMatrixf(np.ascontiguousarray(data["modelview"].T))
 
 
 def mesa_feedback(gl, data):
@@ -170,7 +144,7 @@ def softrender_values(data):
     from softrender.pipeline.texcoord import texture_coordinates
     from softrender.state.texture import enabled_units
     ctx = softrender.Context(SIZE, SIZE).make_current()
-    _set_up(GL, data, ctx.state)
+    _set_up(GL, data)
     n = len(data["positions"])
     positions = np.concatenate([data["positions"], np.ones((n, 1), F32)], axis=1)
     state = ctx.state
@@ -246,11 +220,16 @@ def _mesa_current(gl, what):
     return np.array(out[:4], dtype=F32)
 
 
-def _softrender_current(state, what):
-    with np.errstate(over="ignore"):
-        if what == "secondary":
+def _softrender_current(gl, state, what):
+    """As the query answers it; the secondary colour from the state, whole (PyOpenGL sizes
+    GL_CURRENT_SECONDARY_COLOR's result 1)."""
+    if what == "secondary":
+        with np.errstate(over="ignore"):
             return np.array(state.current.secondary_color, dtype=F32)
-        return np.array(state.textures.units[what].current_texcoord, dtype=F32)
+    gl.glActiveTexture(gl.GL_TEXTURE0 + what)
+    value = np.asarray(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS), dtype=F32)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    return value
 
 
 def run_queries():
@@ -271,12 +250,133 @@ def run_queries():
     same = total = 0
     for (name, args, what), (mesa_error, mesa_value) in zip(attribute_calls(), mesa):
         getattr(GL, name)(*args)
-        error, value = GL.glGetError(), _softrender_current(ctx.state, what)
+        error, value = GL.glGetError(), _softrender_current(GL, ctx.state, what)
         ok = error == mesa_error and (value.view(np.uint32) == mesa_value.view(np.uint32)).all()
         if not ok:
             print(f"  {name}{args}: softrender {value} error {error}, llvmpipe {mesa_value} error {mesa_error}")
         same, total = same + ok, total + 1
     return [("current values of every form", same, total, 0.0)]
+
+
+# -- the cut where an attribute first appears inside glBegin/glEnd -------------------------------
+
+CUT_ATTRIBUTES = {"glTexCoord2f": (0.5, 0.5), "glMultiTexCoord2f": (0x84C1, 0.5, 0.5),
+                  "glSecondaryColor3f": (0.5, 0.5, 0.5)}
+
+
+def _two_quads(gl, call):
+    """Two smooth quads in one GL_QUADS block, the second clipped (which makes Mesa re-split the
+    quads of its draw); `call` made between them, inside glBegin/glEnd."""
+    gl.glViewport(0, 0, SIZE * 2, SIZE * 2)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    colours = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+    gl.glBegin(gl.GL_QUADS)
+    for corners in ([(-0.9, -0.9), (0.0, -0.9), (0.0, 0.9), (-0.9, 0.9)],
+                    [(0.1, -0.5), (1.5, -0.5), (0.9, 0.5), (0.1, 0.5)]):
+        for colour, corner in zip(colours, corners):
+            gl.glColor3f(*colour)
+            gl.glVertex2f(*corner)
+        if call:
+            getattr(gl, call)(*CUT_ATTRIBUTES[call])
+            call = None
+    gl.glEnd()
+    data = gl.glReadPixels(0, 0, SIZE * 2, SIZE * 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data if isinstance(data, bytes) else np.asarray(data).tobytes(), np.uint8).copy()
+
+
+def run_cuts():
+    """Mesa's vbo draws the vertices before an attribute's first call inside glBegin/glEnd as a
+    draw of their own: here the first quad then keeps its own split. Each attribute on both
+    engines; the rows fail also when Mesa no longer shows the cut (softrender should follow)."""
+    import softrender
+    from softrender import GL
+    from reference.mesa import MesaEngine
+    rows = []
+    pictures = {}
+    for call in (None, *CUT_ATTRIBUTES):
+        engine = MesaEngine(SIZE * 2, SIZE * 2)
+        try:
+            pictures["mesa", call] = _two_quads(engine.gl, call)
+        finally:
+            engine.close()
+        softrender.Context(SIZE * 2, SIZE * 2).make_current()
+        pictures["softrender", call] = _two_quads(GL, call)
+    for call in CUT_ATTRIBUTES:
+        cut_shows = bool((pictures["mesa", call] != pictures["mesa", None]).any())
+        same = pictures["softrender", call] == pictures["mesa", call]
+        rows.append((f"cut at the first {call}" + ("" if cut_shows else " (llvmpipe shows no cut)"),
+                     int(same.sum()) if cut_shows else 0, same.size, 0.0))
+    return rows
+
+
+# -- unlit GL_COLOR_SUM without textures --------------------------------------------------------
+
+_SUM_POINTS = [(-2, -2, -2), (2, -1.5, -4), (0, 2, -1.5), (-1, 1, -1.5), (1.5, 1.5, -3), (-1.5, 0, -2.5)]
+
+
+def _color_sum_scene(gl, variant):
+    """Two perspective triangles with GL_COLOR_SUM: the secondary colour per vertex (smooth or
+    flat), the current one, or from a GL_UNSIGNED_BYTE array; sums past 1 included."""
+    size = SIZE * 2
+    gl.glViewport(0, 0, size, size)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_COLOR_SUM)
+    gl.glShadeModel(gl.GL_FLAT if variant == "flat" else gl.GL_SMOOTH)
+    colours = [(0.9 - 0.15 * i, 0.1 * i, 0.5, 1.0) for i in range(6)]
+    secondary = [(0.07 * i, 0.5 - 0.05 * i, 0.9 if i % 2 else 0.1) for i in range(6)]
+    if variant == "array":
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.array(_SUM_POINTS, F32))
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, np.array(colours, F32))
+        gl.glSecondaryColorPointer(3, gl.GL_UNSIGNED_BYTE, 0, (np.array(secondary) * 255).astype(np.uint8))
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 6)
+    else:
+        if variant == "current":
+            gl.glSecondaryColor3f(0.3, 0.6, 0.9)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for point, colour, second in zip(_SUM_POINTS, colours, secondary):
+            gl.glColor4f(*colour)
+            if variant != "current":
+                gl.glSecondaryColor3f(*second)
+            gl.glVertex3f(*point)
+        gl.glEnd()
+    data = gl.glReadPixels(0, 0, size, size, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data if isinstance(data, bytes) else np.asarray(data).tobytes(), np.uint8).copy()
+
+
+def run_color_sum():
+    """Unlit GL_COLOR_SUM without textures (the sum taken per vertex) against llvmpipe's
+    fragment-stage sum: pixels equal."""
+    import softrender
+    from softrender import GL
+    from reference.mesa import MesaEngine
+    rows = []
+    for variant in ("smooth", "flat", "current", "array"):
+        engine = MesaEngine(SIZE * 2, SIZE * 2)
+        try:
+            mesa = _color_sum_scene(engine.gl, variant)
+        finally:
+            engine.close()
+        softrender.Context(SIZE * 2, SIZE * 2).make_current()
+        same = _color_sum_scene(GL, variant) == mesa
+        drawn = bool(mesa.reshape(-1, 4)[:, :3].any(axis=1).sum() > 100)
+        rows.append((f"colour sum, {variant} secondary colour" + ("" if drawn else " (nothing drawn)"),
+                     int(same.sum()) if drawn else 0, same.size, 0.0))
+    return rows
 
 
 def main(argv=None) -> int:
@@ -288,7 +388,7 @@ def main(argv=None) -> int:
     configure("llvmpipe", "osmesa")
     n = 64 if args.quick else 1024
     failed = False
-    results = [] if args.case else run_queries()
+    results = [] if args.case else run_queries() + run_cuts() + run_color_sum()
     for seed, name in enumerate(args.case or CASES):
         results += run_case(name, n, seed)
     for label, same, total, worst in results:
