@@ -1294,6 +1294,7 @@ def _set_light_model(func, pname, params, ints):
             model.color_control = C.GL_SEPARATE_SPECULAR_COLOR
         else:
             return _error(ctx, GL_INVALID_ENUM, func, args)
+        ctx.state.touch()       # with textures on it decides the varyings' layout (colour sum)
     else:
         return _error(ctx, GL_INVALID_ENUM, func, args)
 
@@ -1466,10 +1467,10 @@ glClearDepthf, glDepthRangef = glClearDepth, glDepthRange
 
 # Rasterization and per-fragment state, pixel storage, glRect and the attribute stacks
 from .gl_state_calls import *  # noqa: F401,F403,E402
-# Texture objects, images, parameters, environments, texgen and units
-from .gl_texture_calls import *  # noqa: F401,F403,E402
 # Texture coordinates and the secondary colour
 from .gl_texcoord_calls import *  # noqa: F401,F403,E402
+# Texture objects, images, parameters, environments, texgen and units
+from .gl_texture_calls import *  # noqa: F401,F403,E402
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]
