@@ -482,7 +482,7 @@ def _source_uploads(gl, image):
 
 @scene(feature=FEATURE, width=96, height=64)
 def tex_source_formats_types(gl, glu, glut):
-    """One 8x8 gradient uploaded 24 ways, a 6x4 grid of quads (GL_REPLACE, NEAREST), from the bottom left: RGBA, RGB (as bytes), BGRA, BGR of UNSIGNED_BYTE; RGBA as BYTE, UNSIGNED_SHORT, SHORT, UNSIGNED_INT, INT, FLOAT; the packed types 5_6_5, 4_4_4_4, 5_5_5_1, 1_5_5_5_REV (BGRA), 8_8_8_8, 8_8_8_8_REV (BGRA), 2_10_10_10_REV, 3_3_2; single channels RED into LUMINANCE, GREEN into RGB, BLUE (FLOAT) into RGBA; LUMINANCE_ALPHA as nested lists; ALPHA of UNSIGNED_SHORT; LUMINANCE FLOAT lists into RGBA. Signed types map negative values to 0 and the top of their range to 1; packed types show their bit depth."""
+    """One 8x8 gradient uploaded 24 ways, a 6x4 grid of quads (GL_REPLACE, NEAREST), from the bottom left: RGBA, RGB (as bytes), BGRA, BGR of UNSIGNED_BYTE; RGBA as BYTE, UNSIGNED_SHORT, SHORT, UNSIGNED_INT, INT, FLOAT; the packed types 5_6_5, 4_4_4_4, 5_5_5_1, 1_5_5_5_REV (BGRA), 8_8_8_8, 8_8_8_8_REV (BGRA), 2_10_10_10_REV, 3_3_2; single channels RED into LUMINANCE, GREEN into RGB, BLUE (FLOAT) into RGBA; LUMINANCE_ALPHA as nested lists; ALPHA of UNSIGNED_SHORT; LUMINANCE FLOAT lists into RGBA. The signed types carry the image at half their range (0..127 for BYTE, so 127 is 1); packed types show their bit depth."""
     setup_window(gl, 96, 64, BACKGROUND)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
