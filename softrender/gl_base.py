@@ -68,17 +68,6 @@ def _int_to_float(c):
     return float(f32(float(f32(f32(2.0) * f32(c) + f32(1.0))) * (1.0 / 4294967294.0)))
 
 
-def _byte_to_float(c):
-    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
-    f32 = np.float32
-    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 255.0))
-
-
-def _short_to_float(c):
-    f32 = np.float32
-    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 65535.0))
-
-
 def eye_plane(state, plane) -> tuple:
     """A plane (a, b, c, d) given in object coordinates, in eye coordinates as glClipPlane and
     glTexGen(GL_EYE_PLANE) store it: Mesa converts it to float and multiplies the row vector by
@@ -89,3 +78,14 @@ def eye_plane(state, plane) -> tuple:
         inverse = invert(state.stacks[_C.GL_MODELVIEW].top)[0]
         eye = transform_plane(np.asarray(plane, dtype=np.float32), inverse)
     return tuple(float(v) for v in eye)
+
+
+def _byte_to_float(c):
+    """Mesa's BYTE_TO_FLOAT: (2c + 1) / 255, in float."""
+    f32 = np.float32
+    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 255.0))
+
+
+def _short_to_float(c):
+    f32 = np.float32
+    return float(f32(f32(2.0) * f32(c) + f32(1.0)) * f32(1.0 / 65535.0))

@@ -33,7 +33,7 @@ from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
 from .state import queries
 from .state.texture import (BIND_TARGETS, CUBE_FACES, MAX_COMBINED_TEXTURE_IMAGE_UNITS,
-                            MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage)
+                            MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage, TextureObject)
 
 INT_MAX = 2147483647
 # Mesa's level counts (llvmpipe: 16384 for 1D, 2D and cube maps, 2048 for 3D)
@@ -79,7 +79,6 @@ def _image_object(state, target: int):
     textures = state.textures
     if target in PROXIES:
         if target not in textures.proxies:
-            from .state.texture import TextureObject
             textures.proxies[target] = TextureObject(0, PROXIES[target])
         return textures.proxies[target]
     return textures.unit.bound[_base_target(target)]
@@ -102,7 +101,6 @@ def glGenTextures(n):
     names = np.zeros(n, dtype=np.uint32)
     if _outside(ctx, glGenTextures, (n,)):
         return names[0] if n == 1 else names
-    from .state.texture import TextureObject
     objects = ctx.state.textures.objects
     name = max(objects, default=0) + 1
     for i in range(n):
@@ -123,8 +121,8 @@ def glBindTexture(target, texture):
     ctx.state.touch()
 
 
-def _names(func, n, textures, args):
-    """glDeleteTextures / glPrioritizeTextures' name array: (n, names) or one array (PyOpenGL)."""
+def _names(n, textures):
+    """glDeleteTextures / glPrioritizeTextures' count and the first n names of their array."""
     values = _arguments.as_array(textures, _arguments.GLuint).reshape(-1)
     return int(n), values[:max(int(n), 0)]
 
@@ -138,7 +136,7 @@ def glDeleteTextures(n, textures=None):
     ctx = _setter(glDeleteTextures, args)
     if ctx is None:
         return
-    count, names = _names(glDeleteTextures, n, textures, args)
+    count, names = _names(n, textures)
     if count < 0:
         return _error(ctx, GL_INVALID_VALUE, glDeleteTextures, args)
     for name in names.tolist():
@@ -183,7 +181,7 @@ def glPrioritizeTextures(n, textures, priorities):
     ctx = _setter(glPrioritizeTextures, args)
     if ctx is None:
         return
-    count, names = _names(glPrioritizeTextures, n, textures, args)
+    count, names = _names(n, textures)
     if count < 0:
         return _error(ctx, GL_INVALID_VALUE, glPrioritizeTextures, args)
     values = _arguments.as_array(priorities, _arguments.GLfloat).reshape(-1)
@@ -346,16 +344,14 @@ def _strip_border(state, width, height, depth):
 def _new_image(state, internal_format, width, height, depth, format_, type_, pixels, func,
                unpack_state) -> TextureImage:
     """The TextureImage of a client image (`pixels` as PyOpenGL converted it), stored as Mesa
-    stores it; data None gives an image of zero texels (GL leaves it undefined; zeros take no
-    memory until written)."""
+    stores it; data None gives an image of zeros as stored (GL leaves it undefined), one texel
+    broadcast, which takes no memory until a sub-image writes it (_write_region copies it)."""
     unpack = _pixel_unpack()
     swapped = bool(state.unpack.swap_bytes)
     sizes = unpack.texel_sizes(internal_format, format_, type_, swapped)
     if pixels is None:
         zero = unpack.store(internal_format, np.zeros((1, 1, 1, 4), np.float32))
-        texels = np.zeros((depth, height, width, 4), dtype=np.uint8)
-        if zero.texels.any():
-            texels[...] = zero.texels.reshape(4)
+        texels = np.broadcast_to(zero.texels.reshape(4), (depth, height, width, 4))
         stored = unpack.stored_format(internal_format, format_, type_, swapped)
         return TextureImage(width, height, depth, 0, internal_format, zero.base_format, texels,
                             stored, sizes)
@@ -516,12 +512,27 @@ def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, dep
                    (width, height, depth), format, type, pixels)
 
 
-def _framebuffer_rgba(ctx, x, y, width, height) -> np.ndarray:
-    """The read buffer's colour in (x, y, width, height) as float32 RGBA (1, h, w, 4) after
-    pixel transfer, as glCopyTex* read it (pixels outside the framebuffer read as 0)."""
+# Stored formats whose channels llvmpipe's copy (a blit from the RGBA8 colour buffer) fills
+# with the top bits of each 8-bit value, where glTexImage rounds: measured for every 1.x
+# internal format over all 256 values. The others agree with glTexImage's conversion, but for
+# GL_R3_G3_B2, whose copy follows neither rule (24 of 256 values a channel differ from rounding).
+TRUNCATING_COPIES = {C.GL_RGB5_A1: (5, 5, 5, 1), C.GL_RGB5: (5, 5, 5, 8)}
+
+
+def _copied(ctx, internal_format, x, y, width, height, stored_as=None):
+    """The read buffer's colour in (x, y, width, height) stored as an image of
+    `internal_format` (or of a sub-image's `stored_as` format) as glCopyTex* stores it: pixels
+    outside the framebuffer read as 0; with pixel transfer on, Mesa's float path."""
     colour = ctx.framebuffer.read(int(x), int(y), int(width), int(height), "color")
-    rgba = colour.reshape(1, int(height), int(width), 4).astype(np.float32) * np.float32(1.0 / 255.0)
-    return _pixel_unpack().transfer_colour(rgba, ctx.state.pixel_transfer)
+    colour = colour.reshape(1, int(height), int(width), 4).astype(np.int64)
+    unpack, transfer = _pixel_unpack(), ctx.state.pixel_transfer
+    sized = stored_as or unpack.stored_format(internal_format)
+    if sized in TRUNCATING_COPIES and not pixel_pack.colour_transfer(transfer):
+        bits = np.array(TRUNCATING_COPIES[sized])
+        rgba = (colour >> (8 - bits)).astype(np.float32) / ((1 << bits) - 1).astype(np.float32)
+    else:
+        rgba = unpack.transfer_colour(colour.astype(np.float32) * np.float32(1.0 / 255.0), transfer)
+    return unpack.store(internal_format, rgba, stored_as)
 
 
 def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
@@ -562,7 +573,7 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
     width -= 2 * border
     if dims > 1:
         height -= 2 * border
-    stored = _pixel_unpack().store(internal_format, _framebuffer_rgba(ctx, x, y, width, height))
+    stored = _copied(ctx, internal_format, x, y, width, height)
     obj = _image_object(state, target)
     image = TextureImage(width, height, 1, 0, internal_format, stored.base_format, stored.texels,
                          stored.stored_format, _pixel_unpack().texel_sizes(internal_format))
@@ -607,8 +618,7 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
     if clipped is None:
         return
     x, y, width, height, offsets = clipped
-    stored = _pixel_unpack().store(image.internal_format, _framebuffer_rgba(ctx, x, y, width, height),
-                                   image.stored_format)
+    stored = _copied(ctx, image.internal_format, x, y, width, height, image.stored_format)
     _write_region(state, obj, target, level, image, offsets, stored.texels)
 
 
