@@ -168,13 +168,12 @@ def data_bytes(data, type_) -> bytes | None:
     return _arguments.as_array(data, ctype).tobytes()
 
 
-def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
-    """The pixels argument of glTexImage1D/2D/3D, glTexSubImage* and glDrawPixels as PyOpenGL
-    converts it, before GL sees the call (OpenGL/GL/images.py ImageInputConverter): first the
-    pack pixel-store parameters it sets with glPixelStorei (no pack byte swapping or LSB first;
-    for `rank`, the image's dimensions + 1, 2: row length and skipped rows 0, 3: skipped images
-    and image height 0; each: pack alignment 1), then the data (data_bytes: KeyError for an
-    unknown type)."""
+def pyopengl_image_input(state, rank):
+    """The pack pixel-store parameters PyOpenGL's image wrappers (glTexImage1D/2D/3D,
+    glTexSubImage*, glDrawPixels, glGetTexImage) set with glPixelStorei before each call
+    (OpenGL/GL/images.py): no pack byte swapping or LSB first, and for `rank` (the image's
+    dimensions + 1) 2: row length and skipped rows 0, 3: skipped images and image height 0;
+    each: pack alignment 1."""
     pack = state.pack
     pack.swap_bytes = pack.lsb_first = 0
     if rank == 2:
@@ -182,6 +181,13 @@ def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
     elif rank == 3:
         pack.skip_images = pack.image_height = 0
     pack.alignment = 1
+
+
+def pyopengl_pixels(state, rank, data, type_) -> bytes | None:
+    """The pixels argument of glTexImage*, glTexSubImage* and glDrawPixels as PyOpenGL converts
+    it before GL sees the call (ImageInputConverter): first the pack parameters it sets
+    (pyopengl_image_input), then the data (data_bytes: KeyError for an unknown type)."""
+    pyopengl_image_input(state, rank)
     return data_bytes(data, type_)
 
 
@@ -356,10 +362,11 @@ def _colour(elements: np.ndarray, format_, type_, transfer, swapped) -> Unpacked
 
 
 def _indices(elements: np.ndarray, type_) -> np.ndarray:
-    """Colour or stencil indices as integers: integer types as they are, floats truncated."""
+    """Colour or stencil indices as Mesa's GLuint indices: integer types as they are (signed
+    ones wrapping), floats truncated."""
     if type_ in (C.GL_FLOAT, GL_HALF_FLOAT):
-        return np.trunc(np.nan_to_num(elements.astype(np.float64))).clip(-2**31, 2**31 - 1).astype(np.int64)
-    return elements.astype(np.int64)
+        elements = np.trunc(np.nan_to_num(elements.astype(np.float64))).clip(-2**31, 2**31 - 1)
+    return elements.astype(np.int64) & 0xFFFFFFFF
 
 
 # ---------------------------------------------------------------------------------------------
@@ -387,7 +394,7 @@ def shift_offset(indices: np.ndarray, transfer) -> np.ndarray:
         return indices
     shift = transfer.index_shift
     shifted = (indices << shift) if shift >= 0 else (indices >> -shift)
-    return shifted + transfer.index_offset
+    return (shifted + transfer.index_offset) & 0xFFFFFFFF           # GLuint arithmetic
 
 
 def index_to_rgba(indices: np.ndarray, transfer) -> np.ndarray:
@@ -451,7 +458,18 @@ def unpack_image(state, width, height, depth, format_, type_, data, *, what="glT
     indices = shift_offset(indices, pixel_transfer)
     if format_ == C.GL_STENCIL_INDEX:
         return map_stencil(indices, pixel_transfer)
-    return index_to_rgba(indices, pixel_transfer)
+    return _index_colours(index_to_rgba(indices, pixel_transfer), type_, bool(store.swap_bytes))
+
+
+def _index_colours(rgba: np.ndarray, type_, swapped) -> UnpackedImage:
+    """Colours looked up from indices, as Mesa's texture store takes them: clamped and rounded
+    to bytes (_mesa_unpack_color_index_to_rgba_ubyte), an RGBA/GL_UNSIGNED_BYTE image; no
+    colour scale, bias or map applies to them."""
+    values = quantize(rgba, 8)
+    image = (values.astype(F32) * _INV_255).view(UnpackedImage)
+    image.source = Source("unorm", values, (8,) * 4, "RGBA8")
+    image.client = (C.GL_COLOR_INDEX, type_, swapped)
+    return image
 
 
 # ---------------------------------------------------------------------------------------------
@@ -704,3 +722,127 @@ def store_texels(internal_format, rgba: np.ndarray):
     TextureImage's base_format and texels (see `store`)."""
     stored = store(internal_format, rgba)
     return stored.base_format, stored.texels
+
+
+def stored_bits(stored_format) -> tuple:
+    """The bits of each stored channel of a sized format store() chose."""
+    return _STORED_FORMATS[stored_format][1]
+
+
+def stored_channels(image) -> np.ndarray:
+    """The stored channels of a TextureImage that keeps only its 8-bit texels (stored None)."""
+    sized = image.stored_format or image.internal_format
+    bits = stored_bits(sized)
+    picked = image.texels[..., list(_STORED_FROM[image.base_format])].astype(np.int64)
+    return np.stack([unorm_to_unorm(picked[..., k], 8, b) for k, b in enumerate(bits)], axis=-1)
+
+
+def quantize_channels(f: np.ndarray, bits) -> np.ndarray:
+    """Float channels (..., k) as unsigned normalised integers of `bits` each (quantize)."""
+    return np.stack([quantize(f[..., k], b) for k, b in enumerate(bits)], axis=-1)
+
+
+# ---------------------------------------------------------------------------------------------
+# glGetTexImage: stored texels back out
+
+def _stored_layout_out(stored_format) -> str:
+    """The source cases of _mesa_format_convert for a texture's format."""
+    if stored_format in _RGBA8_STORES:
+        return "RGBA8"
+    return "packed" if stored_format in _PACKED_STORES else "array"
+
+
+def _dst_layout(format_, type_) -> str:
+    if (format_, type_) == (C.GL_RGBA, C.GL_FLOAT):
+        return "RGBA32F"
+    if (format_, type_) in ((C.GL_RGBA, C.GL_UNSIGNED_BYTE), (C.GL_RGBA, C.GL_UNSIGNED_INT_8_8_8_8_REV)):
+        return "RGBA8"
+    if type_ in PACKED_TYPES:
+        return "array" if PACKED_TYPES[type_][1] == (8, 8, 8, 8) else "packed"
+    return "array"
+
+
+def _rebased_source(image):
+    """The image's stored values as RGBA (d, h, w, 4) with each channel's bits, as glGetTexImage
+    reads them (Mesa's rebase: luminance and intensity (L, 0, 0, 1), luminance-alpha (L, 0, 0, A),
+    alpha (0, 0, 0, A), RGB alpha 1); and whether Mesa rebases (no fast paths then)."""
+    sized = image.stored_format or image.internal_format
+    bits = stored_bits(sized)
+    stored = image.stored if image.stored is not None else stored_channels(image)
+    base = image.base_format
+    rgba = np.zeros(stored.shape[:-1] + (4,), dtype=np.int64)
+    rgba_bits = [bits[0]] * 4
+    for channel, k in zip(_STORED_FROM[base], range(len(bits))):
+        rgba[..., channel] = stored[..., k]
+        rgba_bits[channel] = bits[k]
+    if base in (_I, _L, _LA):
+        rgba[..., 1:3] = 0
+        if base == _I:
+            rgba[..., 3] = 0
+    if 3 not in _STORED_FROM[base] or base == _I:
+        rgba_bits[3] = max(bits)
+        rgba[..., 3] = (1 << rgba_bits[3]) - 1
+    return rgba, tuple(rgba_bits), base in (_I, _L, _LA)
+
+
+def _to_dst_type(source: Source, channel: int, type_) -> np.ndarray:
+    """One channel converted to an array type as _mesa_swizzle_and_convert does."""
+    values = source.values[..., channel]
+    if type_ in (C.GL_FLOAT, GL_HALF_FLOAT):
+        return source_to_float(source)[..., channel]
+    dtype = np.dtype(BASIC_TYPES[type_])
+    bits = dtype.itemsize * 8 - (1 if dtype.kind == "i" else 0)
+    if source.kind == "float":
+        if dtype.kind == "u":
+            return quantize(values, bits)
+        f = np.clip(np.nan_to_num(values.astype(F32)), F32(-1.0), F32(1.0))
+        return np.rint(f * F32(2.0 ** bits - 1.0)).astype(np.int64)
+    return unorm_to_unorm(values, source.bits[channel], bits)
+
+
+def unstore(image, format_, type_) -> np.ndarray:
+    """glGetTexImage's values for a colour `format_` (RGBA, BGRA, RGB, BGR, RED.., LUMINANCE,
+    LUMINANCE_ALPHA) and `type_`, from the stored channels as Mesa converts them
+    (_mesa_format_convert from the texture's format, with glGetTexImage's rebase; luminance
+    through float): (d, h, w, n)
+    values, or (d, h, w) pixels of a packed type, in the type's numeric range (pixel_pack's
+    colour_values' shapes), no pixel transfer."""
+    rgba, bits, rebase = _rebased_source(image)
+    texture = _stored_layout_out(image.stored_format or image.internal_format)
+    source = Source("unorm", rgba, bits, texture)
+    channels = list(_READ_CHANNELS[format_])
+    dst = _dst_layout(format_, type_)
+    fields = PACKED_TYPES[type_][1] if type_ in PACKED_TYPES else None
+    if format_ in LUMINANCE_FORMATS:
+        # Mesa reads luminance through float (its clamp is a transfer operation): 5 bits 7 -> 58
+        f = Source("float", source_to_float(source), (32,) * 4, "RGBA32F")
+        out = [_to_dst_type(f, c, type_) for c in channels]
+    elif not rebase and dst == "RGBA32F":
+        out = [source_to_float(source)[..., c] for c in channels]
+    elif not rebase and dst == "RGBA8":
+        out = [unorm_to_unorm(rgba[..., c], bits[c], 8) for c in channels]
+    elif not rebase and fields is not None and dst == "packed" and texture == "RGBA8":
+        out = [unorm_to_unorm(rgba[..., c], 8, b) for c, b in zip(channels, fields)]
+    elif texture != "packed" and dst != "packed":
+        out = [_to_dst_type(source, c, type_) if fields is None else unorm_to_unorm(rgba[..., c], bits[c], 8)
+               for c in channels]
+    else:
+        widest = max(fields) if fields else np.dtype(BASIC_TYPES[type_]).itemsize * 8
+        signed = fields is None and np.dtype(BASIC_TYPES[type_]).kind in "if"
+        if signed or widest > 8:
+            f = source_to_float(source)
+            if fields is None:
+                out = [_to_dst_type(Source("float", f, (32,) * 4, "RGBA32F"), c, type_) for c in channels]
+            else:
+                out = [util_pack_float(f[..., c], b) for c, b in zip(channels, fields)]
+        else:
+            eight = [unorm_to_unorm(rgba[..., c], bits[c], 8) for c in channels]
+            out = eight if fields is None else [unorm_to_unorm(e, 8, b) for e, b in zip(eight, fields)]
+    values = np.stack(out, axis=-1)
+    if fields is not None:
+        from .pixel_pack import _pack_fields
+        return _pack_fields(values.astype(np.int64), type_)
+    return values
+
+
+_READ_CHANNELS = {**COLOR_FORMATS, C.GL_LUMINANCE: (0,), C.GL_LUMINANCE_ALPHA: (0, 3)}

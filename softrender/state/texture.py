@@ -62,6 +62,9 @@ class TextureImage:
     texels: np.ndarray | None   # None for a proxy target's image (sizes only)
     stored_format: int = 0      # the sized format Mesa stores it in (pixel_unpack.stored_format)
     sizes: dict = field(default_factory=dict)   # GL_TEXTURE_*_SIZE -> bits, as Mesa reports them
+    # the exact stored channels (pixel_unpack.store; glGetTexImage reads them through
+    # pixel_unpack.unstore); None where only the 8-bit texels hold the image
+    stored: np.ndarray | None = None
 
 
 @dataclass
