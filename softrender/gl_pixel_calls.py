@@ -126,8 +126,8 @@ def glDrawPixels(width, height, format, type, pixels):
 def _unpacked(state, width, height, format_, type_, data):
     """(kind, image) for pixel_path.draw_image: the image unpacked with pixel transfer applied."""
     kind = {C.GL_DEPTH_COMPONENT: "depth", C.GL_STENCIL_INDEX: "stencil"}.get(format_, "color")
-    return kind, pixel_unpack.unpack_image(state, width, height, 1, format_, type_, data,
-                                           what="glDrawPixels")[0]
+    image = pixel_unpack.unpack_image(state, width, height, 1, format_, type_, data, what="glDrawPixels")[0]
+    return kind, (image if kind == "color" else image[..., 0])      # depth, stencil: channel 0
 
 
 # -- glCopyPixels ------------------------------------------------------------------------------------
