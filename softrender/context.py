@@ -267,7 +267,7 @@ class Context:
         it is, and both under colour material."""
         state = self.state
         add_color = self.batch_colors.append
-        if not state.lighting:
+        if not (state.lighting or texgen_needs_normals(state)):
             positions = self.batch_positions
             pack_position = _VERTEX.pack
 
@@ -281,7 +281,8 @@ class Context:
             return sink
         lit = self.batch_lit
         pack = _LIT_VERTEX.pack
-        track_color = C.GL_COLOR_MATERIAL in state.enabled
+        # unlit vertices carry normals for texgen (sphere, normal and reflection maps) and colours
+        track_color = C.GL_COLOR_MATERIAL in state.enabled or not state.lighting
 
         def lit_sink(x, y, z, w):
             nonlocal lit
@@ -544,7 +545,7 @@ class Context:
             colors = np.ones((n, 4), dtype=np.float32)
             colors[:, :color_elements.shape[1]] = color_elements
         normals = None
-        if state.lighting:
+        if state.lighting or texgen_needs_normals(state):
             if C.GL_NORMAL_ARRAY not in state.client_enabled:
                 normals = np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (n, 3))
             elif state.pointers[C.GL_NORMAL_ARRAY].data is None:

@@ -109,7 +109,7 @@ def _lit_colour(state, obj):
     colours = np.asarray([state.color], dtype=F32)
     normals = np.asarray([state.normal], dtype=F32)
     front, _ = light_vertices(state, positions, colours, normals)
-    return tuple(float(c) for c in front[0])
+    return tuple(float(c) for c in front[0, :4])     # the primary colour (secondary apart)
 
 
 def _unit_texcoords(state, positions=None):

@@ -36,22 +36,8 @@ import probe_fragment  # noqa: E402
 
 
 def render_both(draw, w, h):
-    """probe_fragment.render_both, with the texture calls standing in on softrender's side
-    where its GL does not have them yet (tools/texture_shim.py)."""
-    from softrender import GL
-    draw = _from_defaults(draw)
-    if hasattr(GL, "glTexImage2D"):
-        return probe_fragment.render_both(draw, w, h)
-    from texture_shim import TextureShim
-    original = probe_fragment._softrender
-
-    def shimmed(w, h):
-        return TextureShim(original(w, h))
-    probe_fragment._softrender = shimmed
-    try:
-        return probe_fragment.render_both(draw, w, h)
-    finally:
-        probe_fragment._softrender = original
+    """probe_fragment.render_both with the texture defaults applied first."""
+    return probe_fragment.render_both(_from_defaults(draw), w, h)
 
 F32 = np.float32
 BASE_FORMATS = ("GL_ALPHA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_INTENSITY", "GL_RGB", "GL_RGBA")

@@ -389,3 +389,16 @@ def texgen_needs_eye(state) -> bool:
         return any(mode in _EYE_TEXGEN for index, _, _ in enabled_units(state)
                    for _, mode in units[index].generated())
     return state.derived("texgen_needs_eye", build)
+
+
+_NORMAL_TEXGEN = (C.GL_SPHERE_MAP, C.GL_REFLECTION_MAP, C.GL_NORMAL_MAP)
+
+
+def texgen_needs_normals(state) -> bool:
+    """Whether a texturing unit generates coordinates from the normal: then vertices carry
+    their normals while lighting is off too."""
+    def build(state):
+        units = state.textures.units
+        return any(mode in _NORMAL_TEXGEN for index, _, _ in enabled_units(state)
+                   for _, mode in units[index].generated())
+    return state.derived("texgen_needs_normals", build)
