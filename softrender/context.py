@@ -18,7 +18,7 @@ from .pipeline import draw
 from .pipeline.assemble import Primitives
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import State
-from .state.texture import enabled_units
+from .state.texture import enabled_units, texgen_needs_normals
 
 _current = None
 # Functions to tell which callable receives glVertex* now (softrender.GL registers one): the
