@@ -334,124 +334,122 @@ def _row_span(ints, t, py):
     return _span(ints[t, e + 8], ints[t, e + 9] * py + ints[t, e + 10], ints[t, e + 11], lo, hi)
 
 
-@kernel(inline="always")
-def _band_two_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base,
-                   ivals, fvals, stipple, tex_ints, tex_floats, texels):
-    """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes: coverage,
-    stipple, stencil and depth, marking in `owner` each pixel's last triangle t whose fragment
-    passed (as base + t: values below `base` are older draws'); then each marked pixel's colour
-    from its triangle's planes, once. Right because a fragment's colour here depends neither on
-    the colour under it nor decides whether the fragment survives."""
-    height = color.shape[0]
-    width = color.shape[1]
-    zspan = np.empty(width + 1, dtype=np.uint32)
-    first = np.full(y_hi - y_lo, width, dtype=np.int64)   # each row's marked pixels lie in first..last
-    last = np.full(y_hi - y_lo, -1, dtype=np.int64)
-    tests = key.depth_test or key.stencil
-    for t in range(rows.shape[0]):
-        if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
-            continue
-        zo = np.float32(floats[t, F_Z])
-        zdx = np.float32(floats[t, F_Z + 1])
-        zdy = np.float32(floats[t, F_Z + 2])
-        zoff = np.float32(floats[t, F_ZOFF])
-        for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
-            lo, hi = _row_span(ints, t, py)
-            if lo > hi:
-                continue
-            orow = owner[py]
-            if tests:
-                _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
-            passed = False
-            for px in range(lo, hi + 1):
-                if key.stipple and not stipple[py & 31, px & 31]:
-                    continue
-                if tests and not depth_stencil(key, depth, stencil, ivals, px, py, zspan[px - lo]):
-                    continue
-                orow[px] = np.int32(base + t)
-                passed = True
-            if passed:
-                r = py - y_lo
-                first[r] = min(first[r], lo)
-                last[r] = max(last[r], hi)
-    if key.color_write == 0:
-        return
-    work = np.empty((key.texture + 3, 4), dtype=np.float32)
-    lods = np.full((key.texture, 7), -1.0)
-    for r in range(y_hi - y_lo):
-        py = y_lo + r
-        orow = owner[py]
-        for px in range(first[r], last[r] + 1):
-            t = orow[px] - base
-            if t >= 0:
-                cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
-                if key.texture:
-                    cr, cg, cb, ca = _textured(key, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
-                                               tex_ints, tex_floats, texels, work, lods)
-                write_color(key, color, ivals, px, py, shade(key, fvals, cr, cg, cb, ca, fogc))
-
-
-@kernel(inline="always")
-def _band_one_pass(key, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals,
-                   stipple, tex_ints, tex_floats, texels):
-    """Rows y_lo..y_hi-1 of every triangle, in submission order, each fragment shaded and taken
-    through the whole chain as it comes: alpha test, stencil and depth, blend or logic op, mask."""
-    height = color.shape[0]
-    width = color.shape[1]
-    zspan = np.empty(width + 1, dtype=np.uint32)
-    work = np.empty((key.texture + 3, 4), dtype=np.float32)
-    lods = np.full((key.texture, 7), -1.0)
-    tests = key.depth_test or key.stencil
-    for t in range(rows.shape[0]):
-        if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
-            continue
-        zo = np.float32(floats[t, F_Z])
-        zdx = np.float32(floats[t, F_Z + 1])
-        zdy = np.float32(floats[t, F_Z + 2])
-        zoff = np.float32(floats[t, F_ZOFF])
-        for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
-            lo, hi = _row_span(ints, t, py)
-            if lo > hi:
-                continue
-            if tests:
-                _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
-            for px in range(lo, hi + 1):
-                if key.stipple and not stipple[py & 31, px & 31]:
-                    continue
-                cr, cg, cb, ca, fogc = _varyings(key, floats, t, interp, px, height - 1 - py)
-                if key.texture:
-                    cr, cg, cb, ca = _textured(key, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
-                                               tex_ints, tex_floats, texels, work, lods)
-                packed = shade(key, fvals, cr, cg, cb, ca, fogc)
-                if key.alpha_test and not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
-                    continue
-                if tests and not depth_stencil(key, depth, stencil, ivals, px, py, zspan[px - lo]):
-                    continue
-                write_color(key, color, ivals, px, py, packed)
-
-
 def _band_kernel(key: FragmentKey):
     """The band loop compiled for one fragment key, in the order the key needs (cached on disk
     per key: numba keys a closure's cache entry by the values it closes over, plain ints here).
-    The operations a key leaves out are not in the compiled loop at all."""
+
+    The loops are the closures' own bodies, and every test of an operation that has a helper of
+    its own reads a closed-over int (texture, stipple_on, tests, alpha_test): numba prunes such a
+    branch before it inlines or types anything, so an operation the key leaves out is not in the
+    compiled loop at all and costs no compile time either (the sampler is a large function:
+    typing it for every untextured key cost 3-5 s each). The loops are not inline helpers called
+    by the closures for the same reason: numba's inliner copies a callee's IR block by block with
+    its whole scope, and the band loop is the largest IR there is (9 s of every variant's 15)."""
     (depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on,
      texture, tex_lod, csum) = (int(v) for v in key)
+    tests = int(depth_test or stencil_on)
 
     @kernel(nogil=True)
     def one_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple,
                  tex_ints, tex_floats, texels):
+        """Rows y_lo..y_hi-1 of every triangle, in submission order, each fragment shaded and
+        taken through the whole chain as it comes: alpha test, stencil and depth, blend or logic
+        op, mask."""
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
                         color_write, stipple_on, texture, tex_lod, csum)
-        _band_one_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, ivals, fvals, stipple,
-                       tex_ints, tex_floats, texels)
+        height = color.shape[0]
+        width = color.shape[1]
+        zspan = np.empty(width + 1, dtype=np.uint32)
+        work = np.empty((texture + 3, 4), dtype=np.float32)
+        lods = np.full((texture, 7), -1.0)
+        for t in range(rows.shape[0]):
+            if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
+                continue
+            zo = np.float32(floats[t, F_Z])
+            zdx = np.float32(floats[t, F_Z + 1])
+            zdy = np.float32(floats[t, F_Z + 2])
+            zoff = np.float32(floats[t, F_ZOFF])
+            for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
+                lo, hi = _row_span(ints, t, py)
+                if lo > hi:
+                    continue
+                if tests:
+                    _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
+                for px in range(lo, hi + 1):
+                    if stipple_on:
+                        if not stipple[py & 31, px & 31]:
+                            continue
+                    cr, cg, cb, ca, fogc = _varyings(k, floats, t, interp, px, height - 1 - py)
+                    if texture:
+                        cr, cg, cb, ca = _textured(k, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
+                                                   tex_ints, tex_floats, texels, work, lods)
+                    packed = shade(k, fvals, cr, cg, cb, ca, fogc)
+                    if alpha_test:
+                        if not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
+                            continue
+                    if tests:
+                        if not depth_stencil(k, depth, stencil, ivals, px, py, zspan[px - lo]):
+                            continue
+                    write_color(k, color, ivals, px, py, packed)
 
     @kernel(nogil=True)
     def two_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple,
                  tex_ints, tex_floats, texels):
+        """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes: coverage,
+        stipple, stencil and depth, marking in `owner` each pixel's last triangle t whose
+        fragment passed (as base + t: values below `base` are older draws'); then each marked
+        pixel's colour from its triangle's planes, once. Right because a fragment's colour here
+        depends neither on the colour under it nor decides whether the fragment survives."""
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
                         color_write, stipple_on, texture, tex_lod, csum)
-        _band_two_pass(k, rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base,
-                       ivals, fvals, stipple, tex_ints, tex_floats, texels)
+        height = color.shape[0]
+        width = color.shape[1]
+        zspan = np.empty(width + 1, dtype=np.uint32)
+        first = np.full(y_hi - y_lo, width, dtype=np.int64)   # each row's marked pixels lie in first..last
+        last = np.full(y_hi - y_lo, -1, dtype=np.int64)
+        for t in range(rows.shape[0]):
+            if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
+                continue
+            zo = np.float32(floats[t, F_Z])
+            zdx = np.float32(floats[t, F_Z + 1])
+            zdy = np.float32(floats[t, F_Z + 2])
+            zoff = np.float32(floats[t, F_ZOFF])
+            for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
+                lo, hi = _row_span(ints, t, py)
+                if lo > hi:
+                    continue
+                orow = owner[py]
+                if tests:
+                    _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
+                passed = False
+                for px in range(lo, hi + 1):
+                    if stipple_on:
+                        if not stipple[py & 31, px & 31]:
+                            continue
+                    if tests:
+                        if not depth_stencil(k, depth, stencil, ivals, px, py, zspan[px - lo]):
+                            continue
+                    orow[px] = np.int32(base + t)
+                    passed = True
+                if passed:
+                    r = py - y_lo
+                    first[r] = min(first[r], lo)
+                    last[r] = max(last[r], hi)
+        if color_write == 0:
+            return
+        work = np.empty((texture + 3, 4), dtype=np.float32)
+        lods = np.full((texture, 7), -1.0)
+        for r in range(y_hi - y_lo):
+            py = y_lo + r
+            orow = owner[py]
+            for px in range(first[r], last[r] + 1):
+                t = orow[px] - base
+                if t >= 0:
+                    cr, cg, cb, ca, fogc = _varyings(k, floats, t, interp, px, height - 1 - py)
+                    if texture:
+                        cr, cg, cb, ca = _textured(k, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
+                                                   tex_ints, tex_floats, texels, work, lods)
+                    write_color(k, color, ivals, px, py, shade(k, fvals, cr, cg, cb, ca, fogc))
 
     return one_pass if key.one_pass else two_pass
 

@@ -500,16 +500,14 @@ def _aos_sample(ti, texels, level, linear, s, t, r):
         return _lerp_lanes(ws, _spread(texels[off + x0]), _spread(texels[off + x1]))
     y0, y1, wt = _aos_linear_coord(t, h, ti[T_WRAP_T])
     z0, z1, wr = _aos_linear_coord(r, d, ti[T_WRAP_R]) if dims > 2 else (0, 0, 0)
-    v = _lerp_lanes(wt, _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y0, z0)),
-                                    _spread(_texel(texels, off, w, h, x1, y0, z0))),
-                    _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y1, z0)),
-                                _spread(_texel(texels, off, w, h, x1, y1, z0))))
-    if dims == 3:
-        v1 = _lerp_lanes(wt, _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y0, z1)),
-                                         _spread(_texel(texels, off, w, h, x1, y0, z1))),
-                         _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y1, z1)),
-                                     _spread(_texel(texels, off, w, h, x1, y1, z1))))
-        v = _lerp_lanes(wr, v, v1)
+    v = np.uint64(0)
+    for layer in range(2 if dims == 3 else 1):    # one inlined bilinear step for both layers
+        z = z1 if layer else z0
+        vl = _lerp_lanes(wt, _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y0, z)),
+                                         _spread(_texel(texels, off, w, h, x1, y0, z))),
+                         _lerp_lanes(ws, _spread(_texel(texels, off, w, h, x0, y1, z)),
+                                     _spread(_texel(texels, off, w, h, x1, y1, z))))
+        v = _lerp_lanes(wr, v, vl) if layer else vl
     return v
 
 
@@ -633,11 +631,13 @@ def sample(ti, tf, texels, s, t, r, level0, level1, frac, minified):
     if not use_mip:
         level1 = level0 = ti[T_FIRST]
     if ti[T_AOS]:
-        v = _aos_sample(ti, texels, level0, linear, s, t, r)
+        f8 = np.int64(0)
         if use_mip and ti[T_MIP] == 2 and level1 != level0:
             f8 = np.int64(np.float32(frac * np.float32(256.0)))
-            if f8 > 0:
-                v = _lerp_lanes(f8, v, _aos_sample(ti, texels, level1, linear, s, t, r))
+        v = np.uint64(0)
+        for i in range(2 if f8 > 0 else 1):   # one inlined sampler for both levels: half the compile time
+            vi = _aos_sample(ti, texels, level1 if i else level0, linear, s, t, r)
+            v = _lerp_lanes(f8, v, vi) if i else vi
         return _lane(v, 0), _lane(v, 1), _lane(v, 2), _lane(v, 3)
     out = np.zeros(4, np.float32)
     for k in range(4):
@@ -678,7 +678,7 @@ def _argument(ti, tf, work, slot, n_units, src, op, k):
     return np.float32(v)
 
 
-@kernel(inline="always")
+@kernel()
 def _combine(ti, tf, work, slot, n_units, mode, src_at, op_at, k):
     a0 = _argument(ti, tf, work, slot, n_units, ti[src_at], ti[op_at], k)
     if mode == M_REPLACE:
@@ -736,9 +736,9 @@ def environment(ti_all, tf_all, work, n_units, r, g, b, a):
             work[out, k] = _clamp01(np.float32(v * rs)) if rs != 1.0 else v
         # DOT3_RGBA puts the dot product into alpha too, scaled by the alpha scale (measured)
         if mode_rgb == M_DOT3_RGBA:
-            v = _clamp01(_combine(ti, tf, work, slot, n_units, mode_rgb, T_SRC_RGB, T_OP_RGB, 0))
+            v = _clamp01(_combine(ti, tf, work, slot, n_units, mode_rgb, T_SRC_RGB, T_OP_RGB, np.int64(0)))
         else:
-            v = _clamp01(_combine(ti, tf, work, slot, n_units, ti[T_MODE_A], T_SRC_A, T_OP_A, 3))
+            v = _clamp01(_combine(ti, tf, work, slot, n_units, ti[T_MODE_A], T_SRC_A, T_OP_A, np.int64(3)))
         sa = np.float32(tf[F_ALPHA_SCALE])
         work[out, 3] = _clamp01(np.float32(v * sa)) if sa != 1.0 else v
         for k in range(4):
