@@ -25,6 +25,7 @@ from .state import queries, transform
 from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
 from . import gl_base as _base
 from . import gl_texture_calls as _texture
+from . import extensions as _extensions
 from .gl_base import (NoContextError, _as_float, _byte_to_float, _clamp01, _ctx, _error,  # noqa: F401
                       _int_to_float, _outside, _short_to_float)
 
@@ -53,7 +54,7 @@ def glGetError():
 
 _STRINGS = {C.GL_VENDOR: b"softrender", C.GL_RENDERER: b"softrender (numba rasterizer)",
             C.GL_VERSION: ("1.5 softrender " + _softrender.__version__).encode(),
-            C.GL_EXTENSIONS: b"GL_EXT_separate_specular_color"}
+            C.GL_EXTENSIONS: _extensions.EXTENSIONS_STRING}
 
 
 def glGetString(name):
@@ -636,7 +637,9 @@ _POINTER_TYPES = {C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLO
                   # measured: BYTE and UNSIGNED_BYTE are GL_INVALID_ENUM for texture coordinates
                   C.GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE,
                                                             GL_HALF_FLOAT)),
-                  C.GL_SECONDARY_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES))}
+                  C.GL_SECONDARY_COLOR_ARRAY: ((3, 4), tuple(ARRAY_TYPES)),
+                  C.GL_INDEX_ARRAY: ((1,), (C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT,
+                                            C.GL_DOUBLE))}
 
 
 def glEnableClientState(array):
@@ -721,6 +724,9 @@ def glSecondaryColorPointer(size, type, stride, pointer):
     _set_pointer(C.GL_SECONDARY_COLOR_ARRAY, glSecondaryColorPointer, size, type, stride, data)
 
 
+_FIXED_SIZES = {C.GL_NORMAL_ARRAY: 3, C.GL_INDEX_ARRAY: 1}     # arrays whose call has no size
+
+
 def _typed_pointer(name, func, array, type_, default_size):
     """PyOpenGL's gl*Pointer{f,d,i,...}(pointer): the type fixed, stride 0 and the size (where the
     call has one) the array's last dimension (default_size for None)."""
@@ -728,8 +734,8 @@ def _typed_pointer(name, func, array, type_, default_size):
 
     def set_pointer(pointer):
         data = None if pointer is None else _arguments.as_array(pointer, ctype)
-        if array == C.GL_NORMAL_ARRAY:
-            size = 3
+        if array in _FIXED_SIZES:
+            size = _FIXED_SIZES[array]
         else:
             size = default_size if pointer is None else int(np.shape(pointer)[-1])
         _set_pointer(array, func, size, type_, 0, data)
@@ -1581,6 +1587,21 @@ from .gl_texcoord_calls import *  # noqa: F401,F403,E402
 from .gl_texture_calls import *  # noqa: F401,F403,E402
 # The pixel path: raster position, bitmaps, pixel rectangles, zoom
 from .gl_pixel_calls import *  # noqa: F401,F403,E402
+
+# glColor's integer forms, glIndex, transpose matrices, the index and interleaved arrays, the
+# multiple and range draws, PyOpenGL's convenience names
+from .gl_surface_calls import *  # noqa: F401,F403,E402
+
+# The rest of PyOpenGL's OpenGL.GL: its enumerants softrender.constants lacks, its glInit*
+# availability checks, and a not-built stand-in (softrender/not_built.py) for each other call.
+from . import pyopengl_names as _names  # noqa: E402
+from . import not_built as _not_built  # noqa: E402
+for _name, _value in _names.GL_ENUMERANTS.items():
+    globals().setdefault(_name, _value)
+for _name in _names.GL_FUNCTIONS:
+    if _extensions.is_check(_name):
+        globals().setdefault(_name, _extensions.check_function(_name))
+_not_built.fill(globals(), _names.GL_FUNCTIONS)
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]

@@ -348,4 +348,11 @@ def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type
     return _build_3d(target, internalFormat, (width, height, depth), powers, format, type, 0, 0, levels, data)
 
 
+# The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call
+from . import pyopengl_names as _names  # noqa: E402
+from . import not_built as _not_built  # noqa: E402
+for _name, _value in _names.GLU_ENUMERANTS.items():
+    globals().setdefault(_name, _value)
+_not_built.fill(globals(), _names.GLU_FUNCTIONS)
+
 __all__ = [name for name in globals() if name.startswith(("glu", "GLU_"))]

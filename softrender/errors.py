@@ -35,3 +35,12 @@ class GLError(Error):
                 f"\tbaseOperation = {name},\n\tcArguments = {self.cArguments!r}\n)")
 
     __repr__ = __str__
+
+
+class NullFunctionError(Error):
+    """OpenGL.error.NullFunctionError: PyOpenGL raises it for a call the GL it loaded lacks."""
+
+
+class NotBuiltError(NullFunctionError, NotImplementedError):
+    """A PyOpenGL call softrender does not implement yet; the message names the call and its
+    feature."""

@@ -5,18 +5,41 @@
     softrender.Context(640, 480).make_current()
     from OpenGL.GL import *          # softrender's GL from here on
 
-install() puts modules named OpenGL, OpenGL.GL, OpenGL.GLU, OpenGL.GLUT and OpenGL.error into
-sys.modules. `OpenGL.ERROR_CHECKING` is softrender.ERROR_CHECKING, as a PyOpenGL program expects.
+install() puts modules named as PyOpenGL's into sys.modules: OpenGL (with its configuration flags),
+OpenGL.GL, OpenGL.GLU, OpenGL.GLUT, OpenGL.error, OpenGL.constants, OpenGL._bytes, OpenGL.arrays
+and the extension modules OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.*. An extension module
+softrender implements (softrender/extensions.py) holds PyOpenGL's names for it, bound to the core
+calls; any other answers its glInit...() check with False and has not-built stand-ins.
+
+`OpenGL.ERROR_CHECKING` is softrender.ERROR_CHECKING. The other flags keep PyOpenGL's defaults and
+are stored for programs that read or set them; softrender's conversions do not consult them.
 """
+import ctypes
+import importlib.abc
+import importlib.machinery
+import re
 import sys
 import types
+
+import numpy as np
 
 import softrender
 
 from . import GL, GLU, GLUT
-from .errors import GLError
+from . import arguments as _arguments
+from . import extensions as _extensions
+from . import pyopengl_names as _names
+from .errors import Error, GLError, NotBuiltError, NullFunctionError
+from .not_built import NotBuilt
 
-MODULE_NAMES = ("OpenGL", "OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT", "OpenGL.error")
+# PyOpenGL 3.1's configuration flags and their defaults (ERROR_CHECKING is softrender's own)
+FLAGS = {"ERROR_ON_COPY": False, "ERROR_LOGGING": False, "FULL_LOGGING": False,
+         "CONTEXT_CHECKING": False, "STORE_POINTERS": True, "ARRAY_SIZE_CHECKING": True,
+         "ALLOW_NUMPY_SCALARS": False, "UNSIGNED_BYTE_IMAGES_AS_STRING": True,
+         "USE_ACCELERATE": True, "FORWARD_COMPATIBLE_ONLY": False, "SIZE_1_ARRAY_UNPACK": True,
+         "MODULE_ANNOTATIONS": False, "TYPE_ANNOTATIONS": False, "WARN_ON_FORMAT_UNAVAILABLE": False}
+VENDORS = ("ARB", "EXT", "SGIS")
+_EXTENSION_MODULE = re.compile(r"OpenGL\.GL\.(%s)\.(\w+)$" % "|".join(VENDORS))
 
 
 class _OpenGLPackage(types.ModuleType):
@@ -34,11 +57,203 @@ class _OpenGLPackage(types.ModuleType):
             super().__setattr__(name, value)
 
 
-def _error_module():
-    module = types.ModuleType("OpenGL.error", "GL errors, as PyOpenGL's OpenGL.error names them.")
-    module.GLError = GLError
-    module.Error = GLError
+def _module(name, doc, **attributes):
+    module = types.ModuleType(name, doc)
+    module.__dict__.update(attributes)
     return module
+
+
+def _error_module():
+    return _module("OpenGL.error", "GL errors, as PyOpenGL's OpenGL.error names them.",
+                   Error=Error, GLError=GLError, GLUError=GLError, GLUTError=Error,
+                   GLerror=GLError, GLUerror=GLError, GLUTerror=Error,
+                   NullFunctionError=NullFunctionError, NotBuiltError=NotBuiltError,
+                   CopyError=type("CopyError", (Error,), {}), NoContext=type("NoContext", (Error,), {}),
+                   ArgumentError=ctypes.ArgumentError)
+
+
+# -- OpenGL.constants: the GL scalar types as ctypes types, and GLfloat_3 and the other arrays --
+
+CTYPES = {"GLbyte": ctypes.c_byte, "GLubyte": ctypes.c_ubyte, "GLshort": ctypes.c_short,
+          "GLushort": ctypes.c_ushort, "GLint": ctypes.c_int, "GLuint": ctypes.c_uint,
+          "GLfloat": ctypes.c_float, "GLdouble": ctypes.c_double, "GLclampf": ctypes.c_float,
+          "GLclampd": ctypes.c_double, "GLenum": ctypes.c_uint, "GLbitfield": ctypes.c_uint,
+          "GLboolean": ctypes.c_ubyte, "GLsizei": ctypes.c_int, "GLchar": ctypes.c_char,
+          "GLcharARB": ctypes.c_char, "GLvoid": None, "GLvoidp": ctypes.c_void_p,
+          "GLint64": ctypes.c_int64, "GLuint64": ctypes.c_uint64, "GLhalfARB": ctypes.c_ushort,
+          "GLhalfNV": ctypes.c_ushort, "GLfixed": ctypes.c_int, "GLclampx": ctypes.c_int,
+          "GLintptr": ctypes.c_ssize_t, "GLsizeiptr": ctypes.c_ssize_t, "GLhandleARB": ctypes.c_uint}
+SIZED_CTYPES = {"GLfloat_2": ctypes.c_float * 2, "GLfloat_3": ctypes.c_float * 3,
+                "GLfloat_4": ctypes.c_float * 4, "GLdouble_2": ctypes.c_double * 2,
+                "GLdouble_3": ctypes.c_double * 3, "GLdouble_4": ctypes.c_double * 4,
+                "GLubyte_3": ctypes.c_ubyte * 3}
+_TYPE_ENUMERANTS = ("GL_BYTE", "GL_UNSIGNED_BYTE", "GL_SHORT", "GL_UNSIGNED_SHORT", "GL_INT",
+                    "GL_UNSIGNED_INT", "GL_FLOAT", "GL_DOUBLE", "GL_HALF_FLOAT", "GL_FIXED",
+                    "GL_TRUE", "GL_FALSE")
+
+
+def _constants_module(bytes_module):
+    module = _module("OpenGL.constants", "GL's scalar types (ctypes) and type enumerants.",
+                     **CTYPES, **SIZED_CTYPES, as_8_bit=bytes_module.as_8_bit,
+                     **{name: getattr(GL, name) for name in _TYPE_ENUMERANTS})
+    return module
+
+
+# -- OpenGL._bytes ---------------------------------------------------------------------------
+
+def as_8_bit(value, encoding="utf-8"):
+    """Text as bytes (PyOpenGL's as_8_bit); bytes pass, anything else through str()."""
+    if isinstance(value, bytes):
+        return value
+    return (value if isinstance(value, str) else str(value)).encode(encoding)
+
+
+def as_str(value, encoding="utf-8"):
+    return value.decode(encoding) if isinstance(value, bytes) else str(value)
+
+
+def _bytes_module():
+    return _module("OpenGL._bytes", "PyOpenGL's text and bytes helpers.", as_8_bit=as_8_bit,
+                   as_str=as_str, as_unicode=as_str, bytes=bytes, unicode=str, long=int,
+                   integer_types=(int,), maxsize=sys.maxsize, STR_IS_BYTES=False,
+                   STR_IS_UNICODE=True)
+
+
+# -- OpenGL.arrays: GLfloatArray and friends over numpy ----------------------------------------
+
+_ARRAY_TYPES = {"GLbyte": (_arguments.GLbyte, "GL_BYTE"), "GLubyte": (_arguments.GLubyte, "GL_UNSIGNED_BYTE"),
+                "GLshort": (_arguments.GLshort, "GL_SHORT"),
+                "GLushort": (_arguments.GLushort, "GL_UNSIGNED_SHORT"),
+                "GLint": (_arguments.GLint, "GL_INT"), "GLuint": (_arguments.GLuint, "GL_UNSIGNED_INT"),
+                "GLfloat": (_arguments.GLfloat, "GL_FLOAT"), "GLdouble": (_arguments.GLdouble, "GL_DOUBLE"),
+                "GLclampf": (_arguments.GLfloat, "GL_FLOAT"), "GLclampd": (_arguments.GLdouble, "GL_DOUBLE"),
+                "GLenum": (_arguments.GLuint, "GL_UNSIGNED_INT"),
+                "GLsizei": (_arguments.GLint, "GL_INT"),
+                "GLboolean": (_arguments.GLubyte, "GL_UNSIGNED_BYTE"),
+                "GLfloat16": (_arguments.GLhalf, "GL_HALF_FLOAT")}
+
+
+class ArrayDatatype:
+    """PyOpenGL's array type of one GL type: numpy arrays of its dtype (class methods only)."""
+    ctype = _arguments.GLubyte
+    typeConstant = GL.GL_UNSIGNED_BYTE
+
+    @classmethod
+    def asArray(cls, value, typeCode=None):
+        """The value as a numpy array of this type, its shape kept (nested lists included)."""
+        if isinstance(value, (list, tuple)):
+            return np.array(_arguments.as_array(value, cls.ctype)).reshape(np.shape(value))
+        if isinstance(value, np.ndarray):
+            return value.astype(cls.ctype.dtype, copy=False)
+        return _arguments.as_array(value, cls.ctype)
+
+    @classmethod
+    def zeros(cls, dims, typeCode=None):
+        return np.zeros(dims, dtype=cls.ctype.dtype)
+
+    @classmethod
+    def dimensions(cls, value):
+        return tuple(np.shape(cls.asArray(value)))
+
+    @classmethod
+    def arraySize(cls, value, typeCode=None):
+        return int(np.size(cls.asArray(value)))
+
+    @classmethod
+    def arrayByteCount(cls, value):
+        return int(cls.asArray(value).nbytes)
+
+    @classmethod
+    def unitSize(cls, value, typeCode=None):
+        shape = np.shape(cls.asArray(value))
+        return shape[-1] if shape else 1
+
+    @classmethod
+    def arrayToGLType(cls, value):
+        return cls.typeConstant
+
+
+def _array_classes():
+    return {f"{name}Array": type(f"{name}Array", (ArrayDatatype,),
+                                 {"ctype": ctype, "typeConstant": getattr(GL, constant)})
+            for name, (ctype, constant) in _ARRAY_TYPES.items()}
+
+
+def _arrays_module():
+    classes = _array_classes()
+    by_constant = {}
+    for cls in classes.values():
+        by_constant.setdefault(cls.typeConstant, cls)
+    return _module("OpenGL.arrays", "PyOpenGL's array types, as numpy arrays.", **classes,
+                   ArrayDatatype=ArrayDatatype, GL_CONSTANT_TO_ARRAY_TYPE=by_constant)
+
+
+# -- the extension modules -------------------------------------------------------------------
+
+_SUFFIX = re.compile(r"(ARB|EXT|SGIS)$")
+
+
+def _implemented_extension(path):
+    """OpenGL.GL.<path>: PyOpenGL's names for the extension, bound to softrender's core calls
+    (glActiveTextureARB is glActiveTexture), its enumerants and its glInit...() check."""
+    functions, enumerants = _names.EXTENSION_NAMES[path]
+    module = _module("OpenGL.GL." + path, f"{_extensions.IMPLEMENTED[path]} (softrender)", **enumerants)
+    for name in functions:
+        if _extensions.is_check(name):
+            value = _extensions.check_function(name, _extensions.IMPLEMENTED[path])
+        else:
+            value = getattr(GL, _SUFFIX.sub("", name), None) or NotBuilt(name)
+        setattr(module, name, value)
+    module.__all__ = [name for name in vars(module) if name.startswith(("gl", "GL_"))]
+    return module
+
+
+class _MissingExtension(types.ModuleType):
+    """An extension module softrender does not implement: its check is false and its calls are
+    not-built stand-ins."""
+
+    def __getattr__(self, name):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        if _extensions.is_check(name):
+            return _extensions.check_function(name)
+        if name.startswith("gl"):
+            return NotBuilt(name)
+        raise AttributeError(f"module {self.__name__!r} (softrender) has no attribute {name!r}")
+
+
+class _ExtensionFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    """Imports OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.* while installed."""
+
+    def find_spec(self, fullname, path, target=None):
+        if _EXTENSION_MODULE.match(fullname):
+            return importlib.machinery.ModuleSpec(fullname, self)
+        return None
+
+    def create_module(self, spec):
+        vendor, name = _EXTENSION_MODULE.match(spec.name).groups()
+        path = f"{vendor}.{name}"
+        if path in _extensions.IMPLEMENTED:
+            return _implemented_extension(path)
+        return _MissingExtension(spec.name, "an extension softrender does not implement")
+
+    def exec_module(self, module):
+        pass
+
+
+_FINDER = _ExtensionFinder()
+
+
+def _modules():
+    """name -> module, every module install() provides up front."""
+    bytes_module = _bytes_module()
+    modules = {"OpenGL.GL": GL, "OpenGL.GLU": GLU, "OpenGL.GLUT": GLUT,
+               "OpenGL.error": _error_module(), "OpenGL._bytes": bytes_module,
+               "OpenGL.constants": _constants_module(bytes_module), "OpenGL.arrays": _arrays_module()}
+    for vendor in VENDORS:
+        modules[f"OpenGL.GL.{vendor}"] = _module(f"OpenGL.GL.{vendor}", f"{vendor} extensions",
+                                                 __path__=[])
+    return modules
 
 
 def install(force: bool = False) -> None:
@@ -51,15 +266,21 @@ def install(force: bool = False) -> None:
     package = _OpenGLPackage("OpenGL", "softrender standing in for PyOpenGL")
     package.__path__ = []                    # a package, so `import OpenGL.GL` looks in sys.modules
     package.__version__ = "softrender-" + softrender.__version__
-    error = _error_module()
-    for attr, module in (("GL", GL), ("GLU", GLU), ("GLUT", GLUT), ("error", error)):
-        setattr(package, attr, module)
-        sys.modules["OpenGL." + attr] = module
+    for flag, default in FLAGS.items():
+        setattr(package, flag, default)
+    for name, module in _modules().items():
+        sys.modules[name] = module
+        parent, _, attr = name.rpartition(".")
+        setattr(package if parent == "OpenGL" else sys.modules[parent], attr, module)
     sys.modules["OpenGL"] = package
+    if _FINDER not in sys.meta_path:
+        sys.meta_path.insert(0, _FINDER)
 
 
 def uninstall() -> None:
     """Remove the stand-in modules (those install() put there) from sys.modules."""
     if isinstance(sys.modules.get("OpenGL"), _OpenGLPackage):
-        for name in MODULE_NAMES:
+        for name in [name for name in sys.modules if name == "OpenGL" or name.startswith("OpenGL.")]:
             sys.modules.pop(name, None)
+    if _FINDER in sys.meta_path:
+        sys.meta_path.remove(_FINDER)
