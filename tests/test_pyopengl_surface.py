@@ -1,0 +1,179 @@
+"""PyOpenGL's surface on softrender, compared with the real PyOpenGL of the venv.
+
+- every function and enumerant PyOpenGL's OpenGL.GL and OpenGL.GLU export exists in softrender.GL
+  and softrender.GLU, with PyOpenGL's values; a function is implemented or a not-built stand-in
+  that is false and raises NotBuiltError (a NullFunctionError, a NotImplementedError) naming it;
+- after install(), the modules programs import (OpenGL.constants, _bytes, arrays, error, the
+  extension modules) give PyOpenGL's names, and each glInit...() check agrees with GL_EXTENSIONS;
+- the attribute forms added here (glColor's integer forms, glIndex, transpose matrices) leave the
+  state PyOpenGL leaves on Mesa (llvmpipe over OSMesa, in a child process).
+"""
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+REAL_NAMES = """
+import json
+from OpenGL import GL, GLU
+import OpenGL.GL.ARB.multitexture, OpenGL.GL.EXT.texture_env_combine
+import types
+def public(module, prefixes):
+    return sorted(n for n in dir(module) if n.startswith(prefixes)
+                  and not isinstance(getattr(module, n), types.ModuleType)
+                  and (isinstance(getattr(module, n), int) if n[:3] in ("GL_", "GLU")
+                       else callable(getattr(module, n))))
+print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GLU": public(GLU, ("glu", "GLU_")),
+                  "GL_values": {n: int(getattr(GL, n)) for n in public(GL, ("GL_",)) if isinstance(getattr(GL, n), int)},
+                  "multitexture": public(OpenGL.GL.ARB.multitexture, ("gl", "GL_")),
+                  "env_combine": public(OpenGL.GL.EXT.texture_env_combine, ("gl", "GL_"))}))
+"""
+
+
+def _child(code):
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                            timeout=120)
+    assert result.returncode == 0, result.stderr[-2000:]
+    return json.loads(result.stdout.strip().splitlines()[-1])
+
+
+@pytest.fixture(scope="module")
+def real():
+    return _child(REAL_NAMES)
+
+
+def test_every_pyopengl_name_exists(real):
+    from softrender import GL, GLU
+    from softrender.not_built import NotBuilt
+    for module, names in ((GL, real["GL"]), (GLU, real["GLU"])):
+        missing = [name for name in names if not hasattr(module, name)]
+        assert not missing, missing
+    built = [n for n in real["GL"] if n.startswith("gl") and not isinstance(getattr(GL, n), NotBuilt)]
+    stand_ins = [n for n in real["GL"] if isinstance(getattr(GL, n), NotBuilt)]
+    # the fixed-function families are built, in every form PyOpenGL has
+    families = ("glVertex", "glColor", "glNormal", "glTexCoord", "glRasterPos", "glRect", "glIndex",
+                "glMultiTexCoord", "glSecondaryColor", "glWindowPos")
+    unbuilt = [n for n in stand_ins if n.startswith(families)
+               and not n.startswith(("glVertexAttrib", "glVertexArray", "glColorTable", "glColorSubTable",
+                                     "glColorMaski", "glVertexBinding"))
+               and not re.match(r"gl\w+P[1-4]uiv?$", n)]     # the packed forms are OpenGL 3.3
+    assert not unbuilt, unbuilt
+    for name in ("glInterleavedArrays", "glDrawRangeElements", "glMultiDrawArrays", "glMultiDrawElements",
+                 "glGetPointerv", "glEdgeFlagPointerb", "glIndexPointerub", "glDrawElementsus"):
+        assert name in built
+    assert len(built) > 450 and len(stand_ins) > 0
+
+
+def test_stand_ins_are_false_and_name_the_feature():
+    from softrender import GL, GLU
+    from softrender.errors import NotBuiltError, NullFunctionError
+    for function, feature in ((GL.glMap1f, "evaluators"), (GL.glRenderMode, "feedback and selection"),
+                              (GL.glGenBuffers, "buffer objects"), (GLU.gluNewNurbsRenderer, "GLU NURBS"),
+                              (GL.glUseProgram, "OpenGL 2.0")):
+        assert not function
+        with pytest.raises(NotBuiltError, match=f"{function.__name__} .*{feature}") as raised:
+            function(1, 2)
+        assert isinstance(raised.value, (NullFunctionError, NotImplementedError))
+
+
+def test_enumerants_have_pyopengl_values(real):
+    from softrender import GL
+    wrong = {n: (getattr(GL, n), v) for n, v in real["GL_values"].items() if getattr(GL, n) != v}
+    assert not wrong, wrong
+
+
+INSTALLED = """
+import json, softrender, softrender.pyopengl
+softrender.pyopengl.install()
+softrender.Context(8, 8).make_current()
+import OpenGL
+assert (OpenGL.ERROR_CHECKING, OpenGL.ERROR_ON_COPY, OpenGL.ERROR_LOGGING) == (True, False, False)
+OpenGL.ERROR_CHECKING = False
+assert softrender.ERROR_CHECKING is False
+OpenGL.ERROR_CHECKING = True
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+from OpenGL.constants import GLfloat, GLfloat_3, GLfloat_4, GLdouble_3, GLubyte_3
+from OpenGL._bytes import as_8_bit, bytes, unicode
+from OpenGL.arrays import GLfloatArray, GLubyteArray, GLintArray, ArrayDatatype
+from OpenGL.error import GLError, NullFunctionError, Error
+import OpenGL.GL.ARB.multitexture as multitexture, OpenGL.GL.EXT.texture_env_combine as env_combine
+import OpenGL.GL.ARB.vertex_buffer_object as vbo
+assert GLfloat_4(1, 2, 3, 4)[3] == 4.0 and as_8_bit("ab") == b"ab"
+a = GLfloatArray.asArray([[1, 2, 3], [4, 5, 6]])
+assert a.dtype.name == "float32" and a.shape == (2, 3) and GLfloatArray.arraySize(a) == 6
+assert GLubyteArray.zeros((2, 3)).dtype.name == "uint8"
+assert not vbo.glInitVertexBufferObjectARB() and not vbo.glGenBuffersARB
+multitexture.glActiveTextureARB(multitexture.GL_TEXTURE1_ARB)
+assert glGetIntegerv(GL_ACTIVE_TEXTURE) == GL_TEXTURE1
+listed = glGetString(GL_EXTENSIONS).split()
+assert multitexture.glInitMultitextureARB() == (b"GL_ARB_multitexture" in listed) == True
+assert env_combine.glInitTextureEnvCombineEXT() == (b"GL_EXT_texture_env_combine" in listed) == True
+assert glInitGl15VERSION() and not glInitGl20VERSION()
+try:
+    glBegin(0x20)
+    glEnd()
+except GLError as error:
+    assert error.err == GL_INVALID_ENUM
+print(json.dumps({"multitexture": sorted(n for n in dir(multitexture) if n.startswith(("gl", "GL_"))),
+                  "env_combine": sorted(n for n in dir(env_combine) if n.startswith(("gl", "GL_")))}))
+"""
+
+
+def test_modules_after_install(real):
+    got = _child(INSTALLED)
+    for module in ("multitexture", "env_combine"):
+        assert sorted(set(real[module]) - set(got[module])) == []
+
+
+# Calls whose effect is read back with glGet: the same list on Mesa and on softrender.
+STATE_CALLS = """
+def run(GL):
+    out = []
+    for call, args in (("glColor3b", (127, 0, -128)), ("glColor4s", (32767, -32768, 0, 100)),
+                       ("glColor3i", (2147483647, 0, -5)), ("glColor4ui", (4294967295, 0, 7, 2147483648)),
+                       ("glColor3us", (65535, 0, 32768)), ("glColor4bv", ([1, 2, 3, 4],)),
+                       ("glColor3usv", ([1, 65535, 3],)), ("glColor4iv", ([-1, 0, 1, 2147483647],))):
+        getattr(GL, call)(*args)
+        out.append([call, [float(v) for v in GL.glGetFloatv(GL.GL_CURRENT_COLOR)]])
+    for call, arg in (("glIndexi", 7), ("glIndexf", 2.5), ("glIndexub", 300 % 256), ("glIndexsv", [9])):
+        getattr(GL, call)(arg)
+        out.append([call, float(GL.glGetFloatv(GL.GL_CURRENT_INDEX))])
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadTransposeMatrixd([1, 2, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1])
+    GL.glMultTransposeMatrixf([2, 0, 0, 1, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1])
+    out.append(["transpose", [float(v) for v in GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX).reshape(-1)]])
+    GL.glRasterPos(0.5, 0.25)
+    out.append(["glRasterPos", [float(v) for v in GL.glGetFloatv(GL.GL_CURRENT_RASTER_POSITION)]])
+    return out
+"""
+
+ON_MESA = """
+import os, json
+os.environ["PYOPENGL_PLATFORM"] = "osmesa"
+os.environ["GALLIUM_DRIVER"] = "llvmpipe"
+from OpenGL import GL, osmesa, arrays
+context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+buffer = arrays.GLubyteArray.zeros((8, 8, 4))
+assert osmesa.OSMesaMakeCurrent(context, buffer, GL.GL_UNSIGNED_BYTE, 8, 8)
+""" + STATE_CALLS + "\nprint(json.dumps(run(GL)))\n"
+
+
+def test_attribute_forms_match_mesa():
+    import numpy as np
+    import softrender
+    from softrender import GL
+    mesa = _child(ON_MESA)
+    softrender.Context(8, 8).make_current()
+    namespace = {}
+    exec(STATE_CALLS, namespace)
+    soft = namespace["run"](GL)
+    assert [label for label, _ in soft] == [label for label, _ in mesa]
+    for (label, got), (_, wanted) in zip(soft, mesa):
+        assert np.allclose(got, wanted, rtol=0, atol=1e-6), (label, got, wanted)
