@@ -28,7 +28,10 @@ def public(module, prefixes):
                   and not isinstance(getattr(module, n), types.ModuleType)
                   and (isinstance(getattr(module, n), int) if n[:3] in ("GL_", "GLU")
                        else callable(getattr(module, n))))
-print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GLU": public(GLU, ("glu", "GLU_")),
+import importlib
+gl1 = sorted({n for v in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5")
+              for n in dir(importlib.import_module("OpenGL.raw.GL.VERSION.GL_" + v)) if n.startswith("gl")})
+print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GL_1": gl1, "GLU": public(GLU, ("glu", "GLU_")),
                   "GL_values": {n: int(getattr(GL, n)) for n in public(GL, ("GL_",)) if isinstance(getattr(GL, n), int)},
                   "multitexture": public(OpenGL.GL.ARB.multitexture, ("gl", "GL_")),
                   "env_combine": public(OpenGL.GL.EXT.texture_env_combine, ("gl", "GL_"))}))
@@ -67,6 +70,10 @@ def test_every_pyopengl_name_exists(real):
                  "glGetPointerv", "glEdgeFlagPointerb", "glIndexPointerub", "glDrawElementsus"):
         assert name in built
     assert len(built) > 450 and len(stand_ins) > 0
+    # an OpenGL 1.0-1.5 call not built yet belongs to a named feature (display lists, evaluators...)
+    later = [n for n in real["GL_1"] if isinstance(getattr(GL, n), NotBuilt)
+             and getattr(GL, n).feature.startswith("OpenGL 2.0")]
+    assert not later, later
 
 
 def test_stand_ins_are_false_and_name_the_feature():
