@@ -1,6 +1,7 @@
 """The rest of PyOpenGL's fixed-function surface: glColor's integer forms, glIndex, the transpose
 matrices, PyOpenGL's convenience names (glRasterPos, glRotate, glScale, glTranslate), the index and
-edge-flag arrays with PyOpenGL's typed pointer helpers, glInterleavedArrays, glDrawElements{ub,us,ui},
+edge-flag arrays with PyOpenGL's typed pointer helpers, the typed glReadPixels{ub,f,...},
+glInterleavedArrays, glDrawElements{ub,us,ui},
 glDrawRangeElements, glMultiDrawArrays and glMultiDrawElements. softrender.GL re-exports them.
 
 They convert their arguments as PyOpenGL does, then go through the calls softrender.GL already
@@ -198,6 +199,22 @@ def glInterleavedArrays(format, stride, pointer):
             size, type_, offset = layout[array]
             target = state.pointers[state.array_key(array)]
             target.size, target.type, target.stride, target.data = size, type_, stride, data[offset:]
+
+
+# ---------------------------------------------------------------------------------------------
+# PyOpenGL's typed glReadPixels{b,d,f,i,s,ub,ui,us}: glReadPixels with the type as a default
+
+def _typed_read(name, default_type):
+    def read(x, y, width, height, format, type=default_type, array=None):
+        return _gl.glReadPixels(x, y, width, height, format, type, array)
+    read.__name__ = name
+    return read
+
+
+for _suffix, _type in (("b", C.GL_BYTE), ("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT),
+                       ("s", C.GL_SHORT), ("ub", C.GL_UNSIGNED_BYTE), ("ui", C.GL_UNSIGNED_INT),
+                       ("us", C.GL_UNSIGNED_SHORT)):
+    globals()["glReadPixels" + _suffix] = _typed_read("glReadPixels" + _suffix, _type)
 
 
 # ---------------------------------------------------------------------------------------------

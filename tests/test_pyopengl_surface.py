@@ -158,6 +158,13 @@ def run(GL):
     out.append(["transpose", [float(v) for v in GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX).reshape(-1)]])
     GL.glRasterPos(0.5, 0.25)
     out.append(["glRasterPos", [float(v) for v in GL.glGetFloatv(GL.GL_CURRENT_RASTER_POSITION)]])
+    GL.glClearColor(0.5, 0.25, 1.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    for name, format_ in (("glReadPixelsub", GL.GL_RGBA), ("glReadPixelsf", GL.GL_RGB),
+                          ("glReadPixelsus", GL.GL_RED), ("glReadPixelsb", GL.GL_RGBA)):
+        pixels = getattr(GL, name)(0, 0, 3, 2, format_)
+        shape = [len(pixels)] if isinstance(pixels, bytes) else list(pixels.shape) + [pixels.dtype.name]
+        out.append([name, f"{type(pixels).__name__} {shape} {bytes(pixels)[:8].hex()}"])
     return out
 """
 
@@ -183,4 +190,7 @@ def test_attribute_forms_match_mesa():
     soft = namespace["run"](GL)
     assert [label for label, _ in soft] == [label for label, _ in mesa]
     for (label, got), (_, wanted) in zip(soft, mesa):
+        if isinstance(wanted, str):
+            assert got == wanted, label
+            continue
         assert np.allclose(got, wanted, rtol=0, atol=1e-6), (label, got, wanted)
