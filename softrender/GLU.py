@@ -348,6 +348,89 @@ def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type
     return _build_3d(target, internalFormat, (width, height, depth), powers, format, type, 0, 0, levels, data)
 
 
+# -- projection: gluProject, gluUnProject, gluPickMatrix -----------------------------------------
+
+def _matrices(model, proj, view):
+    """PyOpenGL's defaults: the current modelview, projection and viewport. The matrices as
+    column-major 4x4 doubles (M @ v transforms), the viewport as four ints."""
+    import numpy as np
+    model = GL.glGetDoublev(C.GL_MODELVIEW_MATRIX) if model is None else model
+    proj = GL.glGetDoublev(C.GL_PROJECTION_MATRIX) if proj is None else proj
+    view = GL.glGetIntegerv(C.GL_VIEWPORT) if view is None else view
+    as_matrix = lambda m: np.asarray(m, dtype=np.float64).reshape(4, 4).T     # noqa: E731
+    return as_matrix(model), as_matrix(proj), [int(v) for v in np.asarray(view).reshape(-1)[:4]]
+
+
+def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
+    """(winX, winY, winZ) as libGLU computes them in double; ValueError where the clip w is 0
+    (PyOpenGL's 'Projection failed!')."""
+    import numpy as np
+    model, proj, view = _matrices(model, proj, view)
+    clip = proj @ (model @ np.array([objX, objY, objZ, 1.0], dtype=np.float64))
+    if clip[3] == 0.0:
+        raise ValueError("Projection failed!")
+    ndc = clip[:3] / clip[3] * 0.5 + 0.5
+    return (float(ndc[0] * view[2] + view[0]), float(ndc[1] * view[3] + view[1]), float(ndc[2]))
+
+
+def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
+    """(objX, objY, objZ): the window point through the inverse of projection x modelview, as
+    libGLU; ValueError where that is singular or w comes out 0."""
+    import numpy as np
+    model, proj, view = _matrices(model, proj, view)
+    try:
+        inverse = np.linalg.inv(proj @ model)
+    except np.linalg.LinAlgError:
+        raise ValueError("Projection failed!") from None
+    ndc = np.array([(winX - view[0]) / view[2], (winY - view[1]) / view[3], winZ, 1.0], dtype=np.float64)
+    ndc[:3] = ndc[:3] * 2 - 1
+    obj = inverse @ ndc
+    if obj[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return tuple(float(v) for v in obj[:3] / obj[3])
+
+
+def gluPickMatrix(x, y, delX, delY, viewport):
+    """Restricts drawing to a delX x delY region about (x, y): libGLU's translate and scale
+    (nothing for a non-positive size)."""
+    if delX <= 0 or delY <= 0:
+        return
+    view = [int(v) for v in viewport][:4]
+    GL.glTranslatef((view[2] - 2 * (x - view[0])) / delX, (view[3] - 2 * (y - view[1])) / delY, 0)
+    GL.glScalef(view[2] / delX, view[3] / delY, 1.0)
+
+
+# -- strings --------------------------------------------------------------------------------------
+
+_ERROR_STRINGS = {
+    C.GL_NO_ERROR: b"no error", C.GL_INVALID_ENUM: b"invalid enumerant",
+    C.GL_INVALID_VALUE: b"invalid value", C.GL_INVALID_OPERATION: b"invalid operation",
+    C.GL_STACK_OVERFLOW: b"stack overflow", C.GL_STACK_UNDERFLOW: b"stack underflow",
+    C.GL_OUT_OF_MEMORY: b"out of memory", 0x8031: b"table too large",
+    0x0506: b"invalid framebuffer operation",
+    100900: b"invalid enumerant", 100901: b"invalid value", 100902: b"out of memory",
+    100903: b"incompatible gl version", 100904: b"invalid operation",
+}
+
+
+def gluErrorString(errCode):
+    """libGLU's text for a GL or GLU error code (the NURBS and tessellator codes, which belong to
+    features not built, and unknown codes give None)."""
+    return _ERROR_STRINGS.get(errCode)
+
+
+def gluGetString(name):
+    """GLU_VERSION is libGLU's 1.3; softrender's GLU has no extensions (its NURBS and object
+    space tessellation are not built). Another name gives None."""
+    return {C.GLU_VERSION: b"1.3", C.GLU_EXTENSIONS: b""}.get(name)
+
+
+def gluCheckExtension(extName, extString):
+    """Whether extName is one of the space-separated names of extString."""
+    as_bytes = lambda s: s.encode() if isinstance(s, str) else bytes(s)     # noqa: E731
+    return as_bytes(extName) in as_bytes(extString).split()
+
+
 # The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call
 from . import pyopengl_names as _names  # noqa: E402
 from . import not_built as _not_built  # noqa: E402

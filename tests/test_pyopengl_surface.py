@@ -194,3 +194,50 @@ def test_attribute_forms_match_mesa():
             assert got == wanted, label
             continue
         assert np.allclose(got, wanted, rtol=0, atol=1e-6), (label, got, wanted)
+
+
+GLU_CALLS = """
+def run(GL, GLU):
+    out = []
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(50.0, 1.5, 0.5, 20.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.3, -0.2, -4.0)
+    GL.glRotatef(30.0, 1.0, 1.0, 0.0)
+    for point in ((0.0, 0.0, 0.0), (1.0, -0.5, 0.25), (-2.0, 1.0, 1.5)):
+        window = GLU.gluProject(*point)
+        out.append(["gluProject", list(window)])
+        out.append(["gluUnProject", list(GLU.gluUnProject(*window))])
+    out.append(["given matrices", list(GLU.gluProject(1.0, 2.0, 3.0, [1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+                                                      [2.0, 0, 0, 0, 0, 2, 0, 0, 0, 0, -1, -1, 0, 0, -1, 0], [1, 2, 30, 40]))])
+    GL.glLoadIdentity()
+    GLU.gluPickMatrix(10.0, 5.0, 4.0, 6.0, [0, 0, 8, 8])
+    out.append(["gluPickMatrix", [float(v) for v in GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX).reshape(-1)]])
+    for code in (0, 0x500, 0x501, 0x502, 0x503, 0x504, 0x505, 100900, 100901, 100902, 100903, 100904):
+        out.append([f"gluErrorString({code})", repr(GLU.gluErrorString(code))])
+    out.append(["gluGetString(GLU_VERSION)", repr(GLU.gluGetString(GLU.GLU_VERSION))])
+    for name, string in ((b"GL_ARB_a", b"GL_ARB_ab GL_ARB_a"), (b"GL_ARB_a", b"GL_ARB_ab"), (b"x", b"")):
+        out.append(["gluCheckExtension", repr(bool(GLU.gluCheckExtension(name, string)))])
+    return out
+"""
+
+GLU_ON_MESA = ON_MESA.split("def run")[0] + "from OpenGL import GLU\n" + GLU_CALLS + "\nprint(json.dumps(run(GL, GLU)))\n"
+
+
+def test_glu_projection_and_strings_match_mesa():
+    import numpy as np
+    import softrender
+    from softrender import GL, GLU
+    mesa = _child(GLU_ON_MESA)
+    softrender.Context(8, 8).make_current()
+    namespace = {}
+    exec(GLU_CALLS, namespace)
+    soft = namespace["run"](GL, GLU)
+    assert [label for label, _ in soft] == [label for label, _ in mesa]
+    for (label, got), (_, wanted) in zip(soft, mesa):
+        if isinstance(wanted, str):
+            assert got == wanted, label
+        else:   # libGLU inverts by cofactors, numpy by LU: the same doubles within rounding
+            assert np.allclose(got, wanted, rtol=1e-12, atol=1e-12), (label, got, wanted)
