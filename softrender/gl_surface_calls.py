@@ -7,6 +7,8 @@ glDrawRangeElements, glMultiDrawArrays and glMultiDrawElements. softrender.GL re
 They convert their arguments as PyOpenGL does, then go through the calls softrender.GL already
 has (glColor4f, glLoadMatrixf, the pointer calls, glDrawArrays/glDrawElements), one way each.
 """
+import ctypes
+
 import numpy as np
 
 from . import GL as _gl          # partly initialised: GL imports this module after its own calls
@@ -273,9 +275,21 @@ def glMultiDrawArrays(mode, first, count, drawcount):
             _gl.glDrawArrays(mode, int(firsts[i]), int(counts[i]))
 
 
+def _index_list(indices, i, count, type_):
+    """indices[i]: an index array, or (as PyOpenGL programs pass a ctypes array of pointers) the
+    address of `count` indices of `type_`."""
+    entry = indices[i]
+    if isinstance(entry, int) or entry is None:
+        if not entry:
+            return np.empty(0, dtype=_gl.INDEX_TYPES[type_])
+        dtype = _gl.INDEX_TYPES[type_]
+        return np.frombuffer(ctypes.string_at(entry, count * np.dtype(dtype).itemsize), dtype=dtype)
+    return entry
+
+
 def glMultiDrawElements(mode, count, type, indices, drawcount):
     """glDrawElements(mode, count[i], type, indices[i]) for each i below drawcount; `indices` is a
-    sequence of index arrays."""
+    sequence of index arrays or a ctypes array of pointers to them."""
     counts = _arguments.as_array(count, _arguments.GLsizei)
     mode, type, drawcount = _arguments.convert_all(
         (mode, type, drawcount), (_arguments.GLenum, _arguments.GLenum, _arguments.GLsizei))
@@ -290,7 +304,7 @@ def glMultiDrawElements(mode, count, type, indices, drawcount):
         return _error(ctx, code, glMultiDrawElements, args)
     for i in range(min(drawcount, counts.size, len(indices))):
         if counts[i] > 0:
-            _gl.glDrawElements(mode, int(counts[i]), type, indices[i])
+            _gl.glDrawElements(mode, int(counts[i]), type, _index_list(indices, i, int(counts[i]), type))
 
 
 __all__ = [name for name in globals() if name.startswith("gl")]

@@ -160,6 +160,24 @@ def run(GL):
     out.append(["glRasterPos", [float(v) for v in GL.glGetFloatv(GL.GL_CURRENT_RASTER_POSITION)]])
     GL.glClearColor(0.5, 0.25, 1.0, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    # glMultiDrawElements with a ctypes array of pointers, as a PyOpenGL program must pass them
+    import ctypes
+    import numpy as np
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, 8, 0, 8, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glColor3f(1.0, 1.0, 0.0)
+    vertices = np.array([[1, 1], [7, 1], [1, 7], [7, 7], [3, 1], [3, 5]], np.float32)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, vertices)
+    lists = [np.array([0, 1, 2], np.uint16), np.array([1, 3, 5], np.uint16)]
+    pointers = (ctypes.c_void_p * 2)(*[a.ctypes.data for a in lists])
+    GL.glMultiDrawElements(GL.GL_TRIANGLES, np.array([3, 3], np.int32), GL.GL_UNSIGNED_SHORT, pointers, 2)
+    GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+    out.append(["glMultiDrawElements", bytes(GL.glReadPixels(0, 0, 8, 8, GL.GL_RED, GL.GL_UNSIGNED_BYTE)).hex()])
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
     for name, format_ in (("glReadPixelsub", GL.GL_RGBA), ("glReadPixelsf", GL.GL_RGB),
                           ("glReadPixelsus", GL.GL_RED), ("glReadPixelsb", GL.GL_RGBA)):
         pixels = getattr(GL, name)(0, 0, 3, 2, format_)
