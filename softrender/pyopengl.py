@@ -222,6 +222,13 @@ class _MissingExtension(types.ModuleType):
         raise AttributeError(f"module {self.__name__!r} (softrender) has no attribute {name!r}")
 
 
+def _check_name(vendor, name):
+    """PyOpenGL's availability check of OpenGL.GL.<vendor>.<name>: vertex_buffer_object ->
+    glInitVertexBufferObjectARB (each run of letters capitalised, digits kept)."""
+    runs = re.findall(r"[a-z]+|[0-9]+", name.lower())      # texture_rgb10_a2ui: TextureRgb10A2Ui
+    return "glInit" + "".join(run.capitalize() for run in runs) + vendor
+
+
 class _ExtensionFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     """Imports OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.* while installed."""
 
@@ -235,7 +242,9 @@ class _ExtensionFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         path = f"{vendor}.{name}"
         if path in _extensions.IMPLEMENTED:
             return _implemented_extension(path)
-        return _MissingExtension(spec.name, "an extension softrender does not implement")
+        module = _MissingExtension(spec.name, "an extension softrender does not implement")
+        module.__all__ = [_check_name(vendor, name)]       # `import *` gives its check
+        return module
 
     def exec_module(self, module):
         pass

@@ -31,7 +31,14 @@ def public(module, prefixes):
 import importlib
 gl1 = sorted({n for v in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5")
               for n in dir(importlib.import_module("OpenGL.raw.GL.VERSION.GL_" + v)) if n.startswith("gl")})
-print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GL_1": gl1, "GLU": public(GLU, ("glu", "GLU_")),
+import pathlib, re
+checks = {}
+for vendor in ("ARB", "EXT", "SGIS"):
+    for path in (pathlib.Path(GL.__file__).parent / vendor).glob("[a-zA-Z]*.py"):
+        found = re.search(r"def (glInit\\w+)\\(", path.read_text())
+        if found:
+            checks[vendor + "." + path.stem] = found[1]
+print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GL_1": gl1, "checks": checks, "GLU": public(GLU, ("glu", "GLU_")),
                   "GL_values": {n: int(getattr(GL, n)) for n in public(GL, ("GL_",)) if isinstance(getattr(GL, n), int)},
                   "multitexture": public(OpenGL.GL.ARB.multitexture, ("gl", "GL_")),
                   "env_combine": public(OpenGL.GL.EXT.texture_env_combine, ("gl", "GL_"))}))
@@ -117,6 +124,10 @@ a = GLfloatArray.asArray([[1, 2, 3], [4, 5, 6]])
 assert a.dtype.name == "float32" and a.shape == (2, 3) and GLfloatArray.arraySize(a) == 6
 assert GLubyteArray.zeros((2, 3)).dtype.name == "uint8"
 assert not vbo.glInitVertexBufferObjectARB() and not vbo.glGenBuffersARB
+from OpenGL.GL.ARB.vertex_buffer_object import *
+from OpenGL.GL.EXT.texture3D import *
+from OpenGL.GL.ARB.shader_objects import *
+assert not glInitVertexBufferObjectARB() and not glInitShaderObjectsARB() and glInitTexture3DEXT()
 multitexture.glActiveTextureARB(multitexture.GL_TEXTURE1_ARB)
 assert glGetIntegerv(GL_ACTIVE_TEXTURE) == GL_TEXTURE1
 listed = glGetString(GL_EXTENSIONS).split()
@@ -131,6 +142,14 @@ except GLError as error:
 print(json.dumps({"multitexture": sorted(n for n in dir(multitexture) if n.startswith(("gl", "GL_"))),
                   "env_combine": sorted(n for n in dir(env_combine) if n.startswith(("gl", "GL_")))}))
 """
+
+
+def test_extension_check_names(real):
+    """A module softrender does not implement still gives its check, under PyOpenGL's name."""
+    from softrender.pyopengl import _check_name
+    assert len(real["checks"]) > 300
+    wrong = {path: name for path, name in real["checks"].items() if _check_name(*path.split(".")) != name}
+    assert not wrong, wrong
 
 
 def test_modules_after_install(real):
