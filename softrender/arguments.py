@@ -9,8 +9,8 @@ compares them call by call):
   is 44, glVertex3s(2147483647) is -1), but refuses floats, even 3.0; a float type takes
   anything float() takes except text. Otherwise ctypes.ArgumentError ("argument N: TypeError:
   wrong type");
-- an array parameter converts as PyOpenGL's array handlers convert it: numpy arrays are cast to
-  the C type, bytes are the raw memory, lists and tuples (nested or not) convert element by
+- an array parameter converts as PyOpenGL's array handlers convert it: numpy and ctypes arrays
+  are cast to the C type, bytes are the raw memory, lists and tuples (nested or not) convert element by
   element (TypeError for an element of the wrong kind), a number is a one-element array;
 - a fixed-size array parameter (glVertex3fv, glLoadMatrixf) must then hold exactly that many bytes:
   ValueError "Expected 12 byte array, got 8 byte array"; a bare number has no byte count there
@@ -131,6 +131,10 @@ def as_array(value, ctype: CType) -> np.ndarray:
     """A parameter array as PyOpenGL builds it for a C pointer of `ctype`, flat."""
     if isinstance(value, (np.ndarray, np.generic)):
         return np.asarray(value).astype(ctype.dtype, copy=False).reshape(-1)
+    if isinstance(value, ctypes.Array):      # GLfloat_4(...), OpenGL.arrays' results for lists
+        return np.ctypeslib.as_array(value).astype(ctype.dtype, copy=False).reshape(-1)
+    if isinstance(value, ctypes._SimpleCData):
+        return np.array([value.value], dtype=ctype.dtype)
     if isinstance(value, (bytes, bytearray, memoryview, str)):
         raw = value.encode("utf-8") if isinstance(value, str) else bytes(value)
         usable = len(raw) - len(raw) % np.dtype(ctype.dtype).itemsize

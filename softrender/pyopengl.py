@@ -133,19 +133,41 @@ _ARRAY_TYPES = {"GLbyte": (_arguments.GLbyte, "GL_BYTE"), "GLubyte": (_arguments
                 "GLfloat16": (_arguments.GLhalf, "GL_HALF_FLOAT")}
 
 
+def _as_numpy(value):
+    """A view of a ctypes array (or the value of a ctypes scalar) as numpy sees it."""
+    if isinstance(value, ctypes.Array):
+        return np.ctypeslib.as_array(value)
+    if isinstance(value, ctypes._SimpleCData):
+        return np.asarray(value.value)
+    return np.asarray(value)
+
+
 class ArrayDatatype:
-    """PyOpenGL's array type of one GL type: numpy arrays of its dtype (class methods only)."""
+    """PyOpenGL's array type of one GL type (class methods only). As PyOpenGL's handlers give
+    them: a list becomes a ctypes array of the type (nested as the list), a number a ctypes
+    scalar, a numpy array is cast to the type's dtype, a ctypes array passes as it is; zeros()
+    is a numpy array."""
     ctype = _arguments.GLubyte
+    base = ctypes.c_ubyte
     typeConstant = GL.GL_UNSIGNED_BYTE
 
     @classmethod
     def asArray(cls, value, typeCode=None):
-        """The value as a numpy array of this type, its shape kept (nested lists included)."""
-        if isinstance(value, (list, tuple)):
-            return np.array(_arguments.as_array(value, cls.ctype)).reshape(np.shape(value))
         if isinstance(value, np.ndarray):
             return value.astype(cls.ctype.dtype, copy=False)
-        return _arguments.as_array(value, cls.ctype)
+        if isinstance(value, ctypes.Array):
+            return value
+        if isinstance(value, (list, tuple)):
+            flat = _arguments.as_array(value, cls.ctype)
+            array_type = cls.base
+            for length in reversed(np.shape(value)):
+                array_type = array_type * length
+            result = array_type()
+            ctypes.memmove(result, flat.ctypes.data, flat.nbytes)
+            return result
+        if isinstance(value, (bytes, bytearray, np.generic)):
+            return _arguments.as_array(value, cls.ctype)
+        return cls.base(value)
 
     @classmethod
     def zeros(cls, dims, typeCode=None):
@@ -153,19 +175,19 @@ class ArrayDatatype:
 
     @classmethod
     def dimensions(cls, value):
-        return tuple(np.shape(cls.asArray(value)))
+        return tuple(np.shape(_as_numpy(cls.asArray(value))))
 
     @classmethod
     def arraySize(cls, value, typeCode=None):
-        return int(np.size(cls.asArray(value)))
+        return int(np.size(_as_numpy(cls.asArray(value))))
 
     @classmethod
     def arrayByteCount(cls, value):
-        return int(cls.asArray(value).nbytes)
+        return int(_as_numpy(cls.asArray(value)).nbytes)
 
     @classmethod
     def unitSize(cls, value, typeCode=None):
-        shape = np.shape(cls.asArray(value))
+        shape = np.shape(_as_numpy(cls.asArray(value)))
         return shape[-1] if shape else 1
 
     @classmethod
@@ -175,7 +197,8 @@ class ArrayDatatype:
 
 def _array_classes():
     return {f"{name}Array": type(f"{name}Array", (ArrayDatatype,),
-                                 {"ctype": ctype, "typeConstant": getattr(GL, constant)})
+                                 {"ctype": ctype, "typeConstant": getattr(GL, constant),
+                                  "base": CTYPES.get(name, CTYPES["GLushort"])})
             for name, (ctype, constant) in _ARRAY_TYPES.items()}
 
 

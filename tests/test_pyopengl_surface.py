@@ -18,7 +18,26 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 
-REAL_NAMES = """
+ARRAY_CALLS = """
+def array_results(arrays):
+    import numpy as np
+    from OpenGL.constants import GLfloat_3
+    GL_float3 = GLfloat_3(1, 2, 3)
+    nested = [[1, 2, 3], [4, 5, 6]]
+    out = []
+    for cls in ("GLfloatArray", "GLdoubleArray", "GLubyteArray", "GLintArray", "GLuintArray", "GLshortArray"):
+        kind = getattr(arrays, cls)
+        a = kind.asArray(nested)
+        z = kind.zeros((2, 3))
+        n = kind.asArray(np.arange(3))
+        out.append([cls, type(a).__mro__[1].__name__, type(a).__name__.split(".")[-1], type(z).__name__,
+                    z.dtype.name, list(z.shape), type(n).__name__, n.dtype.name,
+                    int(kind.arraySize(a)), [int(d) for d in kind.dimensions(a)], int(kind.arrayByteCount(a)),
+                    type(kind.asArray(GL_float3)).__name__])
+    return out
+"""
+
+REAL_NAMES = ARRAY_CALLS + """
 import json
 from OpenGL import GL, GLU
 import OpenGL.GL.ARB.multitexture, OpenGL.GL.EXT.texture_env_combine
@@ -38,7 +57,9 @@ for vendor in ("ARB", "EXT", "SGIS"):
         found = re.search(r"def (glInit\\w+)\\(", path.read_text())
         if found:
             checks[vendor + "." + path.stem] = found[1]
-print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GL_1": gl1, "checks": checks, "GLU": public(GLU, ("glu", "GLU_")),
+from OpenGL import arrays
+print(json.dumps({"GL": public(GL, ("gl", "GL_")), "GL_1": gl1, "checks": checks,
+                  "arrays": array_results(arrays), "GLU": public(GLU, ("glu", "GLU_")),
                   "GL_values": {n: int(getattr(GL, n)) for n in public(GL, ("GL_",)) if isinstance(getattr(GL, n), int)},
                   "multitexture": public(OpenGL.GL.ARB.multitexture, ("gl", "GL_")),
                   "env_combine": public(OpenGL.GL.EXT.texture_env_combine, ("gl", "GL_"))}))
@@ -101,7 +122,7 @@ def test_enumerants_have_pyopengl_values(real):
     assert not wrong, wrong
 
 
-INSTALLED = """
+INSTALLED = ARRAY_CALLS + """
 import json, softrender, softrender.pyopengl
 softrender.pyopengl.install()
 softrender.Context(8, 8).make_current()
@@ -121,7 +142,11 @@ import OpenGL.GL.ARB.multitexture as multitexture, OpenGL.GL.EXT.texture_env_com
 import OpenGL.GL.ARB.vertex_buffer_object as vbo
 assert GLfloat_4(1, 2, 3, 4)[3] == 4.0 and as_8_bit("ab") == b"ab"
 a = GLfloatArray.asArray([[1, 2, 3], [4, 5, 6]])
-assert a.dtype.name == "float32" and a.shape == (2, 3) and GLfloatArray.arraySize(a) == 6
+assert GLfloatArray.dimensions(a) == (2, 3) and GLfloatArray.arraySize(a) == 6
+glLightfv(GL_LIGHT0, GL_DIFFUSE, GLfloat_4(0.5, 0.25, 1.0, 1.0))       # ctypes arrays as parameters
+assert list(glGetLightfv(GL_LIGHT0, GL_DIFFUSE)) == [0.5, 0.25, 1.0, 1.0]
+glColor3fv(GLfloatArray.asArray([0.5, 1.0, 0.25]))
+assert list(glGetFloatv(GL_CURRENT_COLOR)) == [0.5, 1.0, 0.25, 1.0]
 assert GLubyteArray.zeros((2, 3)).dtype.name == "uint8"
 assert not vbo.glInitVertexBufferObjectARB() and not vbo.glGenBuffersARB
 from OpenGL.GL.ARB.vertex_buffer_object import *
@@ -139,7 +164,8 @@ try:
     glEnd()
 except GLError as error:
     assert error.err == GL_INVALID_ENUM
-print(json.dumps({"multitexture": sorted(n for n in dir(multitexture) if n.startswith(("gl", "GL_"))),
+from OpenGL import arrays
+print(json.dumps({"arrays": array_results(arrays), "multitexture": sorted(n for n in dir(multitexture) if n.startswith(("gl", "GL_"))),
                   "env_combine": sorted(n for n in dir(env_combine) if n.startswith(("gl", "GL_")))}))
 """
 
@@ -154,6 +180,7 @@ def test_extension_check_names(real):
 
 def test_modules_after_install(real):
     got = _child(INSTALLED)
+    assert got["arrays"] == real["arrays"]
     for module in ("multitexture", "env_combine"):
         assert sorted(set(real[module]) - set(got[module])) == []
 
