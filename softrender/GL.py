@@ -733,7 +733,7 @@ def _typed_pointer(name, func, array, type_, default_size):
     ctype = _POINTER_DATA_TYPES[type_]
 
     def set_pointer(pointer):
-        data = None if pointer is None else _arguments.as_array(pointer, ctype)
+        data = None if pointer is None else _arguments.as_array(pointer, ctype, cast_arrays=True)
         if array in _FIXED_SIZES:
             size = _FIXED_SIZES[array]
         else:
@@ -802,6 +802,8 @@ def glDrawElements(mode, count, type, indices):
         code = GL_INVALID_ENUM
     if code is not None:
         return _error(ctx, code, glDrawElements, args)
+    if _softrender.ERROR_ON_COPY:
+        _arguments.refuse_copy(indices, _POINTER_DATA_TYPES[type], False)
     if isinstance(indices, (bytes, bytearray)):
         index_array = np.frombuffer(indices, dtype=INDEX_TYPES[type])
     else:

@@ -11,6 +11,9 @@ __version__ = "0.1.0"
 
 # As in PyOpenGL: while true, a call that sets a GL error raises GLError (the flag is consumed).
 ERROR_CHECKING = True
+# As in PyOpenGL: while true, an array parameter that would have to be copied to reach GL (a list,
+# a numpy array of another dtype) raises OpenGL.error.CopyError instead.
+ERROR_ON_COPY = False
 
 from .errors import GLError  # noqa: E402
 from .context import Context, current_context  # noqa: E402

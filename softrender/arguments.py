@@ -25,6 +25,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+import softrender as _softrender
+from .errors import CopyError
+
 ArgumentError = ctypes.ArgumentError
 
 
@@ -127,8 +130,21 @@ def _element(value, ctype: CType):
     return float(value)
 
 
-def as_array(value, ctype: CType) -> np.ndarray:
+def refuse_copy(value, ctype: CType, cast_arrays: bool):
+    """PyOpenGL's ERROR_ON_COPY: raise CopyError where `value` would be copied (the typed pointer
+    helpers, `cast_arrays`, convert numpy arrays all the same)."""
+    if isinstance(value, (list, tuple)):
+        raise CopyError(f"{type(value).__name__} passed, cannot copy with ERROR_ON_COPY set, please "
+                        "use an array type which has native data-pointer support (e.g. numpy or ctypes arrays)")
+    if isinstance(value, np.ndarray) and value.dtype != ctype.dtype and not cast_arrays:
+        raise CopyError(f"Array of type {value.dtype.char!r} passed, required array of type "
+                        f"{np.dtype(ctype.dtype)!r}")
+
+
+def as_array(value, ctype: CType, cast_arrays: bool = False) -> np.ndarray:
     """A parameter array as PyOpenGL builds it for a C pointer of `ctype`, flat."""
+    if _softrender.ERROR_ON_COPY:
+        refuse_copy(value, ctype, cast_arrays)
     if isinstance(value, (np.ndarray, np.generic)):
         return np.asarray(value).astype(ctype.dtype, copy=False).reshape(-1)
     if isinstance(value, ctypes.Array):      # GLfloat_4(...), OpenGL.arrays' results for lists
@@ -165,7 +181,7 @@ def vector(value, ctype: CType, count: int) -> tuple:
     """A fixed-size vector parameter (glVertex3fv, glColor4ubv...) as a tuple of Python numbers.
     A list or tuple of plain floats (float types) or ints (integer types, in range) passes as it
     is: the common case in immediate-mode programs."""
-    if type(value) in (tuple, list) and len(value) == count:
+    if type(value) in (tuple, list) and len(value) == count and not _softrender.ERROR_ON_COPY:
         kind = float if not ctype.bits else int
         if all(type(v) is kind or (kind is float and type(v) is int) for v in value):
             if not ctype.bits or all(wrap(v, ctype) == v for v in value):

@@ -37,6 +37,10 @@ class GLError(Error):
     __repr__ = __str__
 
 
+class CopyError(Error):
+    """Raised while ERROR_ON_COPY is true for an array parameter that would need a copy."""
+
+
 class NullFunctionError(Error):
     """OpenGL.error.NullFunctionError: PyOpenGL raises it for a call the GL it loaded lacks."""
 

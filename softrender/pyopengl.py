@@ -11,8 +11,9 @@ and the extension modules OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.*. An
 softrender implements (softrender/extensions.py) holds PyOpenGL's names for it, bound to the core
 calls; any other answers its glInit...() check with False and has not-built stand-ins.
 
-`OpenGL.ERROR_CHECKING` is softrender.ERROR_CHECKING. The other flags keep PyOpenGL's defaults and
-are stored for programs that read or set them; softrender's conversions do not consult them.
+`OpenGL.ERROR_CHECKING` and `OpenGL.ERROR_ON_COPY` are softrender's flags of those names. The other
+flags keep PyOpenGL's defaults and are stored for programs that read or set them; softrender does
+not consult them.
 """
 import ctypes
 import importlib.abc
@@ -29,11 +30,11 @@ from . import GL, GLU, GLUT
 from . import arguments as _arguments
 from . import extensions as _extensions
 from . import pyopengl_names as _names
-from .errors import Error, GLError, NotBuiltError, NullFunctionError
+from .errors import CopyError, Error, GLError, NotBuiltError, NullFunctionError
 from .not_built import NotBuilt
 
 # PyOpenGL 3.1's configuration flags and their defaults (ERROR_CHECKING is softrender's own)
-FLAGS = {"ERROR_ON_COPY": False, "ERROR_LOGGING": False, "FULL_LOGGING": False,
+FLAGS = {"ERROR_LOGGING": False, "FULL_LOGGING": False,
          "CONTEXT_CHECKING": False, "STORE_POINTERS": True, "ARRAY_SIZE_CHECKING": True,
          "ALLOW_NUMPY_SCALARS": False, "UNSIGNED_BYTE_IMAGES_AS_STRING": True,
          "USE_ACCELERATE": True, "FORWARD_COMPATIBLE_ONLY": False, "SIZE_1_ARRAY_UNPACK": True,
@@ -42,17 +43,20 @@ VENDORS = ("ARB", "EXT", "SGIS")
 _EXTENSION_MODULE = re.compile(r"OpenGL\.GL\.(%s)\.(\w+)$" % "|".join(VENDORS))
 
 
+_LIVE_FLAGS = ("ERROR_CHECKING", "ERROR_ON_COPY")      # softrender's own, read where they apply
+
+
 class _OpenGLPackage(types.ModuleType):
-    """The `OpenGL` package: its ERROR_CHECKING reads and writes softrender.ERROR_CHECKING."""
+    """The `OpenGL` package: its ERROR_CHECKING and ERROR_ON_COPY read and write softrender's."""
 
     def __getattr__(self, name):
-        if name == "ERROR_CHECKING":
-            return softrender.ERROR_CHECKING
+        if name in _LIVE_FLAGS:
+            return getattr(softrender, name)
         raise AttributeError(f"module 'OpenGL' (softrender) has no attribute {name!r}")
 
     def __setattr__(self, name, value):
-        if name == "ERROR_CHECKING":
-            softrender.ERROR_CHECKING = bool(value)
+        if name in _LIVE_FLAGS:
+            setattr(softrender, name, bool(value))
         else:
             super().__setattr__(name, value)
 
@@ -68,7 +72,7 @@ def _error_module():
                    Error=Error, GLError=GLError, GLUError=GLError, GLUTError=Error,
                    GLerror=GLError, GLUerror=GLError, GLUTerror=Error,
                    NullFunctionError=NullFunctionError, NotBuiltError=NotBuiltError,
-                   CopyError=type("CopyError", (Error,), {}), NoContext=type("NoContext", (Error,), {}),
+                   CopyError=CopyError, NoContext=type("NoContext", (Error,), {}),
                    ArgumentError=ctypes.ArgumentError)
 
 

@@ -305,3 +305,48 @@ def test_glu_projection_and_strings_match_mesa():
             assert got == wanted, label
         else:   # libGLU inverts by cofactors, numpy by LU: the same doubles within rounding
             assert np.allclose(got, wanted, rtol=1e-12, atol=1e-12), (label, got, wanted)
+
+
+# With OpenGL.ERROR_ON_COPY set before the first import: which array parameters raise CopyError.
+# (PyOpenGL raises some, glLightfv's for one, as ctypes.ArgumentError wrapping the CopyError;
+# softrender raises the CopyError itself there, so those calls are not in this list.)
+COPY_CALLS = """
+import numpy as np
+def run(GL):
+    out = []
+    for label, call in (("glColor3fv list", lambda: GL.glColor3fv([1, 2, 3])),
+                        ("glVertex3fv tuple", lambda: GL.glVertex3fv((1.0, 2.0, 3.0))),
+                        ("glLightfv float32", lambda: GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, np.ones(4, np.float32))),
+                        ("glVertexPointer float64 as GL_FLOAT", lambda: GL.glVertexPointer(3, GL.GL_FLOAT, 0, np.ones((3, 3)))),
+                        ("glVertexPointerf list", lambda: GL.glVertexPointerf([[1, 2, 3]])),
+                        ("glVertexPointerf float64", lambda: GL.glVertexPointerf(np.ones((3, 3)))),
+                        ("glLoadMatrixf list", lambda: GL.glLoadMatrixf([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])),
+                        ("glMultMatrixd float32", lambda: GL.glMultMatrixd(np.eye(4, dtype=np.float32))),
+                        ("glDrawElements list", lambda: GL.glDrawElements(GL.GL_POINTS, 1, GL.GL_UNSIGNED_INT, [0])),
+                        ("glDrawElements uint32", lambda: GL.glDrawElements(GL.GL_POINTS, 1, GL.GL_UNSIGNED_INT, np.zeros(1, np.uint32))),
+                        ("glTexImage2D bytes", lambda: GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA,
+                                                                        GL.GL_UNSIGNED_BYTE, b"abcd"))):
+        try:
+            call()
+            out.append([label, "ok"])
+        except Exception as error:
+            out.append([label, type(error).__name__])
+    return out
+"""
+
+COPY_ON_MESA = ON_MESA.replace('from OpenGL import GL, osmesa', 'import OpenGL\nOpenGL.ERROR_ON_COPY = True\nfrom OpenGL import GL, osmesa').split("def run")[0] + COPY_CALLS + "\nprint(json.dumps(run(GL)))\n"
+
+COPY_ON_SOFTRENDER = """
+import json, softrender, softrender.pyopengl
+softrender.pyopengl.install()
+import OpenGL
+OpenGL.ERROR_ON_COPY = True
+from OpenGL import GL
+softrender.Context(8, 8).make_current()
+""" + COPY_CALLS + "\nprint(json.dumps(run(GL)))\n"
+
+
+def test_error_on_copy_as_pyopengl():
+    mesa = _child(COPY_ON_MESA)
+    assert ["glColor3fv list", "CopyError"] in mesa and ["glLightfv float32", "ok"] in mesa
+    assert _child(COPY_ON_SOFTRENDER) == mesa
