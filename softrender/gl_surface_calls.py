@@ -1,6 +1,7 @@
 """The rest of PyOpenGL's fixed-function surface: glColor's integer forms, glIndex, the transpose
 matrices, PyOpenGL's convenience names (glRasterPos, glRotate, glScale, glTranslate), the index and
-edge-flag arrays with PyOpenGL's typed pointer helpers, the typed glReadPixels{ub,f,...},
+edge-flag arrays with PyOpenGL's typed pointer helpers and typed image calls (glReadPixelsub,
+glTexImage2Dub, glDrawPixelsf ...),
 glInterleavedArrays, glDrawElements{ub,us,ui},
 glDrawRangeElements, glMultiDrawArrays and glMultiDrawElements. softrender.GL re-exports them.
 
@@ -204,19 +205,64 @@ def glInterleavedArrays(format, stride, pointer):
 
 
 # ---------------------------------------------------------------------------------------------
-# PyOpenGL's typed glReadPixels{b,d,f,i,s,ub,ui,us}: glReadPixels with the type as a default
+# PyOpenGL's typed image calls. Read-backs (glReadPixels{t}, glGetTexImage{t}) take the type as a
+# default; uploads (glTexImage2D{t}, glTexSubImage2D{t}, glDrawPixels{t} ...) take neither the
+# type nor the sizes: width, height and depth are the pixel array's first dimensions.
 
-def _typed_read(name, default_type):
+_TYPED_IMAGE_TYPES = {"b": _arguments.GLbyte, "f": _arguments.GLfloat, "i": _arguments.GLint,
+                      "s": _arguments.GLshort, "ub": _arguments.GLubyte, "ui": _arguments.GLuint,
+                      "us": _arguments.GLushort}
+_READ_TYPES = {"b": C.GL_BYTE, "d": C.GL_DOUBLE, "f": C.GL_FLOAT, "i": C.GL_INT, "s": C.GL_SHORT,
+               "ub": C.GL_UNSIGNED_BYTE, "ui": C.GL_UNSIGNED_INT, "us": C.GL_UNSIGNED_SHORT}
+# call: (arguments before the sizes, number of sizes, arguments between the sizes and format)
+_IMAGE_UPLOADS = {"glTexImage1D": (3, 1, 1), "glTexImage2D": (3, 2, 1), "glTexImage3D": (3, 3, 1),
+                  "glTexSubImage1D": (3, 1, 0), "glTexSubImage2D": (4, 2, 0),
+                  "glTexSubImage3D": (5, 3, 0), "glDrawPixels": (0, 2, 0)}
+
+
+def _typed_read_pixels(name, default_type):
     def read(x, y, width, height, format, type=default_type, array=None):
         return _gl.glReadPixels(x, y, width, height, format, type, array)
     read.__name__ = name
     return read
 
 
-for _suffix, _type in (("b", C.GL_BYTE), ("d", C.GL_DOUBLE), ("f", C.GL_FLOAT), ("i", C.GL_INT),
-                       ("s", C.GL_SHORT), ("ub", C.GL_UNSIGNED_BYTE), ("ui", C.GL_UNSIGNED_INT),
-                       ("us", C.GL_UNSIGNED_SHORT)):
-    globals()["glReadPixels" + _suffix] = _typed_read("glReadPixels" + _suffix, _type)
+def _typed_get_tex_image(name, default_type):
+    def get(target, level, format, type=default_type, array=None, outputType=bytes):
+        return _gl.glGetTexImage(target, level, format, type, array, outputType)
+    get.__name__ = name
+    return get
+
+
+def _typed_pixels(pixels, ctype) -> np.ndarray:
+    """The pixels as PyOpenGL's array type makes them, their shape kept."""
+    if isinstance(pixels, np.ndarray):
+        return pixels.astype(ctype.dtype, copy=False)
+    if isinstance(pixels, ctypes.Array):
+        return np.ctypeslib.as_array(pixels).astype(ctype.dtype, copy=False)
+    return _arguments.as_array(pixels, ctype).reshape(np.shape(pixels))
+
+
+def _typed_upload(name, call, suffix):
+    lead, rank, between = _IMAGE_UPLOADS[call]
+    ctype = _TYPED_IMAGE_TYPES[suffix]
+
+    def upload(*args):
+        _arguments._check_count(len(args), lead + between + 2)
+        pixels = _typed_pixels(args[-1], ctype)
+        sizes = [int(pixels.shape[i]) for i in range(rank)]     # IndexError, as PyOpenGL
+        return getattr(_gl, call)(*args[:lead], *sizes, *args[lead:lead + between], args[-2],
+                                  _READ_TYPES[suffix], pixels)
+    upload.__name__ = name
+    return upload
+
+
+for _suffix, _type in _READ_TYPES.items():
+    globals()["glReadPixels" + _suffix] = _typed_read_pixels("glReadPixels" + _suffix, _type)
+    globals()["glGetTexImage" + _suffix] = _typed_get_tex_image("glGetTexImage" + _suffix, _type)
+for _suffix in _TYPED_IMAGE_TYPES:
+    for _call in _IMAGE_UPLOADS:
+        globals()[_call + _suffix] = _typed_upload(_call + _suffix, _call, _suffix)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -229,6 +229,16 @@ def run(GL):
         pixels = getattr(GL, name)(0, 0, 3, 2, format_)
         shape = [len(pixels)] if isinstance(pixels, bytes) else list(pixels.shape) + [pixels.dtype.name]
         out.append([name, f"{type(pixels).__name__} {shape} {bytes(pixels)[:8].hex()}"])
+    # typed uploads: the sizes are the array's first dimensions (width, height)
+    image = (np.arange(2 * 4 * 4) * 7 % 256).astype(np.uint8).reshape(2, 4, 4)
+    GL.glTexImage2Dub(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 0, GL.GL_RGBA, image)
+    GL.glTexSubImage2Dus(GL.GL_TEXTURE_2D, 0, 1, 1, GL.GL_RGBA, np.full((1, 2, 4), 40000, np.uint16))
+    out.append(["glTexImage2Dub sizes", [int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, p))
+                                         for p in (GL.GL_TEXTURE_WIDTH, GL.GL_TEXTURE_HEIGHT)]])
+    out.append(["glGetTexImageub", bytes(GL.glGetTexImageub(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA)).hex()])
+    GL.glRasterPos2i(1, 2)
+    GL.glDrawPixelsf(GL.GL_RGB, np.linspace(0, 1, 3 * 2 * 3, dtype=np.float32).reshape(3, 2, 3))
+    out.append(["glDrawPixelsf", bytes(GL.glReadPixelsub(0, 0, 8, 8, GL.GL_RGB)).hex()])
     return out
 """
 
