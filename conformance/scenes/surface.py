@@ -126,3 +126,37 @@ def surface_range_and_multi_draws(gl, glu, glut):
     gl.glColor3f(0.0, 0.7, 1.0)
     gl.glMultiDrawArrays(gl.GL_TRIANGLES, np.array([24, 0, 33], np.int32), np.array([6, 0, 9], np.int32), 3)
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def surface_vertex_forms(gl, glu, glut):
+    """Twenty-four small triangles, one per glVertex form (2, 3 and 4 components; s, i, f, d; scalar and v); the 4-component forms give w = 2 with doubled coordinates."""
+    setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.0, 1.0))
+    forms = [f"glVertex{n}{t}{v}" for n in (2, 3, 4) for t in ("s", "i", "f", "d") for v in ("", "v")]
+    gl.glColor3f(0.9, 0.7, 0.2)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for i, name in enumerate(forms):
+        x, y = 5 * (i % 6) + 1, 5 * (i // 6) + 1
+        for cx, cy in ((x, y), (x + 4, y), (x, y + 4)):
+            values = {2: (cx, cy), 3: (cx, cy, 0), 4: (2 * cx, 2 * cy, 0, 2)}[int(name[8])]
+            values = tuple((int if name[9] in "si" else float)(v) for v in values)
+            call = getattr(gl, name)
+            call(values) if name.endswith("v") else call(*values)
+    gl.glEnd()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def surface_normal_forms(gl, glu, glut):
+    """Ten lit squares, one per glNormal3 form (b, s, i, f, d; scalar and v), unnormalised: the diffuse term shows each form's conversion of its integers to [-1, 1] as Mesa converts them."""
+    setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.0, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.0, 1.0, 0.0))
+    normals = {"b": (40, -60, 100), "s": (10000, -15000, 25000), "i": (400000000, -600000000, 1000000000),
+               "f": (0.4, -0.6, 0.9), "d": (0.2, -0.3, 0.5)}
+    for i, (suffix, v) in enumerate([(t, v) for t in "bsifd" for v in ("", "v")]):
+        x, y = 6 * (i % 5) + 1, 8 * (i // 5) + 4
+        call = getattr(gl, f"glNormal3{suffix}{v}")
+        call(normals[suffix]) if v else call(*normals[suffix])
+        gl.glRecti(x, y, x + 5, y + 6)
+    gl.glDisable(gl.GL_LIGHTING)
