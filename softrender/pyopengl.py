@@ -292,6 +292,26 @@ def _modules():
     return modules
 
 
+def _star_names(error_module, arrays_module):
+    """What PyOpenGL's `from OpenGL.GL import *` and `from OpenGL.GLU import *` give besides the
+    calls and enumerants (neither module has an __all__): the ctypes types (GLfloat_4 ...), the
+    error classes, and for OpenGL.GL the array types and as_8_bit."""
+    errors = {name: getattr(error_module, name) for name in (
+        "Error", "GLError", "GLUError", "GLUTError", "GLerror", "GLUerror", "GLUTerror", "ArgumentError")}
+    common = {**CTYPES, **SIZED_CTYPES, **errors, "ctypes": ctypes}
+    gl = {**common, "ArrayDatatype": ArrayDatatype, "GLenumArray": arrays_module.GLenumArray,
+          "GLintArray": arrays_module.GLintArray, "as_8_bit": as_8_bit, "sizeof": ctypes.sizeof,
+          "c_int": ctypes.c_int, "c_char_p": ctypes.c_char_p}
+    return gl, common
+
+
+def _extend(module, names: dict) -> None:
+    """Add `names` to a softrender module and to what its `import *` gives."""
+    for name, value in names.items():
+        module.__dict__.setdefault(name, value)
+    module.__all__ = list(dict.fromkeys([*module.__all__, *names]))
+
+
 def install(force: bool = False) -> None:
     """Make `import OpenGL...` resolve to softrender. Raises RuntimeError if the real PyOpenGL is
     already imported (its modules would stay bound in the importers), unless `force`."""
@@ -304,7 +324,11 @@ def install(force: bool = False) -> None:
     package.__version__ = "softrender-" + softrender.__version__
     for flag, default in FLAGS.items():
         setattr(package, flag, default)
-    for name, module in _modules().items():
+    modules = _modules()
+    gl_names, glu_names = _star_names(modules["OpenGL.error"], modules["OpenGL.arrays"])
+    _extend(GL, gl_names)
+    _extend(GLU, glu_names)
+    for name, module in modules.items():
         sys.modules[name] = module
         parent, _, attr = name.rpartition(".")
         setattr(package if parent == "OpenGL" else sys.modules[parent], attr, module)

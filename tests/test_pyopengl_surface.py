@@ -134,6 +134,8 @@ OpenGL.ERROR_CHECKING = True
 from OpenGL.GL import *
 from OpenGL.GLU import *
 from OpenGL.GLUT import *
+assert GLfloat_4(1, 2, 3, 4)[0] == 1.0 and GLint is ctypes.c_int and issubclass(GLError, Error)
+assert GLUError and GLintArray.zeros(2).dtype.name == "int32" and as_8_bit("a") == b"a"
 from OpenGL.constants import GLfloat, GLfloat_3, GLfloat_4, GLdouble_3, GLubyte_3
 from OpenGL._bytes import as_8_bit, bytes, unicode
 from OpenGL.arrays import GLfloatArray, GLubyteArray, GLintArray, ArrayDatatype
