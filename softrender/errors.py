@@ -48,3 +48,8 @@ class NullFunctionError(Error):
 class NotBuiltError(NullFunctionError, NotImplementedError):
     """A PyOpenGL call softrender does not implement yet; the message names the call and its
     feature."""
+
+
+class NotBuiltImportError(NotBuiltError, ImportError):
+    """Importing a PyOpenGL module whose feature softrender does not implement (OpenGL.GL.shaders):
+    an ImportError, so that a program's fallback for a missing module still runs."""

@@ -30,7 +30,7 @@ from . import GL, GLU, GLUT
 from . import arguments as _arguments
 from . import extensions as _extensions
 from . import pyopengl_names as _names
-from .errors import CopyError, Error, GLError, NotBuiltError, NullFunctionError
+from .errors import CopyError, Error, GLError, NotBuiltError, NotBuiltImportError, NullFunctionError
 from .not_built import NotBuilt
 
 # PyOpenGL 3.1's configuration flags and their defaults (ERROR_CHECKING is softrender's own)
@@ -211,7 +211,7 @@ def _arrays_module():
     by_constant = {}
     for cls in classes.values():
         by_constant.setdefault(cls.typeConstant, cls)
-    return _module("OpenGL.arrays", "PyOpenGL's array types, as numpy arrays.", **classes,
+    return _module("OpenGL.arrays", "PyOpenGL's array types, as numpy arrays.", **classes, __path__=[],
                    ArrayDatatype=ArrayDatatype, GL_CONSTANT_TO_ARRAY_TYPE=by_constant)
 
 
@@ -256,15 +256,33 @@ def _check_name(vendor, name):
     return "glInit" + "".join(run.capitalize() for run in runs) + vendor
 
 
+# PyOpenGL modules of features softrender does not implement: importing one raises
+# NotBuiltImportError naming it (other unknown names are ModuleNotFoundError, as in PyOpenGL)
+NOT_BUILT_MODULES = {
+    "OpenGL.GL.shaders": "GLSL shaders, OpenGL 2.0",
+    "OpenGL.GL.framebufferobjects": "framebuffer objects",
+    "OpenGL.arrays.vbo": "buffer objects",
+    "OpenGL.GLE": "GLE, the extrusion library",
+    "OpenGL.GLX": "window-system bindings; softrender draws off screen",
+    "OpenGL.WGL": "window-system bindings; softrender draws off screen",
+    "OpenGL.EGL": "window-system bindings; softrender draws off screen",
+    "OpenGL.osmesa": "window-system bindings; softrender draws off screen",
+}
+
+
 class _ExtensionFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
-    """Imports OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.* while installed."""
+    """Imports OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.* while installed, and refuses
+    the modules of NOT_BUILT_MODULES with a message naming their feature."""
 
     def find_spec(self, fullname, path, target=None):
-        if _EXTENSION_MODULE.match(fullname):
+        if _EXTENSION_MODULE.match(fullname) or fullname in NOT_BUILT_MODULES:
             return importlib.machinery.ModuleSpec(fullname, self)
         return None
 
     def create_module(self, spec):
+        if spec.name in NOT_BUILT_MODULES:
+            raise NotBuiltImportError(f"{spec.name} is not implemented in softrender yet "
+                                      f"({NOT_BUILT_MODULES[spec.name]})")
         vendor, name = _EXTENSION_MODULE.match(spec.name).groups()
         path = f"{vendor}.{name}"
         if path in _extensions.IMPLEMENTED:
@@ -324,6 +342,7 @@ def install(force: bool = False) -> None:
     package.__version__ = "softrender-" + softrender.__version__
     for flag, default in FLAGS.items():
         setattr(package, flag, default)
+    GL.__path__ = []          # OpenGL.GL holds modules (OpenGL.GL.shaders ...): the finder's
     modules = _modules()
     gl_names, glu_names = _star_names(modules["OpenGL.error"], modules["OpenGL.arrays"])
     _extend(GL, gl_names)

@@ -161,6 +161,13 @@ listed = glGetString(GL_EXTENSIONS).split()
 assert multitexture.glInitMultitextureARB() == (b"GL_ARB_multitexture" in listed) == True
 assert env_combine.glInitTextureEnvCombineEXT() == (b"GL_EXT_texture_env_combine" in listed) == True
 assert glInitGl15VERSION() and not glInitGl20VERSION()
+from softrender.errors import NotBuiltImportError
+for module in ("OpenGL.GL.shaders", "OpenGL.arrays.vbo", "OpenGL.GLE"):
+    try:
+        __import__(module)
+        raise AssertionError(module)
+    except ImportError as error:
+        assert isinstance(error, NotBuiltImportError) and module in str(error)
 try:
     glBegin(0x20)
     glEnd()
