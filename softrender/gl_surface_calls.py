@@ -16,7 +16,7 @@ from . import GL as _gl          # partly initialised: GL imports this module af
 from . import arguments as _arguments
 from . import constants as C
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .gl_base import _ctx, _error, _outside
+from .gl_base import _as_float, _clamp01, _ctx, _error, _outside
 from .gl_texcoord_calls import _SECONDARY_FORMS
 from .pipeline.assemble import DRAW_MODES
 from .state import transform
@@ -88,6 +88,18 @@ def glRasterPos(*args):
     """glRasterPos2d/3d/4d chosen by the number of values (one argument: a sequence of them)."""
     values = args[0] if len(args) == 1 else args
     return getattr(_gl, _RASTER_POS_BY_COUNT[len(values)])(*values)
+
+
+# ---------------------------------------------------------------------------------------------
+# glSampleCoverage (OpenGL 1.3): state only, as softrender's framebuffers have one sample
+
+def glSampleCoverage(value, invert):
+    value, invert = _arguments.convert_all((value, invert), (_arguments.GLfloat, _arguments.GLboolean))
+    ctx = _ctx()
+    if _outside(ctx, glSampleCoverage, (value, invert)):
+        return
+    ctx.state.multisample.coverage_value = (_clamp01(_as_float(value)),)
+    ctx.state.set_enabled(C.GL_SAMPLE_COVERAGE_INVERT, bool(invert))
 
 
 # ---------------------------------------------------------------------------------------------

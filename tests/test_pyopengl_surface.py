@@ -211,6 +211,10 @@ def run(GL):
     GL.glLoadTransposeMatrixd([1, 2, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1])
     GL.glMultTransposeMatrixf([2, 0, 0, 1, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1])
     out.append(["transpose", [float(v) for v in GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX).reshape(-1)]])
+    for value, invert in ((0.3, 1), (1.5, 0), (-2.0, 1)):
+        GL.glSampleCoverage(value, invert)
+        out.append(["glSampleCoverage", [float(GL.glGetFloatv(GL.GL_SAMPLE_COVERAGE_VALUE)),
+                                         float(GL.glIsEnabled(GL.GL_SAMPLE_COVERAGE_INVERT))]])
     GL.glRasterPos(0.5, 0.25)
     out.append(["glRasterPos", [float(v) for v in GL.glGetFloatv(GL.GL_CURRENT_RASTER_POSITION)]])
     GL.glClearColor(0.5, 0.25, 1.0, 1.0)
