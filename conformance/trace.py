@@ -262,11 +262,12 @@ def compile_program(bound):
     """The trace as one straight-line Python function, the program a person would have written
     (`glVertex3f(0.5, 1.0, 0.0)` line after line), so that timing measures the engine's calls and
     not a replay loop's. Numbers are written as literals (repr round-trips floats exactly); other
-    arguments (arrays) are passed in. Returns None when a call has no function in this engine."""
+    arguments (arrays) are passed in. Returns None when a call has no function in this engine
+    (none, or a false stand-in such as softrender's for a call not built yet)."""
     lines = ["def program():"]
     namespace = {}
     for n, (_, name, func, args) in enumerate(bound):
-        if func is None:
+        if not func:
             return None
         namespace[f"f{n}"] = func
         parts = []
