@@ -38,6 +38,9 @@ def feature_of(name: str) -> str:
 class NotBuilt:
     """A PyOpenGL call softrender lacks: false, and calling it raises NotBuiltError."""
 
+    # it raises in every mode, compiling a display list included: no compiling form to give it
+    compiled = True
+
     def __init__(self, name: str):
         self.__name__ = name
         self.feature = feature_of(name)
