@@ -406,10 +406,11 @@ _ERROR_STRINGS = {
     C.GL_NO_ERROR: b"no error", C.GL_INVALID_ENUM: b"invalid enumerant",
     C.GL_INVALID_VALUE: b"invalid value", C.GL_INVALID_OPERATION: b"invalid operation",
     C.GL_STACK_OVERFLOW: b"stack overflow", C.GL_STACK_UNDERFLOW: b"stack underflow",
-    C.GL_OUT_OF_MEMORY: b"out of memory", 0x8031: b"table too large",
-    0x0506: b"invalid framebuffer operation",
-    100900: b"invalid enumerant", 100901: b"invalid value", 100902: b"out of memory",
-    100903: b"incompatible gl version", 100904: b"invalid operation",
+    C.GL_OUT_OF_MEMORY: b"out of memory", C.GL_TABLE_TOO_LARGE: b"table too large",
+    0x0506: b"invalid framebuffer operation",      # GL_INVALID_FRAMEBUFFER_OPERATION
+    C.GLU_INVALID_ENUM: b"invalid enumerant", C.GLU_INVALID_VALUE: b"invalid value",
+    C.GLU_OUT_OF_MEMORY: b"out of memory", C.GLU_INCOMPATIBLE_GL_VERSION: b"incompatible gl version",
+    C.GLU_INVALID_OPERATION: b"invalid operation",
 }
 
 
