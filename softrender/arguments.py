@@ -9,8 +9,8 @@ compares them call by call):
   is 44, glVertex3s(2147483647) is -1), but refuses floats, even 3.0; a float type takes
   anything float() takes except text. Otherwise ctypes.ArgumentError ("argument N: TypeError:
   wrong type");
-- an array parameter converts as PyOpenGL's array handlers convert it: numpy arrays are cast to
-  the C type, bytes are the raw memory, lists and tuples (nested or not) convert element by
+- an array parameter converts as PyOpenGL's array handlers convert it: numpy and ctypes arrays
+  are cast to the C type, bytes are the raw memory, lists and tuples (nested or not) convert element by
   element (TypeError for an element of the wrong kind), a number is a one-element array;
 - a fixed-size array parameter (glVertex3fv, glLoadMatrixf) must then hold exactly that many bytes:
   ValueError "Expected 12 byte array, got 8 byte array"; a bare number has no byte count there
@@ -24,6 +24,9 @@ import operator
 from typing import NamedTuple
 
 import numpy as np
+
+import softrender as _softrender
+from .errors import CopyError
 
 ArgumentError = ctypes.ArgumentError
 
@@ -127,10 +130,27 @@ def _element(value, ctype: CType):
     return float(value)
 
 
-def as_array(value, ctype: CType) -> np.ndarray:
+def refuse_copy(value, ctype: CType, cast_arrays: bool):
+    """PyOpenGL's ERROR_ON_COPY: raise CopyError where `value` would be copied (the typed pointer
+    helpers, `cast_arrays`, convert numpy arrays all the same)."""
+    if isinstance(value, (list, tuple)):
+        raise CopyError(f"{type(value).__name__} passed, cannot copy with ERROR_ON_COPY set, please "
+                        "use an array type which has native data-pointer support (e.g. numpy or ctypes arrays)")
+    if isinstance(value, np.ndarray) and value.dtype != ctype.dtype and not cast_arrays:
+        raise CopyError(f"Array of type {value.dtype.char!r} passed, required array of type "
+                        f"{np.dtype(ctype.dtype)!r}")
+
+
+def as_array(value, ctype: CType, cast_arrays: bool = False) -> np.ndarray:
     """A parameter array as PyOpenGL builds it for a C pointer of `ctype`, flat."""
+    if _softrender.ERROR_ON_COPY:
+        refuse_copy(value, ctype, cast_arrays)
     if isinstance(value, (np.ndarray, np.generic)):
         return np.asarray(value).astype(ctype.dtype, copy=False).reshape(-1)
+    if isinstance(value, ctypes.Array):      # GLfloat_4(...), OpenGL.arrays' results for lists
+        return np.ctypeslib.as_array(value).astype(ctype.dtype, copy=False).reshape(-1)
+    if isinstance(value, ctypes._SimpleCData):
+        return np.array([value.value], dtype=ctype.dtype)
     if isinstance(value, (bytes, bytearray, memoryview, str)):
         raw = value.encode("utf-8") if isinstance(value, str) else bytes(value)
         usable = len(raw) - len(raw) % np.dtype(ctype.dtype).itemsize
@@ -161,7 +181,7 @@ def vector(value, ctype: CType, count: int) -> tuple:
     """A fixed-size vector parameter (glVertex3fv, glColor4ubv...) as a tuple of Python numbers.
     A list or tuple of plain floats (float types) or ints (integer types, in range) passes as it
     is: the common case in immediate-mode programs."""
-    if type(value) in (tuple, list) and len(value) == count:
+    if type(value) in (tuple, list) and len(value) == count and not _softrender.ERROR_ON_COPY:
         kind = float if not ctype.bits else int
         if all(type(v) is kind or (kind is float and type(v) is int) for v in value):
             if not ctype.bits or all(wrap(v, ctype) == v for v in value):

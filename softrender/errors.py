@@ -35,3 +35,21 @@ class GLError(Error):
                 f"\tbaseOperation = {name},\n\tcArguments = {self.cArguments!r}\n)")
 
     __repr__ = __str__
+
+
+class CopyError(Error):
+    """Raised while ERROR_ON_COPY is true for an array parameter that would need a copy."""
+
+
+class NullFunctionError(Error):
+    """OpenGL.error.NullFunctionError: PyOpenGL raises it for a call the GL it loaded lacks."""
+
+
+class NotBuiltError(NullFunctionError, NotImplementedError):
+    """A PyOpenGL call softrender does not implement yet; the message names the call and its
+    feature."""
+
+
+class NotBuiltImportError(NotBuiltError, ImportError):
+    """Importing a PyOpenGL module whose feature softrender does not implement (OpenGL.GL.shaders):
+    an ImportError, so that a program's fallback for a missing module still runs."""
