@@ -467,6 +467,22 @@ class MesaEngine:
                 raise ReferenceSetupError(
                     f"eglMakeCurrent failed (EGL error 0x{EGL.eglGetError():04x})")
 
+    def color_buffer(self):
+        """A copy of the colour buffer, (H, W, 4) uint8 with row 0 at the bottom (OSMesa renders
+        into memory this engine owns; reading it leaves the context's pixel-pack state alone)."""
+        if self.platform != "osmesa":
+            raise ReferenceSetupError("color_buffer reads OSMesa's buffer; use glReadPixels on EGL")
+        return self._buffer.copy()
+
+    def resize(self, width: int, height: int) -> None:
+        """Give the OSMesa context a new colour buffer of `width` x `height` (a window resized)."""
+        import numpy as np
+        if self.platform != "osmesa":
+            raise ReferenceSetupError("only OSMesa contexts resize")
+        self._buffer = np.zeros((height, width, self._buffer.shape[2]), dtype=np.uint8)
+        self.width, self.height = width, height
+        self.make_current()
+
     def close(self) -> None:
         """Destroy the context (and surface); the engine is unusable afterwards. Idempotent."""
         if self._closed:
