@@ -33,10 +33,11 @@ from . import constants as C
 TICK_MS = 1000.0 / 60.0
 DEFAULT_WINDOW_SIZE = (300, 300)       # freeglut's initial window size and position
 DEFAULT_WINDOW_POSITION = (-1, -1)
-# A headless "screen": 1920x1080 at 96 dpi (what glutGet(GLUT_SCREEN_*) reports).
+# The headless "screen" glutGet(GLUT_SCREEN_*) reports: freeglut's values on a 1920x1080 Xvfb.
 SCREEN_SIZE = (1920, 1080)
-SCREEN_SIZE_MM = (508, 286)
+SCREEN_SIZE_MM = (488, 274)
 FREEGLUT_VERSION = 30400               # glutGet(GLUT_VERSION) of freeglut 3.4.0
+CLOCK_EPSILON = 1e-6                   # ticks of 1000/60 ms add up to whole milliseconds
 MAX_CLOCK_MS = 600_000.0               # simulated time after which a run with no end stops
 
 # freeglut's own enumerants (freeglut_ext.h) that the GLUT 3.7 constants lack.
@@ -212,6 +213,7 @@ class GlutRuntime:
         self.clock_ms = 0.0
         self.started = 0.0
         self.options = {"GLUT_ACTION_ON_WINDOW_CLOSE": 0, "GLUT_RENDERING_CONTEXT": 0,
+                        "GLUT_DIRECT_RENDERING": FC["GLUT_TRY_DIRECT_CONTEXT"],
                         "GLUT_MULTISAMPLE": 4, "GLUT_SKIP_STALE_MOTION_EVENTS": 0,
                         "GLUT_GEOMETRY_VISUALIZE_NORMALS": 0}
         self.key_repeat = C.GLUT_KEY_REPEAT_ON
@@ -258,8 +260,14 @@ class GlutRuntime:
                     self._geometry(argv[i + 1])
                 i += 2
                 continue
-            if arg == "-direct" and self.options["GLUT_RENDERING_CONTEXT"] == 0:
-                raise GlutError("parameters ambiguity, -direct and -indirect cannot be both specified")
+            if arg in ("-direct", "-indirect"):
+                wanted, other = ((FC["GLUT_FORCE_DIRECT_CONTEXT"], FC["GLUT_FORCE_INDIRECT_CONTEXT"])
+                                 if arg == "-direct" else
+                                 (FC["GLUT_FORCE_INDIRECT_CONTEXT"], FC["GLUT_FORCE_DIRECT_CONTEXT"]))
+                if self.options["GLUT_DIRECT_RENDERING"] == other:
+                    raise GlutError("parameters ambiguity, -direct and -indirect cannot be both "
+                                    "specified")
+                self.options["GLUT_DIRECT_RENDERING"] = wanted
             if arg not in ("-direct", "-indirect", "-iconic", "-gldebug", "-sync"):
                 remaining.append(arg)
             i += 1
@@ -476,7 +484,10 @@ class GlutRuntime:
         self.key_repeat = int(mode)
 
     def glutGetModifiers(self):
-        return self.modifiers if self.modifiers is not None else 0
+        if self.modifiers is None:
+            sys.stderr.write("freeglut: glutGetModifiers() called outside an input callback\n")
+            return 0
+        return self.modifiers
 
     def glutExtensionSupported(self, name):
         from . import GL
@@ -605,14 +616,16 @@ class GlutRuntime:
             C.GLUT_INIT_WINDOW_X: self.init_position[0], C.GLUT_INIT_WINDOW_Y: self.init_position[1],
             C.GLUT_INIT_WINDOW_WIDTH: self.init_size[0], C.GLUT_INIT_WINDOW_HEIGHT: self.init_size[1],
             C.GLUT_INIT_DISPLAY_MODE: self.init_mode, FC["GLUT_INIT_STATE"]: int(self.initialised),
-            C.GLUT_ELAPSED_TIME: int(self.clock_ms), C.GLUT_SCREEN_WIDTH: SCREEN_SIZE[0],
+            FC["GLUT_INIT_MAJOR_VERSION"]: 1, FC["GLUT_INIT_MINOR_VERSION"]: 0,
+            FC["GLUT_INIT_FLAGS"]: 0, FC["GLUT_INIT_PROFILE"]: 0,
+            C.GLUT_ELAPSED_TIME: int(self.clock_ms + CLOCK_EPSILON), C.GLUT_SCREEN_WIDTH: SCREEN_SIZE[0],
             C.GLUT_SCREEN_HEIGHT: SCREEN_SIZE[1], C.GLUT_SCREEN_WIDTH_MM: SCREEN_SIZE_MM[0],
             C.GLUT_SCREEN_HEIGHT_MM: SCREEN_SIZE_MM[1], C.GLUT_DISPLAY_MODE_POSSIBLE: 1,
             FC["GLUT_VERSION"]: FREEGLUT_VERSION, C.GLUT_MENU_NUM_ITEMS:
                 len(self.current_menu.entries) if self.current_menu else 0,
             FC["GLUT_ACTION_ON_WINDOW_CLOSE"]: self.options["GLUT_ACTION_ON_WINDOW_CLOSE"],
             FC["GLUT_RENDERING_CONTEXT"]: self.options["GLUT_RENDERING_CONTEXT"],
-            FC["GLUT_DIRECT_RENDERING"]: 2,       # GLUT_TRY_DIRECT_CONTEXT, freeglut's default
+            FC["GLUT_DIRECT_RENDERING"]: self.options["GLUT_DIRECT_RENDERING"],
             C.GLUT_MULTISAMPLE: self.options["GLUT_MULTISAMPLE"],
             FC["GLUT_SKIP_STALE_MOTION_EVENTS"]: self.options["GLUT_SKIP_STALE_MOTION_EVENTS"],
             FC["GLUT_GEOMETRY_VISUALIZE_NORMALS"]: self.options["GLUT_GEOMETRY_VISUALIZE_NORMALS"],
@@ -651,11 +664,12 @@ class GlutRuntime:
     def glutDeviceGet(self, what):
         what = int(what)
         values = {
-            C.GLUT_HAS_KEYBOARD: 1, C.GLUT_HAS_MOUSE: 1, C.GLUT_NUM_MOUSE_BUTTONS: 3,
+            # freeglut 3.4's answers on Xvfb, its joystick and spaceball defaults included
+            C.GLUT_HAS_KEYBOARD: 1, C.GLUT_HAS_MOUSE: 1, C.GLUT_NUM_MOUSE_BUTTONS: 10,
             C.GLUT_HAS_SPACEBALL: 0, C.GLUT_HAS_DIAL_AND_BUTTON_BOX: 0, C.GLUT_HAS_TABLET: 0,
-            C.GLUT_NUM_SPACEBALL_BUTTONS: 0, C.GLUT_NUM_BUTTON_BOX_BUTTONS: 0, C.GLUT_NUM_DIALS: 0,
-            C.GLUT_NUM_TABLET_BUTTONS: 0, C.GLUT_HAS_JOYSTICK: 0, C.GLUT_OWNS_JOYSTICK: 0,
-            C.GLUT_JOYSTICK_BUTTONS: 0, C.GLUT_JOYSTICK_AXES: 0, C.GLUT_JOYSTICK_POLL_RATE: 0,
+            C.GLUT_NUM_SPACEBALL_BUTTONS: 2, C.GLUT_NUM_BUTTON_BOX_BUTTONS: 0, C.GLUT_NUM_DIALS: 0,
+            C.GLUT_NUM_TABLET_BUTTONS: 0, C.GLUT_HAS_JOYSTICK: 0, C.GLUT_OWNS_JOYSTICK: 1,
+            C.GLUT_JOYSTICK_BUTTONS: 32, C.GLUT_JOYSTICK_AXES: 2, C.GLUT_JOYSTICK_POLL_RATE: 0,
             C.GLUT_DEVICE_IGNORE_KEY_REPEAT: int(bool(self.current and self.current.ignore_key_repeat)),
             C.GLUT_DEVICE_KEY_REPEAT: self.key_repeat,
         }
@@ -723,8 +737,9 @@ class GlutRuntime:
             self.clock_ms = (time.monotonic() - self.started) * 1000.0
         if self.settings.pump:
             self.settings.pump(self)
+        worked = self._window_events()
         fired = self._fire_timers()
-        worked = self._window_work()
+        worked = self._window_display() or worked
         self._record_frames()
         idle = self.global_callbacks.get("Idle") if with_idle else None
         if idle is not None:
@@ -742,19 +757,21 @@ class GlutRuntime:
         return True
 
     def _fire_timers(self) -> bool:
-        due = sorted(t for t in self.timers if t[0] <= self.clock_ms)
+        due = sorted(t for t in self.timers if t[0] <= self.clock_ms + CLOCK_EPSILON)
         for timer in due:
             self.timers.remove(timer)
         for _, _, func, value in due:
             self._call(None, func, value)
         return bool(due)
 
-    def _window_work(self) -> bool:
+    def _live_windows(self):
+        return [self.windows[w] for w in list(self.window_order) if w in self.windows]
+
+    def _window_events(self) -> bool:
+        """Reshape, then visibility or window status: as freeglut runs them on the window's
+        first map, before the timers that are due and the first display (measured on Xvfb)."""
         worked = False
-        for window_id in list(self.window_order):
-            window = self.windows.get(window_id)
-            if window is None:
-                continue
+        for window in self._live_windows():
             if window.needs_reshape:
                 window.needs_reshape = False
                 self._make_current(window)
@@ -772,7 +789,12 @@ class GlutRuntime:
                     self._call(window, window.callbacks["WindowStatus"], status)
                 elif "Visibility" in window.callbacks:
                     self._call(window, window.callbacks["Visibility"], state)
-            if window.redisplay and window.visible:
+        return worked
+
+    def _window_display(self) -> bool:
+        worked = False
+        for window in self._live_windows():
+            if window.redisplay and window.visible and window.id in self.windows:
                 window.redisplay = False
                 display = window.callbacks.get("Display")
                 if display is None:
@@ -891,7 +913,7 @@ UNSUPPORTED = ("glutEnterGameMode", "glutLeaveGameMode", "glutSetupVideoResizing
 FC = FREEGLUT_CONSTANTS
 GET_NAMES: dict[int, tuple] = {}
 for _name, _value in list(vars(C).items()) + list(FC.items()):
-    if _name.startswith(("GLUT_INIT_", "GLUT_MULTISAMPLE", "GLUT_ACTION_ON", "GLUT_RENDERING",
+    if _name.startswith(("GLUT_INIT_", "GLUT_MULTISAMPLE", "GLUT_ACTION_ON", "GLUT_RENDERING", "GLUT_DIRECT_RENDERING",
                          "GLUT_SKIP", "GLUT_GEOMETRY")) and isinstance(_value, int):
         GET_NAMES.setdefault(_value, ())
         GET_NAMES[_value] += (_name,)
