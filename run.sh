@@ -17,8 +17,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 # What Mesa needs at run time (kept in step with reference/mesa.py DEBIAN_PACKAGES), and Python.
 BASE_PACKAGES=(python3 python3-venv
                libosmesa6 libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libgl1 libglu1-mesa libglut3.12)
-# The report test opens the HTML report in a headless browser.
-TEST_PACKAGES=(chromium fonts-liberation)
+# The report test opens the HTML report in a headless browser; the GLUT test compares with
+# freeglut on Xvfb.
+TEST_PACKAGES=(chromium fonts-liberation xvfb)
 
 VENV=.venv
 STAMP="$VENV/.softrender-setup"

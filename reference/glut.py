@@ -75,8 +75,7 @@ def glut_module(runtime: glut_runtime.GlutRuntime, glut) -> types.ModuleType:
         if name.startswith(mesa._GLUT_DRAWING_CALLS) and callable(names[name]):
             names[name] = getattr(drawing, name)
     names.update(runtime.functions())
-    module.__dict__.update(names)
-    module.__all__ = [name for name in names if name.startswith(("glut", "GLUT_"))]
+    module.__dict__.update(names)      # no __all__, as PyOpenGL's: `import *` takes every name
     return module
 
 

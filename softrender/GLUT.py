@@ -50,5 +50,6 @@ class SoftrenderBackend(_runtime.Backend):
 runtime = _runtime.GlutRuntime(SoftrenderBackend())
 globals().update(_runtime.FREEGLUT_CONSTANTS)
 globals().update(runtime.functions())
+HAVE_FREEGLUT = True          # PyOpenGL's flag: freeglut's extensions are there
 
-__all__ = [name for name in globals() if name.startswith(("glut", "GLUT_"))]
+__all__ = [name for name in globals() if name.startswith(("glut", "GLUT_"))] + ["HAVE_FREEGLUT"]
