@@ -91,6 +91,7 @@ class TkPresenter:
         self.events = []
         self.closed = False
         self.size = None
+        self.settled = False
         root.protocol("WM_DELETE_WINDOW", self._close)
         for kind in ("KeyPress", "KeyRelease", "ButtonPress", "ButtonRelease", "Motion",
                      "Enter", "Leave", "Configure"):
@@ -131,9 +132,13 @@ class TkPresenter:
                 if event.widget is not self.root:
                     continue
                 fields.update(width=_int(event, "width"), height=_int(event, "height"))
-                if (fields["width"], fields["height"]) == self.size:
+                size = (fields["width"], fields["height"])
+                if not self.settled:     # Tk's own sizes until the first frame's geometry holds
+                    self.settled = size == self.size
                     continue
-                self.size = (fields["width"], fields["height"])
+                if size == self.size:
+                    continue
+                self.size = size
             translated = translate_event(kind, **fields)
             if translated:
                 callback, args, mods = translated
