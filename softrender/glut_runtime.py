@@ -712,8 +712,17 @@ class GlutRuntime:
                     return self._end_waiting()
         finally:
             self.in_main_loop = False
-        if self.options["GLUT_ACTION_ON_WINDOW_CLOSE"] == FC["GLUT_ACTION_EXIT"]:
+        action = self.options["GLUT_ACTION_ON_WINDOW_CLOSE"]
+        self._deinitialise()
+        if action == FC["GLUT_ACTION_EXIT"]:
             raise SystemExit(0)     # freeglut calls exit(0) when the loop ends this way
+
+    def _deinitialise(self) -> None:
+        """What freeglut's loop does on the way out: windows, menus, timers and options go, and
+        glutInit may run again. The frames recorded stay."""
+        frames, frame_times, settings = self.frames, self.frame_times, self.settings
+        self.reset(settings)
+        self.frames, self.frame_times = frames, frame_times
 
     def glutMainLoopEvent(self):
         self._require_init("glutMainLoopEvent")
@@ -724,7 +733,7 @@ class GlutRuntime:
         self.leave_requested = True
 
     def glutExit(self):
-        self.reset(self.settings)
+        self._deinitialise()
 
     def _end_waiting(self):
         raise ProgramStopped("the program waits for input: no idle callback, timer or redisplay left")

@@ -197,6 +197,7 @@ def test_queries_match_freeglut_and_mesa(tmp_path):
     assert mine["argv"][1:] == theirs["argv"][1:] == ["keep", "last"]
     assert mine["events"] == theirs["events"]
     assert mine["before window"] == theirs["before window"]
+    assert mine["after loop"] == theirs["after loop"] == {"init state": 0, "window": 0}
     for stage in ("after create", "in display"):
         for table in ("get", "device", "layer"):
             differing = {k for k in theirs[stage][table]

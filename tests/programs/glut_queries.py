@@ -41,8 +41,6 @@ def display():
     if record["events"].count(["display"]) == 1:
         record["in display"] = queries()
         record["events"].append(["done"])
-        with open(OUT, "w") as f:
-            json.dump(record, f)
         glutLeaveMainLoop()
 
 
@@ -60,6 +58,9 @@ def main():
     glutTimerFunc(0, lambda value: record["events"].append(["timer", value]), 1)
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS)
     glutMainLoop()
+    record["after loop"] = {"init state": glutGet(GLUT_INIT_STATE), "window": glutGetWindow()}
+    with open(OUT, "w") as f:
+        json.dump(record, f)
 
 
 main()
