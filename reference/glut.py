@@ -93,3 +93,15 @@ def install(engine: str = "llvmpipe") -> glut_runtime.GlutRuntime:
     sys.modules["OpenGL.GLUT"] = module
     OpenGL.GLUT = module
     return runtime
+
+
+def install_engine(engine: str, settings: glut_runtime.RunSettings) -> glut_runtime.GlutRuntime:
+    runtime = install(engine)
+    runtime.reset(settings)
+    return runtime
+
+
+if __name__ == "__main__":
+    # `python -m reference.glut --engine llvmpipe ... -- PROGRAM ARGS`: what
+    # softrender.glut_runtime.run_program starts for a Mesa engine.
+    sys.exit(glut_runtime.child_main(sys.argv[1:], install=install_engine))

@@ -1055,7 +1055,8 @@ def run_program(path, args=(), frames: int = 5, size: tuple[int, int] | None = N
         [root] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
     with tempfile.TemporaryDirectory(prefix="softrender-run-") as scratch:
         result = os.path.join(scratch, "result.npz")
-        command = [sys.executable, "-m", "softrender", "run-child", "--engine", engine,
+        entry = ["softrender", "run-child"] if engine == "softrender" else ["reference.glut"]
+        command = [sys.executable, "-m", *entry, "--engine", engine,
                    "--frames", str(int(frames)), "--time-limit", str(float(time_limit)),
                    "--result", result]
         if size:
@@ -1081,8 +1082,9 @@ def run_program(path, args=(), frames: int = 5, size: tuple[int, int] | None = N
                       meta["error"], output)
 
 
-def child_main(argv: list[str]) -> int:
-    """`python -m softrender run-child ...`: one run of a program, written to --result."""
+def child_main(argv: list[str], install: Callable | None = None) -> int:
+    """One run of a program, written to --result: `python -m softrender run-child ...`, or for
+    Mesa `python -m reference.glut ...` (which passes its own `install`)."""
     import argparse
     import json
 
@@ -1096,7 +1098,7 @@ def child_main(argv: list[str]) -> int:
     parser.add_argument("args", nargs=argparse.REMAINDER)
     options = parser.parse_args(argv)
     settings = RunSettings(frames=options.frames, size=options.size)
-    runtime = install_engine(options.engine, settings)
+    runtime = (install or install_engine)(options.engine, settings)
     run = execute(options.program, options.args, runtime, options.time_limit, options.engine)
     meta = {"status": run.status, "message": run.message, "error": run.error,
             "frames": len(run.frames), "frame_times_ms": run.frame_times_ms}
@@ -1106,15 +1108,13 @@ def child_main(argv: list[str]) -> int:
 
 
 def install_engine(engine: str, settings: RunSettings) -> GlutRuntime:
-    """Make `import OpenGL...` reach `engine` in this process, and return its GLUT runtime with
-    `settings`. softrender: softrender.pyopengl.install(); Mesa: reference.glut.install()."""
-    if engine == "softrender":
-        from . import pyopengl
-        pyopengl.install()
-        runtime = _softrender_runtime()
-    else:
-        from reference import glut as mesa_glut
-        runtime = mesa_glut.install(engine)
+    """Make `import OpenGL...` reach softrender in this process (softrender.pyopengl.install())
+    and return its GLUT runtime with `settings`. (Mesa's twin is reference.glut.install_engine.)"""
+    if engine != "softrender":
+        raise ValueError(f"{engine} runs through reference.glut, in a process of its own")
+    from . import pyopengl
+    pyopengl.install()
+    runtime = _softrender_runtime()
     runtime.reset(settings)
     return runtime
 
