@@ -740,7 +740,6 @@ class GlutRuntime:
 
     def _pass(self, with_idle: bool) -> bool:
         """One pass of the loop; False when nothing happened and nothing ever will."""
-        self.swapped_this_pass.clear()
         if self.settings.realtime:
             import time
             self.clock_ms = (time.monotonic() - self.started) * 1000.0
@@ -749,10 +748,10 @@ class GlutRuntime:
         worked = self._window_events()
         fired = self._fire_timers()
         worked = self._window_display() or worked
-        self._record_frames()
         idle = self.global_callbacks.get("Idle") if with_idle else None
         if idle is not None:
             self._call(None, idle)
+        self._record_frames()        # what the displays and the idle callback swapped
         if self.settings.realtime:
             return True
         if idle is not None or worked or fired or any(w.redisplay for w in self.windows.values()):

@@ -89,6 +89,24 @@ def test_idle_and_post_redisplay_make_frames_one_tick_apart(glut):
     assert [int(f[0, 0, 0]) for f in frames] == [64, 128, 191, 255]   # what each display cleared
 
 
+def test_frames_swapped_by_the_idle_callback_count(glut):
+    """NeHe's lessons draw from the idle callback (glutIdleFunc(DrawGLScene)), not on redisplay."""
+    _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
+    drawn = []
+
+    def draw():
+        drawn.append(glut.glutGet(glut.GLUT_ELAPSED_TIME))
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        glut.glutSwapBuffers()
+    glut.glutDisplayFunc(draw)
+    glut.glutIdleFunc(draw)
+    with pytest.raises(rt.ProgramStopped, match=r"frame limit \(4\)"):
+        glut.glutMainLoop()
+    # the first pass swaps twice (display, then idle): two frames; then one a tick
+    assert drawn == [0, 0, 16, 33] and glut.runtime.frame_times[1] == pytest.approx(
+        [0, 0, 1000 / 60, 2000 / 60])
+
+
 def test_single_buffered_frame_is_taken_when_display_returns(glut):
     _window(glut, glut.GLUT_SINGLE | glut.GLUT_RGB)
 
