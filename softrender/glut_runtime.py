@@ -228,7 +228,10 @@ class GlutRuntime:
     # -- initialisation --------------------------------------------------------------------------
     def glutInit(self, *args):
         """PyOpenGL's forms: glutInit(), glutInit(sys.argv), glutInit(argc, argv), glutInit('a', 'b').
-        Returns the arguments freeglut leaves (its own options removed), as bytes as PyOpenGL does."""
+        Returns the arguments freeglut leaves (its own options removed), as bytes as PyOpenGL does;
+        called again, it returns its arguments untouched (PyOpenGL's guard)."""
+        if self.initialised:
+            return args
         if args and isinstance(args[0], int) and not isinstance(args[0], bool):
             argv = list(args[1]) if len(args) == 2 and not isinstance(args[1], (str, bytes)) \
                 else list(args[1:])
@@ -295,7 +298,9 @@ class GlutRuntime:
         """Accepted; the display mode bits stay what glutInitDisplayMode gave."""
 
     def glutInitWindowSize(self, width, height):
-        self.init_size = (int(width), int(height))
+        # freeglut ignores a size that is not positive: windows keep the default
+        width, height = int(width), int(height)
+        self.init_size = (width, height) if width > 0 and height > 0 else DEFAULT_WINDOW_SIZE
 
     def glutInitWindowPosition(self, x, y):
         self.init_position = (int(x), int(y))
@@ -753,6 +758,9 @@ class GlutRuntime:
             self._call(None, idle)
         self._record_frames()        # what the displays and the idle callback swapped
         if self.settings.realtime:
+            if not (idle or worked or fired):
+                import time
+                time.sleep(0.005)        # waiting for input: do not spin
             return True
         if idle is not None or worked or fired or any(w.redisplay for w in self.windows.values()):
             self.clock_ms += self.settings.tick_ms
@@ -884,6 +892,11 @@ class GlutRuntime:
             self.current = window
             self.glutReshapeWindow(*args)
             return
+        if kind == "Mouse" and args[0] >= 3 and "MouseWheel" in window.callbacks:
+            if args[1] != C.GLUT_DOWN:
+                return
+            # freeglut: wheel steps go to the wheel callback where there is one (button 3 is up)
+            kind, args = "MouseWheel", (0, 1 if args[0] == 3 else -1, args[2], args[3])
         func = window.callbacks.get(kind)
         if func is None:
             return

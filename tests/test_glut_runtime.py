@@ -327,3 +327,25 @@ def test_tk_window_shows_frames_and_delivers_events(glut, monkeypatch):
     finally:
         server.send_signal(signal.SIGTERM)
         server.wait(10)
+
+
+def test_input_reaches_the_callbacks_with_modifiers(glut):
+    got = []
+    _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
+    glut.glutMouseFunc(lambda *args: got.append(("mouse", args, glut.glutGetModifiers())))
+    glut.glutSpecialFunc(lambda *args: got.append(("special", args, glut.glutGetModifiers())))
+    runtime = glut.runtime
+    kind, args, mods = translate_event("ButtonPress", num=1, x=2, y=3, state=0x4)
+    runtime.deliver(1, kind, *args, modifiers=mods)
+    runtime.deliver(1, "Special", glut.GLUT_KEY_UP, 0, 0)
+    assert got == [("mouse", (0, 0, 2, 3), glut.GLUT_ACTIVE_CTRL), ("special", (101, 0, 0), 0)]
+    glut.glutMouseWheelFunc(lambda *args: got.append(("wheel", args)))
+    runtime.deliver(1, "Mouse", 4, glut.GLUT_DOWN, 5, 6)
+    assert got[-1] == ("wheel", (0, -1, 5, 6))
+    runtime.deliver(1, "Reshape", 20, 10)
+    assert (glut.glutGet(glut.GLUT_WINDOW_WIDTH), glut.glutGet(glut.GLUT_WINDOW_HEIGHT)) == (20, 10)
+    assert runtime.backend.read_color(runtime.current.surface).shape == (10, 20, 4)
+
+
+def test_glut_init_twice_returns_its_arguments(glut):
+    assert glut.glutInit(["again", "-display", "x"]) == (["again", "-display", "x"],)
