@@ -352,6 +352,10 @@ class GlutRuntime:
     def _create(self, parent, title, x, y, width, height) -> Window:
         if width <= 0 or height <= 0:
             raise GlutError(f"window size {width}x{height} must be positive")
+        if self.init_mode & (C.GLUT_INDEX | C.GLUT_STEREO):
+            # Mesa has neither colour-index nor stereo configs: freeglut 3.4 gives up here
+            raise GlutError("Internal error <FBConfig with necessary capabilities not found> in "
+                            "function fgOpenWindow")
         bits = framebuffer_bits(self.init_mode)
         surface = self.backend.create(width, height, bits)
         window = Window(self.next_window_id, parent, title, x, y, width, height, self.init_mode,

@@ -349,3 +349,11 @@ def test_input_reaches_the_callbacks_with_modifiers(glut):
 
 def test_glut_init_twice_returns_its_arguments(glut):
     assert glut.glutInit(["again", "-display", "x"]) == (["again", "-display", "x"],)
+
+
+@pytest.mark.parametrize("mode", ["GLUT_INDEX", "GLUT_STEREO"])
+def test_modes_mesa_cannot_give_fail_as_in_freeglut(glut, mode):
+    # freeglut 3.4 on Xvfb (llvmpipe) ends the program with this error for both modes
+    glut.glutInitDisplayMode(glut.GLUT_DOUBLE | getattr(glut, mode))
+    with pytest.raises(rt.GlutError, match="FBConfig with necessary capabilities not found"):
+        glut.glutCreateWindow(b"x")
