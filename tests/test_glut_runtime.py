@@ -357,3 +357,37 @@ def test_modes_mesa_cannot_give_fail_as_in_freeglut(glut, mode):
     glut.glutInitDisplayMode(glut.GLUT_DOUBLE | getattr(glut, mode))
     with pytest.raises(rt.GlutError, match="FBConfig with necessary capabilities not found"):
         glut.glutCreateWindow(b"x")
+
+
+def test_menus_are_accepted_and_counted(glut):
+    _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
+    sub = glut.glutCreateMenu(lambda value: None)
+    glut.glutAddMenuEntry(b"one", 1)
+    menu = glut.glutCreateMenu(lambda value: None)
+    glut.glutAddMenuEntry("two", 2)
+    glut.glutAddSubMenu(b"more", sub)
+    glut.glutAttachMenu(glut.GLUT_RIGHT_BUTTON)
+    assert (glut.glutGetMenu(), glut.glutGet(glut.GLUT_MENU_NUM_ITEMS)) == (menu, 2)
+    glut.glutRemoveMenuItem(1)
+    assert glut.glutGet(glut.GLUT_MENU_NUM_ITEMS) == 1
+
+
+def test_a_loop_of_glut_main_loop_event_stops_at_the_frame_limit(glut):
+    _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
+    glut.glutDisplayFunc(lambda: (glut.glutSwapBuffers(), glut.glutPostRedisplay()))
+    passes = 0
+    with pytest.raises(rt.ProgramStopped, match="frame limit"):
+        while passes < 100:
+            glut.glutMainLoopEvent()
+            passes += 1
+    assert passes == 3 and len(glut.runtime.frames[1]) == 4
+
+
+def test_destroying_the_last_window_ends_the_loop_with_exit(glut):
+    closed = []
+    window = _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
+    glut.glutDisplayFunc(lambda: glut.glutDestroyWindow(window))
+    glut.glutCloseFunc(lambda: closed.append(glut.glutGetWindow()))
+    with pytest.raises(SystemExit) as stop:     # GLUT_ACTION_EXIT, freeglut's default: exit(0)
+        glut.glutMainLoop()
+    assert stop.value.code == 0 and closed == [window]
