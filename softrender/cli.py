@@ -61,6 +61,11 @@ def main(argv: list[str]) -> int:
     return run_command(argv)
 
 
+def entry() -> None:
+    """The `softrender` console command."""
+    sys.exit(main(sys.argv[1:]))
+
+
 def run_command(argv: list[str]) -> int:
     from .glut_runtime import ENGINE_NAMES, parse_size, run_program
     try:

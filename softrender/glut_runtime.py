@@ -916,9 +916,10 @@ class GlutRuntime:
         names = {}
         for name in dir(self):
             if name.startswith("glut"):
-                names[name] = getattr(self, name)
+                method = getattr(self, name)
+                names[name] = method if name in RUNS_CALLBACKS else _checked_arguments(method)
         for kind in WINDOW_CALLBACKS + GLOBAL_CALLBACKS:
-            names[f"glut{kind}Func"] = self._registration(kind)
+            names[f"glut{kind}Func"] = _checked_arguments(self._registration(kind))
         for name in UNSUPPORTED:
             names.setdefault(name, _unsupported(name))
         return names
@@ -944,6 +945,26 @@ for _name, _value in list(vars(C).items()) + list(FC.items()):
         GET_NAMES[_value] += (_name,)
 WINDOW_GEOMETRY = {C.GLUT_WINDOW_X, C.GLUT_WINDOW_Y, C.GLUT_WINDOW_WIDTH, C.GLUT_WINDOW_HEIGHT,
                    C.GLUT_WINDOW_PARENT, C.GLUT_WINDOW_NUM_CHILDREN, C.GLUT_WINDOW_CURSOR}
+
+
+# The calls that run the program's callbacks: errors from those must pass through untouched.
+RUNS_CALLBACKS = frozenset({"glutMainLoop", "glutMainLoopEvent", "glutDestroyWindow", "glutExit",
+                            "glutInit"})
+
+
+def _checked_arguments(method):
+    """`method`, raising ctypes.ArgumentError naming the call for arguments of the wrong type
+    (what PyOpenGL's ctypes wrappers raise), instead of an error from inside the runtime."""
+    import ctypes
+    import functools
+
+    @functools.wraps(method)
+    def call(*args):
+        try:
+            return method(*args)
+        except (TypeError, ValueError) as exc:
+            raise ctypes.ArgumentError(f"{method.__name__}{args!r}: {exc}") from None
+    return call
 
 
 def _unsupported(name: str):

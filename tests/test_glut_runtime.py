@@ -391,3 +391,14 @@ def test_destroying_the_last_window_ends_the_loop_with_exit(glut):
     with pytest.raises(SystemExit) as stop:     # GLUT_ACTION_EXIT, freeglut's default: exit(0)
         glut.glutMainLoop()
     assert stop.value.code == 0 and closed == [window]
+
+
+def test_wrong_argument_types_raise_argument_error_naming_the_call(glut):
+    import ctypes
+    with pytest.raises(ctypes.ArgumentError, match="glutInitWindowSize"):
+        glut.glutInitWindowSize("wide", 10)
+    with pytest.raises(ctypes.ArgumentError, match="glutTimerFunc"):
+        glut.glutTimerFunc(10, "not a function", 0)
+    _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
+    with pytest.raises(ctypes.ArgumentError, match="glutDisplayFunc"):
+        glut.glutDisplayFunc(42)
