@@ -1103,8 +1103,8 @@ def run_program(path, args=(), frames: int = 5, size: tuple[int, int] | None = N
             child = subprocess.run(command, env=env, capture_output=True, text=True,
                                    timeout=time_limit + STARTUP_ALLOWANCE_S)
         except subprocess.TimeoutExpired as expired:
-            output = (expired.stdout or "") + (expired.stderr or "") if isinstance(
-                expired.stdout, str) else ""
+            output = "".join(part.decode("utf-8", "replace") if isinstance(part, bytes)
+                             else part for part in (expired.stdout or "", expired.stderr or ""))
             return ProgramRun(engine, "timeout", f"killed after {expired.timeout:g} s (the "
                               f"program did not stop at its time limit)", output=output[-4000:])
         output = (child.stdout + child.stderr)[-4000:]
