@@ -22,7 +22,9 @@ program has nothing left to do but wait for input (no idle callback, no timer, n
 from __future__ import annotations
 
 import os
+import re
 import sys
+import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -65,6 +67,8 @@ FREEGLUT_CONSTANTS = {
     "GLUT_KEY_CTRL_R": 0x0073, "GLUT_KEY_ALT_L": 0x0074, "GLUT_KEY_ALT_R": 0x0075,
     "GLUT_KEY_SUPER_L": 0x0076, "GLUT_KEY_SUPER_R": 0x0077, "GLUT_ACTIVE_SUPER": 0x0008,
 }
+
+FC = FREEGLUT_CONSTANTS
 
 # Every callback a window (or GLUT as a whole) can have, by its registration function.
 WINDOW_CALLBACKS = (
@@ -245,7 +249,6 @@ class GlutRuntime:
         remaining = self._take_options(argv)
         self.initialised = True
         self.clock_ms = 0.0
-        import time
         self.started = time.monotonic()
         return [a.encode() for a in remaining]
 
@@ -277,7 +280,6 @@ class GlutRuntime:
         return remaining
 
     def _geometry(self, text: str) -> None:
-        import re
         match = re.fullmatch(r"(?:(\d+)x(\d+))?([+-]\d+)?([+-]\d+)?", text.strip())
         if not match:
             return
@@ -750,7 +752,6 @@ class GlutRuntime:
     def _pass(self, with_idle: bool) -> bool:
         """One pass of the loop; False when nothing happened and nothing ever will."""
         if self.settings.realtime:
-            import time
             self.clock_ms = (time.monotonic() - self.started) * 1000.0
         if self.settings.pump:
             self.settings.pump(self)
@@ -763,8 +764,7 @@ class GlutRuntime:
         self._record_frames()        # what the displays and the idle callback swapped
         if self.settings.realtime:
             if not (idle or worked or fired):
-                import time
-                time.sleep(0.005)        # waiting for input: do not spin
+                    time.sleep(0.005)        # waiting for input: do not spin
             return True
         if idle is not None or worked or fired or any(w.redisplay for w in self.windows.values()):
             self.clock_ms += self.settings.tick_ms
@@ -936,7 +936,6 @@ INPUT_CALLBACKS = ("Keyboard", "KeyboardUp", "Special", "SpecialUp", "Mouse", "M
 UNSUPPORTED = ("glutEnterGameMode", "glutLeaveGameMode", "glutSetupVideoResizing",
                "glutStopVideoResizing", "glutVideoResize", "glutVideoPan", "glutForceJoystickFunc",
                "glutGetModeValues")
-FC = FREEGLUT_CONSTANTS
 GET_NAMES: dict[int, tuple] = {}
 for _name, _value in list(vars(C).items()) + list(FC.items()):
     if _name.startswith(("GLUT_INIT_", "GLUT_MULTISAMPLE", "GLUT_ACTION_ON", "GLUT_RENDERING", "GLUT_DIRECT_RENDERING",
