@@ -1035,6 +1035,7 @@ def execute(path, args=(), runtime: GlutRuntime | None = None, time_limit: float
         previous = signal.signal(signal.SIGALRM, out_of_time)
         signal.setitimer(signal.ITIMER_REAL, time_limit)
     status, message, error = "ok", "the program ended", None
+    restore_time = None if runtime.settings.realtime else _deterministic_process(runtime)
     try:
         runpy.run_path(path, run_name="__main__")
     except ProgramStopped as stop:
@@ -1053,6 +1054,8 @@ def execute(path, args=(), runtime: GlutRuntime | None = None, time_limit: float
         status = "error"
         message = error = f"{type(exc).__name__}: {exc}{_program_line(exc, path)}"
     finally:
+        if restore_time:
+            restore_time()
         if alarm:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, previous)
@@ -1062,6 +1065,31 @@ def execute(path, args=(), runtime: GlutRuntime | None = None, time_limit: float
     first = runtime.first_window_id()
     return ProgramRun(engine, status, message, runtime.frames.get(first, []),
                       runtime.frame_times.get(first, []), error)
+
+
+PROGRAM_EPOCH = 1_000_000_000.0      # what time.time() says at glutInit in a headless run
+
+
+def _deterministic_process(runtime: GlutRuntime):
+    """Make a headless run repeat exactly, on any engine: the random generators start from seed
+    0, time.time() reads the runtime's clock and time.sleep() advances it instead of waiting.
+    Returns what puts the real ones back."""
+    import random
+    random.seed(0)
+    np.random.seed(0)
+    real = time.time, time.sleep
+
+    def sleep(seconds):
+        if seconds < 0:
+            raise ValueError("sleep length must be non-negative")
+        runtime.clock_ms += float(seconds) * 1000.0
+
+    time.time = lambda: PROGRAM_EPOCH + runtime.clock_ms / 1000.0
+    time.sleep = sleep
+
+    def restore():
+        time.time, time.sleep = real
+    return restore
 
 
 def _softrender_runtime() -> GlutRuntime:

@@ -402,3 +402,18 @@ def test_wrong_argument_types_raise_argument_error_naming_the_call(glut):
     _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB)
     with pytest.raises(ctypes.ArgumentError, match="glutDisplayFunc"):
         glut.glutDisplayFunc(42)
+
+
+def test_runs_repeat_exactly_random_numbers_and_time(as_pyopengl, tmp_path):
+    """Random generators seeded, time.time() on the runtime's clock, time.sleep() advancing it."""
+    seen = []
+    for run in range(2):
+        out = tmp_path / f"{run}.json"
+        runtime = rt.install_engine("softrender", rt.RunSettings(frames=3))
+        started = time.monotonic()
+        result = rt.execute(PROGRAMS / "glut_random_time.py", [str(out)], runtime, time_limit=30)
+        assert result.ok and time.monotonic() - started < 0.4, result.message   # no real sleep
+        seen.append(json.loads(out.read_text()))
+    assert seen[0] == seen[1]
+    assert seen[0]["slept_ms"] == 500 and seen[0]["elapsed_ms"] == 500
+    assert time.time() > 1.6e9           # the real clock is back
