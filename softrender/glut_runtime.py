@@ -8,7 +8,9 @@ reference/glut.py binds it to a Mesa context, so one unmodified program runs on 
 Headless, the main loop runs on a deterministic clock: each pass fires the timers that are due,
 does each window's pending work (reshape, visibility and window status, display), runs the idle
 callback, then advances the clock by one tick (1000/60 ms); with nothing to do but wait for a
-timer, the clock jumps to it. GLUT_ELAPSED_TIME reads this clock.
+timer, the clock jumps to it. GLUT_ELAPSED_TIME reads this clock, and so do time.time() and
+time.sleep() while a program runs headless (execute), whose random generators start from seed 0:
+a run repeats exactly, on any engine.
 
 A frame is what a top-level window shows after one pass: it is recorded when the window (or one of
 its sub-windows) was swapped (glutSwapBuffers, double-buffered) or displayed (the display callback
@@ -1012,7 +1014,8 @@ def execute(path, args=(), runtime: GlutRuntime | None = None, time_limit: float
             engine: str = "softrender") -> ProgramRun:
     """Run the program at `path` in this process as `__main__`, with its own directory as cwd and
     sys.path[0] and argv [path, *args]. `runtime` (already bound into the OpenGL.GLUT the program
-    imports) has its settings; `time_limit` seconds of wall time stop it wherever it is."""
+    imports) has its settings; `time_limit` seconds of wall time stop it wherever it is.
+    Headless, the run is deterministic (see _deterministic_process)."""
     import runpy
     import signal
     import threading
