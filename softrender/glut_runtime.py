@@ -5,10 +5,10 @@ a `Backend`: something that makes a context of a size and framebuffer configurat
 current, resizes it and reads its colour back. softrender.GLUT binds it to softrender.Context;
 reference/glut.py binds it to a Mesa context, so one unmodified program runs on either.
 
-Headless, the main loop runs on a deterministic clock: each pass fires the timers that are due,
-does each window's pending work (reshape, visibility and window status, display), runs the idle
-callback, then advances the clock by one tick (1000/60 ms); with nothing to do but wait for a
-timer, the clock jumps to it. GLUT_ELAPSED_TIME reads this clock, and so do time.time() and
+Headless, the main loop runs on a deterministic clock: each pass runs the windows' pending
+reshape and visibility / window status callbacks, fires the timers that are due, displays the
+windows that need it, runs the idle callback (freeglut's order, measured on Xvfb), then advances
+the clock by one tick (1000/60 ms); with nothing to do but wait for a timer, the clock jumps to it. GLUT_ELAPSED_TIME reads this clock, and so do time.time() and
 time.sleep() while a program runs headless (execute), whose random generators start from seed 0:
 a run repeats exactly, on any engine.
 
