@@ -2,7 +2,8 @@
 
 Options (anywhere after `run`; everything after `--` goes to the program):
   --frames N        frames to record before stopping (default 5)
-  --size WxH        force the window size (default: what the program asks for)
+  --size WxH        every top-level window's size, kept through glutReshapeWindow and
+                    glutFullScreen (default: what the program asks for)
   --out DIR         where the PNG frames (and the --compare report) go (default softrender-run)
   --engine E        softrender (default), llvmpipe or softpipe
   --time-limit S    seconds the program may run, whatever it does (default 120)

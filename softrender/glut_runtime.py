@@ -98,7 +98,7 @@ class ProgramStopped(BaseException):
 @dataclass
 class RunSettings:
     frames: int = 5                   # frames of the first top-level window before stopping
-    size: tuple[int, int] | None = None   # force every top-level window to this size
+    size: tuple[int, int] | None = None   # every top-level window's size, whatever it asks
     tick_ms: float = TICK_MS
     on_frame: Callable | None = None  # on_frame(window_id, index, image) after each frame
     realtime: bool = False            # window mode: the clock is wall time, no frame limit
@@ -225,6 +225,7 @@ class GlutRuntime:
         self.key_repeat = C.GLUT_KEY_REPEAT_ON
         self.modifiers: int | None = None
         self.leave_requested = False
+        self.stopped = ""           # why the run stopped: every later pass stops it again
         self.in_main_loop = False
         self.frames: dict[int, list[np.ndarray]] = {}
         self.swapped_this_pass: set[int] = set()
@@ -407,6 +408,8 @@ class GlutRuntime:
         width, height = int(width), int(height)
         if width <= 0 or height <= 0:
             raise GlutError(f"glutReshapeWindow: size {width}x{height} must be positive")
+        if window.parent is None and self.settings.size:
+            width, height = self.settings.size      # a forced size holds for the whole run
         if (width, height) != (window.width, window.height):
             window.surface = self.backend.resize(window.surface, width, height)
             window.width, window.height = width, height
@@ -753,6 +756,8 @@ class GlutRuntime:
 
     def _pass(self, with_idle: bool) -> bool:
         """One pass of the loop; False when nothing happened and nothing ever will."""
+        if self.stopped:            # a program that caught ProgramStopped and went on
+            raise ProgramStopped(self.stopped)
         if self.settings.realtime:
             self.clock_ms = (time.monotonic() - self.started) * 1000.0
         if self.settings.pump:
@@ -868,7 +873,8 @@ class GlutRuntime:
                 self.settings.on_frame(top_id, len(frames) - 1, image)
             if (not self.settings.realtime and top_id == self.first_window_id()
                     and len(frames) >= self.settings.frames):
-                raise ProgramStopped(f"frame limit ({self.settings.frames}) reached")
+                self.stopped = f"frame limit ({self.settings.frames}) reached"
+                raise ProgramStopped(self.stopped)
 
     def first_window_id(self) -> int:
         return min(self.frames) if self.frames else 0

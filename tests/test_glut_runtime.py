@@ -417,3 +417,18 @@ def test_runs_repeat_exactly_random_numbers_and_time(as_pyopengl, tmp_path):
     assert seen[0] == seen[1]
     assert seen[0]["slept_ms"] == 500 and seen[0]["elapsed_ms"] == 500
     assert time.time() > 1.6e9           # the real clock is back
+
+
+def test_a_forced_size_holds_and_a_caught_stop_stops_again(glut):
+    glut.runtime.settings.size = (10, 8)
+    _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB, size=(300, 200))
+    glut.glutFullScreen()
+    assert (glut.glutGet(glut.GLUT_WINDOW_WIDTH), glut.glutGet(glut.GLUT_WINDOW_HEIGHT)) == (10, 8)
+    glut.glutDisplayFunc(lambda: (glut.glutSwapBuffers(), glut.glutPostRedisplay()))
+    try:
+        glut.glutMainLoop()
+    except BaseException:       # a program's bare `except:` around its main loop
+        pass
+    with pytest.raises(rt.ProgramStopped, match="frame limit"):
+        glut.glutMainLoopEvent()
+    assert glut.runtime.frames[1][0].shape == (8, 10, 4)
