@@ -49,6 +49,7 @@ class SoftrenderBackend(_runtime.Backend):
 
 runtime = _runtime.GlutRuntime(SoftrenderBackend())
 globals().update(_runtime.FREEGLUT_CONSTANTS)
+globals().update(_runtime.PYOPENGL_VALUES)
 globals().update(runtime.functions())
 HAVE_FREEGLUT = True          # PyOpenGL's flag: freeglut's extensions are there
 

@@ -71,6 +71,14 @@ FREEGLUT_CONSTANTS = {
 }
 
 FC = FREEGLUT_CONSTANTS
+# PyOpenGL 3.1.10's OpenGL.GLUT has these names with other values than freeglut's header (its
+# freeglut.py truncates them); a program sees PyOpenGL's, so softrender.GLUT exports those, and
+# the runtime answers them as freeglut does (glutGet(1) is "missing enum handle", -1).
+PYOPENGL_VALUES = {"GLUT_KEY_NUM_LOCK": 0x006, "GLUT_KEY_BEGIN": 0x006, "GLUT_KEY_DELETE": 0x006,
+                   "GLUT_DIRECT_RENDERING": 0x01, "GLUT_FULL_SCREEN": 0x01,
+                   # and these from its macOS GLUT module and its own flags
+                   "GLUT_3_2_CORE_PROFILE": 0x0800, "GLUT_NO_RECOVERY": 0x0400,
+                   "GLUT_GUARD_CALLBACKS": False}
 
 # Every callback a window (or GLUT as a whole) can have, by its registration function.
 WINDOW_CALLBACKS = (

@@ -432,3 +432,15 @@ def test_a_forced_size_holds_and_a_caught_stop_stops_again(glut):
     with pytest.raises(rt.ProgramStopped, match="frame limit"):
         glut.glutMainLoopEvent()
     assert glut.runtime.frames[1][0].shape == (8, 10, 4)
+
+
+def test_glut_constants_are_pyopengls():
+    """Every GLUT_ integer PyOpenGL's OpenGL.GLUT has, softrender.GLUT has with the same value."""
+    script = ("import json, OpenGL.GLUT as G; print(json.dumps({n: int(getattr(G, n)) for n in "
+              "dir(G) if n.startswith('GLUT_') and isinstance(getattr(G, n), int)}))")
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "PYTHONPATH")}
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
+                          text=True, timeout=60, check=True)
+    theirs = json.loads(done.stdout)
+    assert len(theirs) > 150
+    assert {n: getattr(GLUT, n, None) for n in theirs} == theirs
