@@ -228,6 +228,21 @@ _GLUT_FONT_CALLS = ("glutBitmap", "glutStroke")
 _GLUT_DRAWING_CALLS = ("glutSolid", "glutWire") + _GLUT_FONT_CALLS
 
 
+# freeglut calls that PyOpenGL 3.1 does not wrap, bound from the library itself.
+_FREEGLUT_ONLY = {f"glut{style}{part}": (ctypes.c_double,)
+                  for style in ("Solid", "Wire") for part in ("Teacup", "Teaspoon")}
+
+
+def _freeglut_call(name: str):
+    from OpenGL import platform as gl_platform
+    library = getattr(gl_platform.PLATFORM, "GLUT", None)
+    if name not in _FREEGLUT_ONLY or library is None or not hasattr(library, name):
+        raise AttributeError(name)
+    function = getattr(library, name)
+    function.argtypes, function.restype = _FREEGLUT_ONLY[name], None
+    return function
+
+
 class HeadlessGlut:
     """PyOpenGL's GLUT limited to what draws into the current context without a window.
 
@@ -250,7 +265,9 @@ class HeadlessGlut:
         return font
 
     def __getattr__(self, name: str):
-        value = getattr(self._glut, name)
+        value = getattr(self._glut, name, None)
+        if value is None:
+            value = _freeglut_call(name)
         if not name.startswith("glut") or not callable(value):
             return value
         if not name.startswith(_GLUT_DRAWING_CALLS):
