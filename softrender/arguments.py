@@ -174,7 +174,8 @@ def vector(value, ctype: CType, count: int) -> tuple:
 
 def _check_count(given: int, wanted: int):
     if given < wanted:
-        raise TypeError(f"this function takes at least {wanted} arguments ({given} given)")
+        plural = "" if wanted == 1 else "s"
+        raise TypeError(f"this function takes at least {wanted} argument{plural} ({given} given)")
 
 
 def _extra(values, first_position: int):

@@ -74,3 +74,25 @@ for _shape, (_call, _argument_sets, _scale) in SHAPES.items():
     for _style in ("Solid", "Wire"):
         for _lit in (True, False):
             _register(_shape, _call, _argument_sets, _scale, _style, _lit)
+
+
+# ---------------------------------------------------------------------------------------------
+# the bench: lit solid teapots (conformance/bench.py)
+
+BENCH_W, BENCH_H = 320, 240
+
+
+def bench_teapots(gl, glu, glut):
+    """Four lit glutSolidTeapot(0.5) (3,136 triangles each), each with its own transform and
+    diffuse colour, one directional light with specular, depth test, 320x240."""
+    camera(gl, glu, BENCH_W, BENCH_H, fovy=34.0, eye=(0.0, 0.5, 6.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    _light(gl, 0, (0.5, 0.8, 1.0, 0.0), ambient=(0.1, 0.1, 0.1, 1.0))
+    _material(gl, specular=(0.6, 0.6, 0.6, 1.0), shininess=24.0)
+    for i in range(4):
+        gl.glPushMatrix()
+        gl.glTranslatef(-1.5 + (i % 2) * 3.0, -0.9 + (i // 2) * 1.8, 0.0)
+        gl.glRotatef(20.0 + 35.0 * i, 0.3, 1.0, 0.1)
+        _material(gl, diffuse=(0.9 - 0.2 * i, 0.4 + 0.1 * i, 0.2 + 0.2 * i, 1.0))
+        glut.glutSolidTeapot(0.5)
+        gl.glPopMatrix()
