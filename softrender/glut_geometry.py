@@ -111,7 +111,7 @@ def _polyhedron_draws(n_faces, per_face, wire):
     return _parts(GL_TRIANGLES, indices, len(indices))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.lru_cache(maxsize=64)       # a program may animate the cube's size
 def _polyhedron(name, per_face, wire, size=1.0):
     vertices, normals = _per_face(getattr(_data, name + "_VERTICES"),
                                   getattr(_data, name + "_FACE_NORMALS"),
@@ -141,7 +141,7 @@ def _sponge(levels, offset, scale, wire):
                               _data.TETRAHEDRON_FACES, 3)
     tetrahedra = []
     _sponge_tetrahedra(levels, np.asarray(offset, dtype=np.float64), f32(scale), tetrahedra)
-    vertices = np.concatenate([offset.astype(f32) + scale * unit for offset, scale in tetrahedra])
+    vertices = np.concatenate([corner.astype(f32) + size * unit for corner, size in tetrahedra])
     normals = np.tile(normals, (len(tetrahedra), 1))
     n_faces = len(vertices) // 3
     draws = (_arrays_per_face(GL_LINE_LOOP, n_faces, 3) if wire
