@@ -6,7 +6,8 @@ registered four times, `glut_<shape>_<solid|wire>_<lit|unlit>`: lit scenes use o
 light, a material with specular highlights and GL_NORMALIZE (the shapes are scaled); unlit ones
 draw in a plain colour. A scene draws its shape once per argument set, side by side (for the
 shapes with slices and stacks, a coarse and a finer subdivision), each instance tilted so that
-its caps and seams face the camera.
+its caps and seams face the camera. `glut_edge_arguments_*` draw freeglut's argument edges (one
+slice, the fewest stacks, negative sizes, calls that draw nothing) in one frame.
 """
 from __future__ import annotations
 
@@ -36,8 +37,8 @@ SHAPES = {
 }
 
 
-def _setup(gl, glu, lit):
-    camera(gl, glu, W, H, fovy=34.0, eye=(0.0, 0.0, 6.0))
+def _setup(gl, glu, lit, width):
+    camera(gl, glu, width, H, fovy=34.0, eye=(0.0, 0.0, 6.0))
     if lit:
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_NORMALIZE)
@@ -48,11 +49,11 @@ def _setup(gl, glu, lit):
         gl.glColor3f(0.9, 0.7, 0.3)
 
 
-def _draw_instances(gl, glut, call, argument_sets, scale):
-    count = len(argument_sets)
-    for i, args in enumerate(argument_sets):
+def _draw_instances(gl, glut, calls, scale):
+    """`calls`: (GLUT call name, arguments) drawn left to right, 2.2 units apart."""
+    for i, (call, args) in enumerate(calls):
         gl.glPushMatrix()
-        gl.glTranslatef((i - (count - 1) / 2.0) * 2.2, 0.0, 0.0)
+        gl.glTranslatef((i - (len(calls) - 1) / 2.0) * 2.2, 0.0, 0.0)
         gl.glRotatef(-65.0, 1.0, 0.0, 0.0)
         gl.glRotatef(25.0, 0.0, 0.0, 1.0)
         gl.glScalef(scale, scale, scale)
@@ -62,8 +63,8 @@ def _draw_instances(gl, glut, call, argument_sets, scale):
 
 def _register(shape, call, argument_sets, scale, style, lit):
     def draw(gl, glu, glut):
-        _setup(gl, glu, lit)
-        _draw_instances(gl, glut, f"glut{style}{call}", argument_sets, scale)
+        _setup(gl, glu, lit, W * len(argument_sets))
+        _draw_instances(gl, glut, [(f"glut{style}{call}", args) for args in argument_sets], scale)
     draw.__name__ = f"glut_{shape}_{style.lower()}_{'lit' if lit else 'unlit'}"
     draw.__doc__ = (f"glut{style}{call} with arguments {', '.join(map(repr, argument_sets))}, "
                     f"{'lit by one directional light (GL_NORMALIZE on)' if lit else 'unlit'}.")
@@ -74,6 +75,31 @@ for _shape, (_call, _argument_sets, _scale) in SHAPES.items():
     for _style in ("Solid", "Wire"):
         for _lit in (True, False):
             _register(_shape, _call, _argument_sets, _scale, _style, _lit)
+
+
+# Arguments at freeglut's edges: one slice, the fewest stacks, sides or rings it draws, a two-sided
+# torus, negative sizes (the winding and the normals' relation reversed), and calls that draw
+# nothing (no slices, too few stacks, a negative sponge level) among them.
+EDGE_CALLS = [("Sphere", (0.9, 1, 2)), ("Sphere", (-0.9, 3, 2)), ("Cone", (0.9, 1.5, 3, 1)),
+              ("Cylinder", (0.7, -1.2, 3, 1)), ("Torus", (0.3, 0.8, 2, 3)), ("Cube", (-1.3,)),
+              ("Sphere", (1.0, 0, 6)), ("Cone", (1.0, 1.0, 5, 0)),
+              ("SierpinskiSponge", (-1, (0.0, 0.0, 0.0), 1.0))]
+EDGE_W = 256        # 2.2 units apart: room for all nine (the last three draw nothing)
+
+
+def _register_edges(style, lit):
+    def draw(gl, glu, glut):
+        _setup(gl, glu, lit, EDGE_W)
+        _draw_instances(gl, glut, [(f"glut{style}{call}", args) for call, args in EDGE_CALLS], 0.8)
+    draw.__name__ = f"glut_edge_arguments_{style.lower()}_{'lit' if lit else 'unlit'}"
+    draw.__doc__ = (f"glut{style}* at freeglut's argument edges ({', '.join(f'{c}{a}' for c, a in EDGE_CALLS)}), "
+                    f"{'lit' if lit else 'unlit'}; the last three draw nothing.")
+    scene(FEATURE, EDGE_W, H)(draw)
+
+
+for _style in ("Solid", "Wire"):
+    for _lit in (True, False):
+        _register_edges(_style, _lit)
 
 
 # ---------------------------------------------------------------------------------------------
