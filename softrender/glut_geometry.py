@@ -43,7 +43,8 @@ class Mesh:
     __slots__ = ("vertices", "normals", "texcoords", "draws")
 
     def __init__(self, vertices, normals, draws, texcoords=None):
-        self.vertices, self.normals, self.texcoords, self.draws = vertices, normals, texcoords, draws
+        self.vertices, self.normals, self.texcoords = vertices, normals, texcoords
+        self.draws = draws
 
     def draw(self):
         GL.glEnableClientState(GL_VERTEX_ARRAY)
@@ -78,7 +79,7 @@ def _arrays_per_face(mode, n_faces, per_face):
 def _check_vertex_count(count, generator):
     if count > 65535:
         warnings.warn(f"freeglut: {generator}: too many slices or stacks requested, indices will "
-                      "wrap", stacklevel=4)
+                      "wrap", stacklevel=5)
 
 
 def _refuse(call, generator):
@@ -509,19 +510,22 @@ glutSolidRhombicDodecahedron, glutWireRhombicDodecahedron = _polyhedron_calls(
     "RhombicDodecahedron", 4)
 
 
-def _sponge_offset(offset):
+def _sponge_offset(offset, call):
+    """freeglut reads three doubles from `offset` (PyOpenGL passes it as a GLdouble array)."""
     values = _arguments.as_array(offset, _arguments.GLdouble).reshape(-1)
     if len(values) < 3:
-        raise ValueError(f"glutSierpinskiSponge: offset needs 3 values, got {len(values)}")
+        raise ValueError(f"{call}: offset needs 3 values, got {len(values)}")
     return tuple(float(v) for v in values[:3])
 
 
 def glutSolidSierpinskiSponge(num_levels, offset, scale):
-    _draw(_sponge(num_levels, _sponge_offset(offset), f32(scale), False))
+    offset = _sponge_offset(offset, "glutSolidSierpinskiSponge")
+    _draw(_sponge(num_levels, offset, f32(scale), False))
 
 
 def glutWireSierpinskiSponge(num_levels, offset, scale):
-    _draw(_sponge(num_levels, _sponge_offset(offset), f32(scale), True))
+    offset = _sponge_offset(offset, "glutWireSierpinskiSponge")
+    _draw(_sponge(num_levels, offset, f32(scale), True))
 
 
 def glutSolidTeapot(size):

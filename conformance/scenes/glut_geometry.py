@@ -29,8 +29,8 @@ SHAPES = {
     "dodecahedron": ("Dodecahedron", [()], 0.7),
     "icosahedron": ("Icosahedron", [()], 1.2),
     "rhombic_dodecahedron": ("RhombicDodecahedron", [()], 1.1),
-    "sierpinski_sponge": ("SierpinskiSponge", [(1, (0.0, 0.0, 0.0), 1.0), (3, (0.0, 0.2, 0.0), 1.2)],
-                          1.0),
+    "sierpinski_sponge": ("SierpinskiSponge",
+                          [(1, (0.0, 0.0, 0.0), 1.0), (3, (0.0, 0.2, 0.0), 1.2)], 1.0),
     "teapot": ("Teapot", [(0.9,), (0.6,)], 1.0),
     "teacup": ("Teacup", [(1.6,)], 1.0),
     "teaspoon": ("Teaspoon", [(2.2,)], 1.0),
@@ -92,7 +92,8 @@ def _register_edges(style, lit):
         _setup(gl, glu, lit, EDGE_W)
         _draw_instances(gl, glut, [(f"glut{style}{call}", args) for call, args in EDGE_CALLS], 0.8)
     draw.__name__ = f"glut_edge_arguments_{style.lower()}_{'lit' if lit else 'unlit'}"
-    draw.__doc__ = (f"glut{style}* at freeglut's argument edges ({', '.join(f'{c}{a}' for c, a in EDGE_CALLS)}), "
+    calls = ", ".join(f"{call}{args}" for call, args in EDGE_CALLS)
+    draw.__doc__ = (f"glut{style}* at freeglut's argument edges ({calls}), "
                     f"{'lit' if lit else 'unlit'}; the last three draw nothing.")
     scene(FEATURE, EDGE_W, H)(draw)
 
