@@ -239,3 +239,13 @@ def test_teapot_normals_from_the_first_size(recorder):
     GLUT.glutSolidTeapot(2.0)
     np.testing.assert_array_equal(recorder.pointers["normal"], first_n)
     np.testing.assert_allclose(recorder.pointers["vertex"], 2 * first_v, rtol=1e-6, atol=1e-6)
+
+
+def test_reference_reaches_every_call():
+    """The reference draws with freeglut itself: every call defined here must reach it, the
+    teacup and teaspoon too, which PyOpenGL 3.1 does not wrap (reference/mesa.py binds them)."""
+    glut_module = pytest.importorskip("OpenGL.GLUT")
+    from reference.mesa import HeadlessGlut
+    headless = HeadlessGlut(glut_module)
+    for name in glut_geometry.__all__:
+        assert callable(getattr(headless, name)), name
