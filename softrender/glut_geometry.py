@@ -5,7 +5,8 @@ here as freeglut 3.4.0 generates it (src/fg_geometry.c, src/fg_teapot.c) and dra
 its OpenGL 1.1 path makes (the path taken without shader attributes): enable the vertex and normal
 arrays (and, for the solid teaset, the texture coordinate array), point them at float32 arrays,
 draw with glDrawArrays / glDrawElements (GLushort indices, so they wrap past 65535 as freeglut's
-do), then disable the same arrays.
+do), then disable the same arrays. The one liberty: freeglut's triangle strips (one draw each) are
+drawn as one GL_TRIANGLES draw of the same triangles (`_strips`).
 
 The numbers are freeglut's to the bit where its arithmetic allows: float32 throughout, with sin
 and cos evaluated in double on a float angle and rounded to float, sums accumulated in freeglut's
@@ -25,6 +26,7 @@ import numpy as np
 from . import GL
 from . import arguments as _arguments
 from . import glut_geometry_data as _data
+from .pipeline.assemble import triangles
 from .constants import (GL_FLOAT, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_NORMAL_ARRAY,
                         GL_TEXTURE_COORD_ARRAY, GL_TRIANGLE_STRIP, GL_TRIANGLES,
                         GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
@@ -70,6 +72,19 @@ def _parts(mode, indices, count_per_part):
     indices = np.asarray(indices, dtype=np.int64).astype(np.uint16)    # GLushort wraps
     return [(mode, indices[i:i + count_per_part])
             for i in range(0, len(indices), count_per_part)] if count_per_part > 0 else []
+
+
+def _strips(indices, count_per_part):
+    """freeglut's triangle strips, one glDrawElements each, as one GL_TRIANGLES draw of the same
+    triangles in the same order, each with the vertex order GL gives it in a strip
+    (assemble.triangles): the same picture without softrender's cost per draw call, which
+    dominates a shape of many short strips (a 32x32 sphere: 284 ms as 32 draws, measured)."""
+    indices = np.asarray(indices, dtype=np.int64).astype(np.uint16)    # GLushort wraps
+    if count_per_part <= 0:
+        return []
+    in_strip, _ = triangles(GL_TRIANGLE_STRIP, count_per_part)
+    starts = np.arange(0, len(indices), count_per_part)
+    return [(GL_TRIANGLES, indices[(starts[:, None, None] + in_strip).reshape(-1)])]
 
 
 def _arrays_per_face(mode, n_faces, per_face):
@@ -208,7 +223,7 @@ def _sphere(radius, slices, stacks, wire):
         strips = [_strip(ring(0), np.zeros(slices, np.int64))]
         strips += [_strip(ring(i + 1), ring(i)) for i in range(stacks - 2)]
         strips.append(_strip(np.full(slices, last), ring(stacks - 2)))
-        draws = _parts(GL_TRIANGLE_STRIP, np.concatenate(strips), (slices + 1) * 2)
+        draws = _strips(np.concatenate(strips), (slices + 1) * 2)
     return Mesh(vertices, normals, draws)
 
 
@@ -235,7 +250,7 @@ def _caps_and_side_draws(slices, stacks, side_rings, n_vert, wire, closed_top):
     strips += [_strip(ring(i + 1), ring(i + 2)) for i in range(stacks)]
     if closed_top:
         strips.append(_strip(ring(stacks + 2), np.full(slices, n_vert - 1)))
-    return _parts(GL_TRIANGLE_STRIP, np.concatenate(strips), (slices + 1) * 2)
+    return _strips(np.concatenate(strips), (slices + 1) * 2)
 
 
 @functools.lru_cache(maxsize=64)
@@ -303,9 +318,8 @@ def _torus(inner, outer, sides, rings, wire):
                  + _parts(GL_LINE_LOOP, grid.T.reshape(-1), rings))
     else:
         nxt = np.roll(grid, -1, axis=1)                              # the next side, wrapping
-        draws = _parts(GL_TRIANGLE_STRIP,
-                       np.concatenate([_strip(grid[:, i], nxt[:, i]) for i in range(sides)]),
-                       (rings + 1) * 2)
+        draws = _strips(np.concatenate([_strip(grid[:, i], nxt[:, i]) for i in range(sides)]),
+                        (rings + 1) * 2)
     return Mesh(vertices.reshape(-1, 3).astype(f32), normals.reshape(-1, 3).astype(f32), draws)
 
 

@@ -68,23 +68,28 @@ def _runs(*groups):
     return [(mode, count) for n, mode, count in groups for _ in range(n)]
 
 
-TRI, STRIP = GL.GL_TRIANGLES, GL.GL_TRIANGLE_STRIP
+def _strips(n, count):
+    """freeglut's n triangle strips of `count` indices, drawn as their n * (count - 2) triangles
+    in one GL_TRIANGLES draw (glut_geometry._strips)."""
+    return [(GL.GL_TRIANGLES, n * (count - 2) * 3)]
+
+
+TRI = GL.GL_TRIANGLES
 LOOP, LSTRIP, LINES = GL.GL_LINE_LOOP, GL.GL_LINE_STRIP, GL.GL_LINES
 SL, ST = 7, 4      # slices, stacks (sides, rings for the torus)
 
 # call, arguments, unique vertices, draw calls: freeglut 3.4.0's formulas
 CASES = [
-    ("glutSolidSphere", (1.0, SL, ST), SL * (ST - 1) + 2, _runs((ST, STRIP, (SL + 1) * 2))),
+    ("glutSolidSphere", (1.0, SL, ST), SL * (ST - 1) + 2, _strips(ST, (SL + 1) * 2)),
     ("glutWireSphere", (1.0, SL, ST), SL * (ST - 1) + 2,
      _runs((SL, LSTRIP, ST + 1), (ST - 1, LOOP, SL))),
-    ("glutSolidCone", (1.0, 2.0, SL, ST), SL * (ST + 2) + 1, _runs((ST + 1, STRIP, (SL + 1) * 2))),
+    ("glutSolidCone", (1.0, 2.0, SL, ST), SL * (ST + 2) + 1, _strips(ST + 1, (SL + 1) * 2)),
     ("glutWireCone", (1.0, 2.0, SL, ST), SL * (ST + 2) + 1,
      _runs((1, LINES, 2 * SL), (ST, LOOP, SL))),
-    ("glutSolidCylinder", (1.0, 2.0, SL, ST), SL * (ST + 3) + 2,
-     _runs((ST + 2, STRIP, (SL + 1) * 2))),
+    ("glutSolidCylinder", (1.0, 2.0, SL, ST), SL * (ST + 3) + 2, _strips(ST + 2, (SL + 1) * 2)),
     ("glutWireCylinder", (1.0, 2.0, SL, ST), SL * (ST + 3) + 2,
      _runs((1, LINES, 2 * SL), (ST + 1, LOOP, SL))),
-    ("glutSolidTorus", (0.3, 1.0, SL, ST), SL * ST, _runs((SL, STRIP, (ST + 1) * 2))),
+    ("glutSolidTorus", (0.3, 1.0, SL, ST), SL * ST, _strips(SL, (ST + 1) * 2)),
     ("glutWireTorus", (0.3, 1.0, SL, ST), SL * ST, _runs((ST, LOOP, SL), (SL, LOOP, ST))),
     ("glutSolidCube", (1.0,), 24, _runs((1, TRI, 36))),
     ("glutWireCube", (1.0,), 24, _runs((6, LOOP, 4))),
