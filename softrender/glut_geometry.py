@@ -5,8 +5,10 @@ here as freeglut 3.4.0 generates it (src/fg_geometry.c, src/fg_teapot.c) and dra
 its OpenGL 1.1 path makes (the path taken without shader attributes): enable the vertex and normal
 arrays (and, for the solid teaset, the texture coordinate array), point them at float32 arrays,
 draw with glDrawArrays / glDrawElements (GLushort indices, so they wrap past 65535 as freeglut's
-do), then disable the same arrays. The one liberty: freeglut's triangle strips (one draw each) are
-drawn as one GL_TRIANGLES draw of the same triangles (`_strips`).
+do), then disable the same arrays. The one liberty: freeglut's many short draws become one draw
+of the same primitives, for speed: triangle strips as their triangles (`_strips`), a wire shape's
+loops and strips as their segments while line stipple is off and no list is being compiled
+(`_segments`).
 
 The numbers are freeglut's to the bit where its arithmetic allows: float32 throughout, with sin
 and cos evaluated in double on a float angle and rounded to float, sums accumulated in freeglut's
@@ -26,10 +28,10 @@ import numpy as np
 from . import GL
 from . import arguments as _arguments
 from . import glut_geometry_data as _data
-from .pipeline.assemble import triangles
-from .constants import (GL_FLOAT, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_NORMAL_ARRAY,
-                        GL_TEXTURE_COORD_ARRAY, GL_TRIANGLE_STRIP, GL_TRIANGLES,
-                        GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
+from .pipeline.assemble import LINE_MODES, line_segments, triangles
+from .constants import (GL_FLOAT, GL_LINE_LOOP, GL_LINE_STIPPLE, GL_LINE_STRIP, GL_LINES,
+                        GL_LIST_INDEX, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_TRIANGLE_STRIP,
+                        GL_TRIANGLES, GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
 
 f32 = np.float32
 
@@ -42,11 +44,12 @@ class Mesh:
     calls over them: (mode, first, count) for glDrawArrays or (mode, uint16 indices) for
     glDrawElements, in freeglut's order."""
 
-    __slots__ = ("vertices", "normals", "texcoords", "draws")
+    __slots__ = ("vertices", "normals", "texcoords", "draws", "segments")
 
     def __init__(self, vertices, normals, draws, texcoords=None):
         self.vertices, self.normals, self.texcoords = vertices, normals, texcoords
         self.draws = draws
+        self.segments = _segments(draws) if all(c[0] in LINE_MODES for c in draws) else None
 
     def draw(self):
         GL.glEnableClientState(GL_VERTEX_ARRAY)
@@ -56,15 +59,35 @@ class Mesh:
         if self.texcoords is not None:
             GL.glEnableClientState(GL_TEXTURE_COORD_ARRAY)
             GL.glTexCoordPointer(2, GL_FLOAT, 0, self.texcoords)
-        for call in self.draws:
-            if len(call) == 3:
-                GL.glDrawArrays(*call)
-            else:
-                GL.glDrawElements(call[0], len(call[1]), GL_UNSIGNED_SHORT, call[1])
+        if self.segments is not None and _segments_look_the_same():
+            GL.glDrawElements(GL_LINES, len(self.segments), GL_UNSIGNED_SHORT, self.segments)
+        else:
+            for call in self.draws:
+                if len(call) == 3:
+                    GL.glDrawArrays(*call)
+                else:
+                    GL.glDrawElements(call[0], len(call[1]), GL_UNSIGNED_SHORT, call[1])
         GL.glDisableClientState(GL_VERTEX_ARRAY)
         GL.glDisableClientState(GL_NORMAL_ARRAY)
         if self.texcoords is not None:
             GL.glDisableClientState(GL_TEXTURE_COORD_ARRAY)
+
+
+def _segments(draws):
+    """A wire shape's loops and strips (freeglut draws each with a call of its own) as the index
+    pairs of their segments, in order: one GL_LINES draw gives the same pixels, as long as no
+    line stipple restarts its pattern at each strip (Mesa's draw module and softrender rasterize a
+    strip segment by segment). Saves softrender's cost per draw: 640 draws for a wire teapot."""
+    pairs = []
+    for call in draws:
+        indices = (np.arange(call[1], call[1] + call[2]) if len(call) == 3 else call[1])
+        pairs.append(indices[line_segments(call[0], len(indices))].reshape(-1))
+    return np.concatenate(pairs).astype(np.uint16) if pairs else None
+
+
+def _segments_look_the_same():
+    """No stipple now, and no display list being compiled (it may be called with stipple on)."""
+    return not GL.glIsEnabled(GL_LINE_STIPPLE) and not GL.glGetIntegerv(GL_LIST_INDEX)
 
 
 def _parts(mode, indices, count_per_part):

@@ -26,7 +26,8 @@ def context():
 
 
 class Recorder:
-    """softrender.GL seen by glut_geometry, with each draw call and pointer noted."""
+    """softrender.GL seen by glut_geometry, with each draw call and pointer noted; draw calls
+    are noted only (test_client_state_left_as_freeglut_leaves_it draws)."""
 
     def __init__(self):
         self.draws, self.pointers = [], {}
@@ -48,12 +49,10 @@ class Recorder:
 
     def glDrawArrays(self, mode, first, count):
         self.draws.append((mode, count))
-        GL.glDrawArrays(mode, first, count)
 
     def glDrawElements(self, mode, count, type_, indices):
-        assert type_ == GL.GL_UNSIGNED_SHORT
+        assert type_ == GL.GL_UNSIGNED_SHORT and len(indices) == count
         self.draws.append((mode, count))
-        GL.glDrawElements(mode, count, type_, indices)
 
 
 @pytest.fixture
@@ -118,6 +117,9 @@ CASES = [
 
 @pytest.mark.parametrize("name, args, n_vertices, draws", CASES, ids=[c[0] for c in CASES])
 def test_draw_calls_and_vertex_counts(recorder, name, args, n_vertices, draws):
+    """With line stipple on, a wire shape draws freeglut's loops and strips one call each (the
+    pattern restarts at each); solid shapes draw the same either way."""
+    GL.glEnable(GL.GL_LINE_STIPPLE)
     getattr(GLUT, name)(*args)
     assert recorder.draws == draws
     assert recorder.pointers["vertex"].reshape(-1, 3).shape == (n_vertices, 3)
@@ -125,6 +127,17 @@ def test_draw_calls_and_vertex_counts(recorder, name, args, n_vertices, draws):
     textured = name.startswith("glutSolidTea")       # only the solid teaset has texcoords
     assert ("texcoord" in recorder.pointers) == textured
     assert GL.glGetError() == GL.GL_NO_ERROR
+
+
+SEGMENTS = {LOOP: lambda k: k, LSTRIP: lambda k: k - 1, LINES: lambda k: k // 2}
+
+
+@pytest.mark.parametrize("name, args, draws", [(c[0], c[1], c[3]) for c in CASES if "Wire" in c[0]],
+                         ids=[c[0] for c in CASES if "Wire" in c[0]])
+def test_wire_shapes_without_stipple_are_one_draw_of_their_segments(recorder, name, args, draws):
+    getattr(GLUT, name)(*args)
+    segments = sum(SEGMENTS[mode](count) for mode, count in draws)
+    assert recorder.draws == [(LINES, 2 * segments)]
 
 
 def test_every_freeglut_shape_is_defined():

@@ -103,6 +103,20 @@ for _style in ("Solid", "Wire"):
         _register_edges(_style, _lit)
 
 
+@scene(FEATURE, W * 3, H)
+def glut_wire_stippled(gl, glu, glut):
+    """glutWireSphere(1, 10, 6), glutWireTorus(0.3, 0.8, 6, 10) and glutWireTeapot(0.8) with line
+    stipple (factor 1, 0x3F3F) and width 2: the pattern restarts at each of freeglut's loops and
+    strips."""
+    _setup(gl, glu, False, W * 3)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(1, 0x3F3F)
+    gl.glLineWidth(2.0)
+    _draw_instances(gl, glut, [("glutWireSphere", (1.0, 10, 6)),
+                               ("glutWireTorus", (0.3, 0.8, 6, 10)),
+                               ("glutWireTeapot", (0.8,))], 0.9)
+
+
 # ---------------------------------------------------------------------------------------------
 # the bench: lit solid teapots (conformance/bench.py)
 
