@@ -5,7 +5,7 @@ polyhedra: vertices, per-face normals, face vertex indices) and src/fg_teapot_da
 Bezier control points and patch indices; freeglut credits that data to an archive by Juhana Kouhia,
 ftp.funet.fi teasetorig.gz, rescaled by freeglut). The decimal strings are freeglut's float
 literals unchanged, so float32 of each is the value freeglut compiles in. Index tables are flat,
-one face (or one 4x4 patch) per row."""
+one face (or one 4x4 patch) per row. Written by tools/extract_glut_geometry.py."""
 
 
 # -- cube
@@ -160,12 +160,12 @@ ICOSAHEDRON_FACES = (
 # -- octahedron
 
 OCTAHEDRON_VERTICES = (
-     1,  0,  0,
-     0,  1,  0,
-     0,  0,  1,
-    -1,  0,  0,
-     0, -1,  0,
-     0,  0, -1,
+     1.,  0.,  0.,
+     0.,  1.,  0.,
+     0.,  0.,  1.,
+    -1.,  0.,  0.,
+     0., -1.,  0.,
+     0.,  0., -1.,
 )
 
 OCTAHEDRON_FACE_NORMALS = (
@@ -262,7 +262,7 @@ TETRAHEDRON_FACES = (
     0, 1, 2,
 )
 
-# -- teapot: control points (x, y, z), then patches of 16 control-point indices
+# -- teapot: control points (x, y, z), then patches of 16 indices into them
 
 TEAPOT_CONTROL_POINTS = (
      1.40000,  0.00000,  2.40000,
@@ -409,7 +409,7 @@ TEAPOT_PATCHES = (
     113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123, 124, 125, 126, 127, 128,
 )
 
-# -- teacup: control points (x, y, z), then patches of 16 control-point indices
+# -- teacup: control points (x, y, z), then patches of 16 indices into them
 
 TEACUP_CONTROL_POINTS = (
      1.44205,  0.00000,  2.72386,
@@ -516,7 +516,7 @@ TEACUP_PATCHES = (
     76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91,
 )
 
-# -- teaspoon: control points (x, y, z), then patches of 16 control-point indices
+# -- teaspoon: control points (x, y, z), then patches of 16 indices into them
 
 TEASPOON_CONTROL_POINTS = (
     -0.37768,  0.00000, -0.06295,
