@@ -222,7 +222,8 @@ def to_jsonable(value: Any) -> Any:
 QUERY_PREFIXES = ("glGet", "glIs", "glAreTexturesResident", "glRenderMode", "glGen", "glReadPixels",
                   "glCheck", "gluGet", "gluProject", "gluUnProject", "gluErrorString", "gluCheckExtension",
                   "gluBuild", "gluScaleImage", "glutGet", "glutDeviceGet", "glutLayerGet",
-                  "glutExtensionSupported")
+                  "glutExtensionSupported", "glutBitmapWidth", "glutBitmapLength",
+                  "glutBitmapHeight", "glutStrokeWidth", "glutStrokeLength", "glutStrokeHeight")
 
 
 def is_query(name: str) -> bool:

@@ -225,6 +225,14 @@ _GLUT_FONT_IDS = {
     6: "GLUT_BITMAP_HELVETICA_10", 7: "GLUT_BITMAP_HELVETICA_12", 8: "GLUT_BITMAP_HELVETICA_18",
 }
 _GLUT_FONT_CALLS = ("glutBitmap", "glutStroke")
+# freeglut font calls PyOpenGL 3.1.10 does not wrap: (result type, argument types).
+_FREEGLUT_ONLY_FONT_CALLS = {
+    "glutStrokeWidthf": (ctypes.c_float, [ctypes.c_void_p, ctypes.c_int]),
+    "glutStrokeLengthf": (ctypes.c_float, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_ubyte)]),
+}
+# PyOpenGL declares these strings POINTER(c_ubyte), which a trace cannot hold: it spells them as
+# bytes, handed to freeglut as a NUL-terminated c_ubyte array.
+_GLUT_MEASURED_STRING_CALLS = ("glutBitmapLength", "glutStrokeLength", "glutStrokeLengthf")
 _GLUT_DRAWING_CALLS = ("glutSolid", "glutWire") + _GLUT_FONT_CALLS
 
 
@@ -249,8 +257,24 @@ class HeadlessGlut:
             return getattr(self._glut, font)
         return font
 
+    @staticmethod
+    def _freeglut_function(name: str):
+        from OpenGL import platform as gl_platform
+        function = getattr(gl_platform.PLATFORM.GLUT, name)
+        function.restype, function.argtypes = _FREEGLUT_ONLY_FONT_CALLS[name]
+        return function
+
+    @staticmethod
+    def _measured_string(string):
+        if not isinstance(string, bytes):
+            return string
+        return (ctypes.c_ubyte * (len(string) + 1)).from_buffer_copy(string + b"\0")
+
     def __getattr__(self, name: str):
-        value = getattr(self._glut, name)
+        if name in _FREEGLUT_ONLY_FONT_CALLS and not hasattr(self._glut, name):
+            value = self._freeglut_function(name)
+        else:
+            value = getattr(self._glut, name)
         if not name.startswith("glut") or not callable(value):
             return value
         if not name.startswith(_GLUT_DRAWING_CALLS):
@@ -262,6 +286,8 @@ class HeadlessGlut:
             return refused
         if name.startswith(_GLUT_FONT_CALLS):
             def with_font(font, *args):
+                if name in _GLUT_MEASURED_STRING_CALLS:
+                    args = tuple(self._measured_string(arg) for arg in args)
                 return value(self._font(font), *args)
             with_font.__name__ = name
             return with_font
