@@ -206,6 +206,12 @@ def _enable_glut_geometry(glut_module) -> bool:
     library = getattr(gl_platform.PLATFORM, "GLUT", None)
     if library is None or glut_module is None:
         return False
+    return mark_freeglut_initialised(library)
+
+
+def mark_freeglut_initialised(library: ctypes.CDLL) -> bool:
+    """Set freeglut's "initialised" flag in the loaded libglut `library` (see
+    _enable_glut_geometry); returns whether its state structure had freeglut 3.x's layout."""
     try:
         words = (ctypes.c_int32 * 8).in_dll(library, "fgState")
     except (ValueError, AttributeError):
