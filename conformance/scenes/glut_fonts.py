@@ -141,3 +141,28 @@ def glut_font_metrics(gl, glu, glut):
     glut.glutBitmapHeight(None)                           # NULL: no font
     glut.glutStrokeLength("GLUT_NOT_A_FONT", b"abc")
     glut.glutBitmapWidth(glut.GLUT_BITMAP_8_BY_13, "A")   # a character is a C int
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def glut_fonts_between_begin_and_end(gl, glu, glut):
+    """Font calls made inside the program's glBegin/glEnd, as freeglut makes them: a stroke character's first glBegin fails (its vertices join the program's GL_LINES, its glEnd ends that primitive, its later strips draw), and a bitmap character's client-attribute and glBitmap calls fail; the glGetError results are outputs."""
+    setup_window(gl, W, H, BACKGROUND)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(6.0, 10.0, 0.0)
+    gl.glScalef(0.3, 0.3, 1.0)
+    gl.glColor3f(1.0, 0.9, 0.3)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(0.0, 0.0)
+    glut.glutStrokeCharacter(glut.GLUT_STROKE_ROMAN, ord("B"))
+    gl.glVertex2f(30.0, 150.0)
+    gl.glEnd()
+    gl.glGetError()
+    gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+    gl.glColor3f(0.4, 1.0, 1.0)
+    gl.glRasterPos2f(0.0, 0.0)
+    gl.glBegin(gl.GL_POINTS)
+    glut.glutBitmapCharacter(glut.GLUT_BITMAP_9_BY_15, ord("Z"))
+    gl.glEnd()
+    gl.glGetError()
+    gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)
+    gl.glGetIntegerv(gl.GL_CLIENT_ATTRIB_STACK_DEPTH)
