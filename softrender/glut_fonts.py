@@ -21,13 +21,19 @@ refuses every Python string, which leaves no way to measure one; softrender meas
 from __future__ import annotations
 
 import ctypes
+import functools
 import warnings
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
+import softrender as _softrender
+
 from . import GL
+from . import gl_base as _base
+from .context import current_context
+from .errors import GLError
 from .constants import (GL_CLIENT_PIXEL_STORE_BIT, GL_LINE_STRIP, GL_POINTS, GL_UNPACK_ALIGNMENT,
                         GL_UNPACK_LSB_FIRST, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,
                         GL_UNPACK_SKIP_ROWS, GL_UNPACK_SWAP_BYTES)
@@ -169,6 +175,28 @@ def _measured_string(value) -> bytes:
 
 
 # ---------------------------------------------------------------------------------------------
+# the GL calls freeglut makes
+
+def _unchecked_like_freeglut(draw):
+    """Run a drawing call's GL calls as freeglut's: C calls PyOpenGL never checks. An error they
+    make stays pending, and a glBegin/glEnd of theirs does not end the program's pause of checking
+    inside its own glBegin/glEnd. Outside one, the pending error is raised when the call returns
+    (PyOpenGL raises it at the program's next GL call); inside, the program's glEnd raises it."""
+    @functools.wraps(draw)
+    def call(*args):
+        checking, paused = _softrender.ERROR_CHECKING, _base.checking_paused
+        _softrender.ERROR_CHECKING = False
+        try:
+            draw(*args)
+        finally:
+            _softrender.ERROR_CHECKING, _base.checking_paused = checking, paused
+        ctx = current_context()
+        if checking and not paused and ctx is not None and ctx.error:
+            raise GLError(ctx.take_error(), None, args, call)
+    return call
+
+
+# ---------------------------------------------------------------------------------------------
 # bitmap fonts
 
 def _with_tight_unpacking(draw):
@@ -178,10 +206,8 @@ def _with_tight_unpacking(draw):
                          (GL_UNPACK_ROW_LENGTH, 0), (GL_UNPACK_SKIP_ROWS, 0),
                          (GL_UNPACK_SKIP_PIXELS, 0), (GL_UNPACK_ALIGNMENT, 1)):
         GL.glPixelStorei(pname, value)
-    try:
-        draw()
-    finally:
-        GL.glPopClientAttrib()
+    draw()
+    GL.glPopClientAttrib()
 
 
 def _draw_glyph(font: BitmapFont, code: int) -> int:
@@ -190,6 +216,7 @@ def _draw_glyph(font: BitmapFont, code: int) -> int:
     return width
 
 
+@_unchecked_like_freeglut
 def glutBitmapCharacter(font, character):
     name = _font(font, "glutBitmapCharacter", BITMAP_FONTS)
     code = _character(character)
@@ -199,6 +226,7 @@ def glutBitmapCharacter(font, character):
     _with_tight_unpacking(lambda: _draw_glyph(face, code))
 
 
+@_unchecked_like_freeglut
 def glutBitmapString(font, string):
     name = _font(font, "glutBitmapString", BITMAP_FONTS)
     text = _string(string)
@@ -255,6 +283,7 @@ def _stroke_character(name, code: int):
     return characters[code] if 0 <= code < len(characters) else None
 
 
+@_unchecked_like_freeglut
 def glutStrokeCharacter(font, character):
     name = _font(font, "glutStrokeCharacter", STROKE_FONTS)
     code = _character(character)
@@ -269,6 +298,7 @@ def glutStrokeCharacter(font, character):
     GL.glTranslatef(float(advance), 0.0, 0.0)
 
 
+@_unchecked_like_freeglut
 def glutStrokeString(font, string):
     name = _font(font, "glutStrokeString", STROKE_FONTS)
     text = _string(string)

@@ -325,3 +325,24 @@ def test_bitmap_glyphs_match_freeglut_drawn_on_mesa(drawn_by_freeglut):
                 expected[y, 8 - int(font.xorig):8 - int(font.xorig) + width] = bits[:width] == 1
             mask = np.frombuffer(bytes.fromhex(drawn_by_freeglut[f"{name} {code}"]), np.uint8)
             assert np.array_equal(np.unpackbits(mask).reshape(64, 64) == 1, expected), (name, code)
+
+
+def test_errors_of_the_font_calls_surface_as_pyopengl_shows_freeglut_s():
+    import softrender
+    from softrender import GL
+    assert softrender.ERROR_CHECKING
+    softrender.Context(16, 16).make_current()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glBegin(GL.GL_LINES)
+    GLUT.glutStrokeCharacter(GLUT.GLUT_STROKE_ROMAN, ord("A"))     # its glBegin fails, unraised
+    with pytest.raises(softrender.GLError) as raised:
+        GL.glEnd()                                                   # the program's glEnd raises it
+    assert raised.value.err == GL.GL_INVALID_OPERATION
+    advance = GLUT.glutStrokeWidthf(GLUT.GLUT_STROKE_ROMAN, ord("A"))
+    assert GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX)[3][0] == pytest.approx(advance)   # drawn on
+    assert GL.glGetError() == 0
+    GL.glBegin(GL.GL_POINTS)
+    GLUT.glutBitmapCharacter(GLUT.GLUT_BITMAP_8_BY_13, ord("A"))
+    with pytest.raises(softrender.GLError):
+        GL.glEnd()
+    assert GL.glGetIntegerv(GL.GL_CLIENT_ATTRIB_STACK_DEPTH) == 0
