@@ -24,7 +24,6 @@ import ctypes
 import functools
 import warnings
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
@@ -32,12 +31,11 @@ import softrender as _softrender
 
 from . import GL
 from . import gl_base as _base
-from .context import current_context
-from .errors import GLError
 from .constants import (GL_CLIENT_PIXEL_STORE_BIT, GL_LINE_STRIP, GL_POINTS, GL_UNPACK_ALIGNMENT,
                         GL_UNPACK_LSB_FIRST, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,
                         GL_UNPACK_SKIP_ROWS, GL_UNPACK_SWAP_BYTES)
-from .glut_font_data import BITMAP_FONTS, STROKE_FONTS
+from .context import current_context
+from .errors import GLError
 
 
 class GlutFont(int):
@@ -72,6 +70,11 @@ _NAMES_BY_NUMBER = {int(font): font.name for font in (
     GLUT_BITMAP_TIMES_ROMAN_10, GLUT_BITMAP_TIMES_ROMAN_24, GLUT_BITMAP_HELVETICA_10,
     GLUT_BITMAP_HELVETICA_12, GLUT_BITMAP_HELVETICA_18)}
 
+_BITMAP_FONTS = frozenset(("GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_TIMES_ROMAN_10",
+                           "GLUT_BITMAP_TIMES_ROMAN_24", "GLUT_BITMAP_HELVETICA_10",
+                           "GLUT_BITMAP_HELVETICA_12", "GLUT_BITMAP_HELVETICA_18"))
+_STROKE_FONTS = frozenset(("GLUT_STROKE_ROMAN", "GLUT_STROKE_MONO_ROMAN"))
+
 # freeglut's fgState.StrokeFontDrawJoinDots (glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)):
 # glutStrokeCharacter, not glutStrokeString, then also draws each strip's vertices as points.
 stroke_font_draw_join_dots = False
@@ -91,15 +94,19 @@ class StrokeFont:
     characters: tuple        # per code below len(): None or (advance, tuple of (n, 2) arrays)
 
 
-@lru_cache(maxsize=None)
+# The glyph data is imported at a font's first use: a program without text does not load it.
+
+@functools.lru_cache(maxsize=None)
 def _bitmap_font(name: str) -> BitmapFont:
+    from .glut_font_data import BITMAP_FONTS
     _, height, xorig, yorig, faces = BITMAP_FONTS[name]
     glyphs = tuple((face[0], face[1:]) for face in map(bytes.fromhex, faces))
     return BitmapFont(height, xorig, yorig, glyphs)
 
 
-@lru_cache(maxsize=None)
+@functools.lru_cache(maxsize=None)
 def _stroke_font(name: str) -> StrokeFont:
+    from .glut_font_data import STROKE_FONTS
     _, height, table = STROKE_FONTS[name]
 
     def character(entry):
@@ -121,8 +128,8 @@ def _check_ctype(ctype, value, position: int):
         raise ctypes.ArgumentError(f"argument {position}: TypeError: {exc}") from None
 
 
-def _font(font, call: str, table: dict):
-    """The font `table` holds under `font`'s name, or None after freeglut's warning.
+def _font(font, call: str, names: frozenset):
+    """`font`'s name when it is one of `names`, or None after freeglut's warning.
 
     As PyOpenGL converts a font argument: a Python int or bool (other than the Windows numbers a
     trace uses), or a float, is refused; any other pointer-like value (None, a ctypes pointer, a
@@ -135,9 +142,9 @@ def _font(font, call: str, table: dict):
                                    f"or GLUT_STROKE_* constants, not {type(font).__name__} {font!r}")
     else:
         name = font if isinstance(font, str) else None
-    if name in table:
+    if name in names:
         return name
-    kind = "bitmap" if table is BITMAP_FONTS else "stroke"
+    kind = "bitmap" if names is _BITMAP_FONTS else "stroke"
     warnings.warn(f"{call}: {font!r} is not a GLUT {kind} font", RuntimeWarning, stacklevel=3)
     return None
 
@@ -216,7 +223,7 @@ def _draw_glyph(font: BitmapFont, code: int) -> int:
 
 @_unchecked_like_freeglut
 def glutBitmapCharacter(font, character):
-    name = _font(font, "glutBitmapCharacter", BITMAP_FONTS)
+    name = _font(font, "glutBitmapCharacter", _BITMAP_FONTS)
     code = _character(character)
     if name is None or not 1 <= code < 256:
         return
@@ -226,7 +233,7 @@ def glutBitmapCharacter(font, character):
 
 @_unchecked_like_freeglut
 def glutBitmapString(font, string):
-    name = _font(font, "glutBitmapString", BITMAP_FONTS)
+    name = _font(font, "glutBitmapString", _BITMAP_FONTS)
     text = _string(string)
     if name is None or not text:
         return
@@ -247,12 +254,12 @@ def glutBitmapWidth(font, character):
     code = _character(character)
     if not 0 < code < 256:
         return 0
-    name = _font(font, "glutBitmapWidth", BITMAP_FONTS)
+    name = _font(font, "glutBitmapWidth", _BITMAP_FONTS)
     return 0 if name is None else _bitmap_font(name).glyphs[code][0]
 
 
 def glutBitmapLength(font, string):
-    name = _font(font, "glutBitmapLength", BITMAP_FONTS)
+    name = _font(font, "glutBitmapLength", _BITMAP_FONTS)
     text = _measured_string(string)
     if name is None:
         return 0
@@ -261,7 +268,7 @@ def glutBitmapLength(font, string):
 
 
 def glutBitmapHeight(font):
-    name = _font(font, "glutBitmapHeight", BITMAP_FONTS)
+    name = _font(font, "glutBitmapHeight", _BITMAP_FONTS)
     return 0 if name is None else _bitmap_font(name).height
 
 
@@ -283,7 +290,7 @@ def _stroke_character(name, code: int):
 
 @_unchecked_like_freeglut
 def glutStrokeCharacter(font, character):
-    name = _font(font, "glutStrokeCharacter", STROKE_FONTS)
+    name = _font(font, "glutStrokeCharacter", _STROKE_FONTS)
     code = _character(character)
     glyph = None if name is None else _stroke_character(name, code)
     if glyph is None:
@@ -298,7 +305,7 @@ def glutStrokeCharacter(font, character):
 
 @_unchecked_like_freeglut
 def glutStrokeString(font, string):
-    name = _font(font, "glutStrokeString", STROKE_FONTS)
+    name = _font(font, "glutStrokeString", _STROKE_FONTS)
     text = _string(string)
     if name is None:
         return
@@ -323,7 +330,7 @@ def _rounded(value: np.float32) -> int:
 
 
 def glutStrokeWidthf(font, character):
-    name = _font(font, "glutStrokeWidth", STROKE_FONTS)
+    name = _font(font, "glutStrokeWidth", _STROKE_FONTS)
     code = _character(character)
     glyph = None if name is None else _stroke_character(name, code)
     return 0.0 if glyph is None else float(glyph[0])
@@ -334,7 +341,7 @@ def glutStrokeWidth(font, character):
 
 
 def glutStrokeLengthf(font, string):
-    name = _font(font, "glutStrokeLength", STROKE_FONTS)
+    name = _font(font, "glutStrokeLength", _STROKE_FONTS)
     text = _measured_string(string)
     if name is None:
         return 0.0
@@ -354,7 +361,7 @@ def glutStrokeLength(font, string):
 
 
 def glutStrokeHeight(font):
-    name = _font(font, "glutStrokeHeight", STROKE_FONTS)
+    name = _font(font, "glutStrokeHeight", _STROKE_FONTS)
     return 0.0 if name is None else float(_stroke_font(name).height)
 
 
