@@ -206,6 +206,12 @@ def _enable_glut_geometry(glut_module) -> bool:
     library = getattr(gl_platform.PLATFORM, "GLUT", None)
     if library is None or glut_module is None:
         return False
+    return mark_freeglut_initialised(library)
+
+
+def mark_freeglut_initialised(library: ctypes.CDLL) -> bool:
+    """Set freeglut's "initialised" flag in the loaded libglut `library` (see
+    _enable_glut_geometry); returns whether its state structure had freeglut 3.x's layout."""
     try:
         words = (ctypes.c_int32 * 8).in_dll(library, "fgState")
     except (ValueError, AttributeError):
@@ -225,12 +231,20 @@ _GLUT_FONT_IDS = {
     6: "GLUT_BITMAP_HELVETICA_10", 7: "GLUT_BITMAP_HELVETICA_12", 8: "GLUT_BITMAP_HELVETICA_18",
 }
 _GLUT_FONT_CALLS = ("glutBitmap", "glutStroke")
+# PyOpenGL declares these strings POINTER(c_ubyte), which a trace cannot hold: it spells them as
+# bytes, handed to freeglut as a NUL-terminated c_ubyte array.
+_GLUT_MEASURED_STRING_CALLS = ("glutBitmapLength", "glutStrokeLength", "glutStrokeLengthf")
 _GLUT_DRAWING_CALLS = ("glutSolid", "glutWire") + _GLUT_FONT_CALLS
 
 
-# freeglut calls that PyOpenGL 3.1 does not wrap, bound from the library itself.
-_FREEGLUT_ONLY = {f"glut{style}{part}": (ctypes.c_double,)
-                  for style in ("Solid", "Wire") for part in ("Teacup", "Teaspoon")}
+# freeglut calls that PyOpenGL 3.1 does not wrap, bound from the library itself:
+# (result type, argument types).
+_FREEGLUT_ONLY = {
+    **{f"glut{style}{part}": (None, [ctypes.c_double])
+       for style in ("Solid", "Wire") for part in ("Teacup", "Teaspoon")},
+    "glutStrokeWidthf": (ctypes.c_float, [ctypes.c_void_p, ctypes.c_int]),
+    "glutStrokeLengthf": (ctypes.c_float, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_ubyte)]),
+}
 
 
 def _freeglut_call(name: str):
@@ -239,7 +253,7 @@ def _freeglut_call(name: str):
     if name not in _FREEGLUT_ONLY or library is None or not hasattr(library, name):
         raise AttributeError(name)
     function = getattr(library, name)
-    function.argtypes, function.restype = _FREEGLUT_ONLY[name], None
+    function.restype, function.argtypes = _FREEGLUT_ONLY[name]
     return function
 
 
@@ -264,6 +278,12 @@ class HeadlessGlut:
             return getattr(self._glut, font)
         return font
 
+    @staticmethod
+    def _measured_string(string):
+        if not isinstance(string, bytes):
+            return string
+        return (ctypes.c_ubyte * (len(string) + 1)).from_buffer_copy(string + b"\0")
+
     def __getattr__(self, name: str):
         value = getattr(self._glut, name, None)
         if value is None:
@@ -279,6 +299,8 @@ class HeadlessGlut:
             return refused
         if name.startswith(_GLUT_FONT_CALLS):
             def with_font(font, *args):
+                if name in _GLUT_MEASURED_STRING_CALLS:
+                    args = tuple(self._measured_string(arg) for arg in args)
                 return value(self._font(font), *args)
             with_font.__name__ = name
             return with_font

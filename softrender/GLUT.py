@@ -5,6 +5,7 @@ deterministic clock (see that module); each window is a softrender.Context.
 """
 from .constants import *  # noqa: F401,F403
 from .glut_geometry import *  # noqa: F401,F403
+from .glut_fonts import *  # noqa: F401,F403
 from . import glut_runtime as _runtime
 from .context import Context as _Context, current_context as _current_context
 
