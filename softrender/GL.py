@@ -1582,5 +1582,12 @@ from .gl_texture_calls import *  # noqa: F401,F403,E402
 # The pixel path: raster position, bitmaps, pixel rectangles, zoom
 from .gl_pixel_calls import *  # noqa: F401,F403,E402
 
+# Display lists: the list calls, then every call above in its compiling form (display_lists.py)
+from . import display_lists as _display_lists  # noqa: E402
+from .display_lists import *  # noqa: F401,F403,E402
+
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]
+# Last, so that it covers every entry point, those added later too: each is compiled into a list
+# unless display_lists.executes_at_once says GL runs it at once.
+_display_lists.install(globals(), __all__)

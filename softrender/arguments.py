@@ -192,14 +192,19 @@ def with_signature(func, ctypes_: tuple):
     ctypes checks them and dropped, as C ignores them."""
     wanted = len(ctypes_)
 
-    @functools.wraps(func)
-    def converting(*args):
+    def convert_arguments(args) -> list:
         _check_count(len(args), wanted)
         if len(args) > wanted:
             _extra(args[wanted:], wanted + 1)
             args = args[:wanted]
-        return func(*[value if ctype is None else convert(value, ctype, position)
-                      for position, (value, ctype) in enumerate(zip(args, ctypes_), 1)])
+        return [value if ctype is None else convert(value, ctype, position)
+                for position, (value, ctype) in enumerate(zip(args, ctypes_), 1)]
+
+    @functools.wraps(func)
+    def converting(*args):
+        return func(*convert_arguments(args))
+    # a display list being compiled keeps the converted arguments and the function they go to
+    converting.convert_arguments, converting.unconverted = convert_arguments, func
     return converting
 
 

@@ -181,14 +181,28 @@ class Context:
         self.bitmap_cache = None        # glBitmap's waiting bitmaps (pixel_path.BitmapCache)
         self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")
         self._normal_watch = FirstCallWatch(self, "normal", "per_vertex_normals_from")
+        # The display list being compiled (display_lists.Compilation), which wraps the vertex sink
+        # and the attribute targets published while it records.
+        self.recorder = None
+        self._sink_layout = (False, True)
         self._reset_batch()
 
     def make_current(self):
         global _current
         _current = self
-        self.publish_attribute_targets()
-        _publish_sink(self._sink if self.begin_mode is not None else ignore_vertex)
+        self.republish()
         return self
+
+    def republish(self):
+        """Publish the vertex sink and attribute targets again (a list's compilation began or
+        ended)."""
+        self.publish_attribute_targets()
+        self.publish_sink(self._sink if self.begin_mode is not None else ignore_vertex)
+
+    def publish_sink(self, sink):
+        if self.recorder is not None:
+            sink = self.recorder.vertex_sink(sink)
+        _publish_sink(sink)
 
     # -- errors --------------------------------------------------------------------------------
     def set_error(self, code: int):
@@ -239,7 +253,7 @@ class Context:
         self.begin_mode = mode
         self.block_start = count
         self._sink = self._make_sink()
-        _publish_sink(self._sink)
+        self.publish_sink(self._sink)
         self.publish_attribute_targets()
 
     def end(self):
@@ -249,7 +263,7 @@ class Context:
                 *self.attribute_cuts.values())
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
-        _publish_sink(ignore_vertex)
+        self.publish_sink(ignore_vertex)
         self.publish_attribute_targets()
 
     def publish_attribute_targets(self):
@@ -258,6 +272,8 @@ class Context:
         state, inside = self.state, self.begin_mode is not None
         color = self._color_watch if inside and self.per_vertex_colors_from is None else state
         normal = self._normal_watch if inside and self.per_vertex_normals_from is None else state
+        if self.recorder is not None:
+            color, normal = self.recorder.targets(color, normal)
         _publish_state(color, normal)
 
     def _make_sink(self):
@@ -268,6 +284,7 @@ class Context:
         state = self.state
         add_color = self.batch_colors.append
         if not (state.lighting or texgen_needs_normals(state)):
+            self._sink_layout = (False, True)
             positions = self.batch_positions
             pack_position = _VERTEX.pack
 
@@ -283,6 +300,7 @@ class Context:
         pack = _LIT_VERTEX.pack
         # unlit vertices carry normals for texgen (sphere, normal and reflection maps) and colours
         track_color = C.GL_COLOR_MATERIAL in state.enabled or not state.lighting
+        self._sink_layout = (True, track_color)
 
         def lit_sink(x, y, z, w):
             nonlocal lit
@@ -295,6 +313,39 @@ class Context:
             if track_color:
                 add_color(state.color)
         return lit_sink
+
+    def append_block(self, block):
+        """A display list's glBegin/glEnd block (display_lists.Block) added to the batch in one
+        step, as its glVertex, glColor and glNormal calls would add it through the sink: the
+        vertices before the block's first glColor (glNormal) take the current colour (normal),
+        and that first call is where the vertex format grows (FirstCallWatch)."""
+        state, start, n = self.state, self.batch_count(), block.count
+        if block.color_from is not None and self.per_vertex_colors_from is None:
+            self.per_vertex_colors_from = start + block.color_from
+        if block.normal_from is not None and self.per_vertex_normals_from is None:
+            self.per_vertex_normals_from = start + block.normal_from
+        lit, track_color = self._sink_layout
+        if lit:
+            rows = np.empty((n, 7), dtype=np.float64)
+            rows[:, :4] = block.positions
+            first = n if block.normal_from is None else block.normal_from
+            rows[:first, 4:] = state.normal
+            if first < n:
+                rows[first:, 4:] = block.normals
+            self.batch_lit += rows.tobytes()
+        else:
+            self.batch_positions += block.positions.tobytes()
+        if track_color:
+            if block.color_from is None:
+                self.batch_colors.extend([state.color] * n)
+            else:
+                self.batch_colors.extend([state.color] * block.color_from)
+                self.batch_colors.extend(block.colors)
+        if block.last_color is not None:
+            state.color = block.last_color
+        if block.last_normal is not None:
+            state.normal = block.last_normal
+        self.publish_attribute_targets()
 
     def set_edge_flag(self, flag: bool):
         """glEdgeFlag: the current edge flag, for the vertices given from now on."""
