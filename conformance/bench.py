@@ -97,8 +97,15 @@ class TraceCase(Case):
     width: int = 640
     height: int = 480
     engines: tuple[str, ...] = ENGINES
+    setup: Callable | None = None     # with func: calls run once before the timed frames
 
     def trace(self) -> Trace:
+        if self.func is not None and self.setup is not None:
+            setup, func = self.setup, self.func
+            trace = record(lambda gl, glu, glut: (setup(gl, glu, glut), func(gl, glu, glut)),
+                           self.name, "bench", self.width, self.height)
+            trace.frame_from = len(record(setup, self.name, "bench", self.width, self.height).calls)
+            return trace
         if self.func is not None:
             return record(self.func, self.name, "bench", self.width, self.height)
         return runner.record_scene(find_scene(self.scene))
@@ -208,6 +215,18 @@ CASES += [
               "16x16 light map LINEAR MODULATE, 640x480", func=_multi.bench_two_unit_quad,
               width=_multi.BENCH_W, height=_multi.BENCH_H),
 ]
+
+# Display lists (issue 10): the list compiled once (set-up), called 16 times a frame; llvmpipe's
+# figure is PyOpenGL's glCallList on Mesa.
+from .scenes import display_lists as _dl  # noqa: E402
+
+CASES += [
+    TraceCase("lit_sphere_list_x16", "unit sphere dp = pi/40 (3,200 quads) compiled once into a display "
+              "list, called 16 times a frame with different transforms and materials, one light, 320x240",
+              func=_dl.bench_sphere_list_frame, setup=_dl.bench_sphere_list_setup,
+              width=_dl.BENCH_W, height=_dl.BENCH_H),
+]
+
 
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame

@@ -112,7 +112,8 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     # Timed replays run the trace as a straight-line program (what a person would have written);
     # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
     raised = any("raised" in record for record in outputs)
-    program = (None if raised or not repeat else compile_program(bound)) or (lambda: run_timed(bound))
+    frame = bound[trace.frame_from:]       # the set-up before it ran once, above
+    program = (None if raised or not repeat else compile_program(frame)) or (lambda: run_timed(frame))
     # Untimed warm-up frames: CPython (3.11+) specialises a function's bytecode only once it has
     # run 8 times, and a straight-line program runs once a frame. Without these, the first 8 timed
     # frames run unspecialised (about 1.2-2x slower, for every engine) and the median lands on the

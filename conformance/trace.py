@@ -48,11 +48,14 @@ class Trace:
     height: int
     calls: list[tuple[str, tuple]] = field(default_factory=list)
     framebuffer: dict = field(default_factory=lambda: dict(DEFAULT_FRAMEBUFFER))
+    # The calls before this index set up what every frame uses (a display list compiled once):
+    # the first replay runs them, timed frames (engines.render) start after them.
+    frame_from: int = 0
 
     def save(self, path: str | Path) -> None:
         header = {"format": FORMAT, "version": VERSION, "scene": self.scene,
                   "feature": self.feature, "width": self.width, "height": self.height,
-                  "framebuffer": self.framebuffer}
+                  "framebuffer": self.framebuffer, "frame_from": self.frame_from}
         with open(path, "w") as f:
             f.write(json.dumps(header) + "\n")
             for name, args in self.calls:
@@ -133,7 +136,7 @@ def load(path: str | Path) -> Trace:
     except (TypeError, ValueError) as exc:
         raise TraceError(f"{path}:1: bad framebuffer {header.get('framebuffer')!r}: {exc}") from None
     trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
-                  framebuffer=framebuffer)
+                  framebuffer=framebuffer, frame_from=int(header.get("frame_from", 0)))
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
             continue
