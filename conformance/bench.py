@@ -225,6 +225,10 @@ CASES += [
               "list, called 16 times a frame with different transforms and materials, one light, 320x240",
               func=_dl.bench_sphere_list_frame, setup=_dl.bench_sphere_list_setup,
               width=_dl.BENCH_W, height=_dl.BENCH_H),
+    TraceCase("lit_sphere_arrays_x16", "the same frame drawing the sphere from vertex and normal arrays "
+              "(glDrawArrays) in place of the list: what the list's replay is measured against",
+              func=_dl.bench_sphere_arrays_frame, setup=_dl.bench_sphere_arrays_setup,
+              width=_dl.BENCH_W, height=_dl.BENCH_H),
 ]
 
 

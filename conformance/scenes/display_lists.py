@@ -232,7 +232,7 @@ def dl_call_lists_text(gl, glu, glut):
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def dl_redefine_delete(gl, glu, glut):
-    """A list redefined (the new contents draw; inside its redefinition a call still runs the old one), deleted (then calling it draws nothing), names reserved by glGenLists and freed by glDeleteLists."""
+    """A list redefined: the new contents draw, and the glCallList(1) compiled into its new contents calls the new list (GL_COMPILE runs nothing while compiling), so the squares repeat to the right until they leave the window or the nesting limit; a list deleted (then calling it draws nothing); names reserved by glGenLists and freed by glDeleteLists."""
     setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.0, 1.0))
     gl.glGenLists(4)
     gl.glIsList(1), gl.glIsList(4), gl.glIsList(5)
@@ -242,7 +242,7 @@ def dl_redefine_delete(gl, glu, glut):
     gl.glNewList(1, gl.GL_COMPILE)
     _square(gl, 2.0, 12.0, 8.0, (0.0, 1.0, 0.0))
     gl.glTranslatef(12.0, 0.0, 0.0)
-    gl.glCallList(1)                   # the old list 1 (red) when this one runs: it is not yet replaced
+    gl.glCallList(1)                   # compiled: the new list 1 when it runs, so it recurses
     gl.glEndList()
     gl.glCallList(1)
     gl.glLoadIdentity()
@@ -350,4 +350,31 @@ def bench_sphere_list_frame(gl, glu, glut):
         gl.glScalef(0.55, 0.55, 0.55)
         gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, PALETTE[i % len(PALETTE)] + (1.0,))
         gl.glCallList(1)
+        gl.glPopMatrix()
+
+
+def bench_sphere_arrays_setup(gl, glu, glut):
+    """As bench_sphere_list_setup, the sphere in vertex and normal arrays instead of a list."""
+    from .lighting import _light, camera, sphere_quads
+    camera(gl, glu, BENCH_W, BENCH_H, fovy=40.0, eye=(0.0, 0.0, 8.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    _light(gl, 0, (1.0, 1.0, 1.0, 0.0))
+    positions, normals = sphere_quads(BENCH_DP)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.asarray(positions, np.float32))
+    gl.glNormalPointer(gl.GL_FLOAT, 0, np.asarray(normals, np.float32))
+
+
+def bench_sphere_arrays_frame(gl, glu, glut):
+    """bench_sphere_list_frame's frame with glDrawArrays in place of glCallList: what drawing arrays costs."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    count = 4 * round(math.pi / BENCH_DP) * round(2 * math.pi / BENCH_DP)
+    for i in range(16):
+        gl.glPushMatrix()
+        gl.glTranslatef(-2.4 + 1.6 * (i % 4), -1.8 + 1.2 * (i // 4), 0.0)
+        gl.glRotatef(22.5 * i, 0.3, 1.0, 0.0)
+        gl.glScalef(0.55, 0.55, 0.55)
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, PALETTE[i % len(PALETTE)] + (1.0,))
+        gl.glDrawArrays(gl.GL_QUADS, 0, count)
         gl.glPopMatrix()
