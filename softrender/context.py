@@ -349,6 +349,8 @@ class Context:
 
     def set_edge_flag(self, flag: bool):
         """glEdgeFlag: the current edge flag, for the vertices given from now on."""
+        if self.recorder is not None and self.recorder.compiles("set_edge_flag", (flag,)):
+            return
         if self.begin_mode is not None and self.per_vertex_edge_flags_from is None:
             self.per_vertex_edge_flags_from = self.batch_count()
         if flag != bool(self.state.current.edge_flag[0]):
@@ -357,6 +359,8 @@ class Context:
 
     def set_fog_coord(self, value: float):
         """glFogCoord: the current fog coordinate, for the vertices given from now on."""
+        if self.recorder is not None and self.recorder.compiles("set_fog_coord", (value,)):
+            return
         if value != self.state.current.fog_coord[0]:
             self.state.current.fog_coord = (value,)
             self.fog_coords.change(self.batch_count(), value)
@@ -364,6 +368,8 @@ class Context:
     def set_texcoord(self, unit: int, value: tuple):
         """glTexCoord / glMultiTexCoord: unit's current (s, t, r, q), for the vertices given from
         now on. Nothing per vertex: the batch notes the change (see flush)."""
+        if self.recorder is not None and self.recorder.compiles("set_texcoord", (unit, value)):
+            return
         texture_unit = self.state.textures.units[unit]
         count = self.batch_count()
         if self.begin_mode is not None and unit not in self.attribute_cuts:
@@ -379,6 +385,8 @@ class Context:
     def set_secondary_color(self, value: tuple):
         """glSecondaryColor: the current secondary colour (r, g, b, 1), for the vertices given
         from now on."""
+        if self.recorder is not None and self.recorder.compiles("set_secondary_color", (value,)):
+            return
         current = self.state.current
         count = self.batch_count()
         if self.begin_mode is not None and "secondary" not in self.attribute_cuts:

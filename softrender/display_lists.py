@@ -50,8 +50,11 @@ _AT_ONCE_NAMES = frozenset({
     "glPopClientAttrib", "glFlush", "glFinish", "glAreTexturesResident", "glAreTexturesResidentEXT",
     "glBindBuffer", "glBufferData", "glBufferSubData", "glMapBuffer", "glUnmapBuffer"})
 _AT_ONCE_PREFIXES = ("glGet", "glIs", "glGen", "glDelete")
-# Calls that only store through the vertex sink and the attribute targets, which record them.
-_BY_SINKS = re.compile(r"glVertex([234][dfis]v?)?$|glColor([34](d|f|ub)v?)?$|glNormal(3[bdfis]v?)?$")
+# Calls that only store through the vertex sink and the attribute targets, or end in a Context
+# method that records itself (Compilation.compiles): the per-vertex calls, which pay nothing for
+# display lists while none is compiled.
+_BY_SINKS = re.compile(r"glVertex([234][dfis]v?)?$|glColor([34](d|f|ub)v?)?$|glNormal(3[bdfis]v?)?$"
+                       r"|gl(Multi)?TexCoord([1-4]|$)|glSecondaryColor3|glEdgeFlagv?$|glFogCoord[fd]v?$")
 # Calls that read the client arrays: compiled with a copy of them.
 _READS_ARRAYS = frozenset({"glDrawArrays", "glDrawElements", "glDrawRangeElements", "glArrayElement",
                            "glMultiDrawArrays", "glMultiDrawElements"})
@@ -94,6 +97,10 @@ def _set_color(value):
 
 def _set_normal(value):
     _targets[1].normal = value
+
+
+def _on_context(method, args):
+    getattr(_context._current, method)(*args)
 
 
 # The compilation in progress on the current context, or None (also while a compiled call or a
@@ -165,6 +172,14 @@ class Compilation:
 
     def targets(self, color, normal):
         return RecordingTarget(self, color, "color", _set_color), RecordingTarget(self, normal, "normal", _set_normal)
+
+    def compiles(self, method, args) -> bool:
+        """A per-vertex attribute reaching Context.`method` (glTexCoord, glSecondaryColor,
+        glEdgeFlag, glFogCoord): recorded while this list compiles; True when it must not run."""
+        if _active is not self:
+            return False
+        self.ops.append((_on_context, (method, args)))
+        return not self.execute
 
     # -- calls -----------------------------------------------------------------------------------
     def record(self, name, func, args):

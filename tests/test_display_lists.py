@@ -297,6 +297,25 @@ def execution(gl):
     gl.glCallList(2)
     gl.note(_translation)
     gl.glGetError()
+    # the per-vertex attributes that end in the context: compiled, not run, then run by the list
+    gl.glNewList(3, gl.GL_COMPILE)
+    gl.glTexCoord2f(0.25, 0.5)
+    gl.glMultiTexCoord3f(gl.GL_TEXTURE1, 1.0, 2.0, 3.0)
+    gl.glSecondaryColor3f(0.5, 0.25, 1.0)
+    gl.glEdgeFlag(gl.GL_FALSE)
+    gl.glFogCoordf(7.0)
+    gl.glEndList()
+    queries = (gl.GL_CURRENT_TEXTURE_COORDS, gl.GL_CURRENT_SECONDARY_COLOR, gl.GL_EDGE_FLAG,
+               gl.GL_CURRENT_FOG_COORD)
+    for pname in queries:
+        gl.glGetFloatv(pname)
+    gl.glCallList(3)
+    for pname in queries:
+        gl.glGetFloatv(pname)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    gl.glGetError()
 
 
 def arrays(gl):
