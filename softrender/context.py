@@ -325,7 +325,9 @@ class Context:
         if block.normal_from is not None and self.per_vertex_normals_from is None:
             self.per_vertex_normals_from = start + block.normal_from
         lit, track_color = self._sink_layout
-        if lit:
+        if lit and block.packed_lit is not None:
+            self.batch_lit += block.packed_lit
+        elif lit:
             rows = np.empty((n, 7), dtype=np.float64)
             rows[:, :4] = block.positions
             first = n if block.normal_from is None else block.normal_from
@@ -334,7 +336,7 @@ class Context:
                 rows[first:, 4:] = block.normals
             self.batch_lit += rows.tobytes()
         else:
-            self.batch_positions += block.positions.tobytes()
+            self.batch_positions += block.packed
         if track_color:
             if block.color_from is None:
                 self.batch_colors.extend([state.color] * n)

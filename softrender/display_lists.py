@@ -244,7 +244,7 @@ class Block:
     glNormal of the block on (those before it are the current ones when the list runs)."""
 
     __slots__ = ("count", "positions", "color_from", "colors", "last_color", "normal_from",
-                 "normals", "last_normal")
+                 "normals", "last_normal", "packed", "packed_lit")
 
     @classmethod
     def of(cls, ops):
@@ -276,6 +276,11 @@ class Block:
         block.count = len(positions)
         block.color_from, block.last_color = color_from, color
         block.normal_from, block.last_normal = normal_from, normal
+        # the batch's byte layouts (context.py), made once: unlit x, y, z, w; lit with the normal
+        # where every vertex has its own (the block's first glNormal comes before its first vertex)
+        block.packed = block.positions.tobytes()
+        block.packed_lit = (np.hstack([block.positions, block.normals]).tobytes()
+                            if normal_from == 0 else None)
         return block
 
     def replay(self):
