@@ -184,6 +184,9 @@ class Context:
         # The display list being compiled (display_lists.Compilation), which wraps the vertex sink
         # and the attribute targets published while it records.
         self.recorder = None
+        # Lists running (glCallList depth): Mesa draws a list's glBegin/glEnd blocks through its
+        # display-list vertex store, which makes GL_QUADS indexed triangles (their split differs)
+        self.list_depth = 0
         self._sink_layout = (False, True)
         self._reset_batch()
 
@@ -258,7 +261,8 @@ class Context:
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
-        self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
+        self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start,
+                             self.list_depth > 0)
         cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from, self.per_vertex_edge_flags_from,
                 *self.attribute_cuts.values())
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):

@@ -440,11 +440,13 @@ def _execute(ctx, name):
     if display_list is None or lists.depth >= MAX_LIST_NESTING:
         return
     lists.depth += 1
+    ctx.list_depth += 1
     try:
         for func, args in display_list.ops:
             func(*args)
     finally:
         lists.depth -= 1
+        ctx.list_depth -= 1
 
 
 def _run_lists(ctx, func, args, names):

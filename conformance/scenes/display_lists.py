@@ -99,6 +99,32 @@ def dl_lit_spheres(gl, glu, glut):
 
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
+def dl_quads(gl, glu, glut):
+    """GL_QUADS and GL_POLYGON blocks in a list, with a colour per corner so that the split into triangles shows: Mesa's list path draws quads as indexed triangles (its split differs from immediate mode's)."""
+    setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.0, 1.0))
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((1.0, 1.0), (17.0, 1.0)):
+        for k, (dx, dy) in enumerate(((0, 0), (14, 1), (13, 14), (1, 12))):
+            gl.glColor3f(*PALETTE[k])
+            gl.glVertex2f(x + dx, y + dy)
+    gl.glEnd()
+    gl.glBegin(gl.GL_POLYGON)
+    for k, (dx, dy) in enumerate(((0, 0), (14, 2), (12, 14), (2, 13), (-1, 6))):
+        gl.glColor3f(*PALETTE[k + 3])
+        gl.glVertex2f(3.0 + dx, 17.0 + dy)
+    gl.glEnd()
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for k, (dx, dy) in enumerate(((0, 0), (1, 13), (7, 1), (6, 14), (13, 0), (14, 12))):
+        gl.glColor3f(*PALETTE[k + 5])
+        gl.glVertex2f(17.0 + dx, 17.0 + dy)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glCallList(1)
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
 def dl_state(gl, glu, glut):
     """Lists of state only: a material, a matrix (glMultMatrixf, glScalef), a colour, glEnable; state lists called around geometry, then the state queried."""
     gl.glViewport(0, 0, SIZE, SIZE)
