@@ -1594,6 +1594,10 @@ from .gl_pixel_calls import *  # noqa: F401,F403,E402
 # multiple and range draws, PyOpenGL's convenience names
 from .gl_surface_calls import *  # noqa: F401,F403,E402
 
+# Display lists: the list calls, then every call above in its compiling form (display_lists.py)
+from . import display_lists as _display_lists  # noqa: E402
+from .display_lists import *  # noqa: F401,F403,E402
+
 # The rest of PyOpenGL's OpenGL.GL: its enumerants softrender.constants lacks, its glInit*
 # availability checks, and a not-built stand-in (softrender/not_built.py) for each other call.
 from . import pyopengl_names as _names  # noqa: E402
@@ -1607,3 +1611,6 @@ _not_built.fill(globals(), _names.GL_FUNCTIONS)
 
 # `from OpenGL.GL import *` (through softrender.pyopengl) gives the GL calls and enumerants only.
 __all__ = [name for name in globals() if name.startswith(("gl", "GL_"))]
+# Last, so that it covers every entry point, those added later too: each is compiled into a list
+# unless display_lists.executes_at_once says GL runs it at once.
+_display_lists.install(globals(), __all__)

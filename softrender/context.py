@@ -181,14 +181,31 @@ class Context:
         self.bitmap_cache = None        # glBitmap's waiting bitmaps (pixel_path.BitmapCache)
         self._color_watch = FirstCallWatch(self, "color", "per_vertex_colors_from")
         self._normal_watch = FirstCallWatch(self, "normal", "per_vertex_normals_from")
+        # The display list being compiled (display_lists.Compilation), which wraps the vertex sink
+        # and the attribute targets published while it records.
+        self.recorder = None
+        # Lists running (glCallList depth): Mesa draws a list's glBegin/glEnd blocks through its
+        # display-list vertex store, which makes GL_QUADS indexed triangles (their split differs)
+        self.list_depth = 0
+        self._sink_layout = (False, True)
         self._reset_batch()
 
     def make_current(self):
         global _current
         _current = self
-        self.publish_attribute_targets()
-        _publish_sink(self._sink if self.begin_mode is not None else ignore_vertex)
+        self.republish()
         return self
+
+    def republish(self):
+        """Publish the vertex sink and attribute targets again (a list's compilation began or
+        ended)."""
+        self.publish_attribute_targets()
+        self.publish_sink(self._sink if self.begin_mode is not None else ignore_vertex)
+
+    def publish_sink(self, sink):
+        if self.recorder is not None:
+            sink = self.recorder.vertex_sink(sink)
+        _publish_sink(sink)
 
     # -- errors --------------------------------------------------------------------------------
     def set_error(self, code: int):
@@ -239,17 +256,18 @@ class Context:
         self.begin_mode = mode
         self.block_start = count
         self._sink = self._make_sink()
-        _publish_sink(self._sink)
+        self.publish_sink(self._sink)
         self.publish_attribute_targets()
 
     def end(self):
         mode, self.begin_mode = self.begin_mode, None
-        self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start)
+        self.batch_prims.add(mode, self.block_start, self.batch_count() - self.block_start,
+                             self.list_depth > 0)
         cuts = (self.per_vertex_colors_from, self.per_vertex_normals_from, self.per_vertex_edge_flags_from,
                 *self.attribute_cuts.values())
         for vertex in sorted(v for v in cuts if v is not None and v >= self.block_start):
             self.batch_prims.cut(vertex)
-        _publish_sink(ignore_vertex)
+        self.publish_sink(ignore_vertex)
         self.publish_attribute_targets()
 
     def publish_attribute_targets(self):
@@ -258,6 +276,8 @@ class Context:
         state, inside = self.state, self.begin_mode is not None
         color = self._color_watch if inside and self.per_vertex_colors_from is None else state
         normal = self._normal_watch if inside and self.per_vertex_normals_from is None else state
+        if self.recorder is not None:
+            color, normal = self.recorder.targets(color, normal)
         _publish_state(color, normal)
 
     def _make_sink(self):
@@ -268,6 +288,7 @@ class Context:
         state = self.state
         add_color = self.batch_colors.append
         if not (state.lighting or texgen_needs_normals(state)):
+            self._sink_layout = (False, True)
             positions = self.batch_positions
             pack_position = _VERTEX.pack
 
@@ -283,6 +304,7 @@ class Context:
         pack = _LIT_VERTEX.pack
         # unlit vertices carry normals for texgen (sphere, normal and reflection maps) and colours
         track_color = C.GL_COLOR_MATERIAL in state.enabled or not state.lighting
+        self._sink_layout = (True, track_color)
 
         def lit_sink(x, y, z, w):
             nonlocal lit
@@ -296,8 +318,45 @@ class Context:
                 add_color(state.color)
         return lit_sink
 
+    def append_block(self, block):
+        """A display list's glBegin/glEnd block (display_lists.Block) added to the batch in one
+        step, as its glVertex, glColor and glNormal calls would add it through the sink: the
+        vertices before the block's first glColor (glNormal) take the current colour (normal),
+        and that first call is where the vertex format grows (FirstCallWatch)."""
+        state, start, n = self.state, self.batch_count(), block.count
+        if block.color_from is not None and self.per_vertex_colors_from is None:
+            self.per_vertex_colors_from = start + block.color_from
+        if block.normal_from is not None and self.per_vertex_normals_from is None:
+            self.per_vertex_normals_from = start + block.normal_from
+        lit, track_color = self._sink_layout
+        if lit and block.packed_lit is not None:
+            self.batch_lit += block.packed_lit
+        elif lit:
+            rows = np.empty((n, 7), dtype=np.float64)
+            rows[:, :4] = block.positions
+            first = n if block.normal_from is None else block.normal_from
+            rows[:first, 4:] = state.normal
+            if first < n:
+                rows[first:, 4:] = block.normals
+            self.batch_lit += rows.tobytes()
+        else:
+            self.batch_positions += block.packed
+        if track_color:
+            if block.color_from is None:
+                self.batch_colors.extend([state.color] * n)
+            else:
+                self.batch_colors.extend([state.color] * block.color_from)
+                self.batch_colors.extend(block.colors)
+        if block.last_color is not None:
+            state.color = block.last_color
+        if block.last_normal is not None:
+            state.normal = block.last_normal
+        self.publish_attribute_targets()
+
     def set_edge_flag(self, flag: bool):
         """glEdgeFlag: the current edge flag, for the vertices given from now on."""
+        if self.recorder is not None and self.recorder.compiles("set_edge_flag", (flag,)):
+            return
         if self.begin_mode is not None and self.per_vertex_edge_flags_from is None:
             self.per_vertex_edge_flags_from = self.batch_count()
         if flag != bool(self.state.current.edge_flag[0]):
@@ -306,6 +365,8 @@ class Context:
 
     def set_fog_coord(self, value: float):
         """glFogCoord: the current fog coordinate, for the vertices given from now on."""
+        if self.recorder is not None and self.recorder.compiles("set_fog_coord", (value,)):
+            return
         if value != self.state.current.fog_coord[0]:
             self.state.current.fog_coord = (value,)
             self.fog_coords.change(self.batch_count(), value)
@@ -313,6 +374,8 @@ class Context:
     def set_texcoord(self, unit: int, value: tuple):
         """glTexCoord / glMultiTexCoord: unit's current (s, t, r, q), for the vertices given from
         now on. Nothing per vertex: the batch notes the change (see flush)."""
+        if self.recorder is not None and self.recorder.compiles("set_texcoord", (unit, value)):
+            return
         texture_unit = self.state.textures.units[unit]
         count = self.batch_count()
         if self.begin_mode is not None and unit not in self.attribute_cuts:
@@ -328,6 +391,8 @@ class Context:
     def set_secondary_color(self, value: tuple):
         """glSecondaryColor: the current secondary colour (r, g, b, 1), for the vertices given
         from now on."""
+        if self.recorder is not None and self.recorder.compiles("set_secondary_color", (value,)):
+            return
         current = self.state.current
         count = self.batch_count()
         if self.begin_mode is not None and "secondary" not in self.attribute_cuts:
