@@ -256,6 +256,48 @@ def dl_call_lists_text(gl, glu, glut):
     gl.glListBase(0)
 
 
+@scene(feature=FEATURE, width=96, height=32)
+def dl_bitmap_font_lists(gl, glu, glut):
+    """A GLUT program's font lists: one list per character holding glutBitmapCharacter (a glBitmap
+    that unpacks its glyph), called with glCallLists over a string, once under the unpack state the
+    lists were compiled with and once after glPixelStorei(GL_UNPACK_ALIGNMENT, 8) and a row length:
+    GL unpacked the glyphs when the lists were compiled, so both lines look the same; a glDrawPixels
+    and a glPolygonStipple compiled into lists replay likewise."""
+    setup_window(gl, 96, 32, (0.0, 0.0, 0.0, 1.0))
+    base = 2000
+    for code in range(32, 128):
+        gl.glNewList(base + code, gl.GL_COMPILE)
+        glut.glutBitmapCharacter("GLUT_BITMAP_8_BY_13", code)
+        gl.glEndList()
+    pixels = np.arange(6 * 5 * 4, dtype=np.uint8).reshape(5, 6, 4) * 3
+    gl.glNewList(base, gl.GL_COMPILE)
+    gl.glDrawPixels(6, 5, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pixels)
+    gl.glEndList()
+    stipple = np.tile(np.array([0xF0, 0x0F, 0xFF, 0x00], np.uint8), 32)
+    gl.glNewList(base + 1, gl.GL_COMPILE)
+    gl.glPolygonStipple(stipple)
+    gl.glEndList()
+    gl.glListBase(base)
+    for row, (alignment, row_length) in enumerate(((4, 0), (8, 3))):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, alignment)
+        gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, row_length)
+        gl.glColor3f(*PALETTE[row + 1])
+        gl.glRasterPos2f(2.0, 18.0 - 14.0 * row)
+        gl.glCallLists(7, gl.GL_UNSIGNED_BYTE, b"Lists!?")
+        gl.glRasterPos2f(80.0 + 8.0 * row, 18.0 - 14.0 * row)
+        gl.glCallList(base)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 1)
+    gl.glCallList(base + 1)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glColor3f(*PALETTE[3])
+    gl.glRectf(60.0, 0.0, 76.0, 32.0)
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 0)
+    gl.glListBase(0)
+
+
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def dl_redefine_delete(gl, glu, glut):
     """A list redefined: the new contents draw, and the glCallList(1) compiled into its new contents calls the new list (GL_COMPILE runs nothing while compiling), so the squares repeat to the right until they leave the window or the nesting limit; a list deleted (then calling it draws nothing); names reserved by glGenLists and freed by glDeleteLists."""
