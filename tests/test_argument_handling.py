@@ -442,8 +442,9 @@ class _Recorder:
                 err = getattr(exc, "err", None)
                 self.outcomes.append([name, f"GLError {int(err)}" if type(exc).__name__ == "GLError"
                                       else f"raised {type(exc).__name__}"])
-                return
+                return None
             self.outcomes.append([name, self.describe(name, result)])
+            return result
         return call
 
     def note(self, query):

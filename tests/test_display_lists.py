@@ -19,24 +19,8 @@ from tests.test_argument_handling import (ROOT, W, H, _Recorder, mesa_children, 
 
 
 class _ListRecorder(_Recorder):
-    """Also records what glGenLists and glIsList return, and hands results back to the case."""
-
-    def __getattr__(self, name):
-        target = getattr(self._gl, name)
-        if not name.startswith("gl"):
-            return target
-
-        def call(*args):
-            try:
-                result = target(*args)
-            except Exception as exc:
-                err = getattr(exc, "err", None)
-                self.outcomes.append([name, f"GLError {int(err)}" if type(exc).__name__ == "GLError"
-                                      else f"raised {type(exc).__name__}"])
-                return None
-            self.outcomes.append([name, self.describe(name, result)])
-            return result
-        return call
+    """Also records what glGenLists and glIsList return (the recorder hands every result back to
+    the case)."""
 
     @staticmethod
     def describe(name, result):
