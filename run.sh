@@ -4,6 +4,7 @@
 #   bash run.sh matrix [ARGS]   the conformance matrix (python -m conformance run ARGS): report/index.html
 #   bash run.sh test [ARGS]     the test suite (pytest ARGS)
 #   bash run.sh bench [ARGS]    timings (python -m conformance bench ARGS): report/bench.json
+#   bash run.sh clients [ARGS]  PyOpenGL-Demo's GLUT programs on softrender and Mesa: report/clients.html
 #   bash run.sh replay ARGS     python -m conformance replay ARGS
 #   bash run.sh setup           only the set-up
 #
@@ -70,9 +71,28 @@ setup_venv() {
     fi
 }
 
+# The real-client suite's programs (python -m conformance clients): PyOpenGL-Demo's sdist from PyPI,
+# extracted once into .cache (not in git). Without it the suite reports them as not available.
+DEMO=PyOpenGL-Demo-3.1.1
+DEMO_CACHE=.cache/pyopengl-demo
+
+fetch_demo() {
+    [ -d "$DEMO_CACHE/$DEMO/OpenGL_Demo" ] && return 0
+    log "fetching $DEMO (pyopengl-demo==3.1.1) into $DEMO_CACHE"
+    mkdir -p "$DEMO_CACHE"
+    if ! "$VENV/bin/python" -m pip download -q --disable-pip-version-check --no-deps --no-binary :all: \
+            -d "$DEMO_CACHE" pyopengl-demo==3.1.1 >&2 \
+       || ! tar -xzf "$DEMO_CACHE/$DEMO.tar.gz" -C "$DEMO_CACHE"; then
+        log "could not fetch $DEMO from PyPI; the real-client programs will be reported as not available"
+        rm -rf "${DEMO_CACHE:?}/$DEMO"
+    fi
+    return 0
+}
+
 setup() {
     install_packages "${BASE_PACKAGES[@]}" "$@"
     setup_venv
+    fetch_demo
 }
 
 command="${1:-}"
@@ -80,11 +100,12 @@ command="${1:-}"
 case "$command" in
     matrix) setup; exec "$VENV/bin/python" -m conformance run "$@" ;;
     test)   setup "${TEST_PACKAGES[@]}"; exec "$VENV/bin/python" -m pytest -rs "$@" ;;
+    clients) setup; exec "$VENV/bin/python" -m conformance clients "$@" ;;
     bench)  setup; exec "$VENV/bin/python" -m conformance bench "$@" ;;
     replay) setup; exec "$VENV/bin/python" -m conformance replay "$@" ;;
     setup)  setup "${TEST_PACKAGES[@]}" ;;
     *)
-        sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
         [ -z "$command" ] || [ "$command" = help ] || [ "$command" = -h ] || exit 2
         ;;
 esac

@@ -1,4 +1,4 @@
-"""Command line: ``python -m conformance run | replay | bench | fuzz | list``.
+"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | list``.
 
 Exit status: 0 success; 1 a scene failed (run) or the engine failed (replay); 2 bad usage or a
 damaged trace file.
@@ -39,6 +39,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
+                             "DIR/clients.html")
+    clients.add_argument("program", nargs="*", help="programs (paths under OpenGL_Demo/; default: all)")
+    clients.add_argument("--out", default="report", help="report directory (default: ./report)")
+    clients.add_argument("--timeout", type=float, default=None,
+                         help="seconds one program may run on one engine before it is stopped")
+    clients.add_argument("--list", action="store_true", help="list the programs and what each is expected to need")
 
     replay = sub.add_parser("replay", help="replay one trace on one engine and write a PNG")
     replay.add_argument("trace", help="a .jsonl trace file")
@@ -83,6 +91,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "run":
             return cmd_run(args)
+        if args.command == "clients":
+            return cmd_clients(args)
         if args.command == "replay":
             return cmd_replay(args)
         if args.command == "bench":
@@ -100,6 +110,29 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     parser.error(f"unknown command {args.command}")
     return 2
+
+
+def cmd_clients(args) -> int:
+    """Exit status 1 when a program that renders on Mesa does not render the same on softrender."""
+    from . import client_report, clients
+
+    if args.list:
+        for client in clients.PROGRAMS.values():
+            print(f"{client.path:46} {client.expected}")
+        return 0
+    unknown = [p for p in args.program if p not in clients.PROGRAMS]
+    if unknown:
+        raise UsageError(f"unknown programs {', '.join(unknown)} (see --list)")
+    if not clients.demo_available():
+        print(f"PyOpenGL-Demo {clients.DEMO_VERSION} is not at {clients.demo_dir()}: run `bash run.sh setup` "
+              "to fetch it (or set SOFTRENDER_DEMO_DIR); every program is reported as not available",
+              file=sys.stderr)
+    timeout = args.timeout or clients.DEFAULT_TIMEOUT_S
+    results = clients.run_suite(args.program or None, args.out, timeout,
+                                progress=lambda r: print(f"  {r.client.path}: {r.verdict}", file=sys.stderr))
+    print(client_report.table(results))
+    print(f"report: {client_report.write(results, args.out)}")
+    return 1 if any(r.failed for r in results) else 0
 
 
 def select_scenes(features: list[str], names: list[str]):
