@@ -19,6 +19,7 @@ import re
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -154,6 +155,7 @@ def demo_available() -> bool:
 
 
 def program_path(client: Client) -> Path:
+    """The program's file: a path in the demo, or an absolute path (the test suite's own programs)."""
     return (demo_dir() / "OpenGL_Demo" / client.path).resolve()
 
 
@@ -217,11 +219,15 @@ def run_client(client: Client, engine: str, work_dir: Path,
 # ---------------------------------------------------------------------------------------------
 # judging
 
+IMPORT_NAME = re.compile(r"cannot import name '(\w+)' from '([\w.]+)'")
 CALL_NAME = re.compile(r"\b(?:glut|glu|gl|wgl|glX)[A-Z][A-Za-z0-9_]*\b|\bOpenGL(?:\.[A-Za-z_][A-Za-z0-9_]*)+")
 
 
 def missing_call(error: str) -> str:
     """The first GL/GLU/GLUT call or OpenGL module an error message names ('' when none)."""
+    imported = IMPORT_NAME.search(error)
+    if imported:
+        return f"{imported.group(2)}.{imported.group(1)}"
     match = CALL_NAME.search(error)
     return match.group(0) if match else ""
 
@@ -281,18 +287,24 @@ def judge(client: Client, test: ClientRun, ref: ClientRun) -> ClientResult:
 def run_suite(names: list[str] | None = None, out_dir: Path | str = "report",
               timeout_s: float = DEFAULT_TIMEOUT_S, progress=None) -> list[ClientResult]:
     """Run the programs named (default: all of PROGRAMS) on both engines and judge each."""
-    clients = [PROGRAMS[n] for n in (names or list(PROGRAMS))]
+    return run_clients([PROGRAMS[n] for n in (names or list(PROGRAMS))], out_dir, timeout_s, progress)
+
+
+def run_clients(clients: list[Client], out_dir: Path | str = "report", timeout_s: float = DEFAULT_TIMEOUT_S,
+                progress=None) -> list[ClientResult]:
+    """Each client on both engines at once (two processes), then judged."""
     work = Path(out_dir) / "clients" / "runs"
     results = []
     for client in clients:
-        if not demo_available():
+        if not Path(client.path).is_absolute() and not demo_available():
             results.append(ClientResult(client, "not-available",
                                         f"PyOpenGL-Demo {DEMO_VERSION} not found at {demo_dir()} "
                                         "(bash run.sh setup fetches it from PyPI)"))
             continue
         slug = slug_of(client)
-        test = run_client(client, TEST_ENGINE, work / slug, timeout_s)
-        ref = run_client(client, REFERENCE, work / slug, timeout_s)
+        with ThreadPoolExecutor(2) as pool:
+            test, ref = pool.map(lambda engine: run_client(client, engine, work / slug, timeout_s),
+                                 (TEST_ENGINE, REFERENCE))
         results.append(judge(client, test, ref))
         if progress:
             progress(results[-1])
@@ -300,4 +312,5 @@ def run_suite(names: list[str] | None = None, out_dir: Path | str = "report",
 
 
 def slug_of(client: Client) -> str:
-    return re.sub(r"[^A-Za-z0-9]+", "_", client.name).strip("_")
+    name = Path(client.name).name if Path(client.path).is_absolute() else client.name
+    return re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_")

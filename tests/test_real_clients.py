@@ -1,0 +1,126 @@
+"""The real-client suite: unmodified GLUT programs on softrender and on Mesa, frames compared by the
+default rule (conformance/clients.py).
+
+The programs of PyOpenGL-Demo 3.1.1 come from PyPI through run.sh's set-up; without them those
+tests skip and say so. The harness itself is checked with this suite's own programs
+(tests/programs/glut_*.py). Everything here waits on the GLUT runtime of issue 10
+(softrender.glut_runtime.run_program, with reference/glut.py for Mesa); the demo programs also on
+the PyOpenGL surface (OpenGL.constants, glHint...) and GLUT geometry (glutWireCube).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from conformance import clients
+from conformance.clients import Client
+
+PROGRAMS_DIR = Path(__file__).resolve().parent / "programs"
+
+# Should pass once issue 10 has landed: they need nothing of another issue.
+PASSING = ["redbook/hello.py", "redbook/cube.py", "NeHe/lesson1.py", "NeHe/lesson2.py",
+           "NeHe/lesson3.py", "NeHe/lesson4.py", "NeHe/lesson5.py"]
+# Need issue 12 (evaluators; GLU quadrics): softrender must stop on the call by name, not crash.
+NEED_OTHER_ISSUE = {"proesch/bezier/bezier.py": ("glMap2f", "glMapGrid2f", "glEvalMesh2"),
+                    "NeHe/lesson18.py": ("gluNewQuadric", "gluQuadricNormals", "gluQuadricTexture",
+                                         "gluCylinder", "gluSphere", "gluDisk", "gluPartialDisk")}
+
+needs_demo = pytest.mark.skipif(
+    not clients.demo_available(),
+    reason=f"PyOpenGL-Demo {clients.DEMO_VERSION} not fetched ({clients.demo_dir()}): bash run.sh setup")
+
+
+def own(name: str, frames: int = 2, size=(48, 40)) -> Client:
+    return Client(str(PROGRAMS_DIR / name), frames, size, "this suite's own program")
+
+
+@needs_demo
+def test_table_lists_every_glut_program_of_the_demo():
+    assert sorted(clients.discover()) == sorted(clients.PROGRAMS)
+    assert len(clients.PROGRAMS) == 59
+
+
+def test_missing_demo_is_reported_not_raised(tmp_path, monkeypatch, capsys):
+    from conformance import cli
+
+    monkeypatch.setenv("SOFTRENDER_DEMO_DIR", str(tmp_path / "absent"))
+    results = clients.run_suite(["redbook/hello.py", "NeHe/lesson1.py"], tmp_path)
+    assert [r.verdict for r in results] == ["not-available"] * 2
+    assert not any(r.failed for r in results)
+    assert cli.main(["clients", "redbook/hello.py", "--out", str(tmp_path)]) == 0
+    assert "bash run.sh setup" in capsys.readouterr().err
+    assert "not available" in (tmp_path / "clients.html").read_text()
+
+
+def test_missing_call_names_what_softrender_lacks():
+    from softrender import GL
+
+    try:                       # whatever softrender does with a call it lacks, its message names it
+        GL.glEvalMesh2(GL.GL_FILL, 0, 4, 0, 4)
+    except Exception as exc:  # noqa: BLE001
+        message = f"{type(exc).__name__}: {exc}"
+    else:
+        pytest.skip("softrender implements glEvalMesh2 now: pick another missing call")
+    assert clients.missing_call(message) == "glEvalMesh2"
+    assert clients.missing_call("ImportError: cannot import name 'GLfloat_3' from 'OpenGL.arrays' "
+                                "(/x/y.py)") == "OpenGL.arrays.GLfloat_3"
+    assert clients.missing_call("ModuleNotFoundError: No module named 'OpenGL.GLE'") == "OpenGL.GLE"
+
+
+def test_own_program_matches_mesa(tmp_path):
+    [result] = clients.run_clients([own("glut_triangles.py", frames=3)], tmp_path)
+    assert result.verdict == "pass", result.reason
+    assert len(result.ref.frames) == 3 and result.ref.frames.shape[1:] == (40, 48, 4)
+    # The idle callback turns the triangles between frames: the frames show an animation.
+    assert (result.ref.frames[0] != result.ref.frames[2]).any()
+
+
+def test_own_program_missing_call_is_named(tmp_path):
+    [result] = clients.run_clients([own("glut_missing_call.py", frames=1)], tmp_path)
+    assert result.ref.status == "ok", result.ref.error        # Mesa draws the evaluator mesh
+    if result.verdict == "pass":
+        pytest.skip("softrender draws evaluators now (issue 12)")
+    assert result.verdict == "softrender-error" and result.test.status == "error", result.reason
+    assert result.call in ("glMap2f", "glEnable", "glMapGrid2f", "glEvalMesh2"), result.reason
+
+
+def test_endless_display_callback_is_stopped(tmp_path):
+    [result] = clients.run_clients([own("glut_endless.py", frames=1)], tmp_path, timeout_s=30)
+    assert result.test.status in ("error", "timeout"), result.test
+    assert result.test.seconds < 40
+    assert result.test.error
+
+
+@pytest.fixture(scope="module")
+def demo_results(tmp_path_factory):
+    out = tmp_path_factory.mktemp("clients")
+    results = clients.run_suite(PASSING + list(NEED_OTHER_ISSUE), out)
+    return {r.client.path: r for r in results}
+
+
+@needs_demo
+@pytest.mark.parametrize("program", PASSING)
+def test_demo_program_matches_mesa(demo_results, program):
+    result = demo_results[program]
+    assert result.verdict == "pass", result.reason
+
+
+@needs_demo
+@pytest.mark.parametrize("program", list(NEED_OTHER_ISSUE))
+def test_demo_program_needing_another_issue_names_the_call(demo_results, program):
+    result = demo_results[program]
+    assert result.ref.status == "ok", result.ref.error
+    assert result.verdict == "needs", result.reason
+    assert result.test.status == "error", result.reason          # an error, not a crash or a hang
+    assert result.call in NEED_OTHER_ISSUE[program], result.reason
+
+
+def test_worker_reports_an_error_not_a_traceback(tmp_path):
+    # The worker's own contract: a program it cannot run gives a status file, never a crash.
+    [result] = clients.run_clients([own("glut_missing_call.py", frames=1)], tmp_path, timeout_s=120)
+    for run in (result.test, result.ref):
+        assert run.status in ("ok", "error"), run
+        if run.status == "error":
+            assert run.error and "Traceback" not in run.error
+
