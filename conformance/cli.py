@@ -128,7 +128,7 @@ def cmd_clients(args) -> int:
               "to fetch it (or set SOFTRENDER_DEMO_DIR); every program is reported as not available",
               file=sys.stderr)
     timeout = args.timeout or clients.DEFAULT_TIMEOUT_S
-    results = clients.run_suite(args.program or None, args.out, timeout,
+    results = clients.run_suite(args.program or None, timeout,
                                 progress=lambda r: print(f"  {r.client.path}: {r.verdict}", file=sys.stderr))
     print(client_report.table(results))
     print(f"report: {client_report.write(results, args.out)}")

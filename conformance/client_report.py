@@ -74,8 +74,7 @@ def _program_html(r: ClientResult, frames: list[dict[str, str]]) -> str:
         parts.append(f'<p class="reasons">{_e(r.reason)}</p>')
     for run in (r.test, r.ref):
         if run is not None and run.error:
-            parts.append(f"<pre>{_e(run.engine)} ({_e(run.status)}, {run.seconds:.1f} s): {_e(run.error)}"
-                         f"{' at ' + _e(run.where) if run.where else ''}</pre>")
+            parts.append(f"<pre>{_e(run.engine)} ({_e(run.status)}, {run.seconds:.1f} s): {_e(run.error)}</pre>")
     for i, row in enumerate(frames):
         marker = " (first that differs)" if r.first_diff == i else ""
         figs = "".join(f'<figure><img class="px" src="{_e(src)}" alt="{_e(kind)} frame {i}">'

@@ -2,9 +2,9 @@
 on Mesa, frame against frame.
 
 run.sh fetches the demo's sdist from PyPI into ``.cache/pyopengl-demo`` (outside git); nothing of
-it is vendored. Each program runs once per engine in its own subprocess (``client_worker.py``,
-through ``softrender.glut_runtime.run_program``) with a timeout, so a program that hangs or crashes
-costs only itself. Frames are compared by the default pass rule of the scenes.
+it is vendored. Each program runs once per engine through ``softrender.glut_runtime.run_program``,
+which gives every run a process of its own and a time limit, so a program that hangs or crashes
+costs only itself; the two engines run side by side. Frames are compared by the default pass rule of the scenes.
 
 ``PROGRAMS`` is what a reading of each program says it needs; the runner does not trust it. A
 program is judged by what happens: it passes when every frame matches Mesa's; when Mesa itself
@@ -13,11 +13,8 @@ call or feature from the error, and says whether the table expected that (an ope
 """
 from __future__ import annotations
 
-import json
 import os
 import re
-import subprocess
-import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -178,42 +175,24 @@ class ClientRun:
     engine: str
     status: str                           # "ok", "error", "timeout", "crash"
     frames: np.ndarray | None = None      # (N, H, W, 4) uint8, rows bottom-up as GL reads them
-    error: str = ""                       # exception type and message, or the runtime's status
-    where: str = ""                       # the program's own line the error passed through
+    error: str = ""                       # exception type and message (with the program's line)
     seconds: float = 0.0
 
 
-def run_client(client: Client, engine: str, work_dir: Path,
-               timeout_s: float = DEFAULT_TIMEOUT_S) -> ClientRun:
-    """Run `client` on `engine` in a subprocess (cwd: the program's folder, as its file names assume)."""
-    program = program_path(client)
-    work_dir.mkdir(parents=True, exist_ok=True)
-    out = work_dir / f"{engine}.npz"
-    status_file = work_dir / f"{engine}.json"
-    for stale in (out, status_file):
-        stale.unlink(missing_ok=True)
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(REPO_ROOT)] + [p for p in [env.get("PYTHONPATH")] if p])
-    cmd = [sys.executable, "-m", "conformance.client_worker", str(program), engine,
-           str(client.frames), str(client.size[0]), str(client.size[1]), str(out), str(status_file)]
+def run_client(client: Client, engine: str, timeout_s: float = DEFAULT_TIMEOUT_S) -> ClientRun:
+    """Run `client` on `engine` through the GLUT runtime, which gives each run a process of its own
+    (its directory as cwd and sys.path[0], as the program's file names and imports assume)."""
     start = time.monotonic()
     try:
-        proc = subprocess.run(cmd, cwd=program.parent, env=env, stdin=subprocess.DEVNULL,
-                              capture_output=True, text=True, timeout=timeout_s)
-    except subprocess.TimeoutExpired:
-        return ClientRun(engine, "timeout", error=f"no result within {timeout_s:.0f} s",
-                         seconds=time.monotonic() - start)
-    seconds = time.monotonic() - start
-    if not status_file.exists():
-        tail = (proc.stderr or proc.stdout or "").strip().splitlines()[-3:]
-        return ClientRun(engine, "crash", error=f"exit status {proc.returncode}: " + " | ".join(tail),
-                         seconds=seconds)
-    info = json.loads(status_file.read_text())
-    frames = None
-    if out.exists():
-        with np.load(out) as data:
-            frames = data["frames"]
-    return ClientRun(engine, info["status"], frames, info.get("error", ""), info.get("where", ""), seconds)
+        from softrender.glut_runtime import run_program
+    except ImportError as exc:
+        return ClientRun(engine, "error", error="softrender.glut_runtime.run_program is missing "
+                         f"(the GLUT runtime of issue 10): {exc}")
+    run = run_program(program_path(client), [], client.frames, client.size, engine=engine,
+                      time_limit=timeout_s)
+    frames = np.stack(run.frames) if run.frames else None
+    error = run.error or (run.message if run.status != "ok" else "")
+    return ClientRun(engine, run.status, frames, error, time.monotonic() - start)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -284,16 +263,13 @@ def judge(client: Client, test: ClientRun, ref: ClientRun) -> ClientResult:
     return ClientResult(client, verdict, reason, test, ref, rows, first)
 
 
-def run_suite(names: list[str] | None = None, out_dir: Path | str = "report",
-              timeout_s: float = DEFAULT_TIMEOUT_S, progress=None) -> list[ClientResult]:
+def run_suite(names: list[str] | None = None, timeout_s: float = DEFAULT_TIMEOUT_S, progress=None) -> list[ClientResult]:
     """Run the programs named (default: all of PROGRAMS) on both engines and judge each."""
-    return run_clients([PROGRAMS[n] for n in (names or list(PROGRAMS))], out_dir, timeout_s, progress)
+    return run_clients([PROGRAMS[n] for n in (names or list(PROGRAMS))], timeout_s, progress)
 
 
-def run_clients(clients: list[Client], out_dir: Path | str = "report", timeout_s: float = DEFAULT_TIMEOUT_S,
-                progress=None) -> list[ClientResult]:
+def run_clients(clients: list[Client], timeout_s: float = DEFAULT_TIMEOUT_S, progress=None) -> list[ClientResult]:
     """Each client on both engines at once (two processes), then judged."""
-    work = Path(out_dir) / "clients" / "runs"
     results = []
     for client in clients:
         if not Path(client.path).is_absolute() and not demo_available():
@@ -301,9 +277,8 @@ def run_clients(clients: list[Client], out_dir: Path | str = "report", timeout_s
                                         f"PyOpenGL-Demo {DEMO_VERSION} not found at {demo_dir()} "
                                         "(bash run.sh setup fetches it from PyPI)"))
             continue
-        slug = slug_of(client)
         with ThreadPoolExecutor(2) as pool:
-            test, ref = pool.map(lambda engine: run_client(client, engine, work / slug, timeout_s),
+            test, ref = pool.map(lambda engine: run_client(client, engine, timeout_s),
                                  (TEST_ENGINE, REFERENCE))
         results.append(judge(client, test, ref))
         if progress:

@@ -45,7 +45,7 @@ def test_missing_demo_is_reported_not_raised(tmp_path, monkeypatch, capsys):
     from conformance import cli
 
     monkeypatch.setenv("SOFTRENDER_DEMO_DIR", str(tmp_path / "absent"))
-    results = clients.run_suite(["redbook/hello.py", "NeHe/lesson1.py"], tmp_path)
+    results = clients.run_suite(["redbook/hello.py", "NeHe/lesson1.py"])
     assert [r.verdict for r in results] == ["not-available"] * 2
     assert not any(r.failed for r in results)
     assert cli.main(["clients", "redbook/hello.py", "--out", str(tmp_path)]) == 0
@@ -68,16 +68,16 @@ def test_missing_call_names_what_softrender_lacks():
     assert clients.missing_call("ModuleNotFoundError: No module named 'OpenGL.GLE'") == "OpenGL.GLE"
 
 
-def test_own_program_matches_mesa(tmp_path):
-    [result] = clients.run_clients([own("glut_triangles.py", frames=3)], tmp_path)
+def test_own_program_matches_mesa():
+    [result] = clients.run_clients([own("glut_triangles.py", frames=3)])
     assert result.verdict == "pass", result.reason
     assert len(result.ref.frames) == 3 and result.ref.frames.shape[1:] == (40, 48, 4)
     # The idle callback turns the triangles between frames: the frames show an animation.
     assert (result.ref.frames[0] != result.ref.frames[2]).any()
 
 
-def test_own_program_missing_call_is_named(tmp_path):
-    [result] = clients.run_clients([own("glut_missing_call.py", frames=1)], tmp_path)
+def test_own_program_missing_call_is_named():
+    [result] = clients.run_clients([own("glut_missing_call.py", frames=1)])
     assert result.ref.status == "ok", result.ref.error        # Mesa draws the evaluator mesh
     if result.verdict == "pass":
         pytest.skip("softrender draws evaluators now (issue 12)")
@@ -85,17 +85,17 @@ def test_own_program_missing_call_is_named(tmp_path):
     assert result.call in ("glMap2f", "glEnable", "glMapGrid2f", "glEvalMesh2"), result.reason
 
 
-def test_endless_display_callback_is_stopped(tmp_path):
-    [result] = clients.run_clients([own("glut_endless.py", frames=1)], tmp_path, timeout_s=30)
-    assert result.test.status in ("error", "timeout"), result.test
-    assert result.test.seconds < 40
-    assert result.test.error
+def test_endless_display_callback_is_stopped():
+    [result] = clients.run_clients([own("glut_endless.py", frames=1)], timeout_s=8)
+    for run in (result.test, result.ref):
+        assert run.status == "timeout", run
+        assert "never returns" in run.error or "time limit" in run.error, run.error
+        assert run.seconds < 60
 
 
 @pytest.fixture(scope="module")
-def demo_results(tmp_path_factory):
-    out = tmp_path_factory.mktemp("clients")
-    results = clients.run_suite(PASSING + list(NEED_OTHER_ISSUE), out)
+def demo_results():
+    results = clients.run_suite(PASSING + list(NEED_OTHER_ISSUE))
     return {r.client.path: r for r in results}
 
 
@@ -114,13 +114,4 @@ def test_demo_program_needing_another_issue_names_the_call(demo_results, program
     assert result.verdict == "needs", result.reason
     assert result.test.status == "error", result.reason          # an error, not a crash or a hang
     assert result.call in NEED_OTHER_ISSUE[program], result.reason
-
-
-def test_worker_reports_an_error_not_a_traceback(tmp_path):
-    # The worker's own contract: a program it cannot run gives a status file, never a crash.
-    [result] = clients.run_clients([own("glut_missing_call.py", frames=1)], tmp_path, timeout_s=120)
-    for run in (result.test, result.ref):
-        assert run.status in ("ok", "error"), run
-        if run.status == "error":
-            assert run.error and "Traceback" not in run.error
 
