@@ -463,6 +463,8 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
         f"<tr><th>generated</th><td>{_e(info.get('generated', ''))} on {_e((info.get('host') or {}).get('system', ''))}</td></tr>",
         f"<tr><th>result</th><td>{totals.get('passed', 0)} of {totals.get('scenes', 0)} scenes pass"
         f"{_faults_text(totals)}</td></tr>",
+        '<tr><th>real clients</th><td><a href="clients.html">clients.html</a>: PyOpenGL-Demo\'s GLUT programs '
+        "(written by <code>python -m conformance clients</code>)</td></tr>",
         "</table>",
         "<p>Default pass rule: fraction of pixels whose largest channel difference exceeds 1 at most 0.001, "
         "exceeds 8 at most 0.0001, depth within 2 units (24-bit) where both engines drew, and every query "
