@@ -75,8 +75,7 @@ def glut_module(runtime: glut_runtime.GlutRuntime, glut) -> types.ModuleType:
         if name.startswith(mesa._GLUT_DRAWING_CALLS) and callable(names[name]):
             names[name] = getattr(drawing, name)
     names.update(runtime.functions())
-    module.__dict__.update(names)
-    module.__all__ = [name for name in names if name.startswith(("glut", "GLUT_"))]
+    module.__dict__.update(names)      # no __all__, as PyOpenGL's: `import *` takes every name
     return module
 
 
@@ -94,3 +93,15 @@ def install(engine: str = "llvmpipe") -> glut_runtime.GlutRuntime:
     sys.modules["OpenGL.GLUT"] = module
     OpenGL.GLUT = module
     return runtime
+
+
+def install_engine(engine: str, settings: glut_runtime.RunSettings) -> glut_runtime.GlutRuntime:
+    runtime = install(engine)
+    runtime.reset(settings)
+    return runtime
+
+
+if __name__ == "__main__":
+    # `python -m reference.glut --engine llvmpipe ... -- PROGRAM ARGS`: what
+    # softrender.glut_runtime.run_program starts for a Mesa engine.
+    sys.exit(glut_runtime.child_main(sys.argv[1:], install=install_engine))

@@ -22,7 +22,9 @@ program has nothing left to do but wait for input (no idle callback, no timer, n
 from __future__ import annotations
 
 import os
+import re
 import sys
+import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -65,6 +67,8 @@ FREEGLUT_CONSTANTS = {
     "GLUT_KEY_CTRL_R": 0x0073, "GLUT_KEY_ALT_L": 0x0074, "GLUT_KEY_ALT_R": 0x0075,
     "GLUT_KEY_SUPER_L": 0x0076, "GLUT_KEY_SUPER_R": 0x0077, "GLUT_ACTIVE_SUPER": 0x0008,
 }
+
+FC = FREEGLUT_CONSTANTS
 
 # Every callback a window (or GLUT as a whole) can have, by its registration function.
 WINDOW_CALLBACKS = (
@@ -228,7 +232,10 @@ class GlutRuntime:
     # -- initialisation --------------------------------------------------------------------------
     def glutInit(self, *args):
         """PyOpenGL's forms: glutInit(), glutInit(sys.argv), glutInit(argc, argv), glutInit('a', 'b').
-        Returns the arguments freeglut leaves (its own options removed), as bytes as PyOpenGL does."""
+        Returns the arguments freeglut leaves (its own options removed), as bytes as PyOpenGL does;
+        called again, it returns its arguments untouched (PyOpenGL's guard)."""
+        if self.initialised:
+            return args
         if args and isinstance(args[0], int) and not isinstance(args[0], bool):
             argv = list(args[1]) if len(args) == 2 and not isinstance(args[1], (str, bytes)) \
                 else list(args[1:])
@@ -242,7 +249,6 @@ class GlutRuntime:
         remaining = self._take_options(argv)
         self.initialised = True
         self.clock_ms = 0.0
-        import time
         self.started = time.monotonic()
         return [a.encode() for a in remaining]
 
@@ -274,7 +280,6 @@ class GlutRuntime:
         return remaining
 
     def _geometry(self, text: str) -> None:
-        import re
         match = re.fullmatch(r"(?:(\d+)x(\d+))?([+-]\d+)?([+-]\d+)?", text.strip())
         if not match:
             return
@@ -295,7 +300,9 @@ class GlutRuntime:
         """Accepted; the display mode bits stay what glutInitDisplayMode gave."""
 
     def glutInitWindowSize(self, width, height):
-        self.init_size = (int(width), int(height))
+        # freeglut ignores a size that is not positive: windows keep the default
+        width, height = int(width), int(height)
+        self.init_size = (width, height) if width > 0 and height > 0 else DEFAULT_WINDOW_SIZE
 
     def glutInitWindowPosition(self, x, y):
         self.init_position = (int(x), int(y))
@@ -347,6 +354,10 @@ class GlutRuntime:
     def _create(self, parent, title, x, y, width, height) -> Window:
         if width <= 0 or height <= 0:
             raise GlutError(f"window size {width}x{height} must be positive")
+        if self.init_mode & (C.GLUT_INDEX | C.GLUT_STEREO):
+            # Mesa has neither colour-index nor stereo configs: freeglut 3.4 gives up here
+            raise GlutError("Internal error <FBConfig with necessary capabilities not found> in "
+                            "function fgOpenWindow")
         bits = framebuffer_bits(self.init_mode)
         surface = self.backend.create(width, height, bits)
         window = Window(self.next_window_id, parent, title, x, y, width, height, self.init_mode,
@@ -712,8 +723,17 @@ class GlutRuntime:
                     return self._end_waiting()
         finally:
             self.in_main_loop = False
-        if self.options["GLUT_ACTION_ON_WINDOW_CLOSE"] == FC["GLUT_ACTION_EXIT"]:
+        action = self.options["GLUT_ACTION_ON_WINDOW_CLOSE"]
+        self._deinitialise()
+        if action == FC["GLUT_ACTION_EXIT"]:
             raise SystemExit(0)     # freeglut calls exit(0) when the loop ends this way
+
+    def _deinitialise(self) -> None:
+        """What freeglut's loop does on the way out: windows, menus, timers and options go, and
+        glutInit may run again. The frames recorded stay."""
+        frames, frame_times, settings = self.frames, self.frame_times, self.settings
+        self.reset(settings)
+        self.frames, self.frame_times = frames, frame_times
 
     def glutMainLoopEvent(self):
         self._require_init("glutMainLoopEvent")
@@ -724,27 +744,27 @@ class GlutRuntime:
         self.leave_requested = True
 
     def glutExit(self):
-        self.reset(self.settings)
+        self._deinitialise()
 
     def _end_waiting(self):
         raise ProgramStopped("the program waits for input: no idle callback, timer or redisplay left")
 
     def _pass(self, with_idle: bool) -> bool:
         """One pass of the loop; False when nothing happened and nothing ever will."""
-        self.swapped_this_pass.clear()
         if self.settings.realtime:
-            import time
             self.clock_ms = (time.monotonic() - self.started) * 1000.0
         if self.settings.pump:
             self.settings.pump(self)
         worked = self._window_events()
         fired = self._fire_timers()
         worked = self._window_display() or worked
-        self._record_frames()
         idle = self.global_callbacks.get("Idle") if with_idle else None
         if idle is not None:
             self._call(None, idle)
+        self._record_frames()        # what the displays and the idle callback swapped
         if self.settings.realtime:
+            if not (idle or worked or fired):
+                    time.sleep(0.005)        # waiting for input: do not spin
             return True
         if idle is not None or worked or fired or any(w.redisplay for w in self.windows.values()):
             self.clock_ms += self.settings.tick_ms
@@ -876,6 +896,11 @@ class GlutRuntime:
             self.current = window
             self.glutReshapeWindow(*args)
             return
+        if kind == "Mouse" and args[0] >= 3 and "MouseWheel" in window.callbacks:
+            if args[1] != C.GLUT_DOWN:
+                return
+            # freeglut: wheel steps go to the wheel callback where there is one (button 3 is up)
+            kind, args = "MouseWheel", (0, 1 if args[0] == 3 else -1, args[2], args[3])
         func = window.callbacks.get(kind)
         if func is None:
             return
@@ -891,9 +916,10 @@ class GlutRuntime:
         names = {}
         for name in dir(self):
             if name.startswith("glut"):
-                names[name] = getattr(self, name)
+                method = getattr(self, name)
+                names[name] = method if name in RUNS_CALLBACKS else _checked_arguments(method)
         for kind in WINDOW_CALLBACKS + GLOBAL_CALLBACKS:
-            names[f"glut{kind}Func"] = self._registration(kind)
+            names[f"glut{kind}Func"] = _checked_arguments(self._registration(kind))
         for name in UNSUPPORTED:
             names.setdefault(name, _unsupported(name))
         return names
@@ -910,7 +936,6 @@ INPUT_CALLBACKS = ("Keyboard", "KeyboardUp", "Special", "SpecialUp", "Mouse", "M
 UNSUPPORTED = ("glutEnterGameMode", "glutLeaveGameMode", "glutSetupVideoResizing",
                "glutStopVideoResizing", "glutVideoResize", "glutVideoPan", "glutForceJoystickFunc",
                "glutGetModeValues")
-FC = FREEGLUT_CONSTANTS
 GET_NAMES: dict[int, tuple] = {}
 for _name, _value in list(vars(C).items()) + list(FC.items()):
     if _name.startswith(("GLUT_INIT_", "GLUT_MULTISAMPLE", "GLUT_ACTION_ON", "GLUT_RENDERING", "GLUT_DIRECT_RENDERING",
@@ -919,6 +944,26 @@ for _name, _value in list(vars(C).items()) + list(FC.items()):
         GET_NAMES[_value] += (_name,)
 WINDOW_GEOMETRY = {C.GLUT_WINDOW_X, C.GLUT_WINDOW_Y, C.GLUT_WINDOW_WIDTH, C.GLUT_WINDOW_HEIGHT,
                    C.GLUT_WINDOW_PARENT, C.GLUT_WINDOW_NUM_CHILDREN, C.GLUT_WINDOW_CURSOR}
+
+
+# The calls that run the program's callbacks: errors from those must pass through untouched.
+RUNS_CALLBACKS = frozenset({"glutMainLoop", "glutMainLoopEvent", "glutDestroyWindow", "glutExit",
+                            "glutInit"})
+
+
+def _checked_arguments(method):
+    """`method`, raising ctypes.ArgumentError naming the call for arguments of the wrong type
+    (what PyOpenGL's ctypes wrappers raise), instead of an error from inside the runtime."""
+    import ctypes
+    import functools
+
+    @functools.wraps(method)
+    def call(*args):
+        try:
+            return method(*args)
+        except (TypeError, ValueError) as exc:
+            raise ctypes.ArgumentError(f"{method.__name__}{args!r}: {exc}") from None
+    return call
 
 
 def _unsupported(name: str):
@@ -1046,7 +1091,8 @@ def run_program(path, args=(), frames: int = 5, size: tuple[int, int] | None = N
         [root] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
     with tempfile.TemporaryDirectory(prefix="softrender-run-") as scratch:
         result = os.path.join(scratch, "result.npz")
-        command = [sys.executable, "-m", "softrender", "run-child", "--engine", engine,
+        entry = ["softrender", "run-child"] if engine == "softrender" else ["reference.glut"]
+        command = [sys.executable, "-m", *entry, "--engine", engine,
                    "--frames", str(int(frames)), "--time-limit", str(float(time_limit)),
                    "--result", result]
         if size:
@@ -1056,8 +1102,8 @@ def run_program(path, args=(), frames: int = 5, size: tuple[int, int] | None = N
             child = subprocess.run(command, env=env, capture_output=True, text=True,
                                    timeout=time_limit + STARTUP_ALLOWANCE_S)
         except subprocess.TimeoutExpired as expired:
-            output = (expired.stdout or "") + (expired.stderr or "") if isinstance(
-                expired.stdout, str) else ""
+            output = "".join(part.decode("utf-8", "replace") if isinstance(part, bytes)
+                             else part for part in (expired.stdout or "", expired.stderr or ""))
             return ProgramRun(engine, "timeout", f"killed after {expired.timeout:g} s (the "
                               f"program did not stop at its time limit)", output=output[-4000:])
         output = (child.stdout + child.stderr)[-4000:]
@@ -1072,8 +1118,9 @@ def run_program(path, args=(), frames: int = 5, size: tuple[int, int] | None = N
                       meta["error"], output)
 
 
-def child_main(argv: list[str]) -> int:
-    """`python -m softrender run-child ...`: one run of a program, written to --result."""
+def child_main(argv: list[str], install: Callable | None = None) -> int:
+    """One run of a program, written to --result: `python -m softrender run-child ...`, or for
+    Mesa `python -m reference.glut ...` (which passes its own `install`)."""
     import argparse
     import json
 
@@ -1087,7 +1134,7 @@ def child_main(argv: list[str]) -> int:
     parser.add_argument("args", nargs=argparse.REMAINDER)
     options = parser.parse_args(argv)
     settings = RunSettings(frames=options.frames, size=options.size)
-    runtime = install_engine(options.engine, settings)
+    runtime = (install or install_engine)(options.engine, settings)
     run = execute(options.program, options.args, runtime, options.time_limit, options.engine)
     meta = {"status": run.status, "message": run.message, "error": run.error,
             "frames": len(run.frames), "frame_times_ms": run.frame_times_ms}
@@ -1097,15 +1144,13 @@ def child_main(argv: list[str]) -> int:
 
 
 def install_engine(engine: str, settings: RunSettings) -> GlutRuntime:
-    """Make `import OpenGL...` reach `engine` in this process, and return its GLUT runtime with
-    `settings`. softrender: softrender.pyopengl.install(); Mesa: reference.glut.install()."""
-    if engine == "softrender":
-        from . import pyopengl
-        pyopengl.install()
-        runtime = _softrender_runtime()
-    else:
-        from reference import glut as mesa_glut
-        runtime = mesa_glut.install(engine)
+    """Make `import OpenGL...` reach softrender in this process (softrender.pyopengl.install())
+    and return its GLUT runtime with `settings`. (Mesa's twin is reference.glut.install_engine.)"""
+    if engine != "softrender":
+        raise ValueError(f"{engine} runs through reference.glut, in a process of its own")
+    from . import pyopengl
+    pyopengl.install()
+    runtime = _softrender_runtime()
     runtime.reset(settings)
     return runtime
 
