@@ -44,18 +44,17 @@ def summary(results: list[ClientResult]) -> dict:
 def write_frames(result: ClientResult, img_dir: Path, rel: str) -> list[dict[str, str]]:
     """PNGs of each frame on both engines and their difference; paths relative to the report."""
     out = []
-    test = result.test.frames if result.test is not None else None
-    ref = result.ref.frames if result.ref is not None else None
-    count = max(len(test) if test is not None else 0, len(ref) if ref is not None else 0)
+    test = result.test.frames if result.test is not None else []
+    ref = result.ref.frames if result.ref is not None else []
+    count = max(len(test), len(ref))
     for i in range(count):
         row: dict[str, str] = {}
         for kind, frames in (("softrender", test), ("llvmpipe", ref)):
-            if frames is not None and i < len(frames):
+            if i < len(frames):
                 f = scale_factor(*frames[i].shape[:2])
                 save_png(frames[i], img_dir / f"{i}_{kind}.png", f)
                 row[kind] = f"{rel}/{i}_{kind}.png"
-        if test is not None and ref is not None and i < min(len(test), len(ref)) \
-                and test[i].shape == ref[i].shape:
+        if i < min(len(test), len(ref)) and test[i].shape == ref[i].shape:
             diff = metrics.channel_diff(test[i], ref[i])
             save_png(diff_heatmap(diff), img_dir / f"{i}_diff.png", scale_factor(*diff.shape))
             row["difference"] = f"{rel}/{i}_diff.png"

@@ -4,7 +4,8 @@ on Mesa, frame against frame.
 run.sh fetches the demo's sdist from PyPI into ``.cache/pyopengl-demo`` (outside git); nothing of
 it is vendored. Each program runs once per engine through ``softrender.glut_runtime.run_program``,
 which gives every run a process of its own and a time limit, so a program that hangs or crashes
-costs only itself; the two engines run side by side. Frames are compared by the default pass rule of the scenes.
+costs only itself; the two engines run side by side. Frames are compared by the default pass rule
+of the scenes (``program_compare.compare_runs``).
 
 ``PROGRAMS`` is what a reading of each program says it needs; the runner does not trust it. A
 program is judged by what happens: it passes when every frame matches Mesa's; when Mesa itself
@@ -20,10 +21,9 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
+from softrender.glut_runtime import run_program
 
-from . import metrics
-from .scenes import DEFAULT_RULE
+from .program_compare import compare_runs
 
 DEMO_VERSION = "3.1.1"
 DEMO_DIR_NAME = f"PyOpenGL-Demo-{DEMO_VERSION}"
@@ -171,28 +171,26 @@ def discover() -> list[str]:
 
 @dataclass
 class ClientRun:
-    """What one engine made of one program: its frames, or why it gave none."""
+    """What one engine made of one program (the runtime's ProgramRun, timed)."""
     engine: str
-    status: str                           # "ok", "error", "timeout", "crash"
-    frames: np.ndarray | None = None      # (N, H, W, 4) uint8, rows bottom-up as GL reads them
-    error: str = ""                       # exception type and message (with the program's line)
+    status: str                           # the runtime's: "ok", "error" or "timeout"
+    frames: list = field(default_factory=list)   # (H, W, 4) uint8 each, rows bottom-up as GL reads them
+    error: str = ""                       # why it stopped, when not "ok" (the program's line included)
     seconds: float = 0.0
+
+    @property
+    def message(self) -> str:
+        return self.error or self.status
 
 
 def run_client(client: Client, engine: str, timeout_s: float = DEFAULT_TIMEOUT_S) -> ClientRun:
     """Run `client` on `engine` through the GLUT runtime, which gives each run a process of its own
     (its directory as cwd and sys.path[0], as the program's file names and imports assume)."""
     start = time.monotonic()
-    try:
-        from softrender.glut_runtime import run_program
-    except ImportError as exc:
-        return ClientRun(engine, "error", error="softrender.glut_runtime.run_program is missing "
-                         f"(the GLUT runtime of issue 10): {exc}")
     run = run_program(program_path(client), [], client.frames, client.size, engine=engine,
                       time_limit=timeout_s)
-    frames = np.stack(run.frames) if run.frames else None
     error = run.error or (run.message if run.status != "ok" else "")
-    return ClientRun(engine, run.status, frames, error, time.monotonic() - start)
+    return ClientRun(engine, run.status, list(run.frames), error, time.monotonic() - start)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -228,39 +226,23 @@ class ClientResult:
         return self.verdict in ("differs", "softrender-error")
 
 
-def compare_frames(test: np.ndarray, ref: np.ndarray) -> tuple[list[dict], int | None, str]:
-    """Per-frame metrics by the default rule, the first frame that breaks it, and why."""
-    rows, first, reason = [], None, ""
-    for i, (t, r) in enumerate(zip(test, ref)):
-        m = metrics.compare(t, r).metrics
-        broken = metrics.check_rule(m, DEFAULT_RULE, compare_depth=False)
-        rows.append({k: m[k] for k in ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff")})
-        if broken and first is None:
-            first, reason = i, f"frame {i}: " + ", ".join(broken)
-    if len(test) != len(ref) and first is None:
-        first = min(len(test), len(ref))
-        reason = f"softrender gave {len(test)} frames, Mesa {len(ref)}"
-    return rows, first, reason
-
-
 def judge(client: Client, test: ClientRun, ref: ClientRun) -> ClientResult:
-    if ref.status != "ok" or ref.frames is None or len(ref.frames) == 0:
-        why = ref.error or ref.status
-        return ClientResult(client, "mesa-failed", f"Mesa: {why}", test, ref)
-    if test.status != "ok" or test.frames is None:
+    if ref.status != "ok" or not ref.frames:
+        return ClientResult(client, "mesa-failed", f"Mesa: {ref.error or 'no frame'}", test, ref)
+    if test.status != "ok":
         text = f"softrender: {test.error or test.status}"
         call = missing_call(test.error)
         if client.needs:
             return ClientResult(client, "needs", f"needs {client.expected}; {text}", test, ref, call=call)
         return ClientResult(client, "softrender-error", text, test, ref, call=call)
-    if test.frames.shape[1:] != ref.frames.shape[1:]:
-        return ClientResult(client, "differs", f"frame size {test.frames.shape[1:3]} against Mesa's "
-                            f"{ref.frames.shape[1:3]}", test, ref)
-    rows, first, reason = compare_frames(test.frames, ref.frames)
-    verdict = "pass" if first is None else "differs"
-    if verdict == "pass" and client.needs:
+    comparison = compare_runs(test, ref)
+    rows = [{k: f["metrics"].get(k) for k in ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff")}
+            for f in comparison.frames]
+    reason = "; ".join(comparison.reasons)
+    if comparison.passed and client.needs:
         reason = f"runs although the table expected it to need {client.expected}"
-    return ClientResult(client, verdict, reason, test, ref, rows, first)
+    return ClientResult(client, "pass" if comparison.passed else "differs", reason, test, ref, rows,
+                        comparison.first_difference)
 
 
 def run_suite(names: list[str] | None = None, timeout_s: float = DEFAULT_TIMEOUT_S, progress=None) -> list[ClientResult]:

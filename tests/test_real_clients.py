@@ -71,7 +71,7 @@ def test_missing_call_names_what_softrender_lacks():
 def test_own_program_matches_mesa():
     [result] = clients.run_clients([own("glut_triangles.py", frames=3)])
     assert result.verdict == "pass", result.reason
-    assert len(result.ref.frames) == 3 and result.ref.frames.shape[1:] == (40, 48, 4)
+    assert len(result.ref.frames) == 3 and result.ref.frames[0].shape == (40, 48, 4)
     # The idle callback turns the triangles between frames: the frames show an animation.
     assert (result.ref.frames[0] != result.ref.frames[2]).any()
 
