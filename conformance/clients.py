@@ -71,8 +71,10 @@ def _c(path: str, frames: int = 2, size: tuple[int, int] = (64, 64), notes: str 
     return path, Client(path, frames, size, notes, needs)
 
 
-# The 59 programs of the sdist that call glutMainLoop. frames: single-buffered programs draw once
-# (a frame is the display callback's glFlush); animated ones run a few idle or timer steps.
+# The 59 programs of the sdist that call glutMainLoop. Four draw random numbers (glutplane, lesson19,
+# dots, texturedQuad): their frames match only where both engines' runs seed random and numpy.random
+# alike, which the GLUT runtime's child process does not do yet. frames: single-buffered programs
+# draw once (a frame is the display callback's glFlush); animated ones run a few idle or timer steps.
 PROGRAMS: dict[str, Client] = dict([
     # redbook: the OpenGL Programming Guide's examples
     _c("redbook/hello.py", 1, notes="white rectangle, glOrtho"),
@@ -98,7 +100,7 @@ PROGRAMS: dict[str, Client] = dict([
     _c("NeHe/lesson13.py", 1, notes="wglUseFontBitmaps", needs=("wgl",)),
     _c("NeHe/lesson16.py", 2, notes="fog on a textured cube"),
     _c("NeHe/lesson18.py", 2, notes="quadrics and glutSolidTeapot", needs=("quadrics",)),
-    _c("NeHe/lesson19.py", 2, notes="particles: blending, glTexCoord2d, myfire.jpg"),
+    _c("NeHe/lesson19.py", 2, notes="particles from random(): blending, glTexCoord2d, myfire.jpg"),
     _c("NeHe/lesson23.py", 2, notes="sphere mapping on quadrics", needs=("quadrics",)),
     _c("NeHe/lesson26.py", 2, notes="stencil reflection, clip plane, gluSphere", needs=("quadrics",)),
     _c("NeHe/lesson41.py", 2, notes="OpenGL.GL.EXT.fog_coord, glFogCoordfEXT"),
@@ -109,7 +111,7 @@ PROGRAMS: dict[str, Client] = dict([
     _c("NeHe/lesson48/NeHeGL.py", 2, notes="ArcBall: gluSphere, gluCylinder", needs=("quadrics",)),
     # GLUT examples
     _c("GLUT/gears.py", 3, notes="display lists of glBegin quads; rotation from time.time()"),
-    _c("GLUT/glutplane.py", 3, notes="menus, random planes (random seeded alike on both engines)"),
+    _c("GLUT/glutplane.py", 3, notes="menus, planes placed by random()"),
     _c("GLUT/gluttimerfunc_testCase.py", 3, notes="glutTimerFunc, glutBitmapCharacter, OpenGL._bytes"),
     _c("GLUT/molehill.py", 1, notes="gluNurbsSurface in a display list", needs=("nurbs",)),
     _c("GLUT/shader_test.py", 2, notes="OpenGL.GL.shaders", needs=("glsl",)),
@@ -121,7 +123,7 @@ PROGRAMS: dict[str, Client] = dict([
     _c("GLUT/tom/lorentz.py", 2, notes="a display list of a line strip"),
     _c("GLUT/tom/text.py", 2, notes="logo.py's display list, lit"),
     # da, proesch
-    _c("da/dots.py", 2, notes="glVertexPointerd, glDrawArrays of points"),
+    _c("da/dots.py", 2, notes="glVertexPointerd, glDrawArrays of points from numpy.random"),
     _c("proesch/bezier/bezier.py", 2, notes="a Bezier patch", needs=("evaluators",)),
     _c("proesch/colorCube/colorCube.py", 2, notes="glVertexPointer, glColorPointer, glDrawElements from array.array"),
     _c("proesch/interactionMatrix/interactionPot.py", 1, notes="glutSolidTeapot, glRasterPos3f, glutBitmapCharacter"),
@@ -133,7 +135,7 @@ PROGRAMS: dict[str, Client] = dict([
     _c("proesch/simple/simpleAnimation.py", 3, notes="idle rotation, time.sleep"),
     _c("proesch/simple/simpleInteraction.py", 1, notes="menus and sub-menus, mouse and motion callbacks"),
     _c("proesch/simple/simpleQuad.py", 1, notes="one quad, glFlush"),
-    _c("proesch/simpleTexture/texturedQuad.py", 1, notes="a random texture from array.array"),
+    _c("proesch/simpleTexture/texturedQuad.py", 1, notes="a texture of random() values from array.array"),
     _c("proesch/stereo/stereoDemo.py", 2, notes="stereo camera, glutSolidTeapot", needs=("stereo",)),
     _c("GLE/maintest.py", 1, notes="GLE extrusions", needs=("gle",)),
     _c("../py2exe-example/shader_test.py", 2, notes="a copy of GLUT/shader_test.py", needs=("glsl",)),
@@ -177,6 +179,7 @@ class ClientRun:
     frames: list = field(default_factory=list)   # (H, W, 4) uint8 each, rows bottom-up as GL reads them
     error: str = ""                       # why it stopped, when not "ok" (the program's line included)
     seconds: float = 0.0
+    ended: str = ""                       # how the run ended, in the runtime's words
 
     @property
     def message(self) -> str:
@@ -190,13 +193,14 @@ def run_client(client: Client, engine: str, timeout_s: float = DEFAULT_TIMEOUT_S
     run = run_program(program_path(client), [], client.frames, client.size, engine=engine,
                       time_limit=timeout_s)
     error = run.error or (run.message if run.status != "ok" else "")
-    return ClientRun(engine, run.status, list(run.frames), error, time.monotonic() - start)
+    return ClientRun(engine, run.status, list(run.frames), error, time.monotonic() - start, run.message)
 
 
 # ---------------------------------------------------------------------------------------------
 # judging
 
 IMPORT_NAME = re.compile(r"cannot import name '(\w+)' from '([\w.]+)'")
+UNDEFINED_NAME = re.compile(r"(?:name|module named) '([\w.]+)'")
 CALL_NAME = re.compile(r"\b(?:glut|glu|gl|wgl|glX)[A-Z][A-Za-z0-9_]*\b|\bOpenGL(?:\.[A-Za-z_][A-Za-z0-9_]*)+")
 
 
@@ -205,6 +209,9 @@ def missing_call(error: str) -> str:
     imported = IMPORT_NAME.search(error)
     if imported:
         return f"{imported.group(2)}.{imported.group(1)}"
+    undefined = UNDEFINED_NAME.search(error)
+    if undefined:
+        return undefined.group(1)
     match = CALL_NAME.search(error)
     return match.group(0) if match else ""
 
@@ -228,9 +235,9 @@ class ClientResult:
 
 def judge(client: Client, test: ClientRun, ref: ClientRun) -> ClientResult:
     if ref.status != "ok" or not ref.frames:
-        return ClientResult(client, "mesa-failed", f"Mesa: {ref.error or 'no frame'}", test, ref)
-    if test.status != "ok":
-        text = f"softrender: {test.error or test.status}"
+        return ClientResult(client, "mesa-failed", f"Mesa: {ref.error or 'no frame: ' + ref.ended}", test, ref)
+    if test.status != "ok" or not test.frames:
+        text = f"softrender: {test.error or 'no frame: ' + test.ended}"
         call = missing_call(test.error)
         if client.needs:
             return ClientResult(client, "needs", f"needs {client.expected}; {text}", test, ref, call=call)

@@ -3,9 +3,9 @@ default rule (conformance/clients.py).
 
 The programs of PyOpenGL-Demo 3.1.1 come from PyPI through run.sh's set-up; without them those
 tests skip and say so. The harness itself is checked with this suite's own programs
-(tests/programs/glut_*.py). Everything here waits on the GLUT runtime of issue 10
-(softrender.glut_runtime.run_program, with reference/glut.py for Mesa); the demo programs also on
-the PyOpenGL surface (OpenGL.constants, glHint...) and GLUT geometry (glutWireCube).
+(tests/programs/glut_*.py) through the GLUT runtime (softrender.glut_runtime.run_program, with
+reference/glut.py for Mesa). Of the demo programs, redbook/cube.py waits on GLUT geometry
+(glutWireCube); the others pass with the GLUT runtime alone.
 """
 from __future__ import annotations
 
@@ -66,6 +66,8 @@ def test_missing_call_names_what_softrender_lacks():
     assert clients.missing_call("ImportError: cannot import name 'GLfloat_3' from 'OpenGL.arrays' "
                                 "(/x/y.py)") == "OpenGL.arrays.GLfloat_3"
     assert clients.missing_call("ModuleNotFoundError: No module named 'OpenGL.GLE'") == "OpenGL.GLE"
+    assert clients.missing_call("NameError: name 'GLfloat_3' is not defined (at checker.py line 28)") \
+        == "GLfloat_3"
 
 
 def test_own_program_matches_mesa():
