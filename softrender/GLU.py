@@ -1,5 +1,7 @@
 """softrender.GLU: the GLU utility calls, built as libGLU builds them (double precision, then
 multiplied into the current matrix as glMultMatrixd does)."""
+import numpy as np
+
 from . import GL
 from . import constants as C
 from .constants import *  # noqa: F401,F403
@@ -27,13 +29,12 @@ def gluPerspective(fovy, aspect, zNear, zFar):
     m[10] = -(float(zFar) + float(zNear)) / delta_z
     m[11] = -1.0
     m[14] = -2 * float(zNear) * float(zFar) / delta_z
-    GL.glMultMatrixd(m)
+    GL.glMultMatrixd(np.array(m, dtype=np.float64))   # an array: no copy under ERROR_ON_COPY
 
 
 def gluLookAt(eyex, eyey, eyez, centerx, centery, centerz, upx, upy, upz):
     """libGLU's gluLookAt: the basis in float (forward, side = forward x up, up = side x forward),
     multiplied in with glMultMatrixf, then glTranslated(-eye)."""
-    import numpy as np
     f32 = np.float32
     forward = [f32(float(centerx) - float(eyex)), f32(float(centery) - float(eyey)),
                f32(float(centerz) - float(eyez))]
@@ -56,7 +57,7 @@ def gluLookAt(eyex, eyey, eyez, centerx, centery, centerz, upx, upy, upz):
         m[4 * k + 0] = float(side[k])
         m[4 * k + 1] = float(up[k])
         m[4 * k + 2] = float(-forward[k])
-    GL.glMultMatrixf(m)
+    GL.glMultMatrixf(np.array(m, dtype=np.float32))   # an array: no copy under ERROR_ON_COPY
     GL.glTranslated(-float(eyex), -float(eyey), -float(eyez))
 
 

@@ -336,8 +336,12 @@ def test_glu_projection_and_strings_match_mesa():
 COPY_CALLS = """
 import numpy as np
 def run(GL):
+    from OpenGL import GLU
     out = []
     for label, call in (("glColor3fv list", lambda: GL.glColor3fv([1, 2, 3])),
+                        ("gluPerspective", lambda: GLU.gluPerspective(45.0, 1.5, 0.25, 200.0)),
+                        ("gluLookAt", lambda: GLU.gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0)),
+                        ("gluOrtho2D", lambda: GLU.gluOrtho2D(0, 1, 0, 1)),
                         ("glVertex3fv tuple", lambda: GL.glVertex3fv((1.0, 2.0, 3.0))),
                         ("glLightfv float32", lambda: GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, np.ones(4, np.float32))),
                         ("glVertexPointer float64 as GL_FLOAT", lambda: GL.glVertexPointer(3, GL.GL_FLOAT, 0, np.ones((3, 3)))),
@@ -372,4 +376,5 @@ softrender.Context(8, 8).make_current()
 def test_error_on_copy_as_pyopengl():
     mesa = _child(COPY_ON_MESA)
     assert ["glColor3fv list", "CopyError"] in mesa and ["glLightfv float32", "ok"] in mesa
+    assert ["gluPerspective", "ok"] in mesa and ["gluLookAt", "ok"] in mesa
     assert _child(COPY_ON_SOFTRENDER) == mesa
