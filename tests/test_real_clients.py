@@ -4,8 +4,7 @@ default rule (conformance/clients.py).
 The programs of PyOpenGL-Demo 3.1.1 come from PyPI through run.sh's set-up; without them those
 tests skip and say so. The harness itself is checked with this suite's own programs
 (tests/programs/glut_*.py) through the GLUT runtime (softrender.glut_runtime.run_program, with
-reference/glut.py for Mesa). Of the demo programs, redbook/cube.py waits on GLUT geometry
-(glutWireCube); the others pass with the GLUT runtime alone.
+reference/glut.py for Mesa).
 """
 from __future__ import annotations
 
@@ -18,9 +17,13 @@ from conformance.clients import Client
 
 PROGRAMS_DIR = Path(__file__).resolve().parent / "programs"
 
-# Should pass once issue 10 has landed: they need nothing of another issue.
+# Need nothing of another issue: each part of issue 10 is in one of them (GLUT/gears.py: display
+# lists; redbook/teapots.py: the teapot, in lists; GLUT/tom/text.py: bitmap fonts in lists;
+# GLUT/tom/cone.py: OpenGL.ERROR_ON_COPY, GLfloat_4 and glutSolidCone; NeHe/lesson6.py: a texture
+# loaded from the program's own folder).
 PASSING = ["redbook/hello.py", "redbook/cube.py", "NeHe/lesson1.py", "NeHe/lesson2.py",
-           "NeHe/lesson3.py", "NeHe/lesson4.py", "NeHe/lesson5.py"]
+           "NeHe/lesson3.py", "NeHe/lesson4.py", "NeHe/lesson5.py", "NeHe/lesson6.py",
+           "GLUT/gears.py", "redbook/teapots.py", "GLUT/tom/text.py", "GLUT/tom/cone.py"]
 # Need issue 12 (evaluators; GLU quadrics): softrender must stop on the call by name, not crash.
 NEED_OTHER_ISSUE = {"proesch/bezier/bezier.py": ("glMap2f", "glMapGrid2f", "glEvalMesh2"),
                     "NeHe/lesson18.py": ("gluNewQuadric", "gluQuadricNormals", "gluQuadricTexture",
