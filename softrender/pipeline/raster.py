@@ -318,9 +318,13 @@ def _textured(key, floats, t, interp, px, py_down, r, g, b, a, tex_ints, tex_flo
 
 
 @kernel(inline="always")
-def _depth_span(zspan, zo, zdx, zdy, zoff, py_down, lo, hi):
-    """Depth for a whole span first (with the polygon offset, 0 without): a loop without
-    branches, which the compiler runs several pixels at a time."""
+def _depth_span(zspan, floats, t, py_down, lo, hi):
+    """Triangle t's depth for a whole span first (with the polygon offset, 0 without): a loop
+    without branches, which the compiler runs several pixels at a time."""
+    zo = np.float32(floats[t, F_Z])
+    zdx = np.float32(floats[t, F_Z + 1])
+    zdy = np.float32(floats[t, F_Z + 2])
+    zoff = np.float32(floats[t, F_ZOFF])
     for i in range(hi - lo + 1):
         z = fma32_fast(zdy, py_down, fma32_fast(zdx, np.float32(lo + i), zo))
         zspan[i] = depth_to_fixed(np.float32(z + zoff))
@@ -365,16 +369,12 @@ def _band_kernel(key: FragmentKey):
         for t in range(rows.shape[0]):
             if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
                 continue
-            zo = np.float32(floats[t, F_Z])
-            zdx = np.float32(floats[t, F_Z + 1])
-            zdy = np.float32(floats[t, F_Z + 2])
-            zoff = np.float32(floats[t, F_ZOFF])
             for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
                 lo, hi = _row_span(ints, t, py)
                 if lo > hi:
                     continue
                 if tests:
-                    _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
+                    _depth_span(zspan, floats, t, np.float32(height - 1 - py), lo, hi)
                 for px in range(lo, hi + 1):
                     if stipple_on:
                         if not stipple[py & 31, px & 31]:
@@ -410,17 +410,13 @@ def _band_kernel(key: FragmentKey):
         for t in range(rows.shape[0]):
             if rows[t, 1] < y_lo or rows[t, 0] >= y_hi:
                 continue
-            zo = np.float32(floats[t, F_Z])
-            zdx = np.float32(floats[t, F_Z + 1])
-            zdy = np.float32(floats[t, F_Z + 2])
-            zoff = np.float32(floats[t, F_ZOFF])
             for py in range(max(rows[t, 0], y_lo), min(rows[t, 1], y_hi - 1) + 1):
                 lo, hi = _row_span(ints, t, py)
                 if lo > hi:
                     continue
                 orow = owner[py]
                 if tests:
-                    _depth_span(zspan, zo, zdx, zdy, zoff, np.float32(height - 1 - py), lo, hi)
+                    _depth_span(zspan, floats, t, np.float32(height - 1 - py), lo, hi)
                 passed = False
                 for px in range(lo, hi + 1):
                     if stipple_on:
