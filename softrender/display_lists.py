@@ -194,9 +194,9 @@ class Compilation:
             func = func.unconverted
         args = tuple(_snapshot(a) for a in args)
         if name in _READS_ARRAYS:
-            op = (_with_arrays, (_client_arrays(self.ctx.state), func, args))
+            op = (_with_state, (_client_arrays(self.ctx.state), func, args))
         elif _UNPACKS_PIXELS.match(name):
-            op = (_with_unpacking, (copy.copy(self.ctx.state.unpack), func, args))
+            op = (_with_state, ({"unpack": copy.copy(self.ctx.state.unpack)}, func, args))
         else:
             op = (func, args)
         self.ops.append(op)
@@ -304,29 +304,22 @@ def _client_arrays(state):
         if pointer.data is not None:
             kept.data = _snapshot(pointer.data)
         pointers[key] = kept
-    return set(state.client_enabled), pointers
+    return {"client_enabled": set(state.client_enabled), "pointers": pointers}
 
 
-def _with_arrays(arrays, func, args):
-    """Run a vertex-array call on the client arrays it was compiled with."""
+def _with_state(kept: dict, func, args):
+    """Run a compiled call on the state it was compiled with (State fields: the client arrays of
+    a vertex-array call, the glPixelStore unpack state of a pixel-unpacking one), then put the
+    current values back."""
     state = _context._current.state
-    saved = state.client_enabled, state.pointers
-    state.client_enabled, state.pointers = set(arrays[0]), dict(arrays[1])
+    saved = {name: getattr(state, name) for name in kept}
+    for name, value in kept.items():
+        setattr(state, name, copy.copy(value))     # a copy: the call may change it
     try:
         return func(*args)
     finally:
-        state.client_enabled, state.pointers = saved
-
-
-def _with_unpacking(unpack, func, args):
-    """Run a pixel-unpacking call under the glPixelStore unpack state it was compiled with."""
-    state = _context._current.state
-    saved = state.unpack
-    state.unpack = copy.copy(unpack)
-    try:
-        return func(*args)
-    finally:
-        state.unpack = saved
+        for name, value in saved.items():
+            setattr(state, name, value)
 
 
 def compiling_form(name, func):
