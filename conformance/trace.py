@@ -7,9 +7,13 @@ A trace is a JSON-lines file a person can read:
     {"call": "glClearColor", "args": [0.0, 0.0, 0.0, 1.0]}
     {"call": "glVertexPointer", "args": [3, 5126, 0, {"ndarray": {"dtype": "float32", "shape": [3, 3], "data": [...]}}]}
 
-Arguments are JSON numbers, strings, lists, or one of three tagged objects:
-``{"ndarray": {dtype, shape, data}}`` for numpy arrays, ``{"bytes": base64}`` for byte strings and
-``{"float": "nan" | "inf" | "-inf"}`` for the floats JSON cannot spell.
+Arguments are JSON numbers, strings, lists, or one of five tagged objects:
+``{"ndarray": {dtype, shape, data}}`` for numpy arrays, ``{"bytes": base64}`` for byte strings,
+``{"float": "nan" | "inf" | "-inf"}`` for the floats JSON cannot spell, ``{"handle": k}`` for the
+object the k-th object-making call of the trace returned (gluNewQuadric, gluNewTess,
+gluNewNurbsRenderer: OBJECT_MAKERS) and ``{"callback": name}`` for a function handed to a
+callback-taking call (gluTessCallback...): a GL/GLU/GLUT function of the replaying engine by its
+name, or a callback registered in conformance/callbacks.py.
 
 The header's "framebuffer" gives the bits of the buffers every engine's context gets (absent: the
 default, conformance.scenes.DEFAULT_FRAMEBUFFER).
@@ -34,6 +38,22 @@ from .scenes import DEFAULT_FRAMEBUFFER, framebuffer_config
 
 FORMAT = "softrender-trace"
 VERSION = 1
+
+
+# Calls that return an object later calls take (a handle in the trace).
+OBJECT_MAKERS = frozenset({"gluNewQuadric", "gluNewTess", "gluNewNurbsRenderer"})
+
+
+@dataclass(frozen=True)
+class Handle:
+    """The object returned by the trace's k-th OBJECT_MAKERS call (counted from 0)."""
+    index: int
+
+
+@dataclass(frozen=True)
+class CallbackRef:
+    """A callback by name: an engine function (glVertex3dv) or one of conformance/callbacks.py."""
+    name: str
 
 
 class TraceError(ValueError):
@@ -89,6 +109,13 @@ def encode_arg(value: Any) -> Any:
         return value
     if isinstance(value, (list, tuple)):
         return [encode_arg(v) for v in value]
+    if isinstance(value, Handle):
+        return {"handle": value.index}
+    if isinstance(value, CallbackRef):
+        return {"callback": value.name}
+    callback_name = getattr(value, "trace_callback", None)
+    if callback_name is not None:       # a recording namespace's function handed over as a callback
+        return {"callback": callback_name}
     raise TypeError(f"cannot record an argument of type {type(value).__name__}")
 
 
@@ -104,6 +131,12 @@ def decode_arg(value: Any) -> Any:
             return base64.b64decode(value["bytes"])
         if "float" in value:
             return float(value["float"])
+        if "handle" in value:
+            return Handle(int(value["handle"]))
+        if "callback" in value:
+            if not isinstance(value["callback"], str) or not value["callback"].isidentifier():
+                raise ValueError(f"callback name {value['callback']!r} is not an identifier")
+            return CallbackRef(value["callback"])
         raise ValueError(f"unknown tagged argument {sorted(value)}")
     return value
 
@@ -171,8 +204,11 @@ class _RecordingNamespace:
 
         def record(*args):
             calls.append((name, args))
+            if name in OBJECT_MAKERS:
+                return Handle(sum(1 for call, _ in calls if call in OBJECT_MAKERS) - 1)
 
         record.__name__ = name
+        record.trace_callback = name    # handed to a callback-taking call, it is recorded by name
         return record
 
 
@@ -192,13 +228,42 @@ def record(scene_func: Callable, scene: str, feature: str, width: int, height: i
 # ---------------------------------------------------------------------------------------------
 # replay
 
+def _namespace_for(name: str, gl: Any, glu: Any, glut: Any) -> Any:
+    return glut if name.startswith("glut") else glu if name.startswith("glu") else gl
+
+
 def bind(trace: Trace, gl: Any, glu: Any, glut: Any = None) -> list[tuple[int, str, Callable | None, tuple]]:
-    """Resolve each call to a function of the engine's namespaces (None where it has none)."""
+    """Resolve each call to a function of the engine's namespaces (None where it has none).
+
+    Objects (Handle) are this replay's own: a maker call's result is kept, and the calls that take
+    it get it when they run. Callbacks (CallbackRef) become the engine's function of that name or
+    the registered callback made for this engine."""
+    from . import callbacks
+
+    made: list[Any] = []                 # this replay's objects, in the order the makers ran
     bound = []
     for index, (name, args) in enumerate(trace.calls):
-        namespace = glut if name.startswith("glut") else glu if name.startswith("glu") else gl
-        bound.append((index, name, getattr(namespace, name, None), args))
+        func = getattr(_namespace_for(name, gl, glu, glut), name, None)
+        args = tuple(callbacks.resolve(a.name, gl, glu, glut) if isinstance(a, CallbackRef) else a
+                     for a in args)
+        if func and name in OBJECT_MAKERS:
+            func = _keeping_result(func, made)
+        if func and any(isinstance(a, Handle) for a in args):
+            func = _with_objects(func, made)
+        bound.append((index, name, func, args))
     return bound
+
+
+def _keeping_result(func: Callable, made: list) -> Callable:
+    def make(*args):
+        made.append(func(*args))
+    return make
+
+
+def _with_objects(func: Callable, made: list) -> Callable:
+    def call(*args):
+        return func(*(made[a.index] if isinstance(a, Handle) else a for a in args))
+    return call
 
 
 def to_jsonable(value: Any) -> Any:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from conformance.trace import load, record
+from conformance.trace import CallbackRef, load, record
 
 
 def _upload_forms(gl, glu, glut):
@@ -34,3 +34,40 @@ def test_texture_image_forms_round_trip(tmp_path):
     assert big_endian.tobytes() == (image.astype(np.uint16) * 257 + 1).astype(">u2").tobytes()
     assert strided.dtype == np.float32 and strided.shape == (2, 2, 4)
     assert np.array_equal(strided, (image / 255.0).astype(np.float32)[:, ::2])
+
+
+def _objects_and_callbacks(gl, glu, glut):
+    first, second = glu.gluNewQuadric(), glu.gluNewTess()
+    glu.gluQuadricDrawStyle(first, glu.GLU_LINE)
+    glu.gluTessCallback(second, glu.GLU_TESS_VERTEX, gl.glVertex3dv)
+    glu.gluTessCallback(second, glu.GLU_TESS_COMBINE, CallbackRef("nowhere_registered"))
+
+
+def test_objects_and_callbacks_bind_per_replay(tmp_path):
+    """A maker call's result reaches the calls that take it as a handle, in each replay anew; an
+    engine function handed over as a callback comes back as that engine's own function."""
+    import types
+    import pytest
+    from conformance.trace import Handle, bind, run_bound
+
+    recorded = record(_objects_and_callbacks, "objects", "glu", 8, 8)
+    recorded.save(tmp_path / "objects.jsonl")
+    calls = load(tmp_path / "objects.jsonl").calls
+    assert calls[2] == ("gluQuadricDrawStyle", (Handle(0), 100011))
+    assert calls[3][1][0] == Handle(1) and calls[3][1][2] == CallbackRef("glVertex3dv")
+
+    received = []
+    gl = types.SimpleNamespace(glVertex3dv=lambda v: None)
+    glu = types.SimpleNamespace(gluNewQuadric=object, gluNewTess=object,
+                                gluQuadricDrawStyle=lambda q, s: received.append(q),
+                                gluTessCallback=lambda t, w, f: received.append((t, f)))
+    with pytest.raises(ValueError, match="nowhere_registered"):
+        bind(load(tmp_path / "objects.jsonl"), gl, glu)
+    calls.pop()
+    replay = type(recorded)("objects", "glu", 8, 8, calls=calls)
+    for _ in range(2):
+        received.clear()
+        assert run_bound(bind(replay, gl, glu)) == []
+        quadric, (tess, vertex) = received
+        assert type(quadric) is object and type(tess) is object and quadric is not tess
+        assert vertex is gl.glVertex3dv

@@ -1,0 +1,34 @@
+"""Callbacks a trace can name: what a scene hands to a callback-taking GLU call (the tessellator's
+combine, a NURBS or quadric error callback) when no engine function of that name will do.
+
+A trace stores a callback by name ({"callback": name}). On replay, `resolve` turns the name into a
+function for that engine: first an engine function of that name (glVertex3dv, glBegin), else a
+factory registered here with @callback(name), called with the engine's namespaces. Scenes pass
+`CallbackRef(name)` (conformance.trace) for a registered one, or `gl.glVertex3dv` for an engine's.
+"""
+from __future__ import annotations
+
+from typing import Any, Callable
+
+_FACTORIES: dict[str, Callable[..., Callable]] = {}
+
+
+def callback(name: str):
+    """Register `factory(gl, glu, glut) -> function` as the callback called `name`."""
+    def register(factory):
+        if name in _FACTORIES:
+            raise ValueError(f"callback {name!r} registered twice")
+        _FACTORIES[name] = factory
+        return factory
+    return register
+
+
+def resolve(name: str, gl: Any, glu: Any, glut: Any) -> Callable:
+    if name in _FACTORIES:
+        return _FACTORIES[name](gl, glu, glut)
+    namespace = glut if name.startswith("glut") else glu if name.startswith("glu") else gl
+    func = getattr(namespace, name, None) if name.startswith("gl") else None
+    if func is None:
+        raise ValueError(f"the trace names callback {name!r}, which is neither an engine function "
+                         f"nor registered in conformance/callbacks.py")
+    return func
