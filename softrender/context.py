@@ -187,6 +187,8 @@ class Context:
         # Lists running (glCallList depth): Mesa draws a list's glBegin/glEnd blocks through its
         # display-list vertex store, which makes GL_QUADS indexed triangles (their split differs)
         self.list_depth = 0
+        # softrender.pick's FrameRecorder while picking is enabled (None: nothing is kept)
+        self.pick_recorder = None
         self._sink_layout = (False, True)
         self._reset_batch()
 

@@ -103,7 +103,7 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         else:
             if sizes is None:
                 sizes = point_sizes(state, positions, state.stacks[C.GL_MODELVIEW].top)
-            _points(state, vertices, points[first:end], sizes, bounds, fb, fragment)
+            _points(ctx, vertices, points[first:end], sizes, bounds, fb, fragment)
 
 
 def _user_planes(state, projection, clip, codes):
@@ -296,21 +296,24 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
         return
     cull, offset = _cull_and_offset(state)
     if edges is None:
-        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
+        _draw_triangles(ctx, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
         return
     for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, masks, fb.height):
         if kind == TRIANGLES:
             # culled and offset per vertex by the draw stages already, as in Mesa
-            _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET,
+            _draw_triangles(ctx, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET,
                             constant_colour)
         elif kind == LINES:   # polygon edges: not stippled (as a gap: Mesa's stipple stage follows)
             _draw_lines(ctx, piece_win, piece_vary, piece, NO_STIPPLE, NO_RESETS, bounds, fb, fragment)
         else:
             size = point_sizes(state, piece_win[:0, :3], state.stacks[C.GL_MODELVIEW].top)[:1]
-            _draw_points(state, piece_win[piece], piece_vary[piece], size, bounds, fb, fragment)
+            _draw_points(ctx, piece_win[piece], piece_vary[piece], size, bounds, fb, fragment)
 
 
-def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False):
+def _draw_triangles(ctx, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False):
+    state = ctx.state
+    if ctx.pick_recorder is not None:       # softrender.pick: the frame keeps what is drawn
+        ctx.pick_recorder.triangles(win, tris, culled_here=cull != 0)
     persp = bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, np.ascontiguousarray(vary), persp, bounds, fb,
                      fragment, state.polygon.stipple, cull, offset,
@@ -364,6 +367,8 @@ def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment
 def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
     # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
     # clipped away goes on from where the previous stippled line stopped
+    if ctx.pick_recorder is not None:
+        ctx.pick_recorder.lines(win, segs)
     smooth = int(C.GL_LINE_SMOOTH in ctx.state.enabled)
     ctx.stipple_counter = raster_lines(win, vary, np.ascontiguousarray(segs), 0,
                                        float(ctx.state.line_width), smooth, stipple, resets,
@@ -371,15 +376,18 @@ def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
                                        getattr(ctx, "stipple_counter", 0))
 
 
-def _points(state, vertices, points, sizes, bounds, fb, fragment):
+def _points(ctx, vertices, points, sizes, bounds, fb, fragment):
     """A point is kept or dropped whole, on its centre (by the frustum and the user planes)."""
     _, win, codes, vary = vertices
     inside = points[codes[points] == 0]
     if len(inside):
         sizes = np.concatenate([sizes[:1], sizes[1:][inside]]) if len(sizes) > 1 else sizes
-        _draw_points(state, win[inside], vary[inside], sizes, bounds, fb, fragment)
+        _draw_points(ctx, win[inside], vary[inside], sizes, bounds, fb, fragment)
 
 
-def _draw_points(state, win, vary, sizes, bounds, fb, fragment):
+def _draw_points(ctx, win, vary, sizes, bounds, fb, fragment):
+    state = ctx.state
+    if ctx.pick_recorder is not None:
+        ctx.pick_recorder.points(win)
     raster_points(win, np.ascontiguousarray(vary), sizes, int(C.GL_POINT_SMOOTH in state.enabled),
                   fb.color32, fb.depth, line_point_ops(fragment, fb), bounds)
