@@ -1589,6 +1589,8 @@ from .gl_texcoord_calls import *  # noqa: F401,F403,E402
 from .gl_texture_calls import *  # noqa: F401,F403,E402
 # The pixel path: raster position, bitmaps, pixel rectangles, zoom
 from .gl_pixel_calls import *  # noqa: F401,F403,E402
+# Render modes: selection, the name stack, feedback
+from .gl_select_calls import *  # noqa: F401,F403,E402
 
 # glColor's integer forms, glIndex, transpose matrices, the index and interleaved arrays, the
 # multiple and range draws, PyOpenGL's convenience names

@@ -11,6 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from .lighting import N_LIGHTS, LightingState
+from .select import SelectState
 from .texture import MAX_TEXTURE_UNITS, TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS, TextureState
 
 # Capabilities glEnable accepts (OpenGL 1.x). Those the pipeline does not act on yet are still
@@ -247,8 +248,8 @@ class State:
         self.evaluators = SimpleNamespace(grid1_domain=(0.0, 1.0), grid1_segments=(1,),
                                           grid2_domain=(0.0, 1.0, 0.0, 1.0), grid2_segments=(1, 1))
         self.lists = SimpleNamespace(mode=(0,), base=(0,), index=(0,))
-        self.select = SimpleNamespace(render_mode=(C.GL_RENDER,), feedback_size=(0,),
-                                      feedback_type=(C.GL_2D,), selection_size=(0,), name_stack_depth=(0,))
+        # render mode, name stack, selection and feedback buffers (state/select.py)
+        self.select = SelectState()
 
     @property
     def stack(self) -> MatrixStack:
