@@ -115,8 +115,8 @@ def glClear(mask):
     if mask & ~CLEAR_BITS:
         return _error(ctx, GL_INVALID_VALUE, glClear, (mask,))
     pixel_path.flush_bitmaps(ctx)
-    if ctx.pick_recorder is not None:      # a clear starts softrender.pick's next frame
-        ctx.pick_recorder.new_frame()
+    if ctx.pick_recorder is not None and ctx.state.select.render_mode == C.GL_RENDER:
+        ctx.pick_recorder.new_frame()      # a clear starts softrender.pick's next frame
     state, fb = ctx.state, ctx.framebuffer
     # Mesa clears the draw buffer's bounds: the scissor box while the scissor test is on, each
     # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).

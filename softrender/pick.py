@@ -12,17 +12,14 @@ from what the frame drew, with no second render (select mode's answer without it
 While picking is enabled (`enable`), the pipeline hands the recorder every primitive it gives the
 rasterizers, as they get it: after clipping (frustum and user planes), in window coordinates,
 triangles culled as drawn, polygon mode GL_LINE / GL_POINT already turned into edges or corners.
-Each primitive is kept with the name stack in effect when it was drawn. The name calls act on the
-recorder's own copy of the name stack in every render mode (GL ignores them outside GL_SELECT, and
-so do its queries: GL_NAME_STACK_DEPTH still answers GL's), with select mode's rules: a call that
-select mode refuses (glLoadName or glPopName on an empty stack, glPushName on a full one) changes
-nothing, and leaving GL_SELECT empties the stack. A name call flushes the batch while picking is
-enabled, so that the vertices before it keep the old names. Disabled, none of this exists: the draw
-path tests one attribute per draw.
+Each primitive is kept with the name stack in effect when it was drawn: `state.select.drawn_names`,
+the stack as the program's name calls build it in every render mode (GL ignores them outside
+GL_SELECT, and so do its queries; see softrender/state/select.py). Disabled, none of this exists:
+the draw path tests one attribute per draw.
 
-A frame begins at each glClear (of any buffer, in render mode): raycast looks at what was drawn
+A frame begins at each glClear (of any buffer) in GL_RENDER mode: raycast looks at what was drawn
 since the last clear, which is what a window shows after its swap. `new_frame` starts one by hand.
-Draws in GL_SELECT or GL_FEEDBACK mode reach no rasterizer, so they are not part of any frame.
+Draws in GL_SELECT or GL_FEEDBACK mode are not part of any frame (they draw nothing).
 
 The ray through window position (x, y) is the un-projection of its near and far points (x, y, 0)
 and (x, y, 1): in window space a line parallel to z, so it is tested there, in two dimensions,
@@ -46,42 +43,14 @@ import math
 
 import numpy as np
 
+from . import constants as C
+from .gl_select_calls import SelectRecord
 from .pipeline import unfilled
-
-DEPTH_SCALE = float(2 ** 32 - 1)       # a select record's depth unit (PyOpenGL divides by it)
+from .state.select import depth_word
 
 
 class PickingDisabled(RuntimeError):
     """raycast on a context whose picking was never enabled."""
-
-
-class HitRecord:
-    """One hit, shaped as PyOpenGL's select records: .near and .far (floats in [0, 1]), .names
-    (a list of numpy uint32); unpacks as near, far, names and indexes as [0], [1], [2]."""
-
-    __slots__ = ("near", "far", "names")
-
-    def __init__(self, near: float, far: float, names):
-        self.near, self.far, self.names = near, far, names
-
-    def __getitem__(self, index):
-        return (self.near, self.far, self.names)[index]
-
-    def __iter__(self):
-        return iter((self.near, self.far, self.names))
-
-    def __len__(self):
-        return 3
-
-    def __repr__(self):
-        return f"HitRecord(near={self.near!r}, far={self.far!r}, names={[int(n) for n in self.names]!r})"
-
-
-def record_depth(z: float) -> float:
-    """Window z as a select record holds it: Mesa's (GLuint)((GLfloat)0xffffffff * z) on the
-    float32 depth, read back as raw / (2^32 - 1)."""
-    raw = int(np.float32(DEPTH_SCALE) * np.float32(z))
-    return min(raw, 0xFFFFFFFF) / DEPTH_SCALE
 
 
 # -- enabling ------------------------------------------------------------------------------------
@@ -140,39 +109,11 @@ class FrameRecorder:
 
     def __init__(self, ctx):
         self.ctx = ctx
-        self.names: tuple = ()
         self.new_frame()
 
     def new_frame(self) -> None:
-        self.chunks = []            # (vertices per primitive, (n, k, 3) window x y z, group, viewport)
-        self.groups = [self.names]
-
-    # the name stack (GL's rules in select mode; see the module docstring)
-    def names_changed(self, names: tuple) -> None:
-        """A name call that select mode accepts: the stack becomes `names`, a new group begins."""
-        self.ctx.flush()
-        self.names = tuple(names)
-        self.groups.append(self.names)
-
-    def init_names(self):
-        self.names_changed(())
-
-    def load_name(self, name: int):
-        if self.names:
-            self.names_changed(self.names[:-1] + (name,))
-
-    def push_name(self, name: int, max_depth: int):
-        if len(self.names) < max_depth:
-            self.names_changed(self.names + (name,))
-
-    def pop_name(self):
-        if self.names:
-            self.names_changed(self.names[:-1])
-
-    def left_select_mode(self):
-        """Leaving GL_SELECT empties the name stack (Mesa's glRenderMode)."""
-        self.names = ()
-        self.groups.append(self.names)
+        self.chunks = []     # (vertices per primitive, (n, k, 3) window x y z, group, viewport)
+        self.groups = []     # each group's name stack: the tuple state.select.drawn_names held
 
     # what the pipeline hands over, in window coordinates (x, y up, z, 1/w rows)
     def triangles(self, win, tris, culled_here: bool) -> None:
@@ -190,9 +131,13 @@ class FrameRecorder:
         self._keep(POINT, win[:, None, :3])
 
     def _keep(self, kind: int, vertices) -> None:
-        if len(vertices):
+        state = self.ctx.state
+        if len(vertices) and state.select.render_mode == C.GL_RENDER:
+            names = state.select.drawn_names
+            if not self.groups or self.groups[-1] is not names:    # a name call came between
+                self.groups.append(names)
             self.chunks.append((kind, np.array(vertices, dtype=np.float64),
-                                len(self.groups) - 1, tuple(self.ctx.state.viewport)))
+                                len(self.groups) - 1, tuple(state.viewport)))
 
     # the ray
     def cast(self, x: float, y: float, width: float, height: float) -> list:
@@ -208,8 +153,8 @@ class FrameRecorder:
                 far[group] = max(far[group], high)
         hits = np.flatnonzero(np.isfinite(near))
         order = hits[np.argsort(near[hits], kind="stable")]
-        return [HitRecord(record_depth(near[g]), record_depth(far[g]),
-                          [np.uint32(n) for n in self.groups[g]]) for g in order]
+        return [SelectRecord(depth_word(near[g]), depth_word(far[g]),
+                             [np.uint32(n) for n in self.groups[g]]) for g in order]
 
 
 def raycast(x, y, width=1.0, height=1.0, ctx=None) -> list:
