@@ -16,6 +16,7 @@ import math
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -376,6 +377,117 @@ def test_wider_aperture_finds_a_thin_line(ctx):
     GL.glEnd()
     assert pick.raycast(8, 9.5) == []
     assert [list(r.names) for r in pick.raycast(8, 9.5, width=3, height=3)] == [[9]]
+
+
+# -- the interactive example ----------------------------------------------------------------------
+
+EXAMPLE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples", "picking.py")
+YELLOW = (255, 255, 0)
+FRAME_WAIT_S = 20.0       # for the frame that answers an event (the first draws compile kernels)
+
+
+def _rgb(colour) -> tuple:
+    """A colour as llvmpipe (and softrender) store it in 8 bits: x * 255 rounded half to even."""
+    return tuple(int(np.round(np.float32(c) * 255)) for c in colour)
+
+
+class MouseScript:
+    """Drives examples/picking.py in its Tk window from the GLUT runtime's pump: each step sends Tk
+    events to the window, waits for the frame that answers them and reads the window's picture
+    (the Tk image it shows) where the mouse is."""
+
+    def __init__(self, tkinter, root):
+        from softrender.glut_window import TkPresenter
+        self.root = root
+        self.presenter = TkPresenter(tkinter, root)
+        self.frames = []
+        self.checks = []
+        self.steps = self.script()
+        self.wait_for, self.deadline = 1, None
+
+    def on_frame(self, window_id, index, image):
+        self.presenter.show(window_id, index, image)
+        self.frames.append(image)
+
+    def pump(self, runtime):
+        from softrender.glut_runtime import ProgramStopped
+        self.presenter.pump(runtime)
+        waited_enough = self.deadline is not None and time.monotonic() > self.deadline
+        if len(self.frames) >= self.wait_for or waited_enough:   # (a frame that never comes
+            try:                                                   # fails the check after it)
+                self.wait_for = len(self.frames) + next(self.steps)
+            except StopIteration:
+                raise ProgramStopped("the script is done") from None
+            self.deadline = time.monotonic() + FRAME_WAIT_S
+
+    def shown(self, x, y) -> tuple:
+        return tuple(int(v) for v in self.presenter.photo.get(x, y))[:3]
+
+    def where(self, colour) -> tuple:
+        """A window pixel (GLUT's, from the top left) inside a region of `colour` on the frame."""
+        image = self.frames[-1][::-1, :, :3].astype(int)
+        same = (image == colour).all(axis=2)
+        inner = same[1:-1, 1:-1] & same[:-2, 1:-1] & same[2:, 1:-1] & same[1:-1, :-2] & same[1:-1, 2:]
+        ys, xs = np.nonzero(inner)
+        assert len(xs), f"no region of colour {colour} on the frame"
+        i = len(xs) // 2
+        return int(xs[i]) + 1, int(ys[i]) + 1
+
+    def move(self, x, y):
+        self.root.event_generate("<Motion>", x=x, y=y)
+        return 1            # the redisplay that the new highlight asks for
+
+    def script(self):
+        from examples_picking import METHODS, OBJECTS
+        green, blue = _rgb(OBJECTS[2][0]), _rgb(OBJECTS[3][0])
+        self.checks.append(("raycast marker", self.shown(6, 6), _rgb(METHODS["raycast"])))
+        at_green, at_blue = self.where(green), self.where(blue)
+        yield self.move(*at_green)
+        self.checks.append(("raycast: green highlighted", self.shown(*at_green), YELLOW))
+        self.root.focus_force()
+        self.root.event_generate("<KeyPress>", keysym="m", x=0, y=0)
+        yield 1
+        self.checks.append(("select marker", self.shown(6, 6), _rgb(METHODS["select"])))
+        yield self.move(*at_blue)
+        self.checks.append(("select: blue highlighted", self.shown(*at_blue), YELLOW))
+        self.checks.append(("select: green back", self.shown(*at_green), green))
+        self.root.focus_force()
+        self.root.event_generate("<KeyPress>", keysym="m", x=0, y=0)
+        yield 1
+        yield self.move(*at_green)
+        self.checks.append(("raycast: green highlighted again", self.shown(*at_green), YELLOW))
+        self.checks.append(("raycast: blue back", self.shown(*at_blue), blue))
+
+
+def test_example_highlights_the_object_under_the_mouse(monkeypatch):
+    """examples/picking.py in a Tk window on Xvfb: synthetic mouse motion over an object turns it
+    yellow in the window, by raycast and, after the m key, by select mode."""
+    from test_glut_runtime import _xvfb_display
+    display, server = _xvfb_display()
+    if display is None:
+        pytest.skip("Xvfb is not installed: the example's window needs an X display")
+    monkeypatch.setenv("DISPLAY", display)
+    import importlib.util
+    import signal
+    from softrender import GLUT
+    from softrender.glut_runtime import RunSettings, execute
+    from softrender.glut_window import open_tk
+    spec = importlib.util.spec_from_file_location("examples_picking", EXAMPLE)
+    monkeypatch.setitem(sys.modules, "examples_picking", importlib.util.module_from_spec(spec))
+    spec.loader.exec_module(sys.modules["examples_picking"])
+    try:
+        tkinter, root = open_tk()
+        script = MouseScript(tkinter, root)
+        GLUT.runtime.reset(RunSettings(realtime=True, on_frame=script.on_frame, pump=script.pump))
+        run = execute(EXAMPLE, runtime=GLUT.runtime, time_limit=240.0)
+        root.destroy()
+    finally:
+        GLUT.runtime.reset()
+        server.send_signal(signal.SIGTERM)
+        server.wait(10)
+    assert run.ok and run.message == "the script is done", run.message
+    wrong = [(what, got, wanted) for what, got, wanted in script.checks if got != wanted]
+    assert len(script.checks) == 7 and not wrong, wrong
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--mesa"]:
