@@ -35,7 +35,10 @@ as PyOpenGL reads them (raw / (2^32 - 1)); the records come nearest first. These
 numbers select mode finds with gluPickMatrix at the same position, up to the rounding of its
 clip-space clipping (tests/test_raycast.py measures both).
 
-A position outside the viewport that a primitive was drawn with hits nothing of it.
+A position outside the viewport that a primitive was drawn with hits nothing of it. glBitmap,
+glDrawPixels and glCopyPixels, which select mode counts as hits at the raster position, are not
+primitives here. Polygon offset: filled triangles are kept without it (llvmpipe adds it to each
+fragment's depth); the edges and corners of polygon mode GL_LINE / GL_POINT carry it, as drawn.
 """
 from __future__ import annotations
 
@@ -66,7 +69,7 @@ def _context(ctx):
 
 def enable(ctx=None) -> "FrameRecorder":
     """Keep each frame's primitives for raycast on `ctx` (the current context by default), from
-    the next draw on; the name stack starts empty, as GL's does. Enabling twice keeps the frame."""
+    the next draw on. Enabling twice keeps the frame."""
     ctx = _context(ctx)
     if ctx.pick_recorder is None:
         ctx.flush()
