@@ -409,8 +409,11 @@ class Context:
         texturing units whose coordinates changed within it (the others: the current ones)."""
         if not self.texcoords:
             return {}
+        wanted = [index for index, _, _ in enabled_units(self.state)]
+        if self.state.select.render_mode == C.GL_FEEDBACK:
+            wanted.append(0)        # feedback reports unit 0's, texturing or not
         with np.errstate(over="ignore", invalid="ignore"):
-            return {index: changes.per_vertex(count, np.float32) for index, _, _ in enabled_units(self.state)
+            return {index: changes.per_vertex(count, np.float32) for index in wanted
                     if (changes := self.texcoords.get(index)) is not None and changes.changes}
 
     def _batch_edge_flags(self, count: int):

@@ -9,6 +9,11 @@ packed type the format does not fit) and the buffer a depth or stencil image nee
 (GL_INVALID_OPERATION); glCopyPixels a type other than GL_COLOR, GL_DEPTH, GL_STENCIL
 (GL_INVALID_ENUM), then the buffers. An invalid raster position draws nothing, without an error.
 A type PyOpenGL has no array type for raises its KeyError before GL is called.
+
+In GL_SELECT and GL_FEEDBACK mode nothing is drawn (Mesa's drawpix.c): a valid glRasterPos is a
+hit in GL_SELECT mode; with a valid raster position glBitmap, glDrawPixels and glCopyPixels write
+GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN and the raster position's vertex in
+GL_FEEDBACK mode (whatever the image's size), and glBitmap still moves the raster position.
 """
 from . import arguments as _arguments
 from . import constants as C
@@ -16,6 +21,7 @@ from . import pixel_path
 from . import pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .gl_base import _as_float, _ctx, _error, _outside
+from .pipeline import feedback, select
 
 COPY_TYPES = {C.GL_COLOR: "color", C.GL_DEPTH: "depth", C.GL_STENCIL: "stencil"}
 
@@ -32,7 +38,10 @@ def _raster_pos(func, values):
     ctx = _prologue(func, tuple(values))
     if ctx is not None:
         x, y, z, w = (tuple(values) + (0.0, 1.0)[len(values) - 2:])[:4]
-        pixel_path.raster_pos(ctx.state, [_as_float(v) for v in (x, y, z, w)])
+        state = ctx.state
+        pixel_path.raster_pos(state, [_as_float(v) for v in (x, y, z, w)])
+        if state.select.render_mode == C.GL_SELECT and state.raster.valid[0]:
+            select.SelectSlot(state.select).raster_position(state.raster.position)
 
 
 def _window_pos(func, values):
@@ -75,6 +84,15 @@ def glPixelZoom(xfactor, yfactor):
         ctx.state.pixel_transfer.zoom_y = _as_float(yfactor)
 
 
+def _not_rendering(state, token) -> bool:
+    """Whether a pixel call draws nothing in this render mode; in GL_FEEDBACK mode its token
+    and the raster position go to the feedback buffer first (while the position is valid)."""
+    mode = state.select.render_mode
+    if mode == C.GL_FEEDBACK and state.raster.valid[0]:
+        feedback.pixel_token(state.select, token, state.raster)
+    return mode != C.GL_RENDER
+
+
 # -- glBitmap --------------------------------------------------------------------------------------
 
 def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
@@ -85,6 +103,8 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
         return
     if width < 0 or height < 0:
         return _error(ctx, GL_INVALID_VALUE, glBitmap, args)
+    if _not_rendering(ctx.state, C.GL_BITMAP_TOKEN):
+        data = None                  # the raster position moves all the same
     bits = None if data is None else pixel_unpack.unpack_image(
         ctx.state, width, height, 1, C.GL_BITMAP, C.GL_BITMAP, data, what="glBitmap")[0]
     pixel_path.bitmap(ctx, bits, _as_float(xorig), _as_float(yorig), _as_float(xmove), _as_float(ymove))
@@ -117,6 +137,8 @@ def glDrawPixels(width, height, format, type, pixels):
     code = _draw_pixels_error(format, type, ctx.framebuffer)
     if code is not None:
         return _error(ctx, code, glDrawPixels, args)
+    if _not_rendering(ctx.state, C.GL_DRAW_PIXEL_TOKEN):
+        return
     if data is None or not ctx.state.raster.valid[0] or width == 0 or height == 0:
         return
     kind, image = _unpacked(ctx.state, width, height, format, type, data)
@@ -144,6 +166,8 @@ def glCopyPixels(x, y, width, height, type):
     fb = ctx.framebuffer
     if type == C.GL_DEPTH and not fb.has_depth or type == C.GL_STENCIL and not fb.has_stencil:
         return _error(ctx, GL_INVALID_OPERATION, glCopyPixels, args)
+    if _not_rendering(ctx.state, C.GL_COPY_PIXEL_TOKEN):
+        return
     pixel_path.copy_pixels(ctx, int(x), int(y), width, height, COPY_TYPES[type])
 
 

@@ -106,6 +106,7 @@ def glSelectBuffer(size, buffer=None):
         _error(ctx, GL_INVALID_OPERATION, glSelectBuffer, (size, array))
     else:
         select.set_select_buffer(array.reshape(-1), size)
+    select.client_buffers[C.GL_SELECT] = (array.reshape(-1), None)    # unless the error raised
     return array
 
 
@@ -126,6 +127,7 @@ def glFeedbackBuffer(size, type, buffer=None):
         _error(ctx, GL_INVALID_ENUM, glFeedbackBuffer, args)
     else:
         select.set_feedback_buffer(array.reshape(-1), size, int(type))
+    select.client_buffers[C.GL_FEEDBACK] = (array.reshape(-1), int(type))
     return array
 
 
@@ -162,12 +164,18 @@ def glRenderMode(mode):
 
 
 def _results(select, previous, count):
-    """What PyOpenGL's glRenderMode returns after leaving `previous` with `count` results."""
+    """What PyOpenGL's glRenderMode returns after leaving `previous` with `count` results. It
+    parses the array its own glSelectBuffer / glFeedbackBuffer last handed over (GL refusing it
+    or not, while errors do not raise), with the type given there; with none, its fallback
+    raises AttributeError (ctypes has no voidp)."""
+    if previous == C.GL_RENDER:
+        return count
+    buffer, type_ = select.client_buffers.get(previous, (None, None))
+    if buffer is None:
+        raise AttributeError("module 'ctypes' has no attribute 'voidp'")
     if previous == C.GL_SELECT:
-        return select_records(select.select_buffer, count)
-    if previous == C.GL_FEEDBACK:
-        return feedback_records(select.feedback_buffer, count, select.feedback_type)
-    return count
+        return select_records(buffer, count)
+    return feedback_records(buffer, count, type_)
 
 
 class SelectRecord:
@@ -223,8 +231,9 @@ _TWO_VERTICES = (C.GL_LINE_TOKEN, C.GL_LINE_RESET_TOKEN)
 
 
 def feedback_records(buffer, count: int, type_: int) -> list:
-    """The first `count` values of a feedback buffer as records (PyOpenGL's parseFeedback)."""
-    z, w, color, texture = FEEDBACK_TYPES[type_]
+    """The first `count` values of a feedback buffer as records (PyOpenGL's parseFeedback, which
+    reads a type it does not know as GL_4D_COLOR_TEXTURE)."""
+    z, w, color, texture = FEEDBACK_TYPES.get(type_, FEEDBACK_TYPES[C.GL_4D_COLOR_TEXTURE])
     position_size = 2 + z + w
 
     def vertex(at):

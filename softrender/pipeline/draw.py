@@ -1,5 +1,8 @@
 """Runs one batch of vertices through the stages: vertex -> assemble -> clip -> raster -> fragment
 (with polygon mode GL_LINE or GL_POINT, clipped triangles go through pipeline/unfilled.py first).
+In GL_SELECT and GL_FEEDBACK mode a slot (pipeline/select.py, pipeline/feedback.py) takes the
+rasterizers' place after clipping, and every triangle goes through pipeline/unfilled.py's stages,
+as Mesa's draw module runs them in those modes.
 
 Inputs arrive as arrays: positions (N, 4) float32 in object space, colours (N, 4) float32, normals
 (N, 3) float32 (only while lighting is enabled, else None) and the primitive index lists of
@@ -10,6 +13,8 @@ import numpy as np
 
 from .. import constants as C
 from . import clip as clipping
+from . import feedback as feedback_mode
+from . import select as select_mode
 from . import unfilled
 from .assemble import LINES, TRIANGLES
 from .fragment import fragment_state, line_point_ops
@@ -43,10 +48,13 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                                  state.viewport, state.depth_range, fb.height)
     planes = _user_planes(state, projection, clip, codes)
     flat = state.shade_model == C.GL_FLAT
-    polygon_modes = unfilled.active(state)
+    render_mode = state.select.render_mode
+    polygon_modes = unfilled.active(state) or render_mode != C.GL_RENDER
     if prims.quad_blocks or prims.strip_blocks:
         prims.resplit_quads(tris, codes, flat, through_pipeline=polygon_modes or _through_draw_stages(state))
     edges = prims.edge_masks(tris, edge_flags) if polygon_modes and len(tris) else None
+    if render_mode == C.GL_FEEDBACK and edges is not None:
+        edges |= feedback_mode.stipple_resets(prims, len(tris))
     back = None
     units = enabled_units(state)
     if state.lighting:
@@ -76,10 +84,17 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         vary = np.concatenate([vary, *extra], axis=1)
         if back is not None:
             back = np.concatenate([back, *extra], axis=1)
+    slot = None
+    if render_mode == C.GL_SELECT:
+        slot = select_mode.SelectSlot(state.select)
+    elif render_mode == C.GL_FEEDBACK:
+        column, vary, back = feedback_mode.texcoord_column(state, layout, units, vary, back, positions,
+                                                           normals, texcoords or {})
+        slot = feedback_mode.FeedbackSlot(state.select, column)
     bounds = _bounds(state, fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
-    stipple = _line_stipple(state)
+    stipple = _line_stipple(state) if slot is None else NO_STIPPLE
     resets = segment_resets(prims.lines) if stipple[0] else NO_RESETS
     sizes = None
     if len(tris) and back is not None:      # two-sided lighting: each triangle picks its side's colours
@@ -95,15 +110,15 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                     _triangles(ctx, tri_vertices, tris[lo:hi], tris_provoking[lo:hi] if flat else None,
                                bounds, fb, fragment, planes, edges[lo:hi] if edges is not None else None,
                                constant_colour=lo == first and constant > 0,
-                               flat_columns=layout.flat_columns)
+                               flat_columns=layout.flat_columns, slot=slot)
         elif kind == LINES:
             _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
                    stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes,
-                   layout.flat_columns)
+                   layout.flat_columns, slot)
         else:
-            if sizes is None:
+            if sizes is None and slot is None:
                 sizes = point_sizes(state, positions, state.stacks[C.GL_MODELVIEW].top)
-            _points(state, vertices, points[first:end], sizes, bounds, fb, fragment)
+            _points(state, vertices, points[first:end], sizes, bounds, fb, fragment, slot)
 
 
 def _user_planes(state, projection, clip, codes):
@@ -281,13 +296,15 @@ def _clipped(state, vertices, prims, clip_kernel, height, planes, *per_prim):
 
 
 def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False,
-               flat_columns=4):
+               flat_columns=4, slot=None):
     """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
     pipeline/unfilled.py, which turns them into the pieces to draw (culled there already).
     `constant_colour`: every vertex has the current colour, unlit (no glColor inside
-    glBegin/glEnd, no colour array): llvmpipe draws it unchanged, not interpolated through 1/w."""
+    glBegin/glEnd, no colour array): llvmpipe draws it unchanged, not interpolated through 1/w.
+    `slot`: the select or feedback slot that takes the pieces instead of the rasterizers (flat
+    shading does not reach it, as in Mesa's feedback)."""
     state = ctx.state
-    if provoking is not None:
+    if provoking is not None and slot is None:
         vertices, tris = _flat(vertices, tris, provoking, flat_columns)
     masks = clipping.NO_EDGES if edges is None else edges
     win, vary, tris, masks = _clipped(state, vertices, tris, clipping.clip_triangles, fb.height,
@@ -298,7 +315,17 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
     if edges is None:
         _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
         return
-    for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, masks, fb.height):
+    pieces = unfilled.split(state, win, vary, tris, masks, fb.height, mrd=unfilled.MRD if slot is None else 0.0)
+    if slot is not None:
+        for kind, piece_win, piece_vary, piece, resets in pieces:
+            if kind == TRIANGLES:
+                slot.triangles(piece_win, piece_vary, piece)
+            elif kind == LINES:
+                slot.lines(piece_win, piece_vary, piece, resets)
+            else:
+                slot.points(piece_win[piece], piece_vary[piece])
+        return
+    for kind, piece_win, piece_vary, piece, _ in pieces:
         if kind == TRIANGLES:
             # culled and offset per vertex by the draw stages already, as in Mesa
             _draw_triangles(state, piece_win, piece_vary, piece, bounds, fb, fragment, 0, NO_OFFSET,
@@ -348,15 +375,19 @@ def _clipped_with_resets(state, vertices, segs, resets, height, planes):
     return win, vary, out[~is_marker], resets[source]
 
 
-def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment, planes, flat_columns=4):
+def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment, planes, flat_columns=4,
+           slot=None):
     state = ctx.state
-    if provoking is not None:
+    if provoking is not None and slot is None:
         vertices, segs = _flat(vertices, segs, provoking, flat_columns)
     if stipple[0]:
         win, vary, segs, resets = _clipped_with_resets(state, vertices, segs, resets, fb.height, planes)
     else:
         win, vary, segs = _clipped(state, vertices, segs, clipping.clip_lines, fb.height, planes)
     if len(segs) == 0:
+        return
+    if slot is not None:
+        slot.lines(win, vary, segs)
         return
     _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment)
 
@@ -371,11 +402,13 @@ def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
                                        getattr(ctx, "stipple_counter", 0))
 
 
-def _points(state, vertices, points, sizes, bounds, fb, fragment):
+def _points(state, vertices, points, sizes, bounds, fb, fragment, slot=None):
     """A point is kept or dropped whole, on its centre (by the frustum and the user planes)."""
     _, win, codes, vary = vertices
     inside = points[codes[points] == 0]
-    if len(inside):
+    if len(inside) and slot is not None:
+        slot.points(win[inside], vary[inside])
+    elif len(inside):
         sizes = np.concatenate([sizes[:1], sizes[1:][inside]]) if len(sizes) > 1 else sizes
         _draw_points(state, win[inside], vary[inside], sizes, bounds, fb, fragment)
 

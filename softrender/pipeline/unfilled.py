@@ -33,6 +33,10 @@ MRD = 1.0 / ((1 << 24) - 1)     # the minimum resolvable depth difference of a 2
 # A triangle's edges as drawn in LINE mode, with their bit in the edge mask; its corners in POINT mode.
 _EDGE_ENDS = np.array([[2, 0], [0, 1], [1, 2]])
 _EDGE_BITS = np.array([4, 1, 2], dtype=np.uint8)
+# An edge-mask bit beyond the three edges: the triangle starts a primitive (Mesa's
+# DRAW_PIPE_RESET_STIPPLE), set only in feedback mode (pipeline/feedback.py); clipping keeps it on
+# triangles it leaves whole.
+RESET_BIT = np.uint8(8)
 _CORNER_BITS = np.array([1, 2, 4], dtype=np.uint8)
 _MODE_KIND = {C.GL_FILL: TRIANGLES, C.GL_LINE: LINES, C.GL_POINT: POINTS}
 _OFFSET_CAPABILITY = {C.GL_FILL: C.GL_POLYGON_OFFSET_FILL, C.GL_LINE: C.GL_POLYGON_OFFSET_LINE,
@@ -79,10 +83,10 @@ def polygon_modes(state, det) -> np.ndarray:
     return np.where(det >= 0, front_mode, back_mode)
 
 
-def _offsets(state, z, win, tris, det, height) -> np.ndarray:
+def _offsets(state, z, win, tris, det, height, mrd) -> np.ndarray:
     """Each triangle's depth offset (float32), as draw_pipe_offset.c computes it."""
     factor = F32(state.polygon.offset_factor[0])
-    units = F32(float(F32(state.polygon.offset_units[0])) * MRD * 2)
+    units = F32(float(F32(state.polygon.offset_units[0])) * mrd * 2)
     x = win[:, 0].astype(F32)
     y = (height - win[:, 1]).astype(F32)
     v0, v1, v2 = tris[:, 0], tris[:, 1], tris[:, 2]
@@ -96,7 +100,7 @@ def _offsets(state, z, win, tris, det, height) -> np.ndarray:
         return units + slope * factor
 
 
-def _with_offset(state, win, vary, tris, det, modes, height):
+def _with_offset(state, win, vary, tris, det, modes, height, mrd):
     """Window coordinates with polygon offset applied where the triangle's mode has it enabled:
     each triangle gets its own three vertices (Mesa offsets copies), (win, vary, tris) for them."""
     offset_modes = [m for m, cap in _OFFSET_CAPABILITY.items() if cap in state.enabled]
@@ -108,7 +112,7 @@ def _with_offset(state, win, vary, tris, det, modes, height):
     ids = tris.reshape(-1)
     own_win = win[ids]
     z = win[:, 2].astype(F32)
-    offset = _offsets(state, z, win, tris, det, height)
+    offset = _offsets(state, z, win, tris, det, height, mrd)
     with np.errstate(invalid="ignore"):
         moved = z[tris] + offset[:, None]
         moved = np.where(moved > 1, F32(1), np.where(moved < 0, F32(0), moved))
@@ -119,20 +123,38 @@ def _with_offset(state, win, vary, tris, det, modes, height):
 
 
 def _piece(kind, tris, edges):
+    """(indices, resets): resets marks the line segments that come first after a triangle
+    carrying RESET_BIT (None while none does)."""
     if kind == TRIANGLES:
-        return tris
+        return tris, None
     if kind == LINES:
         segments = tris[:, _EDGE_ENDS]                       # (n, 3, 2) in drawing order
         shown = (edges[:, None] & _EDGE_BITS) != 0
-        return np.ascontiguousarray(segments[shown], dtype=np.int32)
+        return np.ascontiguousarray(segments[shown], dtype=np.int32), _line_resets(shown, edges)
     shown = (edges[:, None] & _CORNER_BITS) != 0
-    return np.ascontiguousarray(tris[shown], dtype=np.int32)
+    return np.ascontiguousarray(tris[shown], dtype=np.int32), None
 
 
-def split(state, win, vary, tris, edges, height):
+def _line_resets(shown, edges):
+    """Mesa's unfilled stage resets the line stipple before the edges of a triangle flagged
+    DRAW_PIPE_RESET_STIPPLE: the next segment drawn is marked (GL_LINE_RESET_TOKEN in feedback)."""
+    flagged = np.flatnonzero(edges & RESET_BIT)
+    if not len(flagged):
+        return None
+    segment_triangle = np.nonzero(shown)[0]
+    first = np.searchsorted(segment_triangle, flagged)
+    resets = np.zeros(len(segment_triangle), dtype=bool)
+    resets[first[first < len(resets)]] = True
+    return resets
+
+
+def split(state, win, vary, tris, edges, height, mrd=MRD):
     """The clipped triangles `tris` (indices into `win`, `vary`) with their edge masks, as the
-    pieces to draw in order: (kind, window coordinates, varyings, indices): triangles (n, 3), line
-    segments (n, 2) or points (n,)."""
+    pieces to draw in order: (kind, window coordinates, varyings, indices, resets): triangles
+    (n, 3), line segments (n, 2) or points (n,); resets (see _line_resets) or None.
+    `mrd`: the depth unit of glPolygonOffset's units; 0 in select and feedback mode, where Mesa's
+    state tracker draws through a draw context of its own that no driver gave a depth format
+    (measured: the units add nothing there, the factor does)."""
     det = determinants(win, tris, height)
     keep = ~culled(state, det)
     if not keep.all():
@@ -140,12 +162,12 @@ def split(state, win, vary, tris, edges, height):
     if not len(tris):
         return []
     modes = polygon_modes(state, det)
-    win, vary, tris = _with_offset(state, win, vary, tris, det, modes, height)
+    win, vary, tris = _with_offset(state, win, vary, tris, det, modes, height, mrd)
     starts = np.concatenate([[0], np.flatnonzero(modes[1:] != modes[:-1]) + 1, [len(modes)]])
     pieces = []
     for first, end in zip(starts[:-1], starts[1:]):
         kind = _MODE_KIND[int(modes[first])]
-        indices = _piece(kind, tris[first:end], edges[first:end])
+        indices, resets = _piece(kind, tris[first:end], edges[first:end])
         if len(indices):
-            pieces.append((kind, win, vary, indices))
+            pieces.append((kind, win, vary, indices, resets))
     return pieces

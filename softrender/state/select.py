@@ -52,6 +52,9 @@ class SelectState:
         self.feedback_size = 0
         self.feedback_type = C.GL_2D
         self.feedback_count = 0
+        # what PyOpenGL keeps per context for glRenderMode's results: render mode -> (the array
+        # its glSelectBuffer / glFeedbackBuffer last handed to GL, the feedback type given)
+        self.client_buffers = {}
 
     @property
     def name_stack_depth(self) -> int:
