@@ -198,10 +198,15 @@ def comparable(records: Iterable[dict]) -> list[dict]:
 
 
 def output_key(record: dict) -> tuple:
-    """What must agree in an output record: where it came from and its value or exception type."""
+    """What must agree in an output record: where it came from and its value or exception type.
+    Of glRenderMode's hit records and feedback values only the structure (names, tokens, counts):
+    their numbers are compared by render_mode_comparison, within the second engine's spread."""
     if "raised" in record:
         return (record.get("index"), record.get("call"), "raised", record["raised"])
-    return (record.get("index"), record.get("call"), "value", _freeze(record.get("value")))
+    value = record.get("value")
+    if record.get("call") == "glRenderMode":
+        value = _record_structure(value)
+    return (record.get("index"), record.get("call"), "value", _freeze(value))
 
 
 def _freeze(value: Any) -> Any:
@@ -210,6 +215,79 @@ def _freeze(value: Any) -> Any:
     if isinstance(value, dict):
         return tuple(sorted((k, _freeze(v)) for k, v in value.items()))
     return value
+
+
+# -- glRenderMode's results: hit records and feedback buffers --------------------------------------
+# A hit record is {"names", "near", "far"} (near and far as the 32-bit values GL stored); a feedback
+# record a list of its token (an int) and its vertices {"vertex", "color", "texture"} (floats) or
+# GL_PASS_THROUGH_TOKEN's value (a float). Names, tokens and counts must be equal; the numbers
+# (depths, coordinates, colours) equal, or within what the second implementation differs by.
+
+def _record_structure(value: Any) -> Any:
+    """`value` with its numbers (hit depths, feedback floats) replaced by "#"."""
+    if isinstance(value, dict):
+        return {k: ("#" if k in ("near", "far") else _record_structure(v)) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_record_structure(v) for v in value]
+    return "#" if isinstance(value, float) else value
+
+
+def _record_numbers(value: Any, out: dict) -> dict:
+    """The numbers of `value` by kind: "depth" (hit depths, in units of 2^-32), "feedback"."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            if k in ("near", "far") and isinstance(v, int):
+                out["depth"].append(v)
+            else:
+                _record_numbers(v, out)
+    elif isinstance(value, list):
+        for v in value:
+            _record_numbers(v, out)
+    elif isinstance(value, float):
+        out["feedback"].append(value)
+    return out
+
+
+def render_mode_records(outputs: list[dict]) -> list[dict]:
+    """The glRenderMode results that carry hit records or feedback values."""
+    return [r for r in outputs if r.get("call") == "glRenderMode" and isinstance(r.get("value"), list)]
+
+
+def render_mode_difference(test: list[dict], ref: list[dict]) -> dict[str, Any] | None:
+    """{"depth": largest hit-depth difference (2^-32 units), "feedback": largest feedback value
+    difference} between two engines' glRenderMode records, or None when their structures differ
+    (names, tokens or counts) or neither has any."""
+    a, b = render_mode_records(test), render_mode_records(ref)
+    if not a and not b:
+        return None
+    if [(r["index"], _freeze(_record_structure(r["value"]))) for r in a] != \
+            [(r["index"], _freeze(_record_structure(r["value"]))) for r in b]:
+        return None
+    diff = {"depth": 0, "feedback": 0.0}
+    for ra, rb in zip(a, b):
+        na = _record_numbers(ra["value"], {"depth": [], "feedback": []})
+        nb = _record_numbers(rb["value"], {"depth": [], "feedback": []})
+        for kind in diff:
+            for x, y in zip(na[kind], nb[kind]):
+                if isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y):
+                    continue
+                diff[kind] = max(diff[kind], abs(x - y)) if not (math.isnan(x) or math.isnan(y)) \
+                    else math.inf
+    return diff
+
+
+def render_mode_comparison(test: list[dict], ref: list[dict], second: list[dict] | None) -> dict | None:
+    """The hit records and feedback values of the engine under test against the reference, with
+    the second engine's spread: {"records", "diff", "spread", "within"} (None: no records). `within`
+    is False where the test's numbers differ by more than the spread (0 without a second engine)."""
+    records = len(render_mode_records(ref))
+    if not records and not render_mode_records(test):
+        return None
+    diff = render_mode_difference(test, ref)
+    spread = render_mode_difference(second, ref) if second is not None else None
+    allowed = spread or {"depth": 0, "feedback": 0.0}
+    within = diff is not None and all(diff[k] <= allowed[k] for k in diff)
+    return {"records": records, "diff": diff, "spread": spread, "within": within}
 
 
 def outputs_match(test: list[dict], ref: list[dict]) -> bool:

@@ -161,6 +161,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "llvmpipe_ms": ref.median_ms if ref else None,
         "softpipe_ms": second.median_ms if second else None,
         "outputs_match": result.outputs_match,
+        "render_mode": getattr(result, "render_mode", None),
         "rule": dict(result.scene.rule),
         "compare_depth": result.scene.compare_depth,
         "rule_reason": result.scene.reason or None,
@@ -374,6 +375,7 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
                      f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
+    parts.append(_render_mode_html(result))
     parts.append(_outputs_html(result))
     for run in result.runs.values():
         if not run.ok:
@@ -407,6 +409,36 @@ def _status_html(result: SceneResult) -> str:
         return '<span class="fail">FAIL</span>'
     return (f'<span class="fault">{_e(verdict.upper().replace("-", " "))}</span> '
             '<span class="muted">(the reference failed; the engine under test ran it cleanly)</span>')
+
+
+def _render_mode_html(result: SceneResult) -> str:
+    """Each glRenderMode's hit records or feedback values, engine beside engine (the reference,
+    the engine under test, the second implementation), with the largest differences."""
+    found = getattr(result, "render_mode", None)
+    if not found:
+        return ""
+    engines = [e for e in (result.reference, result.test_engine, result.second) if e in result.runs]
+    by_engine = {e: {r["index"]: r for r in metrics.render_mode_records(result.runs[e].outputs)}
+                 for e in engines}
+    indices = sorted({i for records in by_engine.values() for i in records})
+
+    def shown(record):
+        return "(nothing)" if record is None else _e(json.dumps(record.get("value"))[:4000])
+    head = "".join(f'<th class="l">{_e(e)}</th>' for e in engines)
+    lines = [f'<table class="records"><tr><th>call #</th>{head}</tr>']
+    for index in indices:
+        cells = "".join(f'<td class="l"><code>{shown(by_engine[e].get(index))}</code></td>' for e in engines)
+        lines.append(f"<tr><td>{_e(index)}</td>{cells}</tr>")
+    lines.append("</table>")
+
+    def text(diff):
+        return "structure differs" if diff is None else (
+            f"hit depths {diff['depth']} (units of 2^-32), feedback values {diff['feedback']:g}")
+    verdict = "within the spread" if found["within"] else "<b>beyond the spread</b>"
+    return (f"<p>Hit records and feedback ({found['records']} glRenderMode results): "
+            f"{_e(result.test_engine)} against {_e(result.reference)}: {_e(text(found['diff']))}; "
+            f"{_e(result.second)} against {_e(result.reference)} (the spread): "
+            f"{_e(text(found['spread']))}; {verdict}.</p>" + "".join(lines))
 
 
 def _outputs_html(result: SceneResult) -> str:

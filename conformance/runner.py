@@ -65,6 +65,7 @@ class SceneResult:
     comparison: metrics.Comparison | None = None    # test engine against the reference
     spread: metrics.Comparison | None = None        # second implementation against the reference
     outputs_match: bool | None = None
+    render_mode: dict | None = None     # hit records and feedback values: metrics.render_mode_comparison
     clear_depth: float = 1.0
     passed: bool = False
     reasons: list[str] = field(default_factory=list)
@@ -175,6 +176,12 @@ def evaluate(result: SceneResult, trace: Trace | None) -> SceneResult:
             if result.comparison is not None:
                 reasons.extend(metrics.check_rule(result.comparison.metrics, scene.rule,
                                                   scene.compare_depth))
+            result.render_mode = metrics.render_mode_comparison(
+                test.outputs, ref.outputs, second.outputs if second is not None and second.ok else None)
+            if result.render_mode is not None and result.outputs_match and not result.render_mode["within"]:
+                reasons.append(f"hit records or feedback values differ from {ref.engine}'s by "
+                               f"{result.render_mode['diff']}, more than {result.second}'s spread "
+                               f"{result.render_mode['spread']}")
     if second is not None and ref is not None and second.ok and ref.ok and second is not test:
         if second.color.shape == ref.color.shape:
             result.spread = metrics.compare(second.color, ref.color, second.depth, ref.depth,

@@ -282,6 +282,14 @@ def to_jsonable(value: Any) -> Any:
         return int(value)
     if isinstance(value, (int, float, str)) or value is None:
         return value if not isinstance(value, int) else int(value)
+    if all(hasattr(value, a) for a in ("near", "far", "names")):
+        # a selection record (PyOpenGL's GLSelectRecord, softrender's SelectRecord): the depths
+        # as the 32-bit values GL stored, which near and far are divided from
+        return {"names": to_jsonable(list(value.names)), "near": round(float(value.near) * 4294967295),
+                "far": round(float(value.far) * 4294967295)}
+    if all(hasattr(value, a) for a in ("vertex", "color", "texture")):     # a feedback vertex
+        return {"vertex": to_jsonable(value.vertex), "color": to_jsonable(value.color),
+                "texture": to_jsonable(value.texture)}
     return repr(value)
 
 

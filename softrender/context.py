@@ -423,6 +423,15 @@ class Context:
             return np.zeros(count, dtype=bool)
         return flags
 
+    @staticmethod
+    def _hidden_edges(edge_flags, count: int, start: int):
+        """Mesa's select and feedback draws read per-vertex edge flags (glEdgeFlag inside
+        glBegin/glEnd, the edge flag array) as all clear (measured: such polygons give no edges
+        or corners in polygon mode LINE or POINT, set flags or not)."""
+        flags = np.ones(count, dtype=bool) if edge_flags is None else np.array(edge_flags, dtype=bool)
+        flags[start:] = False
+        return flags
+
     def vertex(self, x, y, z, w):
         if self.begin_mode is not None:
             self._sink(x, y, z, w)
@@ -440,6 +449,8 @@ class Context:
         prims = self.batch_prims
         constant_colors = count if self.per_vertex_colors_from is None else self.per_vertex_colors_from
         edge_flags = self._batch_edge_flags(count)
+        if self.per_vertex_edge_flags_from is not None and self.state.select.render_mode != C.GL_RENDER:
+            edge_flags = self._hidden_edges(edge_flags, count, self.per_vertex_edge_flags_from)
         fog_coords = self.fog_coords.per_vertex(count, np.float32)
         texcoords = self._batch_texcoords(count)
         secondary = None
@@ -552,6 +563,8 @@ class Context:
         state = self.state
         if C.GL_EDGE_FLAG_ARRAY not in state.client_enabled:
             return None
+        if state.select.render_mode != C.GL_RENDER:
+            return self._hidden_edges(None, n, 0)
         pointer = state.pointers[C.GL_EDGE_FLAG_ARRAY]
         if pointer.data is None:
             return np.zeros(n, dtype=bool)

@@ -231,7 +231,9 @@ def clip_triangles(clip, vary, tris, codes, base, planes, n_planes, edges):
                 if j == count - 1:
                     mask |= edge[src, j] << 1
                 if j == 2:
-                    mask |= edge[src, 0] << 2
+                    # and bit 3, the stipple reset Mesa's emit_poly gives its first triangle
+                    # (unfilled.RESET_BIT, read in feedback mode only)
+                    mask |= (edge[src, 0] << 2) | 8
                 out_edges[nt] = mask
             nt += 1
     return out_pos[:nv], out_vary[:nv], out_tris[:nt], out_edges[:nt if track else 0]

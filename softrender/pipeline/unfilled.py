@@ -34,8 +34,8 @@ MRD = 1.0 / ((1 << 24) - 1)     # the minimum resolvable depth difference of a 2
 _EDGE_ENDS = np.array([[2, 0], [0, 1], [1, 2]])
 _EDGE_BITS = np.array([4, 1, 2], dtype=np.uint8)
 # An edge-mask bit beyond the three edges: the triangle starts a primitive (Mesa's
-# DRAW_PIPE_RESET_STIPPLE), set only in feedback mode (pipeline/feedback.py); clipping keeps it on
-# triangles it leaves whole.
+# DRAW_PIPE_RESET_STIPPLE), set in feedback mode (pipeline/feedback.py); clipping keeps it on
+# triangles it leaves whole and gives it to the first piece of each one it cuts (emit_poly).
 RESET_BIT = np.uint8(8)
 _CORNER_BITS = np.array([1, 2, 4], dtype=np.uint8)
 _MODE_KIND = {C.GL_FILL: TRIANGLES, C.GL_LINE: LINES, C.GL_POINT: POINTS}
