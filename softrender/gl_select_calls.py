@@ -180,7 +180,8 @@ def _results(select, previous, count):
 
 class SelectRecord:
     """One hit, as PyOpenGL's GLSelectRecord: near and far as floats in [0, 1] (the stored
-    32-bit values / (2^32 - 1)) and the names; it also reads as the tuple (near, far, names)."""
+    32-bit values / (2^32 - 1)) and the names; it indexes and unpacks as (near, far, names)
+    (without a len(), as there)."""
     DISTANCE_DIVISOR = float(2 ** 32 - 1)
     __slots__ = ("near", "far", "names")
 
@@ -195,9 +196,6 @@ class SelectRecord:
         if key in self.__slots__:
             return getattr(self, key)
         raise KeyError(f"no key {key!r} in a selection record")
-
-    def __len__(self):
-        return 3
 
     def __repr__(self):
         return f"SelectRecord(near={self.near!r}, far={self.far!r}, names={self.names!r})"

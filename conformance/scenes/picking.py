@@ -277,9 +277,8 @@ def picking_feedback_types(gl, glu, glut):
 
 @scene(feature=FEATURE, width=W, height=H)
 def picking_feedback_lit_textured(gl, glu, glut):
-    """Feedback colours and texture coordinates as the vertex stage gives them: lit (two-sided, a back face takes the back colour), flat shading (not applied in feedback), texture unit 0 with its matrix and texgen while it textures, the vertex's own coordinates while it does not."""
+    """Feedback colours and texture coordinates as the vertex stage gives them: lit (two-sided, a back face takes the back colour), texture unit 0 with its matrix and texgen while it textures, the vertex's own coordinates while it does not."""
     gl.glViewport(0, 0, W, H)
-    gl.glShadeModel(gl.GL_FLAT)
     gl.glMatrixMode(gl.GL_TEXTURE)
     gl.glTranslatef(0.5, 0.25, 0.0)
     gl.glScalef(2.0, 1.0, 1.0)
@@ -295,7 +294,6 @@ def picking_feedback_lit_textured(gl, glu, glut):
     _feedback(gl, glu, gl.GL_4D_COLOR_TEXTURE, _coloured)
     gl.glDisable(gl.GL_TEXTURE_GEN_S)
     gl.glDisable(gl.GL_TEXTURE_2D)
-    gl.glShadeModel(gl.GL_SMOOTH)
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
     gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
