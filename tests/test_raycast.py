@@ -200,6 +200,20 @@ def mesa_picks(jobs: dict) -> dict:
     return json.loads(run.stdout)
 
 
+def softrender_select_picks(scene: str, positions) -> list:
+    """softrender's own select mode with gluPickMatrix, position by position."""
+    import softrender
+    from softrender import GL, GLU
+    softrender.Context(W, H).make_current()
+    out = []
+    for x, y in positions:
+        GL.glSelectBuffer(512)
+        GL.glRenderMode(GL.GL_SELECT)
+        SCENES[scene](GL, GLU, pick=(x, y))
+        out.append(_records(GL.glRenderMode(GL.GL_RENDER)))
+    return out
+
+
 def softrender_picks(scene: str, positions) -> list:
     import softrender
     from softrender import GL, GLU, pick
@@ -258,6 +272,25 @@ def test_raycast_agrees_with_mesa_select(picks, scene):
     assert names == EXPECTED_NAMES[scene], names
     print(f"{scene}: {len(positions)} positions, {hit} hit, {several} several; largest depth "
           f"difference {worst:.3g}")
+
+
+# softrender's select mode costs a draw of the scene per position: a share of the positions,
+# the viewport's corners among them
+SELECT_SHARE = 6
+
+
+@pytest.mark.parametrize("scene", list(SCENES))
+def test_raycast_agrees_with_softrender_select(picks, scene):
+    positions, ours, _ = picks[scene]
+    chosen = list(range(0, len(positions), SELECT_SHARE)) + [len(positions) - 1]
+    selected = softrender_select_picks(scene, [positions[i] for i in chosen])
+    failures = []
+    for i, theirs in zip(chosen, selected):
+        problems, _ = differences(ours[i], theirs)
+        if problems:
+            failures.append(f"{positions[i]}: {'; '.join(problems)}")
+    assert not failures, f"{len(failures)} of {len(chosen)} positions differ:\n" + "\n".join(failures[:10])
+    assert sum(1 for m in selected if len(m) > 1) > len(chosen) / 10
 
 
 EXPECTED_NAMES = {"perspective": {(1,), (2,), (3,), (3, 31), (5,)},
