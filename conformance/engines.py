@@ -102,7 +102,9 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     context after it, so JIT compilation (llvmpipe, numba) is out of the figures.
     """
     engine.make_current()
-    bound = bind(trace, engine.gl, engine.glu, engine.glut)
+    # Mesa replays GL_PHONG_WIN through a GLSL program (reference/phong.py)
+    gl = engine.replay_gl(trace.calls) if hasattr(engine, "replay_gl") else engine.gl
+    bound = bind(trace, gl, engine.glu, engine.glut)
     outputs = run_bound(bound)
     final_error = engine.gl.glGetError()
     if final_error:

@@ -490,6 +490,12 @@ class MesaEngine:
     def info(self) -> dict:
         return dict(self._info)
 
+    def replay_gl(self, calls):
+        """The GL namespace a trace's `calls` replay into: PyOpenGL's, with glShadeModel(
+        GL_PHONG_WIN) emulated by a GLSL program (reference/phong.py) when the trace asks for it."""
+        from . import phong
+        return phong.PhongGL(self.gl) if phong.asks_for_phong(calls) else self.gl
+
     def make_current(self) -> None:
         if self._closed:
             raise ReferenceSetupError(f"{self.name} context is closed")

@@ -237,7 +237,8 @@ def glShadeModel(mode):
     ctx = _ctx()
     if _outside(ctx, glShadeModel, (mode,)):
         return
-    if mode not in (C.GL_FLAT, C.GL_SMOOTH):
+    # GL_PHONG_WIN: WIN_phong_shading (Mesa has no such extension and raises GL_INVALID_ENUM)
+    if mode not in (C.GL_FLAT, C.GL_SMOOTH, C.GL_PHONG_WIN):
         return _error(ctx, GL_INVALID_ENUM, glShadeModel, (mode,))
     ctx.state.shade_model = int(mode)
 

@@ -35,6 +35,7 @@ IMPLEMENTED = {
     "EXT.draw_range_elements": "GL_EXT_draw_range_elements",
     "EXT.multi_draw_arrays": "GL_EXT_multi_draw_arrays",
     "SGIS.generate_mipmap": "GL_SGIS_generate_mipmap",
+    "WIN.phong_shading": "GL_WIN_phong_shading",     # glShadeModel(GL_PHONG_WIN): pipeline/phong.py
 }
 
 EXTENSIONS_STRING = " ".join(sorted(IMPLEMENTED.values())).encode()

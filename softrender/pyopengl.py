@@ -7,7 +7,7 @@
 
 install() puts modules named as PyOpenGL's into sys.modules: OpenGL (with its configuration flags),
 OpenGL.GL, OpenGL.GLU, OpenGL.GLUT, OpenGL.error, OpenGL.constants, OpenGL._bytes, OpenGL.arrays
-and the extension modules OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.*. An extension module
+and the extension modules OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.*, OpenGL.GL.WIN.*. An extension module
 softrender implements (softrender/extensions.py) holds PyOpenGL's names for it, bound to the core
 calls; any other answers its glInit...() check with False and has not-built stand-ins.
 
@@ -39,7 +39,7 @@ FLAGS = {"ERROR_LOGGING": False, "FULL_LOGGING": False,
          "ALLOW_NUMPY_SCALARS": False, "UNSIGNED_BYTE_IMAGES_AS_STRING": True,
          "USE_ACCELERATE": True, "FORWARD_COMPATIBLE_ONLY": False, "SIZE_1_ARRAY_UNPACK": True,
          "MODULE_ANNOTATIONS": False, "TYPE_ANNOTATIONS": False, "WARN_ON_FORMAT_UNAVAILABLE": False}
-VENDORS = ("ARB", "EXT", "SGIS")
+VENDORS = ("ARB", "EXT", "SGIS", "WIN")
 _EXTENSION_MODULE = re.compile(r"OpenGL\.GL\.(%s)\.(\w+)$" % "|".join(VENDORS))
 
 
@@ -217,7 +217,7 @@ def _arrays_module():
 
 # -- the extension modules -------------------------------------------------------------------
 
-_SUFFIX = re.compile(r"(ARB|EXT|SGIS)$")
+_SUFFIX = re.compile(r"(ARB|EXT|SGIS|WIN)$")
 
 
 def _implemented_extension(path):
@@ -271,7 +271,7 @@ NOT_BUILT_MODULES = {
 
 
 class _ExtensionFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
-    """Imports OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.* while installed, and refuses
+    """Imports OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, OpenGL.GL.SGIS.*, OpenGL.GL.WIN.* while installed, and refuses
     the modules of NOT_BUILT_MODULES with a message naming their feature."""
 
     def find_spec(self, fullname, path, target=None):

@@ -116,6 +116,13 @@ def _generate_mipmap():
     assert GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 2, GL.GL_TEXTURE_WIDTH) == 1
 
 
+def _phong_shading():
+    """The mode is accepted and read back (tests/test_phong.py checks what it draws)."""
+    GL.glShadeModel(GL.GL_PHONG_WIN)
+    assert GL.glGetIntegerv(GL.GL_SHADE_MODEL) == GL.GL_PHONG_WIN
+    GL.glShadeModel(GL.GL_SMOOTH)
+
+
 CHECKS = {"GL_EXT_separate_specular_color": _separate_specular_color,
           "GL_ARB_multitexture": _multitexture,
           "GL_ARB_texture_env_combine": _texture_env(GL.GL_COMBINE, GL.GL_INTERPOLATE, GL.GL_SUBTRACT),
@@ -140,13 +147,13 @@ CHECKS = {"GL_EXT_separate_specular_color": _separate_specular_color,
           "GL_EXT_draw_range_elements": _draw(lambda: GL.glDrawRangeElements(
               GL.GL_TRIANGLES, 0, 2, 3, GL.GL_UNSIGNED_SHORT, [0, 1, 2])),
           "GL_EXT_multi_draw_arrays": _draw(lambda: GL.glMultiDrawArrays(GL.GL_TRIANGLES, [0, 0], [0, 3], 2)),
-          "GL_SGIS_generate_mipmap": _generate_mipmap}
+          "GL_SGIS_generate_mipmap": _generate_mipmap,
+          "GL_WIN_phong_shading": _phong_shading}
 
 
 def test_listed_extensions_are_implemented():
     softrender.Context(4, 4).make_current()
     listed = GL.glGetString(GL.GL_EXTENSIONS).decode().split()
-    assert "GL_WIN_phong_shading" not in listed     # never implemented (nor by Mesa)
     for name in listed:
         assert name in CHECKS, f"{name} is listed but nothing checks that it works"
         CHECKS[name]()

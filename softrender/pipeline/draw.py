@@ -10,9 +10,9 @@ import numpy as np
 
 from .. import constants as C
 from . import clip as clipping
-from . import unfilled
+from . import phong, unfilled
 from .assemble import LINES, TRIANGLES
-from .fragment import fragment_state, line_point_ops
+from .fragment import fragment_state, line_point_ops, phong_fragment
 from .raster import CULL_CCW, CULL_CW, NO_OFFSET, raster_triangles
 from .raster_lines import raster_lines
 from .raster_points import point_sizes, raster_points
@@ -49,7 +49,14 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     edges = prims.edge_masks(tris, edge_flags) if polygon_modes and len(tris) else None
     back = None
     units = enabled_units(state)
-    if state.lighting:
+    # Phong (per-pixel lighting) for filled triangles; lines and points keep per-vertex colours
+    per_pixel = phong.active(state) and len(tris) and not polygon_modes
+    lit_vary = None
+    if per_pixel:
+        lit_vary = phong.vertex_varyings(state, positions, colors, _normals(state, positions, normals))
+    if per_pixel and not (len(lines) or len(points)):
+        vary = lit_vary[:, :4]          # no primitive here takes per-vertex colours
+    elif state.lighting:
         # Lighting (pipeline/lighting.py) replaces the colours by lit ones, already clamped as Mesa
         # clamps them; with two-sided lighting `back` holds the back faces' colours; with colour
         # sum (textures on) the secondary colour follows in columns 4-6.
@@ -76,9 +83,15 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
         vary = np.concatenate([vary, *extra], axis=1)
         if back is not None:
             back = np.concatenate([back, *extra], axis=1)
+        if per_pixel:
+            lit_vary = np.concatenate([lit_vary, *extra], axis=1)
     bounds = _bounds(state, fb)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
+    tri_fragment, lights = fragment, None
+    if per_pixel:       # the triangles' facing picks the side per pixel: no back colours
+        tri_vertices, back = (clip, win, codes, lit_vary), None
+        tri_fragment, lights = phong_fragment(fragment), phong.light_parameters(state)
     stipple = _line_stipple(state)
     resets = segment_resets(prims.lines) if stipple[0] else NO_RESETS
     sizes = None
@@ -93,9 +106,9 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
             for lo, hi in ((first, first + constant), (first + constant, end)):
                 if hi > lo:
                     _triangles(ctx, tri_vertices, tris[lo:hi], tris_provoking[lo:hi] if flat else None,
-                               bounds, fb, fragment, planes, edges[lo:hi] if edges is not None else None,
+                               bounds, fb, tri_fragment, planes, edges[lo:hi] if edges is not None else None,
                                constant_colour=lo == first and constant > 0,
-                               flat_columns=layout.flat_columns)
+                               flat_columns=layout.flat_columns, lights=lights)
         elif kind == LINES:
             _lines(ctx, vertices, lines[first:end], lines_provoking[first:end] if flat else None,
                    stipple, resets[first:end] if stipple[0] else resets, bounds, fb, fragment, planes,
@@ -165,14 +178,19 @@ def _secondary_colors(state, secondary_colors, n: int) -> np.ndarray:
 
 def _lit_colors(state, positions, colors, normals, materials):
     from .lighting import light_vertices
-    if normals is None:
-        try:
-            normal = np.asarray(state.normal, dtype=np.float32)
-        except (TypeError, ValueError):
-            from ..context import BatchValueError
-            raise BatchValueError(state.normal) from None
-        normals = np.broadcast_to(normal, (positions.shape[0], 3))
-    return light_vertices(state, positions, colors, normals, materials)
+    return light_vertices(state, positions, colors, _normals(state, positions, normals), materials)
+
+
+def _normals(state, positions, normals):
+    """The batch's normals, (N, 3): the current normal for every vertex when it has none."""
+    if normals is not None:
+        return normals
+    try:
+        normal = np.asarray(state.normal, dtype=np.float32)
+    except (TypeError, ValueError):
+        from ..context import BatchValueError
+        raise BatchValueError(state.normal) from None
+    return np.broadcast_to(normal, (positions.shape[0], 3))
 
 
 def _choose_faces(state, vertices, back, tris, provoking):
@@ -281,7 +299,7 @@ def _clipped(state, vertices, prims, clip_kernel, height, planes, *per_prim):
 
 
 def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edges, constant_colour=False,
-               flat_columns=4):
+               flat_columns=4, lights=None):
     """Triangles, clipped; with polygon mode LINE or POINT (`edges` given) through
     pipeline/unfilled.py, which turns them into the pieces to draw (culled there already).
     `constant_colour`: every vertex has the current colour, unlit (no glColor inside
@@ -296,7 +314,7 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
         return
     cull, offset = _cull_and_offset(state)
     if edges is None:
-        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
+        _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour, lights)
         return
     for kind, piece_win, piece_vary, piece in unfilled.split(state, win, vary, tris, masks, fb.height):
         if kind == TRIANGLES:
@@ -310,11 +328,13 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
             _draw_points(state, piece_win[piece], piece_vary[piece], size, bounds, fb, fragment)
 
 
-def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False):
+def _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False,
+                    lights=None):
     persp = bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, np.ascontiguousarray(vary), persp, bounds, fb,
                      fragment, state.polygon.stipple, cull, offset,
-                     flat=constant_colour or state.shade_model == C.GL_FLAT)
+                     flat=constant_colour or state.shade_model == C.GL_FLAT,
+                     lights=lights if lights is not None else phong.NO_LIGHTS)
 
 
 NO_RESETS = np.zeros(0, dtype=np.uint8)

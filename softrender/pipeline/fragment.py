@@ -50,6 +50,7 @@ class FragmentKey(NamedTuple):
     texture: int       # texturing units (0: no texturing; the units' state is in values)
     tex_lod: int       # 1: some unit needs the level of detail (derivatives over each quad)
     color_sum: int     # 1: the secondary colour is a varying of its own, added after texturing
+    phong: int = 0     # 1: triangles lit per pixel (pipeline/phong.py; their colour sum is its own)
 
     @property
     def one_pass(self) -> bool:
@@ -192,7 +193,7 @@ def unorm8(value) -> int:
 @kernel(inline="always")
 def fog_column(key):
     """The fog coordinate's column of the varyings."""
-    return 7 if key.color_sum else 4
+    return 10 if key.phong else (7 if key.color_sum else 4)
 
 
 @kernel(inline="always")
@@ -482,6 +483,13 @@ def write_fragment(color, depth, fops, x, y, z, r, g, b, a, fogc=0.0):
         if not depth_stencil(key, depth, stencil, ivals, x, y, depth_to_fixed(z)):
             return
     write_color(key, color, ivals, x, y, packed)
+
+
+def phong_fragment(fragment):
+    """The fragment state of triangles lit per pixel: the Phong key (their colour sum comes from
+    the lighting, not from a varying), the same values."""
+    key, ivals, fvals, tex = fragment
+    return key._replace(phong=1, color_sum=0), ivals, fvals, tex
 
 
 def line_point_ops(fragment, fb):

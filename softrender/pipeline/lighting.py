@@ -410,10 +410,36 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
                     or any(l.positional or l.spot for _, l in lights) or texgen_needs_eye(state))
     need_eye_pos = need_eye and bool(lstate.local_viewer or any(l.positional for _, l in lights))
     if need_eye:
-        eye_z = np.array([0.0, 0.0, 1.0], dtype=F32)
+        eye_z = EYE_Z
     else:     # the viewer's +z direction in object space: transpose(M) @ (0, 0, 1)
         eye_z = np.asarray(info.matrix[2, :3], dtype=F32).copy()
 
+    table, flags = light_table(lights, info, need_eye, eye_z)
+    inv = np.ascontiguousarray(info.inverse[:3, :3], dtype=F32)
+    rescale = F32(info.inv_scale) if (need_eye and C.GL_RESCALE_NORMAL in state.enabled) else F32(1.0)
+    # with colour sum (textures on), the secondary colour goes apart into columns 4-6
+    split = bool(separate and color_sum(state))
+    width = 7 if split else 4
+    front = np.empty((n, width), dtype=F32)
+    back = np.empty((n, width), dtype=F32) if two_side else np.empty((1, width), dtype=F32)
+    kernel = _light_parts if n >= 2 * PART_MIN else _light_kernel
+    kernel(np.ascontiguousarray(positions, dtype=F32), normals, need_eye, need_eye_pos,
+           np.ascontiguousarray(info.matrix, dtype=F32), inv,
+           C.GL_NORMALIZE in state.enabled, rescale, bool(lstate.local_viewer), shininess_zero,
+           two_side, bool(separate), len(lights), table, flags,
+           np.ascontiguousarray(lstate.model_ambient, dtype=F32),
+           np.ascontiguousarray(lstate.material, dtype=F32), source, pv, fused, front, back)
+    return front, (back if two_side else None)
+
+
+EYE_Z = np.array([0.0, 0.0, 1.0], dtype=F32)     # the infinite viewer's direction in eye space
+
+
+def light_table(lights, info, need_eye: bool, eye_z: np.ndarray):
+    """The per-light constants of the enabled `lights` ((index, Light) pairs) as Mesa's state code
+    computes them, float32: (table (n, _L_WIDTH), flags (n, 3): positional, spot, attenuated).
+    In eye space when `need_eye`, else brought into object space through the modelview's inverse;
+    `eye_z` the viewer's direction in that space."""
     table = np.zeros((max(len(lights), 1), _L_WIDTH), dtype=F32)
     flags = np.zeros((max(len(lights), 1), 3), dtype=np.int64)
     for k, (_, light) in enumerate(lights):
@@ -433,22 +459,7 @@ def light_vertices(state, positions: np.ndarray, colors: np.ndarray, normals: np
         row[_L_COS] = light.cos_cutoff
         row[_L_EXP] = light.spot_exponent
         flags[k] = (light.positional, light.spot, light.attenuated)
-
-    inv = np.ascontiguousarray(info.inverse[:3, :3], dtype=F32)
-    rescale = F32(info.inv_scale) if (need_eye and C.GL_RESCALE_NORMAL in state.enabled) else F32(1.0)
-    # with colour sum (textures on), the secondary colour goes apart into columns 4-6
-    split = bool(separate and color_sum(state))
-    width = 7 if split else 4
-    front = np.empty((n, width), dtype=F32)
-    back = np.empty((n, width), dtype=F32) if two_side else np.empty((1, width), dtype=F32)
-    kernel = _light_parts if n >= 2 * PART_MIN else _light_kernel
-    kernel(np.ascontiguousarray(positions, dtype=F32), normals, need_eye, need_eye_pos,
-           np.ascontiguousarray(info.matrix, dtype=F32), inv,
-           C.GL_NORMALIZE in state.enabled, rescale, bool(lstate.local_viewer), shininess_zero,
-           two_side, bool(separate), len(lights), table, flags,
-           np.ascontiguousarray(lstate.model_ambient, dtype=F32),
-           np.ascontiguousarray(lstate.material, dtype=F32), source, pv, fused, front, back)
-    return front, (back if two_side else None)
+    return table, flags
 
 
 def eye_normals(state, normals, n: int) -> np.ndarray:

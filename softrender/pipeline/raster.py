@@ -29,6 +29,7 @@ from numba import prange
 from .fragment import (FragmentKey, compare, depth_stencil, depth_to_fixed, fog_column, texcoord_column,
                        I_ALPHA_FUNC, I_ALPHA_REF, shade, write_color)
 from .jit import kernel
+from .phong import NO_LIGHTS, lit_fragment
 from .rounding import F1, FHALF, fma32_fast
 from .texture import T_FIRST, T_NEEDS_LOD, environment, level_of_detail, sample
 from .parts import MAX_PARTS, part_bounds, workers
@@ -113,10 +114,11 @@ def _at(floats, f, px, py_down):
 I_PX_LO, I_PX_HI, I_EDGES = 0, 1, 2   # edges: 3 x (a, b, c, t)
 N_INT = I_EDGES + 12
 # floats: x0, y0 (plane origin), z plane (origin value, d/dx, d/dy in llvmpipe's y-down space),
-# 1/w plane, the polygon offset, and the varying planes (value at vertex 0, d/dx, d/dy), one per
-# column of pipeline/varyings.py's layout (the key says which columns there are)
-F_X0, F_Y0, F_Z, F_Q, F_ZOFF = 0, 1, 2, 5, 8
-F_VARY = 9
+# 1/w plane, the polygon offset, the facing (1 counter-clockwise, -1 clockwise: Phong's two-sided
+# lighting reads it), and the varying planes (value at vertex 0, d/dx, d/dy), one per column of
+# pipeline/varyings.py's layout (the key says which columns there are)
+F_X0, F_Y0, F_Z, F_Q, F_ZOFF, F_FACING = 0, 1, 2, 5, 8, 9
+F_VARY = 10
 
 # How varyings are interpolated (bits): PERSPECTIVE divides by the 1/w plane (1/w differs
 # between vertices); FLAT keeps the colours constant over the triangle, as llvmpipe draws flat
@@ -204,6 +206,7 @@ def _setup(tris, win, vary, interp, bounds, height, cull, offset, rows, ints, fl
 
         floats[t, F_X0] = x0
         floats[t, F_Y0] = y0
+        floats[t, F_FACING] = 1.0 if area > 0 else -1.0
         floats[t, F_Z], floats[t, F_Z + 1], floats[t, F_Z + 2] = _depth_plane(win, j0, j1, i2, height)
         floats[t, F_ZOFF] = _polygon_offset(win, j0, j1, i2, height, offset[0], offset[1]) if len(offset) else 0.0
         # 1/w and varying planes as llvmpipe's: float32, varyings times 1/w at each vertex
@@ -249,6 +252,22 @@ def _varyings(key, floats, t, interp, px, py_down):
     a = np.float32(_at(ft, c + 9, x, y) * wc)
     fogc = np.float32(_at(ft, F_VARY + 3 * fog_column(key), x, y) * w) if key.fog else np.float32(0.0)
     return r, g, b, a, fogc
+
+
+@kernel(inline="always")
+def _lit(floats, t, interp, px, py_down, r, g, b, a, lights):
+    """Phong: the lit colour and separate specular of triangle t's fragment, from its
+    interpolated colour (r, g, b, a), normal and eye position (pipeline/phong.py)."""
+    x = np.float32(px)
+    y = np.float32(py_down)
+    ft = floats[t]
+    w = F1 / _at(ft, F_Q, x, y) if interp & PERSPECTIVE else F1
+    c = F_VARY + 12
+    return lit_fragment(np.float32(_at(ft, c, x, y) * w), np.float32(_at(ft, c + 3, x, y) * w),
+                        np.float32(_at(ft, c + 6, x, y) * w), np.float32(_at(ft, c + 9, x, y) * w),
+                        np.float32(_at(ft, c + 12, x, y) * w), np.float32(_at(ft, c + 15, x, y) * w),
+                        r, g, b, a, ft[F_FACING] > 0.0, lights[0], lights[1], lights[2], lights[3],
+                        lights[4])
 
 
 @kernel(inline="always")
@@ -350,17 +369,17 @@ def _band_kernel(key: FragmentKey):
     by the closures for the same reason: numba's inliner copies a callee's IR block by block with
     its whole scope, and the band loop is the largest IR there is (9 s of every variant's 15)."""
     (depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on,
-     texture, tex_lod, csum) = (int(v) for v in key)
+     texture, tex_lod, csum, phong) = (int(v) for v in key)
     tests = int(depth_test or stencil_on)
 
     @kernel(nogil=True)
     def one_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple,
-                 tex_ints, tex_floats, texels):
+                 tex_ints, tex_floats, texels, lights):
         """Rows y_lo..y_hi-1 of every triangle, in submission order, each fragment shaded and
         taken through the whole chain as it comes: alpha test, stencil and depth, blend or logic
         op, mask."""
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
-                        color_write, stipple_on, texture, tex_lod, csum)
+                        color_write, stipple_on, texture, tex_lod, csum, phong)
         height = color.shape[0]
         width = color.shape[1]
         zspan = np.empty(width + 1, dtype=np.uint32)
@@ -380,9 +399,14 @@ def _band_kernel(key: FragmentKey):
                         if not stipple[py & 31, px & 31]:
                             continue
                     cr, cg, cb, ca, fogc = _varyings(k, floats, t, interp, px, height - 1 - py)
+                    if phong:
+                        cr, cg, cb, ca, sr, sg, sb = _lit(floats, t, interp, px, height - 1 - py, cr, cg, cb,
+                                                          ca, lights)
                     if texture:
                         cr, cg, cb, ca = _textured(k, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
                                                    tex_ints, tex_floats, texels, work, lods)
+                    if phong:       # the colour sum, after texturing
+                        cr, cg, cb = cr + sr, cg + sg, cb + sb
                     packed = shade(k, fvals, cr, cg, cb, ca, fogc)
                     if alpha_test:
                         if not compare(ivals[I_ALPHA_FUNC], np.int64(packed >> 24), ivals[I_ALPHA_REF]):
@@ -394,14 +418,14 @@ def _band_kernel(key: FragmentKey):
 
     @kernel(nogil=True)
     def two_pass(rows, ints, floats, interp, y_lo, y_hi, color, depth, stencil, owner, base, ivals, fvals, stipple,
-                 tex_ints, tex_floats, texels):
+                 tex_ints, tex_floats, texels, lights):
         """Rows y_lo..y_hi-1 of every triangle, in submission order, in two passes: coverage,
         stipple, stencil and depth, marking in `owner` each pixel's last triangle t whose
         fragment passed (as base + t: values below `base` are older draws'); then each marked
         pixel's colour from its triangle's planes, once. Right because a fragment's colour here
         depends neither on the colour under it nor decides whether the fragment survives."""
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
-                        color_write, stipple_on, texture, tex_lod, csum)
+                        color_write, stipple_on, texture, tex_lod, csum, phong)
         height = color.shape[0]
         width = color.shape[1]
         zspan = np.empty(width + 1, dtype=np.uint32)
@@ -442,9 +466,14 @@ def _band_kernel(key: FragmentKey):
                 t = orow[px] - base
                 if t >= 0:
                     cr, cg, cb, ca, fogc = _varyings(k, floats, t, interp, px, height - 1 - py)
+                    if phong:
+                        cr, cg, cb, ca, sr, sg, sb = _lit(floats, t, interp, px, height - 1 - py, cr, cg, cb,
+                                                          ca, lights)
                     if texture:
                         cr, cg, cb, ca = _textured(k, floats, t, interp, px, height - 1 - py, cr, cg, cb, ca,
                                                    tex_ints, tex_floats, texels, work, lods)
+                    if phong:       # the colour sum, after texturing
+                        cr, cg, cb = cr + sr, cg + sg, cb + sb
                     write_color(k, color, ivals, px, py, shade(k, fvals, cr, cg, cb, ca, fogc))
 
     return one_pass if key.one_pass else two_pass
@@ -490,14 +519,15 @@ NO_OFFSET = np.zeros(0, dtype=np.float32)
 
 
 def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull=0, offset=NO_OFFSET,
-                     flat=False):
+                     flat=False, lights=NO_LIGHTS):
     """Rasterize triangles (indices into window positions `win` (N, 4: x, y, z, 1/w) and varyings
     `vary` (N, K): the columns of pipeline/varyings.py's layout) into the framebuffer `fb`
     within `bounds` (x0, y0, x1, y1). `fragment`: (key, ivals, fvals, texture) of
     fragment.fragment_state;
     `stipple`: the 32x32 polygon stipple mask; `cull`: CULL_* bits; `offset`: the polygon offset
     (units in depth-buffer units scaled to [0, 1], factor) as float32, or empty; `flat`: every
-    vertex holds its triangle's colour (flat shading, or an unlit current colour)."""
+    vertex holds its triangle's colour (flat shading, or an unlit current colour); `lights`: the
+    per-pixel lighting's parameters (phong.light_parameters) while the key has Phong."""
     key, ivals, fvals, tex = fragment
     n = tris.shape[0]
     rows = scratch("raster.rows", n, 2, np.int32)
@@ -508,7 +538,7 @@ def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull
     owner, base = _OWNERS.take(fb.color32.shape, n) if not key.one_pass else (_NO_OWNER, 0)
     band = band_kernel(key)
     args = (rows, ints, floats, interp)
-    buffers = (fb.color32, fb.depth, fb.stencil, owner, base, ivals, fvals, stipple) + tex.arrays
+    buffers = (fb.color32, fb.depth, fb.stencil, owner, base, ivals, fvals, stipple) + tex.arrays + (lights,)
     y0, y1 = int(bounds[1]), int(bounds[3])
     if _covered_estimate(rows, ints) < PARALLEL_MIN_PIXELS:
         band(*args, y0, y1, *buffers)

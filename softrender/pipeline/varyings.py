@@ -10,6 +10,11 @@ The layout depends on the state only through three facts, in this order:
 - then 4 columns (s, t, r, q) per texturing unit (state/texture.enabled_units, in unit order),
   the texture coordinates after texgen and the texture matrix (never flat; s/q, t/q, r/q are
   taken per fragment).
+
+Triangles lit per pixel (glShadeModel(GL_PHONG_WIN), pipeline/phong.py) carry instead of the lit
+colours: columns 0-3 the vertex colour (colour material's input), 4-6 the eye-space normal, 7-9
+the eye-space position (no secondary colour: the separate specular is computed per pixel); then
+the fog coordinate and the texture coordinates as above.
 """
 from typing import NamedTuple
 
