@@ -243,6 +243,18 @@ CASES += [
 ]
 
 
+# Phong shading (issue 11): the specular sphere lit per pixel; llvmpipe runs the GLSL reference
+# program (reference/phong.py) on the same calls.
+from .scenes import phong as _phong  # noqa: E402
+
+CASES += [
+    TraceCase("phong_specular_sphere", "the coarse specular sphere (72 quads, glBegin/glNormal3f/"
+              "glVertex3f) lit per pixel with glShadeModel(GL_PHONG_WIN); llvmpipe: the GLSL "
+              "reference program, 320x240", func=_phong.bench_specular_sphere,
+              width=_phong.BENCH_W, height=_phong.BENCH_H),
+]
+
+
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame
 

@@ -172,7 +172,49 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "size": [result.scene.width, result.scene.height],
         "trace": f"traces/{result.name}.jsonl" if result.trace_path else None,
         "images": images or {},
+        "twin": _twin_summary(result),
     }
+
+
+def _twin_summary(result: SceneResult) -> dict | None:
+    """The scene's twin (Scene.twin: a Phong scene drawn Gouraud-shaded) against the reference's
+    picture of the scene, with its timing; None for a scene without one."""
+    if result.twin is None:
+        return None
+    m = result.twin.get("metrics") or {}
+    return {"name": result.twin.get("name"), "error": result.twin.get("error"),
+            "ms": _num(result.twin.get("ms")), "trace": result.twin.get("trace"),
+            **{k: _num(m.get(k)) for k in ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff")}}
+
+
+def _twins_html(results: list[SceneResult]) -> list[str]:
+    """Phong beside Gouraud: per scene with a twin, the twin's error against the reference's
+    picture of the scene (what the scene's mode buys) and the timings of both."""
+    rows = [r for r in results if r.twin is not None]
+    if not rows:
+        return []
+    out = ['<h2>Phong beside Gouraud</h2><p>Each scene with a twin (the same calls with GL_SMOOTH in '
+           'place of GL_PHONG_WIN), drawn by the engine under test, against the reference\'s Phong '
+           'picture (Mesa running the GLSL reference program): the error per-vertex lighting makes, '
+           'and what each costs.</p>',
+           '<table><tr><th>scene</th><th>Phong frac_gt1</th><th>Phong max_diff</th>'
+           '<th>Gouraud frac_gt1</th><th>Gouraud frac_gt8</th><th>Gouraud max_diff</th><th>Gouraud flip</th>'
+           f'<th>{_e(rows[0].test_engine)} Phong ms</th><th>{_e(rows[0].test_engine)} Gouraud ms</th>'
+           f'<th>{_e(rows[0].reference)} Phong ms</th></tr>']
+    for r in rows:
+        t = _twin_summary(r)
+        test, ref = r.runs.get(r.test_engine), r.runs.get(r.reference)
+        if t["error"]:
+            out.append(f'<tr class="bad"><td><a href="#{_e(r.name)}">{_e(r.name)}</a></td>'
+                       f'<td colspan="9" class="l">twin failed: {_e(_shorten(t["error"], 200))}</td></tr>')
+            continue
+        out.append(f'<tr><td><a href="#{_e(r.name)}">{_e(r.name)}</a></td><td>{_fmt(r.metric("frac_gt1"))}</td>'
+                   f'<td>{_fmt(r.metric("max_diff"))}</td><td>{_fmt(t["frac_gt1"])}</td>'
+                   f'<td>{_fmt(t["frac_gt8"])}</td><td>{_fmt(t["max_diff"])}</td><td>{_fmt(t["flip"])}</td>'
+                   f'<td>{_fmt(test.median_ms if test else None)}</td><td>{_fmt(t["ms"])}</td>'
+                   f'<td>{_fmt(ref.median_ms if ref else None)}</td></tr>')
+    out.append("</table>")
+    return out
 
 
 def summary(results: list[SceneResult], extra: dict | None = None,
@@ -500,7 +542,8 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
             f'<td>{_fmt(r.metric("flip"))}</td></tr>')
     scene_rows.append("</table>")
     body = [_scene_html(r, images.get(r.name, {}), out_dir) for r in results]
-    return "\n".join(head + feature_rows + scene_rows + body + ["</body></html>"]) + "\n"
+    return "\n".join(head + feature_rows + scene_rows + _twins_html(results) + body
+                     + ["</body></html>"]) + "\n"
 
 
 def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | None = None) -> dict:

@@ -72,6 +72,9 @@ class SceneResult:
     # "mesa-crash" or "mesa-hang" when the reference's worker died or hung on this scene: nothing
     # could be compared, and the scene passes only if the engine under test ran it cleanly.
     reference_fault: str | None = None
+    # the scene's twin (Scene.twin) drawn by the engine under test: its metrics against the
+    # reference's picture of the scene and its timing (render_twins)
+    twin: dict | None = None
 
     @property
     def verdict(self) -> str:
@@ -288,7 +291,34 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
     for scene in scenes:
         if traces[scene.name] is None:
             evaluate(results[scene.name], None)
+    render_twins([r for r in results.values() if r.scene.twin is not None], out_dir, pool, repeat)
     return sorted(results.values(), key=SceneResult.severity)
+
+
+def render_twins(results: list[SceneResult], out_dir: Path, pool, repeat: int) -> None:
+    """Each scene's twin drawn by the engine under test and compared with the reference's picture
+    of the scene itself (a Phong scene drawn Gouraud-shaded against the Phong reference)."""
+    for result in results:
+        ref = result.runs.get(result.reference)
+        if ref is None or not ref.ok:
+            continue
+        scene = result.scene
+        name = f"{scene.name}.twin"
+        try:
+            trace = record(scene.twin, name, scene.feature, scene.width, scene.height, scene.framebuffer)
+            path = out_dir / "traces" / f"{name}.jsonl"
+            trace.save(path)
+        except Exception as exc:
+            result.twin = {"error": f"recording failed: {type(exc).__name__}: {exc}"}
+            continue
+        run = render(pool, result.test_engine, path, out_dir / "raw" / f"{name}.{result.test_engine}.npz",
+                     repeat)
+        if not run.ok:
+            result.twin = {"name": scene.twin.__name__, "error": run.error}
+            continue
+        compared = metrics.compare(run.color, ref.color, with_flip=True) if run.color.shape == ref.color.shape else None
+        result.twin = {"name": scene.twin.__name__, "ms": run.median_ms, "trace": f"traces/{name}.jsonl",
+                       "metrics": compared.metrics if compared else None}
 
 
 def mesa_info(results: Iterable[SceneResult], reference: str = REFERENCE) -> dict:

@@ -45,13 +45,18 @@ class Scene:
     # tests/test_course_mode.py, not by scenes; the field lets the report say which was used.
     lighting_model: str = "opengl"
     framebuffer: dict = field(default_factory=lambda: dict(DEFAULT_FRAMEBUFFER))
+    # The same calls drawn another way (a Phong scene's Gouraud-shaded twin): the engine under test
+    # draws it too, and the report shows its difference from the reference's picture of the scene
+    # and both timings (what the scene's mode buys). Never part of the verdict.
+    twin: Callable | None = None
 
 
 _REGISTRY: dict[str, Scene] = {}
 
 
 def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = None,
-          reason: str = "", compare_depth: bool = True, framebuffer: dict | None = None):
+          reason: str = "", compare_depth: bool = True, framebuffer: dict | None = None,
+          twin: Callable | None = None):
     """Register a scene function under its own name; `framebuffer` gives the bits of the buffers
     it needs where they differ from DEFAULT_FRAMEBUFFER (e.g. dict(depth=0, accum=16))."""
     def register(func):
@@ -64,7 +69,7 @@ def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = N
             raise ValueError(f"scene {func.__name__} registered twice")
         _REGISTRY[func.__name__] = Scene(func.__name__, feature, func, width, height, merged, reason,
                                          compare_depth, (func.__doc__ or "").strip(),
-                                         framebuffer=framebuffer_config(framebuffer))
+                                         framebuffer=framebuffer_config(framebuffer), twin=twin)
         return func
     return register
 

@@ -6,7 +6,7 @@ replaced by a GLSL 1.20 program on the same Mesa context (reference/phong.py), w
 stage evaluates the fixed-function equation from the state those calls set. The scenes keep to
 what that program covers (no fog, texture unit 0 only). Each scene draws coarse meshes, where
 per-pixel lighting differs most from Gouraud's: the report shows, per scene, the same calls drawn
-with GL_SMOOTH against the Phong reference (`GOURAUD_TWINS`).
+with GL_SMOOTH against the Phong reference (each scene's `twin`).
 """
 from __future__ import annotations
 
@@ -20,14 +20,14 @@ W = H = 64
 CLEAR = (0.05, 0.05, 0.1, 1.0)
 
 
-def _camera(gl, glu, fovy=30.0, eye=(0.0, 0.0, 7.0)):
-    gl.glViewport(0, 0, W, H)
+def _camera(gl, glu, fovy=30.0, eye=(0.0, 0.0, 7.0), w=W, h=H):
+    gl.glViewport(0, 0, w, h)
     gl.glClearColor(*CLEAR)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
-    glu.gluPerspective(fovy, W / H, 1.0, 20.0)
+    glu.gluPerspective(fovy, w / h, 1.0, 20.0)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     glu.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
@@ -70,8 +70,8 @@ def _material(gl, face, diffuse, specular=(0.0, 0.0, 0.0, 1.0), shininess=0.0, a
 
 # Each scene's body takes the shade model, so the report can draw the same calls Gouraud-shaded.
 
-def specular_sphere(gl, glu, glut, mode):
-    _camera(gl, glu)
+def specular_sphere(gl, glu, glut, mode, w=W, h=H):
+    _camera(gl, glu, w=w, h=h)
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, [-1.0, 1.5, 2.0, 0.0])
@@ -231,22 +231,25 @@ BODIES = {"specular_sphere": (specular_sphere, "the specular sphere: a coarse la
           "textured_specular": (textured_specular, "a checker texture (GL_MODULATE, unit 0) on a coarse plane under a point light with separate specular: the texture combines per pixel after the lit colour, then the specular is added"),
           "switches": (switches, "GL_PHONG_WIN without lighting draws as GL_SMOOTH; GL_FLAT and GL_SMOOTH turn per-pixel lighting off (queried in between); back to GL_PHONG_WIN with lighting off")}
 
-# scene name -> the body, drawn with GL_SMOOTH for the report's Gouraud column
-GOURAUD_TWINS = {}
-
-
 def _register(name, body, text):
     def phong_scene(gl, glu, glut):
         body(gl, glu, glut, gl.GL_PHONG_WIN)
-    phong_scene.__name__ = f"phong_{name}"
-    phong_scene.__doc__ = text[0].upper() + text[1:] + "."
-    scene(feature=FEATURE, width=W, height=H)(phong_scene)
 
     def gouraud(gl, glu, glut):
         body(gl, glu, glut, gl.GL_SMOOTH)
+    phong_scene.__name__ = f"phong_{name}"
+    phong_scene.__doc__ = text[0].upper() + text[1:] + "."
     gouraud.__name__ = f"phong_{name}_gouraud"
-    GOURAUD_TWINS[f"phong_{name}"] = gouraud
+    scene(feature=FEATURE, width=W, height=H, twin=gouraud)(phong_scene)
 
 
 for _name, (_body, _text) in BODIES.items():
     _register(_name, _body, _text)
+
+
+# The bench (conformance/bench.py): the specular sphere at 320x240, Phong on both engines
+BENCH_W, BENCH_H = 320, 240
+
+
+def bench_specular_sphere(gl, glu, glut):
+    specular_sphere(gl, glu, glut, gl.GL_PHONG_WIN, BENCH_W, BENCH_H)
