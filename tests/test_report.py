@@ -275,3 +275,19 @@ def test_run_command_end_to_end(tmp_path):
     assert (out / "traces" / f"{chosen.name}.jsonl").exists()
     assert (out / "index.html").exists()
     assert chosen.feature in run.stdout and "worst frac_gt1" in run.stdout
+
+
+def test_twin_section(tmp_path):
+    """A scene's twin (a Phong scene drawn Gouraud-shaded) in summary.json and index.html."""
+    from conformance import metrics
+    ref = _gradient(16, 16)
+    result = _result("phong_like", "phong", ref, ref)
+    gouraud = ref.copy()
+    gouraud[..., 0] = 0
+    result.twin = {"name": "phong_like_gouraud", "ms": 3.0, "trace": "traces/phong_like.twin.jsonl",
+                   "metrics": metrics.compare(gouraud, ref).metrics}
+    data = report.write_report([result], tmp_path)
+    twin = data["scenes"][0]["twin"]
+    assert twin["max_diff"] == 255 and twin["ms"] == 3.0 and twin["frac_gt8"] > 0.9
+    html = (tmp_path / "index.html").read_text()
+    assert "<h2>Phong beside Gouraud</h2>" in html and '<a href="#phong_like">' in html
