@@ -214,3 +214,17 @@ def test_course_mode_per_pixel():
     expected = np.round(np.clip(np.maximum(nl, 0.0) * 0.8 + 0.2, 0.0, 1.0) * 255.0).astype(int)
     assert np.abs(picture[..., 0] - expected).max() <= 1
     assert picture[..., 0].max() - picture[..., 0].min() > 60       # lit in the middle
+
+
+def test_pyopengl_extension_module():
+    """`from OpenGL.GL.WIN.phong_shading import *` under softrender.pyopengl.install()."""
+    import subprocess
+    import sys
+    program = ("import softrender, softrender.pyopengl\n"
+               "softrender.pyopengl.install()\n"
+               "softrender.Context(4, 4).make_current()\n"
+               "from OpenGL.GL.WIN.phong_shading import glInitPhongShadingWIN, GL_PHONG_WIN\n"
+               "print(glInitPhongShadingWIN(), int(GL_PHONG_WIN))\n")
+    done = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["True", str(0x80EA)]

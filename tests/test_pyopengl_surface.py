@@ -52,7 +52,7 @@ gl1 = sorted({n for v in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5")
               for n in dir(importlib.import_module("OpenGL.raw.GL.VERSION.GL_" + v)) if n.startswith("gl")})
 import pathlib, re
 checks = {}
-for vendor in ("ARB", "EXT", "SGIS"):
+for vendor in ("ARB", "EXT", "SGIS", "WIN"):
     for path in (pathlib.Path(GL.__file__).parent / vendor).glob("[a-zA-Z]*.py"):
         found = re.search(r"def (glInit\\w+)\\(", path.read_text())
         if found:
