@@ -16,7 +16,8 @@ GL_NORMALIZE and GL_RESCALE_NORMAL at the vertices, the interpolated normal reno
 texture unit 0 with GL_TEXTURE_2D in GL_MODULATE or GL_REPLACE, then the colour sum. Not covered
 (scenes with Phong keep away from them): fog, other texture units, targets and environments,
 texgen, glMaterial between glBegin and glEnd, glShadeModel inside display lists or restored by
-glPopAttrib.
+glPopAttrib, and glGet(GL_SHADE_MODEL) while the mode is on (Mesa answers GL_SMOOTH, softrender
+GL_PHONG_WIN as the extension says).
 """
 from __future__ import annotations
 
