@@ -1593,6 +1593,8 @@ from .gl_pixel_calls import *  # noqa: F401,F403,E402
 # glColor's integer forms, glIndex, transpose matrices, the index and interleaved arrays, the
 # multiple and range draws, PyOpenGL's convenience names
 from .gl_surface_calls import *  # noqa: F401,F403,E402
+# Evaluators: glMap1/glMap2, grids, glEvalCoord/glEvalPoint/glEvalMesh, glGetMap
+from .gl_eval_calls import *  # noqa: F401,F403,E402
 
 # Display lists: the list calls, then every call above in its compiling form (display_lists.py)
 from . import display_lists as _display_lists  # noqa: E402

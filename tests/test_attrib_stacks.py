@@ -23,7 +23,7 @@ OUTSIDE_ALL_GROUPS = {
     "stacks", "textures", "attrib_stack", "client_attrib_stack", "_derived", "lighting", "depth_test", "visual",
     "enabled", "select", "lists.mode", "lists.index", "pixel_transfer.map_sizes", "pixel_transfer.maps",
     "light.model", "light.color_material_on", "light.pending", "light.slots", "light.current_color",
-    "light._current_given", "light.stored",
+    "light._current_given", "light.stored", "eval_maps",
 }
 
 

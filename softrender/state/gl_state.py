@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
+from . import evaluators
 from .lighting import N_LIGHTS, LightingState
 from .texture import MAX_TEXTURE_UNITS, TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS, TextureState
 
@@ -246,6 +247,7 @@ class State:
                   for pname in range(C.GL_PIXEL_MAP_I_TO_I, C.GL_PIXEL_MAP_A_TO_A + 1)})
         self.evaluators = SimpleNamespace(grid1_domain=(0.0, 1.0), grid1_segments=(1,),
                                           grid2_domain=(0.0, 1.0, 0.0, 1.0), grid2_segments=(1, 1))
+        self.eval_maps = evaluators.initial_maps()     # target -> Map1/Map2 (in no attribute group)
         self.lists = SimpleNamespace(mode=(0,), base=(0,), index=(0,))
         self.select = SimpleNamespace(render_mode=(C.GL_RENDER,), feedback_size=(0,),
                                       feedback_type=(C.GL_2D,), selection_size=(0,), name_stack_depth=(0,))
