@@ -161,11 +161,14 @@ for _name in ("glMap1f", "glMap1d", "glMap2f", "glMap2d"):
 # glGetMap
 
 def _lround(values) -> np.ndarray:
-    """lroundf, as Mesa's glGetMapiv rounds: halves away from zero."""
+    """Mesa's glGetMapiv: lroundf (halves away from zero) to a long, kept to its low 32 bits
+    (1e10 -> 1410065408); NaN, infinities and values past a long give LONG_MIN, whose low bits
+    are 0."""
     values = np.asarray(values, dtype=np.float64)
     with np.errstate(invalid="ignore"):
         rounded = np.sign(values) * np.floor(np.abs(values) + 0.5)
-        return np.where(np.isfinite(rounded) & (np.abs(rounded) < 2 ** 31), rounded, -2 ** 31).astype(np.int32)
+        fits = np.isfinite(rounded) & (np.abs(rounded) < 2.0 ** 63)
+        return np.where(fits, rounded, 0.0).astype(np.int64).astype(np.int32)
 
 
 def _write(v, values: np.ndarray, dtype, position: int = 3):
