@@ -384,3 +384,13 @@ def main(args) -> int:
     print(f"\nwrote {out / 'bench.json'}")
     failed = any(c["errors"] for c in data["cases"]) or (data["startup"] or {}).get("error")
     return 1 if failed else 0
+
+# Evaluators (issue 12): a 64x64 lit mesh with GL_AUTO_NORMAL (glEvalMesh2); the maps set once.
+from .scenes import evaluators as _evaluators  # noqa: E402
+
+CASES += [
+    TraceCase("evaluated_mesh_64", "bezmesh.c's bicubic patch on a 64x64 grid (glEvalMesh2 GL_FILL: 64 "
+              "triangle strips, 8,192 triangles), GL_AUTO_NORMAL, one light with specular, 320x240",
+              func=_evaluators.bench_mesh_frame, setup=_evaluators.bench_mesh_setup,
+              width=_evaluators.BENCH_W, height=_evaluators.BENCH_H),
+]

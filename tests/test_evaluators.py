@@ -194,6 +194,28 @@ def current_values(gl):
     gl.glGetError()
 
 
+def current_after_mesh_and_flush(gl):
+    """Mesa 22.3's deviation: after an evaluated mesh whose vertices are then flushed (glFlush, or
+    any state change), the current values read back garbled: here the colour (0.25, 0.5, 0.75, 1)
+    given by glColor3f and the normal (0, 1, 0) (measured: the colour becomes (0, 0, 0, 0); with a
+    texture-coordinate map instead, the texture coordinate lands in the colour). OpenGL: the
+    evaluation leaves the current values alone (section 5.1)."""
+    gl.glColor3f(0.25, 0.5, 0.75)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    for target in (gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_NORMAL):
+        gl.glMap2f(target, 0, 1, 0, 1, np.linspace(0.0, 1.0, 12, dtype=np.float32).reshape(2, 2, 3))
+        gl.glEnable(target)
+    gl.glMapGrid2f(2, 0.0, 1.0, 2, 0.0, 1.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 2, 0, 2)
+    gl.glFlush()
+    gl.glEvalMesh2(gl.GL_FILL, 0, 2, 0, 2)
+    gl.glGetFloatv(gl.GL_CURRENT_COLOR), gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
+
+
+DEVIATIONS = {"current_after_mesh_and_flush": (current_after_mesh_and_flush,
+                                               [[0.25, 0.5, 0.75, 1.0], [0.0, 1.0, 0.0]])}
+
+
 CASES = {f.__name__: f for f in (initial_maps, maps_read_back, get_map_outputs, map_arguments,
                                   grid_and_eval_arguments, current_values)}
 
@@ -212,6 +234,16 @@ def test_same_outcome_as_pyopengl_on_mesa(mesa, name, checking):
                    for i, (e, g) in enumerate(zip(expected, got)) if e != g]
     assert not differences, "\n".join(differences)
     assert len(got) == len(expected)
+
+
+def test_mesa_garbles_the_current_values_after_a_mesh(mesa):
+    """softrender gives the specified current values where Mesa garbles them (the test notices
+    when a Mesa update fixes it)."""
+    case, spec = DEVIATIONS["current_after_mesh_and_flush"]
+    mesa_values = [value for call, value in mesa[True]["current_after_mesh_and_flush"] if call == "glGetFloatv"]
+    got = [value for call, value in softrender_outcomes(case, True) if call == "glGetFloatv"]
+    assert mesa_values != spec, "Mesa now keeps the current values: drop this deviation"
+    np.testing.assert_allclose(np.concatenate(got), np.concatenate(spec))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -317,4 +349,5 @@ def test_a_mesh_draws_its_evaluated_points():
 
 if __name__ == "__main__":
     sys.path.insert(0, str(ROOT))
-    sys.stdout.write(json.dumps(mesa_outcomes(sys.argv[1] == "1", CASES)) + "\n")
+    cases = {**CASES, **{name: case for name, (case, _) in DEVIATIONS.items()}}
+    sys.stdout.write(json.dumps(mesa_outcomes(sys.argv[1] == "1", cases)) + "\n")

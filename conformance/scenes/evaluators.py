@@ -137,6 +137,9 @@ def eval_colour_maps(gl, glu, glut):
     gl.glEnable(gl.GL_MAP2_COLOR_4)
     gl.glMapGrid2f(8, 0.0, 1.0, 4, 0.0, 1.0)
     gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 4)
+    # queried before any flush: Mesa garbles the current values once the mesh's vertices are
+    # flushed (tests/test_evaluators.py, test_mesa_garbles_the_current_values_after_a_mesh)
+    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
     line = np.array([[2.0, 40.0, 0.0], [16.0, 47.0, 0.0], [32.0, 36.0, 0.0], [46.0, 44.0, 0.0]], dtype=np.float32)
     line_colours = np.array([[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0]], dtype=np.float32)
     gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, line)
@@ -145,7 +148,6 @@ def eval_colour_maps(gl, glu, glut):
     gl.glEnable(gl.GL_MAP1_COLOR_4)
     gl.glMapGrid1f(24, 0.0, 1.0)
     gl.glEvalMesh1(gl.GL_LINE, 0, 24)
-    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
 
 
 def _wave(gl):
@@ -513,3 +515,27 @@ def eval_errors(gl, glu, glut):
     gl.glColor3f(0.0, 1.0, 1.0)
     gl.glEvalMesh2(gl.GL_FILL, 0, 4, 0, 4)
     gl.glGetError()
+
+
+# ---------------------------------------------------------------------------------------------
+# bench: a 64x64 evaluated mesh (conformance/bench.py), the maps set once, the mesh each frame
+
+BENCH_W, BENCH_H = 320, 240
+
+
+def bench_mesh_setup(gl, glu, glut):
+    """bezmesh.c's lit patch with GL_AUTO_NORMAL, its grid 64 x 64 (4,225 points, 8,192 triangles)."""
+    gl.glViewport(0, 0, BENCH_W, BENCH_H)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, PATCH)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glMapGrid2f(64, 0.0, 1.0, 64, 0.0, 1.0)
+    _bezmesh_lights(gl)
+    load_ortho(gl, -4.0 * BENCH_W / BENCH_H, 4.0 * BENCH_W / BENCH_H, -4.0, 4.0, -4.0, 4.0)
+    gl.glRotatef(85.0, 1.0, 1.0, 1.0)
+
+
+def bench_mesh_frame(gl, glu, glut):
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    gl.glEvalMesh2(gl.GL_FILL, 0, 64, 0, 64)
