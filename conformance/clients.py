@@ -124,7 +124,7 @@ PROGRAMS: dict[str, Client] = dict([
     _c("GLUT/tom/text.py", 2, notes="logo.py's display list, lit"),
     # da, proesch
     _c("da/dots.py", 2, notes="glVertexPointerd, glDrawArrays of points from numpy.random"),
-    _c("proesch/bezier/bezier.py", 2, notes="a Bezier patch", needs=("evaluators",)),
+    _c("proesch/bezier/bezier.py", 2, notes="a Bezier patch: glMap2f, glEvalMesh2, GL_AUTO_NORMAL, lit"),
     _c("proesch/colorCube/colorCube.py", 2, notes="glVertexPointer, glColorPointer, glDrawElements from array.array"),
     _c("proesch/interactionMatrix/interactionPot.py", 1, notes="glutSolidTeapot, glRasterPos3f, glutBitmapCharacter"),
     _c("proesch/nurbs/nurbs.py", 2, notes="trimmed NURBS surface", needs=("nurbs",)),

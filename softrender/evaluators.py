@@ -133,18 +133,25 @@ def de_casteljau_surface(points: np.ndarray, u: np.ndarray, v: np.ndarray):
         return (us * dcn[0][0] + u * dcn[1][0], dcn[1][0] - dcn[0][0],
                 us * dcn[0][1] + u * dcn[1][1])
 
-    # orders of 3 and more: bilinear steps down to a 2x2 net (or a 2-row / 2-column strip)
-    for i in range(uorder - 1):
-        dcn[i][0] = us * CN(i, 0) + u * CN(i + 1, 0)
-        for j in range(vorder - 1):
-            dcn[i][j + 1] = us * CN(i, j + 1) + u * CN(i + 1, j + 1)
-            dcn[i][j] = vs * dcn[i][j] + v * dcn[i][j + 1]
+    # orders of 3 and more: bilinear steps down to a 2x2 net (or a 2-row / 2-column strip). Mesa
+    # runs row i's j loop before row i + 1's, reading row i + 1 as it was: the rows are
+    # independent, so they run side by side here, each element with Mesa's operations.
+    net = np.empty((uorder, vorder, n, dim), dtype=np.float32)
+    points = cn[:, :, None, :]            # (i, j, 1, k): broadcast over the parameters
+    rows = uorder - 1
+    net[:rows, 0] = us * points[:rows, 0] + u * points[1:uorder, 0]
+    for j in range(vorder - 1):
+        net[:rows, j + 1] = us * points[:rows, j + 1] + u * points[1:uorder, j + 1]
+        net[:rows, j] = vs * net[:rows, j] + v * net[:rows, j + 1]
     for h in range(2, minorder - 1):
-        for i in range(uorder - h):
-            dcn[i][0] = us * dcn[i][0] + u * dcn[i + 1][0]
-            for j in range(vorder - h):
-                dcn[i][j + 1] = us * dcn[i][j + 1] + u * dcn[i + 1][j + 1]
-                dcn[i][j] = vs * dcn[i][j] + v * dcn[i][j + 1]
+        rows = uorder - h
+        net[:rows, 0] = us * net[:rows, 0] + u * net[1:rows + 1, 0]
+        for j in range(vorder - h):
+            net[:rows, j + 1] = us * net[:rows, j + 1] + u * net[1:rows + 1, j + 1]
+            net[:rows, j] = vs * net[:rows, j] + v * net[:rows, j + 1]
+    for i in range(uorder):
+        for j in range(vorder):
+            dcn[i][j] = net[i, j]
     if uorder == vorder:
         du = vs * (dcn[1][0] - dcn[0][0]) + v * (dcn[1][1] - dcn[0][1])
         dv = us * (dcn[0][1] - dcn[0][0]) + u * (dcn[1][1] - dcn[1][0])

@@ -23,10 +23,10 @@ PROGRAMS_DIR = Path(__file__).resolve().parent / "programs"
 # loaded from the program's own folder).
 PASSING = ["redbook/hello.py", "redbook/cube.py", "NeHe/lesson1.py", "NeHe/lesson2.py",
            "NeHe/lesson3.py", "NeHe/lesson4.py", "NeHe/lesson5.py", "NeHe/lesson6.py",
-           "GLUT/gears.py", "redbook/teapots.py", "GLUT/tom/text.py", "GLUT/tom/cone.py"]
-# Need issue 12 (evaluators; GLU quadrics): softrender must stop on the call by name, not crash.
-NEED_OTHER_ISSUE = {"proesch/bezier/bezier.py": ("glMap2f", "glMapGrid2f", "glEvalMesh2"),
-                    "NeHe/lesson18.py": ("gluNewQuadric", "gluQuadricNormals", "gluQuadricTexture",
+           "GLUT/gears.py", "redbook/teapots.py", "GLUT/tom/text.py", "GLUT/tom/cone.py",
+           "proesch/bezier/bezier.py"]
+# Need issue 12 (GLU quadrics): softrender must stop on the call by name, not crash.
+NEED_OTHER_ISSUE = {"NeHe/lesson18.py": ("gluNewQuadric", "gluQuadricNormals", "gluQuadricTexture",
                                          "gluCylinder", "gluSphere", "gluDisk", "gluPartialDisk")}
 
 needs_demo = pytest.mark.skipif(
