@@ -877,6 +877,7 @@ class _GLOutput:
         GL.glPushAttrib(C.GL_EVAL_BIT)
         self.polygon_mode = [int(m) for m in np.asarray(GL.glGetIntegerv(C.GL_POLYGON_MODE)).reshape(-1)[:2]]
         GL.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if line_mode else C.GL_FILL)
+        self.mesh_mode = C.GL_LINE if line_mode else C.GL_FILL     # Backend::surfmesh's wire quads
 
     def end_surface(self):
         GL.glPopAttrib()
@@ -892,7 +893,7 @@ class _GLOutput:
         GL.glMapGrid2d(int(nu), float(u0), float(u1), int(nv), float(v0), float(v1))
 
     def mesh2(self, umin, umax, vmin, vmax):
-        GL.glEvalMesh2(C.GL_FILL, int(umin), int(umax), int(vmin), int(vmax))
+        GL.glEvalMesh2(self.mesh_mode, int(umin), int(umax), int(vmin), int(vmax))
 
     def begin(self, mode):
         GL.glBegin(mode)
@@ -1204,7 +1205,7 @@ def _draw_surface(nurb, surface):
                 if optimise:
                     _domain_grid(nurb, output, pta, ptb)
                 else:
-                    _sample_patch(nurb, output, quilts, pta, ptb, trims, 6, 0)
+                    _sample_patch(nurb, output, quilts, _border(pta, ptb), trims, 6, 0)
         output.end_surface()
 
 
@@ -1223,26 +1224,121 @@ def _domain_grid(nurb, output, pta, ptb):
     output.mesh2(0, nu, 0, nv)
 
 
-def _sample_patch(nurb, output, quilts, pta, ptb, trims, subdivisions, param):
-    """samplingSplit: halve the patch while a direction needs more than GLU_U/V_STEP samples
-    (alternating directions, as libGLU's flags make it), then tessellate its sides and slice."""
+def _border(pta, ptb):
+    """makeBorderTrim: the patch's sides, counterclockwise (bottom, right, top, left), each still
+    a two-point Bezier arc that the first tessellation samples."""
+    smin, tmin = F(pta[0]), F(pta[1])
+    smax, tmax = F(ptb[0]), F(ptb[1])
+    return [_Side([(smin, tmin), (smax, tmin)]), _Side([(smax, tmin), (smax, tmax)]),
+            _Side([(smax, tmax), (smin, tmax)]), _Side([(smin, tmax), (smin, tmin)])]
+
+
+class _Side:
+    """One side of a rectangle of the domain: its points in the loop's direction; `bezier` while
+    it is the unsampled two-point arc."""
+
+    def __init__(self, points, bezier=True):
+        self.points = points
+        self.bezier = bezier
+
+
+def _sample_patch(nurb, output, quilts, sides, trims, subdivisions, param):
+    """samplingSplit: sample the rectangle's unsampled sides at its rates, then halve it while a
+    direction needs more than GLU_U/V_STEP samples (alternating directions, as libGLU's flags
+    make it; the halves keep the sampled sides, cut at the split line), then slice it."""
+    pta, ptb = sides[0].points[0], sides[2].points[0]
     specs, subdivide = _patchlist_steps(nurb, quilts, pta, ptb)
+    s, t = specs
+    _tessellate(sides, s, t)
+    if nurb.display == C.GLU_OUTLINE_PATCH:
+        _outline_rect(output, [side.points for side in sides])
+        return
     if any(subdivide) and subdivisions > 0:
         param = 1 if not subdivide[0] else (0 if not subdivide[1] else 1 - param)
         mid = F((specs[param].range[0] + specs[param].range[1]) * F(0.5))
-        low_b, high_a = list(ptb), list(pta)
-        low_b[param], high_a[param] = mid, mid
-        _sample_patch(nurb, output, quilts, pta, tuple(low_b), trims, subdivisions - 1, param)
-        _sample_patch(nurb, output, quilts, tuple(high_a), ptb, trims, subdivisions - 1, param)
+        for half in _halves(sides, param, mid, output):
+            _sample_patch(nurb, output, quilts, half, trims, subdivisions - 1, param)
         return
-    s, t = specs
-    sides = _rect_sides(pta, ptb, s, t)
-    if nurb.display == C.GLU_OUTLINE_PATCH:
-        _outline_rect(output, sides)
-    elif trims is None:
-        _slice_rect(output, sides, s.step, t.step, quilts)
+    points = [side.points for side in sides]
+    if trims is None:
+        _slice_rect(output, points, s.step, t.step, quilts)
     else:
-        _slice_trimmed(output, sides, s.step, t.step, trims)
+        _slice_trimmed(output, points, s.step, t.step, trims)
+
+
+def _tessellate(sides, s, t):
+    """Subdivider::tessellate: each unsampled side at its side rate (libGLU's pwl_bottom,
+    pwl_right, pwl_top, pwl_left)."""
+    bottom, right, top, left = sides
+    (smin, tmin), (smax, tmax) = bottom.points[0], top.points[0]
+    if bottom.bezier:
+        bottom.points = [(x, tmin) for x in _forward(smin, smax, s.side0)]
+    if right.bezier:
+        right.points = [(smax, y) for y in _forward(tmin, tmax, t.side1)]
+    if top.bezier:
+        top.points = [(x, tmax) for x in _backward(smax, smin, s.side1)]
+    if left.bezier:
+        left.points = [(smin, y) for y in _backward(tmax, tmin, t.side0)]
+    for side in sides:
+        side.bezier = False
+
+
+def _forward(a, b, rate):
+    """a, a + step, ..., b (accumulated in float), a < b."""
+    n = _steps(b, a, rate)
+    step = F(F(b - a) / F(n))
+    values, x = [], a
+    for _ in range(n):
+        values.append(x)
+        x = F(x + step)
+    return values + [b]
+
+
+def _backward(a, b, rate):
+    """a, ..., b with b < a: accumulated upwards from b, as libGLU fills it from the end."""
+    n = _steps(a, b, rate)
+    step = F(F(a - b) / F(n))
+    values, x = [None] * (n + 1), b
+    for i in range(n, 0, -1):
+        values[i] = x
+        x = F(x + step)
+    values[0] = a
+    return values
+
+
+def _cut(points, param, mid, output):
+    """A sampled side cut where it crosses the line param = mid: (before, after), sharing the
+    point on the line. Where the line crosses an edge, arc_split puts a vertex there and, in a
+    sampling split, draws the degenerate triangle it makes with the edge's ends."""
+    for k in range(len(points) - 1):
+        a, b = points[k][param], points[k + 1][param]
+        if (a - mid) * (b - mid) <= 0 and a != b:
+            if b == mid:
+                k += 1
+            if points[k][param] == mid:
+                return points[:k + 1], points[k:]
+            on_line = tuple(mid if p == param else points[k][p] for p in (0, 1))
+            _fan(output, [points[k + 1], on_line, points[k]])
+            return points[:k + 1] + [on_line], [on_line] + points[k + 1:]
+    raise ValueError("the side does not cross the split line")
+
+
+def _halves(sides, param, mid, output):
+    """Subdivider::split of a rectangle: the two halves (lower first), the new sides along the
+    split line unsampled."""
+    bottom, right, top, left = (side.points for side in sides)
+    (smin, tmin), (smax, tmax) = bottom[0], top[0]
+    if param == 1:
+        left_high, left_low = _cut(left, 1, mid, output)
+        right_low, right_high = _cut(right, 1, mid, output)
+        lower = [_Side(bottom, False), _Side(right_low, False), _Side([(smax, mid), (smin, mid)]), _Side(left_low, False)]
+        upper = [_Side([(smin, mid), (smax, mid)]), _Side(right_high, False), _Side(top, False), _Side(left_high, False)]
+    else:
+        bottom_left, bottom_right = _cut(bottom, 0, mid, output)
+        top_right, top_left = _cut(top, 0, mid, output)
+        lower = [_Side(bottom_left, False), _Side([(mid, tmin), (mid, tmax)]), _Side(top_left, False), _Side(left, False)]
+        upper = [_Side(bottom_right, False), _Side(right, False), _Side(top_right, False), _Side([(mid, tmax), (mid, tmin)])]
+    return lower, upper
 
 
 def _steps(large, small, rate):
@@ -1250,45 +1346,11 @@ def _steps(large, small, rate):
     return max(1, 1 + int(F(F(large - small) / F(rate))))
 
 
-def _rect_sides(pta, ptb, s, t):
-    """The patch's four sides as libGLU's ArcTessellator samples them (bottom, right, top, left;
-    each in the loop's direction, counterclockwise)."""
-    smin, tmin = F(pta[0]), F(pta[1])
-    smax, tmax = F(ptb[0]), F(ptb[1])
-
-    def forward(a, b, rate):                  # pwl_bottom / pwl_right: a, a+step, ..., b
-        n = _steps(b, a, rate)
-        step = F(F(b - a) / F(n))
-        values, x = [], a
-        for _ in range(n):
-            values.append(x)
-            x = F(x + step)
-        values.append(b)
-        return values
-
-    def backward(a, b, rate):                 # pwl_top / pwl_left: a, ..., b with b < a
-        n = _steps(a, b, rate)
-        step = F(F(a - b) / F(n))
-        values = [None] * (n + 1)
-        x = b
-        for i in range(n, 0, -1):
-            values[i] = x
-            x = F(x + step)
-        values[0] = a
-        return values
-
-    bottom = [(x, tmin) for x in forward(smin, smax, s.side0)]
-    right = [(smax, y) for y in forward(tmin, tmax, t.side1)]
-    top = [(x, tmax) for x in backward(smax, smin, s.side1)]
-    left = [(smin, y) for y in backward(tmax, tmin, t.side0)]
-    return bottom, right, top, left
-
-
 def _outline_rect(output, sides):
     """GLU_OUTLINE_PATCH: each side a line strip, walked as libGLU's outline walks the loop
-    (from the left side backwards), each strip's points in reverse."""
+    from the left side backwards), each strip's points in reverse."""
     bottom, right, top, left = sides
-    for side in (bottom, left, top, right):
+    for side in (left, top, right, bottom):
         output.begin(C.GL_LINE_STRIP)
         for u, v in reversed(side):
             output.coord2(u, v)
