@@ -32,3 +32,24 @@ def resolve(name: str, gl: Any, glu: Any, glut: Any) -> Callable:
         raise ValueError(f"the trace names callback {name!r}, which is neither an engine function "
                          f"nor registered in conformance/callbacks.py")
     return func
+
+
+@callback("nurbs_error_bars")
+def _nurbs_error_bars(gl, glu, glut):
+    """A GLU_NURBS_ERROR callback that draws each error it is given as a bar, left to right, in
+    the scene's -5..5 ortho view: GLU_NURBS_ERRORn n/4 units tall in red, GLU_INVALID_ENUM and
+    GLU_INVALID_VALUE full height in green and blue."""
+    count = [0]
+
+    def bar(code):
+        x = -4.9 + 0.45 * count[0]
+        count[0] += 1
+        number = code - glu.GLU_NURBS_ERROR1 + 1
+        if 1 <= number <= 37:
+            gl.glColor3f(1.0, 0.3, 0.2)
+            height = number / 4.0
+        else:
+            gl.glColor3f(0.2, 1.0, 0.3) if code == glu.GLU_INVALID_ENUM else gl.glColor3f(0.3, 0.3, 1.0)
+            height = 9.8
+        gl.glRectf(x, -4.9, x + 0.3, -4.9 + height)
+    return bar

@@ -233,13 +233,14 @@ def _load_gl_matrices(nurb):
 
 
 def gluNurbsCallback(nurb, which, function):
-    if which == C.GLU_NURBS_ERROR or which in _TESS_CALLBACKS:
-        if function is None:
-            nurb.callbacks.pop(which, None)
-        else:
-            nurb.callbacks[which] = function
+    """PyOpenGL refuses a `which` it has no callback type for (ValueError) before libGLU could
+    report GLU_INVALID_ENUM."""
+    if which != C.GLU_NURBS_ERROR and which not in _TESS_CALLBACKS:
+        raise ValueError(f"Don't have a registered callback type for {which!r}")
+    if function is None:
+        nurb.callbacks.pop(which, None)
     else:
-        nurb.post_error(C.GLU_INVALID_ENUM)
+        nurb.callbacks[which] = function
 
 
 def gluNurbsCallbackData(nurb, userData):
@@ -420,9 +421,9 @@ def gluEndCurve(nurb):
         if curve.pieces:
             nurb.trim.append(curve)
         return
-    if not nurb.curve_valid or not curve.pieces:
+    if not nurb.curve_valid:
         return
-    if curve.kind != "nurbs":
+    if curve.kind != "nurbs":                 # a pwl curve, or none, outside a trim
         nurb.nurbs_error(9)
         return
     try:
@@ -1553,33 +1554,45 @@ def _inside(polygons, u, v):
         cross = (x1 - x0) * (v - y0) - (u - x0) * (y1 - y0)
         up = (y0 <= v) & (y1 > v) & (cross > 0)
         down = (y0 > v) & (y1 <= v) & (cross < 0)
-        winding = winding + up.astype(int) - down.astype(int)
+        winding = winding + up.sum(axis=-1) - down.sum(axis=-1)
     return winding != 0
 
 
 def _slice_trimmed(output, sides, du, dv, trims):
-    """The patch's sampling grid, each cell's two triangles drawn where its centre lies inside the
-    trimmed region (glEvalCoord2f triangles)."""
+    """The patch's sampling grid (libGLU's grid lines for the slicer), each cell drawn as two
+    triangles where it lies inside the trimmed region; cells the trim boundary crosses are cut
+    into 4x4 sub-cells kept by their centres (glEvalCoord2f triangles)."""
     bottom, right, top, left = sides
     umin, vmin = bottom[0]
     umax, vmax = top[0]
-    nu = max(2, int(round(float(F(umax - umin)) / float(du))) + 1) * 2
-    nv = max(2, int(round(float(F(vmax - vmin)) / float(dv))) + 1) * 2
+    du, dv = abs(du), abs(dv)
+    nu = max(1, 1 + int(F(F(umax - umin) / du))) if du <= F(umax - umin) else 1
+    nv = max(1, 1 + int(F(F(vmax - vmin) / dv))) if dv < F(vmax - vmin) else 1
     us = np.linspace(float(umin), float(umax), nu + 1)
     vs = np.linspace(float(vmin), float(vmax), nv + 1)
-    cu, cv = np.meshgrid((us[:-1] + us[1:]) / 2, (vs[:-1] + vs[1:]) / 2, indexing="ij")
-    inside = _inside(trims, cu[..., None], cv[..., None]).reshape(nu, nv) if trims else np.ones((nu, nv), bool)
+    fine = 4
+    fu = np.linspace(float(umin), float(umax), nu * fine + 1)
+    fv = np.linspace(float(vmin), float(vmax), nv * fine + 1)
+    cu, cv = np.meshgrid((fu[:-1] + fu[1:]) / 2, (fv[:-1] + fv[1:]) / 2, indexing="ij")
+    inside = _inside(trims, cu[..., None], cv[..., None]).reshape(nu, fine, nv, fine)
+    whole = inside.all(axis=(1, 3))
+    output.begin(C.GL_TRIANGLES)
     for j in range(nv):
-        row = [i for i in range(nu) if inside[i, j]]
-        if not row:
-            continue
-        output.begin(C.GL_TRIANGLES)
-        for i in row:
-            a, b = (us[i], vs[j]), (us[i + 1], vs[j])
-            c, d = (us[i + 1], vs[j + 1]), (us[i], vs[j + 1])
-            for p in (a, b, c, a, c, d):
-                output.coord2(*p)
-        output.end()
+        for i in range(nu):
+            if whole[i, j]:
+                _cell(output, us[i], us[i + 1], vs[j], vs[j + 1])
+            elif inside[i, :, j, :].any():
+                for a in range(fine):
+                    for b in range(fine):
+                        if inside[i, a, j, b]:
+                            k, m = i * fine + a, j * fine + b
+                            _cell(output, fu[k], fu[k + 1], fv[m], fv[m + 1])
+    output.end()
+
+
+def _cell(output, u0, u1, v0, v1):
+    for u, v in ((u0, v0), (u1, v0), (u1, v1), (u0, v0), (u1, v1), (u0, v1)):
+        output.coord2(u, v)
 
 
 __all__ = ["GLUnurbs", "gluNewNurbsRenderer", "gluNewNurbsTessellatorEXT", "gluDeleteNurbsRenderer",
