@@ -1014,49 +1014,48 @@ class _TessOutput:
         self.meshes = []
 
     def begin_curve(self):
-        self.curve_strips = []
+        self.curve_maps = {}
 
     def map1(self, quilt, segment, low, high):
-        self.curve_map = (quilt, segment.astype(np.float64), low, high)
+        self.curve_maps[_map_kind(quilt.type)] = (segment.astype(np.float64), low, high)
 
     def grid1(self, n, u0, u1):
         self.curve_grid = (int(n), F(u0), F(u1))
 
     def mesh1(self, low, high):
+        """inMapMesh1f: a line strip of the grid's points, each map's value to its callback (the
+        vertex as the map gives it: homogeneous for GL_MAP1_VERTEX_4, as libGLU hands it over)."""
         n, u0, u1 = self.curve_grid
-        quilt, segment, a, b = self.curve_map
-        du = F((u1 - u0) / F(n))
-        points = []
-        for i in range(low, high + 1):
-            u = u1 if i == n else F(u0 + F(F(i) * du))
-            point = _eval1(segment, a, b, u)
-            if quilt.ncoords == 4:
-                point = point[:3] / point[3]
-            points.append(point)
-        self.curve_strips.append((quilt.type, points))
-
-    def end_curve(self):
+        if n == 0:
+            return
+        calls = [(kind, self._callback(plain, with_data)) for kind, plain, with_data in (
+            ("texcoord", C.GLU_NURBS_TEXTURE_COORD, C.GLU_NURBS_TEXTURE_COORD_DATA),
+            ("color", C.GLU_NURBS_COLOR, C.GLU_NURBS_COLOR_DATA),
+            ("normal", C.GLU_NURBS_NORMAL, C.GLU_NURBS_NORMAL_DATA),
+            ("vertex", C.GLU_NURBS_VERTEX, C.GLU_NURBS_VERTEX_DATA))]
         begin = self._callback(C.GLU_NURBS_BEGIN, C.GLU_NURBS_BEGIN_DATA)
         end = self._callback(C.GLU_NURBS_END, C.GLU_NURBS_END_DATA)
-        vertex = self._callback(C.GLU_NURBS_VERTEX, C.GLU_NURBS_VERTEX_DATA)
-        for type_, points in self.curve_strips:
-            if type_ not in (C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4):
-                continue
-            if begin:
-                begin(C.GL_LINE_STRIP)
-            for point in points:
-                if vertex:
-                    vertex(np.array(point[:3], dtype=F))
-            if end:
-                end()
+        du = F((u1 - u0) / F(n))
+        if begin:
+            begin(C.GL_LINE_STRIP)
+        for i in range(low, high + 1):
+            u = u1 if i == n else F(u0 + F(F(i) * du))
+            for kind, callback in calls:
+                if callback and kind in self.curve_maps:
+                    callback(_eval1(*self.curve_maps[kind], u).astype(F))
+        if end:
+            end()
+
+    def end_curve(self):
+        pass
 
 
 def _map_kind(type_):
-    if type_ in (C.GL_MAP2_VERTEX_3, C.GL_MAP2_VERTEX_4):
+    if type_ in (C.GL_MAP2_VERTEX_3, C.GL_MAP2_VERTEX_4, C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4):
         return "vertex"
-    if type_ == C.GL_MAP2_NORMAL:
+    if type_ in (C.GL_MAP2_NORMAL, C.GL_MAP1_NORMAL):
         return "normal"
-    if type_ in (C.GL_MAP2_COLOR_4, C.GL_MAP2_INDEX):
+    if type_ in (C.GL_MAP2_COLOR_4, C.GL_MAP2_INDEX, C.GL_MAP1_COLOR_4, C.GL_MAP1_INDEX):
         return "color"
     return "texcoord"
 
@@ -1103,7 +1102,7 @@ def _auto_normal(entry, u, v):
 def _eval1(segment, low, high, u):
     t = (float(u) - float(low)) / (float(high) - float(low))
     b, _ = _bernstein(segment.shape[0], t)
-    return b @ segment
+    return b @ np.asarray(segment, dtype=np.float64)
 
 
 # -- curves: Subdivider::drawCurves ------------------------------------------------------------------
@@ -1206,7 +1205,7 @@ def _draw_surface(nurb, surface):
                 if optimise:
                     _domain_grid(nurb, output, pta, ptb)
                 else:
-                    _sample_patch(nurb, output, quilts, _border(pta, ptb), trims, 6, 0)
+                    _sample_patch(nurb, output, quilts, _border(pta, ptb), trims, 6, 0, ti == 0)
         output.end_surface()
 
 
@@ -1243,7 +1242,7 @@ class _Side:
         self.bezier = bezier
 
 
-def _sample_patch(nurb, output, quilts, sides, trims, subdivisions, param):
+def _sample_patch(nurb, output, quilts, sides, trims, subdivisions, param, first_row=True):
     """samplingSplit: sample the rectangle's unsampled sides at its rates, then halve it while a
     direction needs more than GLU_U/V_STEP samples (alternating directions, as libGLU's flags
     make it; the halves keep the sampled sides, cut at the split line), then slice it."""
@@ -1252,13 +1251,13 @@ def _sample_patch(nurb, output, quilts, sides, trims, subdivisions, param):
     s, t = specs
     _tessellate(sides, s, t)
     if nurb.display == C.GLU_OUTLINE_PATCH:
-        _outline_rect(output, [side.points for side in sides])
+        _outline_rect(output, [side.points for side in sides], first_row)
         return
     if any(subdivide) and subdivisions > 0:
         param = 1 if not subdivide[0] else (0 if not subdivide[1] else 1 - param)
         mid = F((specs[param].range[0] + specs[param].range[1]) * F(0.5))
         for half in _halves(sides, param, mid, output):
-            _sample_patch(nurb, output, quilts, half, trims, subdivisions - 1, param)
+            _sample_patch(nurb, output, quilts, half, trims, subdivisions - 1, param, first_row)
         return
     points = [side.points for side in sides]
     if trims is None:
@@ -1347,11 +1346,13 @@ def _steps(large, small, rate):
     return max(1, 1 + int(F(F(large - small) / F(rate))))
 
 
-def _outline_rect(output, sides):
+def _outline_rect(output, sides, first_row):
     """GLU_OUTLINE_PATCH: each side a line strip, walked as libGLU's outline walks the loop
-    from the left side backwards), each strip's points in reverse."""
+    backwards from its first arc: the left side in the patches of the first t span, the right
+    side in the others, as libGLU's bins come out of its splits, as traced), each strip's points reversed."""
     bottom, right, top, left = sides
-    for side in (left, top, right, bottom):
+    order = (left, top, right, bottom) if first_row else (right, bottom, left, top)
+    for side in order:
         output.begin(C.GL_LINE_STRIP)
         for u, v in reversed(side):
             output.coord2(u, v)
