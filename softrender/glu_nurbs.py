@@ -517,62 +517,134 @@ class _NurbsAbort(Exception):
         self.number = number
 
 
-# -- knot insertion: NURBS to Bezier -------------------------------------------------------------
+# -- knot insertion: NURBS to Bezier (libGLU's Knotspec, in its float arithmetic) ---------------
 
-def _breakpoints(knots, order):
-    """The distinct knot values of the valid range, and for each span the index of its last knot
-    at or below the span's start (de Boor's interval)."""
-    n = len(knots) - order
-    low, high = float(knots[order - 1]), float(knots[n])
-    values, spans = [], []
-    for i in range(order - 1, n):
-        if knots[i] < knots[i + 1]:
-            values.append(float(knots[i]))
-            spans.append(i)
-    values.append(high)
-    del low
-    return np.array(values, dtype=F), spans
+def _identical(x, y):
+    return float(F(F(x) - F(y))) < 1e-5
 
 
-def _blossom(knots, points, span, order, args):
-    """The blossom of the span's polynomial at args (de Boor's triangle, one argument a level)."""
-    p = order - 1
-    d = [points[span - p + j].copy() for j in range(p + 1)]
-    for r in range(1, p + 1):
-        t = args[r - 1]
-        for j in range(p, r - 1, -1):
-            i = span - p + j
-            left, right = float(knots[i]), float(knots[i + p + 1 - r])
-            alpha = 0.0 if right == left else (t - left) / (right - left)
-            d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j]
-    return d[p]
+class _KnotSpec:
+    """Knotspec::preselect, breakpoints, knots and factors for one direction: the breakpoints
+    (value, multiplicity, deficiency), the input points used and the insertion factors."""
 
+    def __init__(self, knots, order):
+        knots = [F(k) for k in knots]
+        end = len(knots)
+        klast = end - order
+        kval = knots[klast]
+        while klast != end and _identical(knots[klast], kval):
+            klast += 1
+        kfirst = order - 1
+        kval = knots[kfirst]
+        while kfirst != end and _identical(knots[kfirst], kval):
+            kfirst += 1
+        k = kfirst - 1
+        while k >= 0 and _identical(kval, knots[k]):
+            k -= 1
+        breaks = [[kval, kfirst - (k + 1), 0]]          # value, multi, def
+        for kright in range(kfirst, klast):
+            if _identical(knots[kright], breaks[-1][0]):
+                breaks[-1][1] += 1
+            else:
+                breaks[-1][2] = order - breaks[-1][1]
+                breaks.append([knots[kright], 1, 0])
+        breaks[-1][2] = order - breaks[-1][1]
+        outk = knots[kfirst - order:klast + breaks[-1][2]]
+        self.factors = self._factors(outk, order, breaks)
+        self.order = order
+        self.breaks = breaks
+        self.preoffset = kfirst - order
+        self.prewidth = len(outk) - order
+        self.postwidth = (len(breaks) - 1) * order
+        self.postoffset = breaks[0][2] - 1 if breaks[0][2] > 1 else 0
 
-def _bezier_segments(knots, order, points):
-    """(breakpoints, [segment control points (order, ...)]) for control `points` along axis 0."""
-    breaks, spans = _breakpoints(knots, order)
-    segments = []
-    for k, span in enumerate(spans):
-        a, b = float(breaks[k]), float(breaks[k + 1])
-        segment = [_blossom(knots, points, span, order, [a] * (order - 1 - j) + [b] * j) for j in range(order)]
-        segments.append(np.array(segment))
-    return breaks, segments
+    @staticmethod
+    def _factors(outk, order, breaks):
+        factors = []
+        mid = (len(outk) - 1) - order + breaks[-1][1]
+        for value, multi, deficiency in reversed(breaks):
+            mid -= multi
+            d = deficiency - 1
+            if d <= 0:
+                continue
+            kf = (mid - d) + (order - 1)
+            for kl in range(kf + d, kf, -1):
+                kt, kh = kl, mid
+                while kt != kf:
+                    factors.append(F(F(value - outk[kh]) / F(outk[kt] - outk[kh])))
+                    kh -= 1
+                    kt -= 1
+                outk[kl] = value
+        return factors
+
+    def insert(self, points):
+        """Knotspec::insert along axis 0 of `points` (the spec's input points): every Bezier
+        control point, (postoffset + postwidth, ...)."""
+        size = max(self.prewidth, self.postwidth + self.postoffset)
+        p = [None] * size
+        for i in range(self.prewidth):
+            p[i] = points[i].astype(F)
+        factors = iter(self.factors)
+
+        def blend(p1, p2):
+            f = next(factors)
+            p[p1] = (f * p[p1] + F(1.0 - float(f)) * p[p2]).astype(F)
+
+        src = self.prewidth - 1
+        dst = self.postwidth + self.postoffset - 1
+        pend = src - self.breaks[-1][2]
+        while src != pend:
+            p1, p2 = src, src - 1
+            while p2 != pend:
+                blend(p1, p2)
+                p1, p2 = p2, p2 - 1
+            pend += 1
+        for value, multi, deficiency in reversed(self.breaks[:-1]):
+            for _ in range(multi):
+                p[dst] = p[src].copy()
+                dst -= 1
+                src -= 1
+            pend = src - deficiency
+            while src != pend:
+                p[dst] = p[src].copy()
+                p1, p2 = src, src - 1
+                while p2 != pend:
+                    blend(p1, p2)
+                    p1, p2 = p2, p2 - 1
+                pend += 1
+                dst -= 1
+        return np.array(p[:self.postwidth + self.postoffset])
+
+    def segments(self, converted):
+        """The Bezier segments of converted points: (segments, order, ...)."""
+        body = converted[self.postoffset:self.postoffset + self.postwidth]
+        return body.reshape((len(self.breaks) - 1, self.order) + body.shape[1:])
+
+    def direction(self):
+        return _Direction(self.order, np.array([b[0] for b in self.breaks], dtype=F))
 
 
 def _bezier_1d(knots, order, points):
-    breaks, segments = _bezier_segments(knots, order, points)
-    return _Direction(order, breaks), [s.astype(F) for s in segments]
+    spec = _KnotSpec(knots, order)
+    used = points[spec.preoffset:spec.preoffset + spec.prewidth]
+    return spec.direction(), list(spec.segments(spec.insert(used)))
 
 
 def _bezier_2d(s_knots, t_knots, s_order, t_order, points):
-    """Tensor-product conversion: along t for every s row, then along s: [si][ti] -> (so, to, k)."""
-    t_breaks, t_segments = _bezier_segments(t_knots, t_order, np.swapaxes(points, 0, 1))
-    per_t = []
-    for segment in t_segments:                     # (t_order, n_s, k)
-        s_breaks, s_segments = _bezier_segments(s_knots, s_order, np.swapaxes(segment, 0, 1))
-        per_t.append(s_segments)                   # each (s_order, t_order, k)
-    patches = [[per_t[tj][si].astype(F) for tj in range(len(t_segments))] for si in range(len(s_breaks) - 1)]
-    return (_Direction(s_order, s_breaks), _Direction(t_order, t_breaks)), patches
+    """Splinespec::transform: along s for every t row of the points used, then along t for every
+    s row of the result: patches [si][ti] -> (s_order, t_order, k)."""
+    s_spec, t_spec = _KnotSpec(s_knots, s_order), _KnotSpec(t_knots, t_order)
+    used = points[s_spec.preoffset:s_spec.preoffset + s_spec.prewidth,
+                  t_spec.preoffset:t_spec.preoffset + t_spec.prewidth].astype(F)
+    along_s = s_spec.insert(used)
+    rows = along_s[s_spec.postoffset:s_spec.postoffset + s_spec.postwidth]
+    along_t = np.swapaxes(t_spec.insert(np.swapaxes(rows, 0, 1)), 0, 1)   # (s points, t points, k)
+    s_segments = len(s_spec.breaks) - 1
+    t_segments = len(t_spec.breaks) - 1
+    body = along_t[:, t_spec.postoffset:t_spec.postoffset + t_spec.postwidth]
+    grid = body.reshape(s_segments, s_order, t_segments, t_order, -1)
+    patches = [[grid[si, :, ti] for ti in range(t_segments)] for si in range(s_segments)]
+    return (s_spec.direction(), t_spec.direction()), patches
 
 
 class _Direction:
@@ -938,12 +1010,15 @@ class _TessOutput:
 
     def begin_surface(self, line_mode):
         self.meshes = []
+        GL.glPushAttrib(C.GL_EVAL_BIT)        # libGLU pushes and enables the maps here too
+
 
     def map2(self, quilt, patch, s_range, t_range):
         kind = _map_kind(quilt.type)
         if not self.meshes or kind in self.meshes[0]["maps"]:
             self.meshes.insert(0, {"maps": {}, "strips": []})
         self.meshes[0]["maps"][kind] = (quilt, patch.astype(np.float64), s_range, t_range)
+        GL.glEnable(quilt.type)
 
     def grid2(self, nu, u0, u1, nv, v0, v1):
         self.grid = (int(nu), F(u0), F(u1), int(nv), F(v0), F(v1))
@@ -1012,12 +1087,14 @@ class _TessOutput:
                 if end:
                     end()
         self.meshes = []
+        GL.glPopAttrib()
 
     def begin_curve(self):
         self.curve_maps = {}
 
     def map1(self, quilt, segment, low, high):
         self.curve_maps[_map_kind(quilt.type)] = (segment.astype(np.float64), low, high)
+        GL.glEnable(quilt.type)               # libGLU enables the map, with no attribute push
 
     def grid1(self, n, u0, u1):
         self.curve_grid = (int(n), F(u0), F(u1))
@@ -1110,8 +1187,9 @@ def _eval1(segment, low, high, u):
 def _curve_step(nurb, quilt, segment, low, high):
     """Curve::getstepsize: (stepsize, minstepsize)."""
     range_ = F(F(high) - F(low))
-    method = nurb.sampling_method if quilt.type in _VERTEX_MAPS else 0.0
-    maxrate = nurb.s_steps
+    vertex = quilt.type in _VERTEX_MAPS        # the other maps keep libGLU's map defaults
+    method = nurb.sampling_method if vertex else 0.0
+    maxrate = nurb.s_steps if vertex else F(0.0)
 
     def fixed(samples):
         step = F(range_ / samples) if samples >= 1.0 else range_
@@ -1349,7 +1427,8 @@ def _steps(large, small, rate):
 def _outline_rect(output, sides, first_row):
     """GLU_OUTLINE_PATCH: each side a line strip, walked as libGLU's outline walks the loop
     backwards from its first arc: the left side in the patches of the first t span, the right
-    side in the others, as libGLU's bins come out of its splits, as traced), each strip's points reversed."""
+    side in the others, as libGLU's bins come out of its splits, as traced); each strip's points
+    reversed."""
     bottom, right, top, left = sides
     order = (left, top, right, bottom) if first_row else (right, bottom, left, top)
     for side in order:
