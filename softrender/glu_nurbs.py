@@ -1638,36 +1638,82 @@ def _inside(polygons, u, v):
     return winding != 0
 
 
+def _irregular_s(polygons, low, high):
+    """findIrregularS: the s of each trim vertex that is a t-extreme turning clockwise (libGLU
+    cuts the region there into monotone pieces), inside (low, high)."""
+    values = set()
+    for poly in polygons:
+        n = len(poly)
+        for k in range(n):
+            a, b, c = poly[k - 1], poly[k], poly[(k + 1) % n]
+            if b[1] == a[1] and b[1] == c[1]:
+                continue
+            extreme = (b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1])
+            area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+            if extreme and area < 0 and low < b[0] < high:
+                values.add(float(b[0]))
+    return sorted(values)
+
+
 def _slice_trimmed(output, sides, du, dv, trims):
-    """The patch's sampling grid (libGLU's grid lines for the slicer), each cell drawn as two
-    triangles where it lies inside the trimmed region; cells the trim boundary crosses are cut
-    into 4x4 sub-cells kept by their centres (glEvalCoord2f triangles)."""
+    """The trimmed region of a patch: cut at the irregular s values into pieces as libGLU's
+    monosplitInS does, each piece gridded as its slicer grids it (num_ulines x num_vlines lines
+    over the piece's extent); the grid cells wholly inside are drawn as libGLU's rectangle blocks
+    are (glMapGrid2d and one glEvalMesh2 per run of a row), the cells the boundary crosses as
+    4x4 sub-cells kept by their centres (glEvalCoord2f triangles) where libGLU fits fans."""
     bottom, right, top, left = sides
     umin, vmin = bottom[0]
     umax, vmax = top[0]
-    du, dv = abs(du), abs(dv)
-    nu = max(1, 1 + int(F(F(umax - umin) / du))) if du <= F(umax - umin) else 1
-    nv = max(1, 1 + int(F(F(vmax - vmin) / dv))) if dv < F(vmax - vmin) else 1
-    us = np.linspace(float(umin), float(umax), nu + 1)
-    vs = np.linspace(float(vmin), float(vmax), nv + 1)
+    cuts = [float(umin)] + _irregular_s(trims, float(umin), float(umax)) + [float(umax)]
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        _slice_piece(output, F(a), F(b), vmin, vmax, abs(du), abs(dv), trims)
+
+
+def _slice_piece(output, umin, umax, vmin, vmax, du, dv, trims):
+    vertices = np.concatenate(trims)
+    in_piece = vertices[(vertices[:, 0] >= umin) & (vertices[:, 0] <= umax)]
+    if len(in_piece):
+        vmin, vmax = F(max(float(vmin), in_piece[:, 1].min())), F(min(float(vmax), in_piece[:, 1].max()))
+    n_u = 2 if du > F(umax - umin) else 3 + int(F(F(umax - umin) / du))
+    n_v = 2 if dv >= F(vmax - vmin) else 2 + int(F(F(vmax - vmin) / dv))
+    us = np.array([float(umin) + i * float(umax - umin) / (n_u - 1) for i in range(n_u)])
+    vs = np.array([float(vmax) - j * float(vmax - vmin) / (n_v - 1) for j in range(n_v)])   # top down
+    corners = _inside(trims, *[g[..., None] for g in np.meshgrid(us, vs, indexing="ij")])
+    whole = corners[:-1, :-1] & corners[1:, :-1] & corners[:-1, 1:] & corners[1:, 1:]
+    whole[0, :] = whole[-1, :] = whole[:, 0] = whole[:, -1] = False   # fans along the piece's sides
+    for x, y in vertices:
+        i, j = np.searchsorted(us, x), np.searchsorted(-vs, -y)
+        if 0 < i < n_u and 0 < j < n_v and us[i - 1] < x < us[i] and vs[j] < y < vs[j - 1]:
+            whole[i - 1, j - 1] = False
     fine = 4
-    fu = np.linspace(float(umin), float(umax), nu * fine + 1)
-    fv = np.linspace(float(vmin), float(vmax), nv * fine + 1)
-    cu, cv = np.meshgrid((fu[:-1] + fu[1:]) / 2, (fv[:-1] + fv[1:]) / 2, indexing="ij")
-    inside = _inside(trims, cu[..., None], cv[..., None]).reshape(nu, fine, nv, fine)
-    whole = inside.all(axis=(1, 3))
     output.begin(C.GL_TRIANGLES)
-    for j in range(nv):
-        for i in range(nu):
+    for j in range(n_v - 1):
+        for i in range(n_u - 1):
             if whole[i, j]:
-                _cell(output, us[i], us[i + 1], vs[j], vs[j + 1])
-            elif inside[i, :, j, :].any():
-                for a in range(fine):
-                    for b in range(fine):
-                        if inside[i, a, j, b]:
-                            k, m = i * fine + a, j * fine + b
-                            _cell(output, fu[k], fu[k + 1], fv[m], fv[m + 1])
+                continue
+            fu = np.linspace(us[i], us[i + 1], fine + 1)
+            fv = np.linspace(vs[j + 1], vs[j], fine + 1)
+            cu, cv = np.meshgrid((fu[:-1] + fu[1:]) / 2, (fv[:-1] + fv[1:]) / 2, indexing="ij")
+            keep = _inside(trims, cu[..., None], cv[..., None])
+            for a in range(fine):
+                for b in range(fine):
+                    if keep[a, b]:
+                        _cell(output, fu[a], fu[a + 1], fv[b], fv[b + 1])
     output.end()
+    if not whole.any():
+        return
+    output.grid2(n_u - 1, us[0], us[-1], n_v - 1, vs[0], vs[-1])
+    for j in range(n_v - 1):
+        i = 0
+        while i < n_u - 1:
+            if whole[i, j]:
+                k = i
+                while k < n_u - 1 and whole[k, j]:
+                    k += 1
+                output.mesh2(i, k, j, j + 1)
+                i = k
+            else:
+                i += 1
 
 
 def _cell(output, u0, u1, v0, v1):

@@ -172,8 +172,11 @@ def _run_cases(GL, GLU, kind):
     return results
 
 
+CALL_CASES = ("hill", "two_patches", "rational", "parametric", "domain", "object_path", "coarse", "normal_map",
+              "outline_polygon", "outline_patch", "curves", "steps_subdivide")
+
 LIBGLU_PROBE = """
-import json, os, sys
+import ctypes, json, os, sys
 sys.path.insert(0, os.getcwd())
 from reference.mesa import configure, MesaEngine
 configure("llvmpipe", "osmesa")
@@ -181,21 +184,47 @@ engine = MesaEngine(64, 64)
 import numpy as np
 from OpenGL import GL, GLU
 sys.path.insert(0, os.path.join(os.getcwd(), "tests"))
-from test_glu_nurbs import _run_cases, SURFACE_CASES, PRELUDE
-mode = sys.argv[1]
-if mode == "calls":
-    exec(PRELUDE + SURFACE_CASES[sys.argv[2]], {"GL": GL, "GLU": GLU, "np": np})
-    print(json.dumps(None))
-else:
-    print(json.dumps(_run_cases(GL, GLU, mode)))
+from test_glu_nurbs import _run_cases, SURFACE_CASES, PRELUDE, CALL_CASES
+results = {kind: _run_cases(GL, GLU, kind) for kind in ("stream", "errors", "properties")}
+if os.environ.get("LD_PRELOAD"):
+    mark = ctypes.CDLL(os.environ["LD_PRELOAD"]).glu_trace_mark
+    mark.argtypes = [ctypes.c_char_p]
+    for name in CALL_CASES:
+        mark(name.encode())
+        exec(PRELUDE + SURFACE_CASES[name], {"GL": GL, "GLU": GLU, "np": np})
+print(json.dumps(results))
 """
 
 
-def _libglu(*args, env=None):
-    run = subprocess.run([sys.executable, "-c", LIBGLU_PROBE, *args], cwd=ROOT, capture_output=True, text=True,
-                         timeout=120, env={**os.environ, "PYTHONPATH": str(ROOT), **(env or {})})
+@pytest.fixture(scope="module")
+def libglu(tmp_path_factory):
+    """Every case run once on real libGLU, in one process: its tessellator streams, errors and
+    properties, and (with tools/glu_call_trace.c compiled and preloaded) its GL calls per case."""
+    env = {"PYTHONPATH": str(ROOT)}
+    trace = None
+    compiler = shutil.which("cc") or shutil.which("gcc")
+    if compiler is not None:
+        folder = tmp_path_factory.mktemp("trace")
+        library, trace = folder / "glu_call_trace.so", folder / "calls.txt"
+        subprocess.run([compiler, "-shared", "-fPIC", "-O1", "-o", str(library),
+                        str(ROOT / "tools/glu_call_trace.c"), "-ldl"], check=True, capture_output=True)
+        env.update(LD_PRELOAD=str(library), GLU_TRACE=str(trace))
+    run = subprocess.run([sys.executable, "-c", LIBGLU_PROBE], cwd=ROOT, capture_output=True, text=True,
+                         timeout=180, env={**os.environ, **env})
     assert run.returncode == 0, run.stderr[-3000:]
-    return json.loads(run.stdout.strip().splitlines()[-1])
+    results = json.loads(run.stdout.strip().splitlines()[-1])
+    results["calls"] = _cases_of(trace.read_text().splitlines()) if trace else None
+    return results
+
+
+def _cases_of(lines):
+    cases, current = {}, None
+    for line in lines:
+        if line.startswith("# "):
+            current = cases.setdefault(line[2:], [])
+        elif current is not None:
+            current.append(line)
+    return cases
 
 
 @pytest.fixture(scope="module")
@@ -205,8 +234,8 @@ def context():
     return ctx
 
 
-def test_tessellator_streams_match_libglu(context):
-    expected = _libglu("stream")
+def test_tessellator_streams_match_libglu(context, libglu):
+    expected = libglu["stream"]
     got = _run_cases(GL, GLU, "stream")
     for name in TESSELLATOR_CASES:
         want, have = expected[name], got[name]
@@ -218,8 +247,8 @@ def test_tessellator_streams_match_libglu(context):
         assert difference <= 2e-6, (name, difference)
 
 
-def test_errors_match_libglu(context):
-    expected = _libglu("errors")
+def test_errors_match_libglu(context, libglu):
+    expected = libglu["errors"]
     checking = softrender.ERROR_CHECKING
     softrender.ERROR_CHECKING = False          # as PyOpenGL runs on the reference side
     try:
@@ -230,8 +259,8 @@ def test_errors_match_libglu(context):
     assert got == expected
 
 
-def test_properties_match_libglu(context):
-    assert _run_cases(GL, GLU, "properties") == _libglu("properties")
+def test_properties_match_libglu(context, libglu):
+    assert _run_cases(GL, GLU, "properties") == libglu["properties"]
 
 
 def _soft_calls(name):
@@ -279,34 +308,23 @@ def _libglu_calls(lines):
     return calls
 
 
-@pytest.fixture(scope="module")
-def trace_library(tmp_path_factory):
-    compiler = shutil.which("cc") or shutil.which("gcc")
-    if compiler is None:
+def _libglu_case_calls(libglu, name):
+    if libglu["calls"] is None:
         pytest.skip("no C compiler for tools/glu_call_trace.c")
-    library = tmp_path_factory.mktemp("trace") / "glu_call_trace.so"
-    subprocess.run([compiler, "-shared", "-fPIC", "-O1", "-o", str(library), str(ROOT / "tools/glu_call_trace.c"),
-                    "-ldl"], check=True, capture_output=True)
-    return library
-
-
-@pytest.mark.parametrize("name", ["hill", "two_patches", "rational", "parametric", "domain", "object_path",
-                                  "coarse", "normal_map", "outline_polygon", "outline_patch", "curves"])
-def test_renderer_calls_match_libglu(context, trace_library, tmp_path, name):
-    trace = tmp_path / "calls.txt"
-    _libglu("calls", name, env={"LD_PRELOAD": str(trace_library), "GLU_TRACE": str(trace)})
-    expected = _libglu_calls(trace.read_text().splitlines())
+    expected = _libglu_calls(libglu["calls"][name])
     assert any(line.startswith("glEval") for line in expected)
-    assert _soft_calls(name) == expected
+    return expected
 
 
-def test_sampling_subdivision_calls_match_libglu_but_for_the_order_of_split_triangles(context, trace_library,
-                                                                                       tmp_path):
+@pytest.mark.parametrize("name", [c for c in CALL_CASES if c != "steps_subdivide"])
+def test_renderer_calls_match_libglu(context, libglu, name):
+    assert _soft_calls(name) == _libglu_case_calls(libglu, name)
+
+
+def test_sampling_subdivision_calls_match_libglu_but_for_the_order_of_split_triangles(context, libglu):
     """Where libGLU halves a patch for GLU_U_STEP/V_STEP it draws a degenerate triangle at each
     cut edge, in the order of its arc lists (not kept here): the same calls, that order aside."""
-    trace = tmp_path / "calls.txt"
-    _libglu("calls", "steps_subdivide", env={"LD_PRELOAD": str(trace_library), "GLU_TRACE": str(trace)})
-    expected = _libglu_calls(trace.read_text().splitlines())
+    expected = _libglu_case_calls(libglu, "steps_subdivide")
     got = _soft_calls("steps_subdivide")
     assert sorted(got) == sorted(expected)
     assert got[:3] == expected[:3] and got[-3:] == expected[-3:]

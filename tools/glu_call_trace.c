@@ -7,6 +7,9 @@
  *
  *   cc -shared -fPIC -O1 -o glu_call_trace.so tools/glu_call_trace.c -ldl
  *   GLU_TRACE=calls.txt LD_PRELOAD=$PWD/glu_call_trace.so python program.py
+ *
+ * glu_trace_mark(name), called by the program itself (ctypes), writes "# name": one trace can
+ * hold several cases.
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -47,3 +50,4 @@ void glMap1f(GLenum t,GLfloat u1,GLfloat u2,GLint s,GLint o,const GLfloat*p){ RE
  for(int i=0;i<o;i++) for(int c=0;c<k;c++) fprintf(out()," %.9g",p[i*s+c]); fprintf(out(),"\n"); real(t,u1,u2,s,o,p);}
 void glGetIntegerv(GLenum p,GLint*v){ REAL("glGetIntegerv", void(*)(GLenum,GLint*)); real(p,v); fprintf(out(),"glGetIntegerv %u\n",p);}
 void glGetFloatv(GLenum p,GLfloat*v){ REAL("glGetFloatv", void(*)(GLenum,GLfloat*)); real(p,v); fprintf(out(),"glGetFloatv %u\n",p);}
+void glu_trace_mark(const char *name){ fprintf(out(),"# %s\n",name); }
