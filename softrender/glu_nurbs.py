@@ -1338,10 +1338,13 @@ def _sample_patch(nurb, output, quilts, sides, trims, subdivisions, param, first
             _sample_patch(nurb, output, quilts, half, trims, subdivisions - 1, param, first_row)
         return
     points = [side.points for side in sides]
-    if trims is None:
-        _slice_rect(output, points, s.step, t.step, quilts)
-    else:
+    crossed = trims is not None and _trim_crosses(trims, pta, ptb)
+    if trims is not None and not crossed and not _inside(trims, (pta[0] + ptb[0]) / 2, (pta[1] + ptb[1]) / 2):
+        return                                # trimmed away whole
+    if crossed:
         _slice_trimmed(output, points, s.step, t.step, trims)
+    else:                                     # libGLU's bin for the patch is its rectangle
+        _slice_rect(output, points, s.step, t.step, quilts)
 
 
 def _tessellate(sides, s, t):
@@ -1653,6 +1656,28 @@ def _irregular_s(polygons, low, high):
             if extreme and area < 0 and low < b[0] < high:
                 values.add(float(b[0]))
     return sorted(values)
+
+
+def _trim_crosses(polygons, pta, ptb):
+    """Whether a trim loop has a vertex inside the rectangle or an edge through it (Liang-Barsky
+    on each edge, the rectangle's sides included)."""
+    (u0, v0), (u1, v1) = [float(x) for x in pta], [float(x) for x in ptb]
+    for poly in polygons:
+        a, b = poly, np.roll(poly, -1, axis=0)
+        d = b - a
+        low, high = np.zeros(len(a)), np.ones(len(a))
+        ok = np.ones(len(a), bool)
+        for p, q in ((-d[:, 0], a[:, 0] - u0), (d[:, 0], u1 - a[:, 0]),
+                     (-d[:, 1], a[:, 1] - v0), (d[:, 1], v1 - a[:, 1])):
+            parallel = p == 0
+            ok &= ~(parallel & (q < 0))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                r = np.where(parallel, 0.0, q / np.where(parallel, 1.0, p))
+            low = np.where(~parallel & (p < 0), np.maximum(low, r), low)
+            high = np.where(~parallel & (p > 0), np.minimum(high, r), high)
+        if np.any(ok & (low <= high)):
+            return True
+    return False
 
 
 def _slice_trimmed(output, sides, du, dv, trims):
