@@ -433,6 +433,8 @@ def gluCheckExtension(extName, extString):
     return as_bytes(extName) in as_bytes(extString).split()
 
 
+from .glu_quadrics import *  # noqa: F401,F403,E402
+
 # The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call
 from . import pyopengl_names as _names  # noqa: E402
 from . import not_built as _not_built  # noqa: E402
