@@ -32,3 +32,12 @@ def resolve(name: str, gl: Any, glu: Any, glut: Any) -> Callable:
         raise ValueError(f"the trace names callback {name!r}, which is neither an engine function "
                          f"nor registered in conformance/callbacks.py")
     return func
+
+
+@callback("glu_error_to_fog_start")
+def _glu_error_to_fog_start(gl, glu, glut):
+    """A GLU error callback that makes the code it receives observable: it becomes GL_FOG_START,
+    which the scene then queries (an output both engines produce)."""
+    def record(code):
+        gl.glFogf(gl.GL_FOG_START, float(code))
+    return record

@@ -247,16 +247,18 @@ def bind(trace: Trace, gl: Any, glu: Any, glut: Any = None) -> list[tuple[int, s
         args = tuple(callbacks.resolve(a.name, gl, glu, glut) if isinstance(a, CallbackRef) else a
                      for a in args)
         if func and name in OBJECT_MAKERS:
-            func = _keeping_result(func, made)
+            func = _keeping_result(func, made, sum(1 for _, n, _, _ in bound if n in OBJECT_MAKERS))
         if func and any(isinstance(a, Handle) for a in args):
             func = _with_objects(func, made)
         bound.append((index, name, func, args))
     return bound
 
 
-def _keeping_result(func: Callable, made: list) -> Callable:
+def _keeping_result(func: Callable, made: list, slot: int) -> Callable:
+    """The maker's result kept as object `slot`: a replay run again (the timed frames) replaces
+    the objects of the run before, so its handles name its own objects."""
     def make(*args):
-        made.append(func(*args))
+        made[slot:slot + 1] = [func(*args)]
     return make
 
 

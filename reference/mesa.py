@@ -126,6 +126,7 @@ def configure(driver: str = "llvmpipe", platform: str = "osmesa") -> None:
     else:
         _patch_osmesa_context_pointer()
     import OpenGL.GL  # noqa: F401  (loads the driver library and freezes the configuration)
+    _patch_glu_quadric_callback()
     _configured = wanted
 
 
@@ -190,6 +191,31 @@ def _patch_egl_error_module() -> None:
     from OpenGL.raw.EGL import _errors
     if not hasattr(_errors, "_error_checker"):
         _errors._error_checker = None
+
+
+def _patch_glu_quadric_callback() -> None:
+    """PyOpenGL 3.1.10's gluQuadricCallback registers nothing: it calls addCallback on the
+    pointer gluNewQuadric returns (AttributeError), and the structure's own addCallback hands
+    libGLU the structure by value (ctypes: "ffi_prep_cif failed"). Register through libGLU's
+    entry point instead, keeping each ctypes callback alive while its quadric may call it."""
+    from OpenGL import GLU
+    from OpenGL.GLU import quadrics
+    from OpenGL.raw import GLU as raw
+    if getattr(GLU.gluQuadricCallback, "registers_through_libglu", False):
+        return
+    kept = {}
+
+    def gluQuadricCallback(quadric, which=raw.GLU_ERROR, function=None):
+        function_type = quadrics.GLUQuadric.CALLBACK_TYPES.get(which)
+        if function_type is None:
+            raise ValueError(f"Don't have a registered callback type for {which!r}")
+        c_function = function_type() if function is None else function_type(function)
+        kept[ctypes.cast(quadric, ctypes.c_void_p).value] = c_function
+        raw.gluQuadricCallback(quadric, which, ctypes.cast(c_function, raw._GLUfuncptr))
+        return c_function
+
+    gluQuadricCallback.registers_through_libglu = True
+    GLU.gluQuadricCallback = quadrics.gluQuadricCallback = gluQuadricCallback
 
 
 def _enable_glut_geometry(glut_module) -> bool:
