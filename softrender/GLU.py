@@ -415,9 +415,57 @@ _ERROR_STRINGS = {
 }
 
 
+# libGLU's texts for the tessellator's (GLU_TESS_ERROR1..6) and NURBS's (GLU_NURBS_ERROR1..37) codes
+_ERROR_STRINGS.update({
+    100151: b'gluTessBeginPolygon() must precede a gluTessEndPolygon()',
+    100152: b'gluTessBeginContour() must precede a gluTessEndContour()',
+    100153: b'gluTessEndPolygon() must follow a gluTessBeginPolygon()',
+    100154: b'gluTessEndContour() must follow a gluTessBeginContour()',
+    100155: b'a coordinate is too large',
+    100156: b'need combine callback',
+    100251: b'spline order un-supported',
+    100252: b'too few knots',
+    100253: b'valid knot range is empty',
+    100254: b'decreasing knot sequence knot',
+    100255: b'knot multiplicity greater than order of spline',
+    100256: b'gluEndCurve() must follow gluBeginCurve()',
+    100257: b'gluBeginCurve() must precede gluEndCurve()',
+    100258: b'missing or extra geometric data',
+    100259: b"can't draw piecewise linear trimming curves",
+    100260: b'missing or extra domain data',
+    100261: b'missing or extra domain data',
+    100262: b'gluEndTrim() must precede gluEndSurface()',
+    100263: b'gluBeginSurface() must precede gluEndSurface()',
+    100264: b'curve of improper type passed as trim curve',
+    100265: b'gluBeginSurface() must precede gluBeginTrim()',
+    100266: b'gluEndTrim() must follow gluBeginTrim()',
+    100267: b'gluBeginTrim() must precede gluEndTrim()',
+    100268: b'invalid or missing trim curve',
+    100269: b'gluBeginTrim() must precede gluPwlCurve()',
+    100270: b'piecewise linear trimming curve referenced twice',
+    100271: b'piecewise linear trimming curve and nurbs curve mixed',
+    100272: b'improper usage of trim data type',
+    100273: b'nurbs curve referenced twice',
+    100274: b'nurbs curve and piecewise linear trimming curve mixed',
+    100275: b'nurbs surface referenced twice',
+    100276: b'invalid property',
+    100277: b'gluEndSurface() must follow gluBeginSurface()',
+    100278: b'intersecting or misoriented trim curves',
+    100279: b'intersecting trim curves',
+    100280: b'UNUSED',
+    100281: b'unconnected trim curves',
+    100282: b'unknown knot error',
+    100283: b'negative vertex count encountered',
+    100284: b'negative byte-stride encounteed',
+    100285: b'unknown type descriptor',
+    100286: b'null control point reference',
+    100287: b'duplicate point on piecewise linear trimming curve',
+})
+
+
 def gluErrorString(errCode):
-    """libGLU's text for a GL or GLU error code (the NURBS and tessellator codes, which belong to
-    features not built, and unknown codes give None)."""
+    """libGLU's text for a GL or GLU error code, the tessellator's and NURBS's included (unknown
+    codes give None)."""
     return _ERROR_STRINGS.get(errCode)
 
 
