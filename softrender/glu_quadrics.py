@@ -6,9 +6,8 @@ Each shape is built in numpy as a list of primitives, in libGLU's arithmetic: it
 GLfloat, angles are rounded to float and their sine and cosine taken in double (libm's sincos),
 products of two floats are float products, and a double times a float is rounded once. The
 primitives are then issued call by call, as libGLU's C code calls GL (errors stay pending for
-glGetError: PyOpenGL checks none of libGLU's calls), or, outside display-list compilation,
-appended to the context's batch in one step per primitive (the same vertices, normals and
-texture coordinates the calls would have batched).
+glGetError: PyOpenGL checks none of libGLU's calls), so display lists and every other mode
+see libGLU's own calls.
 
 libGLU reads a few caches it never filled (GLU_FLAT normals with GLU_POINT, the side lines of
 a GLU_FLAT GLU_SILHOUETTE cylinder or sphere, a sphere's south-pole smooth normal when stacks >
@@ -117,7 +116,8 @@ class Primitive(NamedTuple):
 
 def _issue(primitives, normal_first=None):
     """The primitives' calls (after a glNormal3f of `normal_first`, if given), unchecked as
-    libGLU's C calls are."""
+    libGLU's C calls are. (Appending each untextured primitive to the batch as one block
+    instead measured no faster: a 32 x 32 sphere's generation costs as much as its calls.)"""
     checking = _softrender.ERROR_CHECKING
     _softrender.ERROR_CHECKING = False
     try:
@@ -177,9 +177,10 @@ def _times(a, b):
 
 
 def _stack3(x, y, z):
-    x, y, z = np.broadcast_arrays(np.asarray(x, np.float32), np.asarray(y, np.float32),
-                                  np.asarray(z, np.float32))
-    return np.stack([x, y, z], axis=-1).astype(np.float32)
+    """(..., 3) float32 of three broadcast float32 components."""
+    out = np.empty(np.broadcast_shapes(np.shape(x), np.shape(y), np.shape(z)) + (3,), np.float32)
+    out[..., 0], out[..., 1], out[..., 2] = x, y, z
+    return out
 
 
 def _strip_pairs(first, second):
@@ -438,27 +439,23 @@ def _sphere(quad, radius, slices, stacks):
             start, finish = 1, stacks - 1
             prims += _sphere_caps(quad, radius, slices, stacks, sin1a, cos1a, sin1b, cos1b,
                                   sin2a, cos2a, sin2b, cos2b, sin3a, cos3a, sin3b, cos3b)
+        # every stack line's vertices, texture coordinates and normals at once: (stacks + 1, slices + 1, .)
+        rings = _stack3(_times(sin1b[:, None], sin1a), _times(sin1b[:, None], cos1a), cos1b[:, None])
+        ring_tex = _stack3(tex_s, tex_t[:, None], 0)[..., :2]
+        smooth = ring_normals(sin2a, cos2a, sin2b[:, None], cos2b[:, None])
+        flat = ring_normals(sin3a, cos3a, sin3b[:, None], cos3b[:, None])
         for jj in range(start, finish):
-            if normals == C.GLU_FLAT:
-                first_normals = None
-                second = ring_normals(sin3a, cos3a, sin3b[jj + 1], cos3b[jj + 1])
-            else:
-                near, far = (jj + 1, jj) if outside else (jj, jj + 1)
-                first_normals = ring_normals(sin2a, cos2a, sin2b[near], cos2b[near])
-                second = ring_normals(sin2a, cos2a, sin2b[far], cos2b[far])
-            high, high_tex = ring(jj + 1)
-            low, low_tex = ring(jj)
-            if not outside:
-                low, high, low_tex, high_tex = high, low, high_tex, low_tex
-            verts = _strip_pairs(high, low)
-            tex = _strip_pairs(high_tex, low_tex) if texture else None
+            # outside: the upper vertex (stack jj + 1) first in each pair; inside: the lower
+            a, b = (jj + 1, jj) if outside else (jj, jj + 1)
+            verts = _strip_pairs(rings[a], rings[b])
+            tex = _strip_pairs(ring_tex[a], ring_tex[b]) if texture else None
             if normals == C.GLU_NONE:
                 prims.append(Primitive(C.GL_QUAD_STRIP, verts, None, None, tex))
-            elif normals == C.GLU_FLAT:
-                prims.append(Primitive(C.GL_QUAD_STRIP, verts, np.repeat(second, 2, axis=0),
+            elif normals == C.GLU_FLAT:       # one normal per pair, before its second vertex
+                prims.append(Primitive(C.GL_QUAD_STRIP, verts, np.repeat(flat[jj + 1], 2, axis=0),
                                        np.tile([False, True], slices + 1), tex))
             else:
-                prims.append(Primitive(C.GL_QUAD_STRIP, verts, _strip_pairs(first_normals, second),
+                prims.append(Primitive(C.GL_QUAD_STRIP, verts, _strip_pairs(smooth[a], smooth[b]),
                                        None, tex))
         return prims
     smooth_or_flat = normals in (C.GLU_FLAT, C.GLU_SMOOTH)

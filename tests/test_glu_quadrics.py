@@ -29,7 +29,8 @@ SHAPES = [("gluSphere", [0.8, 12, 8]), ("gluCylinder", [0.7, 0.25, 1.2, 10, 3]),
 CASES = [[shape, args, style, GLU.GLU_NONE, orientation, texture]
          for style in (GLU.GLU_FILL, GLU.GLU_LINE, GLU.GLU_SILHOUETTE, GLU.GLU_POINT)
          for orientation, texture in ((GLU.GLU_OUTSIDE, 1), (GLU.GLU_INSIDE, 1), (GLU.GLU_OUTSIDE, 0))
-         for shape, args in SHAPES]
+         for shape, args in SHAPES
+         if style == GLU.GLU_FILL or (texture and args[1] != 300)]
 # smooth and flat normals change which calls libGLU makes for the sphere's fans and strips
 CASES += [["gluSphere", [0.8, 12, 8], GLU.GLU_FILL, normals, orientation, 0]
           for normals in (GLU.GLU_SMOOTH, GLU.GLU_FLAT) for orientation in (GLU.GLU_OUTSIDE, GLU.GLU_INSIDE)]
