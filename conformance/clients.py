@@ -45,6 +45,7 @@ NEEDS = {
     "vbo": "buffer objects (ARB_vertex_buffer_object, OpenGL 1.5): no open issue covers them",
     "wgl": "Windows only (OpenGL.WGL, win32ui fonts): runs on neither engine here",
     "stereo": "quad-buffered stereo (GLUT_STEREO, glDrawBuffer(GL_BACK_LEFT)): llvmpipe has no stereo visual",
+    "wall_clock": "a rotation from time.perf_counter (wall time): the headless runtime's clock stands in for time.time and time.sleep only",
 }
 
 
@@ -99,16 +100,17 @@ PROGRAMS: dict[str, Client] = dict([
     _c("NeHe/lesson12.py", 2, notes="glGenLists, glNewList, glCallList"),
     _c("NeHe/lesson13.py", 1, notes="wglUseFontBitmaps", needs=("wgl",)),
     _c("NeHe/lesson16.py", 2, notes="fog on a textured cube"),
-    _c("NeHe/lesson18.py", 2, notes="quadrics and glutSolidTeapot", needs=("quadrics",)),
+    _c("NeHe/lesson18.py", 2, notes="quadrics and glutSolidTeapot"),
     _c("NeHe/lesson19.py", 2, notes="particles from random(): blending, glTexCoord2d, myfire.jpg"),
-    _c("NeHe/lesson23.py", 2, notes="sphere mapping on quadrics", needs=("quadrics",)),
-    _c("NeHe/lesson26.py", 2, notes="stencil reflection, clip plane, gluSphere", needs=("quadrics",)),
+    _c("NeHe/lesson23.py", 2, notes="sphere mapping on quadrics"),
+    _c("NeHe/lesson26.py", 2, notes="stencil reflection, clip plane, gluSphere"),
     _c("NeHe/lesson41.py", 2, notes="OpenGL.GL.EXT.fog_coord, glFogCoordfEXT"),
-    _c("NeHe/lesson42.py", 2, notes="a maze in glTexSubImage2D, gluSphere and gluCylinder", needs=("quadrics",)),
+    _c("NeHe/lesson42.py", 2, notes="a maze in glTexSubImage2D, gluSphere and gluCylinder; stops on Mesa too (ndarray.tostring, gone from numpy 2)"),
     _c("NeHe/lesson43/lesson43.py", 2, notes="FreeType text through PIL.ImageFont, display lists, Test.ttf"),
-    _c("NeHe/lesson44/lesson44.py", 2, notes="lens flares: glCamera, glFont, gluCylinder", needs=("quadrics",)),
+    _c("NeHe/lesson44/lesson44.py", 2, notes="lens flares: glCamera, glFont, gluCylinder",
+       needs=("wall_clock",)),
     _c("NeHe/lesson45.py", 2, notes="terrain in vertex buffer objects", needs=("vbo",)),
-    _c("NeHe/lesson48/NeHeGL.py", 2, notes="ArcBall: gluSphere, gluCylinder", needs=("quadrics",)),
+    _c("NeHe/lesson48/NeHeGL.py", 2, notes="ArcBall: gluSphere, gluCylinder"),
     # GLUT examples
     _c("GLUT/gears.py", 3, notes="display lists of glBegin quads; rotation from time.time()"),
     _c("GLUT/glutplane.py", 3, notes="menus, planes placed by random()"),

@@ -20,14 +20,14 @@ PROGRAMS_DIR = Path(__file__).resolve().parent / "programs"
 # Need nothing of another issue: each part of issue 10 is in one of them (GLUT/gears.py: display
 # lists; redbook/teapots.py: the teapot, in lists; GLUT/tom/text.py: bitmap fonts in lists;
 # GLUT/tom/cone.py: OpenGL.ERROR_ON_COPY, GLfloat_4 and glutSolidCone; NeHe/lesson6.py: a texture
-# loaded from the program's own folder).
+# loaded from the program's own folder; NeHe/lesson18.py: GLU quadrics of issue 12, every shape,
+# with texture coordinates).
 PASSING = ["redbook/hello.py", "redbook/cube.py", "NeHe/lesson1.py", "NeHe/lesson2.py",
            "NeHe/lesson3.py", "NeHe/lesson4.py", "NeHe/lesson5.py", "NeHe/lesson6.py",
-           "GLUT/gears.py", "redbook/teapots.py", "GLUT/tom/text.py", "GLUT/tom/cone.py"]
-# Need issue 12 (evaluators; GLU quadrics): softrender must stop on the call by name, not crash.
-NEED_OTHER_ISSUE = {"proesch/bezier/bezier.py": ("glMap2f", "glMapGrid2f", "glEvalMesh2"),
-                    "NeHe/lesson18.py": ("gluNewQuadric", "gluQuadricNormals", "gluQuadricTexture",
-                                         "gluCylinder", "gluSphere", "gluDisk", "gluPartialDisk")}
+           "GLUT/gears.py", "redbook/teapots.py", "GLUT/tom/text.py", "GLUT/tom/cone.py",
+           "NeHe/lesson18.py"]
+# Need issue 12 (evaluators): softrender must stop on the call by name, not crash.
+NEED_OTHER_ISSUE = {"proesch/bezier/bezier.py": ("glMap2f", "glMapGrid2f", "glEvalMesh2")}
 
 needs_demo = pytest.mark.skipif(
     not clients.demo_available(),
