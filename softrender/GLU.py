@@ -391,6 +391,26 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return tuple(float(v) for v in obj[:3] / obj[3])
 
 
+def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, near=0.0, far=1.0):
+    """(objX, objY, objZ, objW): the window point with clip w `clipW` and depth range near..far
+    through the inverse of projection x modelview, as libGLU; ValueError where that is singular
+    or w comes out 0. (PyOpenGL 3.1.10's wrapper of this call hands libGLU too few arguments and
+    always raises TypeError; this is the call it means to make.)"""
+    import numpy as np
+    model, proj, view = _matrices(model, proj, view)
+    try:
+        inverse = np.linalg.inv(proj @ model)
+    except np.linalg.LinAlgError:
+        raise ValueError("Projection failed!") from None
+    window = np.array([(winX - view[0]) / view[2], (winY - view[1]) / view[3],
+                       (winZ - near) / (far - near), clipW], dtype=np.float64)
+    window[:3] = window[:3] * 2 - 1
+    obj = inverse @ window
+    if obj[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return tuple(float(v) for v in obj)
+
+
 def gluPickMatrix(x, y, delX, delY, viewport):
     """Restricts drawing to a delX x delY region about (x, y): libGLU's translate and scale
     (nothing for a non-positive size)."""

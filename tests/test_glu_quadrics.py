@@ -244,3 +244,42 @@ def test_error_strings_are_libglus(libglu, ctx):
     assert GLU.gluGetString(GLU.GLU_VERSION) == libglu["version"].encode()
     assert GLU.gluCheckExtension(b"GLU_EXT_a", b"GLU_EXT_b GLU_EXT_a ")
     assert not GLU.gluCheckExtension(b"GLU_EXT", b"GLU_EXT_b")
+
+
+def _libglu():
+    import ctypes
+    import ctypes.util
+    library = ctypes.CDLL(ctypes.util.find_library("GLU") or "libGLU.so.1")
+    d, pd, pi = ctypes.c_double, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int)
+    library.gluUnProject4.argtypes = [d, d, d, d, pd, pd, pi, d, d, pd, pd, pd, pd]
+    library.gluProject.argtypes = [d, d, d, pd, pd, pi, pd, pd, pd]
+    return library
+
+
+def test_projection_calls_compute_what_libglu_computes(ctx):
+    """gluUnProject4 and gluProject against libGLU's own (called directly: they make no GL call),
+    for a perspective and a look-at matrix."""
+    import ctypes
+    library = _libglu()
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GLU.gluPerspective(40.0, 1.3, 0.5, 30.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GLU.gluLookAt(1.0, 2.0, 5.0, 0.2, 0.1, 0.0, 0.0, 1.0, 0.1)
+    model = np.asarray(GL.glGetDoublev(GL.GL_MODELVIEW_MATRIX), np.float64).reshape(-1)
+    proj = np.asarray(GL.glGetDoublev(GL.GL_PROJECTION_MATRIX), np.float64).reshape(-1)
+    view = np.array([3, 5, 8, 8], np.int32)
+    as_c = lambda a, t: a.ctypes.data_as(ctypes.POINTER(t))      # noqa: E731
+    out = [ctypes.c_double() for _ in range(4)]
+    for win in ((4.0, 6.0, 0.25, 1.0), (10.5, 2.0, 0.9, 0.5), (3.0, 5.0, 0.0, 2.0)):
+        near, far = 0.1, 0.8
+        assert library.gluUnProject4(*win, as_c(model, ctypes.c_double), as_c(proj, ctypes.c_double),
+                                     as_c(view, ctypes.c_int), near, far, *map(ctypes.byref, out))
+        mine = GLU.gluUnProject4(*win, model, proj, view, near, far)
+        assert mine == pytest.approx([o.value for o in out], rel=1e-12, abs=1e-12)
+    for obj in ((0.3, -0.2, 0.5), (1.0, 1.0, -2.0)):
+        assert library.gluProject(*obj, as_c(model, ctypes.c_double), as_c(proj, ctypes.c_double),
+                                  as_c(view, ctypes.c_int), *map(ctypes.byref, out[:3]))
+        assert GLU.gluProject(*obj, model, proj, view) == pytest.approx([o.value for o in out[:3]],
+                                                                        rel=1e-12, abs=1e-12)
+    with pytest.raises(ValueError):
+        GLU.gluUnProject4(1.0, 1.0, 0.5, 1.0, np.zeros(16), proj, view)
