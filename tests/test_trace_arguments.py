@@ -71,3 +71,18 @@ def test_objects_and_callbacks_bind_per_replay(tmp_path):
         quadric, (tess, vertex) = received
         assert type(quadric) is object and type(tess) is object and quadric is not tess
         assert vertex is gl.glVertex3dv
+
+
+def test_a_bound_replay_run_again_uses_its_own_objects():
+    """The timed frames run one bound replay again: each run's handles name the objects its own
+    maker calls made (a quadric deleted by the run before must not be passed on)."""
+    import types
+    from conformance.trace import Trace, Handle, bind, run_bound
+
+    received = []
+    glu = types.SimpleNamespace(gluNewQuadric=object, gluDeleteQuadric=received.append)
+    trace = Trace("again", "glu", 8, 8, calls=[("gluNewQuadric", ()), ("gluDeleteQuadric", (Handle(0),))])
+    bound = bind(trace, types.SimpleNamespace(), glu)
+    run_bound(bound)
+    run_bound(bound)
+    assert len(received) == 2 and received[0] is not received[1]
