@@ -120,7 +120,7 @@ def glClear(mask):
     # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).
     region = _draw_region(ctx)
     if mask & C.GL_COLOR_BUFFER_BIT:
-        fb.clear_color(state.clear_color, region, state.buffers.color_writemask)
+        fb.clear_color(state.clear_color, region, _buffer_calls.color_writemask(state))
     if mask & C.GL_DEPTH_BUFFER_BIT and state.depth_mask:
         fb.clear_depth(state.clear_depth, region)
     if mask & C.GL_STENCIL_BUFFER_BIT:
@@ -166,7 +166,7 @@ def glAccum(op, value):
     if fb.accum is None:
         return _error(ctx, GL_INVALID_OPERATION, glAccum, (op, value))
     fb.accumulate(_ACCUM_OPS[op], _as_float(value), _draw_region(ctx),
-                  ctx.state.buffers.color_writemask)
+                  _buffer_calls.color_writemask(ctx.state))
 
 
 def glEnable(cap):
@@ -982,6 +982,8 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
     if not _outside(ctx, glReadPixels, args):
         pixel_path.flush_bitmaps(ctx)
         code = pixel_pack.read_error(format, type, ctx.framebuffer)
+        if code is None and format not in _NOT_COLOUR and _buffer_calls.reads_no_colour(ctx.state):
+            code = GL_INVALID_OPERATION            # glReadBuffer(GL_NONE): no colour to read
         if code is not None:
             _error(ctx, code, glReadPixels, args)
         else:
@@ -1589,6 +1591,11 @@ from .gl_texcoord_calls import *  # noqa: F401,F403,E402
 from .gl_texture_calls import *  # noqa: F401,F403,E402
 # The pixel path: raster position, bitmaps, pixel rectangles, zoom
 from .gl_pixel_calls import *  # noqa: F401,F403,E402
+
+# glDrawBuffer, glReadBuffer
+from .gl_buffer_calls import *  # noqa: F401,F403,E402
+from . import gl_buffer_calls as _buffer_calls  # noqa: E402
+_NOT_COLOUR = (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX)
 
 # glColor's integer forms, glIndex, transpose matrices, the index and interleaved arrays, the
 # multiple and range draws, PyOpenGL's convenience names

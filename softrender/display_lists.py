@@ -45,7 +45,7 @@ GL_2_BYTES, GL_3_BYTES, GL_4_BYTES = 0x1407, 0x1408, 0x1409
 # Calls not compiled: run when called, even while a list is compiled.
 _AT_ONCE_NAMES = frozenset({
     "glNewList", "glEndList", "glFeedbackBuffer", "glSelectBuffer", "glRenderMode", "glReadPixels",
-    "glReadBuffer", "glPixelStoref", "glPixelStorei", "glEnableClientState", "glDisableClientState",
+    "glPixelStoref", "glPixelStorei", "glEnableClientState", "glDisableClientState",
     "glInterleavedArrays", "glClientActiveTexture", "glClientActiveTextureARB", "glPushClientAttrib",
     "glPopClientAttrib", "glFlush", "glFinish", "glAreTexturesResident", "glAreTexturesResidentEXT",
     "glBindBuffer", "glBufferData", "glBufferSubData", "glMapBuffer", "glUnmapBuffer"})

@@ -144,6 +144,8 @@ def glCopyPixels(x, y, width, height, type):
     fb = ctx.framebuffer
     if type == C.GL_DEPTH and not fb.has_depth or type == C.GL_STENCIL and not fb.has_stencil:
         return _error(ctx, GL_INVALID_OPERATION, glCopyPixels, args)
+    if type == C.GL_COLOR and ctx.state.buffers.read[0] == C.GL_NONE:      # glReadBuffer(GL_NONE)
+        return _error(ctx, GL_INVALID_OPERATION, glCopyPixels, args)
     pixel_path.copy_pixels(ctx, int(x), int(y), width, height, COPY_TYPES[type])
 
 

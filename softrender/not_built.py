@@ -18,7 +18,6 @@ _FEATURES = (
     (r"gl\w*Compressed", "compressed textures"),
     (r"gl(TexImage[123]D|TexSubImage[123]D|GetTexImage|ReadPixels|DrawPixels)(b|d|f|i|s|ub|ui|us)$",
      "PyOpenGL's typed pixel helpers"),
-    (r"gl(DrawBuffer|ReadBuffer)$", "draw and read buffer selection"),
     (r"gl(SampleCoverage)$", "multisampling"),
     (r"gl(Gen|Delete|Is|Bind|Get)?(Buffers?|BufferData|BufferSubData|MapBuffer|UnmapBuffer|"
      r"BufferParameteriv|BufferPointerv)$", "buffer objects"),

@@ -439,3 +439,64 @@ def no_depth_no_stencil(gl, glu, glut):
     rectangle(gl, gl.GL_QUADS, 16.0, 2.0, 30.0, 12.0, YELLOW, 0.9)
     gl.glGetIntegerv(gl.GL_DEPTH_BITS)
     gl.glGetIntegerv(gl.GL_STENCIL_BITS)
+
+
+# glDrawBuffer / glReadBuffer: Mesa's OSMesa framebuffer has one colour buffer, front and back
+DRAW_READ_VALUES = (0x0000, 0x0400, 0x0401, 0x0402, 0x0403, 0x0404, 0x0405, 0x0406, 0x0407, 0x0408,
+                    0x0409, 0x040C, 0x040D, 0x8CE0, 0x8CFF, 0x1234, 0x1702)
+
+
+@scene(feature=FEATURE, width=W, height=H)
+def draw_buffer_none_and_back(gl, glu, glut):
+    """glDrawBuffer: GL_NONE writes no colour (a clear, a triangle and a glDrawPixels drawn under
+    it leave the red background; depth is still written, so a later green square behind it is
+    hidden), GL_BACK and GL_FRONT_AND_BACK draw into the one colour buffer (the blue and yellow
+    squares); the draw and read buffer as queried after each of the values OpenGL names (the
+    right and auxiliary buffers and colour attachments: GL_INVALID_OPERATION; others
+    GL_INVALID_ENUM); glReadBuffer(GL_NONE) makes colour reads GL_INVALID_OPERATION, depth reads
+    not; in a display list both calls compile; GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT restore
+    them."""
+    setup_window(gl, W, H, (*RED, 1.0), depth_test=True)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glClearColor(*CYAN, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    rectangle(gl, gl.GL_QUADS, 2, 2, 14, 14, YELLOW, z=0.5)
+    gl.glRasterPos2i(20, 2)
+    gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes([0, 255, 0, 255] * 16))
+    gl.glDrawBuffer(gl.GL_BACK)
+    rectangle(gl, gl.GL_QUADS, 4, 4, 12, 12, GREEN, z=-0.5)    # behind the unseen square: hidden
+    rectangle(gl, gl.GL_QUADS, 18, 18, 30, 30, BLUE)
+    gl.glDrawBuffer(gl.GL_FRONT_AND_BACK)
+    rectangle(gl, gl.GL_QUADS, 22, 8, 30, 14, YELLOW)
+    for call, query in (("glDrawBuffer", gl.GL_DRAW_BUFFER), ("glReadBuffer", gl.GL_READ_BUFFER)):
+        for value in DRAW_READ_VALUES:
+            getattr(gl, call)(value)
+            _errors(gl)
+            gl.glGetIntegerv(query)
+        getattr(gl, call)(gl.GL_FRONT)
+    gl.glReadBuffer(gl.GL_NONE)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    _errors(gl)
+    gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+    _errors(gl)
+    gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+    _errors(gl)
+    gl.glReadBuffer(gl.GL_BACK)
+    gl.glReadPixels(20, 20, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glReadBuffer(gl.GL_NONE)
+    gl.glEndList()
+    gl.glGetIntegerv(gl.GL_DRAW_BUFFER)
+    gl.glGetIntegerv(gl.GL_READ_BUFFER)
+    gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT | gl.GL_PIXEL_MODE_BIT)
+    gl.glCallList(1)
+    gl.glGetIntegerv(gl.GL_DRAW_BUFFER)
+    gl.glGetIntegerv(gl.GL_READ_BUFFER)
+    gl.glPopAttrib()
+    gl.glGetIntegerv(gl.GL_DRAW_BUFFER)
+    gl.glGetIntegerv(gl.GL_READ_BUFFER)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glEnd()
+    _errors(gl)

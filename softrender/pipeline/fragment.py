@@ -128,7 +128,8 @@ def _build(state, fb):
     if fog:
         _fog_values(state.fog, fvals)
 
-    mask = tuple(bool(m) for m in bufs.color_writemask)
+    # (glDrawBuffer(GL_NONE) writes no colour: gl_buffer_calls.color_writemask)
+    mask = tuple(bool(m) for m in bufs.color_writemask) if bufs.draw[0] != C.GL_NONE else (False,) * 4
     if not fb.has_alpha:
         mask = mask[:3] + (False,)
     color_write = 2 if all(mask) else 1 if any(mask) else 0
