@@ -53,3 +53,10 @@ def _nurbs_error_bars(gl, glu, glut):
             height = 9.8
         gl.glRectf(x, -4.9, x + 0.3, -4.9 + height)
     return bar
+@callback("glu_error_to_fog_start")
+def _glu_error_to_fog_start(gl, glu, glut):
+    """A GLU error callback that makes the code it receives observable: it becomes GL_FOG_START,
+    which the scene then queries (an output both engines produce)."""
+    def record(code):
+        gl.glFogf(gl.GL_FOG_START, float(code))
+    return record

@@ -391,6 +391,26 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return tuple(float(v) for v in obj[:3] / obj[3])
 
 
+def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, near=0.0, far=1.0):
+    """(objX, objY, objZ, objW): the window point with clip w `clipW` and depth range near..far
+    through the inverse of projection x modelview, as libGLU; ValueError where that is singular
+    or w comes out 0. (PyOpenGL 3.1.10's wrapper of this call hands libGLU too few arguments and
+    always raises TypeError; this is the call it means to make.)"""
+    import numpy as np
+    model, proj, view = _matrices(model, proj, view)
+    try:
+        inverse = np.linalg.inv(proj @ model)
+    except np.linalg.LinAlgError:
+        raise ValueError("Projection failed!") from None
+    window = np.array([(winX - view[0]) / view[2], (winY - view[1]) / view[3],
+                       (winZ - near) / (far - near), clipW], dtype=np.float64)
+    window[:3] = window[:3] * 2 - 1
+    obj = inverse @ window
+    if obj[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return tuple(float(v) for v in obj)
+
+
 def gluPickMatrix(x, y, delX, delY, viewport):
     """Restricts drawing to a delX x delY region about (x, y): libGLU's translate and scale
     (nothing for a non-positive size)."""
@@ -415,9 +435,57 @@ _ERROR_STRINGS = {
 }
 
 
+# libGLU's texts for the tessellator's (GLU_TESS_ERROR1..6) and NURBS's (GLU_NURBS_ERROR1..37) codes
+_ERROR_STRINGS.update({
+    100151: b'gluTessBeginPolygon() must precede a gluTessEndPolygon()',
+    100152: b'gluTessBeginContour() must precede a gluTessEndContour()',
+    100153: b'gluTessEndPolygon() must follow a gluTessBeginPolygon()',
+    100154: b'gluTessEndContour() must follow a gluTessBeginContour()',
+    100155: b'a coordinate is too large',
+    100156: b'need combine callback',
+    100251: b'spline order un-supported',
+    100252: b'too few knots',
+    100253: b'valid knot range is empty',
+    100254: b'decreasing knot sequence knot',
+    100255: b'knot multiplicity greater than order of spline',
+    100256: b'gluEndCurve() must follow gluBeginCurve()',
+    100257: b'gluBeginCurve() must precede gluEndCurve()',
+    100258: b'missing or extra geometric data',
+    100259: b"can't draw piecewise linear trimming curves",
+    100260: b'missing or extra domain data',
+    100261: b'missing or extra domain data',
+    100262: b'gluEndTrim() must precede gluEndSurface()',
+    100263: b'gluBeginSurface() must precede gluEndSurface()',
+    100264: b'curve of improper type passed as trim curve',
+    100265: b'gluBeginSurface() must precede gluBeginTrim()',
+    100266: b'gluEndTrim() must follow gluBeginTrim()',
+    100267: b'gluBeginTrim() must precede gluEndTrim()',
+    100268: b'invalid or missing trim curve',
+    100269: b'gluBeginTrim() must precede gluPwlCurve()',
+    100270: b'piecewise linear trimming curve referenced twice',
+    100271: b'piecewise linear trimming curve and nurbs curve mixed',
+    100272: b'improper usage of trim data type',
+    100273: b'nurbs curve referenced twice',
+    100274: b'nurbs curve and piecewise linear trimming curve mixed',
+    100275: b'nurbs surface referenced twice',
+    100276: b'invalid property',
+    100277: b'gluEndSurface() must follow gluBeginSurface()',
+    100278: b'intersecting or misoriented trim curves',
+    100279: b'intersecting trim curves',
+    100280: b'UNUSED',
+    100281: b'unconnected trim curves',
+    100282: b'unknown knot error',
+    100283: b'negative vertex count encountered',
+    100284: b'negative byte-stride encounteed',
+    100285: b'unknown type descriptor',
+    100286: b'null control point reference',
+    100287: b'duplicate point on piecewise linear trimming curve',
+})
+
+
 def gluErrorString(errCode):
-    """libGLU's text for a GL or GLU error code (the NURBS and tessellator codes, which belong to
-    features not built, and unknown codes give None)."""
+    """libGLU's text for a GL or GLU error code, the tessellator's and NURBS's included (unknown
+    codes give None)."""
     return _ERROR_STRINGS.get(errCode)
 
 
@@ -434,6 +502,7 @@ def gluCheckExtension(extName, extString):
 
 
 from .glu_nurbs import *  # noqa: E402,F401,F403
+from .glu_quadrics import *  # noqa: F401,F403,E402
 
 # The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call
 from . import pyopengl_names as _names  # noqa: E402
