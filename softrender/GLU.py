@@ -416,8 +416,8 @@ _ERROR_STRINGS = {
 
 
 def gluErrorString(errCode):
-    """libGLU's text for a GL or GLU error code (the NURBS and tessellator codes, which belong to
-    features not built, and unknown codes give None)."""
+    """libGLU's text for a GL or GLU error code (the NURBS codes, which belong to a feature not
+    built, and unknown codes give None)."""
     return _ERROR_STRINGS.get(errCode)
 
 
@@ -431,6 +431,11 @@ def gluCheckExtension(extName, extString):
     """Whether extName is one of the space-separated names of extString."""
     as_bytes = lambda s: s.encode() if isinstance(s, str) else bytes(s)     # noqa: E731
     return as_bytes(extName) in as_bytes(extString).split()
+
+
+from .glu_tess import *  # noqa: E402,F401,F403  (the tessellator: softrender/glu_tess/)
+from .glu_tess import ERROR_STRINGS as _TESS_ERROR_STRINGS  # noqa: E402
+_ERROR_STRINGS.update(_TESS_ERROR_STRINGS)
 
 
 # The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call
