@@ -32,3 +32,54 @@ def resolve(name: str, gl: Any, glu: Any, glut: Any) -> Callable:
         raise ValueError(f"the trace names callback {name!r}, which is neither an engine function "
                          f"nor registered in conformance/callbacks.py")
     return func
+
+
+# -- the GLU tessellator's callbacks (conformance/scenes/tessellation.py) ---------------------------
+# A vertex's data there is [x, y, z] or [x, y, z, r, g, b]; combine's new vertices are built the
+# same way on every engine, from the weights libGLU (or softrender) hands over.
+
+@callback("tess_vertex_color")
+def _tess_vertex_color(gl, glu, glut):
+    def vertex(data):
+        gl.glColor3dv(data[3:6])
+        gl.glVertex3dv(data[:3])
+    return vertex
+
+
+def _weighted(coords, data, weights):
+    """combine's new vertex: its coordinates, and the colours of the (up to four) vertices
+    mixed by their weights where they carry colours."""
+    vertex = [float(c) for c in coords]
+    if all(d is None or len(d) >= 6 for d in data) and any(d is not None for d in data):
+        vertex += [sum(float(w) * d[3 + k] for d, w in zip(data, weights) if d is not None)
+                   for k in range(3)]
+    return vertex
+
+
+@callback("tess_combine")
+def _tess_combine(gl, glu, glut):
+    return _weighted
+
+
+@callback("tess_combine_data")
+def _tess_combine_data(gl, glu, glut):
+    return lambda coords, data, weights, polygon_data: _weighted(coords, data, weights)
+
+
+@callback("tess_begin_data_color")
+def _tess_begin_data_color(gl, glu, glut):
+    """BEGIN_DATA: the polygon's data is its colour."""
+    def begin(type_, polygon_data):
+        gl.glColor3dv(polygon_data)
+        gl.glBegin(type_)
+    return begin
+
+
+@callback("tess_vertex_data")
+def _tess_vertex_data(gl, glu, glut):
+    return lambda data, polygon_data: gl.glVertex3dv(data[:3])
+
+
+@callback("tess_end_data")
+def _tess_end_data(gl, glu, glut):
+    return lambda polygon_data: gl.glEnd()
