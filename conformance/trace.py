@@ -240,27 +240,32 @@ def bind(trace: Trace, gl: Any, glu: Any, glut: Any = None) -> list[tuple[int, s
     the registered callback made for this engine."""
     from . import callbacks
 
-    made: list[Any] = []                 # this replay's objects, in the order the makers ran
+    made: dict[int, Any] = {}            # the objects of the latest replay, by maker position
+    makers = 0
     bound = []
     for index, (name, args) in enumerate(trace.calls):
         func = getattr(_namespace_for(name, gl, glu, glut), name, None)
         args = tuple(callbacks.resolve(a.name, gl, glu, glut) if isinstance(a, CallbackRef) else a
                      for a in args)
-        if func and name in OBJECT_MAKERS:
-            func = _keeping_result(func, made)
+        if name in OBJECT_MAKERS:
+            if func:
+                func = _keeping_result(func, made, makers)
+            makers += 1
         if func and any(isinstance(a, Handle) for a in args):
             func = _with_objects(func, made)
         bound.append((index, name, func, args))
     return bound
 
 
-def _keeping_result(func: Callable, made: list) -> Callable:
+def _keeping_result(func: Callable, made: dict, position: int) -> Callable:
+    """A maker that keeps its result as object `position`: a replay of the same bound calls
+    (the timed frames) replaces its objects, so later calls never reach a deleted one."""
     def make(*args):
-        made.append(func(*args))
+        made[position] = func(*args)
     return make
 
 
-def _with_objects(func: Callable, made: list) -> Callable:
+def _with_objects(func: Callable, made: dict) -> Callable:
     def call(*args):
         return func(*(made[a.index] if isinstance(a, Handle) else a for a in args))
     return call

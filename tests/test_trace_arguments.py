@@ -71,3 +71,24 @@ def test_objects_and_callbacks_bind_per_replay(tmp_path):
         quadric, (tess, vertex) = received
         assert type(quadric) is object and type(tess) is object and quadric is not tess
         assert vertex is gl.glVertex3dv
+
+
+def test_replaying_bound_calls_again_uses_that_replay_objects():
+    """The timed frames replay the same bound calls: each replay's calls take the objects its own
+    makers made (the first replay's tessellator is deleted by then; libGLU would use freed memory)."""
+    import types
+    from conformance.trace import bind, run_bound
+
+    def scene(gl, glu, glut):
+        tess = glu.gluNewTess()
+        glu.gluTessBeginPolygon(tess, None)
+        glu.gluDeleteTess(tess)
+
+    made, used = [], []
+    glu = types.SimpleNamespace(gluNewTess=lambda: made.append(object()) or made[-1],
+                                gluTessBeginPolygon=lambda t, d: used.append(t),
+                                gluDeleteTess=lambda t: used.append(t))
+    bound = bind(record(scene, "objects", "glu", 8, 8), types.SimpleNamespace(), glu)
+    run_bound(bound)
+    run_bound(bound)
+    assert used == [made[0], made[0], made[1], made[1]]
