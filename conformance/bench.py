@@ -243,6 +243,16 @@ CASES += [
 ]
 
 
+# The GLU tessellator (issue 12): softrender's Python tessellator against libGLU's C one, each
+# drawing through glBegin/glVertex3dv/glEnd callbacks (on Mesa: PyOpenGL's callbacks into Python).
+from .scenes import tessellation as _tess  # noqa: E402
+
+CASES += [
+    TraceCase("tessellated_polygon_1000", "a 1,000-vertex concave polygon (alternating radii): gluNewTess, "
+              "gluTessVertex x 1,000, gluTessEndPolygon drawing through GL callbacks, 320x240",
+              func=_tess.bench_tessellated_polygon, width=_tess.BENCH_W, height=_tess.BENCH_H),
+]
+
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame
 

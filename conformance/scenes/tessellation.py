@@ -242,8 +242,9 @@ def tess_data_callbacks(gl, glu, glut):
 def tess_fast_path_and_orientation(gl, glu, glut):
     """The single-contour fast path (one GL_TRIANGLE_FAN, or GL_TRIANGLES for three vertices):
     a counter-clockwise hexagon, a clockwise one (the fan reversed), a triangle; a 120-vertex
-    circle (past libGLU's cache of 100: the full sweep, strips); and a clockwise hexagon under
-    POSITIVE (nothing drawn). Outlined in polygon mode LINE over the fill."""
+    circle (past libGLU's cache of 100: the full sweep, strips), outlined in polygon mode LINE
+    over the fill; then, under POSITIVE, the clockwise hexagon again with no normal (the fast path
+    computes one from the polygon itself: drawn) and with gluTessNormal(0, 0, 1) (culled)."""
     _ortho(gl, glu, W, H)
     tess = _new_tess(gl, glu)
     hexagon = [(0.5 + 0.48 * math.cos(k * math.pi / 3 + 0.2), 0.5 + 0.48 * math.sin(k * math.pi / 3 + 0.2))
@@ -258,7 +259,11 @@ def tess_fast_path_and_orientation(gl, glu, glut):
         for points, x, y in shapes:
             _polygon(glu, tess, [_place(points, x, y, 30)])
     glu.gluTessProperty(tess, glu.GLU_TESS_WINDING_RULE, glu.GLU_TESS_WINDING_POSITIVE)
-    _polygon(glu, tess, [_place(hexagon[::-1], 17, 17, 30)])
+    gl.glColor3f(0.9, 0.3, 0.3)
+    _polygon(glu, tess, [_place(hexagon[::-1], 25, 25, 14)])
+    glu.gluTessNormal(tess, 0.0, 0.0, 1.0)
+    gl.glColor3f(0.3, 0.9, 0.3)
+    _polygon(glu, tess, [_place(hexagon[::-1], 25, 6, 14)])
     glu.gluDeleteTess(tess)
 
 

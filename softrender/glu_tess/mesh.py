@@ -172,6 +172,36 @@ def _make_face(e_orig, f_next):
     return f
 
 
+def _split_face(e_new, e_old, f_old):
+    """libGLU's MakeFace for a loop split in two: e_new's loop gets a new face, inserted in the
+    face list before f_old, and e_old's loop keeps f_old. libGLU relabels e_new's loop, which in
+    its sweep is often the long unprocessed contour; Python pays for every step, so the shorter
+    loop is found first (walking both, 2x the shorter) and relabelled instead, the two face
+    objects trading places and fields. The list order, each loop's fields and so the output
+    are libGLU's; only which Python object stands for which loop differs, and nothing holds a
+    face across a split."""
+    a, b = e_new.lnext, e_old.lnext
+    while a is not e_new and b is not e_old:
+        a, b = a.lnext, b.lnext
+    if a is e_new:
+        _make_face(e_new, f_old)
+        return
+    kept = Face()                    # takes f_old's place, fields and loop; f_old takes the new role
+    kept.an_edge, kept.data, kept.trail, kept.marked = f_old.an_edge, f_old.data, f_old.trail, f_old.marked
+    kept.inside = f_old.inside
+    f_old.an_edge, f_old.data, f_old.trail, f_old.marked = e_new, None, None, False
+    after = f_old.next
+    kept.prev, kept.next = f_old, after
+    f_old.next = kept
+    after.prev = kept
+    e = e_old
+    while True:
+        e.lface = kept
+        e = e.lnext
+        if e is e_old:
+            break
+
+
 def _kill_edge(e_del):
     if not e_del.first:
         e_del = e_del.sym
@@ -234,7 +264,7 @@ def splice(e_org, e_dst):
         _make_vertex(e_dst, e_org.org)
         e_org.org.an_edge = e_org
     if not joining_loops:
-        _make_face(e_dst, e_org.lface)
+        _split_face(e_dst, e_org, e_org.lface)
         e_org.lface.an_edge = e_org
 
 
@@ -302,7 +332,7 @@ def connect(e_org, e_dst):
     e_new.lface = e_new_sym.lface = e_org.lface
     e_org.lface.an_edge = e_new_sym
     if not joining_loops:
-        _make_face(e_new, e_org.lface)
+        _split_face(e_new, e_new_sym, e_org.lface)
     return e_new
 
 

@@ -13,7 +13,7 @@ import math
 from numpy import float32
 
 from . import mesh as M
-from .geom import edge_eval, edge_intersect, edge_sign, vert_eq, vert_l1_dist, vert_leq
+from .geom import edge_intersect, edge_sign, vert_eq, vert_l1_dist, vert_leq
 from .priorityq import PriorityQueue
 
 MAX_COORD = 1.0e150                      # GLU_TESS_MAX_COORD
@@ -98,10 +98,40 @@ class Sweep:
                 if vert_leq(e1.org, e2.org):
                     return edge_sign(e2_dst, e1.org, e2.org) <= 0
                 return edge_sign(e1_dst, e2.org, e1.org) >= 0
-            return edge_sign(e2_dst, event, e2.org) <= 0
+            # edge_sign(e2_dst, event, e2.org) <= 0, inlined: the search for a new vertex's
+            # region compares this way every edge below it
+            o2 = e2.org
+            gap_l = event.s - e2_dst.s
+            gap_r = o2.s - event.s
+            if gap_l + gap_r > 0:
+                return (event.t - o2.t) * gap_l + (event.t - e2_dst.t) * gap_r <= 0
+            return True
         if e2_dst is event:
             return edge_sign(e1_dst, event, e1.org) >= 0
-        return edge_eval(e1_dst, event, e1.org) >= edge_eval(e2_dst, event, e2.org)
+        # edge_eval(e1_dst, event, e1.org) >= edge_eval(e2_dst, event, e2.org), inlined (the
+        # dictionary's searches call this most)
+        s, t = event.s, event.t
+        o1 = e1.org
+        gap_l = s - e1_dst.s
+        gap_r = o1.s - s
+        if gap_l + gap_r > 0:
+            if gap_l < gap_r:
+                t1 = (t - e1_dst.t) + (e1_dst.t - o1.t) * (gap_l / (gap_l + gap_r))
+            else:
+                t1 = (t - o1.t) + (o1.t - e1_dst.t) * (gap_r / (gap_l + gap_r))
+        else:
+            t1 = 0.0
+        o2 = e2.org
+        gap_l = s - e2_dst.s
+        gap_r = o2.s - s
+        if gap_l + gap_r > 0:
+            if gap_l < gap_r:
+                t2 = (t - e2_dst.t) + (e2_dst.t - o2.t) * (gap_l / (gap_l + gap_r))
+            else:
+                t2 = (t - o2.t) + (o2.t - e2_dst.t) * (gap_r / (gap_l + gap_r))
+        else:
+            t2 = 0.0
+        return t1 >= t2
 
     def dict_insert_before(self, node, key):
         while True:

@@ -60,22 +60,14 @@ def _call_ignoring_errors(function, *args):
 
 
 class _Output:
-    """The rendering callbacks as render.py calls them: the _DATA form where one is set."""
+    """The rendering callbacks as render.py calls them (begin, edge_flag, vertex, end), each
+    resolved once per polygon: the _DATA form where one is set."""
 
     def __init__(self, tess):
-        self.tess = tess
-
-    def begin(self, type_):
-        self.tess._call("begin", int(type_))
-
-    def edge_flag(self, flag):
-        self.tess._call("edge_flag", int(flag))
-
-    def vertex(self, data):
-        self.tess._call("vertex", data)
-
-    def end(self):
-        self.tess._call("end")
+        self.begin = tess._caller("begin")
+        self.edge_flag = tess._caller("edge_flag")
+        self.vertex = tess._caller("vertex")
+        self.end = tess._caller("end")
 
 
 class GLUtesselator:
@@ -107,6 +99,27 @@ class GLUtesselator:
         if function is not None:
             return _call_ignoring_errors(function, *args)
         return None
+
+    def _caller(self, name):
+        """The function that calls callback `name` as _call does, with the choice made now."""
+        function = self.with_data.get(name)
+        if function is not None:
+            if self.polygon_data is _NO_POLYGON_DATA and name == "vertex":
+                extra = ()
+            else:
+                extra = (None if self.polygon_data is _NO_POLYGON_DATA else self.polygon_data,)
+        else:
+            function = self.plain.get(name)
+            extra = ()
+            if function is None:
+                return _ignore
+
+        def call(*args):
+            try:
+                function(*args, *extra)
+            except Exception:
+                _report(function)
+        return call
 
     def _has(self, name):
         return name in self.with_data or name in self.plain
@@ -223,9 +236,12 @@ class GLUtesselator:
         if self.empty_cache:
             self._empty_cache()
             self.last_edge = None
-        clamped = tuple(min(max(float(x), -MAX_COORD), MAX_COORD) for x in coords)
-        if any(x < -MAX_COORD or x > MAX_COORD for x in (float(c) for c in coords)):
-            self.error(C.GLU_TESS_COORD_TOO_LARGE)
+        x, y, z = coords
+        clamped = coords
+        if not (-MAX_COORD <= x <= MAX_COORD and -MAX_COORD <= y <= MAX_COORD and -MAX_COORD <= z <= MAX_COORD):
+            clamped = tuple(-MAX_COORD if c < -MAX_COORD else MAX_COORD if c > MAX_COORD else c for c in coords)
+            if any(c < -MAX_COORD or c > MAX_COORD for c in coords):     # NaN passes, as in libGLU
+                self.error(C.GLU_TESS_COORD_TOO_LARGE)
         if self.mesh is None:
             if len(self.cache) < _MAX_CACHE:
                 self.cache.append((clamped, data))
@@ -265,6 +281,10 @@ class GLUtesselator:
                     render.render_mesh(out, mesh, self.flag_boundary)
         self.polygon_data = _NO_POLYGON_DATA
         self.mesh = None
+
+
+def _ignore(*args):
+    pass
 
 
 def _none_callback(*args):
@@ -351,10 +371,14 @@ def gluTessVertex(tess, location, data=None):
     """location: three coordinates (PyOpenGL: 'Require 3 doubles' otherwise); data: any object,
     handed back to the vertex and combine callbacks."""
     tess = _tess(tess)
-    location = np.asarray(location, dtype=np.float64)
-    if location.size != 3:
-        raise ValueError(f"Require 3 doubles for array location, got: {location}")
-    tess.vertex(tuple(float(c) for c in location.reshape(-1)), data)
+    if type(location) in (list, tuple) and len(location) == 3:
+        coords = (float(location[0]), float(location[1]), float(location[2]))
+    else:
+        location = np.asarray(location, dtype=np.float64)
+        if location.size != 3:
+            raise ValueError(f"Require 3 doubles for array location, got: {location}")
+        coords = tuple(float(c) for c in location.reshape(-1))
+    tess.vertex(coords, data)
 
 
 def gluTessEndContour(tess):
