@@ -146,11 +146,27 @@ class Sweep:
         return new
 
     def dict_search(self, key):
-        node = self.dict_head
+        """The first node from the bottom whose region is at or above `key`'s. The key's edge
+        ends at the event (connect_left_vertex's probe), so edge_leq's branch for that is
+        inlined for the edges that do not."""
+        event = self.event
+        node = self.dict_head.next
         while True:
-            node = node.next
-            if node.key is None or self.edge_leq(key, node.key):
+            reg = node.key
+            if reg is None:
                 return node
+            e2 = reg.e_up
+            e2_dst = e2.sym.org
+            if e2_dst is event or key.e_up.sym.org is not event:
+                if self.edge_leq(key, reg):
+                    return node
+            else:
+                o2 = e2.org
+                gap_l = event.s - e2_dst.s
+                gap_r = o2.s - event.s
+                if gap_l + gap_r <= 0 or (event.t - o2.t) * gap_l + (event.t - e2_dst.t) * gap_r <= 0:
+                    return node
+            node = node.next
 
     @staticmethod
     def dict_delete(node):
