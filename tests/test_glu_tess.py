@@ -143,12 +143,13 @@ def libglu_streams(programs):
     return json.loads(done.stdout.splitlines()[-1])
 
 
-def assert_same_streams(programs):
-    pytest.importorskip("OpenGL.GLU")
-    expected = libglu_streams(programs)
-    for program, want in zip(programs, expected):
-        got = json.loads(json.dumps(run_program(GLU, program)))
-        assert got == want, f"program {program}"
+PROGRAM_SETS = {}
+
+
+def program_set(make):
+    """Register `make() -> [program]` as one test's programs (all run in one child process)."""
+    PROGRAM_SETS[make.__name__] = make
+    return make
 
 
 # -- the polygons ------------------------------------------------------------------------------------
@@ -194,35 +195,40 @@ PLANES = {
 }
 
 
-def test_shapes_under_every_winding_rule():
+@program_set
+def shapes_under_every_winding_rule():
     programs = [polygon_program(contours, rule) for contours in SHAPES.values() for rule in RULES]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_boundary_only_and_edge_flags():
+@program_set
+def boundary_only_and_edge_flags():
     programs = []
     for contours in SHAPES.values():
         programs.append(polygon_program(contours, NONZERO, boundary=True))
         programs.append(polygon_program(contours, ODD, callbacks=("BEGIN", "VERTEX", "END", "COMBINE", "EDGE_FLAG")))
-    assert_same_streams(programs)
+    return programs
 
 
-def test_degenerate_input():
+@program_set
+def degenerate_input():
     programs = [polygon_program(contours, rule) for contours in DEGENERATE.values() for rule in (ODD, POSITIVE)]
     programs += [polygon_program(contours, ODD, boundary=True) for contours in DEGENERATE.values()]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_normals_and_planes():
+@program_set
+def normals_and_planes():
     programs = [polygon_program(contours, ODD) for contours in PLANES.values()]
     for normal in ((0, 0, 1), (0, 0, -1), (1, 1, 1), (0, 1, 0)):
         programs += [polygon_program(SHAPES["concave"], ODD, normal=normal),
                      polygon_program(SHAPES["clockwise_convex"], POSITIVE, normal=normal),
                      polygon_program(PLANES["tilted"], NONZERO, normal=normal)]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_combine_forms_and_missing_combine():
+@program_set
+def combine_forms_and_missing_combine():
     """Combine's coordinates and GLfloat weights; no combine callback at a crossing is
     GLU_TESS_NEED_COMBINE_CALLBACK (and nothing drawn); a combine returning None is data."""
     no_combine = ("BEGIN", "VERTEX", "END", "ERROR")
@@ -230,10 +236,11 @@ def test_combine_forms_and_missing_combine():
                 polygon_program(DEGENERATE["repeated_vertices"], ODD, callbacks=no_combine),
                 [["combine_mode", "none"]] + polygon_program(SHAPES["bowtie"], ODD),
                 [["combine_mode", "raise"]] + polygon_program(SHAPES["bowtie"], ODD)]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_data_forms_and_polygon_data():
+@program_set
+def data_forms_and_polygon_data():
     data_forms = ("BEGIN_DATA", "VERTEX_DATA", "END_DATA", "ERROR_DATA", "COMBINE_DATA")
     programs = [polygon_program(SHAPES["overlapping"], NONZERO, callbacks=data_forms, polygon_data="poly"),
                 polygon_program(SHAPES["concave"], ODD, callbacks=data_forms + ("EDGE_FLAG_DATA",),
@@ -242,19 +249,21 @@ def test_data_forms_and_polygon_data():
                 # the obsolete calls pass no polygon data: PyOpenGL calls VERTEX_DATA with one argument
                 [["callbacks", list(data_forms)], ["begin_polygon"]]
                 + [["vertex", list(p)] for p in CONCAVE] + [["old_end_polygon"]]]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_obsolete_calls():
+@program_set
+def obsolete_calls():
     program = [["callbacks", ["BEGIN", "VERTEX", "END", "ERROR", "COMBINE"]], ["begin_polygon"]]
     program += [["vertex", list(p)] for p in square(0, 0, 4, 4)]
     program += [["next_contour", GLU.GLU_INTERIOR]] + [["vertex", list(p)] for p in square(1, 1, 3, 3)]
     program += [["next_contour", GLU.GLU_EXTERIOR], ["next_contour", GLU.GLU_UNKNOWN]]   # an empty contour
     program += [["vertex", list(p)] for p in star(center=(2, 2))] + [["old_end_polygon"]]
-    assert_same_streams([program])
+    return [program]
 
 
-def test_misuse_is_reported_through_the_error_callback():
+@program_set
+def misuse_is_reported_through_the_error_callback():
     """libGLU reports the missing begin or end and carries on in the state it needed."""
     cb = ["callbacks", ["BEGIN", "VERTEX", "END", "ERROR", "COMBINE"]]
     v = [["vertex", list(p)] for p in CONCAVE]
@@ -268,10 +277,11 @@ def test_misuse_is_reported_through_the_error_callback():
         [cb, ["contour"], ["vertex", [1e151, 0, 0]], ["vertex", [0, -1e200, 0]], ["vertex", [1, 1, 0]],
          ["end_polygon"]],                                                     # coordinates too large
     ]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_properties_and_bad_values():
+@program_set
+def properties_and_bad_values():
     cb = ["callbacks", ["ERROR"]]
     T = GLU
     programs = [[cb, ["get", T.GLU_TESS_WINDING_RULE], ["get", T.GLU_TESS_BOUNDARY_ONLY],
@@ -287,10 +297,11 @@ def test_properties_and_bad_values():
                  ["get", T.GLU_TESS_TOLERANCE],
                  ["property", T.GLU_TESS_BOUNDARY_ONLY, 2], ["get", T.GLU_TESS_BOUNDARY_ONLY],
                  ["property", 12345, 1]]]
-    assert_same_streams(programs)
+    return programs
 
 
-def test_pyopengl_argument_forms():
+@program_set
+def pyopengl_argument_forms():
     """PyOpenGL's own checks: callback kinds it does not know, callbacks that are not callable,
     a location that is not three doubles, vertex data of any type."""
     cb = ["callbacks", ["BEGIN", "VERTEX", "END", "ERROR"]]
@@ -301,7 +312,7 @@ def test_pyopengl_argument_forms():
                  ["vertex_raw", [0, 0, 0, 0], 1], ["vertex_raw", [0, 0, 0], "a"],
                  ["vertex_raw", [1, 0, 0], [1, 2]], ["vertex_raw", [0, 1, 0], {"k": 3}],
                  ["vertex_raw", (1, 1, 0), None], ["end_contour"], ["end_polygon"]]]
-    assert_same_streams(programs)
+    return programs
 
 
 def random_programs(count, seed):
@@ -323,8 +334,27 @@ def random_programs(count, seed):
     return programs
 
 
-def test_random_polygons():
-    assert_same_streams(random_programs(300, seed=12))
+@program_set
+def random_polygons():
+    return random_programs(300, seed=12)
+
+
+@pytest.fixture(scope="module")
+def libglu():
+    """Every program set's streams from libGLU, in one child process: name -> (programs, streams)."""
+    pytest.importorskip("OpenGL.GLU")
+    sets = {name: make() for name, make in PROGRAM_SETS.items()}
+    streams = iter(libglu_streams([program for programs in sets.values() for program in programs]))
+    return {name: (programs, [next(streams) for _ in programs]) for name, programs in sets.items()}
+
+
+@pytest.mark.parametrize("name", list(PROGRAM_SETS))
+def test_same_stream_as_libglu(libglu, name):
+    """softrender.GLU gives each program's callback stream exactly as libGLU does."""
+    programs, expected = libglu[name]
+    for program, want in zip(programs, expected):
+        got = json.loads(json.dumps(run_program(GLU, program)))
+        assert got == want, f"program {program}"
 
 
 def test_error_strings_match_libglu():
