@@ -16,14 +16,6 @@ def trans_leq(u, v):
     return u.t < v.t or (u.t == v.t and u.s <= v.s)
 
 
-def edge_goes_left(e):
-    return vert_leq(e.sym.org, e.org)
-
-
-def edge_goes_right(e):
-    return vert_leq(e.org, e.sym.org)
-
-
 def edge_eval(u, v, w):
     """For u <= v <= w: v.t minus the t of edge uw at v.s (0 where uw is vertical)."""
     gap_l = v.s - u.s

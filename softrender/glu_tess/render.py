@@ -4,7 +4,7 @@ with an edge-flag callback, everything as GL_TRIANGLES with the boundary flagged
 a GL_LINE_LOOP per inside face. And the fast path for a single contour: one fan if its
 triangles from the first vertex all turn the same way."""
 GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN = 0x0002, 0x0004, 0x0005, 0x0006
-ODD, NONZERO, POSITIVE, NEGATIVE, ABS_GEQ_TWO = 0x18722, 0x18723, 0x18724, 0x18725, 0x18726
+POSITIVE, NEGATIVE, ABS_GEQ_TWO = 0x18724, 0x18725, 0x18726
 
 
 def _marked(f):

@@ -51,14 +51,6 @@ def _report(function):
     traceback.print_exc()
 
 
-def _call_ignoring_errors(function, *args):
-    try:
-        return function(*args)
-    except Exception:
-        _report(function)
-        return None
-
-
 class _Output:
     """The rendering callbacks as render.py calls them (begin, edge_flag, vertex, end), each
     resolved once per polygon: the _DATA form where one is set."""
@@ -88,24 +80,12 @@ class GLUtesselator:
 
     # -- callbacks ----------------------------------------------------------------------------------
 
-    def _call(self, name, *args):
-        function = self.with_data.get(name)
-        if function is not None:
-            if self.polygon_data is _NO_POLYGON_DATA and name == "vertex":
-                return _call_ignoring_errors(function, *args)     # PyOpenGL passes no NULL data
-            data = None if self.polygon_data is _NO_POLYGON_DATA else self.polygon_data
-            return _call_ignoring_errors(function, *args, data)
-        function = self.plain.get(name)
-        if function is not None:
-            return _call_ignoring_errors(function, *args)
-        return None
-
     def _caller(self, name):
         """The function that calls callback `name` as _call does, with the choice made now."""
         function = self.with_data.get(name)
         if function is not None:
             if self.polygon_data is _NO_POLYGON_DATA and name == "vertex":
-                extra = ()
+                extra = ()          # PyOpenGL calls VERTEX_DATA without a NULL polygon data
             else:
                 extra = (None if self.polygon_data is _NO_POLYGON_DATA else self.polygon_data,)
         else:
@@ -125,7 +105,7 @@ class GLUtesselator:
         return name in self.with_data or name in self.plain
 
     def error(self, code):
-        self._call("error", int(code))
+        self._caller("error")(int(code))
 
     def _combine(self, coords, data, weights):
         """(given, data): PyOpenGL hands back whatever the callback returns, None included; a
