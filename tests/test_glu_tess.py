@@ -277,6 +277,11 @@ def misuse_is_reported_through_the_error_callback():
         [cb, ["polygon", None], ["contour"]] + v + [["delete"]],                # deleted mid-polygon
         [cb, ["contour"], ["vertex", [1e151, 0, 0]], ["vertex", [0, -1e200, 0]], ["vertex", [1, 1, 0]],
          ["end_polygon"]],                                                     # coordinates too large
+        [cb, ["polygon", None], ["contour"]] + [["vertex", p] for p in                # NaN passes unclamped
+                                                ([0, 0, 0], [1, 0, 0], [math.nan, 1, 0], [0, 1, 0], [0.5, 0.5, 0])]
+        + [["end_contour"], ["end_polygon"], ["polygon", None], ["contour"]]
+        + [["vertex", p] for p in ([0, 0, 0], [math.inf, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.2, 0])]
+        + [["end_contour"], ["end_polygon"]],
     ]
     return programs
 
