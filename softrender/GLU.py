@@ -435,14 +435,8 @@ _ERROR_STRINGS = {
 }
 
 
-# libGLU's texts for the tessellator's (GLU_TESS_ERROR1..6) and NURBS's (GLU_NURBS_ERROR1..37) codes
+# libGLU's texts for NURBS's codes (GLU_NURBS_ERROR1..37); the tessellator's come from glu_tess
 _ERROR_STRINGS.update({
-    100151: b'gluTessBeginPolygon() must precede a gluTessEndPolygon()',
-    100152: b'gluTessBeginContour() must precede a gluTessEndContour()',
-    100153: b'gluTessEndPolygon() must follow a gluTessBeginPolygon()',
-    100154: b'gluTessEndContour() must follow a gluTessBeginContour()',
-    100155: b'a coordinate is too large',
-    100156: b'need combine callback',
     100251: b'spline order un-supported',
     100252: b'too few knots',
     100253: b'valid knot range is empty',
@@ -503,6 +497,10 @@ def gluCheckExtension(extName, extString):
 
 from .glu_nurbs import *  # noqa: E402,F401,F403
 from .glu_quadrics import *  # noqa: F401,F403,E402
+from .glu_tess import *  # noqa: E402,F401,F403  (the tessellator: softrender/glu_tess/)
+from .glu_tess import ERROR_STRINGS as _TESS_ERROR_STRINGS  # noqa: E402
+_ERROR_STRINGS.update(_TESS_ERROR_STRINGS)
+
 
 # The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call
 from . import pyopengl_names as _names  # noqa: E402

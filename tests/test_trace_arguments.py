@@ -73,16 +73,22 @@ def test_objects_and_callbacks_bind_per_replay(tmp_path):
         assert vertex is gl.glVertex3dv
 
 
-def test_a_bound_replay_run_again_uses_its_own_objects():
-    """The timed frames run one bound replay again: each run's handles name the objects its own
-    maker calls made (a quadric deleted by the run before must not be passed on)."""
+def test_replaying_bound_calls_again_uses_that_replay_objects():
+    """The timed frames replay the same bound calls: each replay's calls take the objects its own
+    makers made (the first replay's tessellator is deleted by then; libGLU would use freed memory)."""
     import types
-    from conformance.trace import Trace, Handle, bind, run_bound
+    from conformance.trace import bind, run_bound
 
-    received = []
-    glu = types.SimpleNamespace(gluNewQuadric=object, gluDeleteQuadric=received.append)
-    trace = Trace("again", "glu", 8, 8, calls=[("gluNewQuadric", ()), ("gluDeleteQuadric", (Handle(0),))])
-    bound = bind(trace, types.SimpleNamespace(), glu)
+    def scene(gl, glu, glut):
+        tess = glu.gluNewTess()
+        glu.gluTessBeginPolygon(tess, None)
+        glu.gluDeleteTess(tess)
+
+    made, used = [], []
+    glu = types.SimpleNamespace(gluNewTess=lambda: made.append(object()) or made[-1],
+                                gluTessBeginPolygon=lambda t, d: used.append(t),
+                                gluDeleteTess=lambda t: used.append(t))
+    bound = bind(record(scene, "objects", "glu", 8, 8), types.SimpleNamespace(), glu)
     run_bound(bound)
     run_bound(bound)
-    assert len(received) == 2 and received[0] is not received[1]
+    assert used == [made[0], made[0], made[1], made[1]]
