@@ -60,12 +60,12 @@ def test_missing_call_names_what_softrender_lacks():
     from softrender import GL
 
     try:                       # whatever softrender does with a call it lacks, its message names it
-        GL.glEvalMesh2(GL.GL_FILL, 0, 4, 0, 4)
+        GL.glUseProgram(0)
     except Exception as exc:  # noqa: BLE001
         message = f"{type(exc).__name__}: {exc}"
     else:
-        pytest.skip("softrender implements glEvalMesh2 now: pick another missing call")
-    assert clients.missing_call(message) == "glEvalMesh2"
+        pytest.skip("softrender implements glUseProgram now: pick another missing call")
+    assert clients.missing_call(message) == "glUseProgram"
     assert clients.missing_call("ImportError: cannot import name 'GLfloat_3' from 'OpenGL.arrays' "
                                 "(/x/y.py)") == "OpenGL.arrays.GLfloat_3"
     assert clients.missing_call("ModuleNotFoundError: No module named 'OpenGL.GLE'") == "OpenGL.GLE"
@@ -83,11 +83,11 @@ def test_own_program_matches_mesa():
 
 def test_own_program_missing_call_is_named():
     [result] = clients.run_clients([own("glut_missing_call.py", frames=1)])
-    assert result.ref.status == "ok", result.ref.error        # Mesa draws the evaluator mesh
+    assert result.ref.status == "ok", result.ref.error        # Mesa draws the square
     if result.verdict == "pass":
-        pytest.skip("softrender draws evaluators now (issue 12)")
+        pytest.skip("softrender builds glGenQueries now: pick another missing call")
     assert result.verdict == "softrender-error" and result.test.status == "error", result.reason
-    assert result.call in ("glMap2f", "glEnable", "glMapGrid2f", "glEvalMesh2"), result.reason
+    assert result.call == "glGenQueries", result.reason
 
 
 def test_endless_display_callback_is_stopped():
