@@ -93,8 +93,8 @@ def de_casteljau_surface(points: np.ndarray, u: np.ndarray, v: np.ndarray):
     cn[:uorder, :vorder] = points
     n = len(u)
     shape = (n, dim)
-    dcn = [[np.zeros(shape, dtype=np.float32) for _ in range(max(vorder, 3))]
-           for _ in range(max(uorder, 3))]
+    # Mesa's scratch net DCN(i, j), one (n, dim) array each; every entry is written before it is read
+    dcn = [[None] * max(vorder, 3) for _ in range(max(uorder, 3))]
 
     def CN(i, j):
         return cn[i, j]

@@ -18,7 +18,8 @@ from softrender.state import attrib
 # pixel maps and their sizes (Mesa keeps them outside ctx->Pixel), the enables (each group lists
 # its capabilities) with their mirrors, the derived-state cache, LightingState's bookkeeping of
 # Mesa's current values (state/lighting.py), and the texture objects and units, whose grouped
-# parts the groups name as the TextureState's `enables`, `attrib` and `client_active`.
+# parts the groups name as the TextureState's `enables`, `attrib` and `client_active`; the evaluator
+# maps (their control points, orders and domains: GL_EVAL_BIT saves only enables and grids).
 OUTSIDE_ALL_GROUPS = {
     "stacks", "textures", "attrib_stack", "client_attrib_stack", "_derived", "lighting", "depth_test", "visual",
     "enabled", "select", "lists.mode", "lists.index", "pixel_transfer.map_sizes", "pixel_transfer.maps",
