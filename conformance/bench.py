@@ -242,6 +242,17 @@ CASES += [
               width=_dl.BENCH_W, height=_dl.BENCH_H),
 ]
 
+# Selection (issue 11): one select pass with gluPickMatrix over 20 named meshes, 10,000 triangles
+# from a vertex array; llvmpipe's figure is Mesa's own select mode (its draw module) via PyOpenGL.
+from .scenes import picking as _picking  # noqa: E402
+
+CASES += [
+    TraceCase("select_10k_triangles", "a select pass (gluPickMatrix 9x9 at the centre) over 20 named "
+              "meshes of 500 triangles (10,000), glDrawArrays each, glRenderMode's records, 320x240",
+              func=_picking.bench_select_frame, setup=_picking.bench_select_setup,
+              width=_picking.BENCH_W, height=_picking.BENCH_H),
+]
+
 
 # ---------------------------------------------------------------------------------------------
 # a new process: import, context, first frame

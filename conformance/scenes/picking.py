@@ -469,3 +469,51 @@ def picking_display_list(gl, glu, glut):
     gl.glRenderMode(gl.GL_RENDER)
     clear(gl, BACKGROUND)
     gl.glCallList(1)
+
+
+# -- the bench: a select pass over a 10,000-triangle scene ----------------------------------------
+BENCH_W, BENCH_H = 320, 240
+BENCH_OBJECTS = 20                          # named meshes of 25 x 10 quads: 10,000 triangles
+
+
+def _bench_mesh():
+    """20 wavy grids of 500 triangles each (10,000 in all), float32 (x, y, z) per vertex, one
+    object after another as glDrawArrays reads them."""
+    import numpy as np
+    x, y = np.meshgrid(np.linspace(-1.0, 1.0, 26, dtype=np.float32),
+                       np.linspace(-1.0, 1.0, 11, dtype=np.float32))
+    objects = []
+    for k in range(BENCH_OBJECTS):
+        ox, oy = (k % 5) - 2.0, (k // 5) - 1.5
+        z = -6.0 + 0.3 * np.sin(3.0 * x + k) * np.cos(2.0 * y)
+        grid = np.stack([0.45 * x + ox, 0.45 * y + oy, z], axis=-1)
+        a, b = grid[:-1, :-1], grid[:-1, 1:]
+        c, d = grid[1:, :-1], grid[1:, 1:]
+        objects.append(np.stack([a, b, d, a, d, c], axis=2).reshape(-1, 3))
+    return np.ascontiguousarray(np.concatenate(objects), dtype=np.float32)
+
+
+def bench_select_setup(gl, glu, glut):
+    mesh = _bench_mesh()
+    gl.glViewport(0, 0, BENCH_W, BENCH_H)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, mesh)
+
+
+def bench_select_frame(gl, glu, glut):
+    """One select pass: a 9x9 pick region at the window's centre over the 20 named meshes."""
+    per_object = len(_bench_mesh()) // BENCH_OBJECTS
+    gl.glSelectBuffer(512)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glPushName(0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPickMatrix(BENCH_W / 2, BENCH_H / 2, 9.0, 9.0, [0, 0, BENCH_W, BENCH_H])
+    glu.gluPerspective(45.0, BENCH_W / BENCH_H, 1.0, 20.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    for k in range(BENCH_OBJECTS):
+        gl.glLoadName(k + 1)
+        gl.glDrawArrays(gl.GL_TRIANGLES, k * per_object, per_object)
+    gl.glRenderMode(gl.GL_RENDER)

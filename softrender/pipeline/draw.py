@@ -315,7 +315,8 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
     if edges is None:
         _draw_triangles(state, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour)
         return
-    pieces = unfilled.split(state, win, vary, tris, masks, fb.height, mrd=unfilled.MRD if slot is None else 0.0)
+    pieces = unfilled.split(state, win, vary, tris, masks, fb.height,
+                            mrd=unfilled.MRD if slot is None else 0.0, keep_resets=slot is not None)
     if slot is not None:
         for kind, piece_win, piece_vary, piece, resets in pieces:
             if kind == TRIANGLES:

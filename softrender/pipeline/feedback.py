@@ -59,10 +59,15 @@ class FeedbackSlot:
         self._records(head, win, vary, tris)
 
     def lines(self, win, vary, segs, resets=None):
+        """`resets`: unfilled._line_resets' marks (a segment each, then whether one is pending
+        after them); a reset still pending from earlier primitives marks the first segment."""
+        marks = np.zeros(len(segs) + 1, dtype=bool) if resets is None else resets.copy()
+        marks[0] |= self.select.line_reset_pending
+        self.select.line_reset_pending = bool(marks[-1])
         tokens = np.full((len(segs), 1), C.GL_LINE_TOKEN, dtype=F32)
-        if resets is not None:
-            tokens[resets.astype(bool), 0] = C.GL_LINE_RESET_TOKEN
-        self._records(tokens, win, vary, segs)
+        tokens[marks[:len(segs)], 0] = C.GL_LINE_RESET_TOKEN
+        if len(segs):
+            self._records(tokens, win, vary, segs)
 
     def points(self, win, vary):
         ids = np.arange(len(win))

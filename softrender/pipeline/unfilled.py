@@ -123,8 +123,7 @@ def _with_offset(state, win, vary, tris, det, modes, height, mrd):
 
 
 def _piece(kind, tris, edges):
-    """(indices, resets): resets marks the line segments that come first after a triangle
-    carrying RESET_BIT (None while none does)."""
+    """(indices, resets): see _line_resets (None while no triangle carries RESET_BIT)."""
     if kind == TRIANGLES:
         return tris, None
     if kind == LINES:
@@ -137,24 +136,27 @@ def _piece(kind, tris, edges):
 
 def _line_resets(shown, edges):
     """Mesa's unfilled stage resets the line stipple before the edges of a triangle flagged
-    DRAW_PIPE_RESET_STIPPLE: the next segment drawn is marked (GL_LINE_RESET_TOKEN in feedback)."""
+    DRAW_PIPE_RESET_STIPPLE: the next segment drawn is marked (GL_LINE_RESET_TOKEN in feedback),
+    though it may come later (a flagged triangle with every edge hidden). One bool per segment,
+    and one more: whether a reset is still pending after the last."""
     flagged = np.flatnonzero(edges & RESET_BIT)
     if not len(flagged):
         return None
     segment_triangle = np.nonzero(shown)[0]
     first = np.searchsorted(segment_triangle, flagged)
-    resets = np.zeros(len(segment_triangle), dtype=bool)
-    resets[first[first < len(resets)]] = True
+    resets = np.zeros(len(segment_triangle) + 1, dtype=bool)
+    resets[first] = True
     return resets
 
 
-def split(state, win, vary, tris, edges, height, mrd=MRD):
+def split(state, win, vary, tris, edges, height, mrd=MRD, keep_resets=False):
     """The clipped triangles `tris` (indices into `win`, `vary`) with their edge masks, as the
     pieces to draw in order: (kind, window coordinates, varyings, indices, resets): triangles
     (n, 3), line segments (n, 2) or points (n,); resets (see _line_resets) or None.
     `mrd`: the depth unit of glPolygonOffset's units; 0 in select and feedback mode, where Mesa's
     state tracker draws through a draw context of its own that no driver gave a depth format
-    (measured: the units add nothing there, the factor does)."""
+    (measured: the units add nothing there, the factor does). `keep_resets`: keep a LINES piece
+    without segments whose reset is still pending (feedback mode)."""
     det = determinants(win, tris, height)
     keep = ~culled(state, det)
     if not keep.all():
@@ -168,6 +170,6 @@ def split(state, win, vary, tris, edges, height, mrd=MRD):
     for first, end in zip(starts[:-1], starts[1:]):
         kind = _MODE_KIND[int(modes[first])]
         indices, resets = _piece(kind, tris[first:end], edges[first:end])
-        if len(indices):
+        if len(indices) or keep_resets and resets is not None:
             pieces.append((kind, win, vary, indices, resets))
     return pieces

@@ -52,6 +52,9 @@ class SelectState:
         self.feedback_size = 0
         self.feedback_type = C.GL_2D
         self.feedback_count = 0
+        # Mesa's feedback stage marks the next line GL_LINE_RESET_TOKEN after a stipple reset
+        # that no line followed yet (pipeline/feedback.py); it keeps that from draw to draw
+        self.line_reset_pending = False
         # what PyOpenGL keeps per context for glRenderMode's results: render mode -> (the array
         # its glSelectBuffer / glFeedbackBuffer last handed to GL, the feedback type given)
         self.client_buffers = {}
