@@ -843,8 +843,8 @@ def glArrayElement(i):
             ctx.vertex(x, y, z, w)
 
 
-# glGetPointerv: pname -> the client array whose pointer it answers (None: a buffer pointer that
-# softrender's feedback and selection, not implemented, never set)
+# glGetPointerv: pname -> the client array whose pointer it answers (None: the selection or
+# feedback buffer, the array PyOpenGL keeps from glSelectBuffer / glFeedbackBuffer)
 _POINTER_PNAMES = {C.GL_VERTEX_ARRAY_POINTER: C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY_POINTER: C.GL_NORMAL_ARRAY,
                    C.GL_COLOR_ARRAY_POINTER: C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY_POINTER: C.GL_INDEX_ARRAY,
                    C.GL_TEXTURE_COORD_ARRAY_POINTER: C.GL_TEXTURE_COORD_ARRAY,
@@ -865,7 +865,11 @@ def glGetPointerv(pname):
         _error(ctx, GL_INVALID_ENUM, glGetPointerv, (pname,))
         return ctypes.c_void_p()
     array = _POINTER_PNAMES[pname]
-    data = None if array is None else ctx.state.pointers[ctx.state.array_key(array)].data
+    if array is None:
+        mode = C.GL_SELECT if pname == C.GL_SELECTION_BUFFER_POINTER else C.GL_FEEDBACK
+        data = ctx.state.select.client_buffers.get(mode, (None, None))[0]
+    else:
+        data = ctx.state.pointers[ctx.state.array_key(array)].data
     return ctypes.c_void_p() if data is None else data
 
 

@@ -106,7 +106,7 @@ def glSelectBuffer(size, buffer=None):
         _error(ctx, GL_INVALID_OPERATION, glSelectBuffer, (size, array))
     else:
         select.set_select_buffer(array.reshape(-1), size)
-    select.client_buffers[C.GL_SELECT] = (array.reshape(-1), None)    # unless the error raised
+    select.client_buffers[C.GL_SELECT] = (array, None)      # unless the error raised
     return array
 
 
@@ -127,7 +127,7 @@ def glFeedbackBuffer(size, type, buffer=None):
         _error(ctx, GL_INVALID_ENUM, glFeedbackBuffer, args)
     else:
         select.set_feedback_buffer(array.reshape(-1), size, int(type))
-    select.client_buffers[C.GL_FEEDBACK] = (array.reshape(-1), int(type))
+    select.client_buffers[C.GL_FEEDBACK] = (array, int(type))
     return array
 
 
