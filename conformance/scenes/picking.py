@@ -387,7 +387,7 @@ def picking_feedback_overflow(gl, glu, glut):
     """Feedback buffers too small (glRenderMode returns -1: PyOpenGL raises GLError GL_STACK_OVERFLOW) and one exactly the values' size; glPassThrough outside feedback mode writes nothing."""
     gl.glViewport(0, 0, W, H)
     gl.glPassThrough(5.0)
-    for size in (3, 40, 52, 53):
+    for size in (3, 40, 163, 164):
         _feedback(gl, glu, gl.GL_3D, _unfilled, size=size)
         gl.glGetIntegerv(gl.GL_FEEDBACK_BUFFER_SIZE)
 
