@@ -10,10 +10,11 @@ packed type the format does not fit) and the buffer a depth or stencil image nee
 (GL_INVALID_ENUM), then the buffers. An invalid raster position draws nothing, without an error.
 A type PyOpenGL has no array type for raises its KeyError before GL is called.
 
-In GL_SELECT and GL_FEEDBACK mode nothing is drawn (Mesa's drawpix.c): a valid glRasterPos is a
-hit in GL_SELECT mode; with a valid raster position glBitmap, glDrawPixels and glCopyPixels write
-GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN and the raster position's vertex in
-GL_FEEDBACK mode (whatever the image's size), and glBitmap still moves the raster position.
+In GL_SELECT and GL_FEEDBACK mode nothing is drawn (Mesa's drawpix.c): a valid glRasterPos or
+glWindowPos is a hit in GL_SELECT mode; with a valid raster position glBitmap, glDrawPixels and
+glCopyPixels write GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN and the raster
+position's vertex in GL_FEEDBACK mode (whatever the image's size), and glBitmap still moves the
+raster position.
 """
 from . import arguments as _arguments
 from . import constants as C
@@ -38,10 +39,14 @@ def _raster_pos(func, values):
     ctx = _prologue(func, tuple(values))
     if ctx is not None:
         x, y, z, w = (tuple(values) + (0.0, 1.0)[len(values) - 2:])[:4]
-        state = ctx.state
-        pixel_path.raster_pos(state, [_as_float(v) for v in (x, y, z, w)])
-        if state.select.render_mode == C.GL_SELECT and state.raster.valid[0]:
-            select.SelectSlot(state.select).raster_position(state.raster.position)
+        pixel_path.raster_pos(ctx.state, [_as_float(v) for v in (x, y, z, w)])
+        _raster_hit(ctx.state)
+
+
+def _raster_hit(state):
+    """In GL_SELECT mode a valid raster position (glRasterPos, glWindowPos) is a hit."""
+    if state.select.render_mode == C.GL_SELECT and state.raster.valid[0]:
+        select.SelectSlot(state.select).raster_position(state.raster.position)
 
 
 def _window_pos(func, values):
@@ -49,6 +54,7 @@ def _window_pos(func, values):
     if ctx is not None:
         x, y, z = (tuple(values) + (0.0,))[:3]
         pixel_path.window_pos(ctx.state, _as_float(x), _as_float(y), _as_float(z))
+        _raster_hit(ctx.state)
 
 
 _CTYPES = {"s": _arguments.GLshort, "i": _arguments.GLint, "f": _arguments.GLfloat,

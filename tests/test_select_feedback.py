@@ -115,6 +115,8 @@ def pixels(gl):
     gl.glRenderMode(gl.GL_SELECT)
     gl.glRasterPos3f(0.25, -0.5, 0.5)
     gl.glRasterPos3f(4.0, 0.0, 0.0)           # invalid: no hit
+    gl.glPushName(3)
+    gl.glWindowPos3f(2.0, 3.0, 0.25)          # a hit as well
     gl.glRenderMode(gl.GL_RENDER)
 
 
