@@ -363,3 +363,22 @@ def zap_face(f_zap):
     f_next = f_zap.next
     f_next.prev = f_prev
     f_prev.next = f_next
+
+
+def dismantle(mesh):
+    """Break the mesh's reference cycles so that it is freed at once, by reference counting,
+    rather than left to Python's cycle collector (thousands of objects per polygon)."""
+    e = mesh.e_head.next
+    while e is not mesh.e_head:
+        e_next = e.next
+        for half in (e, e.sym):
+            half.next = half.sym = half.onext = half.lnext = half.org = half.lface = half.active_region = None
+        e = e_next
+    for head in (mesh.v_head, mesh.f_head):
+        node = head.next
+        while node is not head:
+            node_next = node.next
+            node.next = node.prev = node.an_edge = None
+            node = node_next
+        head.next = head.prev = head.an_edge = None
+    mesh.e_head.next = mesh.e_head.sym = None

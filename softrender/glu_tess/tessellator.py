@@ -9,6 +9,7 @@ Callbacks take PyOpenGL's forms: the vertex callback gets the Python object give
 gluTessVertex, combine(coords, vertex_data, weights[, polygon_data]) returns the new vertex's
 object; exceptions raised by a callback are printed and ignored, as ctypes does for PyOpenGL.
 """
+import gc
 import sys
 import traceback
 
@@ -16,7 +17,7 @@ import numpy as np
 
 from .. import constants as C
 from . import render, tessmono
-from .mesh import Mesh, make_edge, splice, split_edge
+from .mesh import Mesh, dismantle, make_edge, splice, split_edge
 from .normal import project_polygon
 from .sweep import MAX_COORD, Sweep
 
@@ -230,10 +231,20 @@ class GLUtesselator:
         self._add_vertex(clamped, data)
 
     def end_polygon(self):
+        """The sweep makes thousands of objects in reference cycles: the cycle collector is held
+        off meanwhile (it would walk them again and again) and the mesh taken apart after."""
+        collecting = gc.isenabled()
+        gc.disable()
         try:
             self._end_polygon()
         except MemoryError:
             self.error(C.GLU_OUT_OF_MEMORY)
+        finally:
+            if self.mesh is not None:
+                dismantle(self.mesh)
+                self.mesh = None
+            if collecting:
+                gc.enable()
 
     def _end_polygon(self):
         self.require(_IN_POLYGON)
@@ -259,8 +270,7 @@ class GLUtesselator:
                     render.render_boundary(out, mesh)
                 else:
                     render.render_mesh(out, mesh, self.flag_boundary)
-        self.polygon_data = _NO_POLYGON_DATA
-        self.mesh = None
+        self.polygon_data = _NO_POLYGON_DATA      # the mesh goes in end_polygon
 
 
 def _ignore(*args):
