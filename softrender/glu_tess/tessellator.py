@@ -64,6 +64,8 @@ class _Output:
 
 
 class GLUtesselator:
+    """What gluNewTess returns: the properties, the callbacks and the polygon being given."""
+
     def __init__(self):
         self.state = _DORMANT
         self.normal = (0.0, 0.0, 0.0)
@@ -82,7 +84,8 @@ class GLUtesselator:
     # -- callbacks ----------------------------------------------------------------------------------
 
     def _caller(self, name):
-        """The function that calls callback `name` as _call does, with the choice made now."""
+        """A function calling callback `name`: its _DATA form (with the polygon data) where one
+        is set, else the plain form, else nothing; an exception it raises is reported."""
         function = self.with_data.get(name)
         if function is not None:
             if self.polygon_data is _NO_POLYGON_DATA and name == "vertex":
