@@ -147,24 +147,29 @@ class Sweep:
 
     def dict_search(self, key):
         """The first node from the bottom whose region is at or above `key`'s. The key's edge
-        ends at the event (connect_left_vertex's probe), so edge_leq's branch for that is
-        inlined for the edges that do not."""
+        ends at the event (connect_left_vertex's probe): edge_leq's branch for that is inlined
+        for the edges that do not, the loop being the sweep's hottest."""
         event = self.event
         node = self.dict_head.next
+        if key.e_up.sym.org is not event:
+            while node.key is not None and not self.edge_leq(key, node.key):
+                node = node.next
+            return node
+        s, t = event.s, event.t
         while True:
             reg = node.key
             if reg is None:
                 return node
             e2 = reg.e_up
             e2_dst = e2.sym.org
-            if e2_dst is event or key.e_up.sym.org is not event:
+            if e2_dst is event:
                 if self.edge_leq(key, reg):
                     return node
             else:
                 o2 = e2.org
-                gap_l = event.s - e2_dst.s
-                gap_r = o2.s - event.s
-                if gap_l + gap_r <= 0 or (event.t - o2.t) * gap_l + (event.t - e2_dst.t) * gap_r <= 0:
+                gap_l = s - e2_dst.s
+                gap_r = o2.s - s
+                if gap_l + gap_r <= 0 or (t - o2.t) * gap_l + (t - e2_dst.t) * gap_r <= 0:
                     return node
             node = node.next
 
