@@ -1685,7 +1685,8 @@ def _slice_trimmed(output, sides, du, dv, trims):
     monosplitInS does, each piece gridded as its slicer grids it (num_ulines x num_vlines lines
     over the piece's extent); the grid cells wholly inside are drawn as libGLU's rectangle blocks
     are (glMapGrid2d and one glEvalMesh2 per run of a row), the cells the boundary crosses as
-    4x4 sub-cells kept by their centres (glEvalCoord2f triangles) where libGLU fits fans."""
+    4x4 sub-cells kept by their centres, each row's run of them one quad (glEvalCoord2f
+    triangles), where libGLU fits fans."""
     bottom, right, top, left = sides
     umin, vmin = bottom[0]
     umax, vmax = top[0]
@@ -1720,10 +1721,17 @@ def _slice_piece(output, umin, umax, vmin, vmax, du, dv, trims):
             fv = np.linspace(vs[j + 1], vs[j], fine + 1)
             cu, cv = np.meshgrid((fu[:-1] + fu[1:]) / 2, (fv[:-1] + fv[1:]) / 2, indexing="ij")
             keep = _inside(trims, cu[..., None], cv[..., None])
-            for a in range(fine):
-                for b in range(fine):
+            for b in range(fine):             # each run of kept sub-cells of a row as one quad
+                a = 0
+                while a < fine:
                     if keep[a, b]:
-                        _cell(output, fu[a], fu[a + 1], fv[b], fv[b + 1])
+                        k = a
+                        while k < fine and keep[k, b]:
+                            k += 1
+                        _cell(output, fu[a], fu[k], fv[b], fv[b + 1])
+                        a = k
+                    else:
+                        a += 1
     output.end()
     if not whole.any():
         return

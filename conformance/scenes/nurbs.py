@@ -211,14 +211,14 @@ _TRIMMED_REASON = (
     "(nurbtess sampleMonoPoly: fans between the trim points and the grid), which softrender does not "
     "port: it cuts the region at the same irregular s values, grids each piece as libGLU does and draws "
     "the same glMapGrid2d/glEvalMesh2 blocks inside (identical calls, traced), but fills the boundary "
-    "cells with 4x4 sub-cells kept by their centres. Measured against llvmpipe: frac_gt1 0.0906, "
-    "frac_gt8 0.0562 (lighting interpolated over other triangles along the border rows and the hole), "
-    "depth_max_diff 3182850 (pixels the hole's edge covers in one engine only); llvmpipe against "
-    "softpipe: frac_gt1 0.0161.")
+    "cells with 4x4 sub-cells kept by their centres. Measured against llvmpipe: frac_gt1 0.0898, "
+    "frac_gt8 0.0557 (lighting interpolated over other triangles along the border rows and the hole), "
+    "depth_max_diff 3175582 (pixels the hole's edge covers in one engine only); llvmpipe against "
+    "softpipe: 0, 0 and 17.")
 
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE,
-       rule={"frac_gt1": 0.1, "frac_gt8": 0.065, "depth_max_diff": 3300000}, reason=_TRIMMED_REASON)
+       rule={"frac_gt1": 0.095, "frac_gt8": 0.06, "depth_max_diff": 3300000}, reason=_TRIMMED_REASON)
 def nurbs_trimmed_surface(gl, glu, glut):
     """The redbook's trim.c: the hill with a hole cut by a loop of a NURBS trim curve and a pwl curve (clockwise), inside the outer pwl square (counterclockwise)."""
     _lit_view(gl, glu)
