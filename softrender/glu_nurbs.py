@@ -18,10 +18,12 @@ evaluators, exactly as libGLU's renderer does:
   order (its list is built by prepending), each vertex evaluated here.
 
 Trimmed surfaces: libGLU splits the trim loops at the patch and sampling lines and triangulates
-each monotone piece (its slicer and nurbtess); softrender keeps the sampling grid and draws the
-triangles of the grid's cells whose centre lies inside the trimmed region, with the boundary
-polygon's own fans, so the region is covered to within a sampling cell of libGLU's (the trimmed
-scene's reason in conformance/scenes/nurbs.py gives the measured difference).
+each monotone piece (its slicer and nurbtess). softrender draws the patches no trim loop crosses as
+untrimmed ones (libGLU's bins for them are their rectangles), cuts the others at libGLU's
+irregular s values and grids each piece as its slicer does, drawing the same glMapGrid2d and
+glEvalMesh2 blocks inside; the boundary cells, which libGLU fills with fans (sampleMonoPoly, not
+ported), are filled with sub-cells kept by their centres (the trimmed scene's reason in
+conformance/scenes/nurbs.py gives the measured difference).
 
 Errors are reported as libGLU reports them: GLU_NURBS_ERRORn through the GLU_ERROR callback
 (nothing without one); PyOpenGL's own argument checks (order, knot count, decreasing knots) raise

@@ -105,11 +105,10 @@ def test_every_pyopengl_name_exists(real):
 
 
 def test_stand_ins_are_false_and_name_the_feature():
-    from softrender import GL, GLU
+    from softrender import GL
     from softrender.errors import NotBuiltError, NullFunctionError
     for function, feature in ((GL.glGetnMapdv, "evaluators"), (GL.glRenderMode, "feedback and selection"),
-                              (GL.glGenBuffers, "buffer objects"), (GLU.gluNewNurbsRenderer, "GLU NURBS"),
-                              (GL.glUseProgram, "OpenGL 2.0")):
+                              (GL.glGenBuffers, "buffer objects"), (GL.glUseProgram, "OpenGL 2.0")):
         assert not function
         with pytest.raises(NotBuiltError, match=f"{function.__name__} .*{feature}") as raised:
             function(1, 2)
