@@ -165,6 +165,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "rule": dict(result.scene.rule),
         "compare_depth": result.scene.compare_depth,
         "rule_reason": result.scene.reason or None,
+        "known_deviation": result.scene.known_deviation or None,
         "lighting_model": getattr(result.scene, "lighting_model", "opengl"),
         "framebuffer": dict(getattr(result.scene, "framebuffer", DEFAULT_FRAMEBUFFER)),
         "reference_platform": ref.info.get("platform") if ref else None,
@@ -413,6 +414,8 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
     parts.append(f"<p>{rule_line}</p>")
     if scene.reason:
         parts.append(f"<p><b>Why the rule is loosened:</b> {_e(scene.reason)}</p>")
+    if scene.known_deviation:
+        parts.append(f"<p><b>Known deviation (not built as Mesa builds it):</b> {_e(scene.known_deviation)}</p>")
     if result.trace_path:
         parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
                      f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'

@@ -18,10 +18,12 @@ evaluators, exactly as libGLU's renderer does:
   order (its list is built by prepending), each vertex evaluated here.
 
 Trimmed surfaces: libGLU splits the trim loops at the patch and sampling lines and triangulates
-each monotone piece (its slicer and nurbtess); softrender keeps the sampling grid and draws the
-triangles of the grid's cells whose centre lies inside the trimmed region, with the boundary
-polygon's own fans, so the region is covered to within a sampling cell of libGLU's (the trimmed
-scene's reason in conformance/scenes/nurbs.py gives the measured difference).
+each monotone piece (its slicer and nurbtess). softrender draws the patches no trim loop crosses as
+untrimmed ones (libGLU's bins for them are their rectangles), cuts the others at libGLU's
+irregular s values and grids each piece as its slicer does, drawing the same glMapGrid2d and
+glEvalMesh2 blocks inside; the boundary cells, which libGLU fills with fans (sampleMonoPoly, not
+ported), are filled with sub-cells kept by their centres (the trimmed scene's reason in
+conformance/scenes/nurbs.py gives the measured difference).
 
 Errors are reported as libGLU reports them: GLU_NURBS_ERRORn through the GLU_ERROR callback
 (nothing without one); PyOpenGL's own argument checks (order, knot count, decreasing knots) raise
@@ -1685,7 +1687,8 @@ def _slice_trimmed(output, sides, du, dv, trims):
     monosplitInS does, each piece gridded as its slicer grids it (num_ulines x num_vlines lines
     over the piece's extent); the grid cells wholly inside are drawn as libGLU's rectangle blocks
     are (glMapGrid2d and one glEvalMesh2 per run of a row), the cells the boundary crosses as
-    4x4 sub-cells kept by their centres (glEvalCoord2f triangles) where libGLU fits fans."""
+    4x4 sub-cells kept by their centres, each row's run of them one quad (glEvalCoord2f
+    triangles), where libGLU fits fans."""
     bottom, right, top, left = sides
     umin, vmin = bottom[0]
     umax, vmax = top[0]
@@ -1720,10 +1723,17 @@ def _slice_piece(output, umin, umax, vmin, vmax, du, dv, trims):
             fv = np.linspace(vs[j + 1], vs[j], fine + 1)
             cu, cv = np.meshgrid((fu[:-1] + fu[1:]) / 2, (fv[:-1] + fv[1:]) / 2, indexing="ij")
             keep = _inside(trims, cu[..., None], cv[..., None])
-            for a in range(fine):
-                for b in range(fine):
+            for b in range(fine):             # each run of kept sub-cells of a row as one quad
+                a = 0
+                while a < fine:
                     if keep[a, b]:
-                        _cell(output, fu[a], fu[a + 1], fv[b], fv[b + 1])
+                        k = a
+                        while k < fine and keep[k, b]:
+                            k += 1
+                        _cell(output, fu[a], fu[k], fv[b], fv[b + 1])
+                        a = k
+                    else:
+                        a += 1
     output.end()
     if not whole.any():
         return

@@ -55,7 +55,16 @@ def failure_message(result: runner.SceneResult) -> str:
     return "\n".join(lines)
 
 
-@pytest.mark.parametrize("scene_name", [s.name for s in SCENES])
+def _params(scene):
+    """A scene with a known deviation is expected to fail, strictly: passing it fails the test,
+    so the account is removed once softrender matches."""
+    if scene.known_deviation:
+        return pytest.param(scene.name, marks=pytest.mark.xfail(
+            strict=True, reason=f"known deviation: {scene.known_deviation[:200]}"))
+    return scene.name
+
+
+@pytest.mark.parametrize("scene_name", [_params(s) for s in SCENES])
 def test_scene(matrix, scene_name):
     result = matrix[scene_name]
     if not result.passed:

@@ -49,6 +49,7 @@ class Scene:
     # draws it too, and the report shows its difference from the reference's picture of the scene
     # and both timings (what the scene's mode buys). Never part of the verdict.
     twin: Callable | None = None
+    known_deviation: str = ""   # why softrender fails this scene today, measured (see `scene`)
 
 
 _REGISTRY: dict[str, Scene] = {}
@@ -56,9 +57,13 @@ _REGISTRY: dict[str, Scene] = {}
 
 def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = None,
           reason: str = "", compare_depth: bool = True, framebuffer: dict | None = None,
-          twin: Callable | None = None):
+          twin: Callable | None = None, known_deviation: str = ""):
     """Register a scene function under its own name; `framebuffer` gives the bits of the buffers
-    it needs where they differ from DEFAULT_FRAMEBUFFER (e.g. dict(depth=0, accum=16))."""
+    it needs where they differ from DEFAULT_FRAMEBUFFER (e.g. dict(depth=0, accum=16)).
+    `known_deviation`: a measured account of why softrender fails this scene today (a part of GL
+    not yet built as Mesa builds it). The rule stays as it is, so the scene fails in the matrix and
+    the report shows the account; the test suite expects the failure strictly, so the scene's test
+    fails as soon as softrender passes it."""
     def register(func):
         merged = dict(DEFAULT_RULE)
         merged.update(rule or {})
@@ -69,7 +74,8 @@ def scene(feature: str, width: int = 64, height: int = 64, rule: dict | None = N
             raise ValueError(f"scene {func.__name__} registered twice")
         _REGISTRY[func.__name__] = Scene(func.__name__, feature, func, width, height, merged, reason,
                                          compare_depth, (func.__doc__ or "").strip(),
-                                         framebuffer=framebuffer_config(framebuffer), twin=twin)
+                                         framebuffer=framebuffer_config(framebuffer), twin=twin,
+                                         known_deviation=known_deviation)
         return func
     return register
 
