@@ -12,7 +12,6 @@ clipping (Mesa clips in clip space, in float32; raycast clips in window space, i
 from __future__ import annotations
 
 import json
-import math
 import os
 import subprocess
 import sys
