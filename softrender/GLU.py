@@ -484,9 +484,11 @@ def gluErrorString(errCode):
 
 
 def gluGetString(name):
-    """GLU_VERSION is libGLU's 1.3; softrender's GLU has no extensions (its NURBS and object
-    space tessellation are not built). Another name gives None."""
-    return {C.GLU_VERSION: b"1.3", C.GLU_EXTENSIONS: b""}.get(name)
+    """libGLU 9.0.2's answers: GLU_VERSION 1.3; GLU_EXTENSIONS the NURBS tessellator callbacks
+    (GLU_NURBS_MODE) and the object-space sampling methods, both built (softrender/glu_nurbs.py).
+    Another name gives None."""
+    return {C.GLU_VERSION: b"1.3",
+            C.GLU_EXTENSIONS: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}.get(name)
 
 
 def gluCheckExtension(extName, extString):

@@ -78,6 +78,7 @@ for code in list(range(0x0500, 0x0508)) + [0x8031] + list(range(100000, 101000))
     if text is not None:
         result["strings"][code] = text.decode()
 result["version"] = glu.gluGetString(glu.GLU_VERSION).decode()
+result["extensions"] = glu.gluGetString(glu.GLU_EXTENSIONS).decode()
 print(json.dumps(result))
 """
 
@@ -242,6 +243,7 @@ def test_error_strings_are_libglus(libglu, ctx):
         if str(code) not in libglu["strings"]:
             assert GLU.gluErrorString(code) is None, code
     assert GLU.gluGetString(GLU.GLU_VERSION) == libglu["version"].encode()
+    assert GLU.gluGetString(GLU.GLU_EXTENSIONS) == libglu["extensions"].encode()
     assert GLU.gluCheckExtension(b"GLU_EXT_a", b"GLU_EXT_b GLU_EXT_a ")
     assert not GLU.gluCheckExtension(b"GLU_EXT", b"GLU_EXT_b")
 
