@@ -26,7 +26,8 @@ PASSING = ["redbook/hello.py", "redbook/cube.py", "NeHe/lesson1.py", "NeHe/lesso
            "NeHe/lesson3.py", "NeHe/lesson4.py", "NeHe/lesson5.py", "NeHe/lesson6.py",
            "GLUT/gears.py", "redbook/teapots.py", "GLUT/tom/text.py", "GLUT/tom/cone.py",
            "proesch/bezier/bezier.py", "NeHe/lesson18.py"]
-NEED_OTHER_ISSUE = {}
+# Needs what no issue covers (GLSL): softrender must stop on the import by name, not crash.
+NEED_OTHER_ISSUE = {"GLUT/shader_test.py": ("OpenGL.GL.shaders",)}
 
 needs_demo = pytest.mark.skipif(
     not clients.demo_available(),
