@@ -288,7 +288,8 @@ class _ExtensionFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         if path in _extensions.IMPLEMENTED:
             return _implemented_extension(path)
         module = _MissingExtension(spec.name, "an extension softrender does not implement")
-        module.__all__ = [_check_name(vendor, name)]       # `import *` gives its check
+        # `import *` gives its check and PyOpenGL's functions of it, as not-built stand-ins
+        module.__all__ = [_check_name(vendor, name), *_names.MISSING_EXTENSION_FUNCTIONS.get(path, ())]
         return module
 
     def exec_module(self, module):

@@ -155,6 +155,14 @@ from OpenGL.GL.ARB.vertex_buffer_object import *
 from OpenGL.GL.EXT.texture3D import *
 from OpenGL.GL.ARB.shader_objects import *
 assert not glInitVertexBufferObjectARB() and not glInitShaderObjectsARB() and glInitTexture3DEXT()
+from softrender.errors import NotBuiltError
+for stand_in in (glGenBuffersARB, glCreateProgramObjectARB):   # `import *` gives them, not built
+    assert not stand_in
+    try:
+        stand_in(1)
+        raise AssertionError(stand_in.__name__)
+    except NotBuiltError as error:
+        assert stand_in.__name__ in str(error)
 multitexture.glActiveTextureARB(multitexture.GL_TEXTURE1_ARB)
 assert glGetIntegerv(GL_ACTIVE_TEXTURE) == GL_TEXTURE1
 listed = glGetString(GL_EXTENSIONS).split()

@@ -10,6 +10,7 @@ stand-in naming its feature, and every enumerant softrender.constants lacks, so 
 from pathlib import Path
 
 import importlib
+import pkgutil
 import sys
 
 import OpenGL
@@ -17,6 +18,7 @@ from OpenGL import GL, GLU
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from softrender.extensions import IMPLEMENTED  # noqa: E402
+from softrender.pyopengl import VENDORS  # noqa: E402
 
 OUT = Path(__file__).resolve().parent.parent / "softrender" / "pyopengl_names.py"
 
@@ -38,6 +40,24 @@ def _lines(title, names):
     yield ")"
 
 
+def _missing_extensions():
+    """(vendor.name, its functions) for every PyOpenGL extension module of VENDORS not in
+    IMPLEMENTED that imports (a few need a context or a platform to import; they are left out)."""
+    for vendor in VENDORS:
+        package = importlib.import_module("OpenGL.GL." + vendor)
+        for info in sorted(pkgutil.iter_modules(package.__path__), key=lambda i: i.name):
+            path = f"{vendor}.{info.name}"
+            if path in IMPLEMENTED:
+                continue
+            try:
+                module = importlib.import_module("OpenGL.GL." + path)
+            except Exception:       # noqa: BLE001 - a module PyOpenGL itself cannot import
+                continue
+            functions = [n for n in _functions(module, "gl") if not n.startswith("glInit")]
+            if functions:
+                yield path, functions
+
+
 def main():
     gl_functions = [n for n in _functions(GL, "gl") if not n.startswith("glu")]
     lines = [f'"""Names PyOpenGL {OpenGL.__version__} exports from OpenGL.GL and OpenGL.GLU '
@@ -55,6 +75,11 @@ def main():
         functions = [n for n in _functions(module, "gl") if n.startswith("glInit") or n not in dir(GL)]
         lines.append(f"    {path!r}: ({tuple(functions)!r},")
         lines.append(f"        {_enumerants(module, 'GL_')!r}),")
+    lines.append("}")
+    lines.append("# the functions of each extension module softrender does not implement (stand-ins there)")
+    lines.append("MISSING_EXTENSION_FUNCTIONS = {")
+    for path, functions in _missing_extensions():
+        lines.append(f"    {path!r}: {tuple(functions)!r},")
     lines.append("}")
     OUT.write_text("\n".join(lines) + "\n")
     print(f"{OUT}: {len(gl_functions)} GL functions")
