@@ -510,6 +510,14 @@ def mesa_children(script) -> dict:
     return found
 
 
+def assert_same_outcomes(expected, got):
+    """Mesa's outcomes and softrender's, call by call: as many, and each the same."""
+    differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
+                   for i, (e, g) in enumerate(zip(expected, got)) if e != g]
+    assert not differences, "\n".join(differences)
+    assert len(got) == len(expected), f"softrender gave {len(got)} outcomes, Mesa {len(expected)}"
+
+
 @pytest.fixture(scope="module")
 def mesa():
     return mesa_children(__file__)
@@ -520,10 +528,7 @@ def mesa():
 def test_same_outcome_call_by_call(mesa, name, checking):
     expected = mesa[checking][name]
     got = softrender_outcomes(CASES[name], checking)
-    differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
-                   for i, (e, g) in enumerate(zip(expected, got)) if e != g]
-    assert len(got) == len(expected)
-    assert not differences, "\n".join(differences)
+    assert_same_outcomes(expected, got)
 
 
 def test_the_comparison_can_fail():

@@ -14,8 +14,8 @@ import sys
 import numpy as np
 import pytest
 
-from tests.test_argument_handling import (ROOT, W, H, _Recorder, mesa_children, mesa_outcomes,
-                                          softrender_outcomes)
+from tests.test_argument_handling import (ROOT, W, H, _Recorder, assert_same_outcomes, mesa_children,
+                                          mesa_outcomes, softrender_outcomes)
 
 
 class _ListRecorder(_Recorder):
@@ -350,10 +350,7 @@ def mesa():
 def test_same_outcome_as_mesa(mesa, name, checking):
     expected = mesa[checking][name]
     got = softrender_outcomes(CASES[name], checking, _ListRecorder)
-    differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
-                   for i, (e, g) in enumerate(zip(expected, got)) if e != g]
-    assert not differences, "\n".join(differences)
-    assert len(got) == len(expected)
+    assert_same_outcomes(expected, got)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -15,7 +15,8 @@ import sys
 import numpy as np
 import pytest
 
-from tests.test_argument_handling import ROOT, mesa_children, mesa_outcomes, softrender_outcomes
+from tests.test_argument_handling import (ROOT, assert_same_outcomes, mesa_children, mesa_outcomes,
+                                          softrender_outcomes)
 
 MAP1 = ("VERTEX_3", "VERTEX_4", "INDEX", "COLOR_4", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2",
         "TEXTURE_COORD_3", "TEXTURE_COORD_4")
@@ -230,10 +231,7 @@ def mesa():
 def test_same_outcome_as_pyopengl_on_mesa(mesa, name, checking):
     expected = mesa[checking][name]
     got = softrender_outcomes(CASES[name], checking)
-    differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
-                   for i, (e, g) in enumerate(zip(expected, got)) if e != g]
-    assert not differences, "\n".join(differences)
-    assert len(got) == len(expected)
+    assert_same_outcomes(expected, got)
 
 
 def test_mesa_garbles_the_current_values_after_a_mesh(mesa):

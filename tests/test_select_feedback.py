@@ -13,7 +13,8 @@ import sys
 import numpy as np
 import pytest
 
-from tests.test_argument_handling import ROOT, _jsonable, _Recorder, mesa_children, softrender_outcomes
+from tests.test_argument_handling import (ROOT, _jsonable, _Recorder, assert_same_outcomes, mesa_children,
+                                          softrender_outcomes)
 
 
 def _describe_value(value):
@@ -212,10 +213,7 @@ def mesa():
 def test_same_results_as_pyopengl_on_mesa(mesa, name, checking):
     expected = mesa[checking][name]
     got = json.loads(json.dumps(softrender_outcomes(CASES[name], checking, _SelectRecorder)))
-    differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
-                   for i, (e, g) in enumerate(zip(expected, got)) if e != g]
-    assert not differences, "\n".join(differences)
-    assert len(got) == len(expected)
+    assert_same_outcomes(expected, got)
 
 
 def test_cases_see_records_and_errors(mesa):

@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from test_argument_handling import _Recorder, mesa_children, mesa_outcomes, softrender_outcomes
+from test_argument_handling import (_Recorder, assert_same_outcomes, mesa_children, mesa_outcomes,
+                                    softrender_outcomes)
 from test_result_types import _describe as describe_type
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -130,10 +131,7 @@ def mesa():
 def test_same_outcome_call_by_call(mesa, name, checking):
     expected = mesa[checking][name]
     got = softrender_outcomes(CASES[name], checking, _TypedRecorder)
-    differences = [f"call {i}: {e[0]}: Mesa {e[1]!r}, softrender {g[1]!r}"
-                   for i, (e, g) in enumerate(zip(expected, got)) if e != g]
-    assert len(got) == len(expected)
-    assert not differences, "\n".join(differences)
+    assert_same_outcomes(expected, got)
 
 
 # ---------------------------------------------------------------------------------------------
