@@ -30,6 +30,7 @@ from . import constants as C
 from . import pixel_pack, pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
+from .gl_buffer_calls import reads_no_colour
 from .state import queries
 from .state.texture import (BIND_TARGETS, CUBE_FACES, MAX_COMBINED_TEXTURE_IMAGE_UNITS,
                             MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage, TextureObject)
@@ -562,6 +563,8 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if pixel_unpack.base_format(internal_format) is None:
         return _error(ctx, GL_INVALID_ENUM, func, args)
+    if reads_no_colour(state):          # glReadBuffer(GL_NONE): no colour to copy
+        return _error(ctx, GL_INVALID_OPERATION, func, args)
     if not _legal_dimensions(target, level, width, height, 1, border):
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if not _fits(target, internal_format, width, height, 1):
@@ -602,7 +605,7 @@ def _copy_tex_sub_image(func, dims, args, target, level, offsets, x, y, width, h
         return _error(ctx, GL_INVALID_VALUE, func, args)
     obj = _image_object(state, target)
     image = obj.image(level, _face(target))
-    if image is None:
+    if image is None or reads_no_colour(state):     # glReadBuffer(GL_NONE): no colour
         return _error(ctx, GL_INVALID_OPERATION, func, args)
     sizes = [width, height, 1][:dims]
     if width < 0 or height < 0:

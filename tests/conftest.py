@@ -40,3 +40,18 @@ def report_dir() -> Path:
     path = Path(os.environ.get("CONFORMANCE_TEST_REPORT", ROOT / "out" / "test-report"))
     path.mkdir(parents=True, exist_ok=True)
     return path
+
+
+@pytest.fixture(scope="session")
+def tk_display():
+    """One Xvfb display for every test that opens Tk windows in this process, or None without
+    Xvfb. Tk keeps its connection to a display after its windows are destroyed, and exits the
+    whole process (status 1) when that X server goes away: so the server lives as long as the
+    session, and the Tk tests share it."""
+    import signal
+    from test_glut_runtime import _xvfb_display
+    display, server = _xvfb_display()
+    yield display
+    if server is not None:
+        server.send_signal(signal.SIGTERM)
+        server.wait(10)

@@ -302,31 +302,27 @@ def test_window_mode_without_a_display_says_so(monkeypatch):
         open_tk()
 
 
-def test_tk_window_shows_frames_and_delivers_events(glut, monkeypatch):
+def test_tk_window_shows_frames_and_delivers_events(glut, monkeypatch, tk_display):
     """The window mode on a real X server (Xvfb): a frame is shown at the window's size and a key
     pressed in it reaches the program's keyboard callback."""
-    display, server = _xvfb_display()
+    display = tk_display
     if display is None:
         pytest.skip("Xvfb is not installed: the window mode needs an X display")
     monkeypatch.setenv("DISPLAY", display)
     from softrender.glut_window import TkPresenter, open_tk
-    try:
-        tkinter, root = open_tk()
-        presenter = TkPresenter(tkinter, root)
-        window = _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB, size=(12, 10))
-        keys = []
-        glut.glutKeyboardFunc(lambda key, x, y: keys.append((key, glut.glutGetModifiers())))
-        presenter.show(window, 0, glut.runtime.backend.read_color(glut.runtime.current.surface))
-        root.update()
-        assert (presenter.photo.width(), presenter.photo.height()) == (12, 10)
-        root.focus_force()
-        root.event_generate("<KeyPress>", keysym="q", x=3, y=4, state=0x1)
-        presenter.pump(glut.runtime)
-        assert keys == [(b"Q", glut.GLUT_ACTIVE_SHIFT)]     # shifted, as X gives it
-        root.destroy()
-    finally:
-        server.send_signal(signal.SIGTERM)
-        server.wait(10)
+    tkinter, root = open_tk()
+    presenter = TkPresenter(tkinter, root)
+    window = _window(glut, glut.GLUT_DOUBLE | glut.GLUT_RGB, size=(12, 10))
+    keys = []
+    glut.glutKeyboardFunc(lambda key, x, y: keys.append((key, glut.glutGetModifiers())))
+    presenter.show(window, 0, glut.runtime.backend.read_color(glut.runtime.current.surface))
+    root.update()
+    assert (presenter.photo.width(), presenter.photo.height()) == (12, 10)
+    root.focus_force()
+    root.event_generate("<KeyPress>", keysym="q", x=3, y=4, state=0x1)
+    presenter.pump(glut.runtime)
+    assert keys == [(b"Q", glut.GLUT_ACTIVE_SHIFT)]     # shifted, as X gives it
+    root.destroy()
 
 
 def test_input_reaches_the_callbacks_with_modifiers(glut):

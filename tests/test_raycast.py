@@ -491,16 +491,14 @@ class MouseScript:
         self.checks.append(("raycast: blue back", self.shown(*at_blue), blue))
 
 
-def test_example_highlights_the_object_under_the_mouse(monkeypatch):
+def test_example_highlights_the_object_under_the_mouse(monkeypatch, tk_display):
     """examples/picking.py in a Tk window on Xvfb: synthetic mouse motion over an object turns it
     yellow in the window, by raycast and, after the m key, by select mode."""
-    from test_glut_runtime import _xvfb_display
-    display, server = _xvfb_display()
+    display = tk_display
     if display is None:
         pytest.skip("Xvfb is not installed: the example's window needs an X display")
     monkeypatch.setenv("DISPLAY", display)
     import importlib.util
-    import signal
     from softrender import GLUT
     from softrender.glut_runtime import RunSettings, execute
     from softrender.glut_window import open_tk
@@ -515,8 +513,6 @@ def test_example_highlights_the_object_under_the_mouse(monkeypatch):
         root.destroy()
     finally:
         GLUT.runtime.reset()
-        server.send_signal(signal.SIGTERM)
-        server.wait(10)
     assert run.ok and run.message == "the script is done", run.message
     wrong = [(what, got, wanted) for what, got, wanted in script.checks if got != wanted]
     assert len(script.checks) == 7 and not wrong, wrong

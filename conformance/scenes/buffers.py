@@ -453,8 +453,8 @@ def draw_buffer_none_and_back(gl, glu, glut):
     hidden), GL_BACK and GL_FRONT_AND_BACK draw into the one colour buffer (the blue and yellow
     squares); the draw and read buffer as queried after each of the values OpenGL names (the
     right and auxiliary buffers and colour attachments: GL_INVALID_OPERATION; others
-    GL_INVALID_ENUM); glReadBuffer(GL_NONE) makes colour reads GL_INVALID_OPERATION, depth reads
-    not; in a display list both calls compile; GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT restore
+    GL_INVALID_ENUM); glReadBuffer(GL_NONE) makes colour reads GL_INVALID_OPERATION (glReadPixels,
+    glCopyPixels, glCopyTexImage, glCopyTexSubImage), depth reads not; in a display list both calls compile; GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT restore
     them."""
     setup_window(gl, W, H, (*RED, 1.0), depth_test=True)
     gl.glDrawBuffer(gl.GL_NONE)
@@ -480,6 +480,13 @@ def draw_buffer_none_and_back(gl, glu, glut):
     gl.glReadPixels(0, 0, 2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
     _errors(gl)
     gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+    _errors(gl)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(64))
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 0, 0, 4, 4, 0)
+    _errors(gl)
+    gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 0, 0, 4, 0)
+    _errors(gl)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2)
     _errors(gl)
     gl.glReadBuffer(gl.GL_BACK)
     gl.glReadPixels(20, 20, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
