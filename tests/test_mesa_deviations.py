@@ -28,6 +28,9 @@ Mesa's edge flag array (glEdgeFlagPointer) is read wrongly by llvmpipe's draw pa
 mode GL_POINT or GL_LINE the flags it finds are not the array's (measured: with all ones, only
 some corners or none show, the pattern changing from one context to the next, with glDrawArrays,
 glDrawElements and any stride). OpenGL: vertex v takes element v.
+
+Mesa's glCopyTexImage1D/2D with glReadBuffer(GL_NONE) dereferences the missing read renderbuffer
+and crashes (signal 11); OpenGL, and Mesa's own glCopyTexSubImage, give GL_INVALID_OPERATION.
 """
 from __future__ import annotations
 
@@ -170,3 +173,24 @@ def test_edge_flag_array_flags_only_even_vertices(pool, tmp_path):
         return [int(colour[int(y), int(x), 0] > 0) for x, y in corners]
     assert shown(colours["llvmpipe"]) != [1] * 6, "llvmpipe no longer deviates"
     assert shown(colours["softrender"]) == [1] * 6
+
+
+@pytest.mark.parametrize("copy", [("glCopyTexImage2D", (0x0DE1, 0, 0x1907, 0, 0, 4, 4, 0)),
+                                  ("glCopyTexImage1D", (0x0DE0, 0, 0x1908, 0, 0, 4, 0))],
+                         ids=["2d", "1d"])
+def test_copy_tex_image_without_a_read_buffer(pool, tmp_path, copy):
+    """glCopyTexImage after glReadBuffer(GL_NONE): OpenGL gives GL_INVALID_OPERATION (no colour
+    buffer to read, as Mesa itself gives for glCopyTexSubImage, tested in the buffers scene);
+    Mesa 22.3 reads the missing renderbuffer and its process dies (signal 11)."""
+    missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
+    if missing:
+        pytest.skip(f"the session pool has no {', '.join(missing)} worker")
+    trace = Trace("mesa-deviation", "mesa-deviation", SIZE, SIZE)
+    trace.calls = [("glReadBuffer", (0,)), copy, ("glGetError", ())]
+    path = tmp_path / "trace.jsonl"
+    trace.save(path)
+    mesa = pool.render("llvmpipe", path, tmp_path / "llvmpipe.npz")
+    assert not mesa["ok"] and mesa.get("failure") == "crash", f"llvmpipe no longer crashes: {mesa}"
+    ours = pool.render("softrender", path, tmp_path / "softrender.npz")
+    assert ours.get("ok"), ours.get("error")
+    assert [o["value"] for o in ours["outputs"] if "value" in o] == [0x0502]

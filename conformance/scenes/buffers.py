@@ -454,7 +454,7 @@ def draw_buffer_none_and_back(gl, glu, glut):
     squares); the draw and read buffer as queried after each of the values OpenGL names (the
     right and auxiliary buffers and colour attachments: GL_INVALID_OPERATION; others
     GL_INVALID_ENUM); glReadBuffer(GL_NONE) makes colour reads GL_INVALID_OPERATION (glReadPixels,
-    glCopyPixels, glCopyTexImage, glCopyTexSubImage), depth reads not; in a display list both calls compile; GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT restore
+    glCopyPixels, glCopyTexSubImage), depth reads not; in a display list both calls compile; GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT restore
     them."""
     setup_window(gl, W, H, (*RED, 1.0), depth_test=True)
     gl.glDrawBuffer(gl.GL_NONE)
@@ -481,11 +481,8 @@ def draw_buffer_none_and_back(gl, glu, glut):
     _errors(gl)
     gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
     _errors(gl)
+    # (glCopyTexImage here would crash Mesa 22.3: tests/test_mesa_deviations.py)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(64))
-    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 0, 0, 4, 4, 0)
-    _errors(gl)
-    gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 0, 0, 4, 0)
-    _errors(gl)
     gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2)
     _errors(gl)
     gl.glReadBuffer(gl.GL_BACK)
