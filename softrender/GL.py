@@ -22,7 +22,8 @@ from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL
 from .pipeline.assemble import DRAW_MODES
 from . import arguments as _arguments
 from .state import queries, transform
-from .state.gl_state import ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT
+from .state.gl_state import (ARRAY_TYPES, CAPABILITIES, CLIENT_ARRAYS, GL_HALF_FLOAT, color_writemask,
+                              reads_no_colour)
 from . import gl_base as _base
 from . import gl_texture_calls as _texture
 from . import extensions as _extensions
@@ -122,7 +123,7 @@ def glClear(mask):
     # buffer through its write mask; a buffer the framebuffer lacks is not cleared (no error).
     region = _draw_region(ctx)
     if mask & C.GL_COLOR_BUFFER_BIT:
-        fb.clear_color(state.clear_color, region, _buffer_calls.color_writemask(state))
+        fb.clear_color(state.clear_color, region, color_writemask(state))
     if mask & C.GL_DEPTH_BUFFER_BIT and state.depth_mask:
         fb.clear_depth(state.clear_depth, region)
     if mask & C.GL_STENCIL_BUFFER_BIT:
@@ -168,7 +169,7 @@ def glAccum(op, value):
     if fb.accum is None:
         return _error(ctx, GL_INVALID_OPERATION, glAccum, (op, value))
     fb.accumulate(_ACCUM_OPS[op], _as_float(value), _draw_region(ctx),
-                  _buffer_calls.color_writemask(ctx.state))
+                  color_writemask(ctx.state))
 
 
 def glEnable(cap):
@@ -989,7 +990,7 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
     if not _outside(ctx, glReadPixels, args):
         pixel_path.flush_bitmaps(ctx)
         code = pixel_pack.read_error(format, type, ctx.framebuffer)
-        if code is None and format not in _NOT_COLOUR and _buffer_calls.reads_no_colour(ctx.state):
+        if code is None and format not in _NOT_COLOUR and reads_no_colour(ctx.state):
             code = GL_INVALID_OPERATION            # glReadBuffer(GL_NONE): no colour to read
         if code is not None:
             _error(ctx, code, glReadPixels, args)
@@ -1603,7 +1604,6 @@ from .gl_select_calls import *  # noqa: F401,F403,E402
 
 # glDrawBuffer, glReadBuffer
 from .gl_buffer_calls import *  # noqa: F401,F403,E402
-from . import gl_buffer_calls as _buffer_calls  # noqa: E402
 _NOT_COLOUR = (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX)
 
 # glColor's integer forms, glIndex, transpose matrices, the index and interleaved arrays, the

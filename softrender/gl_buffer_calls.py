@@ -37,15 +37,6 @@ def glReadBuffer(mode):
     _select(glReadBuffer, mode, "read")
 
 
-def color_writemask(state) -> tuple:
-    """The colour write mask the draw buffer leaves: none at all for GL_NONE."""
-    return (0, 0, 0, 0) if state.buffers.draw[0] == C.GL_NONE else state.buffers.color_writemask
-
-
-def reads_no_colour(state) -> bool:
-    return state.buffers.read[0] == C.GL_NONE
-
-
 _arguments.apply_signatures(globals(), {"glDrawBuffer": (_arguments.GLenum,),
                                         "glReadBuffer": (_arguments.GLenum,)})
 

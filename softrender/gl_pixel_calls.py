@@ -23,6 +23,7 @@ from . import pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from .gl_base import _as_float, _ctx, _error, _outside
 from .pipeline import feedback, select
+from .state.gl_state import reads_no_colour
 
 COPY_TYPES = {C.GL_COLOR: "color", C.GL_DEPTH: "depth", C.GL_STENCIL: "stencil"}
 
@@ -172,7 +173,7 @@ def glCopyPixels(x, y, width, height, type):
     fb = ctx.framebuffer
     if type == C.GL_DEPTH and not fb.has_depth or type == C.GL_STENCIL and not fb.has_stencil:
         return _error(ctx, GL_INVALID_OPERATION, glCopyPixels, args)
-    if type == C.GL_COLOR and ctx.state.buffers.read[0] == C.GL_NONE:      # glReadBuffer(GL_NONE)
+    if type == C.GL_COLOR and reads_no_colour(ctx.state):
         return _error(ctx, GL_INVALID_OPERATION, glCopyPixels, args)
     if _not_rendering(ctx.state, C.GL_COPY_PIXEL_TOKEN):
         return

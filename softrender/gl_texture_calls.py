@@ -30,8 +30,8 @@ from . import constants as C
 from . import pixel_pack, pixel_unpack
 from .errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY
 from .gl_base import _as_float, _clamp01, _ctx, _error, _int_to_float, _outside, eye_plane
-from .gl_buffer_calls import reads_no_colour
 from .state import queries
+from .state.gl_state import reads_no_colour
 from .state.texture import (BIND_TARGETS, CUBE_FACES, MAX_COMBINED_TEXTURE_IMAGE_UNITS,
                             MAX_TEXTURE_UNITS, TEXGEN_COORDS, TARGETS, TextureImage, TextureObject)
 

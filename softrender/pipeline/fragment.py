@@ -29,6 +29,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .. import constants as C
+from ..state.gl_state import color_writemask
 from ..state.texture import color_sum
 from .jit import kernel
 from .rounding import fma32_fast
@@ -129,8 +130,7 @@ def _build(state, fb):
     if fog:
         _fog_values(state.fog, fvals)
 
-    # (glDrawBuffer(GL_NONE) writes no colour: gl_buffer_calls.color_writemask)
-    mask = tuple(bool(m) for m in bufs.color_writemask) if bufs.draw[0] != C.GL_NONE else (False,) * 4
+    mask = tuple(bool(m) for m in color_writemask(state))     # none for glDrawBuffer(GL_NONE)
     if not fb.has_alpha:
         mask = mask[:3] + (False,)
     color_write = 2 if all(mask) else 1 if any(mask) else 0

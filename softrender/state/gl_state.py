@@ -309,3 +309,13 @@ class State:
             self.lighting = int(on)
         elif cap == C.GL_COLOR_MATERIAL:
             self.light.set_color_material_enabled(on, self.color)
+
+
+def color_writemask(state) -> tuple:
+    """The colour write mask the draw buffer leaves: none at all for glDrawBuffer(GL_NONE)."""
+    return (0, 0, 0, 0) if state.buffers.draw[0] == C.GL_NONE else state.buffers.color_writemask
+
+
+def reads_no_colour(state) -> bool:
+    """glReadBuffer(GL_NONE): colour reads (glReadPixels, glCopyPixels, glCopyTex*) are errors."""
+    return state.buffers.read[0] == C.GL_NONE
