@@ -163,7 +163,7 @@ def cmd_run(args) -> int:
     started = time.perf_counter()
     engines = runner.pool_engines(test_engine)
     print(f"{len(scenes)} scenes on {', '.join(engines)} -> {out}/index.html", file=sys.stderr)
-    with runner.open_pool(engines, args.timeout) as pool:
+    with runner.open_pool(engines, args.timeout, runner.matrix_workers()) as pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
                                     progress=not args.no_progress)
     elapsed = time.perf_counter() - started

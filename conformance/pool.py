@@ -243,24 +243,27 @@ def _trace_framebuffer(trace_path: str) -> dict:
 
 
 class EnginePool:
-    """Worker processes for `engines`, `workers_per_engine` of each, started on entry.
+    """Worker processes for `engines`, `workers_per_engine` of each (an int, or a dict of engine
+    name to count, 1 for an engine it leaves out), started on entry.
 
     render() blocks until an idle worker of that engine takes the request; it is safe to call
     from several threads. submit() does the same on the pool's own thread pool and returns a
     Future. Leaving the `with` block ends every worker.
     """
 
-    def __init__(self, engines, timeout_s: float = 60, workers_per_engine: int = 1,
+    def __init__(self, engines, timeout_s: float = 60, workers_per_engine: int | dict = 1,
                  startup_timeout_s: float = 60, env: dict | None = None):
         engines = list(dict.fromkeys(engines))
         for name in engines:
             if name not in ENGINES:
                 raise ValueError(f"unknown engine {name!r}; choose from {', '.join(ENGINES)}")
-        if workers_per_engine < 1:
+        counts = workers_per_engine if isinstance(workers_per_engine, dict) else {
+            name: workers_per_engine for name in engines}
+        if any(n < 1 for n in counts.values()):
             raise ValueError("workers_per_engine must be at least 1")
         self.engines = engines
         self.timeout_s = timeout_s
-        self.workers_per_engine = workers_per_engine
+        self._counts = counts
         worker_env = dict(os.environ if env is None else env)
         # The worker runs with -m from the project root whatever the caller's directory.
         path = worker_env.get("PYTHONPATH", "")
@@ -277,7 +280,7 @@ class EnginePool:
 
     def _add_workers(self, name: str) -> queue.Queue:
         workers = [_Worker(name, self._startup_timeout_s, self._worker_env)
-                   for _ in range(self.workers_per_engine)]
+                   for _ in range(self.worker_count(name))]
         idle = queue.Queue()
         for worker in workers:
             idle.put(worker)
@@ -319,6 +322,10 @@ class EnginePool:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+    def worker_count(self, engine: str) -> int:
+        """How many workers serve `engine` (requests for it run that many at once)."""
+        return self._counts.get(engine, 1)
 
     def pids(self, engine: str) -> list[int | None]:
         """Process ids of the engine's workers (None for one not running)."""
@@ -379,5 +386,5 @@ class EnginePool:
             executor = self._executors.get(engine)
             if executor is None:
                 executor = self._executors[engine] = ThreadPoolExecutor(
-                    max_workers=self.workers_per_engine, thread_name_prefix=f"{engine}-job")
+                    max_workers=self.worker_count(engine), thread_name_prefix=f"{engine}-job")
         return executor.submit(self.render, engine, trace_path, out_npz, repeat, timeout_s)

@@ -1,9 +1,10 @@
 """Running the conformance matrix: record each scene, replay it on every engine, compare.
 
-The engines live in worker processes (conformance.pool.EnginePool: one per engine, so Mesa's
-driver choice and PyOpenGL's platform stay inside their own process). One single-thread executor
-per engine feeds its worker the scenes in order, so all workers stay busy at once and no worker is
-ever asked for two renders together. Comparison happens here, in the parent, as soon as the three
+The engines live in worker processes (conformance.pool.EnginePool: one per Mesa engine, so Mesa's
+driver choice and PyOpenGL's platform stay inside their own process, and one per core for the
+engine under test, see matrix_workers). Per engine, an executor with one thread per worker feeds
+the workers the scenes, so all workers stay busy at once and no worker is ever asked for two
+renders together. Comparison happens here, in the parent, as soon as the three
 renders of a scene are in.
 """
 from __future__ import annotations
@@ -110,9 +111,34 @@ def pool_engines(test_engine: str = TEST_ENGINE) -> list[str]:
     return list(dict.fromkeys([test_engine, REFERENCE, SECOND]))
 
 
-def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S):
+def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S, test_workers: int = 1):
+    """A pool with one worker per engine, and `test_workers` for the engine under test (the
+    first of `engines`)."""
     from .pool import EnginePool
-    return EnginePool(list(engines), timeout_s=timeout_s)
+    engines = list(engines)
+    return EnginePool(engines, timeout_s=timeout_s, workers_per_engine={engines[0]: test_workers})
+
+
+def matrix_workers() -> int:
+    """Workers for the engine under test in a matrix run: one per core (at most 4), or
+    CONFORMANCE_WORKERS. softrender's first run on a machine is mostly numba compiling kernel
+    variants, one core's work per worker, while the Mesa workers mostly wait; several softrender
+    workers keep every core busy (each scene still runs whole in one worker)."""
+    wanted = os.environ.get("CONFORMANCE_WORKERS")
+    if wanted:
+        return max(1, int(wanted))
+    return max(1, min(4, len(os.sched_getaffinity(0))))
+
+
+def spread_out(items: list, ways: int) -> list:
+    """`items` reordered so that `ways` workers taking them in turn work on parts of the list
+    far apart (neighbouring scenes share kernel variants: side by side, two workers would compile
+    the same one at once)."""
+    if ways <= 1:
+        return list(items)
+    step = -(-len(items) // ways)
+    parts = [items[i:i + step] for i in range(0, len(items), step)]
+    return [part[i] for i in range(step) for part in parts if i < len(part)]
 
 
 def record_scene(scene: Scene) -> Trace:
@@ -278,12 +304,14 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
             if on_result:
                 on_result(result)
 
-    executors = {e: ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"render-{e}") for e in engines}
+    counts = {e: getattr(pool, "worker_count", lambda _: 1)(e) for e in engines}
+    executors = {e: ThreadPoolExecutor(max_workers=counts[e], thread_name_prefix=f"render-{e}")
+                 for e in engines}
     futures: list[Future] = []
     try:
-        for scene in to_render:
-            path = results[scene.name].trace_path
-            for engine in engines:
+        for engine in engines:
+            for scene in spread_out(to_render, counts[engine]):
+                path = results[scene.name].trace_path
                 npz = out_dir / "raw" / f"{scene.name}.{engine}.npz"
 
                 def job(scene_name=scene.name, engine=engine, path=path, npz=npz):

@@ -1,6 +1,7 @@
 """Shared fixtures: one pool of engine workers for the whole session.
 
-The pool holds one worker per engine (softrender, llvmpipe, softpipe). It starts the first time a
+The pool holds one worker per Mesa engine (llvmpipe, softpipe) and one per core for the engine
+under test (runner.matrix_workers). It starts the first time a
 test asks for it and is shut down at the end of the session, so numba's and llvmpipe's compiled
 code is reused by every scene. CONFORMANCE_TEST_ENGINE=softpipe puts softpipe in softrender's
 place, which checks the harness itself with Mesa alone.
@@ -30,7 +31,8 @@ def test_engine() -> str:
 
 @pytest.fixture(scope="session")
 def pool(test_engine):
-    with runner.open_pool(runner.pool_engines(test_engine), POOL_TIMEOUT_S) as engine_pool:
+    with runner.open_pool(runner.pool_engines(test_engine), POOL_TIMEOUT_S,
+                          runner.matrix_workers()) as engine_pool:
         yield engine_pool
 
 

@@ -10,8 +10,16 @@ inline helpers from other files (fragment.py, rounding.py, ...): an edit there w
 kernels in the cache, and a renamed type can make the cache index unreadable. So the cache
 files of every kernel carry a hash of all the pipeline's sources in their names: any change to
 any of them makes every kernel compile afresh (and old files are never read again).
+
+Processes that share the cache (the conformance matrix runs several softrender workers) take a
+file lock per kernel and signature from the cache miss to the save, so that one compiles what
+another is compiling and then loads it from disk instead of compiling it twice.
 """
+import fcntl
 import hashlib
+import os
+import tempfile
+import time
 from pathlib import Path
 
 from numba import njit
@@ -35,8 +43,59 @@ class _PipelineCacheImpl(CompileResultCacheImpl):
         return f"{super().get_filename_base(fullname, abiflags)}-{SOURCES_HASH}"
 
 
+LOCK_DIR = Path(tempfile.gettempdir()) / "softrender-kernel-locks"
+LOCK_WAIT_S = 600.0    # past this a waiting process compiles anyway (the holder may be stuck)
+
+
 class _PipelineCache(FunctionCache):
     _impl_class = _PipelineCacheImpl
+
+    def __init__(self, py_func):
+        super().__init__(py_func)
+        self._held_locks: dict = {}       # signature -> lock held from a miss until the save
+
+    def load_overload(self, sig, target_context):
+        found = super().load_overload(sig, target_context)
+        if found is not None:
+            return found
+        # A miss: wait for whoever compiles it now, then look again; else hold the lock while
+        # this process compiles (released by save_overload, or at exit if compiling fails).
+        lock = self._compile_lock(sig, target_context)
+        if lock is not None:
+            found = super().load_overload(sig, target_context)
+            if found is not None:
+                os.close(lock)
+            else:
+                self._held_locks[sig] = lock
+        return found
+
+    def save_overload(self, sig, data):
+        try:
+            super().save_overload(sig, data)
+        finally:
+            lock = self._held_locks.pop(sig, None)
+            if lock is not None:
+                os.close(lock)
+
+    def _compile_lock(self, sig, target_context):
+        """A file descriptor holding the kernel's lock, or None where locking is not possible."""
+        name = hashlib.sha256(repr((self._cache_file._index_path, self._index_key(sig, target_context.codegen())))
+                              .encode()).hexdigest()[:32]
+        try:
+            LOCK_DIR.mkdir(exist_ok=True)
+            fd = os.open(LOCK_DIR / name, os.O_RDWR | os.O_CREAT, 0o666)
+        except OSError:
+            return None
+        deadline = time.monotonic() + LOCK_WAIT_S
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                return fd
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    os.close(fd)
+                    return None
+                time.sleep(0.05)
 
 
 def kernel(**options):
