@@ -26,6 +26,16 @@ GL_RGBA = 0x1908
 GL_UNSIGNED_BYTE = 0x1401
 GL_UNSIGNED_INT = 0x1405
 GL_DEPTH_COMPONENT = 0x1902
+GL_STENCIL_INDEX = 0x1901
+GL_READ_BUFFER = 0x0C02
+# What glReadPixels reads through: PyOpenGL sets the first five before every read, the transfer
+# state scales, offsets and maps what it reads. A snapshot sets them to these defaults and back.
+PACK_DEFAULTS = {0x0D00: 0, 0x0D01: 0, 0x806B: 0, 0x806C: 0, 0x0D05: 1,    # swap, lsb, images, height, align
+                 0x0D02: 0, 0x0D03: 0, 0x0D04: 0}                          # row length, skip rows, pixels
+TRANSFER_DEFAULTS = {0x0D10: 0, 0x0D11: 0, 0x0D12: 0, 0x0D13: 0,            # map colour, stencil, index shift, offset
+                     0x0D14: 1.0, 0x0D15: 0.0, 0x0D18: 1.0, 0x0D19: 0.0,    # red, green scale and bias
+                     0x0D1A: 1.0, 0x0D1B: 0.0, 0x0D1C: 1.0, 0x0D1D: 0.0,    # blue, alpha
+                     0x0D1E: 1.0, 0x0D1F: 0.0}                              # depth
 
 WARMUP_FRAMES = 10      # untimed frames before the timed ones (see render)
 
@@ -37,6 +47,8 @@ class EngineResult:
     outputs: list                # query results and exceptions, see trace.run_bound
     ms: list[float]              # wall time of each timed replay (calls + glFinish)
     info: dict = field(default_factory=dict)   # renderer, version
+    # (colour, depth, stencil) read at each checkpoint of render(checkpoints=...), in order
+    snapshots: list = field(default_factory=list)
 
 
 class SoftrenderEngine:
@@ -95,17 +107,63 @@ def read_back(engine, framebuffer: dict | None = None) -> tuple[np.ndarray, np.n
     return color, depth
 
 
-def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
+def snapshot(engine, framebuffer: dict | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Colour, depth and stencil in the middle of a replay, leaving GL as the trace left it: the
+    pack and transfer state are set to their defaults for the reads and put back, a colour read
+    buffer of GL_NONE reads as zeros, absent buffers as zeros, so no read sets a GL error. Take it
+    only outside glBegin/glEnd and display-list compiles (where a glReadPixels is itself an error
+    or glPixelTransfer is compiled instead of run)."""
+    gl, w, h = engine.gl, engine.width, engine.height
+    bits = framebuffer_config(framebuffer)
+    pack = {p: int(gl.glGetIntegerv(p)) for p in PACK_DEFAULTS}
+    transfer = {p: (float(gl.glGetFloatv(p)) if isinstance(d, float) else int(gl.glGetIntegerv(p)))
+                for p, d in TRANSFER_DEFAULTS.items()}
+    for pname, value in PACK_DEFAULTS.items():
+        gl.glPixelStorei(pname, value)
+    changed = {p: v for p, v in transfer.items() if v != TRANSFER_DEFAULTS[p]}
+    for pname in changed:
+        _pixel_transfer(gl, pname, TRANSFER_DEFAULTS[pname])
+    color = np.zeros((h, w, 4), dtype=np.uint8)
+    if int(gl.glGetIntegerv(GL_READ_BUFFER)):
+        color = np.frombuffer(bytes(gl.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)),
+                              dtype=np.uint8).reshape(h, w, 4).copy()
+    depth = np.zeros((h, w), dtype=np.uint32)
+    if bits["depth"]:
+        raw = gl.glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT)
+        depth = np.asarray(raw, dtype=np.uint32).reshape(-1)[: w * h].reshape(h, w) >> 8
+    stencil = np.zeros((h, w), dtype=np.uint8)
+    if bits["stencil"]:
+        raw = gl.glReadPixels(0, 0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE)
+        stencil = np.frombuffer(bytes(raw), dtype=np.uint8)[: w * h].reshape(h, w).copy()
+    for pname, value in pack.items():
+        gl.glPixelStorei(pname, value)
+    for pname, value in changed.items():
+        _pixel_transfer(gl, pname, value)
+    return color, depth, stencil
+
+
+def _pixel_transfer(gl, pname: int, value) -> None:
+    (gl.glPixelTransferf if isinstance(value, float) else gl.glPixelTransferi)(pname, value)
+
+
+def render(engine, trace: Trace, repeat: int = 0, checkpoints=()) -> EngineResult:
     """Replay `trace` on a fresh context, read it back, then time `repeat` further replays.
 
     The compared image and outputs come from the first replay; the timed replays run on the same
-    context after it, so JIT compilation (llvmpipe, numba) is out of the figures.
+    context after it, so JIT compilation (llvmpipe, numba) is out of the figures. `checkpoints`
+    (call counts, 0 to len(trace.calls)) take a `snapshot` after that many calls of the first
+    replay, for finding where two engines part (conformance/bisect.py).
     """
     engine.make_current()
     # Mesa replays GL_PHONG_WIN through a GLSL program (reference/phong.py)
     gl = engine.replay_gl(trace.calls) if hasattr(engine, "replay_gl") else engine.gl
     bound = bind(trace, gl, engine.glu, engine.glut)
-    outputs = run_bound(bound)
+    outputs, snapshots, done = [], [], 0
+    for cut in sorted(checkpoints):
+        outputs += run_bound(bound[done:cut])
+        snapshots.append(snapshot(engine, trace.framebuffer))
+        done = cut
+    outputs += run_bound(bound[done:])
     final_error = engine.gl.glGetError()
     if final_error:
         outputs.append({"index": len(trace.calls), "call": "glGetError", "value": to_jsonable(final_error)})
@@ -131,4 +189,4 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
         engine.gl.glFinish()
         times.append((time.perf_counter() - start) * 1000.0)
         engine.gl.glGetError()
-    return EngineResult(color, depth, outputs, times, engine.info())
+    return EngineResult(color, depth, outputs, times, engine.info(), snapshots)

@@ -327,11 +327,12 @@ class EnginePool:
     # -- requests --------------------------------------------------------------------------------
 
     def render(self, engine: str, trace_path, out_npz, repeat: int = 0,
-               timeout_s: float | None = None) -> dict:
+               timeout_s: float | None = None, checkpoints=None) -> dict:
         """Replay `trace_path` on `engine`, save colour and depth to `out_npz`, return the answer.
 
         The answer is the worker's (ok, out, outputs, ms, info, or ok:false with error) with
-        `color` and `depth` arrays added when ok, and `engine` and `trace` always. A failed answer
+        `color` and `depth` arrays added when ok, and `engine` and `trace` always; with
+        `checkpoints` (call counts) also `snapshots`, a (colour, depth, stencil) per checkpoint. A failed answer
         has `failure`: "exception" when the engine raised outside any call (the worker lives on),
         else the WorkerFailure kind ("crash", with `signal`; "timeout"; "exit"; "start";
         "protocol").
@@ -344,6 +345,8 @@ class EnginePool:
         timeout = self.timeout_s if timeout_s is None else timeout_s
         doing = f"replaying {trace_path}"
         request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat)}
+        if checkpoints:
+            request["checkpoints"] = sorted(int(k) for k in checkpoints)
         idle = self._idle_workers(engine, trace_path)
         worker = idle.get()
         try:
@@ -362,13 +365,16 @@ class EnginePool:
             try:
                 with np.load(answer.get("out", out_npz)) as data:
                     answer["color"], answer["depth"] = data["color"], data["depth"]
+                    if checkpoints:
+                        answer["snapshots"] = list(zip(data["snap_color"], data["snap_depth"],
+                                                       data["snap_stencil"]))
             except (OSError, KeyError, ValueError) as exc:
                 answer = {"ok": False, "engine": engine, "trace": trace_path, "failure": "exception",
                           "error": f"{engine} worker answered ok but {out_npz} cannot be read: {exc}"}
         return answer
 
     def submit(self, engine: str, trace_path, out_npz, repeat: int = 0,
-               timeout_s: float | None = None) -> Future:
+               timeout_s: float | None = None, checkpoints=None) -> Future:
         """render() on a thread of the engine's own thread pool (one thread per worker, so a
         queue of one engine's jobs never holds up another's); returns a Future."""
         if engine not in self._idle:
@@ -380,4 +386,4 @@ class EnginePool:
             if executor is None:
                 executor = self._executors[engine] = ThreadPoolExecutor(
                     max_workers=self.workers_per_engine, thread_name_prefix=f"{engine}-job")
-        return executor.submit(self.render, engine, trace_path, out_npz, repeat, timeout_s)
+        return executor.submit(self.render, engine, trace_path, out_npz, repeat, timeout_s, checkpoints)

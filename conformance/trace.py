@@ -168,23 +168,37 @@ def load(path: str | Path) -> Trace:
         framebuffer = framebuffer_config(header.get("framebuffer"))
     except (TypeError, ValueError) as exc:
         raise TraceError(f"{path}:1: bad framebuffer {header.get('framebuffer')!r}: {exc}") from None
+    frame_from = header.get("frame_from", 0)
+    if not isinstance(frame_from, int) or isinstance(frame_from, bool) or frame_from < 0:
+        raise TraceError(f"{path}:1: frame_from {frame_from!r} is not a call count")
     trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
-                  framebuffer=framebuffer, frame_from=int(header.get("frame_from", 0)))
+                  framebuffer=framebuffer, frame_from=frame_from)
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
             continue
-        try:
-            record = json.loads(line)
-            name = record["call"]
-            args = tuple(decode_arg(a) for a in record.get("args", []))
-        except json.JSONDecodeError as exc:
-            raise TraceError(f"{path}:{number}: not JSON: {exc.msg}") from None
-        except (KeyError, TypeError, ValueError) as exc:
-            raise TraceError(f"{path}:{number}: bad call record: {exc}") from None
-        if not isinstance(name, str) or not name.isidentifier():
-            raise TraceError(f"{path}:{number}: call name {name!r} is not an identifier")
-        trace.calls.append((name, args))
+        trace.calls.append(_call_record(path, number, line, len(trace.calls)))
     return trace
+
+
+def _call_record(path: Path, number: int, line: str, index: int) -> tuple[str, tuple]:
+    """One call line as (name, args); a damaged one raises TraceError naming the line and call."""
+    try:
+        record = json.loads(line)
+    except json.JSONDecodeError as exc:
+        raise TraceError(f"{path}:{number}: not JSON: {exc.msg} (call {index}; a truncated file?)") from None
+    if not isinstance(record, dict) or "call" not in record:
+        raise TraceError(f'{path}:{number}: not a call record {{"call": NAME, "args": [...]}} '
+                         f"(call {index}): {line[:60]!r}")
+    name, args = record["call"], record.get("args", [])
+    if not isinstance(name, str) or not name.isidentifier():
+        raise TraceError(f"{path}:{number}: call name {name!r} is not an identifier (call {index})")
+    if not isinstance(args, list):
+        raise TraceError(f"{path}:{number}: args of {name} must be a list, not {type(args).__name__} "
+                         f"(call {index})")
+    try:
+        return name, tuple(decode_arg(a) for a in args)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise TraceError(f"{path}:{number}: bad argument to {name}: {exc} (call {index})") from None
 
 
 # ---------------------------------------------------------------------------------------------

@@ -8,12 +8,14 @@ process down, so each engine lives in workers of its own (conformance/pool.py ru
 Protocol, one JSON object per line:
   on start the worker writes  {"ready": true, "engine": ..., "pid": ...}
                            or {"ready": false, "error": "..."} and exits;
-  request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0}
+  request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0, "checkpoints": [k, ...]}
   answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...}}
                   or {"ok": false, "error": "..."}
 Each request replays the trace into a fresh context of the trace's size and framebuffer
 configuration (engines.render) and saves
-`color` (H, W, 4) uint8 and `depth` (H, W) uint32 into the npz. An exception becomes ok:false
+`color` (H, W, 4) uint8 and `depth` (H, W) uint32 into the npz; with "checkpoints" (optional: call
+counts at which to read the framebuffer mid-replay, engines.snapshot) also `snap_color` (K, H, W, 4),
+`snap_depth` (K, H, W) and `snap_stencil` (K, H, W) uint8. An exception becomes ok:false
 and the worker waits for the next request. End of input ends the worker.
 
 The protocol has the process's real stdout to itself: file descriptor 1 is pointed at stderr
@@ -94,11 +96,15 @@ class Worker:
             trace = self.trace.load(trace_path)
         except self.trace.TraceError as exc:
             return {"ok": False, "error": str(exc)}
+        checkpoints = request.get("checkpoints") or []
+        if not isinstance(checkpoints, list) or not all(
+                isinstance(k, int) and not isinstance(k, bool) and 0 <= k <= len(trace.calls) for k in checkpoints):
+            return {"ok": False, "error": f"checkpoints must be call counts 0..{len(trace.calls)}"}
         engine = None
         try:
             engine = self.engines.open_engine(self.engine, trace.width, trace.height,
                                               trace.framebuffer)
-            result = self.engines.render(engine, trace, repeat)
+            result = self.engines.render(engine, trace, repeat, checkpoints)
         except Exception as exc:
             return {"ok": False, "error": f"{self.engine} failed replaying {trace_path}:\n"
                                           f"{_error_text(exc)}"}
@@ -112,7 +118,11 @@ class Worker:
             return {"ok": False, "error": "the softrender engine imported PyOpenGL while replaying "
                                           f"{trace_path}; softrender must stand alone"}
         try:
-            np.savez(out, color=result.color, depth=result.depth)
+            snapshots = {}
+            if result.snapshots:
+                snapshots = {f"snap_{kind}": np.stack([s[i] for s in result.snapshots])
+                             for i, kind in enumerate(("color", "depth", "stencil"))}
+            np.savez(out, color=result.color, depth=result.depth, **snapshots)
         except OSError as exc:
             return {"ok": False, "error": f"cannot write {out}: {exc}"}
         return {"ok": True, "out": out, "outputs": result.outputs, "ms": result.ms,
