@@ -1,4 +1,4 @@
-"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | list``.
+"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | bisect | list``.
 
 Exit status: 0 success; 1 a scene failed (run) or the engine failed (replay); 2 bad usage or a
 damaged trace file.
@@ -81,8 +81,24 @@ def build_parser() -> argparse.ArgumentParser:
     fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                       help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
 
+    add_bisect_parser(sub)
     sub.add_parser("list", help="list the scenes by feature")
     return parser
+
+
+def add_bisect_parser(sub) -> None:
+    from .bisect import DEFAULT_CHECKPOINTS, TIMEOUT_S
+
+    bisect = sub.add_parser("bisect", help="find the first call after which two engines differ")
+    bisect.add_argument("trace", help="a .jsonl trace file")
+    bisect.add_argument("--engine", default="softrender", choices=ENGINE_CHOICES, help="default softrender")
+    bisect.add_argument("--against", default="llvmpipe", choices=ENGINE_CHOICES, help="default llvmpipe")
+    bisect.add_argument("--tolerance", type=int, default=0,
+                        help="colour channel (and 24-bit depth) differences up to this are agreement (default 0)")
+    bisect.add_argument("--checkpoints", type=int, default=DEFAULT_CHECKPOINTS, metavar="K",
+                        help="framebuffer reads per replay while narrowing the window (default 16)")
+    bisect.add_argument("--out", default="bisect", help="directory for the PNGs and bisect.json (default ./bisect)")
+    bisect.add_argument("--timeout", type=float, default=TIMEOUT_S, help="seconds one prefix replay may take")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -100,6 +116,9 @@ def main(argv: list[str] | None = None) -> int:
             return bench.main(args)
         if args.command == "fuzz":
             return cmd_fuzz(args)
+        if args.command == "bisect":
+            from . import bisect
+            return bisect.main(args)
         if args.command == "list":
             return cmd_list(args)
     except UsageError as exc:
