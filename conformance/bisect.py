@@ -123,15 +123,33 @@ class Difference:
         return "; ".join(parts) or "no difference"
 
 
+GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT = 0x4000, 0x100, 0x400
+
+
+def cleared_buffers(calls: list[Call]) -> list[int]:
+    """For each cut, the glClear bits of the calls before it: a buffer is compared only once the
+    trace has cleared it (a new context's contents are undefined, and engines differ there)."""
+    out, mask = [0], 0
+    for name, args in calls:
+        if name == "glClear" and args and _int(args[0]) is not None:
+            mask |= _int(args[0])
+        out.append(mask)
+    return out
+
+
 def compare_state(test: tuple, ref: tuple, test_outputs: list, ref_outputs: list, tolerance: int,
-                  before: int | None) -> Difference:
-    """Two snapshots (colour, depth, stencil) and the records of calls before `before` (None: all)."""
+                  before: int | None, cleared: int = ~0) -> Difference:
+    """Two snapshots (colour, depth, stencil) of the `cleared` buffers (glClear bits) and the
+    records of calls before `before` (None: all)."""
     diff = Difference()
-    colour = metrics.channel_diff(test[0], ref[0]).astype(np.int32)
-    depth = np.abs(test[1].astype(np.int64) - ref[1].astype(np.int64))
-    diff.colour, diff.colour_max = int((colour > tolerance).sum()), int(colour.max(initial=0))
-    diff.depth, diff.depth_max = int((depth > tolerance).sum()), int(depth.max(initial=0))
-    diff.stencil = int((test[2] != ref[2]).sum())
+    if cleared & GL_COLOR_BUFFER_BIT:
+        colour = metrics.channel_diff(test[0], ref[0]).astype(np.int32)
+        diff.colour, diff.colour_max = int((colour > tolerance).sum()), int(colour.max(initial=0))
+    if cleared & GL_DEPTH_BUFFER_BIT:
+        depth = np.abs(test[1].astype(np.int64) - ref[1].astype(np.int64))
+        diff.depth, diff.depth_max = int((depth > tolerance).sum()), int(depth.max(initial=0))
+    if cleared & GL_STENCIL_BUFFER_BIT:
+        diff.stencil = int((test[2] != ref[2]).sum())
     keep = (lambda r: True) if before is None else (lambda r: (r.get("index") or 0) < before)
     rows = metrics.output_rows([r for r in test_outputs if keep(r)], [r for r in ref_outputs if keep(r)])
     diff.output = next((row for row in rows if not row["match"]), None)
@@ -174,7 +192,9 @@ class Bisector:
         self.work_dir, self.tolerance = Path(work_dir), tolerance
         self.checkpoints, self.timeout_s = max(1, checkpoints), timeout_s
         self.blocks = open_blocks(trace.calls)
-        self.cuts = [k for k, (begin, compiling) in enumerate(self.blocks) if not begin and not compiling]
+        self.cleared = cleared_buffers(trace.calls)
+        # a new context's buffers are undefined (engines differ there): the search starts after call 0
+        self.cuts = [k for k, (begin, compiling) in enumerate(self.blocks) if k and not begin and not compiling]
         self.replays = 0
         self.checked: set[int] = set()      # the cuts compared so far
 
@@ -217,7 +237,8 @@ class Bisector:
             pair = (test_snaps[j], ref_snaps[j])
             out.append(Point(k if terminal else mark,
                              compare_state(*pair, test.outputs, ref.outputs, self.tolerance,
-                                           None if terminal else mark), pair))
+                                           None if terminal else mark, self.cleared[k if terminal else mark]),
+                             pair))
         return out
 
     def at(self, k: int) -> Point:
@@ -229,7 +250,7 @@ class Bisector:
     def run(self) -> Result:
         result = Result(self.trace, self.engine, self.against, cuts=len(self.cuts))
         n = len(self.trace.calls)
-        lo, hi, hi_point = -1, n, None
+        lo, hi, hi_point = 0, n, None
         while True:
             inner = [c for c in self.cuts if lo < c < hi]
             if hi_point is not None and not inner:
@@ -247,7 +268,7 @@ class Bisector:
             hi_point = points[found]
             hi = hi_point.cut
             lo = points[found - 1].cut if found else lo
-        if lo >= 0:
+        if lo > 0:
             lo_point = self.at(lo)
             if lo_point.difference:
                 # only a pending error differed there: the flag was clear after the last glGetError
@@ -371,7 +392,7 @@ CALL_GROUPS = (   # (regular expression over the call name, groups), the first m
      r"|glCallLists?$|glEval(Mesh|Point|Coord)|glu(Sphere|Cylinder|Disk|PartialDisk|Tess|NurbsSurface|NurbsCurve"
      r"|EndSurface|EndCurve)|glut(Solid|Wire|Bitmap|Stroke)", DRAW_GROUPS),
     (r"glBitmap|glDrawPixels|glCopyPixels", ("current", "pixels", *DRAW_GROUPS[3:])),
-    (r"glClear|glAccum", ("colour buffer", "depth", "stencil", "scissor")),
+    (r"glClear$|glAccum$", ("colour buffer", "depth", "stencil", "scissor")),
     (r"glColor(?!Mask|Material|Pointer)|glNormal(?!Pointer)|glTexCoord(?!Pointer)|glMultiTexCoord"
      r"|glSecondaryColor(?!Pointer)|glRasterPos|glWindowPos|glEdgeFlag(?!Pointer)|glFogCoord(?!Pointer)|glIndex",
      ("current",)),
@@ -482,14 +503,22 @@ def query_label(call: str, args: tuple) -> str:
     return f"{call}({', '.join(enum_name(a) for a in args)})"
 
 
+# Calls whose first two integer arguments are enumerants, named in what the command prints.
+_ENUM_CALLS = re.compile(r"gl(Enable|Disable|IsEnabled|Get\w+|MatrixMode|Begin|DepthFunc|ShadeModel|Hint|Light\w*"
+                         r"|Material\w*|Fog[if]v?|TexParameter\w*|TexEnv\w*|BlendFunc|StencilOp|StencilFunc"
+                         r"|PolygonMode|CullFace|FrontFace|AlphaFunc|LogicOp|ColorMaterial)$")
+
+
 def call_text(name: str, args: tuple, limit: int = 100) -> str:
-    """A call as a person reads it, arrays and byte strings by their size."""
+    """A call as a person reads it: enumerants by name, arrays and byte strings by their size."""
     parts = []
-    for a in args:
+    for position, a in enumerate(args):
         if isinstance(a, np.ndarray):
             parts.append(f"<{a.dtype} array {'x'.join(map(str, a.shape))}>")
         elif isinstance(a, (bytes, bytearray)):
             parts.append(f"<{len(a)} bytes>")
+        elif position < 2 and _int(a) is not None and _ENUM_CALLS.match(name) and a in _enum_names():
+            parts.append(enum_name(a))
         else:
             parts.append(repr(a))
     text = f"{name}({', '.join(parts)})"
@@ -529,12 +558,15 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
     if result.cut is None:
         looked = ("every cut" if result.checked >= result.cuts else
                   f"{result.checked} of the {result.cuts} cuts")
+        never = [name for name, bit in (("colour", GL_COLOR_BUFFER_BIT), ("depth", GL_DEPTH_BUFFER_BIT),
+                                         ("stencil", GL_STENCIL_BUFFER_BIT)) if not cleared_buffers(trace.calls)[-1] & bit]
         return [f"{trace_path}: {engine} and {against} never differ: at {looked} outside glBegin/glEnd and list "
                 f"compiles ({n} calls, {result.replays} replays each), colour, depth and stencil within the "
-                f"tolerance and errors and query results equal"]
+                f"tolerance and errors and query results equal"
+                + (f" ({' and '.join(never)} not compared: the trace never clears it)" if never else "")]
     difference = result.point.difference.describe(engine, against)
     if result.cut == 0:
-        return [f"{trace_path}: {engine} and {against} differ before the first call: {difference}"]
+        return [f"{trace_path}: the trace has no calls"]
     index = result.index
     name, args = trace.calls[index]
     line = line_numbers(trace_path)[index]
@@ -549,8 +581,7 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
         start = max(i for i in range(index + 1) if trace.calls[i][0] == "glNewList" and not blocks[i][1])
         lines.append(f"  inside the display list compiled from call #{start} (closed with glEndList after it)")
     lines.append(f"  after it: {difference}")
-    lines.append(f"  before it (call #{index - 1} and earlier) the engines agree; {result.replays} "
-                 f"prefix replays each, of {n} calls")
+    lines.append(f"  before it the engines agree; {result.replays} prefix replays each, of {n} calls")
     if result.groups:
         differing = [row for row in result.state if not row["equal"]]
         lines.append(f"  state after it ({', '.join(result.groups)}): {len(differing)} of {len(result.state)} "
