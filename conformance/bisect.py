@@ -124,6 +124,7 @@ class Difference:
 
 
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT = 0x4000, 0x100, 0x400
+BUFFER_BITS = {"colour": GL_COLOR_BUFFER_BIT, "depth": GL_DEPTH_BUFFER_BIT, "stencil": GL_STENCIL_BUFFER_BIT}
 
 
 def cleared_buffers(calls: list[Call]) -> list[int]:
@@ -137,17 +138,27 @@ def cleared_buffers(calls: list[Call]) -> list[int]:
     return out
 
 
-def compare_state(test: tuple, ref: tuple, test_outputs: list, ref_outputs: list, tolerance: int,
+@dataclass(frozen=True)
+class Tolerance:
+    """What counts as agreement: colour channels and depths (24-bit units) within these, and the
+    buffers (glClear bits) compared at all."""
+    colour: int = 0
+    depth: int = 0
+    buffers: int = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT
+
+
+def compare_state(test: tuple, ref: tuple, test_outputs: list, ref_outputs: list, tolerance: Tolerance,
                   before: int | None, cleared: int = ~0) -> Difference:
     """Two snapshots (colour, depth, stencil) of the `cleared` buffers (glClear bits) and the
     records of calls before `before` (None: all)."""
+    cleared &= tolerance.buffers
     diff = Difference()
     if cleared & GL_COLOR_BUFFER_BIT:
         colour = metrics.channel_diff(test[0], ref[0]).astype(np.int32)
-        diff.colour, diff.colour_max = int((colour > tolerance).sum()), int(colour.max(initial=0))
+        diff.colour, diff.colour_max = int((colour > tolerance.colour).sum()), int(colour.max(initial=0))
     if cleared & GL_DEPTH_BUFFER_BIT:
         depth = np.abs(test[1].astype(np.int64) - ref[1].astype(np.int64))
-        diff.depth, diff.depth_max = int((depth > tolerance).sum()), int(depth.max(initial=0))
+        diff.depth, diff.depth_max = int((depth > tolerance.depth).sum()), int(depth.max(initial=0))
     if cleared & GL_STENCIL_BUFFER_BIT:
         diff.stencil = int((test[2] != ref[2]).sum())
     keep = (lambda r: True) if before is None else (lambda r: (r.get("index") or 0) < before)
@@ -187,7 +198,8 @@ class Result:
 
 class Bisector:
     def __init__(self, pool, trace: Trace, engine: str, against: str, work_dir: Path,
-                 tolerance: int = 0, checkpoints: int = DEFAULT_CHECKPOINTS, timeout_s: float = TIMEOUT_S):
+                 tolerance: Tolerance = Tolerance(), checkpoints: int = DEFAULT_CHECKPOINTS,
+                 timeout_s: float = TIMEOUT_S):
         self.pool, self.trace, self.engine, self.against = pool, trace, engine, against
         self.work_dir, self.tolerance = Path(work_dir), tolerance
         self.checkpoints, self.timeout_s = max(1, checkpoints), timeout_s
@@ -539,7 +551,7 @@ def line_numbers(path: Path) -> list[int]:
 
 
 def bisect(pool, trace_path: str | Path, engine: str = "softrender", against: str = "llvmpipe",
-           tolerance: int = 0, checkpoints: int = DEFAULT_CHECKPOINTS, timeout_s: float = TIMEOUT_S,
+           tolerance: Tolerance = Tolerance(), checkpoints: int = DEFAULT_CHECKPOINTS, timeout_s: float = TIMEOUT_S,
            with_state: bool = True) -> Result:
     """Load `trace_path` (TraceError when damaged) and find its first divergent call."""
     trace = load(trace_path)
@@ -627,15 +639,17 @@ def main(args) -> int:
 
     if args.engine == args.against:
         raise UsageError("--engine and --against name the same engine")
-    if args.tolerance < 0 or args.checkpoints < 1:
-        raise UsageError("--tolerance must not be negative and --checkpoints must be at least 1")
+    if min(args.tolerance, args.depth_tolerance) < 0 or args.checkpoints < 1:
+        raise UsageError("tolerances must not be negative and --checkpoints must be at least 1")
+    ignored = sum(BUFFER_BITS[b] for b in set(args.ignore))
+    tolerance = Tolerance(args.tolerance, args.depth_tolerance, Tolerance().buffers & ~ignored)
     path = Path(args.trace)
     try:
         load(path)                  # a damaged trace is reported before any worker starts
     except TraceError as exc:
         raise UsageError(str(exc)) from None
     with EnginePool([args.engine, args.against], timeout_s=args.timeout) as pool:
-        result = bisect(pool, path, args.engine, args.against, args.tolerance, args.checkpoints, args.timeout)
+        result = bisect(pool, path, args.engine, args.against, tolerance, args.checkpoints, args.timeout)
     for line in report_lines(result, path):
         print(line)
     if result.cut is None:
@@ -645,6 +659,11 @@ def main(args) -> int:
     return 1
 
 
-def command(trace_path: str, tolerance: int = 1) -> str:
-    """The command line a report shows beside a failing scene."""
-    return f"python -m conformance bisect {trace_path}" + (f" --tolerance {tolerance}" if tolerance else "")
+def command(trace_path: str, engine: str = "softrender", against: str = "llvmpipe", colour: int = 0,
+            depth: int = 0, ignore: tuple[str, ...] = ()) -> str:
+    """The command line that bisects a trace with these settings (what a report shows)."""
+    words = ["python -m conformance bisect", str(trace_path)]
+    words += [f"--engine {engine}"] * (engine != "softrender") + [f"--against {against}"] * (against != "llvmpipe")
+    words += [f"--tolerance {colour}"] * bool(colour) + [f"--depth-tolerance {depth}"] * bool(depth)
+    words += [f"--ignore {buffer}" for buffer in ignore]
+    return " ".join(words)

@@ -94,7 +94,11 @@ def add_bisect_parser(sub) -> None:
     bisect.add_argument("--engine", default="softrender", choices=ENGINE_CHOICES, help="default softrender")
     bisect.add_argument("--against", default="llvmpipe", choices=ENGINE_CHOICES, help="default llvmpipe")
     bisect.add_argument("--tolerance", type=int, default=0,
-                        help="colour channel (and 24-bit depth) differences up to this are agreement (default 0)")
+                        help="colour channel differences up to this count as agreement (default 0)")
+    bisect.add_argument("--depth-tolerance", type=int, default=0, metavar="UNITS",
+                        help="depth differences (24-bit units) up to this count as agreement (default 0)")
+    bisect.add_argument("--ignore", action="append", default=[], choices=("colour", "depth", "stencil"),
+                        help="leave a buffer out of the comparison (repeatable)")
     bisect.add_argument("--checkpoints", type=int, default=DEFAULT_CHECKPOINTS, metavar="K",
                         help="framebuffer reads per replay while narrowing the window (default 16)")
     bisect.add_argument("--out", default="bisect", help="directory for the PNGs and bisect.json (default ./bisect)")

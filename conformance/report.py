@@ -175,7 +175,23 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "trace": f"traces/{result.name}.jsonl" if result.trace_path else None,
         "images": images or {},
         "twin": _twin_summary(result),
+        "bisect": bisect_command(result, "."),
     }
+
+
+def bisect_command(result: SceneResult, out_dir: str = "report") -> str | None:
+    """For a failing scene, the command that finds the first call after which the engine under
+    test and the reference part, judged as the default rule judges (channel differences of 1 and the
+    rule's depth difference agree; depth left out where the scene does not compare it)."""
+    if result.passed or result.trace_path is None:
+        return None
+    from .bisect import command
+
+    scene = result.scene
+    depth = int(scene.rule.get("depth_max_diff", 0)) if scene.compare_depth else 0
+    trace = f"{out_dir}/traces/{result.name}.jsonl" if out_dir != "." else f"traces/{result.name}.jsonl"
+    return command(trace, result.test_engine, result.reference, colour=1, depth=depth,
+                   ignore=() if scene.compare_depth else ("depth",))
 
 
 def _twin_summary(result: SceneResult) -> dict | None:
@@ -420,6 +436,10 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
                      f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
+    if not result.passed and result.trace_path:
+        parts.append(f"<p>Where it starts: <code>{_e(bisect_command(result, out_dir))}</code> prints the first "
+                     f"call after which {_e(result.test_engine)} and {_e(result.reference)} differ and the state "
+                     "the call touches, and writes both images at that call.</p>")
     parts.append(_render_mode_html(result))
     parts.append(_outputs_html(result))
     for run in result.runs.values():

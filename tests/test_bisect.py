@@ -15,6 +15,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from conformance import bisect
@@ -158,3 +159,44 @@ def test_bisect_command_on_a_damaged_trace(tmp_path):
     assert run.stderr.strip().count("\n") == 0, run.stderr
     assert f"{bad}:3: not JSON" in run.stderr and "(call 1; a truncated file?)" in run.stderr
     assert not (tmp_path / "o").exists()
+
+
+# --------------------------------------------------------------------------------------------
+# the snapshot leaves GL as the trace left it; the report links failing scenes to bisect
+
+def test_a_snapshot_changes_nothing_the_trace_sees(pool, tmp_path):
+    """Pack alignment and row length, a red scale and a pending error survive a mid-replay read,
+    and the read itself is unscaled: the queries after it answer as in a replay without it."""
+    _need(pool, "softrender", "llvmpipe")
+    calls = [("glClearColor", (1.0, 0.0, 0.0, 1.0)), ("glClear", (CLEAR_ALL,)), ("glPixelStorei", (0x0D05, 8)),
+             ("glPixelStorei", (0x0D02, 3)), ("glPixelTransferf", (0x0D14, 0.5)), ("glEnable", (0x1234,)),
+             ("glGetError", ()), ("glEnable", (0x1234,)),
+             ("glGetIntegerv", (0x0D05,)), ("glGetIntegerv", (0x0D02,)), ("glGetFloatv", (0x0D14,)),
+             ("glGetError", ())]
+    path = _save(tmp_path, calls)
+    for engine in ("softrender", "llvmpipe"):
+        plain = pool.render(engine, path, tmp_path / f"{engine}.npz")
+        read = pool.render(engine, path, tmp_path / f"{engine}-snap.npz", checkpoints=[8])
+        assert plain["ok"] and read["ok"], (plain.get("error"), read.get("error"))
+        assert read["outputs"] == plain["outputs"]
+        assert [o["value"] for o in read["outputs"]][-4:] == [8, 3, 0.5, 0x0500]
+        colour, depth, stencil = read["snapshots"][0]
+        assert (colour[..., 0] == 255).all() and (depth == (1 << 24) - 1).all() and (stencil == 0).all()
+
+
+def test_report_shows_the_bisect_command_for_a_failing_scene():
+    from conformance import report, runner
+    from conformance.runner import EngineRun, SceneResult
+    from conformance.scenes import DEFAULT_RULE, Scene
+
+    scene = Scene("broken", "t", lambda gl, glu, glut: None, 4, 4, dict(DEFAULT_RULE), "", True, "")
+    black, white = np.zeros((4, 4, 4), np.uint8), np.full((4, 4, 4), 255, np.uint8)
+    depth = np.zeros((4, 4), np.uint32)
+    result = SceneResult(scene, Path("traces/broken.jsonl"))
+    for engine, colour in (("softrender", black), ("llvmpipe", white), ("softpipe", white)):
+        result.runs[engine] = EngineRun(engine, True, None, [], [1.0], {}, colour, depth)
+    runner.evaluate(result, None)
+    assert not result.passed
+    expected = "python -m conformance bisect traces/broken.jsonl --tolerance 1 --depth-tolerance 2"
+    assert report.scene_summary(result)["bisect"] == expected
+    assert "bisect out/traces/broken.jsonl --tolerance 1" in report._scene_html(result, {}, "out")
