@@ -102,6 +102,7 @@ class Difference:
     stencil: int = 0             # pixels whose stencil values differ
     output: dict | None = None   # the first differing output row (metrics.output_rows)
     failure: str | None = None   # an engine's replay failed
+    pending_at: int | None = None    # the index of the replay's own closing glGetError
 
     def __bool__(self) -> bool:
         return bool(self.colour or self.depth or self.stencil or self.output or self.failure)
@@ -116,7 +117,12 @@ class Difference:
             parts.append(f"depth in {self.depth} pixels (largest {self.depth_max} units of 2^-24)")
         if self.stencil:
             parts.append(f"stencil in {self.stencil} pixels")
-        if self.output:
+        if self.output and self.output["index"] == self.pending_at:
+            from .fuzz import ERROR_NAMES
+            row = self.output
+            names = [ERROR_NAMES.get(r.get("value"), metrics.describe_output(r)) for r in (row["test"], row["ref"])]
+            parts.append(f"pending GL error {engine} {names[0]}, {against} {names[1]}")
+        elif self.output:
             row = self.output
             parts.append(f"output of call {row['index']} {row['call']}: {engine} "
                          f"{metrics.describe_output(row['test'])}, {against} {metrics.describe_output(row['ref'])}")
@@ -247,10 +253,10 @@ class Bisector:
         for j, mark in enumerate(marks):
             terminal = j == len(marks) - 1
             pair = (test_snaps[j], ref_snaps[j])
-            out.append(Point(k if terminal else mark,
-                             compare_state(*pair, test.outputs, ref.outputs, self.tolerance,
-                                           None if terminal else mark, self.cleared[k if terminal else mark]),
-                             pair))
+            difference = compare_state(*pair, test.outputs, ref.outputs, self.tolerance,
+                                       None if terminal else mark, self.cleared[k if terminal else mark])
+            difference.pending_at = mark if terminal else None
+            out.append(Point(k if terminal else mark, difference, pair))
         return out
 
     def at(self, k: int) -> Point:
@@ -314,7 +320,7 @@ class Bisector:
         queries = [query for group in result.groups for query in group_queries(group)]
         if not queries:
             return
-        tail = [("glGetError", ())] + [(call, qargs) for _, call, qargs in queries]
+        tail = [("glGetError", ())] + [(call, qargs) for _, call, qargs, _ in queries]
         (test, _), (ref, _), _ = self.replay(result.cut, tail=tail)
         if not (test.ok and ref.ok):
             return
@@ -324,11 +330,11 @@ class Bisector:
             for record in run.outputs:
                 if first <= (record.get("index") or 0) < first + len(queries):
                     answers.setdefault(record["index"], {})[side] = record
-        for i, (group, call, qargs) in enumerate(queries):
+        for i, (group, _, _, label) in enumerate(queries):
             pair = answers.get(first + i, {})
             t, r = pair.get("test"), pair.get("ref")
             equal = t is not None and r is not None and metrics.output_key(t) == metrics.output_key(r)
-            result.state.append({"group": group, "query": query_label(call, qargs), "equal": equal,
+            result.state.append({"group": group, "query": label, "equal": equal,
                                  "test": metrics.describe_output(t), "ref": metrics.describe_output(r)})
 
 
@@ -468,8 +474,9 @@ def call_groups(name: str, args: tuple) -> list[str]:
     return []
 
 
-def group_queries(group: str) -> list[tuple[str, str, tuple]]:
-    """(group, call, args) of every query in `group`; "enables" is every glIsEnabled of them all."""
+def group_queries(group: str) -> list[tuple[str, str, tuple, str]]:
+    """(group, call, args, label) of every query in `group`; "enables" is every glIsEnabled of
+    them all."""
     C = _constants()
     entries = STATE_GROUPS.get(group, ())
     if group == "enables":
@@ -481,58 +488,35 @@ def group_queries(group: str) -> list[tuple[str, str, tuple]]:
         if value is None:
             continue
         if kind == "light":
-            out += [(group, "glGetLightfv", (C.GL_LIGHT0 + i, value)) for i in range(8)]
+            out += [(group, "glGetLightfv", (C.GL_LIGHT0 + i, value), f"glGetLightfv(GL_LIGHT{i}, {pname})")
+                    for i in range(8)]
         elif kind == "material":
-            out += [(group, "glGetMaterialfv", (face, value)) for face in (C.GL_FRONT, C.GL_BACK)]
+            out += [(group, "glGetMaterialfv", (getattr(C, face), value), f"glGetMaterialfv({face}, {pname})")
+                    for face in ("GL_FRONT", "GL_BACK")]
         elif kind == "tex":
-            out.append((group, "glGetTexParameteriv", (C.GL_TEXTURE_2D, value)))
+            out.append((group, "glGetTexParameteriv", (C.GL_TEXTURE_2D, value),
+                        f"glGetTexParameteriv(GL_TEXTURE_2D, {pname})"))
         elif kind == "env":
-            out.append((group, "glGetTexEnviv", (C.GL_TEXTURE_ENV, value)))
+            out.append((group, "glGetTexEnviv", (C.GL_TEXTURE_ENV, value), f"glGetTexEnviv(GL_TEXTURE_ENV, {pname})"))
         else:
-            out.append((group, {"f": "glGetFloatv", "i": "glGetIntegerv", "e": "glIsEnabled"}[kind], (value,)))
+            call = {"f": "glGetFloatv", "i": "glGetIntegerv", "e": "glIsEnabled"}[kind]
+            out.append((group, call, (value,), f"{call}({pname})"))
     return out
 
 
-def enum_name(value) -> str:
-    """A GL enumerant's name (the first of its aliases), else the number."""
-    names = _enum_names()
-    return names.get(value, str(value)) if _int(value) is not None else repr(value)
-
-
-_NAMES: dict[int, str] = {}
-
-
-def _enum_names() -> dict[int, str]:
-    if not _NAMES:
-        for name in sorted(dir(_constants()), key=lambda n: (len(n), n)):
-            value = getattr(_constants(), name)
-            if name.startswith("GL_") and isinstance(value, int) and value > 1 and not name.endswith("_BIT"):
-                _NAMES.setdefault(int(value), name)
-    return _NAMES
-
-
-def query_label(call: str, args: tuple) -> str:
-    return f"{call}({', '.join(enum_name(a) for a in args)})"
-
-
-# Calls whose first two integer arguments are enumerants, named in what the command prints.
-_ENUM_CALLS = re.compile(r"gl(Enable|Disable|IsEnabled|Get\w+|MatrixMode|Begin|DepthFunc|ShadeModel|Hint|Light\w*"
-                         r"|Material\w*|Fog[if]v?|TexParameter\w*|TexEnv\w*|BlendFunc|StencilOp|StencilFunc"
-                         r"|PolygonMode|CullFace|FrontFace|AlphaFunc|LogicOp|ColorMaterial)$")
-
-
 def call_text(name: str, args: tuple, limit: int = 100) -> str:
-    """A call as a person reads it: enumerants by name, arrays and byte strings by their size."""
+    """A call as a person reads it: enumerants by name where the fuzzer's reproducers name them,
+    arrays and byte strings by their size."""
+    from .fuzz import _enum_literal
+
     parts = []
     for position, a in enumerate(args):
         if isinstance(a, np.ndarray):
             parts.append(f"<{a.dtype} array {'x'.join(map(str, a.shape))}>")
         elif isinstance(a, (bytes, bytearray)):
             parts.append(f"<{len(a)} bytes>")
-        elif position < 2 and _int(a) is not None and _ENUM_CALLS.match(name) and a in _enum_names():
-            parts.append(enum_name(a))
         else:
-            parts.append(repr(a))
+            parts.append(_enum_literal(name, position, a).removeprefix("gl."))
     text = f"{name}({', '.join(parts)})"
     return text if len(text) <= limit else text[: limit - 3] + "..."
 

@@ -89,6 +89,22 @@ def test_a_difference_in_stencil_alone(pool, tmp_path):
     assert (result.point.difference.colour, result.point.difference.stencil) == (0, 6)
 
 
+def test_a_gl_error_read_only_later(pool, tmp_path):
+    """softpipe's cube maps stop at 4096 (GL_INVALID_VALUE for 1024 at level 3), llvmpipe takes the
+    size but cannot lay out the whole chain (GL_OUT_OF_MEMORY): the glTexImage2D is found, not the
+    glGetError four calls later that first shows it."""
+    _need(pool, "llvmpipe", "softpipe")
+    calls = [("glClear", (CLEAR_ALL,)), ("glColor3f", (1.0, 0.0, 0.0)),
+             ("glTexImage2D", (0x8515, 3, 0x1908, 1024, 1024, 0, 0x1908, 0x1401, None)),
+             ("glColor3f", (0.0, 1.0, 0.0)), ("glMatrixMode", (GL_MODELVIEW,)), ("glLoadIdentity", ()),
+             ("glGetError", ()), ("glGetError", ())]
+    result = bisect.bisect(pool, _save(tmp_path, calls), "llvmpipe", "softpipe")
+    assert result.index == 2
+    row = result.point.difference.output
+    assert (row["test"]["value"], row["ref"]["value"]) == (0x0505, 0x0501)
+    assert result.groups == ["texture"]
+
+
 def test_engines_that_never_differ(pool, tmp_path):
     _need(pool, "llvmpipe", "softpipe")
     path = _save(tmp_path, _pixel_space() + ALIGNED + [("glEnd", ()), ("glGetError", ())])
