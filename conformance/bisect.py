@@ -27,6 +27,7 @@ groups the call touches (STATE_GROUPS, call_groups), and the values that differ 
 from __future__ import annotations
 
 import json
+import os
 import re
 import tempfile
 from concurrent.futures import Future
@@ -604,16 +605,24 @@ def write_outputs(result: Result, out: Path) -> dict[str, str]:
             depth = np.minimum(np.abs(test_depth.astype(np.int64) - ref_depth.astype(np.int64)), 255)
             files["depth_diff"] = str(report.save_png(report.diff_heatmap(depth.astype(np.uint8)),
                                                       out / "depth-diff.png", factor))
-    summary = {"engine": result.engine, "against": result.against, "calls": len(result.trace.calls),
-               "replays": result.replays, "index": result.index,
-               "call": call_text(*result.trace.calls[result.index]) if result.index is not None and
-               result.index >= 0 else None,
-               "difference": result.point.difference.describe(result.engine, result.against)
-               if result.point else None,
-               "state": result.state, "groups": result.groups, "images": files}
-    (out / "bisect.json").write_text(json.dumps(summary, indent=1, default=str))
+    (out / "bisect.json").write_text(json.dumps(summary(result, files), indent=1, default=str))
     files["json"] = str(out / "bisect.json")
     return files
+
+
+def summary(result: Result, files: dict[str, str], relative_to: Path | None = None) -> dict:
+    """The result as bisect.json holds it (file paths relative to `relative_to` when given)."""
+    def rel(path: str) -> str:
+        return os.path.relpath(path, relative_to) if relative_to else path
+
+    index = result.index
+    return {"engine": result.engine, "against": result.against, "calls": len(result.trace.calls),
+            "replays": result.replays, "index": index,
+            "call": call_text(*result.trace.calls[index]) if index is not None and index >= 0 else None,
+            "difference": result.point.difference.describe(result.engine, result.against) if result.point else None,
+            "groups": result.groups, "state_queried": len(result.state),
+            "state": [row for row in result.state if not row["equal"]],       # the values that differ
+            "images": {kind: rel(path) for kind, path in files.items() if kind != "json"}}
 
 
 def main(args) -> int:
@@ -643,11 +652,40 @@ def main(args) -> int:
     return 1
 
 
-def command(trace_path: str, engine: str = "softrender", against: str = "llvmpipe", colour: int = 0,
-            depth: int = 0, ignore: tuple[str, ...] = ()) -> str:
+def scene_tolerance(scene) -> tuple[Tolerance, tuple[str, ...]]:
+    """Agreement as a scene's default pass rule sees it: channel differences of 1 (the rule counts
+    only larger ones), the rule's depth difference, depth left out where the scene does not compare
+    it; and the buffers left out, by name."""
+    ignore = () if scene.compare_depth else ("depth",)
+    depth = int(scene.rule.get("depth_max_diff", 0)) if scene.compare_depth else 0
+    buffers = Tolerance().buffers & ~sum(BUFFER_BITS[b] for b in ignore)
+    return Tolerance(1, depth, buffers), ignore
+
+
+def command(trace_path: str, engine: str = "softrender", against: str = "llvmpipe",
+            tolerance: Tolerance = Tolerance(), ignore: tuple[str, ...] = ()) -> str:
     """The command line that bisects a trace with these settings (what a report shows)."""
     words = ["python -m conformance bisect", str(trace_path)]
     words += [f"--engine {engine}"] * (engine != "softrender") + [f"--against {against}"] * (against != "llvmpipe")
-    words += [f"--tolerance {colour}"] * bool(colour) + [f"--depth-tolerance {depth}"] * bool(depth)
+    words += [f"--tolerance {tolerance.colour}"] * bool(tolerance.colour)
+    words += [f"--depth-tolerance {tolerance.depth}"] * bool(tolerance.depth)
     words += [f"--ignore {buffer}" for buffer in ignore]
     return " ".join(words)
+
+
+def bisect_failing(results, pool, out_dir: Path, checkpoints: int = DEFAULT_CHECKPOINTS) -> None:
+    """For each failing scene whose engines both rendered, the bisect result (`result.bisect`: the
+    call, the difference, the differing state and the images under out_dir/bisect/SCENE/)."""
+    for scene_result in results:
+        runs = [scene_result.runs.get(e) for e in (scene_result.test_engine, scene_result.reference)]
+        if scene_result.passed or scene_result.trace_path is None or not all(r is not None and r.ok for r in runs):
+            continue
+        tolerance, _ = scene_tolerance(scene_result.scene)
+        try:
+            found = bisect(pool, scene_result.trace_path, scene_result.test_engine, scene_result.reference,
+                           tolerance, checkpoints)
+        except Exception as exc:           # the matrix's report must not be lost to one scene
+            scene_result.bisect = {"error": f"{type(exc).__name__}: {exc}"}
+            continue
+        scene_result.bisect = summary(found, write_outputs(found, Path(out_dir) / "bisect" / scene_result.name)
+                                      if found.cut else {}, Path(out_dir))

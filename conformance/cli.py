@@ -39,6 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--bisect", action="store_true",
+                     help="for each failing scene, find the first call where the engines part (into the report)")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -189,6 +191,9 @@ def cmd_run(args) -> int:
     with runner.open_pool(engines, args.timeout) as pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
                                     progress=not args.no_progress)
+        if args.bisect:
+            from .bisect import bisect_failing
+            bisect_failing(results, pool, out)
     elapsed = time.perf_counter() - started
     data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1),
                                               "command": " ".join(["python -m conformance"] + sys.argv[1:])})

@@ -176,6 +176,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "images": images or {},
         "twin": _twin_summary(result),
         "bisect": bisect_command(result, "."),
+        "bisect_result": result.bisect,
     }
 
 
@@ -185,13 +186,31 @@ def bisect_command(result: SceneResult, out_dir: str = "report") -> str | None:
     rule's depth difference agree; depth left out where the scene does not compare it)."""
     if result.passed or result.trace_path is None:
         return None
-    from .bisect import command
+    from .bisect import command, scene_tolerance
 
-    scene = result.scene
-    depth = int(scene.rule.get("depth_max_diff", 0)) if scene.compare_depth else 0
     trace = f"{out_dir}/traces/{result.name}.jsonl" if out_dir != "." else f"traces/{result.name}.jsonl"
-    return command(trace, result.test_engine, result.reference, colour=1, depth=depth,
-                   ignore=() if scene.compare_depth else ("depth",))
+    return command(trace, result.test_engine, result.reference, *scene_tolerance(result.scene))
+
+
+def _bisect_html(result: SceneResult, out_dir: str) -> str:
+    """Where a failing scene's engines part: the bisect command, and its result under run --bisect."""
+    found = result.bisect
+    text = (f"<p>Where it starts: <code>{_e(bisect_command(result, out_dir))}</code> prints the first call "
+            f"after which {_e(result.test_engine)} and {_e(result.reference)} differ and the state the call "
+            "touches, and writes both images at that call.</p>")
+    if not found:
+        return text
+    if found.get("error"):
+        return text + f"<p>Bisect failed: {_e(found['error'])}</p>"
+    if found.get("index") is None:
+        return text + "<p>Bisect: the engines never differ at the cuts it looked at (the default rule's tolerances).</p>"
+    rows = "".join(f"<li><code>{_e(r['query'])}</code>: {_e(result.test_engine)} {_e(r['test'])}, "
+                   f"{_e(result.reference)} {_e(r['ref'])}</li>" for r in found.get("state", []) if not r["equal"])
+    figures = "".join(f'<figure><img class="px" src="{_e(path)}" alt="{_e(kind)}"><figcaption>{_e(kind)} at the call'
+                      f"</figcaption></figure>" for kind, path in found.get("images", {}).items())
+    return (text + f"<p>First divergent call: <b>#{found['index']} <code>{_e(found['call'])}</code></b>; after it "
+            f"{_e(found['difference'])} ({found['replays']} prefix replays).</p>"
+            + (f"<ul>{rows}</ul>" if rows else "") + (f'<div class="images">{figures}</div>' if figures else ""))
 
 
 def _twin_summary(result: SceneResult) -> dict | None:
@@ -437,9 +456,7 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
                      f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
     if not result.passed and result.trace_path:
-        parts.append(f"<p>Where it starts: <code>{_e(bisect_command(result, out_dir))}</code> prints the first "
-                     f"call after which {_e(result.test_engine)} and {_e(result.reference)} differ and the state "
-                     "the call touches, and writes both images at that call.</p>")
+        parts.append(_bisect_html(result, out_dir))
     parts.append(_render_mode_html(result))
     parts.append(_outputs_html(result))
     for run in result.runs.values():

@@ -76,6 +76,8 @@ class SceneResult:
     # the scene's twin (Scene.twin) drawn by the engine under test: its metrics against the
     # reference's picture of the scene and its timing (render_twins)
     twin: dict | None = None
+    # where the engine under test and the reference part (conformance.bisect.bisect_failing: run --bisect)
+    bisect: dict | None = None
 
     @property
     def verdict(self) -> str:

@@ -216,3 +216,25 @@ def test_report_shows_the_bisect_command_for_a_failing_scene():
     expected = "python -m conformance bisect traces/broken.jsonl --tolerance 1 --depth-tolerance 2"
     assert report.scene_summary(result)["bisect"] == expected
     assert "bisect out/traces/broken.jsonl --tolerance 1" in report._scene_html(result, {}, "out")
+
+
+def test_run_bisect_fills_in_failing_scenes(pool, tmp_path):
+    """`run --bisect`: a failing scene (softpipe in the engine's place, the half-pixel quad) gets its
+    bisect result, images under the report's bisect/ folder, shown on its section of the page."""
+    _need(pool, "llvmpipe", "softpipe")
+    from conformance import report
+    from conformance.runner import EngineRun, SceneResult
+    from conformance.scenes import DEFAULT_RULE, Scene
+
+    calls = _pixel_space() + ALIGNED + HALF_PIXEL + [("glEnd", ()), ("glGetError", ())]
+    (tmp_path / "traces").mkdir()
+    path = _save(tmp_path / "traces", calls, "half_pixel")
+    scene = Scene("half_pixel", "t", lambda gl, glu, glut: None, 16, 16, dict(DEFAULT_RULE), "", True, "")
+    result = SceneResult(scene, path, test_engine="softpipe")
+    for engine in ("softpipe", "llvmpipe"):
+        result.runs[engine] = EngineRun(engine, True)
+    bisect.bisect_failing([result], pool, tmp_path)
+    found = result.bisect
+    assert found["index"] == len(calls) - 3 and found["images"]["diff"] == "bisect/half_pixel/diff.png"
+    assert (tmp_path / found["images"]["softpipe"]).exists()
+    assert "First divergent call: <b>#" in report._scene_html(result, {}, str(tmp_path))
