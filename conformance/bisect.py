@@ -29,6 +29,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import sys
 import tempfile
 from concurrent.futures import Future
 from dataclasses import dataclass, field
@@ -84,6 +85,8 @@ def prefix_trace(trace: Trace, k: int, blocks: list[tuple[bool, bool]], tail: li
 
 def spread(cuts: list[int], count: int) -> list[int]:
     """`count` of `cuts` (sorted) evenly spaced, the last included (all when there are fewer)."""
+    if count <= 0:
+        return []
     if len(cuts) <= count:
         return list(cuts)
     step = len(cuts) / count
@@ -174,6 +177,10 @@ def compare_state(test: tuple, ref: tuple, test_outputs: list, ref_outputs: list
     return diff
 
 
+class NotDeterministic(RuntimeError):
+    """A prefix that differed on one replay agreed on another."""
+
+
 @dataclass
 class Point:
     """One cut as both engines left it."""
@@ -209,7 +216,8 @@ class Bisector:
                  timeout_s: float = TIMEOUT_S):
         self.pool, self.trace, self.engine, self.against = pool, trace, engine, against
         self.work_dir, self.tolerance = Path(work_dir), tolerance
-        self.checkpoints, self.timeout_s = max(1, checkpoints), timeout_s
+        # at least one mid-replay read besides the end, or a round could not narrow the window
+        self.checkpoints, self.timeout_s = max(2, checkpoints), timeout_s
         self.blocks = open_blocks(trace.calls)
         self.cleared = cleared_buffers(trace.calls)
         # a new context's buffers are undefined (engines differ there): the search starts after call 0
@@ -282,8 +290,8 @@ class Bisector:
                 if hi_point is None:         # the whole trace, every checkpoint: no difference
                     result.replays, result.checked = self.replays, len(self.checked)
                     return result
-                raise RuntimeError(f"cut {hi} differed once and not on a second replay: "
-                                   "an engine is not deterministic")
+                raise NotDeterministic(f"cut {hi} differed once and not on a second replay: "
+                                       "an engine is not deterministic")
             hi_point = points[found]
             hi = hi_point.cut
             lo = points[found - 1].cut if found else lo
@@ -558,7 +566,7 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
         never = [name for name, bit in (("colour", GL_COLOR_BUFFER_BIT), ("depth", GL_DEPTH_BUFFER_BIT),
                                          ("stencil", GL_STENCIL_BUFFER_BIT)) if not cleared_buffers(trace.calls)[-1] & bit]
         return [f"{trace_path}: {engine} and {against} never differ: at {looked} outside glBegin/glEnd and list "
-                f"compiles ({n} calls, {result.replays} replays each), colour, depth and stencil within the "
+                f"compiles ({n} calls, {result.replays} replay{"s" if result.replays != 1 else ""} each), colour, depth and stencil within the "
                 f"tolerance and errors and query results equal"
                 + (f" ({' and '.join(never)} not compared: the trace never clears it)" if never else "")]
     difference = result.point.difference.describe(engine, against)
@@ -632,8 +640,8 @@ def main(args) -> int:
 
     if args.engine == args.against:
         raise UsageError("--engine and --against name the same engine")
-    if min(args.tolerance, args.depth_tolerance) < 0 or args.checkpoints < 1:
-        raise UsageError("tolerances must not be negative and --checkpoints must be at least 1")
+    if min(args.tolerance, args.depth_tolerance) < 0 or args.checkpoints < 2:
+        raise UsageError("tolerances must not be negative and --checkpoints must be at least 2")
     ignored = sum(BUFFER_BITS[b] for b in set(args.ignore))
     tolerance = Tolerance(args.tolerance, args.depth_tolerance, Tolerance().buffers & ~ignored)
     path = Path(args.trace)
@@ -642,7 +650,11 @@ def main(args) -> int:
     except TraceError as exc:
         raise UsageError(str(exc)) from None
     with EnginePool([args.engine, args.against], timeout_s=args.timeout) as pool:
-        result = bisect(pool, path, args.engine, args.against, tolerance, args.checkpoints, args.timeout)
+        try:
+            result = bisect(pool, path, args.engine, args.against, tolerance, args.checkpoints, args.timeout)
+        except NotDeterministic as exc:
+            print(f"error: {path}: {exc}", file=sys.stderr)
+            return 1
     for line in report_lines(result, path):
         print(line)
     if result.cut is None:

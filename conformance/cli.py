@@ -102,7 +102,7 @@ def add_bisect_parser(sub) -> None:
     bisect.add_argument("--ignore", action="append", default=[], choices=("colour", "depth", "stencil"),
                         help="leave a buffer out of the comparison (repeatable)")
     bisect.add_argument("--checkpoints", type=int, default=DEFAULT_CHECKPOINTS, metavar="K",
-                        help="framebuffer reads per replay while narrowing the window (default 16)")
+                        help="framebuffer reads per replay while narrowing the window, at least 2 (default 16)")
     bisect.add_argument("--out", default="bisect", help="directory for the PNGs and bisect.json (default ./bisect)")
     bisect.add_argument("--timeout", type=float, default=TIMEOUT_S, help="seconds one prefix replay may take")
 
