@@ -566,7 +566,7 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
         never = [name for name, bit in (("colour", GL_COLOR_BUFFER_BIT), ("depth", GL_DEPTH_BUFFER_BIT),
                                          ("stencil", GL_STENCIL_BUFFER_BIT)) if not cleared_buffers(trace.calls)[-1] & bit]
         return [f"{trace_path}: {engine} and {against} never differ: at {looked} outside glBegin/glEnd and list "
-                f"compiles ({n} calls, {result.replays} replay{"s" if result.replays != 1 else ""} each), colour, depth and stencil within the "
+                f"compiles ({n} calls, {result.replays} replay{'s' if result.replays != 1 else ''} each), colour, depth and stencil within the "
                 f"tolerance and errors and query results equal"
                 + (f" ({' and '.join(never)} not compared: the trace never clears it)" if never else "")]
     difference = result.point.difference.describe(engine, against)
