@@ -563,12 +563,13 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
     if result.cut is None:
         looked = ("every cut" if result.checked >= result.cuts else
                   f"{result.checked} of the {result.cuts} cuts")
-        never = [name for name, bit in (("colour", GL_COLOR_BUFFER_BIT), ("depth", GL_DEPTH_BUFFER_BIT),
-                                         ("stencil", GL_STENCIL_BUFFER_BIT)) if not cleared_buffers(trace.calls)[-1] & bit]
+        cleared = cleared_buffers(trace.calls)[-1]
+        never = [name for name, bit in BUFFER_BITS.items() if not cleared & bit]
+        replays = f"{result.replays} replay{'s' if result.replays != 1 else ''} each"
         return [f"{trace_path}: {engine} and {against} never differ: at {looked} outside glBegin/glEnd and list "
-                f"compiles ({n} calls, {result.replays} replay{'s' if result.replays != 1 else ''} each), colour, depth and stencil within the "
-                f"tolerance and errors and query results equal"
-                + (f" ({' and '.join(never)} not compared: the trace never clears it)" if never else "")]
+                f"compiles ({n} calls, {replays}), colour, depth and stencil within the tolerance and errors and "
+                "query results equal" + (f" ({' and '.join(never)} not compared: the trace never clears it)"
+                                         if never else "")]
     difference = result.point.difference.describe(engine, against)
     if result.cut == 0:
         return [f"{trace_path}: the trace has no calls"]

@@ -203,11 +203,13 @@ def _bisect_html(result: SceneResult, out_dir: str) -> str:
     if found.get("error"):
         return text + f"<p>Bisect failed: {_e(found['error'])}</p>"
     if found.get("index") is None:
-        return text + "<p>Bisect: the engines never differ at the cuts it looked at (the default rule's tolerances).</p>"
+        return text + ("<p>Bisect: the engines never differ at the cuts it looked at (with the default rule's "
+                       "tolerances).</p>")
     rows = "".join(f"<li><code>{_e(r['query'])}</code>: {_e(result.test_engine)} {_e(r['test'])}, "
                    f"{_e(result.reference)} {_e(r['ref'])}</li>" for r in found.get("state", []) if not r["equal"])
-    figures = "".join(f'<figure><img class="px" src="{_e(path)}" alt="{_e(kind)}"><figcaption>{_e(kind)} at the call'
-                      f"</figcaption></figure>" for kind, path in found.get("images", {}).items())
+    figures = "".join(f'<figure><img class="px" src="{_e(path)}" alt="{_e(kind)}">'
+                      f"<figcaption>{_e(kind)} at the call</figcaption></figure>"
+                      for kind, path in found.get("images", {}).items())
     return (text + f"<p>First divergent call: <b>#{found['index']} <code>{_e(found['call'])}</code></b>; after it "
             f"{_e(found['difference'])} ({found['replays']} prefix replays).</p>"
             + (f"<ul>{rows}</ul>" if rows else "") + (f'<div class="images">{figures}</div>' if figures else ""))
