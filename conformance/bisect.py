@@ -250,14 +250,14 @@ class Bisector:
 
     def points(self, k: int, checkpoints: list[int] = ()) -> list[Point]:
         """The state at each checkpoint and at cut k (the last point), compared. A replay that
-        fails on one engine only (a crash, an exception outside any call) differs at cut k."""
+        fails on one engine only (a crash, an exception outside any call) differs at cut k, and
+        says nothing about its checkpoints: it gives only that point."""
         (test, test_snaps), (ref, ref_snaps), marks = self.replay(k, checkpoints)
         if not (test.ok and ref.ok):
             same = not test.ok and not ref.ok and test.failure == ref.failure
             failed = "; ".join(f"{r.engine} failed ({r.failure}): {(r.error or '').strip().splitlines()[-1][:200]}"
                                for r in (test, ref) if not r.ok)
-            return [Point(c, Difference()) for c in checkpoints] + \
-                [Point(k, Difference() if same else Difference(failure=failed))]
+            return [Point(k, Difference() if same else Difference(failure=failed))]
         out = []
         for j, mark in enumerate(marks):
             terminal = j == len(marks) - 1
@@ -295,6 +295,8 @@ class Bisector:
             hi_point = points[found]
             hi = hi_point.cut
             lo = points[found - 1].cut if found else lo
+            if hi_point.difference.failure:      # no checkpoints from a failed replay: bisect by ends
+                break
         if lo > 0:
             lo_point = self.at(lo)
             if lo_point.difference:
@@ -571,15 +573,13 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
                 "query results equal" + (f" ({' and '.join(never)} not compared: the trace never clears it)"
                                          if never else "")]
     difference = result.point.difference.describe(engine, against)
-    if result.cut == 0:
-        return [f"{trace_path}: the trace has no calls"]
     index = result.index
     name, args = trace.calls[index]
     line = line_numbers(trace_path)[index]
     lines = [f"{trace_path}:{line}: first divergent call #{index} {call_text(name, args)}"]
     blocks = open_blocks(trace.calls)
     begin, compiling = blocks[index + 1]
-    if begin or name == "glEnd":
+    if begin or (name == "glEnd" and blocks[index][0]):
         start = max(i for i in range(index + 1) if trace.calls[i][0] == "glBegin" and not blocks[i][0])
         lines.append(f"  inside the glBegin/glEnd of call #{start}" +
                      (" (the prefix is closed with glEnd after it)" if begin else ""))
