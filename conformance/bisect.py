@@ -177,8 +177,9 @@ def compare_state(test: tuple, ref: tuple, test_outputs: list, ref_outputs: list
     return diff
 
 
-class NotDeterministic(RuntimeError):
-    """A prefix that differed on one replay agreed on another."""
+class Inconclusive(RuntimeError):
+    """The search cannot go on: a prefix that differed on one replay agreed on another, or a
+    replay ran past the timeout (a hang, or a first replay still compiling kernels)."""
 
 
 @dataclass
@@ -253,6 +254,10 @@ class Bisector:
         fails on one engine only (a crash, an exception outside any call) differs at cut k, and
         says nothing about its checkpoints: it gives only that point."""
         (test, test_snaps), (ref, ref_snaps), marks = self.replay(k, checkpoints)
+        for run in (test, ref):
+            if run.failure == "timeout":
+                raise Inconclusive(f"{run.engine} ran past the {self.timeout_s:g} s timeout replaying the first {k} "
+                                   "calls (raise --timeout: a first replay compiles kernels)")
         if not (test.ok and ref.ok):
             same = not test.ok and not ref.ok and test.failure == ref.failure
             failed = "; ".join(f"{r.engine} failed ({r.failure}): {(r.error or '').strip().splitlines()[-1][:200]}"
@@ -290,7 +295,7 @@ class Bisector:
                 if hi_point is None:         # the whole trace, every checkpoint: no difference
                     result.replays, result.checked = self.replays, len(self.checked)
                     return result
-                raise NotDeterministic(f"cut {hi} differed once and not on a second replay: "
+                raise Inconclusive(f"cut {hi} differed once and not on a second replay: "
                                        "an engine is not deterministic")
             hi_point = points[found]
             hi = hi_point.cut
@@ -653,7 +658,7 @@ def main(args) -> int:
     with EnginePool([args.engine, args.against], timeout_s=args.timeout) as pool:
         try:
             result = bisect(pool, path, args.engine, args.against, tolerance, args.checkpoints, args.timeout)
-        except NotDeterministic as exc:
+        except Inconclusive as exc:
             print(f"error: {path}: {exc}", file=sys.stderr)
             return 1
     for line in report_lines(result, path):
