@@ -205,6 +205,7 @@ class Result:
     cuts: int = 0                          # cuts outside glBegin/glEnd and list compiles
     state: list[dict] = field(default_factory=list)    # the queried state after the call
     groups: list[str] = field(default_factory=list)
+    state_error: str | None = None         # why the state could not be read
 
     @property
     def index(self) -> int | None:
@@ -339,6 +340,7 @@ class Bisector:
         tail = [("glGetError", ())] + [(call, qargs) for _, call, qargs, _ in queries]
         (test, _), (ref, _), _ = self.replay(result.cut, tail=tail)
         if not (test.ok and ref.ok):
+            result.state_error = "; ".join(f"{r.engine} failed ({r.failure})" for r in (test, ref) if not r.ok)
             return
         first = len(prefix_trace(self.trace, result.cut, self.blocks).calls) + 1
         answers = {}
@@ -593,7 +595,9 @@ def report_lines(result: Result, trace_path: Path) -> list[str]:
         lines.append(f"  inside the display list compiled from call #{start} (closed with glEndList after it)")
     lines.append(f"  after it: {difference}")
     lines.append(f"  before it the engines agree; {result.replays} prefix replays each, of {n} calls")
-    if result.groups:
+    if result.state_error:
+        lines.append(f"  state after it ({', '.join(result.groups)}) not read: {result.state_error}")
+    elif result.groups:
         differing = [row for row in result.state if not row["equal"]]
         lines.append(f"  state after it ({', '.join(result.groups)}): {len(differing)} of {len(result.state)} "
                      f"queried values differ")
@@ -666,7 +670,8 @@ def main(args) -> int:
     if result.cut is None:
         return 0
     files = write_outputs(result, Path(args.out))
-    print(f"  images: {', '.join(files[k] for k in files if k != 'json')}; summary: {files['json']}")
+    images = [files[k] for k in files if k != "json"]
+    print(f"  images: {', '.join(images)}; summary: {files['json']}" if images else f"  summary: {files['json']}")
     return 1
 
 
