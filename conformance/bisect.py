@@ -10,16 +10,17 @@ A prefix is replayed as a trace of its own in the pool's workers, both engines a
 cut inside glBegin/glEnd or a display-list compile is closed there (glEnd, glEndList), then read.
 The search goes in rounds: a replay reads the framebuffer (engines.snapshot) at up to
 `checkpoints` evenly spaced cuts of the window that are outside any glBegin/glEnd or list compile,
-and the window becomes the gap before the first cut that differs, so each round divides it by
-about that many replays' worth. Records accumulate (a query's differing answer stays in every
+and the window becomes the gap before the first cut that differs: each round divides it by about
+that many. Records accumulate (a query's differing answer stays in every
 longer prefix's records), but a picture can be overdrawn or cleared: a difference that appears
 and is hidden again between two checkpoints of the first round is not seen; one that something
 later hides is found as long as a checkpoint falls between (with --checkpoints at least the
 trace's length the first round checks every cut). A mid-replay read cannot see the pending GL
 error without taking it away from the trace, so the last steps replay each candidate prefix to its
 end, where the replay's own final glGetError shows it: a binary search over the calls left in the
-window, the block's calls one by one (the vertex that completes a differing triangle), or, where
-the difference was only a pending error, the calls since the trace's last glGetError.
+window (a glBegin/glEnd's vertices: the one that completes a differing triangle) or, where the
+difference at its start was only a pending error, over the calls since the trace's last glGetError.
+A buffer is compared once the trace has cleared it (a new context's contents are undefined).
 
 At the call found, both engines replay the prefix again followed by the glGet queries of the state
 groups the call touches (STATE_GROUPS, call_groups), and the values that differ are printed.
