@@ -89,6 +89,15 @@ def test_a_difference_in_stencil_alone(pool, tmp_path):
     assert (result.point.difference.colour, result.point.difference.stencil) == (0, 6)
 
 
+def test_a_display_list_differs_where_it_is_called(pool, tmp_path):
+    """Cuts inside the list's compile are not taken (nothing is drawn there): the glCallList is found."""
+    _need(pool, "llvmpipe", "softpipe")
+    calls = _pixel_space() + [("glNewList", (1, 0x1300)), *ALIGNED[8:], *HALF_PIXEL, ("glEnd", ()),
+                              ("glEndList", ()), ("glGetError", ()), ("glCallList", (1,)), ("glGetError", ())]
+    result = bisect.bisect(pool, _save(tmp_path, calls), "llvmpipe", "softpipe")
+    assert calls[result.index] == ("glCallList", (1,)) and result.point.difference.colour == 6
+
+
 def test_a_gl_error_read_only_later(pool, tmp_path):
     """softpipe's cube maps stop at 4096 (GL_INVALID_VALUE for 1024 at level 3), llvmpipe takes the
     size but cannot lay out the whole chain (GL_OUT_OF_MEMORY): the glTexImage2D is found, not the
