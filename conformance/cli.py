@@ -1,4 +1,4 @@
-"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | list``.
+"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | bisect | list``.
 
 Exit status: 0 success; 1 a scene failed (run) or the engine failed (replay); 2 bad usage or a
 damaged trace file.
@@ -39,6 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--bisect", action="store_true",
+                     help="for each failing scene, find the first call where the engines part (into the report)")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -81,8 +83,28 @@ def build_parser() -> argparse.ArgumentParser:
     fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                       help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
 
+    add_bisect_parser(sub)
     sub.add_parser("list", help="list the scenes by feature")
     return parser
+
+
+def add_bisect_parser(sub) -> None:
+    from .bisect import DEFAULT_CHECKPOINTS, TIMEOUT_S
+
+    bisect = sub.add_parser("bisect", help="find the first call after which two engines differ")
+    bisect.add_argument("trace", help="a .jsonl trace file")
+    bisect.add_argument("--engine", default="softrender", choices=ENGINE_CHOICES, help="default softrender")
+    bisect.add_argument("--against", default="llvmpipe", choices=ENGINE_CHOICES, help="default llvmpipe")
+    bisect.add_argument("--tolerance", type=int, default=0,
+                        help="colour channel differences up to this count as agreement (default 0)")
+    bisect.add_argument("--depth-tolerance", type=int, default=0, metavar="UNITS",
+                        help="depth differences (24-bit units) up to this count as agreement (default 0)")
+    bisect.add_argument("--ignore", action="append", default=[], choices=("colour", "depth", "stencil"),
+                        help="leave a buffer out of the comparison (repeatable)")
+    bisect.add_argument("--checkpoints", type=int, default=DEFAULT_CHECKPOINTS, metavar="K",
+                        help="framebuffer reads per replay while narrowing the window, at least 2 (default 16)")
+    bisect.add_argument("--out", default="bisect", help="directory for the PNGs and bisect.json (default ./bisect)")
+    bisect.add_argument("--timeout", type=float, default=TIMEOUT_S, help="seconds one prefix replay may take")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -100,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
             return bench.main(args)
         if args.command == "fuzz":
             return cmd_fuzz(args)
+        if args.command == "bisect":
+            from . import bisect
+            return bisect.main(args)
         if args.command == "list":
             return cmd_list(args)
     except UsageError as exc:
@@ -166,6 +191,9 @@ def cmd_run(args) -> int:
     with runner.open_pool(engines, args.timeout, runner.matrix_workers()) as pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
                                     progress=not args.no_progress)
+        if args.bisect:
+            from .bisect import bisect_failing
+            bisect_failing(results, pool, out)
     elapsed = time.perf_counter() - started
     data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1),
                                               "command": " ".join(["python -m conformance"] + sys.argv[1:])})
