@@ -39,6 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--cluster", default=None, metavar="ADDRESS",
+                     help="render on the Dask scheduler at ADDRESS (tcp://host:8786) instead of local workers")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -162,12 +164,17 @@ def cmd_run(args) -> int:
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     engines = runner.pool_engines(test_engine)
-    print(f"{len(scenes)} scenes on {', '.join(engines)} -> {out}/index.html", file=sys.stderr)
-    with runner.open_pool(engines, args.timeout) as pool:
+    where = f" (cluster {args.cluster})" if args.cluster else ""
+    print(f"{len(scenes)} scenes on {', '.join(engines)}{where} -> {out}/index.html", file=sys.stderr)
+    try:
+        pool = runner.open_pool(engines, args.timeout, args.cluster)
+    except (OSError, RuntimeError) as exc:      # no scheduler there, or Dask missing
+        raise UsageError(f"cannot use the cluster at {args.cluster}: {exc}") from None
+    with pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
                                     progress=not args.no_progress)
     elapsed = time.perf_counter() - started
-    data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1),
+    data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1), "cluster": args.cluster,
                                               "command": " ".join(["python -m conformance"] + sys.argv[1:])})
     mesa = data["mesa"]
     print(f"reference: {mesa.get('renderer')}, Mesa {mesa.get('version')}")

@@ -110,7 +110,11 @@ def pool_engines(test_engine: str = TEST_ENGINE) -> list[str]:
     return list(dict.fromkeys([test_engine, REFERENCE, SECOND]))
 
 
-def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S):
+def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S, cluster: str | None = None):
+    """The local worker pool, or with `cluster` (a Dask scheduler's address) the cluster's."""
+    if cluster:
+        from .cluster import ClusterPool
+        return ClusterPool(cluster, list(engines), timeout_s=timeout_s)
     from .pool import EnginePool
     return EnginePool(list(engines), timeout_s=timeout_s)
 
@@ -278,7 +282,9 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
             if on_result:
                 on_result(result)
 
-    executors = {e: ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"render-{e}") for e in engines}
+    # A local pool takes one render per engine at a time; a cluster (conformance/cluster.py) many.
+    jobs = getattr(pool, "jobs_per_engine", 1)
+    executors = {e: ThreadPoolExecutor(max_workers=jobs, thread_name_prefix=f"render-{e}") for e in engines}
     futures: list[Future] = []
     try:
         for scene in to_render:

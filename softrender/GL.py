@@ -17,8 +17,8 @@ from . import pixel_pack
 from . import pixel_path
 from .constants import *  # noqa: F401,F403 - the GL enumerants are part of this module's API
 from . import constants as C
-from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_STACK_OVERFLOW,
-                     GL_STACK_UNDERFLOW, GLError)
+from .errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY,
+                     GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, GLError)
 from .pipeline.assemble import DRAW_MODES
 from . import arguments as _arguments
 from .state import queries, transform
@@ -986,6 +986,11 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
     shape = pixel_pack.result_shape(format, type, width, height)      # ValueError, as PyOpenGL
     if dtype is None:
         raise KeyError("GL_FIXED")
+    # PyOpenGL's array, and for bytes its copy: one this process cannot hold is GL_OUT_OF_MEMORY
+    # (allocated lazily, it would be filled and copied into an out-of-memory kill)
+    if np.prod(shape, dtype=np.float64) * np.dtype(dtype).itemsize * (1 + (type == C.GL_UNSIGNED_BYTE)) > \
+            _base.available_memory():
+        return _error(ctx, GL_OUT_OF_MEMORY, glReadPixels, args)
     values = np.zeros(shape, dtype=dtype)
     if not _outside(ctx, glReadPixels, args):
         pixel_path.flush_bitmaps(ctx)
@@ -995,9 +1000,23 @@ def glReadPixels(x, y, width, height, format, type, pixels=None):
         if code is not None:
             _error(ctx, code, glReadPixels, args)
         else:
-            values = pixel_pack.pack(ctx.framebuffer, int(x), int(y), width, height, format,
-                                     type, ctx.state.pixel_transfer).reshape(shape)
+            values = _read_inside(ctx, values, int(x), int(y), width, height, format, type)
     return values.tobytes() if type == C.GL_UNSIGNED_BYTE else values
+
+
+def _read_inside(ctx, values, x, y, width, height, format, type):
+    """The read into PyOpenGL's zeroed array `values`: Mesa clips the rectangle to the framebuffer
+    and leaves the rest unwritten, so only the part inside is packed (a huge rectangle costs no
+    more than the framebuffer)."""
+    fb, transfer = ctx.framebuffer, ctx.state.pixel_transfer
+    x0, y0, x1, y1 = fb.clip(x, y, width, height)
+    if (x0, y0, x1, y1) == (x, y, x + width, y + height) or type == C.GL_BITMAP:
+        return pixel_pack.pack(fb, x, y, width, height, format, type, transfer).reshape(values.shape)
+    if x0 < x1 and y0 < y1:
+        part = pixel_pack.pack(fb, x0, y0, x1 - x0, y1 - y0, format, type, transfer)
+        rows = values.reshape(height, width, -1)        # GL's rows, bottom-up
+        rows[y0 - y:y1 - y, x0 - x:x1 - x] = part.reshape(y1 - y0, x1 - x0, -1)
+    return values
 
 
 # glPixelTransfer: pname -> (field of state.pixel_transfer, stored as Mesa stores it)

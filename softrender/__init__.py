@@ -15,8 +15,8 @@ ERROR_CHECKING = True
 # a numpy array of another dtype) raises OpenGL.error.CopyError instead.
 ERROR_ON_COPY = False
 
-from .errors import GLError  # noqa: E402
+from .errors import EngineError, GLError  # noqa: E402
 from .context import Context, current_context  # noqa: E402
 from . import GL, GLU, GLUT  # noqa: E402
 
-__all__ = ["Context", "current_context", "GLError", "GL", "GLU", "GLUT", "ERROR_CHECKING"]
+__all__ = ["Context", "current_context", "EngineError", "GLError", "GL", "GLU", "GLUT", "ERROR_CHECKING"]

@@ -6,6 +6,7 @@ pipeline (pipeline/draw.py) when something needs the result: a state change that
 a read-back, glFinish/glFlush, or a vertex-array draw.
 """
 import struct
+import threading
 from itertools import chain
 
 import numpy as np
@@ -13,14 +14,22 @@ import numpy as np
 from . import arguments
 from . import constants as C
 from . import pixel_path
-from .errors import GL_NO_ERROR
+from .errors import GL_NO_ERROR, GL_OUT_OF_MEMORY, EngineError, GLError
 from .pipeline import draw
 from .pipeline.assemble import Primitives
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import State
 from .state.texture import enabled_units, texgen_needs_normals
 
+# The current context. PyOpenGL's is per thread. While one thread alone makes contexts current it
+# is this global (and what it publishes goes to the listeners below, so glVertex costs two calls);
+# the first make_current from another thread switches to per-thread storage for good (_threads):
+# then _current stays None, the listeners get dispatchers that read the calling thread's values,
+# and current_context() reads the thread's own.
 _current = None
+_owner = None           # the thread that made contexts current before any other did
+_threads = None         # _PerThread, once a second thread has made a context current
+_owner_values = None    # the owner's context, sink and targets at the switch
 # Functions to tell which callable receives glVertex* now (softrender.GL registers one): the
 # current context's appender between glBegin and glEnd, else `ignore_vertex`. Rebinding one name
 # at glBegin keeps the per-vertex path to two calls and two list appends.
@@ -32,11 +41,14 @@ state_listeners = []
 
 
 _published = (None, None)
+_published_sink = None
 
 
 def _publish_state(color_target, normal_target):
     global _published
-    if (color_target, normal_target) != _published:   # glBegin/glEnd pairs mostly change nothing
+    if _threads is not None:
+        _threads.targets = (color_target, normal_target)
+    elif (color_target, normal_target) != _published:   # glBegin/glEnd pairs mostly change nothing
         _published = (color_target, normal_target)
         for listener in state_listeners:
             listener(color_target, normal_target)
@@ -67,7 +79,67 @@ class FirstCallWatch:
 
 
 def current_context():
-    return _current
+    """The calling thread's current context (None when it has none)."""
+    if _threads is None:
+        return _current if threading.get_ident() == _owner else None
+    return _threads.ctx
+
+
+def _no_context(*args):
+    from .gl_base import _ctx
+    _ctx()          # raises NoContextError
+
+
+class _NoContextState:
+    """The colour and normal target of a thread with no current context: using it raises."""
+
+    def __getattr__(self, name):
+        _no_context()
+
+    def __setattr__(self, name, value):
+        _no_context()
+
+
+class _PerThread(threading.local):
+    """Each thread's current context and what it published; the thread that made contexts current
+    before the switch starts from the values it had."""
+
+    def __init__(self):
+        if threading.get_ident() == _owner:
+            self.ctx, self.sink, self.targets = _owner_values
+        else:
+            self.ctx, self.sink, self.targets = None, _no_context, (_NoContextState(),) * 2
+
+
+class _ThreadTarget:
+    """Stands for the calling thread's colour (0) or normal (1) target."""
+
+    __slots__ = ("which",)
+
+    def __init__(self, which):
+        object.__setattr__(self, "which", which)
+
+    def __getattr__(self, name):
+        return getattr(_threads.targets[self.which], name)
+
+    def __setattr__(self, name, value):
+        setattr(_threads.targets[self.which], name, value)
+
+
+def _thread_vertex(x, y, z, w):
+    _threads.sink(x, y, z, w)
+
+
+def _switch_to_threads():
+    """A second thread makes a context current: from now on each thread has its own."""
+    global _threads, _current, _owner_values
+    _owner_values = (_current, _published_sink or _no_context, _published)
+    _threads = _PerThread()
+    _current = None
+    for listener in vertex_sink_listeners:
+        listener(_thread_vertex)
+    for listener in state_listeners:
+        listener(_ThreadTarget(0), _ThreadTarget(1))
 
 
 _TEXCOORD_PAD = (0.0, 0.0, 0.0, 1.0)     # what a short texture coordinate or colour is completed with
@@ -89,6 +161,11 @@ def ignore_vertex(x, y, z, w):
 
 
 def _publish_sink(sink):
+    global _published_sink
+    if _threads is not None:
+        _threads.sink = sink
+        return
+    _published_sink = sink
     for listener in vertex_sink_listeners:
         listener(sink)
 
@@ -193,8 +270,16 @@ class Context:
         self._reset_batch()
 
     def make_current(self):
-        global _current
-        _current = self
+        """Make this the calling thread's current context."""
+        global _current, _owner
+        if _threads is None:
+            me = threading.get_ident()
+            if _owner is None or _owner == me:
+                _owner, _current = me, self
+            else:
+                _switch_to_threads()
+        if _threads is not None:
+            _threads.ctx = self
         self.republish()
         return self
 
@@ -476,9 +561,30 @@ class Context:
         finally:
             self._reset_batch()
         pixel_path.flush_bitmaps(self)        # Mesa draws the waiting bitmaps before a draw
-        draw.run(self, positions, colors, normals, prims, materials, constant_colors, edge_flags,
-                 fog_coords, texcoords, secondary)
-        light.flush_vertices(self.state.color)
+        try:
+            self._draw(positions, colors, normals, prims, materials, constant_colors, edge_flags,
+                       fog_coords, texcoords, secondary)
+        finally:
+            light.flush_vertices(self.state.color)
+
+    def _draw(self, positions, *args, **kwargs):
+        """draw.run, whose failure a program can handle: the batch is dropped (draw.run has put
+        back its pixels), a MemoryError is GL_OUT_OF_MEMORY as Mesa's failed allocations are, any
+        other exception an EngineError naming it; the context works on."""
+        try:
+            draw.run(self, positions, *args, **kwargs)
+        except MemoryError as exc:
+            import softrender
+            from . import gl_base
+            self.set_error(GL_OUT_OF_MEMORY)
+            if softrender.ERROR_CHECKING and not gl_base.checking_paused:
+                raise GLError(self.take_error()) from exc
+        except (GLError, EngineError):
+            raise
+        except Exception as exc:
+            raise EngineError(f"softrender's pipeline failed drawing a batch of {len(positions)} vertices "
+                              f"({type(exc).__name__}: {exc}); the batch was dropped and the framebuffer "
+                              "is as it was before it") from exc
 
     # -- vertex arrays ---------------------------------------------------------------------------
     def draw_arrays(self, mode: int, indices, indexed: bool = False):
@@ -502,9 +608,9 @@ class Context:
         if texcoords is None:
             return
         pixel_path.flush_bitmaps(self)
-        draw.run(self, positions, colors, normals, prims, constant_colors=constant_colors,
-                 edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)),
-                 texcoords=texcoords, secondary_colors=secondary)
+        self._draw(positions, colors, normals, prims, constant_colors=constant_colors,
+                   edge_flags=edge_flags, fog_coords=self._array_fog_coords(indices, len(positions)),
+                   texcoords=texcoords, secondary_colors=secondary)
 
     def _array_attribute(self, key, indices, n: int, width: int, pad):
         """(n, width) float32 elements of the enabled array `key` at `indices`, short elements

@@ -104,7 +104,7 @@ def _set_normal(value):
 
 
 def _on_context(method, args):
-    getattr(_context._current, method)(*args)
+    getattr(_context.current_context(), method)(*args)
 
 
 # The compilation in progress on the current context, or None (also while a compiled call or a
@@ -290,7 +290,7 @@ class Block:
         return block
 
     def replay(self):
-        ctx = _context._current
+        ctx = _context.current_context()
         if ctx.begin_mode is not None:
             ctx.append_block(self)
 
@@ -311,7 +311,7 @@ def _with_state(kept: dict, func, args):
     """Run a compiled call on the state it was compiled with (State fields: the client arrays of
     a vertex-array call, the glPixelStore unpack state of a pixel-unpacking one), then put the
     current values back."""
-    state = _context._current.state
+    state = _context.current_context().state
     saved = {name: getattr(state, name) for name in kept}
     for name, value in kept.items():
         setattr(state, name, copy.copy(value))     # a copy: the call may change it
@@ -328,7 +328,7 @@ def compiling_form(name, func):
     @functools.wraps(func)
     def call(*args):
         compilation = _active
-        if compilation is None or compilation.ctx is not _context._current:
+        if compilation is None or compilation.ctx is not _context.current_context():
             return func(*args)
         return compilation.record(name, func, args)
     call.__name__ = call.__qualname__ = name

@@ -37,6 +37,11 @@ class GLError(Error):
     __repr__ = __str__
 
 
+class EngineError(RuntimeError):
+    """softrender's pipeline failed on a batch (a bug, not a GL error): the batch was dropped and the
+    framebuffer left as it was before it; the context goes on working. The cause is chained."""
+
+
 class CopyError(Error):
     """Raised while ERROR_ON_COPY is true for an array parameter that would need a copy."""
 

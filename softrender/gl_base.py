@@ -20,9 +20,24 @@ class NoContextError(RuntimeError):
 def _ctx():
     ctx = _context._current
     if ctx is None:
+        ctx = _context.current_context()     # contexts current in several threads
+    if ctx is None:
         raise NoContextError("softrender: no current context; create softrender.Context(width, height) "
                              "and call its make_current()")
     return ctx
+
+
+def available_memory() -> float:
+    """Bytes this machine can still give (Linux's MemAvailable; unbounded where it cannot tell):
+    what an allocation larger than this would end in an out-of-memory kill instead of an error."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return float(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return float("inf")
 
 
 # PyOpenGL stops checking for errors at glBegin, even one that fails, and checks again at glEnd:

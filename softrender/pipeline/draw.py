@@ -32,7 +32,61 @@ from ..state.texture import color_sum, enabled_units
 def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, materials=None,
         constant_colors: int = 0, edge_flags=None, fog_coords=None, texcoords=None,
         secondary_colors=None) -> None:
-    """Draw the batch. Its first `constant_colors` vertices take the colour as a constant of the
+    """Draw the batch, all of it or none: an exception inside the pipeline puts back the pixels
+    the batch may have written before it is raised (the batch is dropped; see DrawUndo)."""
+    undo = DrawUndo(ctx.framebuffer)
+    try:
+        _run(ctx, positions, colors, normals, prims, materials, constant_colors, edge_flags, fog_coords,
+             texcoords, secondary_colors, undo)
+    except BaseException:
+        undo.restore()
+        raise
+
+
+class DrawUndo:
+    """The pixels a draw may write, kept before its first write: the colour, depth and stencil
+    of the region its vertices' window positions span (grown by the widest a point or line may
+    be), within the draw's bounds. Small draws keep little; selection and feedback write none."""
+
+    MARGIN = 2          # pixels around a triangle's box (rounding, the fill rule)
+
+    def __init__(self, fb):
+        self.fb, self.saved = fb, None
+
+    def save(self, state, win, codes, bounds, points_or_lines: bool) -> None:
+        x0, y0, x1, y1 = (int(v) for v in bounds)
+        if not points_or_lines:
+            inside = win[codes == 0, :2] if codes.any() else win[:, :2]
+            if codes.any():     # clipping makes vertices anywhere in the viewport
+                vx, vy, vw, vh = state.viewport
+                box = [vx, vy, vx + vw, vy + vh]
+            else:
+                box = [np.inf, np.inf, -np.inf, -np.inf]
+            if len(inside):
+                finite = inside[np.isfinite(inside).all(axis=1)]
+                if len(finite):
+                    low, high = finite.min(axis=0), finite.max(axis=0)
+                    box = [min(box[0], low[0]), min(box[1], low[1]), max(box[2], high[0]), max(box[3], high[1])]
+            if np.isfinite(box).all():
+                m = self.MARGIN
+                x0, y0 = max(x0, int(np.floor(box[0])) - m), max(y0, int(np.floor(box[1])) - m)
+                x1, y1 = min(x1, int(np.ceil(box[2])) + m), min(y1, int(np.ceil(box[3])) + m)
+        if x1 <= x0 or y1 <= y0:
+            return
+        fb = self.fb
+        region = (slice(y0, y1), slice(x0, x1))
+        self.saved = (region, fb.color[region].copy(), fb.depth[region].copy(), fb.stencil[region].copy())
+
+    def restore(self) -> None:
+        if self.saved is not None:
+            region, color, depth, stencil = self.saved
+            self.fb.color[region], self.fb.depth[region], self.fb.stencil[region] = color, depth, stencil
+            self.saved = None
+
+
+def _run(ctx, positions, colors, normals, prims, materials, constant_colors, edge_flags, fog_coords, texcoords,
+         secondary_colors, undo) -> None:
+    """Draw the batch (run's body; `undo` keeps the pixels before the first write). Its first `constant_colors` vertices take the colour as a constant of the
     draw (the current colour), the others as a per-vertex attribute: Mesa clamps the two apart.
     `edge_flags`: one bool per vertex (glEdgeFlag), or None when every flag is set;
     `fog_coords`: one fog coordinate per vertex (glFogCoord), or None for the current one;
@@ -102,6 +156,8 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
                                                            normals, texcoords or {})
         slot = feedback_mode.FeedbackSlot(state.select, column)
     bounds = _bounds(state, fb)
+    if slot is None:
+        undo.save(state, win, codes, bounds, bool(len(points) or len(lines)) or polygon_modes)
     vertices = (clip, win, codes, vary)
     tri_vertices = vertices
     tri_fragment, lights = fragment, None
