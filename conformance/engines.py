@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .scenes import framebuffer_config
-from .trace import Trace, bind, compile_program, run_bound, run_timed, to_jsonable
+from .trace import StreamedCalls, Trace, bind, bind_each, compile_program, run_bound, run_timed, to_jsonable
 
 ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
 MESA_ENGINES = ENGINES[1:]
@@ -104,13 +104,11 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     engine.make_current()
     # Mesa replays GL_PHONG_WIN through a GLSL program (reference/phong.py)
     gl = engine.replay_gl(trace.calls) if hasattr(engine, "replay_gl") else engine.gl
+    if isinstance(trace.calls, StreamedCalls):
+        return _render_streamed(engine, trace, gl, repeat)
     bound = bind(trace, gl, engine.glu, engine.glut)
     outputs = run_bound(bound)
-    final_error = engine.gl.glGetError()
-    if final_error:
-        outputs.append({"index": len(trace.calls), "call": "glGetError", "value": to_jsonable(final_error)})
-    engine.gl.glFinish()
-    color, depth = read_back(engine, trace.framebuffer)
+    color, depth = _finish(engine, trace, outputs, len(trace.calls))
     # Timed replays run the trace as a straight-line program (what a person would have written);
     # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
     raised = any("raised" in record for record in outputs)
@@ -128,6 +126,38 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     for _ in range(repeat):
         start = time.perf_counter()
         program()
+        engine.gl.glFinish()
+        times.append((time.perf_counter() - start) * 1000.0)
+        engine.gl.glGetError()
+    return EngineResult(color, depth, outputs, times, engine.info())
+
+
+def _finish(engine, trace: Trace, outputs: list, count: int):
+    """The error left at the end as an output, then the framebuffer read back."""
+    final_error = engine.gl.glGetError()
+    if final_error:
+        outputs.append({"index": count, "call": "glGetError", "value": to_jsonable(final_error)})
+    engine.gl.glFinish()
+    return read_back(engine, trace.framebuffer)
+
+
+def _render_streamed(engine, trace: Trace, gl, repeat: int) -> EngineResult:
+    """render() of a trace streamed from its file (trace.open_streamed): each replay reads the
+    calls again, one at a time, so memory does not grow with the trace's length; a timed frame
+    replays the whole trace through the replay loop."""
+    count = 0
+
+    def counted(bound):
+        nonlocal count
+        for item in bound:
+            count = item[0] + 1
+            yield item
+    outputs = run_bound(counted(bind_each(trace.calls, gl, engine.glu, engine.glut)))
+    color, depth = _finish(engine, trace, outputs, count)
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        run_timed(bind_each(trace.calls, gl, engine.glu, engine.glut))
         engine.gl.glFinish()
         times.append((time.perf_counter() - start) * 1000.0)
         engine.gl.glGetError()

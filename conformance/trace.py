@@ -143,19 +143,61 @@ def decode_arg(value: Any) -> Any:
 
 def load(path: str | Path) -> Trace:
     """Read a trace file; a damaged file raises TraceError naming the file, line and problem."""
+    trace = open_streamed(path)
+    trace.calls = list(trace.calls)
+    return trace
+
+
+class StreamedCalls:
+    """A trace file's calls, read from the file again each time they are iterated: a trace too
+    long to hold (a million calls) replays in the memory of one call. A damaged line raises
+    TraceError when the iteration reaches it."""
+
+    def __init__(self, path: Path):
+        self.path = path
+
+    def __iter__(self):
+        path = self.path
+        try:
+            with open(path, encoding="utf-8") as f:
+                f.readline()                                # the header
+                for number, line in enumerate(f, start=2):
+                    if line.strip():
+                        yield _call(path, number, line)
+        except (OSError, UnicodeDecodeError) as exc:
+            raise TraceError(f"{path}: cannot read trace: {exc}") from None
+
+
+def _call(path: Path, number: int, line: str) -> tuple[str, tuple]:
+    try:
+        record = json.loads(line)
+        name = record["call"]
+        args = tuple(decode_arg(a) for a in record.get("args", []))
+    except json.JSONDecodeError as exc:
+        raise TraceError(f"{path}:{number}: not JSON: {exc.msg}") from None
+    except (KeyError, TypeError, ValueError) as exc:
+        raise TraceError(f"{path}:{number}: bad call record: {exc}") from None
+    if not isinstance(name, str) or not name.isidentifier():
+        raise TraceError(f"{path}:{number}: call name {name!r} is not an identifier")
+    return name, args
+
+
+def open_streamed(path: str | Path) -> Trace:
+    """The trace with its header read and its calls a StreamedCalls of the file."""
     path = Path(path)
     try:
-        lines = path.read_text().splitlines()
+        with open(path, encoding="utf-8") as f:
+            first = f.readline().rstrip("\n")
     except (OSError, UnicodeDecodeError) as exc:
         raise TraceError(f"{path}: cannot read trace: {exc}") from None
-    if not lines:
+    if not first:
         raise TraceError(f"{path}: empty file, expected a {FORMAT} header line")
     try:
-        header = json.loads(lines[0])
+        header = json.loads(first)
     except json.JSONDecodeError as exc:
         raise TraceError(f"{path}:1: header is not JSON: {exc.msg}") from None
     if not isinstance(header, dict) or header.get("format") != FORMAT:
-        raise TraceError(f"{path}:1: not a {FORMAT} file (header {lines[0][:80]!r})")
+        raise TraceError(f"{path}:1: not a {FORMAT} file (header {first[:80]!r})")
     if header.get("version") != VERSION:
         raise TraceError(f"{path}:1: unsupported trace version {header.get('version')!r}")
     try:
@@ -168,23 +210,8 @@ def load(path: str | Path) -> Trace:
         framebuffer = framebuffer_config(header.get("framebuffer"))
     except (TypeError, ValueError) as exc:
         raise TraceError(f"{path}:1: bad framebuffer {header.get('framebuffer')!r}: {exc}") from None
-    trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
-                  framebuffer=framebuffer, frame_from=int(header.get("frame_from", 0)))
-    for number, line in enumerate(lines[1:], start=2):
-        if not line.strip():
-            continue
-        try:
-            record = json.loads(line)
-            name = record["call"]
-            args = tuple(decode_arg(a) for a in record.get("args", []))
-        except json.JSONDecodeError as exc:
-            raise TraceError(f"{path}:{number}: not JSON: {exc.msg}") from None
-        except (KeyError, TypeError, ValueError) as exc:
-            raise TraceError(f"{path}:{number}: bad call record: {exc}") from None
-        if not isinstance(name, str) or not name.isidentifier():
-            raise TraceError(f"{path}:{number}: call name {name!r} is not an identifier")
-        trace.calls.append((name, args))
-    return trace
+    return Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
+                 calls=StreamedCalls(path), framebuffer=framebuffer, frame_from=int(header.get("frame_from", 0)))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -238,12 +265,16 @@ def bind(trace: Trace, gl: Any, glu: Any, glut: Any = None) -> list[tuple[int, s
     Objects (Handle) are this replay's own: a maker call's result is kept, and the calls that take
     it get it when they run. Callbacks (CallbackRef) become the engine's function of that name or
     the registered callback made for this engine."""
+    return list(bind_each(trace.calls, gl, glu, glut))
+
+
+def bind_each(calls, gl: Any, glu: Any, glut: Any = None):
+    """bind() one call at a time, for calls streamed from a file (StreamedCalls)."""
     from . import callbacks
 
     made: dict[int, Any] = {}            # the objects of the latest replay, by maker position
     makers = 0
-    bound = []
-    for index, (name, args) in enumerate(trace.calls):
+    for index, (name, args) in enumerate(calls):
         func = getattr(_namespace_for(name, gl, glu, glut), name, None)
         args = tuple(callbacks.resolve(a.name, gl, glu, glut) if isinstance(a, CallbackRef) else a
                      for a in args)
@@ -253,8 +284,7 @@ def bind(trace: Trace, gl: Any, glu: Any, glut: Any = None) -> list[tuple[int, s
             makers += 1
         if func and any(isinstance(a, Handle) for a in args):
             func = _with_objects(func, made)
-        bound.append((index, name, func, args))
-    return bound
+        yield index, name, func, args
 
 
 def _keeping_result(func: Callable, made: dict, position: int) -> Callable:

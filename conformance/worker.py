@@ -27,6 +27,8 @@ import sys
 import traceback
 
 ENGINES = ("softrender", "llvmpipe", "softpipe", "llvmpipe-egl", "softpipe-egl")
+# Traces larger than this replay streamed from their file (CONFORMANCE_STREAM_FROM_BYTES sets it)
+STREAM_FROM_BYTES = int(os.environ.get("CONFORMANCE_STREAM_FROM_BYTES", 16 << 20))
 
 
 def _protocol_channel():
@@ -91,7 +93,9 @@ class Worker:
         if not isinstance(repeat, int) or isinstance(repeat, bool) or repeat < 0:
             return {"ok": False, "error": f"repeat must be a non-negative integer, not {repeat!r}"}
         try:
-            trace = self.trace.load(trace_path)
+            # a long trace is streamed from its file, so its length does not cost memory
+            big = os.path.getsize(trace_path) > STREAM_FROM_BYTES if os.path.exists(trace_path) else False
+            trace = (self.trace.open_streamed if big else self.trace.load)(trace_path)
         except self.trace.TraceError as exc:
             return {"ok": False, "error": str(exc)}
         engine = None

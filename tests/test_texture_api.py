@@ -197,7 +197,7 @@ def test_an_image_without_data_takes_sub_images(gl):
 def test_setters_renew_the_units_that_texture(gl):
     import softrender
     from softrender.state.texture import enabled_units
-    state = softrender.context._current.state
+    state = softrender.current_context().state
     gl.glBindTexture(gl.GL_TEXTURE_2D, 5)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
     gl.glEnable(gl.GL_TEXTURE_2D)
