@@ -23,6 +23,7 @@ import numpy as np
 
 # Renders in flight per engine: the cluster queues what its workers cannot take yet.
 JOBS_PER_ENGINE = 32
+CONNECT_TIMEOUT_S = 30.0       # seconds to reach the scheduler
 
 _worker_pools: dict = {}
 _worker_pools_lock = threading.Lock()
@@ -56,7 +57,7 @@ def render_unit(engine: str, trace_name: str, trace_text: str, repeat: int, time
 class ClusterPool:
     """render() through a Dask scheduler at `address`; safe to call from many threads."""
 
-    def __init__(self, address: str, engines, timeout_s: float = 300.0, connect_timeout_s: float = 30.0):
+    def __init__(self, address: str, engines, timeout_s: float = 300.0, connect_timeout_s: float | None = None):
         try:
             from distributed import Client
         except ImportError:
@@ -65,7 +66,7 @@ class ClusterPool:
         self.timeout_s = timeout_s
         self.jobs_per_engine = JOBS_PER_ENGINE
         self.address = address
-        self._client = Client(address, timeout=connect_timeout_s, set_as_default=False)
+        self._client = Client(address, timeout=connect_timeout_s or CONNECT_TIMEOUT_S, set_as_default=False)
 
     def __enter__(self) -> "ClusterPool":
         return self

@@ -34,7 +34,9 @@ def test_matrix_on_a_local_dask_cluster(tmp_path):
     assert (tmp_path / "index.html").exists()
 
 
-def test_an_unreachable_scheduler_is_a_usage_error(tmp_path, capsys):
+def test_an_unreachable_scheduler_is_a_usage_error(tmp_path, capsys, monkeypatch):
+    from conformance import cluster
+    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT_S", 2.0)
     status = cli.main(["run", "--scene", SCENES[0], "--cluster", "tcp://127.0.0.1:9", "--out", str(tmp_path),
                        "--no-progress"])
     assert status == 2 and "cannot use the cluster at tcp://127.0.0.1:9" in capsys.readouterr().err

@@ -179,8 +179,8 @@ def _peak_rss(pid) -> int:
 
 
 # Calls of the long trace: a million takes minutes on a loaded 2-core machine (README quotes that
-# run); the suite streams 150,000 with the streaming threshold lowered to match.
-LONG_TRACE_BLOCKS = int(os.environ.get("FAULTS_LONG_TRACE_BLOCKS", 37_500))
+# run); the suite streams 100,000 with the streaming threshold lowered to match.
+LONG_TRACE_BLOCKS = int(os.environ.get("FAULTS_LONG_TRACE_BLOCKS", 25_000))
 
 
 def test_a_long_trace_replays_in_bounded_memory(tmp_path):

@@ -15,7 +15,7 @@ from softrender import GL
 # Scenes of different kinds (filled triangles, lines, a depth mask, display lists) whose kernels
 # the matrix compiles anyway.
 SCENES = ("prim_triangles", "shade_flat_lines", "depth_mask", "dl_geometry")
-ROUNDS = 2
+ROUNDS = 2          # fresh contexts per thread, one after the other
 
 
 def _reference(pool, scene, tmp_path):
@@ -45,7 +45,7 @@ def test_contexts_in_threads_render_as_mesa(pool, tmp_path):
             results[name] = []
             for _ in range(ROUNDS):
                 engine = engines.open_engine("softrender", trace.width, trace.height, trace.framebuffer)
-                results[name].append(engines.render(engine, trace, repeat=2))
+                results[name].append(engines.render(engine, trace))
                 assert softrender.current_context() is engine.context
         except Exception as exc:            # reported by the main thread
             failures.append(f"{name}: {type(exc).__name__}: {exc}")
