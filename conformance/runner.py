@@ -113,9 +113,13 @@ def pool_engines(test_engine: str = TEST_ENGINE) -> list[str]:
     return list(dict.fromkeys([test_engine, REFERENCE, SECOND]))
 
 
-def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S, test_workers: int = 1):
-    """A pool with one worker per engine, and `test_workers` for the engine under test (the
-    first of `engines`)."""
+def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S, test_workers: int = 1,
+              cluster: str | None = None):
+    """The local worker pool: one worker per engine, and `test_workers` for the engine under test
+    (the first of `engines`); or with `cluster` (a Dask scheduler's address) the cluster's."""
+    if cluster:
+        from .cluster import ClusterPool
+        return ClusterPool(cluster, list(engines), timeout_s=timeout_s)
     from .pool import EnginePool
     engines = list(engines)
     return EnginePool(engines, timeout_s=timeout_s, workers_per_engine={engines[0]: test_workers})
@@ -306,6 +310,7 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
             if on_result:
                 on_result(result)
 
+    # As many renders of an engine at once as the pool has workers for it (a cluster: many).
     counts = {e: getattr(pool, "worker_count", lambda _: 1)(e) for e in engines}
     executors = {e: ThreadPoolExecutor(max_workers=counts[e], thread_name_prefix=f"render-{e}")
                  for e in engines}
