@@ -39,6 +39,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--sweep", action="store_true",
+                     help="also render every scene under each of softrender's speed/accuracy settings: "
+                          "the report's speed-against-error chart")
+    run.add_argument("--sweep-settings", nargs="+", default=None, metavar="NAME",
+                     help="only these sweep settings (default all; exact is always included)")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -163,17 +168,45 @@ def cmd_run(args) -> int:
     started = time.perf_counter()
     engines = runner.pool_engines(test_engine)
     print(f"{len(scenes)} scenes on {', '.join(engines)} -> {out}/index.html", file=sys.stderr)
+    settings = _sweep_settings(args, test_engine)
     with runner.open_pool(engines, args.timeout) as pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
                                     progress=not args.no_progress)
+        swept = None
+        if settings is not None:
+            from . import sweep
+            swept = sweep.run_sweep(results, out, pool, settings, max(1, args.repeat),
+                                    progress=None if args.no_progress else lambda m: print(m, file=sys.stderr))
     elapsed = time.perf_counter() - started
     data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1),
-                                              "command": " ".join(["python -m conformance"] + sys.argv[1:])})
+                                              "command": " ".join(["python -m conformance"] + sys.argv[1:])},
+                               sweep=swept)
     mesa = data["mesa"]
     print(f"reference: {mesa.get('renderer')}, Mesa {mesa.get('version')}")
     print(report.table(results))
+    if swept is not None:
+        from . import sweep_report
+        print("\nspeed against error (time ratio to llvmpipe, error against its picture):")
+        print(sweep_report.text(swept))
     print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s)")
     return 0 if all(r.passed for r in results) else 1
+
+
+def _sweep_settings(args, test_engine: str) -> dict | None:
+    """The sweep's settings, or None without --sweep."""
+    if not args.sweep:
+        if args.sweep_settings:
+            raise UsageError("--sweep-settings needs --sweep")
+        return None
+    if test_engine != runner.TEST_ENGINE:
+        raise UsageError(f"--sweep sweeps softrender's settings; the engine under test is {test_engine}")
+    if args.repeat < 1:
+        raise UsageError("--sweep times every setting: --repeat must be at least 1")
+    from . import sweep
+    try:
+        return sweep.choose(args.sweep_settings)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
 
 
 def cmd_replay(args) -> int:

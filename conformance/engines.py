@@ -42,7 +42,8 @@ class EngineResult:
 class SoftrenderEngine:
     name = "softrender"
 
-    def __init__(self, width: int, height: int, framebuffer: dict | None = None):
+    def __init__(self, width: int, height: int, framebuffer: dict | None = None, options: dict | None = None):
+        """`options`: the context's speed/accuracy settings (softrender.state.accuracy), if any."""
         import softrender
         from softrender import GL, GLU, GLUT
         softrender.ERROR_CHECKING = False   # errors go to the trace's glGetError calls
@@ -51,7 +52,7 @@ class SoftrenderEngine:
         bits = self.framebuffer
         self.context = softrender.Context(width, height, alpha_bits=bits["alpha"],
                                           depth_bits=bits["depth"], stencil_bits=bits["stencil"],
-                                          accum_bits=bits["accum"])
+                                          accum_bits=bits["accum"], **(options or {}))
         self.context.make_current()
         self.gl, self.glu, self.glut = GL, GLU, GLUT
 
@@ -67,11 +68,15 @@ class SoftrenderEngine:
         pass
 
 
-def open_engine(name: str, width: int, height: int, framebuffer: dict | None = None):
+def open_engine(name: str, width: int, height: int, framebuffer: dict | None = None,
+                options: dict | None = None):
     """A context of `name` with the framebuffer configuration `framebuffer` (bits of alpha,
-    depth, stencil and accum; None: conformance.scenes.DEFAULT_FRAMEBUFFER)."""
+    depth, stencil and accum; None: conformance.scenes.DEFAULT_FRAMEBUFFER) and, for
+    softrender, the speed/accuracy `options` (Mesa has none)."""
     if name == "softrender":
-        return SoftrenderEngine(width, height, framebuffer)
+        return SoftrenderEngine(width, height, framebuffer, options)
+    if options:
+        raise ValueError(f"{name} takes no engine options (given {options})")
     if name in MESA_ENGINES:
         from reference.mesa import MesaEngine
         driver, _, platform = name.partition("-")

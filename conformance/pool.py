@@ -327,14 +327,14 @@ class EnginePool:
     # -- requests --------------------------------------------------------------------------------
 
     def render(self, engine: str, trace_path, out_npz, repeat: int = 0,
-               timeout_s: float | None = None) -> dict:
+               timeout_s: float | None = None, options: dict | None = None) -> dict:
         """Replay `trace_path` on `engine`, save colour and depth to `out_npz`, return the answer.
 
         The answer is the worker's (ok, out, outputs, ms, info, or ok:false with error) with
         `color` and `depth` arrays added when ok, and `engine` and `trace` always. A failed answer
         has `failure`: "exception" when the engine raised outside any call (the worker lives on),
         else the WorkerFailure kind ("crash", with `signal`; "timeout"; "exit"; "start";
-        "protocol").
+        "protocol"). `options`: softrender's speed/accuracy settings for this render.
         """
         if self._closed:
             raise RuntimeError("EnginePool is closed")
@@ -344,6 +344,8 @@ class EnginePool:
         timeout = self.timeout_s if timeout_s is None else timeout_s
         doing = f"replaying {trace_path}"
         request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat)}
+        if options:
+            request["options"] = dict(options)
         idle = self._idle_workers(engine, trace_path)
         worker = idle.get()
         try:

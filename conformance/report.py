@@ -23,7 +23,7 @@ from typing import Any, Iterable
 
 import numpy as np
 
-from . import metrics
+from . import metrics, sweep_report
 from .runner import SceneResult, mesa_info
 from .scenes import DEFAULT_FRAMEBUFFER
 
@@ -519,14 +519,16 @@ def _faults_text(totals: dict) -> str:
 
 
 def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
-               out_dir: str = "report") -> str:
+               out_dir: str = "report", sections: tuple[str, ...] = ()) -> str:
+    """The page; `sections`: further HTML sections after the scenes (the sweep's), linked from the top."""
     mesa = info.get("mesa") or {}
     totals = info.get("totals") or {}
     first = results[0] if results else None
     head = [
         "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
         "<title>softrender conformance report</title>",
-        f"<style>{CSS}</style>", f"<script>{IMAGE_CHECK_JS}</script>", "</head><body>",
+        f"<style>{CSS}{sweep_report.CSS}</style>", f"<script>{IMAGE_CHECK_JS}{sweep_report.CHECK_JS}</script>",
+        "</head><body>",
         "<h1>softrender conformance report</h1>",
         '<table class="meta">',
         f"<tr><th>reference</th><td>{_e(first.reference if first else '')}: "
@@ -577,18 +579,28 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
             f'<td>{_fmt(r.metric("flip"))}</td></tr>')
     scene_rows.append("</table>")
     body = [_scene_html(r, images.get(r.name, {}), out_dir) for r in results]
-    return "\n".join(head + feature_rows + scene_rows + _twins_html(results) + body
+    links = ['<p class="legend">Further down: <a href="#sweep">speed against error</a> '
+             '(alone: <a href="sweep.html">sweep.html</a>)</p>'] if sections else []
+    return "\n".join(head + links + feature_rows + scene_rows + _twins_html(results) + body + list(sections)
                      + ["</body></html>"]) + "\n"
 
 
-def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | None = None) -> dict:
-    """Write index.html, summary.json and the images; returns the summary."""
+def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | None = None,
+                 sweep: dict | None = None) -> dict:
+    """Write index.html, summary.json and the images; returns the summary. `sweep`: the numbers
+    of conformance.sweep.run_sweep, which summary.json carries as "sweep", index.html draws and
+    sweep.html holds alone."""
     out_dir = Path(out_dir)
     img_dir = out_dir / "img"
     img_dir.mkdir(parents=True, exist_ok=True)
     results = sorted(results, key=SceneResult.severity)
     images = {r.name: write_images(r, img_dir) for r in results}
     data = summary(results, extra, images)
+    sections = ()
+    if sweep is not None:
+        data["sweep"] = sweep
+        sections = (sweep_report.section(sweep),)
+        sweep_report.write(sweep, out_dir, CSS)
     (out_dir / "summary.json").write_text(json.dumps(data, indent=1, allow_nan=False) + "\n")
-    (out_dir / "index.html").write_text(index_html(results, images, data, str(out_dir)))
+    (out_dir / "index.html").write_text(index_html(results, images, data, str(out_dir), sections))
     return data

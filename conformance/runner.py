@@ -119,10 +119,12 @@ def record_scene(scene: Scene) -> Trace:
     return record(scene.func, scene.name, scene.feature, scene.width, scene.height, scene.framebuffer)
 
 
-def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0) -> EngineRun:
-    """One pool render, with whatever went wrong turned into a failed EngineRun."""
+def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0,
+           options: dict | None = None) -> EngineRun:
+    """One pool render, with whatever went wrong turned into a failed EngineRun. `options`: the
+    engine's speed/accuracy settings (softrender's; see conformance/sweep.py)."""
     try:
-        reply = pool.render(engine, str(trace_path), str(out_npz), repeat)
+        reply = pool.render(engine, str(trace_path), str(out_npz), repeat, options=options)
     except Exception as exc:                       # the pool itself broke: report, don't crash the run
         return EngineRun(engine, False, f"{type(exc).__name__}: {exc}", failure="pool")
     return engine_run(engine, reply, out_npz)

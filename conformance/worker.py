@@ -8,7 +8,8 @@ process down, so each engine lives in workers of its own (conformance/pool.py ru
 Protocol, one JSON object per line:
   on start the worker writes  {"ready": true, "engine": ..., "pid": ...}
                            or {"ready": false, "error": "..."} and exits;
-  request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0}
+  request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0, "options": {...}}
+                     (options: softrender's Context speed/accuracy settings; optional)
   answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...}}
                   or {"ok": false, "error": "..."}
 Each request replays the trace into a fresh context of the trace's size and framebuffer
@@ -90,6 +91,9 @@ class Worker:
         repeat = request.get("repeat", 0)
         if not isinstance(repeat, int) or isinstance(repeat, bool) or repeat < 0:
             return {"ok": False, "error": f"repeat must be a non-negative integer, not {repeat!r}"}
+        options = request.get("options") or {}
+        if not isinstance(options, dict):
+            return {"ok": False, "error": f"options must be an object, not {options!r}"}
         try:
             trace = self.trace.load(trace_path)
         except self.trace.TraceError as exc:
@@ -97,7 +101,7 @@ class Worker:
         engine = None
         try:
             engine = self.engines.open_engine(self.engine, trace.width, trace.height,
-                                              trace.framebuffer)
+                                              trace.framebuffer, options)
             result = self.engines.render(engine, trace, repeat)
         except Exception as exc:
             return {"ok": False, "error": f"{self.engine} failed replaying {trace_path}:\n"

@@ -18,6 +18,7 @@ from .pipeline import draw
 from .pipeline.assemble import Primitives
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import State
+from .state.accuracy import Accuracy
 from .state.texture import enabled_units, texgen_needs_normals
 
 _current = None
@@ -161,11 +162,16 @@ class Context:
     softrender.pipeline.lighting.course_colors). `texture_model` likewise chooses the nearest
     texel: "opengl" (floor(u * size)) or "course" (the course text's round(u * size); see
     softrender.pipeline.texture).
+
+    `perspective`, `color_planes` and `lighting_rate` trade exactness for time (see
+    softrender.state.accuracy): the defaults (True, "float32", "shade-model") are llvmpipe's
+    arithmetic; False / "float64" / "vertex" or "pixel" are cheaper or other forms.
     """
 
     def __init__(self, width: int, height: int, lighting_model: str = "opengl", *,
                  alpha_bits: int = 8, depth_bits: int = 24, stencil_bits: int = 8,
-                 accum_bits: int = 0, texture_model: str = "opengl"):
+                 accum_bits: int = 0, texture_model: str = "opengl", perspective: bool = True,
+                 color_planes: str = "float32", lighting_rate: str = "shade-model"):
         if not (isinstance(width, int) and isinstance(height, int) and 0 < width <= 16384
                 and 0 < height <= 16384):
             raise ValueError(f"Context size must be positive integers up to 16384, got {width}x{height}")
@@ -174,6 +180,7 @@ class Context:
         self.state = State(width, height)
         self.state.light.set_model(lighting_model)
         self.state.textures.set_model(texture_model)
+        self.state.accuracy = Accuracy(perspective, color_planes, lighting_rate)
         self.state.visual.update(alpha_bits=alpha_bits, depth_bits=depth_bits,
                                  stencil_bits=stencil_bits, accum_bits=accum_bits)
         self.error = GL_NO_ERROR

@@ -78,11 +78,39 @@ def results():
     ]
 
 
+def _sweep(results):
+    """Sweep numbers (conformance/sweep.py) from the fixture's renders: softrender's picture as the
+    exact setting, a copy with every other pixel's red channel off by 4 drawn 0.4 times as long
+    as a cheaper one, softpipe's as the other implementation."""
+    from conformance import sweep
+    points = []
+    for result in results:
+        test, ref = result.runs["softrender"], result.runs["llvmpipe"]
+        if not test.ok:
+            continue
+        rough = test.color.copy()
+        rough[:, ::2, 0] = np.clip(rough[:, ::2, 0].astype(int) + 4, 0, 255).astype(np.uint8)
+        cheap = EngineRun("softrender", True, None, [], [t * 0.4 for t in test.ms], {}, rough, test.depth)
+        points += [sweep.point(result, "exact", test, ref), sweep.point(result, "affine", cheap, ref),
+                   sweep.point(result, "softpipe", result.runs["softpipe"], ref)]
+    return sweep.summary(points, {"exact": {}, "affine": {"perspective": False}})
+
+
 @pytest.fixture(scope="module")
 def built(results, tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
-    data = report.write_report(results, out)
+    data = report.write_report(results, out, sweep=_sweep(results))
     return out, data
+
+
+def test_sweep_section(built):
+    out, data = built
+    swept = data["sweep"]
+    assert len(swept["points"]) == 4 * 3 and swept["front"]["frac_gt1"][0] == "affine"
+    assert swept["front"]["frac_gt1"][-1] in ("exact", "softpipe")
+    page = (out / "index.html").read_text()
+    assert '<section id="sweep" data-points="12">' in page and page.count("<svg ") == 3
+    assert (out / "sweep.html").read_text().count('class="pt"') == 3 * 12
 
 
 def test_verdicts(results):
@@ -180,6 +208,8 @@ def test_report_renders_in_chromium(built, tmp_path):
     assert expected >= 15
     assert f'data-images="{expected}"' in dom.stdout, dom.stdout[:500]
     assert 'data-images-checked="ok"' in dom.stdout, "broken images: " + dom.stdout[:500]
+    # every dot of the three speed-against-error panels drawn with a box on the page
+    assert 'data-points-drawn="36"' in dom.stdout, dom.stdout[:500]
 
     # The page is mostly white text; rendered scene images add strongly coloured pixels. On a
     # loaded machine headless Chromium can take its screenshot before the images are painted
@@ -195,6 +225,19 @@ def test_report_renders_in_chromium(built, tmp_path):
         if (saturation > 128).mean() > 0.01:
             break
     assert (saturation > 128).mean() > 0.01
+
+    # the chart alone (sweep.html): each setting's colour is on the screen
+    from conformance.sweep_report import COLOURS
+    shot = tmp_path / "sweep.png"
+    run = subprocess.run([browser, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", f"--screenshot={shot}",
+                          "--window-size=1300,900", (out / "sweep.html").resolve().as_uri()],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0 and shot.exists(), run.stderr[-2000:]
+    pixels = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+    for setting in ("exact", "affine", "softpipe"):
+        rgb = np.array([int(COLOURS[setting][k:k + 2], 16) for k in (1, 3, 5)])
+        near = (np.abs(pixels - rgb).max(axis=-1) <= 6).sum()
+        assert near > 100, (setting, near)        # the markers: a few hundred pixels each
 
 
 # --------------------------------------------------------------------------------------------

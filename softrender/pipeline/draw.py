@@ -362,7 +362,8 @@ def _draw_triangles(ctx, win, vary, tris, bounds, fb, fragment, cull, offset, co
     state = ctx.state
     if ctx.pick_recorder is not None:       # softrender.pick: the frame keeps what is drawn
         ctx.pick_recorder.triangles(win, tris, culled_here=cull != 0)
-    persp = bool(np.any(win[:, 3] != win[0, 3]))
+    # affine interpolation (the context's perspective=False) sets up no 1/w plane
+    persp = state.accuracy.perspective and bool(np.any(win[:, 3] != win[0, 3]))
     raster_triangles(np.ascontiguousarray(tris), win, np.ascontiguousarray(vary), persp, bounds, fb,
                      fragment, state.polygon.stipple, cull, offset,
                      flat=constant_colour or state.shade_model == C.GL_FLAT,

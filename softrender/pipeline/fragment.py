@@ -52,6 +52,7 @@ class FragmentKey(NamedTuple):
     tex_lod: int       # 1: some unit needs the level of detail (derivatives over each quad)
     color_sum: int     # 1: the secondary colour is a varying of its own, added after texturing
     phong: int = 0     # 1: triangles lit per pixel (pipeline/phong.py; their colour sum is its own)
+    planes64: int = 0  # 1: the primary colour's planes in float64 (the context's color_planes)
 
     @property
     def one_pass(self) -> bool:
@@ -145,7 +146,8 @@ def _build(state, fb):
     stipple = int(on(C.GL_POLYGON_STIPPLE) and not state.polygon.stipple.all())
     tex = texture_state(state)
     key = FragmentKey(depth_test, depth_write, stencil, alpha_test, fog, blend, logic_op,
-                      color_write, stipple, tex.n_units, int(tex.needs_lod), int(color_sum(state)))
+                      color_write, stipple, tex.n_units, int(tex.needs_lod), int(color_sum(state)),
+                      planes64=int(state.accuracy.color_planes == "float64"))
     return key, ivals, fvals, tex
 
 

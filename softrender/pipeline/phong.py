@@ -35,8 +35,14 @@ WIDTH = 10          # colour (4), eye normal (3), eye position (3)
 
 
 def active(state) -> bool:
-    """Whether triangles are lit per pixel."""
-    return state.shade_model == C.GL_PHONG_WIN and state.lighting
+    """Whether triangles are lit per pixel: under GL_PHONG_WIN, or every smooth-shaded one with
+    the context's lighting_rate "pixel" (never with "vertex"; state/accuracy.py)."""
+    if not state.lighting:
+        return False
+    rate = state.accuracy.lighting_rate
+    if rate == "shade-model":
+        return state.shade_model == C.GL_PHONG_WIN
+    return rate == "pixel" and state.shade_model != C.GL_FLAT
 
 
 def vertex_varyings(state, positions: np.ndarray, colors: np.ndarray, normals: np.ndarray) -> np.ndarray:

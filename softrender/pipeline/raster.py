@@ -96,6 +96,24 @@ def _plane(win, j0, j1, j2, height, a0, a1, a2):
 
 
 @kernel(inline="always")
+def _plane64(win, j0, j1, j2, height, a0, a1, a2):
+    """_plane in float64 throughout (the context's color_planes="float64"): the same plane
+    without llvmpipe's float32 rounding of each step."""
+    x0 = win[j0, 0]
+    y0 = height - win[j0, 1]
+    dx01 = x0 - win[j1, 0]
+    dy01 = y0 - (height - win[j1, 1])
+    dx20 = win[j2, 0] - x0
+    dy20 = (height - win[j2, 1]) - y0
+    ooa = 1.0 / (dx01 * dy20 - dy01 * dx20)
+    da01 = a0 - a1
+    da20 = a2 - a0
+    dadx = (da01 * dy20 - da20 * dy01) * ooa
+    dady = (da20 * dx01 - da01 * dx20) * ooa
+    return a0 - (dadx * (x0 - 0.5) + dady * (y0 - 0.5)), dadx, dady
+
+
+@kernel(inline="always")
 def _depth_plane(win, j0, j1, j2, height):
     """Window z's plane: depth, which a depth test compares bit for bit."""
     return _plane(win, j0, j1, j2, height, win[j0, 2], win[j1, 2], win[j2, 2])
@@ -106,6 +124,12 @@ def _at(floats, f, px, py_down):
     """Plane f (origin value, d/dx, d/dy) at pixel (px, py_down) as llvmpipe evaluates it."""
     return fma32_fast(np.float32(floats[f + 2]), py_down,
                       fma32_fast(np.float32(floats[f + 1]), px, np.float32(floats[f])))
+
+
+@kernel(inline="always")
+def _at64(floats, f, px, py_down):
+    """A _plane64 plane at pixel (px, py_down), in float64."""
+    return floats[f] + floats[f + 1] * px + floats[f + 2] * py_down
 
 
 # Per-triangle setup records: the rows it may cover (py_lo, py_hi; (0, -1) for none) in a table
@@ -125,6 +149,8 @@ F_VARY = 10
 # shading and an unlit current colour (measured: exact, no 1/w round trip): the primary colour,
 # and the secondary colour too with FLAT_SECONDARY; the fog and texture coordinates stay smooth
 PERSPECTIVE, FLAT, FLAT_SECONDARY = 1, 2, 4
+# PLANES64: the primary colour's four planes in float64 (_plane64; the key's planes64 evaluates them)
+PLANES64 = 8
 
 # Culling: which signs of the snapped area are dropped (bit 1: counter-clockwise, 2: clockwise)
 CULL_CCW, CULL_CW = 1, 2
@@ -217,10 +243,16 @@ def _setup(tris, win, vary, interp, bounds, height, cull, offset, rows, ints, fl
         qj0, qj1 = (q1, q0) if area < 0 else (q0, q1)
         floats[t, F_Q], floats[t, F_Q + 1], floats[t, F_Q + 2] = _plane(win, j0, j1, i2, height, qj0, qj1, q2)
         n_flat = (7 if interp & FLAT_SECONDARY else 4) if interp & FLAT else 0
+        n_double = 4 if interp & PLANES64 else 0
         for j in range(n_vary):
             f = F_VARY + 3 * j
             if j < n_flat:     # llvmpipe's constant coefficients: no 1/w round trip
                 floats[t, f], floats[t, f + 1], floats[t, f + 2] = np.float32(vary[j0, j]), 0.0, 0.0
+                continue
+            if j < n_double:
+                floats[t, f], floats[t, f + 1], floats[t, f + 2] = _plane64(
+                    win, j0, j1, i2, height, np.float64(vary[j0, j]) * qj0, np.float64(vary[j1, j]) * qj1,
+                    np.float64(vary[i2, j]) * q2)
                 continue
             floats[t, f], floats[t, f + 1], floats[t, f + 2] = _plane(
                 win, j0, j1, i2, height, np.float32(vary[j0, j]) * qj0, np.float32(vary[j1, j]) * qj1,
@@ -246,6 +278,13 @@ def _varyings(key, floats, t, interp, px, py_down):
     w = F1 / _at(ft, F_Q, x, y) if interp & PERSPECTIVE else F1
     wc = F1 if interp & FLAT else w
     c = F_VARY
+    if key.planes64 and not interp & FLAT:
+        r = np.float32(_at64(ft, c, px, py_down) * wc)
+        g = np.float32(_at64(ft, c + 3, px, py_down) * wc)
+        b = np.float32(_at64(ft, c + 6, px, py_down) * wc)
+        a = np.float32(_at64(ft, c + 9, px, py_down) * wc)
+        fogc = np.float32(_at(ft, F_VARY + 3 * fog_column(key), x, y) * w) if key.fog else np.float32(0.0)
+        return r, g, b, a, fogc
     r = np.float32(_at(ft, c, x, y) * wc)
     g = np.float32(_at(ft, c + 3, x, y) * wc)
     b = np.float32(_at(ft, c + 6, x, y) * wc)
@@ -369,7 +408,7 @@ def _band_kernel(key: FragmentKey):
     by the closures for the same reason: numba's inliner copies a callee's IR block by block with
     its whole scope, and the band loop is the largest IR there is (9 s of every variant's 15)."""
     (depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic, color_write, stipple_on,
-     texture, tex_lod, csum, phong) = (int(v) for v in key)
+     texture, tex_lod, csum, phong, planes64) = (int(v) for v in key)
     tests = int(depth_test or stencil_on)
 
     @kernel(nogil=True)
@@ -379,7 +418,7 @@ def _band_kernel(key: FragmentKey):
         taken through the whole chain as it comes: alpha test, stencil and depth, blend or logic
         op, mask."""
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
-                        color_write, stipple_on, texture, tex_lod, csum, phong)
+                        color_write, stipple_on, texture, tex_lod, csum, phong, planes64)
         height = color.shape[0]
         width = color.shape[1]
         zspan = np.empty(width + 1, dtype=np.uint32)
@@ -425,7 +464,7 @@ def _band_kernel(key: FragmentKey):
         pixel's colour from its triangle's planes, once. Right because a fragment's colour here
         depends neither on the colour under it nor decides whether the fragment survives."""
         k = FragmentKey(depth_test, depth_write, stencil_on, alpha_test, fog, blend, logic,
-                        color_write, stipple_on, texture, tex_lod, csum, phong)
+                        color_write, stipple_on, texture, tex_lod, csum, phong, planes64)
         height = color.shape[0]
         width = color.shape[1]
         zspan = np.empty(width + 1, dtype=np.uint32)
@@ -533,7 +572,8 @@ def raster_triangles(tris, win, vary, persp, bounds, fb, fragment, stipple, cull
     rows = scratch("raster.rows", n, 2, np.int32)
     ints = scratch("raster.ints", n, N_INT, np.int64)
     floats = scratch("raster.floats", n, F_VARY + 3 * vary.shape[1], np.float64)
-    interp = (PERSPECTIVE if persp else 0) | (FLAT if flat else 0) | (FLAT_SECONDARY if key.color_sum else 0)
+    interp = ((PERSPECTIVE if persp else 0) | (FLAT if flat else 0) | (FLAT_SECONDARY if key.color_sum else 0)
+              | (PLANES64 if key.planes64 else 0))
     _setup_all(tris, win, vary, interp, bounds, fb.height, cull, offset, rows, ints, floats)
     owner, base = _OWNERS.take(fb.color32.shape, n) if not key.one_pass else (_NO_OWNER, 0)
     band = band_kernel(key)

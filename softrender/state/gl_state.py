@@ -11,6 +11,7 @@ import numpy as np
 from .. import constants as C
 from .transform import STACK_DEPTHS, MatrixStack
 from . import evaluators
+from .accuracy import EXACT
 from .lighting import N_LIGHTS, LightingState
 from .select import SelectState
 from .texture import MAX_TEXTURE_UNITS, TEXGEN_ENABLES, TARGETS as TEXTURE_TARGETS, TextureState
@@ -169,6 +170,8 @@ class State:
                             for unit in range(MAX_TEXTURE_UNITS)}}
         # lights, materials, light model, colour material (state/lighting.py)
         self.light = LightingState()
+        # the engine's speed/accuracy settings (state/accuracy.py; the context's options)
+        self.accuracy = EXACT
         # glPushAttrib / glPushClientAttrib: saved groups (state/attrib.py), the last on top
         self.attrib_stack, self.client_attrib_stack = [], []
         self._init_undrawn_state(width, height)
