@@ -268,6 +268,15 @@ def _setup_all(tris, win, vary, interp, bounds, height, cull, offset, rows, ints
 
 
 @kernel(inline="always")
+def _colour(key, ft, f, interp, x, y, wc):
+    """Colour plane f at pixel (x, y) times wc: llvmpipe's float32 evaluation, or the float64
+    plane of the key's planes64 (flat colours are constants either way)."""
+    if key.planes64 and not interp & FLAT:
+        return np.float32(_at64(ft, f, x, y) * wc)
+    return np.float32(_at(ft, f, x, y) * wc)
+
+
+@kernel(inline="always")
 def _varyings(key, floats, t, interp, px, py_down):
     """Triangle t's colour and fog coordinate at the centre of pixel px of row py_down (counted
     from the top), as llvmpipe's fragment shader interpolates them: each varying's plane (of
@@ -278,17 +287,10 @@ def _varyings(key, floats, t, interp, px, py_down):
     w = F1 / _at(ft, F_Q, x, y) if interp & PERSPECTIVE else F1
     wc = F1 if interp & FLAT else w
     c = F_VARY
-    if key.planes64 and not interp & FLAT:
-        r = np.float32(_at64(ft, c, px, py_down) * wc)
-        g = np.float32(_at64(ft, c + 3, px, py_down) * wc)
-        b = np.float32(_at64(ft, c + 6, px, py_down) * wc)
-        a = np.float32(_at64(ft, c + 9, px, py_down) * wc)
-        fogc = np.float32(_at(ft, F_VARY + 3 * fog_column(key), x, y) * w) if key.fog else np.float32(0.0)
-        return r, g, b, a, fogc
-    r = np.float32(_at(ft, c, x, y) * wc)
-    g = np.float32(_at(ft, c + 3, x, y) * wc)
-    b = np.float32(_at(ft, c + 6, x, y) * wc)
-    a = np.float32(_at(ft, c + 9, x, y) * wc)
+    r = _colour(key, ft, c, interp, x, y, wc)
+    g = _colour(key, ft, c + 3, interp, x, y, wc)
+    b = _colour(key, ft, c + 6, interp, x, y, wc)
+    a = _colour(key, ft, c + 9, interp, x, y, wc)
     fogc = np.float32(_at(ft, F_VARY + 3 * fog_column(key), x, y) * w) if key.fog else np.float32(0.0)
     return r, g, b, a, fogc
 
