@@ -7,8 +7,9 @@ SETTINGS (Context options, softrender/state/accuracy.py). Each render is compare
 picture by conformance.metrics.compare, the matrix's own comparison, and timed as the matrix times
 (median of `repeat` replays after the compared one). A point is (scene, setting): the time ratio
 to llvmpipe and the error metrics. Per setting the points aggregate to the median ratio and the
-mean error over the scenes; the Pareto front is the settings (and softpipe) that no other is at
-least as fast and as exact as, with one of the two strictly.
+mean error over the scenes; the Pareto front is softrender's settings that no other setting is
+at least as fast and as exact as, with one of the two strictly (softpipe is shown beside it, not
+in it: it is another implementation, not a choice softrender offers).
 """
 from __future__ import annotations
 
@@ -134,7 +135,12 @@ def summary(points: list[dict], settings: dict[str, dict]) -> dict:
     for feature in sorted({p["feature"] for p in points}):
         mine = [p for p in points if p["feature"] == feature]
         frows = [aggregate(mine, name) for name in names]
-        features[feature] = {"rows": frows, "front": {m: pareto(frows, f"mean_{m}") for m in METRICS}}
+        features[feature] = {"rows": frows, "front": _fronts(frows)}
     return {"settings": settings, "second": SECOND, "metrics": list(METRICS), "points": points,
-            "aggregate": rows, "front": {m: pareto(rows, f"mean_{m}") for m in METRICS},
-            "features": features}
+            "aggregate": rows, "front": _fronts(rows), "features": features}
+
+
+def _fronts(rows: list[dict]) -> dict[str, list[str]]:
+    """Per error metric, the front of softrender's settings (softpipe's row left out)."""
+    own = [r for r in rows if r["setting"] != SECOND]
+    return {m: pareto(own, f"mean_{m}") for m in METRICS}

@@ -3,7 +3,8 @@ inline SVG, one panel per error metric (small multiples), and a table per featur
 
 In each panel a dot is one scene under one setting (time ratio to llvmpipe across, on a log
 scale; error up, on a log scale with its own row for 0), a large marker each setting's median
-ratio and mean error over the scenes, and the dashed line the Pareto front of those markers.
+ratio and mean error over the scenes, and the dashed line the Pareto front of softrender's
+markers.
 softpipe, the other real implementation, is drawn the same way as a diamond. index.html gets the
 section; sweep.html holds it alone.
 """
@@ -174,7 +175,8 @@ def section(sweep: dict) -> str:
         "softpipe, each against llvmpipe's picture: time ratio to llvmpipe (median of the timed "
         "replays, all renders of a scene one after another) across, error up. Dots are scenes; "
         "large markers the median ratio and mean error over all scenes; the dashed line the Pareto "
-        "front of the large markers (thick outline: on it). Hover a dot for its scene.</p>",
+        "front of softrender's settings (thick outline: on it; softpipe, a diamond, is shown beside "
+        "it). Hover a dot for its scene.</p>",
         f"<p>{settings}</p>", f'<p class="sweep-legend">{legend}</p>',
         '<div class="sweep-panels">' + "".join(panel(sweep, m) for m in sweep["metrics"]) + "</div>",
         f"<p>Pareto front (median ratio, mean error), fastest first:</p><ul>{fronts}</ul>",

@@ -106,8 +106,7 @@ def built(results, tmp_path_factory):
 def test_sweep_section(built):
     out, data = built
     swept = data["sweep"]
-    assert len(swept["points"]) == 4 * 3 and swept["front"]["frac_gt1"][0] == "affine"
-    assert swept["front"]["frac_gt1"][-1] in ("exact", "softpipe")
+    assert len(swept["points"]) == 4 * 3 and swept["front"]["frac_gt1"] == ["affine", "exact"]
     page = (out / "index.html").read_text()
     assert '<section id="sweep" data-points="12">' in page and page.count("<svg ") == 3
     assert (out / "sweep.html").read_text().count('class="pt"') == 3 * 12

@@ -116,7 +116,7 @@ def test_sweep_numbers_are_the_comparisons(pool, traces, tmp_path):
         assert row["median_ratio"] == pytest.approx(statistics.median(p["ratio"] for p in mine))
         assert row["mean_frac_gt1"] == pytest.approx(statistics.fmean(p["frac_gt1"] for p in mine))
     front = data["front"]["frac_gt1"]
-    assert "exact" in front or "softpipe" in front           # the most exact of the softrender rows
+    assert front[-1] == "exact" and "softpipe" not in front  # the most exact; softpipe is beside it
     assert set(data["features"]) == {"textures", "shading"}
 
 
