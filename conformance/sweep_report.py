@@ -91,12 +91,15 @@ def panel(sweep: dict, metric: str) -> str:
            f'role="img" data-metric="{metric}"><title>time ratio against {_e(LABELS[metric])}</title>',
            f'<text x="{W / 2:.0f}" y="16" text-anchor="middle" font-size="13" font-weight="bold">'
            f'{_e(LABELS[metric])}</text>']
-    for k in range(math.ceil(axes.x0), math.floor(axes.x1) + 1):      # x grid: powers of two
+    powers = range(math.ceil(axes.x0), math.floor(axes.x1) + 1)      # x grid: powers of two
+    step = max(1, math.ceil(len(powers) / 7))                         # at most 7 labels
+    for k in powers:
         x = axes.x(2.0 ** k)
         out.append(f'<line x1="{x:.1f}" y1="{TOP}" x2="{x:.1f}" y2="{H - BOTTOM}" stroke="'
                    f'{"#999" if k == 0 else "#eee"}"/>')
-        label = f"{2.0 ** k:g}x"
-        out.append(f'<text x="{x:.1f}" y="{H - BOTTOM + 14}" text-anchor="middle" font-size="10">{label}</text>')
+        if k % step == 0:
+            out.append(f'<text x="{x:.1f}" y="{H - BOTTOM + 14}" text-anchor="middle" font-size="10">'
+                       f'{2.0 ** k:g}x</text>')
     for tick in TICKS[metric]:
         y = axes.y(tick)
         out.append(f'<line x1="{LEFT}" y1="{y:.1f}" x2="{W - RIGHT}" y2="{y:.1f}" stroke="#eee"/>')
