@@ -163,12 +163,12 @@ def cmd_run(args) -> int:
 
     scenes = select_scenes(args.feature, args.scene)
     test_engine = args.engine or runner.test_engine_from_env()
+    settings = _sweep_settings(args, test_engine)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     engines = runner.pool_engines(test_engine)
     print(f"{len(scenes)} scenes on {', '.join(engines)} -> {out}/index.html", file=sys.stderr)
-    settings = _sweep_settings(args, test_engine)
     with runner.open_pool(engines, args.timeout) as pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
                                     progress=not args.no_progress)
