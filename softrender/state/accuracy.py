@@ -10,8 +10,8 @@ same code as a context without them; each other value trades a stated exactness 
 - color_planes: "float32" builds and evaluates a filled triangle's primary-colour planes in
   llvmpipe's float32 arithmetic (its set-up rounding, fused multiply-adds per pixel); "float64"
   builds them in double and evaluates them without float32 rounding: simpler arithmetic, which
-  lands about 0.3% of a gradient's pixels one unit off, wherever a value sits near an 8-bit
-  rounding tie. Texture coordinates, fog and depth stay exact.
+  puts a pixel one unit off wherever a value sits near an 8-bit rounding tie (the sweep: max
+  difference 1). Texture coordinates, fog and depth stay exact.
 - lighting_rate: "shade-model" lights per vertex (Gouraud) except under glShadeModel(GL_PHONG_WIN)
   (per pixel, pipeline/phong.py); "vertex" lights per vertex always (GL_PHONG_WIN draws as
   GL_SMOOTH); "pixel" lights every smooth-shaded filled triangle per pixel (the program's
