@@ -195,6 +195,7 @@ def page(sweep: dict, css: str = "") -> str:
 
 
 def write(sweep: dict, out_dir: str | Path, css: str = "") -> Path:
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
     path = Path(out_dir) / "sweep.html"
     path.write_text(page(sweep, css))
     return path
