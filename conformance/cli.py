@@ -43,6 +43,11 @@ def build_parser() -> argparse.ArgumentParser:
                      help="for each failing scene, find the first call where the engines part (into the report)")
     run.add_argument("--cluster", default=None, metavar="ADDRESS",
                      help="render on the Dask scheduler at ADDRESS (tcp://host:8786) instead of local workers")
+    run.add_argument("--sweep", action="store_true",
+                     help="also render every scene under each of softrender's speed/accuracy settings: "
+                          "the report's speed-against-error chart")
+    run.add_argument("--sweep-settings", nargs="+", default=None, metavar="NAME",
+                     help="only these sweep settings (default all; exact is always included)")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -185,6 +190,7 @@ def cmd_run(args) -> int:
 
     scenes = select_scenes(args.feature, args.scene)
     test_engine = args.engine or runner.test_engine_from_env()
+    settings = _sweep_settings(args, test_engine)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
@@ -201,14 +207,41 @@ def cmd_run(args) -> int:
         if args.bisect:
             from .bisect import bisect_failing
             bisect_failing(results, pool, out)
+        swept = None
+        if settings is not None:
+            from . import sweep
+            swept = sweep.run_sweep(results, out, pool, settings, max(1, args.repeat),
+                                    progress=None if args.no_progress else lambda m: print(m, file=sys.stderr))
     elapsed = time.perf_counter() - started
     data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1), "cluster": args.cluster,
-                                              "command": " ".join(["python -m conformance"] + sys.argv[1:])})
+                                              "command": " ".join(["python -m conformance"] + sys.argv[1:])},
+                               sweep=swept)
     mesa = data["mesa"]
     print(f"reference: {mesa.get('renderer')}, Mesa {mesa.get('version')}")
     print(report.table(results))
+    if swept is not None:
+        from . import sweep_report
+        print("\nspeed against error (time ratio to llvmpipe, error against its picture):")
+        print(sweep_report.text(swept))
     print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s)")
     return 0 if all(r.passed for r in results) else 1
+
+
+def _sweep_settings(args, test_engine: str) -> dict | None:
+    """The sweep's settings, or None without --sweep."""
+    if not args.sweep:
+        if args.sweep_settings:
+            raise UsageError("--sweep-settings needs --sweep")
+        return None
+    if test_engine != runner.TEST_ENGINE:
+        raise UsageError(f"--sweep sweeps softrender's settings; the engine under test is {test_engine}")
+    if args.repeat < 1:
+        raise UsageError("--sweep times every setting: --repeat must be at least 1")
+    from . import sweep
+    try:
+        return sweep.choose(args.sweep_settings)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
 
 
 def cmd_replay(args) -> int:

@@ -84,8 +84,12 @@ class ClusterPool:
     def workers(self) -> int:
         return len(self._client.scheduler_info().get("workers", {}))
 
-    def render(self, engine: str, trace_path, out_npz, repeat: int = 0, timeout_s: float | None = None) -> dict:
-        """As EnginePool.render: the answer with `color` and `depth`, both saved to `out_npz`."""
+    def render(self, engine: str, trace_path, out_npz, repeat: int = 0, timeout_s: float | None = None,
+               checkpoints=None, options: dict | None = None) -> dict:
+        """As EnginePool.render: the answer with `color` and `depth`, both saved to `out_npz`
+        (checkpoints and options are the local pool's alone: refused here)."""
+        if checkpoints or options:
+            raise ValueError("a cluster render takes no checkpoints or engine options")
         if engine not in self.engines:
             raise ValueError(f"engine {engine!r} is not in this pool ({', '.join(self.engines)})")
         trace_path, out_npz = os.path.abspath(trace_path), os.path.abspath(out_npz)

@@ -334,7 +334,7 @@ class EnginePool:
     # -- requests --------------------------------------------------------------------------------
 
     def render(self, engine: str, trace_path, out_npz, repeat: int = 0,
-               timeout_s: float | None = None, checkpoints=None) -> dict:
+               timeout_s: float | None = None, checkpoints=None, options: dict | None = None) -> dict:
         """Replay `trace_path` on `engine`, save colour and depth to `out_npz`, return the answer.
 
         The answer is the worker's (ok, out, outputs, ms, info, or ok:false with error) with
@@ -342,7 +342,7 @@ class EnginePool:
         `checkpoints` (call counts) also `snapshots`, a (colour, depth, stencil) per checkpoint. A failed answer
         has `failure`: "exception" when the engine raised outside any call (the worker lives on),
         else the WorkerFailure kind ("crash", with `signal`; "timeout"; "exit"; "start";
-        "protocol").
+        "protocol"). `options`: softrender's speed/accuracy settings for this render.
         """
         if self._closed:
             raise RuntimeError("EnginePool is closed")
@@ -354,6 +354,8 @@ class EnginePool:
         request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat)}
         if checkpoints:
             request["checkpoints"] = sorted(int(k) for k in checkpoints)
+        if options:
+            request["options"] = dict(options)
         idle = self._idle_workers(engine, trace_path)
         worker = idle.get()
         try:
