@@ -1,4 +1,4 @@
-"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | list``.
+"""Command line: ``python -m conformance run | clients | replay | bench | fuzz | import-apitrace | list``.
 
 Exit status: 0 success; 1 a scene failed (run) or the engine failed (replay); 2 bad usage or a
 damaged trace file.
@@ -39,6 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--trace", action="extend", nargs="+", default=[], metavar="FILE",
+                     help="trace files (.jsonl: an imported apitrace, a replay's input) run as scenes "
+                          "with the default rule; alone, only these")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -81,6 +84,14 @@ def build_parser() -> argparse.ArgumentParser:
     fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                       help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
 
+    imported = sub.add_parser("import-apitrace", help="convert an apitrace trace of any OpenGL program "
+                              "into a trace that replay and run take")
+    imported.add_argument("apitrace", help="a .trace file written by `apitrace trace`")
+    imported.add_argument("--frames", default=None, metavar="A-B",
+                          help="keep the calls up to the end of frame B and time frames A..B "
+                               "(0-based; default: all frames, the last timed)")
+    imported.add_argument("--out", required=True, help="the .jsonl trace to write")
+
     sub.add_parser("list", help="list the scenes by feature")
     return parser
 
@@ -100,6 +111,8 @@ def main(argv: list[str] | None = None) -> int:
             return bench.main(args)
         if args.command == "fuzz":
             return cmd_fuzz(args)
+        if args.command == "import-apitrace":
+            return cmd_import_apitrace(args)
         if args.command == "list":
             return cmd_list(args)
     except UsageError as exc:
@@ -153,10 +166,19 @@ def select_scenes(features: list[str], names: list[str]):
     return chosen
 
 
+def trace_scenes(paths: list[str]):
+    from .trace import TraceError, scene_from_file
+    try:
+        return [scene_from_file(path) for path in paths]
+    except TraceError as exc:
+        raise UsageError(str(exc)) from None
+
+
 def cmd_run(args) -> int:
     from . import report
 
-    scenes = select_scenes(args.feature, args.scene)
+    chosen = select_scenes(args.feature, args.scene) if args.feature or args.scene or not args.trace else []
+    scenes = chosen + trace_scenes(args.trace)
     test_engine = args.engine or runner.test_engine_from_env()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -225,6 +247,23 @@ def cmd_fuzz(args) -> int:
     print(fuzz.table(summary))
     print(f"\nsummary: {Path(args.out) / 'fuzz.json'}")
     return 0 if summary["mismatching"] == 0 and not summary["internal_exceptions"] else 1
+
+
+def cmd_import_apitrace(args) -> int:
+    from .apitrace import import_trace, parse_frames
+    from .trace import TraceError
+
+    try:
+        imported = import_trace(args.apitrace, parse_frames(args.frames))
+    except (TraceError, ValueError) as exc:
+        raise UsageError(str(exc)) from None
+    trace = imported.trace
+    trace.save(args.out)
+    dropped = sum(imported.dropped.values())
+    print(f"{args.out}: {len(trace.calls)} calls, {len(imported.frames)} frame(s) "
+          f"(timed from call {trace.frame_from}), {trace.width}x{trace.height}, framebuffer "
+          f"{trace.framebuffer}; {dropped} calls dropped (window system, apitrace's own, glGetString)")
+    return 0
 
 
 def cmd_list(args) -> int:

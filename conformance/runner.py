@@ -116,6 +116,9 @@ def open_pool(engines: Iterable[str], timeout_s: float = DEFAULT_TIMEOUT_S):
 
 
 def record_scene(scene: Scene) -> Trace:
+    if scene.trace_file is not None:
+        from .trace import load
+        return load(scene.trace_file)
     return record(scene.func, scene.name, scene.feature, scene.width, scene.height, scene.framebuffer)
 
 

@@ -71,11 +71,16 @@ class Trace:
     # The calls before this index set up what every frame uses (a display list compiled once):
     # the first replay runs them, timed frames (engines.render) start after them.
     frame_from: int = 0
+    # Where the calls came from, when not from a scene (an imported apitrace file: its frames,
+    # the calls the import dropped); written to the header as it is.
+    origin: dict = field(default_factory=dict)
 
     def save(self, path: str | Path) -> None:
         header = {"format": FORMAT, "version": VERSION, "scene": self.scene,
                   "feature": self.feature, "width": self.width, "height": self.height,
                   "framebuffer": self.framebuffer, "frame_from": self.frame_from}
+        if self.origin:
+            header["origin"] = self.origin
         with open(path, "w") as f:
             f.write(json.dumps(header) + "\n")
             for name, args in self.calls:
@@ -169,7 +174,8 @@ def load(path: str | Path) -> Trace:
     except (TypeError, ValueError) as exc:
         raise TraceError(f"{path}:1: bad framebuffer {header.get('framebuffer')!r}: {exc}") from None
     trace = Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
-                  framebuffer=framebuffer, frame_from=int(header.get("frame_from", 0)))
+                  framebuffer=framebuffer, frame_from=int(header.get("frame_from", 0)),
+                  origin=dict(header.get("origin") or {}))
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
             continue
@@ -185,6 +191,17 @@ def load(path: str | Path) -> Trace:
             raise TraceError(f"{path}:{number}: call name {name!r} is not an identifier")
         trace.calls.append((name, args))
     return trace
+
+
+def scene_from_file(path: str | Path) -> "Scene":
+    """A trace file as a matrix scene (`run --trace`): the default rule, its own size and
+    framebuffer; a damaged file raises TraceError."""
+    from .scenes import Scene
+
+    trace = load(path)
+    return Scene(trace.scene, trace.feature or "trace", lambda gl, glu, glut: None, trace.width,
+                 trace.height, framebuffer=trace.framebuffer, trace_file=str(path),
+                 description=f"calls of {path}")
 
 
 # ---------------------------------------------------------------------------------------------

@@ -50,6 +50,9 @@ class Scene:
     # and both timings (what the scene's mode buys). Never part of the verdict.
     twin: Callable | None = None
     known_deviation: str = ""   # why softrender fails this scene today, measured (see `scene`)
+    # A scene read from a trace file (an imported apitrace, `run --trace`): its calls are the
+    # file's, replayed as they are (conformance.trace.scene_from_file); func is not called.
+    trace_file: str | None = None
 
 
 _REGISTRY: dict[str, Scene] = {}
