@@ -142,7 +142,7 @@ def read_calls(path: str | Path) -> list[Call]:
     if any("unexpected end of file" in line for line in messages):
         raise ApitraceError(f"{path}: truncated apitrace file (apitrace: unexpected end of file)")
     if done.returncode != 0:
-        why = messages[-1] if messages else f"exit status {done.returncode}"
+        why = messages[-1][:160] if messages else f"exit status {done.returncode}"
         raise ApitraceError(f"{path}: not a readable apitrace file (apitrace pickle: {why})")
     calls = list(_unpickle(path, done.stdout))
     if not calls:

@@ -1,0 +1,144 @@
+"""Traces of real programs, recorded with apitrace and imported (conformance/apitrace.py).
+
+A freeglut program in C (tests/programs/apitrace_glut.c, built here with gcc) and a PyOpenGL
+program (tests/programs/apitrace_pyopengl.py) run under Xvfb inside `apitrace trace`; each reads
+its own framebuffer back into a file before its last swap. The imported trace replayed on llvmpipe
+must give that picture exactly (both are llvmpipe: the program drew through GLX on Xvfb), and
+softrender's replay must pass the matrix's verdict against llvmpipe's (runner.evaluate: the
+default rule, the outputs). Refusals and damaged files are checked through the command line.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conformance import apitrace, cli, runner
+from conformance.trace import load, scene_from_file
+
+PROGRAMS = Path(__file__).resolve().parent / "programs"
+ROOT = PROGRAMS.parents[1]
+
+pytestmark = pytest.mark.skipif(
+    not (shutil.which("apitrace") and shutil.which("gcc") and shutil.which("Xvfb")),
+    reason="needs apitrace, gcc (with freeglut3-dev) and Xvfb: `bash run.sh setup` installs them")
+
+
+def _trace(display: str, out: Path, *command: str) -> None:
+    env = dict(os.environ, DISPLAY=display, PYOPENGL_PLATFORM="glx",
+               PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
+    env.pop("LD_PRELOAD", None)
+    done = subprocess.run(["apitrace", "trace", "-o", str(out), *command], env=env,
+                          capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0 and out.exists(), done.stderr[-2000:]
+
+
+@pytest.fixture(scope="module")
+def traced(tk_display, tmp_path_factory):
+    """The programs' traces and their own pictures: {name: (trace, picture, (width, height))}."""
+    if tk_display is None:
+        pytest.skip("no Xvfb display")
+    tmp = tmp_path_factory.mktemp("apitrace")
+    binary = tmp / "apitrace_glut"
+    built = subprocess.run(["gcc", "-O1", "-o", str(binary), str(PROGRAMS / "apitrace_glut.c"), "-lglut", "-lGL"],
+                           capture_output=True, text=True)
+    assert built.returncode == 0, built.stderr
+    _trace(tk_display, tmp / "glut.trace", str(binary), str(tmp / "glut.rgba"))
+    _trace(tk_display, tmp / "arrayelement.trace", str(binary), str(tmp / "arrayelement.rgba"), "arrayelement")
+    _trace(tk_display, tmp / "pyopengl.trace", sys.executable, "-m", "conformance.apitrace_pyopengl",
+           str(PROGRAMS / "apitrace_pyopengl.py"), str(tmp / "pyopengl.rgba"))
+    return {"glut": (tmp / "glut.trace", tmp / "glut.rgba", (64, 48)),
+            "arrayelement": (tmp / "arrayelement.trace", None, None),
+            "pyopengl": (tmp / "pyopengl.trace", tmp / "pyopengl.rgba", (48, 40))}
+
+
+def _compare(pool, trace_path: Path, picture: Path, size: tuple[int, int]):
+    """Replay on the engine under test and llvmpipe; the matrix's verdict and llvmpipe's colour."""
+    scene = scene_from_file(trace_path)
+    result = runner.SceneResult(scene, trace_path, test_engine=runner.test_engine_from_env())
+    for engine in (result.test_engine, runner.REFERENCE):
+        result.runs[engine] = runner.render(pool, engine, trace_path, trace_path.with_suffix(f".{engine}.npz"))
+    runner.evaluate(result, load(trace_path))
+    width, height = size
+    own = np.fromfile(picture, dtype=np.uint8).reshape(height, width, 4)
+    return result, own
+
+
+@pytest.mark.parametrize("program", ["glut", "pyopengl"])
+def test_traced_program_replays_as_it_drew(traced, pool, tmp_path, program):
+    source, picture, size = traced[program]
+    out = tmp_path / f"{program}.jsonl"
+    assert cli.main(["import-apitrace", str(source), "--out", str(out)]) == 0
+    result, own = _compare(pool, out, picture, size)
+    reference = result.runs[runner.REFERENCE]
+    assert reference.ok, reference.error
+    # the program's own glReadPixels, against llvmpipe replaying the imported calls: identical
+    assert reference.color.shape == own.shape
+    assert np.array_equal(reference.color, own), np.abs(reference.color.astype(int) - own).max()
+    assert result.passed, result.reasons
+    assert result.outputs_match
+
+
+def test_c_trace_keeps_frames_arrays_and_display_lists(traced):
+    imported = apitrace.import_trace(traced["glut"][0])
+    trace = imported.trace
+    names = [name for name, _ in trace.calls]
+    assert (trace.width, trace.height) == (64, 48)
+    assert trace.framebuffer == {"alpha": 0, "depth": 24, "stencil": 0, "accum": 0}   # GLUT_DEPTH, no alpha
+    assert imported.double_buffer
+    assert len(imported.frames) == 2 and trace.frame_from == imported.frames[1]
+    assert not any(name.startswith("glX") for name in names)
+    assert names.count("glNewList") == 1 and names.count("glCallList") == 2
+    # the interleaved normals and positions (stride 24) arrive as packed arrays of 4 elements
+    normals = [args[-1] for name, args in trace.calls if name == "glNormalPointer"]
+    vertices = [args[-1] for name, args in trace.calls if name == "glVertexPointer"]
+    assert all(name not in ("glNormalPointer", "glVertexPointer") or args[-2] == 0 for name, args in trace.calls)
+    assert normals[0].dtype == np.float32 and normals[0][:, 0].tolist() == pytest.approx([0, 0, 0.3, -0.3])
+    assert vertices[1].shape == (4, 3) and vertices[1][:, 2].tolist() == pytest.approx([-0.3] * 4)
+    # glGetFloatv keeps its input only: the engines answer it
+    assert [args for name, args in trace.calls if name == "glGetFloatv"] == [(0x0BA6,), (0x0BA6,)]
+
+    first = apitrace.import_trace(traced["glut"][0], frames=(0, 0)).trace
+    assert len(first.calls) == imported.frames[1] and first.frame_from == 0
+    with pytest.raises(apitrace.ApitraceError, match="has 2 frame"):
+        apitrace.import_trace(traced["glut"][0], frames=(2, 2))
+
+
+def test_run_takes_an_imported_trace_as_a_scene(traced, tmp_path):
+    out = tmp_path / "glut.jsonl"
+    apitrace.import_trace(traced["glut"][0]).trace.save(out)
+    scene = scene_from_file(out)
+    recorded = runner.record_scene(scene)
+    assert (scene.feature, scene.width, scene.height) == ("apitrace", 64, 48)
+    assert recorded.frame_from == load(out).frame_from > 0 and len(recorded.calls) == len(load(out).calls)
+
+
+def test_glarrayelement_with_client_arrays_is_refused(traced, tmp_path, capsys):
+    source = traced["arrayelement"][0]
+    assert cli.main(["import-apitrace", str(source), "--out", str(tmp_path / "x.jsonl")]) == 2
+    message = capsys.readouterr().err.strip()
+    assert len(message.splitlines()) == 1
+    assert str(source) in message and "glArrayElement" in message and "records no array data" in message
+    assert not (tmp_path / "x.jsonl").exists()
+
+
+@pytest.mark.parametrize("damage", ["truncated", "garbage", "empty", "missing"])
+def test_damaged_apitrace_file_gets_one_line_naming_it(traced, tmp_path, capsys, damage):
+    data = traced["glut"][0].read_bytes()
+    bad = tmp_path / f"{damage}.trace"
+    if damage == "truncated":
+        bad.write_bytes(data[: len(data) // 2])
+    elif damage == "garbage":
+        bad.write_bytes(bytes(range(256)) * 4)
+    elif damage == "empty":
+        bad.write_bytes(b"")
+    assert cli.main(["import-apitrace", str(bad), "--out", str(tmp_path / "x.jsonl")]) == 2
+    message = capsys.readouterr().err.strip()
+    assert len(message.splitlines()) == 1 and message.startswith(f"error: {bad}: "), message
+    assert {"truncated": "truncated", "garbage": "not a readable apitrace file",
+            "empty": "not an apitrace trace", "missing": "no such file"}[damage] in message
