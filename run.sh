@@ -19,8 +19,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 BASE_PACKAGES=(python3 python3-venv
                libosmesa6 libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libgl1 libglu1-mesa libglut3.12)
 # The report test opens the HTML report in a headless browser; the GLUT test compares with
-# freeglut on Xvfb.
-TEST_PACKAGES=(chromium fonts-liberation xvfb)
+# freeglut on Xvfb; the apitrace test builds a freeglut program and traces it and a PyOpenGL one.
+TEST_PACKAGES=(chromium fonts-liberation xvfb apitrace gcc freeglut3-dev)
 
 VENV=.venv
 STAMP="$VENV/.softrender-setup"
