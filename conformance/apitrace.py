@@ -275,8 +275,6 @@ class _Converter:
         values = call.values()
         if name in ("glEnableClientState", "glDisableClientState") and values:
             (self.enabled_arrays.add if name == "glEnableClientState" else self.enabled_arrays.discard)(values[0])
-        if name == "glInterleavedArrays" and not call.flags & CALL_FLAG_FAKE:
-            self.enabled_arrays.add(0x8074)
         if name == "glArrayElement" and self.enabled_arrays & CLIENT_ARRAYS:
             self.fail(call, "glArrayElement with client arrays enabled: apitrace records no array data "
                             "for it (it warns 'user arrays with glArrayElement not supported'), so the "
@@ -310,6 +308,8 @@ class _Converter:
             parameters = inspect.signature(func).parameters.values()
         except (TypeError, ValueError):
             return args
+        if any(p.kind is p.VAR_POSITIONAL for p in parameters):
+            return args[:-1]        # C or Python forms (glAreTexturesResident): all but the result
         required = [p for p in parameters if p.default is p.empty
                     and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
         return args[: len(required)]
