@@ -234,6 +234,8 @@ class _Converter:
             self.requested(args.get("attribList"), visual=call.name == "glXChooseVisual")
         elif call.name == "eglChooseConfig":
             self.requested_egl(args.get("attrib_list"))
+        elif call.name.startswith("eglCreateWindowSurface"):
+            self.double_buffer = True       # an EGL window surface is back-buffered, a pbuffer not
         elif call.name.startswith(("glXCreate", "eglCreateContext")) and "Context" in call.name:
             if call.ret:
                 self.contexts.add(int(call.ret))
@@ -262,7 +264,6 @@ class _Converter:
         if not isinstance(attribs, list):
             return
         self.configured = True
-        self.double_buffer = True           # an EGL window surface is back-buffered
         for key, value in zip(attribs[0::2], attribs[1::2]):
             if key == EGL_NONE:
                 break
