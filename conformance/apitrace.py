@@ -2,9 +2,10 @@
 
     python -m conformance import-apitrace PROGRAM.trace [--frames A-B] --out TRACE.jsonl
 
-The trace is read through `apitrace pickle` (Debian's apitrace package), which writes every call
-exactly, as a stream of Python pickles, one per call (apitrace's own format, read here with the
-standard library's pickle and nothing else allowed to load):
+The trace is read through `apitrace pickle` (/usr/bin/apitrace of Debian's apitrace package, a C++
+program that needs no Python), which writes every call exactly, as a stream of Python pickles
+(protocol 3), one per call: apitrace's own format, read here with the standard library's pickle,
+nothing but the one class below allowed to load:
 
     (number, name, [(argument name, value), ...], return value, flags)
 

@@ -24,9 +24,7 @@ from conformance.trace import load, scene_from_file
 PROGRAMS = Path(__file__).resolve().parent / "programs"
 ROOT = PROGRAMS.parents[1]
 
-pytestmark = pytest.mark.skipif(
-    not (shutil.which("apitrace") and shutil.which("gcc") and shutil.which("Xvfb")),
-    reason="needs apitrace, gcc (with freeglut3-dev) and Xvfb: `bash run.sh setup` installs them")
+TOOLS = ("apitrace", "gcc", "Xvfb")
 
 
 def _trace(display: str, out: Path, *command: str) -> None:
@@ -41,8 +39,10 @@ def _trace(display: str, out: Path, *command: str) -> None:
 @pytest.fixture(scope="module")
 def traced(tk_display, tmp_path_factory):
     """The programs' traces and their own pictures: {name: (trace, picture, (width, height))}."""
-    if tk_display is None:
-        pytest.skip("no Xvfb display")
+    missing = [tool for tool in TOOLS if not shutil.which(tool)]
+    if missing or tk_display is None:
+        pytest.skip(f"needs {', '.join(missing) or 'an Xvfb display'} (apitrace, gcc with freeglut3-dev, "
+                    "Xvfb: `bash run.sh setup` installs them)")
     tmp = tmp_path_factory.mktemp("apitrace")
     binary = tmp / "apitrace_glut"
     built = subprocess.run(["gcc", "-O1", "-o", str(binary), str(PROGRAMS / "apitrace_glut.c"), "-lglut", "-lGL"],
@@ -142,3 +142,35 @@ def test_damaged_apitrace_file_gets_one_line_naming_it(traced, tmp_path, capsys,
     assert len(message.splitlines()) == 1 and message.startswith(f"error: {bad}: "), message
     assert {"truncated": "truncated", "garbage": "not a readable apitrace file",
             "empty": "not an apitrace trace", "missing": "no such file"}[damage] in message
+
+
+# -- the conversion alone, on calls as `apitrace pickle` writes them (no apitrace needed) --------
+
+def _converted(*records):
+    converter = apitrace._Converter(Path("hand.trace"))
+    for number, (name, args, flags) in enumerate(records):
+        converter.add(apitrace.Call(number, name, args, None, flags))
+    return converter.calls
+
+
+def test_strided_blob_becomes_packed_rows_and_lists_decode_by_type():
+    floats = np.arange(12, dtype=np.float32)           # records of 4 floats, the first 2 a position
+    blob = floats.tobytes()[: 4 * 4 * 2 + 8]           # apitrace stops after the last element read
+    calls = _converted(("glVertexPointer", [("size", 2), ("type", 0x1406), ("stride", 16), ("pointer", blob)], 1),
+                       ("glCallLists", [("n", 2), ("type", 0x1407), ("lists", bytes([1, 2, 0, 3]))], 0),
+                       ("glCallLists", [("n", 3), ("type", 0x1401), ("lists", bytes([4, 5, 6]))], 0))
+    name, (size, gl_type, stride, rows) = calls[0]
+    assert (name, size, stride) == ("glVertexPointer", 2, 0)
+    assert rows.tolist() == [[0, 1], [4, 5], [8, 9]]
+    assert calls[1][1][0].tolist() == [258, 3] and calls[2][1][0].tolist() == [4, 5, 6]
+
+
+def test_pickle_stream_may_name_no_other_global(tmp_path):
+    import pickle
+
+    class Evil:
+        def __reduce__(self):
+            return (os.system, ("true",))
+    stream = pickle.dumps((0, "glFlush", [("x", Evil())], None, 0), protocol=3)
+    with pytest.raises(apitrace.ApitraceError, match="cannot read"):
+        list(apitrace._unpickle(tmp_path / "evil.trace", stream))
