@@ -1,7 +1,8 @@
 """Traces of real programs, recorded with apitrace and imported (conformance/apitrace.py).
 
-A freeglut program in C (tests/programs/apitrace_glut.c, built here with gcc) and a PyOpenGL
-program (tests/programs/apitrace_pyopengl.py) run under Xvfb inside `apitrace trace`; each reads
+A freeglut program in C (tests/programs/apitrace_glut.c, built here with gcc), a PyOpenGL
+program (tests/programs/apitrace_pyopengl.py) and an EGL program in C (apitrace_egl.c, a pbuffer)
+run under Xvfb inside `apitrace trace`; each reads
 its own framebuffer back into a file before its last swap. The imported trace replayed on llvmpipe
 must give that picture exactly (both are llvmpipe: the program drew through GLX on Xvfb), and
 softrender's replay must pass the matrix's verdict against llvmpipe's (runner.evaluate: the
@@ -27,11 +28,11 @@ ROOT = PROGRAMS.parents[1]
 TOOLS = ("apitrace", "gcc", "Xvfb")
 
 
-def _trace(display: str, out: Path, *command: str) -> None:
+def _trace(display: str, out: Path, *command: str, api: str = "gl") -> None:
     env = dict(os.environ, DISPLAY=display, PYOPENGL_PLATFORM="glx",
                PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
     env.pop("LD_PRELOAD", None)
-    done = subprocess.run(["apitrace", "trace", "-o", str(out), *command], env=env,
+    done = subprocess.run(["apitrace", "trace", "-a", api, "-o", str(out), *command], env=env,
                           capture_output=True, text=True, timeout=180)
     assert done.returncode == 0 and out.exists(), done.stderr[-2000:]
 
@@ -50,10 +51,16 @@ def traced(tk_display, tmp_path_factory):
     assert built.returncode == 0, built.stderr
     _trace(tk_display, tmp / "glut.trace", str(binary), str(tmp / "glut.rgba"))
     _trace(tk_display, tmp / "arrayelement.trace", str(binary), str(tmp / "arrayelement.rgba"), "arrayelement")
+    egl = tmp / "apitrace_egl"
+    built = subprocess.run(["gcc", "-O1", "-o", str(egl), str(PROGRAMS / "apitrace_egl.c"), "-lEGL", "-lGL"],
+                           capture_output=True, text=True)
+    assert built.returncode == 0, built.stderr
+    _trace(tk_display, tmp / "egl.trace", str(egl), str(tmp / "egl.rgba"), api="egl")
     _trace(tk_display, tmp / "pyopengl.trace", sys.executable, "-m", "conformance.apitrace_pyopengl",
            str(PROGRAMS / "apitrace_pyopengl.py"), str(tmp / "pyopengl.rgba"))
     return {"glut": (tmp / "glut.trace", tmp / "glut.rgba", (64, 48)),
             "arrayelement": (tmp / "arrayelement.trace", None, None),
+            "egl": (tmp / "egl.trace", tmp / "egl.rgba", (40, 30)),
             "pyopengl": (tmp / "pyopengl.trace", tmp / "pyopengl.rgba", (48, 40))}
 
 
@@ -69,7 +76,7 @@ def _compare(pool, trace_path: Path, picture: Path, size: tuple[int, int]):
     return result, own
 
 
-@pytest.mark.parametrize("program", ["glut", "pyopengl"])
+@pytest.mark.parametrize("program", ["glut", "pyopengl", "egl"])
 def test_traced_program_replays_as_it_drew(traced, pool, tmp_path, program):
     source, picture, size = traced[program]
     out = tmp_path / f"{program}.jsonl"
@@ -102,6 +109,10 @@ def test_c_trace_keeps_frames_arrays_and_display_lists(traced):
     assert vertices[1].shape == (4, 3) and vertices[1][:, 2].tolist() == pytest.approx([-0.3] * 4)
     # glGetFloatv keeps its input only: the engines answer it
     assert [args for name, args in trace.calls if name == "glGetFloatv"] == [(0x0BA6,), (0x0BA6,)]
+
+    egl = apitrace.import_trace(traced["egl"][0])
+    assert (egl.trace.width, egl.trace.height) == (40, 30) and not egl.double_buffer
+    assert egl.trace.framebuffer == {"alpha": 0, "depth": 24, "stencil": 8, "accum": 0}
 
     first = apitrace.import_trace(traced["glut"][0], frames=(0, 0)).trace
     assert len(first.calls) == imported.frames[1] and first.frame_from == 0
