@@ -185,3 +185,11 @@ def test_pickle_stream_may_name_no_other_global(tmp_path):
     stream = pickle.dumps((0, "glFlush", [("x", Evil())], None, 0), protocol=3)
     with pytest.raises(apitrace.ApitraceError, match="cannot read"):
         list(apitrace._unpickle(tmp_path / "evil.trace", stream))
+
+
+def test_run_refuses_a_damaged_trace_file_in_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text('{"format": "softrender-trace", "version": 1, "width": 8, "height": 8}\n{"call": \n')
+    assert cli.main(["run", "--trace", str(bad), "--out", str(tmp_path / "report")]) == 2
+    message = capsys.readouterr().err.strip()
+    assert message == f"error: {bad}:2: not JSON: Expecting value"
