@@ -262,7 +262,8 @@ def cmd_import_apitrace(args) -> int:
     dropped = sum(imported.dropped.values())
     print(f"{args.out}: {len(trace.calls)} calls, {len(imported.frames)} frame(s) "
           f"(timed from call {trace.frame_from}), {trace.width}x{trace.height}, framebuffer "
-          f"{trace.framebuffer}; {dropped} calls dropped (window system, apitrace's own, glGetString)")
+          f"{trace.framebuffer}; {dropped} calls of the file dropped (window system, apitrace's own, "
+          f"glGetString)")
     return 0
 
 
