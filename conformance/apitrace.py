@@ -95,6 +95,16 @@ DROPPED_QUERIES = ("glGetString",)
 LIST_BYTES = {0x1407: 2, 0x1408: 3, 0x1409: 4}
 
 
+# The data pointers of OpenGL 1.x calls, by apitrace's argument names: a NULL among them arrives
+# as a plain 0 (and becomes None, PyOpenGL's NULL); other memory arrives as a blob or a list.
+DATA_POINTERS = frozenset({"pixels", "pointer", "indices", "bitmap", "lists", "points", "image",
+                           "row", "column", "span", "table", "data"})
+
+
+def is_null(value: Any) -> bool:
+    return type(value) in (int, Pointer) and value == 0
+
+
 class ApitraceError(TraceError):
     """An apitrace file that cannot be imported: one line naming the file (and call) and why."""
 
@@ -317,6 +327,8 @@ class _Converter:
         return args[: len(required)]
 
     def value(self, call: Call, arg_name: str, value: Any) -> Any:
+        if arg_name in DATA_POINTERS and is_null(value):
+            return None
         if isinstance(value, Pointer):
             if value == 0:
                 return None
@@ -333,7 +345,7 @@ class _Converter:
     def array_pointer(self, call: Call, name: str, values: list) -> tuple:
         size_at, fixed, type_at = ARRAY_POINTERS[name]
         pointer = values[-1]
-        if isinstance(pointer, Pointer) and pointer == 0:
+        if is_null(pointer):
             return tuple(values[:-1]) + (None,)
         if not isinstance(pointer, bytes):
             self.fail(call, "the array's memory was not recorded (a buffer object's offset or a pointer "
@@ -358,9 +370,9 @@ class _Converter:
     def indexed_draw(self, call: Call, name: str, values: list) -> tuple:
         type_at, indices_at = INDEXED_DRAWS[name]
         indices = values[indices_at]
+        if is_null(indices):
+            return tuple(values[:indices_at]) + (None,)
         if isinstance(indices, Pointer):
-            if indices == 0:
-                return tuple(values[:indices_at]) + (None,)
             self.fail(call, "the indices were not recorded (an element buffer's offset): cannot replay")
         if isinstance(indices, bytes) and values[type_at] in (0x1401, 0x1403, 0x1405):
             indices = np.frombuffer(indices, dtype=GL_DTYPES[values[type_at]]).copy()

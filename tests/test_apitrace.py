@@ -193,3 +193,11 @@ def test_run_refuses_a_damaged_trace_file_in_one_line(tmp_path, capsys):
     assert cli.main(["run", "--trace", str(bad), "--out", str(tmp_path / "report")]) == 2
     message = capsys.readouterr().err.strip()
     assert message == f"error: {bad}:2: not JSON: Expecting value"
+
+
+def test_null_data_pointer_is_none():
+    """apitrace pickles NULL as a plain 0: gluBuild2DMipmaps' proxy glTexImage2D(..., NULL)."""
+    proxy = [("target", 0x8064), ("level", 1), ("internalformat", 3), ("width", 32), ("height", 32),
+             ("border", 0), ("format", 0x1908), ("type", 0x1401), ("pixels", 0)]
+    (name, args), = _converted(("glTexImage2D", proxy, 0))
+    assert args[-1] is None and args[5] == 0
