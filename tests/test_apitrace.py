@@ -1,7 +1,7 @@
 """Traces of real programs, recorded with apitrace and imported (conformance/apitrace.py).
 
 A freeglut program in C (tests/programs/apitrace_glut.c, built here with gcc), a PyOpenGL
-program (tests/programs/apitrace_pyopengl.py) and an EGL program in C (apitrace_egl.c, a pbuffer)
+program (tests/programs/apitrace_pyopengl.py) and an EGL program in C (apitrace_egl.c, a pbuffer on Mesa's surfaceless platform)
 run under Xvfb inside `apitrace trace`; each reads
 its own framebuffer back into a file before its last swap. The imported trace replayed on llvmpipe
 must give that picture exactly (both are llvmpipe: the program drew through GLX on Xvfb), and
@@ -11,9 +11,11 @@ default rule, the outputs). Refusals and damaged files are checked through the c
 from __future__ import annotations
 
 import os
+import random
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -38,12 +40,48 @@ def _trace(display: str, out: Path, *command: str, api: str = "gl") -> None:
 
 
 @pytest.fixture(scope="module")
-def traced(tk_display, tmp_path_factory):
-    """The programs' traces and their own pictures: {name: (trace, picture, (width, height))}."""
+def xvfb():
+    """An Xvfb display of this module's own, at a random number well away from the ones other
+    runs on this machine use (they may share its abstract socket names), that a client has opened."""
     missing = [tool for tool in TOOLS if not shutil.which(tool)]
-    if missing or tk_display is None:
-        pytest.skip(f"needs {', '.join(missing) or 'an Xvfb display'} (apitrace, gcc with freeglut3-dev, "
-                    "Xvfb: `bash run.sh setup` installs them)")
+    if missing:
+        pytest.skip(f"needs {', '.join(missing)} (apitrace, gcc with freeglut3-dev, Xvfb: "
+                    "`bash run.sh setup` installs them)")
+    for number in random.Random().sample(range(300, 900), 8):
+        if os.path.exists(f"/tmp/.X{number}-lock") or os.path.exists(f"/tmp/.X11-unix/X{number}"):
+            continue
+        server = subprocess.Popen(["Xvfb", f":{number}", "-screen", "0", "320x240x24", "-nolisten", "tcp"],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if _display_opens(f":{number}", server):
+            yield f":{number}"
+            server.terminate()
+            server.wait(10)
+            return
+        server.kill()
+        server.wait(10)
+    pytest.fail("no Xvfb display could be opened in 8 tries")
+
+
+def _display_opens(display: str, server: subprocess.Popen) -> bool:
+    import ctypes
+    xlib = ctypes.CDLL("libX11.so.6")
+    xlib.XOpenDisplay.restype = ctypes.c_void_p
+    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    for _ in range(100):
+        if server.poll() is not None:
+            return False
+        connection = xlib.XOpenDisplay(display.encode())
+        if connection:
+            xlib.XCloseDisplay(connection)
+            return True
+        time.sleep(0.1)
+    return False
+
+
+@pytest.fixture(scope="module")
+def traced(xvfb, tmp_path_factory):
+    """The programs' traces and their own pictures: {name: (trace, picture, (width, height))}."""
+    tk_display = xvfb
     tmp = tmp_path_factory.mktemp("apitrace")
     binary = tmp / "apitrace_glut"
     built = subprocess.run(["gcc", "-O1", "-o", str(binary), str(PROGRAMS / "apitrace_glut.c"), "-lglut", "-lGL"],
