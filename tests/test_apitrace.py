@@ -81,20 +81,19 @@ def _display_opens(display: str, server: subprocess.Popen) -> bool:
 @pytest.fixture(scope="module")
 def traced(xvfb, tmp_path_factory):
     """The programs' traces and their own pictures: {name: (trace, picture, (width, height))}."""
-    tk_display = xvfb
     tmp = tmp_path_factory.mktemp("apitrace")
     binary = tmp / "apitrace_glut"
     built = subprocess.run(["gcc", "-O1", "-o", str(binary), str(PROGRAMS / "apitrace_glut.c"), "-lglut", "-lGL"],
                            capture_output=True, text=True)
     assert built.returncode == 0, built.stderr
-    _trace(tk_display, tmp / "glut.trace", str(binary), str(tmp / "glut.rgba"))
-    _trace(tk_display, tmp / "arrayelement.trace", str(binary), str(tmp / "arrayelement.rgba"), "arrayelement")
+    _trace(xvfb, tmp / "glut.trace", str(binary), str(tmp / "glut.rgba"))
+    _trace(xvfb, tmp / "arrayelement.trace", str(binary), str(tmp / "arrayelement.rgba"), "arrayelement")
     egl = tmp / "apitrace_egl"
     built = subprocess.run(["gcc", "-O1", "-o", str(egl), str(PROGRAMS / "apitrace_egl.c"), "-lEGL", "-lGL"],
                            capture_output=True, text=True)
     assert built.returncode == 0, built.stderr
-    _trace(tk_display, tmp / "egl.trace", str(egl), str(tmp / "egl.rgba"), api="egl")
-    _trace(tk_display, tmp / "pyopengl.trace", sys.executable, "-m", "conformance.apitrace_pyopengl",
+    _trace(xvfb, tmp / "egl.trace", str(egl), str(tmp / "egl.rgba"), api="egl")
+    _trace(xvfb, tmp / "pyopengl.trace", sys.executable, "-m", "conformance.apitrace_pyopengl",
            str(PROGRAMS / "apitrace_pyopengl.py"), str(tmp / "pyopengl.rgba"))
     return {"glut": (tmp / "glut.trace", tmp / "glut.rgba", (64, 48)),
             "arrayelement": (tmp / "arrayelement.trace", None, None),
