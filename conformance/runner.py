@@ -148,6 +148,9 @@ def spread_out(items: list, ways: int) -> list:
 
 
 def record_scene(scene: Scene) -> Trace:
+    if scene.trace_file is not None:
+        from .trace import load
+        return load(scene.trace_file)
     return record(scene.func, scene.name, scene.feature, scene.width, scene.height, scene.framebuffer)
 
 

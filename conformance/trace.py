@@ -71,11 +71,16 @@ class Trace:
     # The calls before this index set up what every frame uses (a display list compiled once):
     # the first replay runs them, timed frames (engines.render) start after them.
     frame_from: int = 0
+    # Where the calls came from, when not from a scene (an imported apitrace file: its frames,
+    # the calls the import dropped); written to the header as it is.
+    origin: dict = field(default_factory=dict)
 
     def save(self, path: str | Path) -> None:
         header = {"format": FORMAT, "version": VERSION, "scene": self.scene,
                   "feature": self.feature, "width": self.width, "height": self.height,
                   "framebuffer": self.framebuffer, "frame_from": self.frame_from}
+        if self.origin:
+            header["origin"] = self.origin
         with open(path, "w") as f:
             f.write(json.dumps(header) + "\n")
             for name, args in self.calls:
@@ -202,7 +207,8 @@ def open_streamed(path: str | Path) -> Trace:
     if not isinstance(frame_from, int) or isinstance(frame_from, bool) or frame_from < 0:
         raise TraceError(f"{path}:1: frame_from {frame_from!r} is not a call count")
     return Trace(str(header.get("scene", path.stem)), str(header.get("feature", "")), width, height,
-                 calls=StreamedCalls(path), framebuffer=framebuffer, frame_from=frame_from)
+                 calls=StreamedCalls(path), framebuffer=framebuffer, frame_from=frame_from,
+                 origin=dict(header.get("origin") or {}))
 
 
 def _call_record(path: Path, number: int, line: str, index: int) -> tuple[str, tuple]:
@@ -224,6 +230,17 @@ def _call_record(path: Path, number: int, line: str, index: int) -> tuple[str, t
         return name, tuple(decode_arg(a) for a in args)
     except (KeyError, TypeError, ValueError) as exc:
         raise TraceError(f"{path}:{number}: bad argument to {name}: {exc} (call {index})") from None
+
+
+def scene_from_file(path: str | Path) -> "Scene":
+    """A trace file as a matrix scene (`run --trace`): the default rule, its own size and
+    framebuffer; a damaged file raises TraceError."""
+    from .scenes import Scene
+
+    trace = load(path)
+    return Scene(trace.scene, trace.feature or "trace", lambda gl, glu, glut: None, trace.width,
+                 trace.height, framebuffer=trace.framebuffer, trace_file=str(path),
+                 description=f"calls of {path}")
 
 
 # ---------------------------------------------------------------------------------------------
