@@ -39,6 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                      help="engine under test (default softrender; softpipe checks the harness alone)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--keep-arrays", action="store_true",
+                     help="keep every scene's colour and depth arrays in DIR/raw (default: failing scenes only)")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -49,7 +51,7 @@ def build_parser() -> argparse.ArgumentParser:
     clients.add_argument("--list", action="store_true", help="list the programs and what each is expected to need")
 
     replay = sub.add_parser("replay", help="replay one trace on one engine and write a PNG")
-    replay.add_argument("trace", help="a .jsonl trace file")
+    replay.add_argument("trace", help="a trace file (.jsonl or .jsonl.gz)")
     replay.add_argument("--engine", default="softrender", choices=ENGINE_CHOICES)
     replay.add_argument("--out", required=True, help="PNG file to write (upright)")
     replay.add_argument("--scale", type=int, default=1, help="enlarge by this whole factor (nearest)")
@@ -165,7 +167,7 @@ def cmd_run(args) -> int:
     print(f"{len(scenes)} scenes on {', '.join(engines)} -> {out}/index.html", file=sys.stderr)
     with runner.open_pool(engines, args.timeout) as pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
-                                    progress=not args.no_progress)
+                                    progress=not args.no_progress, keep_arrays=args.keep_arrays)
     elapsed = time.perf_counter() - started
     data = report.write_report(results, out, {"elapsed_s": round(elapsed, 1),
                                               "command": " ".join(["python -m conformance"] + sys.argv[1:])})

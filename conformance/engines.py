@@ -37,6 +37,8 @@ class EngineResult:
     outputs: list                # query results and exceptions, see trace.run_bound
     ms: list[float]              # wall time of each timed replay (calls + glFinish)
     info: dict = field(default_factory=dict)   # renderer, version
+    # softrender.frame_profile's figures of one more frame, when asked for (softrender only)
+    profile: dict | None = None
 
 
 class SoftrenderEngine:
@@ -62,6 +64,15 @@ class SoftrenderEngine:
 
     def make_current(self):
         self.context.make_current()
+
+    def profile_frame(self, program) -> dict:
+        """softrender.frame_profile's figures of one frame of `program`, finished."""
+        from softrender.frame_profile import profile_frame
+
+        def frame():
+            program()
+            self.gl.glFinish()
+        return profile_frame(self.context, frame)
 
     def close(self):
         pass
@@ -95,11 +106,13 @@ def read_back(engine, framebuffer: dict | None = None) -> tuple[np.ndarray, np.n
     return color, depth
 
 
-def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
+def render(engine, trace: Trace, repeat: int = 0, profile: bool = False) -> EngineResult:
     """Replay `trace` on a fresh context, read it back, then time `repeat` further replays.
 
     The compared image and outputs come from the first replay; the timed replays run on the same
-    context after it, so JIT compilation (llvmpipe, numba) is out of the figures.
+    context after it, so JIT compilation (llvmpipe, numba) is out of the figures. `profile`: one
+    more frame after them with softrender's frame profile on (its pipeline paths, kernel variants
+    and time per stage); engines without one ignore it.
     """
     engine.make_current()
     # Mesa replays GL_PHONG_WIN through a GLSL program (reference/phong.py)
@@ -115,7 +128,7 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
     # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
     raised = any("raised" in record for record in outputs)
     frame = bound[trace.frame_from:]       # the set-up before it ran once, above
-    program = (None if raised or not repeat else compile_program(frame)) or (lambda: run_timed(frame))
+    program = (None if raised or not (repeat or profile) else compile_program(frame)) or (lambda: run_timed(frame))
     # Untimed warm-up frames: CPython (3.11+) specialises a function's bytecode only once it has
     # run 8 times, and a straight-line program runs once a frame. Without these, the first 8 timed
     # frames run unspecialised (about 1.2-2x slower, for every engine) and the median lands on the
@@ -131,4 +144,8 @@ def render(engine, trace: Trace, repeat: int = 0) -> EngineResult:
         engine.gl.glFinish()
         times.append((time.perf_counter() - start) * 1000.0)
         engine.gl.glGetError()
-    return EngineResult(color, depth, outputs, times, engine.info())
+    profiled = None
+    if profile and hasattr(engine, "profile_frame"):
+        profiled = engine.profile_frame(program)
+        engine.gl.glGetError()
+    return EngineResult(color, depth, outputs, times, engine.info(), profiled)

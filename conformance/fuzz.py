@@ -1130,14 +1130,14 @@ def _internal_classes(differ: Differ, outcomes: list[Outcome], folder: Path, see
 
 def _write_reproducer(folder: Path, stem: str, seed: int, index: int, mismatch: Mismatch,
                       original_length: int, calls: list[Call]) -> dict[str, str]:
-    """The shrunk sequence as DIR/reproducers/STEM.jsonl and as a scene in STEM.py."""
+    """The shrunk sequence as DIR/reproducers/STEM.jsonl.gz and as a scene in STEM.py."""
     trace = to_trace(calls, stem)
-    trace.save(folder / f"{stem}.jsonl")
+    trace.save(folder / f"{stem}.jsonl.gz")
     function = f"fuzz_s{seed}_{index}_{_slug(mismatch.kind)}"
     description = (f"{mismatch.key}. Sequence {index} of `python -m conformance fuzz --seed {seed}`, "
                    f"shrunk from {original_length} to {len(calls)} calls.")
     (folder / f"{stem}.py").write_text(scene_source(function, description, trace))
-    return {"trace": f"reproducers/{stem}.jsonl", "scene": f"reproducers/{stem}.py"}
+    return {"trace": f"reproducers/{stem}.jsonl.gz", "scene": f"reproducers/{stem}.py"}
 
 
 def _count_kinds(outcomes: list[Outcome]) -> dict[str, int]:

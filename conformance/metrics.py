@@ -10,6 +10,8 @@ Metrics of a test image against a reference image:
 ``flip``            mean FLIP error (flip_evaluator, LDR, 67 pixels per degree)
 ``frac_gt1``        fraction of pixels whose largest channel difference (RGBA) exceeds 1
 ``frac_gt8``        the same, exceeding 8
+``frac_exact``      fraction of pixels bit-identical in every channel (RGBA); ``exact_pixels`` and
+                    ``pixels`` count them, so a report can add scenes up
 ``max_diff``        the largest channel difference anywhere (RGBA)
 ``alpha_max_diff``  the largest difference in the alpha channel alone (shows an alpha-only failure)
 ``depth_max_diff``  the largest depth difference, in 24-bit units, where both engines drew
@@ -159,6 +161,9 @@ def compare(test_color: np.ndarray, ref_color: np.ndarray, test_depth: np.ndarra
         "flip": None,
         "frac_gt1": float(np.count_nonzero(diff > 1)) / n,
         "frac_gt8": float(np.count_nonzero(diff > 8)) / n,
+        "frac_exact": float(np.count_nonzero(diff == 0)) / n,
+        "exact_pixels": int(np.count_nonzero(diff == 0)),
+        "pixels": int(n),
         "max_diff": int(diff.max()),
         "alpha_max_diff": int(np.abs(test_color[..., 3].astype(np.int16)
                                      - ref_color[..., 3].astype(np.int16)).max())

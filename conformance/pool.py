@@ -327,7 +327,7 @@ class EnginePool:
     # -- requests --------------------------------------------------------------------------------
 
     def render(self, engine: str, trace_path, out_npz, repeat: int = 0,
-               timeout_s: float | None = None) -> dict:
+               timeout_s: float | None = None, profile: bool = False) -> dict:
         """Replay `trace_path` on `engine`, save colour and depth to `out_npz`, return the answer.
 
         The answer is the worker's (ok, out, outputs, ms, info, or ok:false with error) with
@@ -343,7 +343,7 @@ class EnginePool:
         trace_path, out_npz = os.path.abspath(trace_path), os.path.abspath(out_npz)
         timeout = self.timeout_s if timeout_s is None else timeout_s
         doing = f"replaying {trace_path}"
-        request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat)}
+        request = {"trace": trace_path, "out": out_npz, "repeat": int(repeat), "profile": bool(profile)}
         idle = self._idle_workers(engine, trace_path)
         worker = idle.get()
         try:

@@ -5,8 +5,9 @@ Layout of a report directory:
     index.html                 summary by feature (worst first), then every scene (worst first)
     summary.json               the numbers, in the shape documented in README.md
     img/<scene>.<kind>.png     softrender, llvmpipe, softpipe, diff (heat map), flip (FLIP map)
-    traces/<scene>.jsonl       the recorded trace (written by the runner)
-    raw/<scene>.<engine>.npz   the read-back colour and depth (written by the workers)
+    traces/<scene>.jsonl.gz    the recorded trace, compressed (written by the runner)
+    raw/<scene>.<engine>.npz   the read-back colour and depth of failing scenes (all with
+                               --keep-arrays; written by the runner)
 
 Images are stored upright (GL's row 0 is the bottom row) and enlarged with nearest-neighbour
 sampling to at least IMAGE_MIN_PX, so a 64x64 framebuffer is big enough to see single pixels.
@@ -172,10 +173,17 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "reasons": list(result.reasons),
         "errors": errors,
         "size": [result.scene.width, result.scene.height],
-        "trace": f"traces/{result.name}.jsonl" if result.trace_path else None,
+        "trace": trace_link(result),
         "images": images or {},
         "twin": _twin_summary(result),
     }
+
+
+def trace_link(result: SceneResult) -> str | None:
+    """The scene's trace relative to the report directory (traces/<scene>.jsonl.gz)."""
+    if not result.trace_path:
+        return None
+    return f"traces/{Path(result.trace_path).name}"
 
 
 def _twin_summary(result: SceneResult) -> dict | None:
@@ -416,9 +424,10 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f"<p><b>Why the rule is loosened:</b> {_e(scene.reason)}</p>")
     if scene.known_deviation:
         parts.append(f"<p><b>Known deviation (not built as Mesa builds it):</b> {_e(scene.known_deviation)}</p>")
-    if result.trace_path:
-        parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
-                     f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'
+    trace = trace_link(result)
+    if trace:
+        parts.append(f'<p>Trace: <a href="{_e(trace)}">{_e(trace)}</a>'
+                     f' (replay: <code>python -m conformance replay {_e(out_dir)}/{_e(trace)}'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
     parts.append(_render_mode_html(result))
     parts.append(_outputs_html(result))

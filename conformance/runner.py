@@ -8,9 +8,11 @@ renders of a scene are in.
 """
 from __future__ import annotations
 
+import glob
 import math
 import os
 import statistics
+import tempfile
 import threading
 import traceback
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -48,6 +50,7 @@ class EngineRun:
     color: np.ndarray | None = None
     depth: np.ndarray | None = None
     failure: str | None = None     # when not ok: the pool's kind ("crash", "timeout", "exception", ...)
+    profile: dict | None = None    # softrender.frame_profile's figures of one frame, when asked for
 
     @property
     def median_ms(self) -> float | None:
@@ -119,10 +122,12 @@ def record_scene(scene: Scene) -> Trace:
     return record(scene.func, scene.name, scene.feature, scene.width, scene.height, scene.framebuffer)
 
 
-def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0) -> EngineRun:
-    """One pool render, with whatever went wrong turned into a failed EngineRun."""
+def render(pool, engine: str, trace_path: Path, out_npz: Path, repeat: int = 0,
+           profile: bool = False) -> EngineRun:
+    """One pool render, with whatever went wrong turned into a failed EngineRun. `profile`: the
+    engine's frame profile too (softrender; engines.render)."""
     try:
-        reply = pool.render(engine, str(trace_path), str(out_npz), repeat)
+        reply = pool.render(engine, str(trace_path), str(out_npz), repeat, profile=profile)
     except Exception as exc:                       # the pool itself broke: report, don't crash the run
         return EngineRun(engine, False, f"{type(exc).__name__}: {exc}", failure="pool")
     return engine_run(engine, reply, out_npz)
@@ -139,7 +144,7 @@ def engine_run(engine: str, reply: dict, out_npz: Path | None = None) -> EngineR
                     [float(t) for t in reply.get("ms") or []], dict(reply.get("info") or {}),
                     None if color is None else np.asarray(color, dtype=np.uint8),
                     None if depth is None else np.asarray(depth, dtype=np.uint32),
-                    None if reply.get("ok") else reply.get("failure", "exception"))
+                    None if reply.get("ok") else reply.get("failure", "exception"), reply.get("profile"))
     if run.ok and run.color is None:
         run.ok, run.error = False, run.error or "the engine returned no colour buffer"
     if not run.ok and not run.error:
@@ -223,16 +228,54 @@ def _evaluate_reference_fault(result: SceneResult, test: EngineRun | None, ref: 
 
 # ---------------------------------------------------------------------------------------------
 
+TRACE_SUFFIX = ".jsonl.gz"      # the matrix's traces, compressed (trace.load reads both forms)
+
+
+def trace_file(name: str) -> str:
+    """A trace's path inside a report directory."""
+    return f"traces/{name}{TRACE_SUFFIX}"
+
+
 def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str = TEST_ENGINE,
                repeat: int = 1, progress: bool = True,
-               on_result: Callable[[SceneResult], None] | None = None) -> list[SceneResult]:
+               on_result: Callable[[SceneResult], None] | None = None,
+               keep_arrays: bool = False) -> list[SceneResult]:
     """Record every scene into out_dir/traces, render it on all engines, return results worst first.
 
-    `repeat` timed replays follow the compared one on each engine (0: no timings).
+    `repeat` timed replays follow the compared one on each engine (0: no timings), and then one
+    profiled frame on the engine under test (EngineRun.profile). The workers'
+    colour and depth arrays are kept in out_dir/raw only for the scenes that fail, or for every
+    scene with `keep_arrays` (keep_raw_arrays).
     """
     out_dir = Path(out_dir)
     (out_dir / "traces").mkdir(parents=True, exist_ok=True)
-    (out_dir / "raw").mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="conformance-arrays-") as scratch:
+        results = _run_matrix(scenes, out_dir, Path(scratch), pool, test_engine, repeat, progress,
+                              on_result)
+    for result in results:
+        keep_raw_arrays(result, out_dir / "raw", keep_arrays)
+    return results
+
+
+def keep_raw_arrays(result: SceneResult, raw_dir: Path, keep_all: bool = False) -> list[Path]:
+    """raw/<scene>.<engine>.npz (colour and depth, compressed) for a failing scene or `keep_all`;
+    a passing scene's arrays from an earlier run into the same directory are removed."""
+    for path in raw_dir.glob(f"{glob.escape(result.name)}.*.npz") if raw_dir.is_dir() else ():
+        path.unlink()
+    if result.passed and not keep_all:
+        return []
+    written = []
+    for engine, run in result.runs.items():
+        if run.ok and run.color is not None:
+            raw_dir.mkdir(parents=True, exist_ok=True)
+            path = raw_dir / f"{result.name}.{engine}.npz"
+            np.savez_compressed(path, color=run.color, depth=run.depth)
+            written.append(path)
+    return written
+
+
+def _run_matrix(scenes, out_dir: Path, scratch: Path, pool, test_engine, repeat, progress,
+                on_result) -> list[SceneResult]:
     engines = pool_engines(test_engine)
     results: dict[str, SceneResult] = {}
     traces: dict[str, Trace | None] = {}
@@ -241,8 +284,9 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
         results[scene.name] = result
         try:
             trace = record_scene(scene)
-            path = out_dir / "traces" / f"{scene.name}.jsonl"
+            path = out_dir / trace_file(scene.name)
             trace.save(path)
+            _remove_plain_trace(path)
             result.trace_path = path
             traces[scene.name] = trace
         except Exception as exc:
@@ -284,10 +328,12 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
         for scene in to_render:
             path = results[scene.name].trace_path
             for engine in engines:
-                npz = out_dir / "raw" / f"{scene.name}.{engine}.npz"
+                npz = scratch / f"{scene.name}.{engine}.npz"
 
                 def job(scene_name=scene.name, engine=engine, path=path, npz=npz):
-                    finished(scene_name, render(pool, engine, path, npz, repeat))
+                    run = render(pool, engine, path, npz, repeat, profile=bool(repeat) and engine == test_engine)
+                    npz.unlink(missing_ok=True)        # the arrays are in the run now
+                    finished(scene_name, run)
                 futures.append(executors[engine].submit(job))
         for future in futures:
             future.result()
@@ -298,11 +344,18 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
     for scene in scenes:
         if traces[scene.name] is None:
             evaluate(results[scene.name], None)
-    render_twins([r for r in results.values() if r.scene.twin is not None], out_dir, pool, repeat)
+    render_twins([r for r in results.values() if r.scene.twin is not None], out_dir, pool, repeat, scratch)
     return sorted(results.values(), key=SceneResult.severity)
 
 
-def render_twins(results: list[SceneResult], out_dir: Path, pool, repeat: int) -> None:
+def _remove_plain_trace(path: Path) -> None:
+    """An uncompressed trace of the same scene left by an older run into the same directory."""
+    plain = path.with_name(path.name[: -len(".gz")])
+    if plain.name.endswith(".jsonl"):
+        plain.unlink(missing_ok=True)
+
+
+def render_twins(results: list[SceneResult], out_dir: Path, pool, repeat: int, scratch: Path) -> None:
     """Each scene's twin drawn by the engine under test and compared with the reference's picture
     of the scene itself (a Phong scene drawn Gouraud-shaded against the Phong reference)."""
     for result in results:
@@ -313,18 +366,20 @@ def render_twins(results: list[SceneResult], out_dir: Path, pool, repeat: int) -
         name = f"{scene.name}.twin"
         try:
             trace = record(scene.twin, name, scene.feature, scene.width, scene.height, scene.framebuffer)
-            path = out_dir / "traces" / f"{name}.jsonl"
+            path = out_dir / trace_file(name)
             trace.save(path)
+            _remove_plain_trace(path)
         except Exception as exc:
             result.twin = {"error": f"recording failed: {type(exc).__name__}: {exc}"}
             continue
-        run = render(pool, result.test_engine, path, out_dir / "raw" / f"{name}.{result.test_engine}.npz",
-                     repeat)
+        npz = scratch / f"{name}.{result.test_engine}.npz"
+        run = render(pool, result.test_engine, path, npz, repeat)
+        npz.unlink(missing_ok=True)
         if not run.ok:
             result.twin = {"name": scene.twin.__name__, "error": run.error}
             continue
         compared = metrics.compare(run.color, ref.color, with_flip=True) if run.color.shape == ref.color.shape else None
-        result.twin = {"name": scene.twin.__name__, "ms": run.median_ms, "trace": f"traces/{name}.jsonl",
+        result.twin = {"name": scene.twin.__name__, "ms": run.median_ms, "trace": trace_file(name),
                        "metrics": compared.metrics if compared else None}
 
 

@@ -1,6 +1,7 @@
 """Traces: a scene's GL calls written down once, replayed into any engine.
 
-A trace is a JSON-lines file a person can read:
+A trace is a JSON-lines file a person can read, plain (.jsonl) or gzip-compressed (.jsonl.gz, as
+the matrix writes them: `zcat` reads them); every reader takes both forms:
 
     {"format": "softrender-trace", "version": 1, "scene": "...", "feature": "...", "width": 64, "height": 64,
      "framebuffer": {"alpha": 8, "depth": 24, "stencil": 8, "accum": 0}}
@@ -26,8 +27,10 @@ error sequences and state queries are compared between engines.
 from __future__ import annotations
 
 import base64
+import gzip
 import json
 import math
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -76,11 +79,14 @@ class Trace:
         header = {"format": FORMAT, "version": VERSION, "scene": self.scene,
                   "feature": self.feature, "width": self.width, "height": self.height,
                   "framebuffer": self.framebuffer, "frame_from": self.frame_from}
-        with open(path, "w") as f:
-            f.write(json.dumps(header) + "\n")
-            for name, args in self.calls:
-                f.write(json.dumps({"call": name, "args": [encode_arg(a) for a in args]},
-                                   allow_nan=False) + "\n")
+        lines = [json.dumps(header)]
+        lines += [json.dumps({"call": name, "args": [encode_arg(a) for a in args]}, allow_nan=False)
+                  for name, args in self.calls]
+        text = ("\n".join(lines) + "\n").encode("utf-8")
+        if str(path).endswith(".gz"):
+            # mtime 0: the same trace gives the same bytes
+            text = gzip.compress(text, compresslevel=9, mtime=0)
+        Path(path).write_bytes(text)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -141,11 +147,25 @@ def decode_arg(value: Any) -> Any:
     return value
 
 
+GZIP_MAGIC = b"\x1f\x8b"
+
+
+def read_text(path: Path) -> str:
+    """The file's text, gunzipped when it is gzip data (by its first bytes, whatever its name)."""
+    data = path.read_bytes()
+    if data[:2] == GZIP_MAGIC:
+        try:
+            data = gzip.decompress(data)
+        except (EOFError, gzip.BadGzipFile, zlib.error) as exc:
+            raise OSError(f"damaged gzip data: {exc or type(exc).__name__}") from None
+    return data.decode("utf-8")
+
+
 def load(path: str | Path) -> Trace:
     """Read a trace file; a damaged file raises TraceError naming the file, line and problem."""
     path = Path(path)
     try:
-        lines = path.read_text().splitlines()
+        lines = read_text(path).splitlines()
     except (OSError, UnicodeDecodeError) as exc:
         raise TraceError(f"{path}: cannot read trace: {exc}") from None
     if not lines:

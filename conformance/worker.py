@@ -8,8 +8,9 @@ process down, so each engine lives in workers of its own (conformance/pool.py ru
 Protocol, one JSON object per line:
   on start the worker writes  {"ready": true, "engine": ..., "pid": ...}
                            or {"ready": false, "error": "..."} and exits;
-  request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0}
-  answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...}}
+  request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0, "profile": false}
+  answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...},
+                      "profile": {...} or null}
                   or {"ok": false, "error": "..."}
 Each request replays the trace into a fresh context of the trace's size and framebuffer
 configuration (engines.render) and saves
@@ -90,6 +91,9 @@ class Worker:
         repeat = request.get("repeat", 0)
         if not isinstance(repeat, int) or isinstance(repeat, bool) or repeat < 0:
             return {"ok": False, "error": f"repeat must be a non-negative integer, not {repeat!r}"}
+        profile = request.get("profile", False)
+        if not isinstance(profile, bool):
+            return {"ok": False, "error": f"profile must be true or false, not {profile!r}"}
         try:
             trace = self.trace.load(trace_path)
         except self.trace.TraceError as exc:
@@ -98,7 +102,7 @@ class Worker:
         try:
             engine = self.engines.open_engine(self.engine, trace.width, trace.height,
                                               trace.framebuffer)
-            result = self.engines.render(engine, trace, repeat)
+            result = self.engines.render(engine, trace, repeat, profile)
         except Exception as exc:
             return {"ok": False, "error": f"{self.engine} failed replaying {trace_path}:\n"
                                           f"{_error_text(exc)}"}
@@ -116,7 +120,7 @@ class Worker:
         except OSError as exc:
             return {"ok": False, "error": f"cannot write {out}: {exc}"}
         return {"ok": True, "out": out, "outputs": result.outputs, "ms": result.ms,
-                "info": result.info}
+                "info": result.info, "profile": result.profile}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -189,6 +189,8 @@ class Context:
         self.list_depth = 0
         # softrender.pick's FrameRecorder while picking is enabled (None: nothing is kept)
         self.pick_recorder = None
+        # softrender.frame_profile's FrameProfile while a frame is profiled (None: nothing counted)
+        self.profile = None
         self._sink_layout = (False, True)
         self._reset_batch()
 

@@ -275,6 +275,8 @@ def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None, flipped=Fals
     the current state or the `validated` one ((fragment state, bounds)); `flipped`: see
     _quad_texels."""
     state, fb = ctx.state, ctx.framebuffer
+    if ctx.profile is not None:     # softrender.frame_profile
+        ctx.profile.lap("api_other")
     fragment, bounds = validated or (fragment_state(state, fb), _bounds(state, fb))
     rgba = _textured(state, fragment[3], rgba)
     h, w = mask.shape
@@ -284,6 +286,9 @@ def _draw_fragments(ctx, x, y, rgba, z, mask, zoom, validated=None, flipped=Fals
     rectangle_fragments(fb.color32, fb.depth, line_point_ops(fragment, fb), cols, src_cols, rows,
                         src_rows, np.ascontiguousarray(rgba, dtype=F32),
                         np.ascontiguousarray(z, dtype=F32), np.ascontiguousarray(mask, dtype=np.uint8))
+    if ctx.profile is not None:
+        ctx.profile.drawn("pixels", len(cols) * len(rows), fragment[0])
+        ctx.profile.lap("raster_fragment")
 
 
 def _textured(state, tex, rgba):

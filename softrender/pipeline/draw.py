@@ -41,6 +41,9 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
     the array) or None for the current one, read while reads_secondary_color(state)."""
     state = ctx.state
     fb = ctx.framebuffer
+    profile = ctx.profile       # softrender.frame_profile: None unless a frame is profiled
+    if profile is not None:
+        profile.lap("api_other")
     points, lines, lines_provoking, tris, tris_provoking = prims.arrays()
     if not (len(points) or len(lines) or len(tris)):
         return
@@ -94,6 +97,10 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
             back = np.concatenate([back, *extra], axis=1)
         if per_pixel:
             lit_vary = np.concatenate([lit_vary, *extra], axis=1)
+    if profile is not None:
+        profile.batch(len(positions), "per_pixel" if per_pixel else "per_vertex" if state.lighting else "off",
+                      len(units), bool(has_fog), bool(codes.any()), bool(polygon_modes))
+        profile.lap("vertex")
     slot = None
     if render_mode == C.GL_SELECT:
         slot = select_mode.SelectSlot(state.select)
@@ -133,6 +140,11 @@ def run(ctx, positions: np.ndarray, colors: np.ndarray, normals, prims, material
             if sizes is None and slot is None:
                 sizes = point_sizes(state, positions, state.stacks[C.GL_MODELVIEW].top)
             _points(ctx, vertices, points[first:end], sizes, bounds, fb, fragment, slot)
+    if profile is not None:     # what followed the last rasterizer call: clipping, or the slot
+        if slot is not None:
+            profile.drawn("select" if render_mode == C.GL_SELECT else "feedback",
+                          len(points) + len(lines) + len(tris))
+        profile.lap("clip_assembly" if slot is None else "raster_fragment")
 
 
 def _user_planes(state, projection, clip, codes):
@@ -360,6 +372,8 @@ def _triangles(ctx, vertices, tris, provoking, bounds, fb, fragment, planes, edg
 def _draw_triangles(ctx, win, vary, tris, bounds, fb, fragment, cull, offset, constant_colour=False,
                     lights=None):
     state = ctx.state
+    if ctx.profile is not None:
+        ctx.profile.lap("clip_assembly")
     if ctx.pick_recorder is not None:       # softrender.pick: the frame keeps what is drawn
         ctx.pick_recorder.triangles(win, tris, culled_here=cull != 0)
     persp = bool(np.any(win[:, 3] != win[0, 3]))
@@ -367,6 +381,9 @@ def _draw_triangles(ctx, win, vary, tris, bounds, fb, fragment, cull, offset, co
                      fragment, state.polygon.stipple, cull, offset,
                      flat=constant_colour or state.shade_model == C.GL_FLAT,
                      lights=lights if lights is not None else phong.NO_LIGHTS)
+    if ctx.profile is not None:
+        ctx.profile.drawn("triangles", len(tris), fragment[0])
+        ctx.profile.lap("raster_fragment")
 
 
 NO_RESETS = np.zeros(0, dtype=np.uint8)
@@ -420,6 +437,8 @@ def _lines(ctx, vertices, segs, provoking, stipple, resets, bounds, fb, fragment
 def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
     # Mesa's stipple stage keeps its counter from draw to draw: a strip whose first segment was
     # clipped away goes on from where the previous stippled line stopped
+    if ctx.profile is not None:
+        ctx.profile.lap("clip_assembly")
     if ctx.pick_recorder is not None:
         ctx.pick_recorder.lines(win, segs)
     smooth = int(C.GL_LINE_SMOOTH in ctx.state.enabled)
@@ -427,6 +446,9 @@ def _draw_lines(ctx, win, vary, segs, stipple, resets, bounds, fb, fragment):
                                        float(ctx.state.line_width), smooth, stipple, resets,
                                        fb.color32, fb.depth, line_point_ops(fragment, fb), bounds, 1,
                                        getattr(ctx, "stipple_counter", 0))
+    if ctx.profile is not None:
+        ctx.profile.drawn("lines", len(segs), fragment[0])
+        ctx.profile.lap("raster_fragment")
 
 
 def _points(ctx, vertices, points, sizes, bounds, fb, fragment, slot=None):
@@ -442,7 +464,12 @@ def _points(ctx, vertices, points, sizes, bounds, fb, fragment, slot=None):
 
 def _draw_points(ctx, win, vary, sizes, bounds, fb, fragment):
     state = ctx.state
+    if ctx.profile is not None:
+        ctx.profile.lap("clip_assembly")
     if ctx.pick_recorder is not None:
         ctx.pick_recorder.points(win)
     raster_points(win, np.ascontiguousarray(vary), sizes, int(C.GL_POINT_SMOOTH in state.enabled),
                   fb.color32, fb.depth, line_point_ops(fragment, fb), bounds)
+    if ctx.profile is not None:
+        ctx.profile.drawn("points", len(win), fragment[0])
+        ctx.profile.lap("raster_fragment")
