@@ -151,6 +151,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "flip": _num(m.get("flip")),
         "frac_gt1": _num(m.get("frac_gt1")),
         "frac_gt8": _num(m.get("frac_gt8")),
+        "frac_exact": _num(m.get("frac_exact")),
         "max_diff": _num(m.get("max_diff")),
         "alpha_max_diff": _num(m.get("alpha_max_diff")),
         "depth_max_diff": _num(m.get("depth_max_diff")) if result.scene.compare_depth else None,
@@ -176,6 +177,8 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "trace": trace_link(result),
         "images": images or {},
         "twin": _twin_summary(result),
+        "profile": test.profile if test else None,
+        "arrays": dict(result.arrays),
     }
 
 
@@ -243,12 +246,143 @@ def summary(results: list[SceneResult], extra: dict | None = None,
                    "failed": sum(not r.passed for r in results),
                    "reference_faults": sum(r.reference_fault is not None for r in results)},
         "scenes": [scene_summary(r, images.get(r.name)) for r in results],
+        "exactness": exactness(results),
+        "fragment_keys": fragment_key_use(results),
     }
     test_infos = [r.runs[r.test_engine].info for r in results
                   if r.test_engine in r.runs and r.runs[r.test_engine].info]
     if test_infos:
         out["test_engine_info"] = test_infos[0]
     out.update(extra or {})
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# exactness: bit-identical pixels against the reference
+
+def exactness(results: Iterable[SceneResult]) -> dict:
+    """Of every scene compared with the reference: the pixels bit-identical in all channels,
+    overall, and the scenes where every pixel is."""
+    compared = [r.comparison.metrics for r in results if r.comparison is not None]
+    pixels = sum(m["pixels"] for m in compared)
+    exact = sum(m["exact_pixels"] for m in compared)
+    exact_scenes = sum(m["exact_pixels"] == m["pixels"] for m in compared)
+    return {"pixels": pixels, "exact_pixels": exact, "frac_exact_pixels": exact / pixels if pixels else None,
+            "scenes_compared": len(compared), "scenes_exact": exact_scenes,
+            "frac_exact_scenes": exact_scenes / len(compared) if compared else None}
+
+
+def _exactness_text(data: dict) -> str:
+    if not data.get("scenes_compared"):
+        return "no scene compared"
+    return (f"{100.0 * data['frac_exact_pixels']:.3f}% of {data['pixels']:,} compared pixels bit-identical "
+            f"(every channel); {data['scenes_exact']} of {data['scenes_compared']} scenes bit-identical "
+            f"({100.0 * data['frac_exact_scenes']:.1f}%)")
+
+
+def _exact_cell(result: SceneResult) -> str:
+    """A scene's bit-identical share as a percentage; "all" when every pixel is."""
+    m = result.comparison.metrics if result.comparison else None
+    if m is None:
+        return "-"
+    if m["exact_pixels"] == m["pixels"]:
+        return "all"
+    return f"{100.0 * m['frac_exact']:.2f}%"
+
+
+# ---------------------------------------------------------------------------------------------
+# the pipeline a scene ran: softrender.frame_profile's figures of one frame
+
+STAGE_LABELS = {"vertex": "vertex", "clip_assembly": "clip/assembly", "raster_fragment": "raster+fragment",
+                "api_other": "API/other"}
+
+
+def fragment_key_use(results: Iterable[SceneResult]) -> dict:
+    """Per rasterizer path, each fragment key (for triangles: a compiled kernel variant) and the
+    scenes whose profiled frame used it."""
+    use: dict[str, dict[str, list[str]]] = {}
+    for r in results:
+        test = r.runs.get(r.test_engine)
+        for path, keys in ((test.profile or {}).get("fragment_keys", {}) if test else {}).items():
+            for key in keys:
+                use.setdefault(path, {}).setdefault(key, []).append(r.name)
+    return {path: dict(sorted(keys.items(), key=lambda item: (-len(item[1]), item[0])))
+            for path, keys in use.items()}
+
+
+def _split_cell(result: SceneResult) -> str:
+    """The profiled frame's time per stage, compact: "V 12 C 3 R 61 A 24 % / 4.1 ms"."""
+    test = result.runs.get(result.test_engine)
+    profile = test.profile if test else None
+    total = (profile or {}).get("total_ms") or 0.0
+    if total <= 0:
+        return ""
+    shares = " ".join(f"{stage[0].upper()} {100.0 * ms / total:.0f}" for stage, ms in profile["ms"].items())
+    return f"{shares} % / {total:.1f} ms"
+
+
+def stage_split_text(profile: dict) -> str:
+    """"vertex 12%, clip/assembly 3%, raster+fragment 61%, API/other 24% of 4.10 ms"."""
+    total = profile.get("total_ms") or 0.0
+    if total <= 0:
+        return "no time measured"
+    parts = [f"{STAGE_LABELS.get(stage, stage)} {100.0 * ms / total:.0f}%" for stage, ms in profile["ms"].items()]
+    return ", ".join(parts) + f" of {total:.2f} ms"
+
+
+def _profile_summary_text(profile: dict) -> str:
+    paths = profile.get("paths") or {}
+    drawn = ", ".join(f"{path} {v['primitives']:,}" for path, v in paths.items()) or "nothing drawn"
+    batches = profile.get("batches") or {}
+    n = batches.get("batches", 0)
+    lit = [f"{name[len('lighting_'):].replace('_', ' ')} {count}" for name, count in batches.items()
+           if name.startswith("lighting_")]
+    ran = [f"{name.replace('_', ' ')} {batches[name]}" for name in ("textured", "fog", "clipped", "polygon_mode")
+           if batches.get(name)]
+    kernels = len((profile.get("fragment_keys") or {}).get("triangles", {}))
+    return (f"{drawn}; {n} batches (lighting: {', '.join(lit) or '-'}"
+            f"{'; ' + ', '.join(ran) if ran else ''}); {kernels} triangle kernel variant(s)")
+
+
+def _profile_html(result: SceneResult) -> str:
+    """The scene's profiled frame on the engine under test: what ran and how its time split."""
+    test = result.runs.get(result.test_engine)
+    profile = test.profile if test else None
+    if not profile:
+        return ""
+    rows = ['<table class="profile"><tr><th class="l">path</th><th>calls</th><th>primitives</th>'
+            '<th class="l">fragment keys (calls)</th></tr>']
+    keys = profile.get("fragment_keys") or {}
+    for path, v in (profile.get("paths") or {}).items():
+        key_text = "; ".join(f"{k} ({n})" for k, n in (keys.get(path) or {}).items())
+        rows.append(f'<tr><td class="l">{_e(path)}</td><td>{v["calls"]}</td><td>{v["primitives"]:,}</td>'
+                    f'<td class="l"><code>{_e(key_text)}</code></td></tr>')
+    rows.append("</table>")
+    stages = "".join(f"<tr><td>{_e(STAGE_LABELS.get(stage, stage))}</td><td>{ms:.3f}</td></tr>"
+                     for stage, ms in profile["ms"].items())
+    return (f'<details class="profile"><summary>Pipeline ({_e(result.test_engine)}, one profiled frame): '
+            f"{_e(_profile_summary_text(profile))}; time: {_e(stage_split_text(profile))}</summary>"
+            + "".join(rows) + f'<table class="profile"><tr><th>stage</th><th>ms</th></tr>{stages}</table>'
+            f"<p>{profile.get('vertices', 0):,} vertices; batches: "
+            f"<code>{_e(json.dumps(profile.get('batches') or {}))}</code></p></details>")
+
+
+def _fragment_keys_html(results: list[SceneResult]) -> list[str]:
+    """Every fragment key the profiled frames used, per path, with the scenes that used it."""
+    use = fragment_key_use(results)
+    if not use:
+        return []
+    out = ["<h2>Pipeline variants</h2><p>The fragment keys the engine under test drew with in each scene's "
+           "profiled frame (a triangle key is a compiled kernel variant: only the operations it names are in "
+           "its loop; lines, points and pixels take the key as values).</p>",
+           '<table><tr><th class="l">path</th><th class="l">fragment key</th><th>scenes</th>'
+           '<th class="l">first scenes</th></tr>']
+    for path, keys in use.items():
+        for key, scenes in keys.items():
+            shown = ", ".join(f'<a href="#{_e(n)}">{_e(n)}</a>' for n in scenes[:4])
+            out.append(f'<tr><td class="l">{_e(path)}</td><td class="l"><code>{_e(key)}</code></td>'
+                       f'<td>{len(scenes)}</td><td class="l">{shown}{" ..." if len(scenes) > 4 else ""}</td></tr>')
+    out.append("</table>")
     return out
 
 
@@ -364,7 +498,7 @@ def _fmt(value: Any) -> str:
     return _e(metrics.format_value(value))
 
 
-METRIC_ROWS = ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_diff", "depth_max_diff",
+METRIC_ROWS = ("ssim", "flip", "frac_exact", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_diff", "depth_max_diff",
                "depth_covered", "depth_coverage_mismatch")
 
 
@@ -429,6 +563,10 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f'<p>Trace: <a href="{_e(trace)}">{_e(trace)}</a>'
                      f' (replay: <code>python -m conformance replay {_e(out_dir)}/{_e(trace)}'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
+    if result.arrays:
+        parts.append("<p>Arrays (colour and depth as read back, <code>numpy.load</code>): "
+                     + ", ".join(f'<a href="{_e(p)}">{_e(p)}</a>' for p in result.arrays.values()) + "</p>")
+    parts.append(_profile_html(result))
     parts.append(_render_mode_html(result))
     parts.append(_outputs_html(result))
     for run in result.runs.values():
@@ -549,6 +687,7 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
         f"<tr><th>generated</th><td>{_e(info.get('generated', ''))} on {_e((info.get('host') or {}).get('system', ''))}</td></tr>",
         f"<tr><th>result</th><td>{totals.get('passed', 0)} of {totals.get('scenes', 0)} scenes pass"
         f"{_faults_text(totals)}</td></tr>",
+        f"<tr><th>exactness</th><td>{_e(_exactness_text(info.get('exactness') or {}))}</td></tr>",
         '<tr><th>real clients</th><td><a href="clients.html">clients.html</a>: PyOpenGL-Demo\'s GLUT programs '
         "(written by <code>python -m conformance clients</code>)</td></tr>",
         "</table>",
@@ -572,21 +711,25 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
             f"<td>{_fmt(row['worst_spread_frac_gt1'])}</td>"
             f'<td class="l"><a href="#{_e(row["worst_scene"])}">{_e(row["worst_scene"])}</a></td></tr>')
     feature_rows.append("</table>")
-    scene_rows = ['<h2>Scenes (worst first)</h2><table><tr><th>scene</th><th class="l">feature</th>'
-                  '<th class="l">result</th><th>frac_gt1</th><th>frac_gt8</th><th>max_diff</th>'
-                  '<th>depth_max_diff</th><th>ssim</th><th>flip</th></tr>']
+    scene_rows = ['<h2>Scenes (worst first)</h2><p class="muted">bit-identical: the share of pixels equal to the '
+                  'reference in every channel. Time split: the engine under test\'s profiled frame by stage, '
+                  'V vertex (transform, lighting, texture coordinates, fog), C clip/assembly, R raster+fragment, '
+                  'A API/other (the calls, state, batching, clears), in percent of the frame.</p>'
+                  '<table><tr><th>scene</th><th class="l">feature</th>'
+                  '<th class="l">result</th><th>bit-identical</th><th>frac_gt1</th><th>frac_gt8</th><th>max_diff</th>'
+                  '<th>depth_max_diff</th><th>ssim</th><th>flip</th><th class="l">time split</th></tr>']
     for r in results:
         cls = ' class="bad"' if not r.passed else ""
         scene_rows.append(
             f'<tr{cls}><td><a href="#{_e(r.name)}">{_e(r.name)}</a></td><td class="l">{_e(r.feature)}</td>'
             f'<td class="l">{ {"pass": "pass", "fail": "FAIL"}.get(r.verdict, r.verdict)}</td>'
-            f'<td>{_fmt(r.metric("frac_gt1"))}</td>'
+            f'<td>{_e(_exact_cell(r))}</td><td>{_fmt(r.metric("frac_gt1"))}</td>'
             f'<td>{_fmt(r.metric("frac_gt8"))}</td><td>{_fmt(r.metric("max_diff"))}</td>'
             f'<td>{_fmt(r.metric("depth_max_diff"))}</td><td>{_fmt(r.metric("ssim"))}</td>'
-            f'<td>{_fmt(r.metric("flip"))}</td></tr>')
+            f'<td>{_fmt(r.metric("flip"))}</td><td class="l">{_e(_split_cell(r))}</td></tr>')
     scene_rows.append("</table>")
     body = [_scene_html(r, images.get(r.name, {}), out_dir) for r in results]
-    return "\n".join(head + feature_rows + scene_rows + _twins_html(results) + body
+    return "\n".join(head + feature_rows + scene_rows + _twins_html(results) + _fragment_keys_html(results) + body
                      + ["</body></html>"]) + "\n"
 
 

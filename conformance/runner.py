@@ -79,6 +79,9 @@ class SceneResult:
     # the scene's twin (Scene.twin) drawn by the engine under test: its metrics against the
     # reference's picture of the scene and its timing (render_twins)
     twin: dict | None = None
+    # engine -> its colour and depth arrays kept in the report (raw/<scene>.<engine>.npz), written
+    # for failing scenes or on request (keep_raw_arrays)
+    arrays: dict = field(default_factory=dict)
 
     @property
     def verdict(self) -> str:
@@ -257,21 +260,21 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
     return results
 
 
-def keep_raw_arrays(result: SceneResult, raw_dir: Path, keep_all: bool = False) -> list[Path]:
+def keep_raw_arrays(result: SceneResult, raw_dir: Path, keep_all: bool = False) -> dict[str, str]:
     """raw/<scene>.<engine>.npz (colour and depth, compressed) for a failing scene or `keep_all`;
     a passing scene's arrays from an earlier run into the same directory are removed."""
     for path in raw_dir.glob(f"{glob.escape(result.name)}.*.npz") if raw_dir.is_dir() else ():
         path.unlink()
+    result.arrays = {}
     if result.passed and not keep_all:
-        return []
-    written = []
+        return result.arrays
     for engine, run in result.runs.items():
         if run.ok and run.color is not None:
             raw_dir.mkdir(parents=True, exist_ok=True)
             path = raw_dir / f"{result.name}.{engine}.npz"
             np.savez_compressed(path, color=run.color, depth=run.depth)
-            written.append(path)
-    return written
+            result.arrays[engine] = f"{raw_dir.name}/{path.name}"
+    return result.arrays
 
 
 def _run_matrix(scenes, out_dir: Path, scratch: Path, pool, test_engine, repeat, progress,

@@ -112,6 +112,12 @@ def test_summary_json_shape(built):
     assert by["wide_crash"]["pass"] is False and by["wide_crash"]["ssim"] is None
     assert "ZeroDivisionError" in by["wide_crash"]["errors"]["softrender"]
     assert by["loose_rule"]["rule_reason"] == "measured: 0.8% on edges"
+    # bit-identical pixels, as the fixture made them: one pixel off in tri_close, a 20x20 hole
+    assert by["tri_close"]["frac_exact"] == 4095 / 4096 and by["err_mismatch"]["frac_exact"] == 1.0
+    assert by["tri_broken"]["frac_exact"] == (4096 - 400) / 4096 and by["wide_crash"]["frac_exact"] is None
+    assert on_disk["exactness"] == {"pixels": 4 * 4096, "exact_pixels": 4095 + 3696 + 4096 + 4095,
+                                    "frac_exact_pixels": (4095 + 3696 + 4096 + 4095) / (4 * 4096),
+                                    "scenes_compared": 4, "scenes_exact": 1, "frac_exact_scenes": 0.25}
     # worst first: the failures lead
     assert [e["pass"] for e in on_disk["scenes"]][:3] == [False, False, False]
 
@@ -272,7 +278,7 @@ def test_run_command_end_to_end(tmp_path):
     entry = data["scenes"][0]
     assert run.returncode == (0 if entry["pass"] else 1)
     assert data["mesa"]["version"] and "llvmpipe" in data["mesa"]["renderer"]
-    assert (out / "traces" / f"{chosen.name}.jsonl").exists()
+    assert (out / "traces" / f"{chosen.name}.jsonl.gz").exists() and entry["trace"].endswith(".jsonl.gz")
     assert (out / "index.html").exists()
     assert chosen.feature in run.stdout and "worst frac_gt1" in run.stdout
 
