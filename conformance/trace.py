@@ -94,8 +94,11 @@ class Trace:
 
 def encode_arg(value: Any) -> Any:
     if isinstance(value, np.ndarray):
-        data = [encode_arg(float(v)) if value.dtype.kind == "f" else v.item()
-                for v in value.reshape(-1)]
+        if value.dtype == np.float32:
+            data = _float32_values(value.reshape(-1))
+        else:
+            data = [encode_arg(float(v)) if value.dtype.kind == "f" else v.item()
+                    for v in value.reshape(-1)]
         # a non-native byte order (">u2" data for GL_UNPACK_SWAP_BYTES) keeps its order: dtype.str
         dtype = value.dtype.name if value.dtype.isnative else value.dtype.str
         return {"ndarray": {"dtype": dtype, "shape": list(value.shape), "data": data}}
@@ -123,6 +126,19 @@ def encode_arg(value: Any) -> Any:
     if callback_name is not None:       # a recording namespace's function handed over as a callback
         return {"callback": callback_name}
     raise TypeError(f"cannot record an argument of type {type(value).__name__}")
+
+
+def _float32_values(flat: np.ndarray) -> list:
+    """float32 values as the shortest decimals that read back as the same float32 (half the text
+    of their float64 digits), checked: a value that would not reads back keeps its float64 form."""
+    data = [float(text) for text in flat.astype(str)]
+    back = np.array(data, dtype=np.float32)
+    differs = (back.view(np.uint32) != flat.view(np.uint32)) & ~(np.isnan(back) & np.isnan(flat))
+    for i in np.flatnonzero(differs):
+        data[i] = float(flat[i])
+    if not np.isfinite(flat).all():
+        data = [encode_arg(v) for v in data]
+    return data
 
 
 def decode_arg(value: Any) -> Any:

@@ -143,6 +143,25 @@ def test_profile_of_a_frame(matrix):
     assert "Pipeline variants" in page and 'class="profile"' in page and "bit-identical" in page
 
 
+def test_float32_arrays_read_back_exactly(tmp_path):
+    """float32 arrays are written as their shortest decimals; every value reads back bit for bit
+    (NaN as NaN), the extremes and the sub-normals too."""
+    bits = np.random.default_rng(1).integers(0, 1 << 32, 20000, dtype=np.uint64).astype(np.uint32)
+    values = bits.view(np.float32)
+    values = values[np.isfinite(values)]           # every exponent, sub-normals included
+    edges = np.array([0.0, -0.0, 1e-45, -1e-45, 1.1754942e-38, 3.4028235e38, -3.4028235e38, 0.1, 1 / 3,
+                      16777217.0, np.inf, -np.inf, np.nan], np.float32)
+    array = np.concatenate([values, edges]).reshape(-1, 1)
+    Trace("f", "f", 8, 8, [("glVertexPointer", (1, 0x1406, 0, array))]).save(tmp_path / "f.jsonl")
+    back = load(tmp_path / "f.jsonl").calls[0][1][3]
+    assert back.dtype == np.float32 and back.shape == array.shape
+    finite = ~np.isnan(array)
+    assert np.array_equal(back[finite].view(np.uint32), array[finite].view(np.uint32))
+    assert np.isnan(back[~finite]).all() and (~finite).sum() == 1 and len(values) > 19000
+    text = (tmp_path / "f.jsonl").read_text()
+    assert '"0.1"' not in text and "0.1," in text            # 0.1, not 0.10000000149011612
+
+
 def test_compressed_trace_round_trip_and_damage(tmp_path):
     trace = Trace("t", "f", 8, 8, [("glClearColor", (0.0, 0.5, float("nan"), 1.0)),
                                    ("glVertexPointer", (3, 0x1406, 0, np.arange(6, dtype=np.float32)))])
