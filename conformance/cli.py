@@ -174,7 +174,7 @@ def cmd_run(args) -> int:
     mesa = data["mesa"]
     print(f"reference: {mesa.get('renderer')}, Mesa {mesa.get('version')}")
     print(report.table(results))
-    print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s)")
+    print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s; {report.size_text(report.report_size(out))})")
     return 0 if all(r.passed for r in results) else 1
 
 

@@ -733,6 +733,26 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
                      + ["</body></html>"]) + "\n"
 
 
+def report_size(out_dir: str | Path) -> dict[str, int]:
+    """Bytes in a report directory by part: img, traces, raw, and the rest (the page, summary.json,
+    other commands' files), with the total."""
+    out_dir = Path(out_dir)
+    sizes = dict.fromkeys(("img", "traces", "raw", "other"), 0)
+    for path in out_dir.rglob("*"):
+        if path.is_file():
+            part = path.relative_to(out_dir).parts[0]
+            sizes[part if part in sizes and part != "other" else "other"] += path.stat().st_size
+    sizes["total"] = sum(sizes.values())
+    return sizes
+
+
+def size_text(sizes: dict[str, int]) -> str:
+    """"3.20 MB: images 2.10, traces 0.90, arrays 0.10, page and the rest 0.10"."""
+    mb = {k: v / 1e6 for k, v in sizes.items()}
+    return (f"{mb['total']:.2f} MB: images {mb['img']:.2f}, traces {mb['traces']:.2f}, "
+            f"arrays {mb['raw']:.2f}, page and the rest {mb['other']:.2f}")
+
+
 def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | None = None) -> dict:
     """Write index.html, summary.json and the images; returns the summary."""
     out_dir = Path(out_dir)

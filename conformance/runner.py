@@ -253,11 +253,8 @@ def run_matrix(scenes: list[Scene], out_dir: str | Path, pool, test_engine: str 
     out_dir = Path(out_dir)
     (out_dir / "traces").mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="conformance-arrays-") as scratch:
-        results = _run_matrix(scenes, out_dir, Path(scratch), pool, test_engine, repeat, progress,
-                              on_result)
-    for result in results:
-        keep_raw_arrays(result, out_dir / "raw", keep_arrays)
-    return results
+        return _run_matrix(scenes, out_dir, Path(scratch), pool, test_engine, repeat, progress,
+                           on_result, keep_arrays)
 
 
 def keep_raw_arrays(result: SceneResult, raw_dir: Path, keep_all: bool = False) -> dict[str, str]:
@@ -278,7 +275,7 @@ def keep_raw_arrays(result: SceneResult, raw_dir: Path, keep_all: bool = False) 
 
 
 def _run_matrix(scenes, out_dir: Path, scratch: Path, pool, test_engine, repeat, progress,
-                on_result) -> list[SceneResult]:
+                on_result, keep_arrays) -> list[SceneResult]:
     engines = pool_engines(test_engine)
     results: dict[str, SceneResult] = {}
     traces: dict[str, Trace | None] = {}
@@ -318,6 +315,7 @@ def _run_matrix(scenes, out_dir: Path, scratch: Path, pool, test_engine, repeat,
             except Exception as exc:                # a bug here must not hide the other scenes
                 result.passed = False
                 result.reasons.append(f"evaluation failed: {type(exc).__name__}: {exc}")
+            keep_raw_arrays(result, out_dir / "raw", keep_arrays)
             with lock:
                 done.append(scene_name)
                 failed = sum(1 for n in done if not results[n].passed)
@@ -347,6 +345,7 @@ def _run_matrix(scenes, out_dir: Path, scratch: Path, pool, test_engine, repeat,
     for scene in scenes:
         if traces[scene.name] is None:
             evaluate(results[scene.name], None)
+            keep_raw_arrays(results[scene.name], out_dir / "raw", keep_arrays)
     render_twins([r for r in results.values() if r.scene.twin is not None], out_dir, pool, repeat, scratch)
     return sorted(results.values(), key=SceneResult.severity)
 

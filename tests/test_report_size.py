@@ -98,16 +98,13 @@ def test_arrays_kept_only_for_the_failing_scene(matrix):
 
 def test_report_size(matrix):
     out, _, _ = matrix
-    files = [p for p in out.rglob("*") if p.is_file()]
-    total = sum(p.stat().st_size for p in files)
-    pixels = sum(s.width * s.height for s in SCENES)
-    # What the report holds beyond the page and summary.json, per scene: five PNGs and a trace
-    # (kilobytes), and arrays of the failing scene: far below the 8 bytes per pixel and engine
-    # that uncompressed colour and depth take.
-    arrays = sum(p.stat().st_size for p in (out / "raw").iterdir())
-    assert arrays < 3 * 8 * 32 * 24
-    assert total < 200_000, sorted((p.stat().st_size, str(p.relative_to(out))) for p in files)[-5:]
-    assert pixels
+    sizes = report.report_size(out)
+    assert sizes["total"] == sum(p.stat().st_size for p in out.rglob("*") if p.is_file())
+    # The goal is the whole matrix (578 scenes) under 20 MB: 35 KB a scene. These small scenes
+    # take less, the failing one's arrays included: compressed, below the 8 bytes per pixel and
+    # engine of its colour and depth as read back.
+    assert sizes["total"] < 3 * 35_000, sizes
+    assert 0 < sizes["raw"] < 3 * 8 * 32 * 24, sizes
 
 
 def test_exact_fraction_against_the_images(matrix):
