@@ -4,7 +4,8 @@ Layout of a report directory:
 
     index.html                 summary by feature (worst first), then every scene (worst first)
     summary.json               the numbers, in the shape documented in README.md
-    img/<scene>.<kind>.png     softrender, llvmpipe, softpipe, diff (heat map), flip (FLIP map)
+    img/<scene>.<kind>.png     llvmpipe, softrender, softpipe (each distinct picture once), diff
+                               (heat map), flip (FLIP map)
     traces/<scene>.jsonl.gz    the recorded trace, compressed (written by the runner)
     raw/<scene>.<engine>.npz   the read-back colour and depth of failing scenes (all with
                                --keep-arrays; written by the runner)
@@ -105,13 +106,21 @@ def write_images(result: SceneResult, img_dir: Path) -> dict[str, str]:
     if not shapes:
         return written
     factor = scale_factor(shapes[0][0], shapes[0][1])
-    order = [result.test_engine, result.reference, result.second]
-    for engine in dict.fromkeys(order):
+    # the reference first: an engine whose picture is the same (RGB: what a PNG shows) takes its
+    # file instead of a copy of it
+    saved: list[tuple[np.ndarray, str]] = []
+    for engine in dict.fromkeys([result.reference, result.test_engine, result.second]):
         run = runs.get(engine)
         if run is not None and run.ok and run.color is not None:
+            rgb = run.color[..., :3]
+            same = [path for image, path in saved if image.shape == rgb.shape and np.array_equal(image, rgb)]
+            if same:
+                written[engine] = same[0]
+                continue
             name = f"{result.name}.{engine}.png"
             save_png(run.color, img_dir / name, factor)
             written[engine] = f"img/{name}"
+            saved.append((rgb, written[engine]))
     if result.comparison is not None:
         save_png(diff_heatmap(result.comparison.diff), img_dir / f"{result.name}.diff.png", factor)
         written["diff"] = f"img/{result.name}.diff.png"
@@ -524,8 +533,13 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
     figures = []
     for kind in dict.fromkeys([result.test_engine, result.reference, "diff", "flip", result.second]):
         if kind in images:
+            caption = captions[kind]
+            owner = [e for e in images if e != kind and images[e] == images[kind]
+                     and images[e].endswith(f".{e}.png")]
+            if owner:
+                caption += f" (the same picture as {owner[0]}'s)"
             figures.append(f'<figure><img class="px" src="{_e(images[kind])}" alt="{_e(kind)}">'
-                           f"<figcaption>{_e(captions[kind])}</figcaption></figure>")
+                           f"<figcaption>{_e(caption)}</figcaption></figure>")
     if figures:
         parts.append('<div class="images">' + "".join(figures) + "</div>")
 

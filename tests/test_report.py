@@ -123,7 +123,7 @@ def test_summary_json_shape(built):
 
 
 def test_images_are_upright_and_enlarged(built):
-    out, _ = built
+    out, data = built
     png = Image.open(out / "img" / "tri_close.llvmpipe.png")
     assert png.size == (256, 256)                        # 64 px enlarged 4x, nearest neighbour
     pixels = np.asarray(png)
@@ -131,8 +131,14 @@ def test_images_are_upright_and_enlarged(built):
     assert pixels[0, 0, 1] == 255 and pixels[-1, 0, 1] == 0     # green rises upwards
     wide = Image.open(out / "img" / "wide_crash.llvmpipe.png")
     assert wide.size == (320, 192)                       # 80x48 enlarged 4x
-    for kind in ("softrender", "llvmpipe", "softpipe", "diff", "flip"):
+    for kind in ("softrender", "llvmpipe", "diff", "flip"):
         assert (out / "img" / f"tri_broken.{kind}.png").exists()
+    # softpipe drew llvmpipe's picture there: one file serves both
+    images = {e["scene"]: e["images"] for e in data["scenes"]}
+    assert images["tri_broken"]["softpipe"] == "img/tri_broken.llvmpipe.png"
+    assert not (out / "img" / "tri_broken.softpipe.png").exists()
+    assert images["tri_close"]["softpipe"] == "img/tri_close.softpipe.png"
+    assert "(the same picture as llvmpipe" in (out / "index.html").read_text()
     diff = np.asarray(Image.open(out / "img" / "tri_broken.diff.png"))
     assert diff[0, 0].tolist() == [0, 0, 0]               # equal pixels are black
     assert diff[256 - 4 * 30, 4 * 20].max() > 100         # the hole stands out
