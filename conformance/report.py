@@ -439,6 +439,8 @@ def table(results: list[SceneResult]) -> str:
     out = [fmt(lines[0]), "  ".join("-" * w for w in widths)]
     out += [fmt(line) for line in lines[1:-1]]
     out += ["  ".join("-" * w for w in widths), fmt(lines[-1])]
+    out += ["", f"exactness against {results[0].reference if results else 'the reference'}: "
+                f"{_exactness_text(exactness(results))}"]
     faulted = [r for r in results if r.passed and r.reference_fault]
     if faulted:
         out.append("")
