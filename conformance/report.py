@@ -10,8 +10,9 @@ Layout of a report directory:
     raw/<scene>.<engine>.npz   the read-back colour and depth of failing scenes (all with
                                --keep-arrays; written by the runner)
 
-Images are stored upright (GL's row 0 is the bottom row) and enlarged with nearest-neighbour
-sampling to at least IMAGE_MIN_PX, so a 64x64 framebuffer is big enough to see single pixels.
+Images are stored upright (GL's row 0 is the bottom row) at the framebuffer's own size; the page
+shows them enlarged by a whole factor to at least IMAGE_MIN_PX, pixelated (nearest neighbour), so
+a 64x64 framebuffer is big enough to see single pixels. (Enlarged files took 2-3 times the bytes.)
 """
 from __future__ import annotations
 
@@ -105,7 +106,6 @@ def write_images(result: SceneResult, img_dir: Path) -> dict[str, str]:
     shapes = [r.color.shape for r in runs.values() if r.ok and r.color is not None]
     if not shapes:
         return written
-    factor = scale_factor(shapes[0][0], shapes[0][1])
     # the reference first: an engine whose picture is the same (RGB: what a PNG shows) takes its
     # file instead of a copy of it
     saved: list[tuple[np.ndarray, str]] = []
@@ -118,13 +118,13 @@ def write_images(result: SceneResult, img_dir: Path) -> dict[str, str]:
                 written[engine] = same[0]
                 continue
             name = f"{result.name}.{engine}.png"
-            save_png(run.color, img_dir / name, factor)
+            save_png(run.color, img_dir / name)
             written[engine] = f"img/{name}"
             saved.append((rgb, written[engine]))
     if result.comparison is not None:
-        save_png(diff_heatmap(result.comparison.diff), img_dir / f"{result.name}.diff.png", factor)
+        save_png(diff_heatmap(result.comparison.diff), img_dir / f"{result.name}.diff.png")
         written["diff"] = f"img/{result.name}.diff.png"
-        save_png(flip_heatmap(result.comparison.flip_map), img_dir / f"{result.name}.flip.png", factor)
+        save_png(flip_heatmap(result.comparison.flip_map), img_dir / f"{result.name}.flip.png")
         written["flip"] = f"img/{result.name}.flip.png"
     return written
 
@@ -341,7 +341,7 @@ def stage_split_text(profile: dict) -> str:
 
 def _profile_summary_text(profile: dict) -> str:
     paths = profile.get("paths") or {}
-    drawn = ", ".join(f"{path} {v['primitives']:,}" for path, v in paths.items()) or "nothing drawn"
+    drawn = ", ".join(f"{path}: {v['primitives']:,}" for path, v in paths.items()) or "nothing drawn"
     batches = profile.get("batches") or {}
     n = batches.get("batches", 0)
     lit = [f"{name[len('lighting_'):].replace('_', ' ')} {count}" for name, count in batches.items()
@@ -533,6 +533,7 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
                 "diff": "difference (largest channel, log scale)", "flip": "FLIP error map",
                 result.second: f"{result.second} (spread)"}
     figures = []
+    size = _shown_size(result)
     for kind in dict.fromkeys([result.test_engine, result.reference, "diff", "flip", result.second]):
         if kind in images:
             caption = captions[kind]
@@ -540,7 +541,7 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
                      and images[e].endswith(f".{e}.png")]
             if owner:
                 caption += f" (the same picture as {owner[0]}'s)"
-            figures.append(f'<figure><img class="px" src="{_e(images[kind])}" alt="{_e(kind)}">'
+            figures.append(f'<figure><img class="px" src="{_e(images[kind])}" alt="{_e(kind)}"{size}>'
                            f"<figcaption>{_e(caption)}</figcaption></figure>")
     if figures:
         parts.append('<div class="images">' + "".join(figures) + "</div>")
@@ -592,6 +593,16 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f"<pre>{_e(result.error)}</pre>")
     parts.append("</section>")
     return "\n".join(parts)
+
+
+def _shown_size(result: SceneResult) -> str:
+    """The width and height attributes that show a scene's images enlarged (scale_factor)."""
+    shapes = [r.color.shape for r in result.runs.values() if r.ok and r.color is not None]
+    if not shapes:
+        return ""
+    height, width = shapes[0][:2]
+    factor = scale_factor(height, width)
+    return f' width="{width * factor}" height="{height * factor}"'
 
 
 def framebuffer_text(bits: dict) -> str:

@@ -122,15 +122,20 @@ def test_summary_json_shape(built):
     assert [e["pass"] for e in on_disk["scenes"]][:3] == [False, False, False]
 
 
-def test_images_are_upright_and_enlarged(built):
+def test_images_are_upright_and_shown_enlarged(built):
     out, data = built
     png = Image.open(out / "img" / "tri_close.llvmpipe.png")
-    assert png.size == (256, 256)                        # 64 px enlarged 4x, nearest neighbour
+    assert png.size == (64, 64)                          # the framebuffer's own size
     pixels = np.asarray(png)
     assert pixels[-1, 10, 2] == 255 and pixels[0, 10, 2] == 0   # GL's bottom row is at the bottom
     assert pixels[0, 0, 1] == 255 and pixels[-1, 0, 1] == 0     # green rises upwards
     wide = Image.open(out / "img" / "wide_crash.llvmpipe.png")
-    assert wide.size == (320, 192)                       # 80x48 enlarged 4x
+    assert wide.size == (80, 48)
+    page = (out / "index.html").read_text()
+    # shown enlarged 4x, nearest neighbour (img.px is pixelated)
+    assert '<img class="px" src="img/tri_close.llvmpipe.png" alt="llvmpipe" width="256" height="256">' in page
+    assert 'src="img/wide_crash.llvmpipe.png" alt="llvmpipe" width="320" height="192">' in page
+    assert "image-rendering: pixelated" in report.CSS
     for kind in ("softrender", "llvmpipe", "diff", "flip"):
         assert (out / "img" / f"tri_broken.{kind}.png").exists()
     # softpipe drew llvmpipe's picture there: one file serves both
@@ -141,7 +146,7 @@ def test_images_are_upright_and_enlarged(built):
     assert "(the same picture as llvmpipe" in (out / "index.html").read_text()
     diff = np.asarray(Image.open(out / "img" / "tri_broken.diff.png"))
     assert diff[0, 0].tolist() == [0, 0, 0]               # equal pixels are black
-    assert diff[256 - 4 * 30, 4 * 20].max() > 100         # the hole stands out
+    assert diff[64 - 30, 20].max() > 100                  # the hole stands out
 
 
 def test_index_html_content(built, results):

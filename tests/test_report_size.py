@@ -31,8 +31,10 @@ def _gradient(gl, glu, glut):
     """A smooth triangle in perspective, partly outside the frustum (clipped), and a line."""
     gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
     gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()                 # each replay of the frame starts from the same matrices
     gl.glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0)
     gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
     gl.glBegin(GL_TRIANGLES)
     gl.glColor3f(1.0, 0.0, 0.0)
     gl.glVertex3f(-3.0, -1.0, -2.0)
