@@ -5,6 +5,7 @@ hand-written trace on llvmpipe, which checks that PNGs come out upright.
 """
 from __future__ import annotations
 
+import gzip
 import json
 import os
 import shutil
@@ -239,6 +240,15 @@ def test_replay_damaged_trace(tmp_path, content, expect):
     assert not (tmp_path / "x.png").exists()
 
 
+def test_replay_damaged_compressed_trace(tmp_path):
+    whole = gzip.compress(b'{"format": "softrender-trace", "version": 1, "width": 8, "height": 8}\n' * 50)
+    bad = tmp_path / "cut.jsonl.gz"
+    bad.write_bytes(whole[: len(whole) // 2])
+    run = _cli("replay", str(bad), "--engine", "llvmpipe", "--out", str(tmp_path / "x.png"))
+    assert run.returncode == 2 and str(bad) in run.stderr and "damaged gzip data" in run.stderr
+    assert "Traceback" not in run.stderr and not (tmp_path / "x.png").exists()
+
+
 def test_replay_missing_trace(tmp_path):
     run = _cli("replay", str(tmp_path / "nope.jsonl"), "--out", str(tmp_path / "x.png"))
     assert run.returncode == 2 and "nope.jsonl" in run.stderr and "Traceback" not in run.stderr
@@ -250,7 +260,8 @@ def test_run_unknown_scene(tmp_path):
     assert "Traceback" not in run.stderr
 
 
-def test_replay_writes_an_upright_png(tmp_path):
+@pytest.mark.parametrize("suffix", [".jsonl", ".jsonl.gz"])
+def test_replay_writes_an_upright_png(tmp_path, suffix):
     # By hand: clear to black, then a red quad over the bottom half of the window (NDC y -1..0).
     lines = [{"format": "softrender-trace", "version": 1, "scene": "half", "feature": "test",
               "width": 8, "height": 6},
@@ -262,8 +273,9 @@ def test_replay_writes_an_upright_png(tmp_path):
              {"call": "glVertex2f", "args": [1.0, 0.0]}, {"call": "glVertex2f", "args": [-1.0, 0.0]},
              {"call": "glEnd", "args": []},
              {"call": "glGetError", "args": []}]
-    trace = tmp_path / "half.jsonl"
-    trace.write_text("".join(json.dumps(line) + "\n" for line in lines))
+    trace = tmp_path / f"half{suffix}"
+    text = "".join(json.dumps(line) + "\n" for line in lines).encode()
+    trace.write_bytes(gzip.compress(text) if suffix.endswith(".gz") else text)
     png = tmp_path / "half.png"
     run = _cli("replay", str(trace), "--engine", "llvmpipe", "--out", str(png), "--outputs")
     assert run.returncode == 0, run.stderr[-3000:]
