@@ -51,6 +51,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--trace", action="extend", nargs="+", default=[], metavar="FILE",
                      help="trace files (.jsonl: an imported apitrace, a replay's input) run as scenes "
                           "with the default rule; alone, only these")
+    run.add_argument("--keep-arrays", action="store_true",
+                     help="keep every scene's colour and depth arrays in DIR/raw (default: failing scenes only)")
 
     clients = sub.add_parser("clients", help="run PyOpenGL-Demo's GLUT programs on softrender and Mesa: "
                              "DIR/clients.html")
@@ -61,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
     clients.add_argument("--list", action="store_true", help="list the programs and what each is expected to need")
 
     replay = sub.add_parser("replay", help="replay one trace on one engine and write a PNG")
-    replay.add_argument("trace", help="a .jsonl trace file")
+    replay.add_argument("trace", help="a trace file (.jsonl or .jsonl.gz)")
     replay.add_argument("--engine", default="softrender", choices=ENGINE_CHOICES)
     replay.add_argument("--out", required=True, help="PNG file to write (upright)")
     replay.add_argument("--scale", type=int, default=1, help="enlarge by this whole factor (nearest)")
@@ -225,7 +227,7 @@ def cmd_run(args) -> int:
         raise UsageError(f"cannot use the cluster at {args.cluster}: {exc}") from None
     with pool:
         results = runner.run_matrix(scenes, out, pool, test_engine=test_engine, repeat=max(0, args.repeat),
-                                    progress=not args.no_progress)
+                                    progress=not args.no_progress, keep_arrays=args.keep_arrays)
         if args.bisect:
             from .bisect import bisect_failing
             bisect_failing(results, pool, out)
@@ -245,7 +247,7 @@ def cmd_run(args) -> int:
         from . import sweep_report
         print("\nspeed against error (time ratio to llvmpipe, error against its picture):")
         print(sweep_report.text(swept))
-    print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s)")
+    print(f"\nreport: {out / 'index.html'}  ({elapsed:.0f} s; {report.size_text(report.report_size(out))})")
     return 0 if all(r.passed for r in results) else 1
 
 

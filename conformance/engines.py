@@ -49,6 +49,8 @@ class EngineResult:
     info: dict = field(default_factory=dict)   # renderer, version
     # (colour, depth, stencil) read at each checkpoint of render(checkpoints=...), in order
     snapshots: list = field(default_factory=list)
+    # softrender.frame_profile's figures of one more frame, when asked for (softrender only)
+    profile: dict | None = None
 
 
 class SoftrenderEngine:
@@ -75,6 +77,15 @@ class SoftrenderEngine:
 
     def make_current(self):
         self.context.make_current()
+
+    def profile_frame(self, program) -> dict:
+        """softrender.frame_profile's figures of one frame of `program`, finished."""
+        from softrender.frame_profile import profile_frame
+
+        def frame():
+            program()
+            self.gl.glFinish()
+        return profile_frame(self.context, frame)
 
     def close(self):
         pass
@@ -151,13 +162,15 @@ def _pixel_transfer(gl, pname: int, value) -> None:
     (gl.glPixelTransferf if isinstance(value, float) else gl.glPixelTransferi)(pname, value)
 
 
-def render(engine, trace: Trace, repeat: int = 0, checkpoints=()) -> EngineResult:
+def render(engine, trace: Trace, repeat: int = 0, checkpoints=(), profile: bool = False) -> EngineResult:
     """Replay `trace` on a fresh context, read it back, then time `repeat` further replays.
 
     The compared image and outputs come from the first replay; the timed replays run on the same
     context after it, so JIT compilation (llvmpipe, numba) is out of the figures. `checkpoints`
     (call counts, 0 to len(trace.calls)) take a `snapshot` after that many calls of the first
-    replay, for finding where two engines part (conformance/bisect.py).
+    replay, for finding where two engines part (conformance/bisect.py). `profile`: one more
+    frame after the timed ones with softrender's frame profile on (its pipeline paths, kernel
+    variants and time per stage); engines without one ignore it.
     """
     engine.make_current()
     # Mesa replays GL_PHONG_WIN through a GLSL program (reference/phong.py)
@@ -176,7 +189,7 @@ def render(engine, trace: Trace, repeat: int = 0, checkpoints=()) -> EngineResul
     # a trace whose calls raise (the error scenes) keeps the replay loop, which goes on past them.
     raised = any("raised" in record for record in outputs)
     frame = bound[trace.frame_from:]       # the set-up before it ran once, above
-    program = (None if raised or not repeat else compile_program(frame)) or (lambda: run_timed(frame))
+    program = (None if raised or not (repeat or profile) else compile_program(frame)) or (lambda: run_timed(frame))
     # Untimed warm-up frames: CPython (3.11+) specialises a function's bytecode only once it has
     # run 8 times, and a straight-line program runs once a frame. Without these, the first 8 timed
     # frames run unspecialised (about 1.2-2x slower, for every engine) and the median lands on the
@@ -192,7 +205,11 @@ def render(engine, trace: Trace, repeat: int = 0, checkpoints=()) -> EngineResul
         engine.gl.glFinish()
         times.append((time.perf_counter() - start) * 1000.0)
         engine.gl.glGetError()
-    return EngineResult(color, depth, outputs, times, engine.info(), snapshots)
+    profiled = None
+    if profile and hasattr(engine, "profile_frame"):
+        profiled = engine.profile_frame(program)
+        engine.gl.glGetError()
+    return EngineResult(color, depth, outputs, times, engine.info(), snapshots, profiled)
 
 
 def _finish(engine, trace: Trace, outputs: list, count: int):

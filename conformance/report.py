@@ -4,12 +4,15 @@ Layout of a report directory:
 
     index.html                 summary by feature (worst first), then every scene (worst first)
     summary.json               the numbers, in the shape documented in README.md
-    img/<scene>.<kind>.png     softrender, llvmpipe, softpipe, diff (heat map), flip (FLIP map)
-    traces/<scene>.jsonl       the recorded trace (written by the runner)
-    raw/<scene>.<engine>.npz   the read-back colour and depth (written by the workers)
+    img/<scene>.<kind>.png     llvmpipe, softrender, softpipe (each distinct picture once), diff
+                               (heat map), flip (FLIP map)
+    traces/<scene>.jsonl.gz    the recorded trace, compressed (written by the runner)
+    raw/<scene>.<engine>.npz   the read-back colour and depth of failing scenes (all with
+                               --keep-arrays; written by the runner)
 
-Images are stored upright (GL's row 0 is the bottom row) and enlarged with nearest-neighbour
-sampling to at least IMAGE_MIN_PX, so a 64x64 framebuffer is big enough to see single pixels.
+Images are stored upright (GL's row 0 is the bottom row) at the framebuffer's own size; the page
+shows them enlarged by a whole factor to at least IMAGE_MIN_PX, pixelated (nearest neighbour), so
+a 64x64 framebuffer is big enough to see single pixels. (Enlarged files took 2-3 times the bytes.)
 """
 from __future__ import annotations
 
@@ -103,18 +106,25 @@ def write_images(result: SceneResult, img_dir: Path) -> dict[str, str]:
     shapes = [r.color.shape for r in runs.values() if r.ok and r.color is not None]
     if not shapes:
         return written
-    factor = scale_factor(shapes[0][0], shapes[0][1])
-    order = [result.test_engine, result.reference, result.second]
-    for engine in dict.fromkeys(order):
+    # the reference first: an engine whose picture is the same (RGB: what a PNG shows) takes its
+    # file instead of a copy of it
+    saved: list[tuple[np.ndarray, str]] = []
+    for engine in dict.fromkeys([result.reference, result.test_engine, result.second]):
         run = runs.get(engine)
         if run is not None and run.ok and run.color is not None:
+            rgb = run.color[..., :3]
+            same = [path for image, path in saved if image.shape == rgb.shape and np.array_equal(image, rgb)]
+            if same:
+                written[engine] = same[0]
+                continue
             name = f"{result.name}.{engine}.png"
-            save_png(run.color, img_dir / name, factor)
+            save_png(run.color, img_dir / name)
             written[engine] = f"img/{name}"
+            saved.append((rgb, written[engine]))
     if result.comparison is not None:
-        save_png(diff_heatmap(result.comparison.diff), img_dir / f"{result.name}.diff.png", factor)
+        save_png(diff_heatmap(result.comparison.diff), img_dir / f"{result.name}.diff.png")
         written["diff"] = f"img/{result.name}.diff.png"
-        save_png(flip_heatmap(result.comparison.flip_map), img_dir / f"{result.name}.flip.png", factor)
+        save_png(flip_heatmap(result.comparison.flip_map), img_dir / f"{result.name}.flip.png")
         written["flip"] = f"img/{result.name}.flip.png"
     return written
 
@@ -150,6 +160,7 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "flip": _num(m.get("flip")),
         "frac_gt1": _num(m.get("frac_gt1")),
         "frac_gt8": _num(m.get("frac_gt8")),
+        "frac_exact": _num(m.get("frac_exact")),
         "max_diff": _num(m.get("max_diff")),
         "alpha_max_diff": _num(m.get("alpha_max_diff")),
         "depth_max_diff": _num(m.get("depth_max_diff")) if result.scene.compare_depth else None,
@@ -172,11 +183,13 @@ def scene_summary(result: SceneResult, images: dict[str, str] | None = None) -> 
         "reasons": list(result.reasons),
         "errors": errors,
         "size": [result.scene.width, result.scene.height],
-        "trace": f"traces/{result.name}.jsonl" if result.trace_path else None,
+        "trace": trace_link(result),
         "images": images or {},
         "twin": _twin_summary(result),
         "bisect": bisect_command(result, "."),
         "bisect_result": result.bisect,
+        "profile": test.profile if test else None,
+        "arrays": dict(result.arrays),
     }
 
 
@@ -188,7 +201,7 @@ def bisect_command(result: SceneResult, out_dir: str = "report") -> str | None:
         return None
     from .bisect import command, scene_tolerance
 
-    trace = f"{out_dir}/traces/{result.name}.jsonl" if out_dir != "." else f"traces/{result.name}.jsonl"
+    trace = trace_link(result) if out_dir == "." else f"{out_dir}/{trace_link(result)}"
     return command(trace, result.test_engine, result.reference, *scene_tolerance(result.scene))
 
 
@@ -213,6 +226,13 @@ def _bisect_html(result: SceneResult, out_dir: str) -> str:
     return (text + f"<p>First divergent call: <b>#{found['index']} <code>{_e(found['call'])}</code></b>; after it "
             f"{_e(found['difference'])} ({found['replays']} prefix replays).</p>"
             + (f"<ul>{rows}</ul>" if rows else "") + (f'<div class="images">{figures}</div>' if figures else ""))
+
+
+def trace_link(result: SceneResult) -> str | None:
+    """The scene's trace relative to the report directory (traces/<scene>.jsonl.gz)."""
+    if not result.trace_path:
+        return None
+    return f"traces/{Path(result.trace_path).name}"
 
 
 def _twin_summary(result: SceneResult) -> dict | None:
@@ -272,12 +292,143 @@ def summary(results: list[SceneResult], extra: dict | None = None,
                    "failed": sum(not r.passed for r in results),
                    "reference_faults": sum(r.reference_fault is not None for r in results)},
         "scenes": [scene_summary(r, images.get(r.name)) for r in results],
+        "exactness": exactness(results),
+        "fragment_keys": fragment_key_use(results),
     }
     test_infos = [r.runs[r.test_engine].info for r in results
                   if r.test_engine in r.runs and r.runs[r.test_engine].info]
     if test_infos:
         out["test_engine_info"] = test_infos[0]
     out.update(extra or {})
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# exactness: bit-identical pixels against the reference
+
+def exactness(results: Iterable[SceneResult]) -> dict:
+    """Of every scene compared with the reference: the pixels bit-identical in all channels,
+    overall, and the scenes where every pixel is."""
+    compared = [r.comparison.metrics for r in results if r.comparison is not None]
+    pixels = sum(m["pixels"] for m in compared)
+    exact = sum(m["exact_pixels"] for m in compared)
+    exact_scenes = sum(m["exact_pixels"] == m["pixels"] for m in compared)
+    return {"pixels": pixels, "exact_pixels": exact, "frac_exact_pixels": exact / pixels if pixels else None,
+            "scenes_compared": len(compared), "scenes_exact": exact_scenes,
+            "frac_exact_scenes": exact_scenes / len(compared) if compared else None}
+
+
+def _exactness_text(data: dict) -> str:
+    if not data.get("scenes_compared"):
+        return "no scene compared"
+    return (f"{100.0 * data['frac_exact_pixels']:.3f}% of {data['pixels']:,} compared pixels bit-identical "
+            f"(every channel); {data['scenes_exact']} of {data['scenes_compared']} scenes bit-identical "
+            f"({100.0 * data['frac_exact_scenes']:.1f}%)")
+
+
+def _exact_cell(result: SceneResult) -> str:
+    """A scene's bit-identical share as a percentage; "all" when every pixel is."""
+    m = result.comparison.metrics if result.comparison else None
+    if m is None:
+        return "-"
+    if m["exact_pixels"] == m["pixels"]:
+        return "all"
+    return f"{100.0 * m['frac_exact']:.2f}%"
+
+
+# ---------------------------------------------------------------------------------------------
+# the pipeline a scene ran: softrender.frame_profile's figures of one frame
+
+STAGE_LABELS = {"vertex": "vertex", "clip_assembly": "clip/assembly", "raster_fragment": "raster+fragment",
+                "api_other": "API/other"}
+
+
+def fragment_key_use(results: Iterable[SceneResult]) -> dict:
+    """Per rasterizer path, each fragment key (for triangles: a compiled kernel variant) and the
+    scenes whose profiled frame used it."""
+    use: dict[str, dict[str, list[str]]] = {}
+    for r in results:
+        test = r.runs.get(r.test_engine)
+        for path, keys in ((test.profile or {}).get("fragment_keys", {}) if test else {}).items():
+            for key in keys:
+                use.setdefault(path, {}).setdefault(key, []).append(r.name)
+    return {path: dict(sorted(keys.items(), key=lambda item: (-len(item[1]), item[0])))
+            for path, keys in use.items()}
+
+
+def _split_cell(result: SceneResult) -> str:
+    """The profiled frame's time per stage, compact: "V 12 C 3 R 61 A 24 % / 4.1 ms"."""
+    test = result.runs.get(result.test_engine)
+    profile = test.profile if test else None
+    total = (profile or {}).get("total_ms") or 0.0
+    if total <= 0:
+        return ""
+    shares = " ".join(f"{stage[0].upper()} {100.0 * ms / total:.0f}" for stage, ms in profile["ms"].items())
+    return f"{shares} % / {total:.1f} ms"
+
+
+def stage_split_text(profile: dict) -> str:
+    """"vertex 12%, clip/assembly 3%, raster+fragment 61%, API/other 24% of 4.10 ms"."""
+    total = profile.get("total_ms") or 0.0
+    if total <= 0:
+        return "no time measured"
+    parts = [f"{STAGE_LABELS.get(stage, stage)} {100.0 * ms / total:.0f}%" for stage, ms in profile["ms"].items()]
+    return ", ".join(parts) + f" of {total:.2f} ms"
+
+
+def _profile_summary_text(profile: dict) -> str:
+    paths = profile.get("paths") or {}
+    drawn = ", ".join(f"{path}: {v['primitives']:,}" for path, v in paths.items()) or "nothing drawn"
+    batches = profile.get("batches") or {}
+    n = batches.get("batches", 0)
+    lit = [f"{name[len('lighting_'):].replace('_', ' ')} {count}" for name, count in batches.items()
+           if name.startswith("lighting_")]
+    ran = [f"{name.replace('_', ' ')} {batches[name]}" for name in ("textured", "fog", "clipped", "polygon_mode")
+           if batches.get(name)]
+    kernels = len((profile.get("fragment_keys") or {}).get("triangles", {}))
+    return (f"{drawn}; {n} batches (lighting: {', '.join(lit) or '-'}"
+            f"{'; ' + ', '.join(ran) if ran else ''}); {kernels} triangle kernel variant(s)")
+
+
+def _profile_html(result: SceneResult) -> str:
+    """The scene's profiled frame on the engine under test: what ran and how its time split."""
+    test = result.runs.get(result.test_engine)
+    profile = test.profile if test else None
+    if not profile:
+        return ""
+    rows = ['<table class="profile"><tr><th class="l">path</th><th>calls</th><th>primitives</th>'
+            '<th class="l">fragment keys (calls)</th></tr>']
+    keys = profile.get("fragment_keys") or {}
+    for path, v in (profile.get("paths") or {}).items():
+        key_text = "; ".join(f"{k} ({n})" for k, n in (keys.get(path) or {}).items())
+        rows.append(f'<tr><td class="l">{_e(path)}</td><td>{v["calls"]}</td><td>{v["primitives"]:,}</td>'
+                    f'<td class="l"><code>{_e(key_text)}</code></td></tr>')
+    rows.append("</table>")
+    stages = "".join(f"<tr><td>{_e(STAGE_LABELS.get(stage, stage))}</td><td>{ms:.3f}</td></tr>"
+                     for stage, ms in profile["ms"].items())
+    return (f'<details class="profile"><summary>Pipeline ({_e(result.test_engine)}, one profiled frame): '
+            f"{_e(_profile_summary_text(profile))}; time: {_e(stage_split_text(profile))}</summary>"
+            + "".join(rows) + f'<table class="profile"><tr><th>stage</th><th>ms</th></tr>{stages}</table>'
+            f"<p>{profile.get('vertices', 0):,} vertices; batches: "
+            f"<code>{_e(json.dumps(profile.get('batches') or {}))}</code></p></details>")
+
+
+def _fragment_keys_html(results: list[SceneResult]) -> list[str]:
+    """Every fragment key the profiled frames used, per path, with the scenes that used it."""
+    use = fragment_key_use(results)
+    if not use:
+        return []
+    out = ["<h2>Pipeline variants</h2><p>The fragment keys the engine under test drew with in each scene's "
+           "profiled frame (a triangle key is a compiled kernel variant: only the operations it names are in "
+           "its loop; lines, points and pixels take the key as values).</p>",
+           '<table><tr><th class="l">path</th><th class="l">fragment key</th><th>scenes</th>'
+           '<th class="l">first scenes</th></tr>']
+    for path, keys in use.items():
+        for key, scenes in keys.items():
+            shown = ", ".join(f'<a href="#{_e(n)}">{_e(n)}</a>' for n in scenes[:4])
+            out.append(f'<tr><td class="l">{_e(path)}</td><td class="l"><code>{_e(key)}</code></td>'
+                       f'<td>{len(scenes)}</td><td class="l">{shown}{" ..." if len(scenes) > 4 else ""}</td></tr>')
+    out.append("</table>")
     return out
 
 
@@ -325,6 +476,8 @@ def table(results: list[SceneResult]) -> str:
     out = [fmt(lines[0]), "  ".join("-" * w for w in widths)]
     out += [fmt(line) for line in lines[1:-1]]
     out += ["  ".join("-" * w for w in widths), fmt(lines[-1])]
+    out += ["", f"exactness against {results[0].reference if results else 'the reference'}: "
+                f"{_exactness_text(exactness(results))}"]
     faulted = [r for r in results if r.passed and r.reference_fault]
     if faulted:
         out.append("")
@@ -393,7 +546,7 @@ def _fmt(value: Any) -> str:
     return _e(metrics.format_value(value))
 
 
-METRIC_ROWS = ("ssim", "flip", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_diff", "depth_max_diff",
+METRIC_ROWS = ("ssim", "flip", "frac_exact", "frac_gt1", "frac_gt8", "max_diff", "alpha_max_diff", "depth_max_diff",
                "depth_covered", "depth_coverage_mismatch")
 
 
@@ -417,10 +570,16 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
                 "diff": "difference (largest channel, log scale)", "flip": "FLIP error map",
                 result.second: f"{result.second} (spread)"}
     figures = []
+    size = _shown_size(result)
     for kind in dict.fromkeys([result.test_engine, result.reference, "diff", "flip", result.second]):
         if kind in images:
-            figures.append(f'<figure><img class="px" src="{_e(images[kind])}" alt="{_e(kind)}">'
-                           f"<figcaption>{_e(captions[kind])}</figcaption></figure>")
+            caption = captions[kind]
+            owner = [e for e in images if e != kind and images[e] == images[kind]
+                     and images[e].endswith(f".{e}.png")]
+            if owner:
+                caption += f" (the same picture as {owner[0]}'s)"
+            figures.append(f'<figure><img class="px" src="{_e(images[kind])}" alt="{_e(kind)}"{size}>'
+                           f"<figcaption>{_e(caption)}</figcaption></figure>")
     if figures:
         parts.append('<div class="images">' + "".join(figures) + "</div>")
 
@@ -453,12 +612,17 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f"<p><b>Why the rule is loosened:</b> {_e(scene.reason)}</p>")
     if scene.known_deviation:
         parts.append(f"<p><b>Known deviation (not built as Mesa builds it):</b> {_e(scene.known_deviation)}</p>")
-    if result.trace_path:
-        parts.append(f'<p>Trace: <a href="traces/{_e(result.name)}.jsonl">traces/{_e(result.name)}.jsonl</a>'
-                     f' (replay: <code>python -m conformance replay {_e(out_dir)}/traces/{_e(result.name)}.jsonl'
+    trace = trace_link(result)
+    if trace:
+        parts.append(f'<p>Trace: <a href="{_e(trace)}">{_e(trace)}</a>'
+                     f' (replay: <code>python -m conformance replay {_e(out_dir)}/{_e(trace)}'
                      f' --engine softrender --out {_e(result.name)}.png</code>)</p>')
     if not result.passed and result.trace_path:
         parts.append(_bisect_html(result, out_dir))
+    if result.arrays:
+        parts.append("<p>Arrays (colour and depth as read back, <code>numpy.load</code>): "
+                     + ", ".join(f'<a href="{_e(p)}">{_e(p)}</a>' for p in result.arrays.values()) + "</p>")
+    parts.append(_profile_html(result))
     parts.append(_render_mode_html(result))
     parts.append(_outputs_html(result))
     for run in result.runs.values():
@@ -468,6 +632,16 @@ def _scene_html(result: SceneResult, images: dict[str, str], out_dir: str = "rep
         parts.append(f"<pre>{_e(result.error)}</pre>")
     parts.append("</section>")
     return "\n".join(parts)
+
+
+def _shown_size(result: SceneResult) -> str:
+    """The width and height attributes that show a scene's images enlarged (scale_factor)."""
+    shapes = [r.color.shape for r in result.runs.values() if r.ok and r.color is not None]
+    if not shapes:
+        return ""
+    height, width = shapes[0][:2]
+    factor = scale_factor(height, width)
+    return f' width="{width * factor}" height="{height * factor}"'
 
 
 def framebuffer_text(bits: dict) -> str:
@@ -581,6 +755,7 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
         f"<tr><th>generated</th><td>{_e(info.get('generated', ''))} on {_e((info.get('host') or {}).get('system', ''))}</td></tr>",
         f"<tr><th>result</th><td>{totals.get('passed', 0)} of {totals.get('scenes', 0)} scenes pass"
         f"{_faults_text(totals)}</td></tr>",
+        f"<tr><th>exactness</th><td>{_e(_exactness_text(info.get('exactness') or {}))}</td></tr>",
         '<tr><th>real clients</th><td><a href="clients.html">clients.html</a>: PyOpenGL-Demo\'s GLUT programs '
         "(written by <code>python -m conformance clients</code>)</td></tr>",
         "</table>",
@@ -604,24 +779,48 @@ def index_html(results: list[SceneResult], images: dict[str, dict], info: dict,
             f"<td>{_fmt(row['worst_spread_frac_gt1'])}</td>"
             f'<td class="l"><a href="#{_e(row["worst_scene"])}">{_e(row["worst_scene"])}</a></td></tr>')
     feature_rows.append("</table>")
-    scene_rows = ['<h2>Scenes (worst first)</h2><table><tr><th>scene</th><th class="l">feature</th>'
-                  '<th class="l">result</th><th>frac_gt1</th><th>frac_gt8</th><th>max_diff</th>'
-                  '<th>depth_max_diff</th><th>ssim</th><th>flip</th></tr>']
+    scene_rows = ['<h2>Scenes (worst first)</h2><p class="muted">bit-identical: the share of pixels equal to the '
+                  'reference in every channel. Time split: the engine under test\'s profiled frame by stage, '
+                  'V vertex (transform, lighting, texture coordinates, fog), C clip/assembly, R raster+fragment, '
+                  'A API/other (the calls, state, batching, clears), in percent of the frame.</p>'
+                  '<table><tr><th>scene</th><th class="l">feature</th>'
+                  '<th class="l">result</th><th>bit-identical</th><th>frac_gt1</th><th>frac_gt8</th><th>max_diff</th>'
+                  '<th>depth_max_diff</th><th>ssim</th><th>flip</th><th class="l">time split</th></tr>']
     for r in results:
         cls = ' class="bad"' if not r.passed else ""
         scene_rows.append(
             f'<tr{cls}><td><a href="#{_e(r.name)}">{_e(r.name)}</a></td><td class="l">{_e(r.feature)}</td>'
             f'<td class="l">{ {"pass": "pass", "fail": "FAIL"}.get(r.verdict, r.verdict)}</td>'
-            f'<td>{_fmt(r.metric("frac_gt1"))}</td>'
+            f'<td>{_e(_exact_cell(r))}</td><td>{_fmt(r.metric("frac_gt1"))}</td>'
             f'<td>{_fmt(r.metric("frac_gt8"))}</td><td>{_fmt(r.metric("max_diff"))}</td>'
             f'<td>{_fmt(r.metric("depth_max_diff"))}</td><td>{_fmt(r.metric("ssim"))}</td>'
-            f'<td>{_fmt(r.metric("flip"))}</td></tr>')
+            f'<td>{_fmt(r.metric("flip"))}</td><td class="l">{_e(_split_cell(r))}</td></tr>')
     scene_rows.append("</table>")
     body = [_scene_html(r, images.get(r.name, {}), out_dir) for r in results]
     links = ['<p class="legend">Further down: <a href="#sweep">speed against error</a> '
              '(alone: <a href="sweep.html">sweep.html</a>)</p>'] if sections else []
-    return "\n".join(head + links + feature_rows + scene_rows + _twins_html(results) + body + list(sections)
-                     + ["</body></html>"]) + "\n"
+    return "\n".join(head + links + feature_rows + scene_rows + _twins_html(results) + _fragment_keys_html(results)
+                     + body + list(sections) + ["</body></html>"]) + "\n"
+
+
+def report_size(out_dir: str | Path) -> dict[str, int]:
+    """Bytes in a report directory by part: img, traces, raw, and the rest (the page, summary.json,
+    other commands' files), with the total."""
+    out_dir = Path(out_dir)
+    sizes = dict.fromkeys(("img", "traces", "raw", "other"), 0)
+    for path in out_dir.rglob("*"):
+        if path.is_file():
+            part = path.relative_to(out_dir).parts[0]
+            sizes[part if part in sizes and part != "other" else "other"] += path.stat().st_size
+    sizes["total"] = sum(sizes.values())
+    return sizes
+
+
+def size_text(sizes: dict[str, int]) -> str:
+    """"3.20 MB: images 2.10, traces 0.90, arrays 0.10, page and the rest 0.10"."""
+    mb = {k: v / 1e6 for k, v in sizes.items()}
+    return (f"{mb['total']:.2f} MB: images {mb['img']:.2f}, traces {mb['traces']:.2f}, "
+            f"arrays {mb['raw']:.2f}, page and the rest {mb['other']:.2f}")
 
 
 def write_report(results: list[SceneResult], out_dir: str | Path, extra: dict | None = None,

@@ -1,6 +1,7 @@
 """Traces: a scene's GL calls written down once, replayed into any engine.
 
-A trace is a JSON-lines file a person can read:
+A trace is a JSON-lines file a person can read, plain (.jsonl) or gzip-compressed (.jsonl.gz, as
+the matrix writes them: `zcat` reads them); every reader takes both forms:
 
     {"format": "softrender-trace", "version": 1, "scene": "...", "feature": "...", "width": 64, "height": 64,
      "framebuffer": {"alpha": 8, "depth": 24, "stencil": 8, "accum": 0}}
@@ -26,8 +27,11 @@ error sequences and state queries are compared between engines.
 from __future__ import annotations
 
 import base64
+import gzip
+import io
 import json
 import math
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -81,11 +85,17 @@ class Trace:
                   "framebuffer": self.framebuffer, "frame_from": self.frame_from}
         if self.origin:
             header["origin"] = self.origin
-        with open(path, "w") as f:
-            f.write(json.dumps(header) + "\n")
+        # written call by call (a long trace never sits in memory as text); gzip with mtime 0:
+        # the same trace gives the same bytes
+        raw = (gzip.GzipFile(path, "wb", compresslevel=9, mtime=0) if str(path).endswith(".gz")
+               else open(path, "wb"))
+        with io.TextIOWrapper(raw, encoding="utf-8") as f:
+            f.write(json.dumps(header) + "
+")
             for name, args in self.calls:
                 f.write(json.dumps({"call": name, "args": [encode_arg(a) for a in args]},
-                                   allow_nan=False) + "\n")
+                                   allow_nan=False) + "
+")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -93,8 +103,11 @@ class Trace:
 
 def encode_arg(value: Any) -> Any:
     if isinstance(value, np.ndarray):
-        data = [encode_arg(float(v)) if value.dtype.kind == "f" else v.item()
-                for v in value.reshape(-1)]
+        if value.dtype == np.float32:
+            data = _float32_values(value.reshape(-1))
+        else:
+            data = [encode_arg(float(v)) if value.dtype.kind == "f" else v.item()
+                    for v in value.reshape(-1)]
         # a non-native byte order (">u2" data for GL_UNPACK_SWAP_BYTES) keeps its order: dtype.str
         dtype = value.dtype.name if value.dtype.isnative else value.dtype.str
         return {"ndarray": {"dtype": dtype, "shape": list(value.shape), "data": data}}
@@ -124,6 +137,19 @@ def encode_arg(value: Any) -> Any:
     raise TypeError(f"cannot record an argument of type {type(value).__name__}")
 
 
+def _float32_values(flat: np.ndarray) -> list:
+    """float32 values as the shortest decimals that read back as the same float32 (half the text
+    of their float64 digits), checked: a value that would not reads back keeps its float64 form."""
+    data = [float(text) for text in flat.astype(str)]
+    back = np.array(data, dtype=np.float32)
+    differs = (back.view(np.uint32) != flat.view(np.uint32)) & ~(np.isnan(back) & np.isnan(flat))
+    for i in np.flatnonzero(differs):
+        data[i] = float(flat[i])
+    if not np.isfinite(flat).all():
+        data = [encode_arg(v) for v in data]
+    return data
+
+
 def decode_arg(value: Any) -> Any:
     if isinstance(value, list):
         return [decode_arg(v) for v in value]
@@ -146,6 +172,22 @@ def decode_arg(value: Any) -> Any:
     return value
 
 
+GZIP_MAGIC = b"\x1f\x8b"
+
+
+DAMAGED_GZIP = (EOFError, gzip.BadGzipFile, zlib.error)
+
+
+def open_text(path: Path):
+    """The file as a text stream, gunzipped when it is gzip data (by its first bytes, whatever its
+    name); read line by line, a long trace never sits in memory whole."""
+    with open(path, "rb") as f:
+        magic = f.read(2)
+    if magic == GZIP_MAGIC:
+        return gzip.open(path, "rt", encoding="utf-8")
+    return open(path, encoding="utf-8")
+
+
 def load(path: str | Path) -> Trace:
     """Read a trace file; a damaged file raises TraceError naming the file, line and problem."""
     trace = open_streamed(path)
@@ -164,7 +206,7 @@ class StreamedCalls:
     def __iter__(self):
         path = self.path
         try:
-            with open(path, encoding="utf-8") as f:
+            with open_text(path) as f:
                 f.readline()                                # the header
                 index = 0
                 for number, line in enumerate(f, start=2):
@@ -173,16 +215,22 @@ class StreamedCalls:
                         index += 1
         except (OSError, UnicodeDecodeError) as exc:
             raise TraceError(f"{path}: cannot read trace: {exc}") from None
+        except DAMAGED_GZIP as exc:
+            raise TraceError(f"{path}: cannot read trace: damaged gzip data: "
+                             f"{exc or type(exc).__name__}") from None
 
 
 def open_streamed(path: str | Path) -> Trace:
     """The trace with its header read and its calls a StreamedCalls of the file."""
     path = Path(path)
     try:
-        with open(path, encoding="utf-8") as f:
-            first = f.readline().rstrip("\n")
+        with open_text(path) as f:
+            first = f.readline().rstrip("
+")
     except (OSError, UnicodeDecodeError) as exc:
         raise TraceError(f"{path}: cannot read trace: {exc}") from None
+    except DAMAGED_GZIP as exc:
+        raise TraceError(f"{path}: cannot read trace: damaged gzip data: {exc or type(exc).__name__}") from None
     if not first:
         raise TraceError(f"{path}: empty file, expected a {FORMAT} header line")
     try:

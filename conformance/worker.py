@@ -9,9 +9,10 @@ Protocol, one JSON object per line:
   on start the worker writes  {"ready": true, "engine": ..., "pid": ...}
                            or {"ready": false, "error": "..."} and exits;
   request  (stdin)   {"trace": "path.jsonl", "out": "path.npz", "repeat": 0, "checkpoints": [k, ...],
-                      "options": {...}}
-                      (checkpoints, options: softrender's Context settings; both optional)
-  answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...}}
+                      "options": {...}, "profile": false}
+                      (checkpoints, options: softrender's Context settings, profile: all optional)
+  answer   (stdout)  {"ok": true, "out": ..., "outputs": [...], "ms": [...], "info": {...},
+                      "profile": {...} or null}
                   or {"ok": false, "error": "..."}
 Each request replays the trace into a fresh context of the trace's size and framebuffer
 configuration (engines.render) and saves
@@ -99,6 +100,9 @@ class Worker:
         options = request.get("options") or {}
         if not isinstance(options, dict):
             return {"ok": False, "error": f"options must be an object, not {options!r}"}
+        profile = request.get("profile", False)
+        if not isinstance(profile, bool):
+            return {"ok": False, "error": f"profile must be true or false, not {profile!r}"}
         try:
             # a long trace is streamed from its file, so its length does not cost memory
             big = os.path.getsize(trace_path) > STREAM_FROM_BYTES if os.path.exists(trace_path) else False
@@ -113,7 +117,7 @@ class Worker:
         try:
             engine = self.engines.open_engine(self.engine, trace.width, trace.height,
                                               trace.framebuffer, options)
-            result = self.engines.render(engine, trace, repeat, checkpoints)
+            result = self.engines.render(engine, trace, repeat, checkpoints, profile)
         except Exception as exc:
             return {"ok": False, "error": f"{self.engine} failed replaying {trace_path}:\n"
                                           f"{_error_text(exc)}"}
@@ -135,7 +139,7 @@ class Worker:
         except OSError as exc:
             return {"ok": False, "error": f"cannot write {out}: {exc}"}
         return {"ok": True, "out": out, "outputs": result.outputs, "ms": result.ms,
-                "info": result.info}
+                "info": result.info, "profile": result.profile}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -5,6 +5,7 @@ hand-written trace on llvmpipe, which checks that PNGs come out upright.
 """
 from __future__ import annotations
 
+import gzip
 import json
 import os
 import shutil
@@ -139,24 +140,41 @@ def test_summary_json_shape(built):
     assert by["wide_crash"]["pass"] is False and by["wide_crash"]["ssim"] is None
     assert "ZeroDivisionError" in by["wide_crash"]["errors"]["softrender"]
     assert by["loose_rule"]["rule_reason"] == "measured: 0.8% on edges"
+    # bit-identical pixels, as the fixture made them: one pixel off in tri_close, a 20x20 hole
+    assert by["tri_close"]["frac_exact"] == 4095 / 4096 and by["err_mismatch"]["frac_exact"] == 1.0
+    assert by["tri_broken"]["frac_exact"] == (4096 - 400) / 4096 and by["wide_crash"]["frac_exact"] is None
+    assert on_disk["exactness"] == {"pixels": 4 * 4096, "exact_pixels": 4095 + 3696 + 4096 + 4095,
+                                    "frac_exact_pixels": (4095 + 3696 + 4096 + 4095) / (4 * 4096),
+                                    "scenes_compared": 4, "scenes_exact": 1, "frac_exact_scenes": 0.25}
     # worst first: the failures lead
     assert [e["pass"] for e in on_disk["scenes"]][:3] == [False, False, False]
 
 
-def test_images_are_upright_and_enlarged(built):
-    out, _ = built
+def test_images_are_upright_and_shown_enlarged(built):
+    out, data = built
     png = Image.open(out / "img" / "tri_close.llvmpipe.png")
-    assert png.size == (256, 256)                        # 64 px enlarged 4x, nearest neighbour
+    assert png.size == (64, 64)                          # the framebuffer's own size
     pixels = np.asarray(png)
     assert pixels[-1, 10, 2] == 255 and pixels[0, 10, 2] == 0   # GL's bottom row is at the bottom
     assert pixels[0, 0, 1] == 255 and pixels[-1, 0, 1] == 0     # green rises upwards
     wide = Image.open(out / "img" / "wide_crash.llvmpipe.png")
-    assert wide.size == (320, 192)                       # 80x48 enlarged 4x
-    for kind in ("softrender", "llvmpipe", "softpipe", "diff", "flip"):
+    assert wide.size == (80, 48)
+    page = (out / "index.html").read_text()
+    # shown enlarged 4x, nearest neighbour (img.px is pixelated)
+    assert '<img class="px" src="img/tri_close.llvmpipe.png" alt="llvmpipe" width="256" height="256">' in page
+    assert 'src="img/wide_crash.llvmpipe.png" alt="llvmpipe" width="320" height="192">' in page
+    assert "image-rendering: pixelated" in report.CSS
+    for kind in ("softrender", "llvmpipe", "diff", "flip"):
         assert (out / "img" / f"tri_broken.{kind}.png").exists()
+    # softpipe drew llvmpipe's picture there: one file serves both
+    images = {e["scene"]: e["images"] for e in data["scenes"]}
+    assert images["tri_broken"]["softpipe"] == "img/tri_broken.llvmpipe.png"
+    assert not (out / "img" / "tri_broken.softpipe.png").exists()
+    assert images["tri_close"]["softpipe"] == "img/tri_close.softpipe.png"
+    assert "(the same picture as llvmpipe" in (out / "index.html").read_text()
     diff = np.asarray(Image.open(out / "img" / "tri_broken.diff.png"))
     assert diff[0, 0].tolist() == [0, 0, 0]               # equal pixels are black
-    assert diff[256 - 4 * 30, 4 * 20].max() > 100         # the hole stands out
+    assert diff[64 - 30, 20].max() > 100                  # the hole stands out
 
 
 def test_index_html_content(built, results):
@@ -264,6 +282,15 @@ def test_replay_damaged_trace(tmp_path, content, expect):
     assert not (tmp_path / "x.png").exists()
 
 
+def test_replay_damaged_compressed_trace(tmp_path):
+    whole = gzip.compress(b'{"format": "softrender-trace", "version": 1, "width": 8, "height": 8}\n' * 50)
+    bad = tmp_path / "cut.jsonl.gz"
+    bad.write_bytes(whole[: len(whole) // 2])
+    run = _cli("replay", str(bad), "--engine", "llvmpipe", "--out", str(tmp_path / "x.png"))
+    assert run.returncode == 2 and str(bad) in run.stderr and "damaged gzip data" in run.stderr
+    assert "Traceback" not in run.stderr and not (tmp_path / "x.png").exists()
+
+
 def test_replay_missing_trace(tmp_path):
     run = _cli("replay", str(tmp_path / "nope.jsonl"), "--out", str(tmp_path / "x.png"))
     assert run.returncode == 2 and "nope.jsonl" in run.stderr and "Traceback" not in run.stderr
@@ -275,7 +302,8 @@ def test_run_unknown_scene(tmp_path):
     assert "Traceback" not in run.stderr
 
 
-def test_replay_writes_an_upright_png(tmp_path):
+@pytest.mark.parametrize("suffix", [".jsonl", ".jsonl.gz"])
+def test_replay_writes_an_upright_png(tmp_path, suffix):
     # By hand: clear to black, then a red quad over the bottom half of the window (NDC y -1..0).
     lines = [{"format": "softrender-trace", "version": 1, "scene": "half", "feature": "test",
               "width": 8, "height": 6},
@@ -287,8 +315,9 @@ def test_replay_writes_an_upright_png(tmp_path):
              {"call": "glVertex2f", "args": [1.0, 0.0]}, {"call": "glVertex2f", "args": [-1.0, 0.0]},
              {"call": "glEnd", "args": []},
              {"call": "glGetError", "args": []}]
-    trace = tmp_path / "half.jsonl"
-    trace.write_text("".join(json.dumps(line) + "\n" for line in lines))
+    trace = tmp_path / f"half{suffix}"
+    text = "".join(json.dumps(line) + "\n" for line in lines).encode()
+    trace.write_bytes(gzip.compress(text) if suffix.endswith(".gz") else text)
     png = tmp_path / "half.png"
     run = _cli("replay", str(trace), "--engine", "llvmpipe", "--out", str(png), "--outputs")
     assert run.returncode == 0, run.stderr[-3000:]
@@ -314,7 +343,7 @@ def test_run_command_end_to_end(tmp_path):
     entry = data["scenes"][0]
     assert run.returncode == (0 if entry["pass"] else 1)
     assert data["mesa"]["version"] and "llvmpipe" in data["mesa"]["renderer"]
-    assert (out / "traces" / f"{chosen.name}.jsonl").exists()
+    assert (out / "traces" / f"{chosen.name}.jsonl.gz").exists() and entry["trace"].endswith(".jsonl.gz")
     assert (out / "index.html").exists()
     assert chosen.feature in run.stdout and "worst frac_gt1" in run.stdout
 
