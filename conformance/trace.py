@@ -90,12 +90,10 @@ class Trace:
         raw = (gzip.GzipFile(path, "wb", compresslevel=9, mtime=0) if str(path).endswith(".gz")
                else open(path, "wb"))
         with io.TextIOWrapper(raw, encoding="utf-8") as f:
-            f.write(json.dumps(header) + "
-")
+            f.write(json.dumps(header) + "\n")
             for name, args in self.calls:
                 f.write(json.dumps({"call": name, "args": [encode_arg(a) for a in args]},
-                                   allow_nan=False) + "
-")
+                                   allow_nan=False) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------
