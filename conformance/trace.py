@@ -223,8 +223,7 @@ def open_streamed(path: str | Path) -> Trace:
     path = Path(path)
     try:
         with open_text(path) as f:
-            first = f.readline().rstrip("
-")
+            first = f.readline().rstrip("\n")
     except (OSError, UnicodeDecodeError) as exc:
         raise TraceError(f"{path}: cannot read trace: {exc}") from None
     except DAMAGED_GZIP as exc:
