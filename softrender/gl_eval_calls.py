@@ -341,22 +341,25 @@ def glEvalPoint2(i, j):
 
 def _draw_mesh(ctx, values: dict, order: np.ndarray, blocks):
     """Draw the evaluated grid `values` (attribute -> per grid point) in emission order `order`
-    (indices into the grid) as the primitives `blocks`, (mode, first, count) each."""
+    (indices into the grid) as the primitives `blocks`, (mode, first, count) each. The grid goes
+    through the vertex stages once, each point transformed and lit once however many strips
+    share it; the primitives index it through `order`."""
     state = ctx.state
-    n = len(order)
     prims = Primitives()
     for mode, first, count in blocks:
         prims.add(mode, first, count)
-    positions = values["position"][order]
+    prims.through(order)
+    positions = values["position"]
+    n = len(positions)
     if "color" in values:
-        colors, constant_colors = values["color"][order], 0
+        colors, constant_colors = values["color"], 0
     else:
         colors, constant_colors = np.broadcast_to(np.asarray(state.color, dtype=np.float32), (n, 4)), n
     normals = None
     if state.lighting or texgen_needs_normals(state):
-        normals = (values["normal"][order] if "normal" in values else
+        normals = (values["normal"] if "normal" in values else
                    np.broadcast_to(np.asarray(state.normal, dtype=np.float32), (n, 3)))
-    texcoords = {0: values["texcoord"][order]} if "texcoord" in values else {}
+    texcoords = {0: values["texcoord"]} if "texcoord" in values else {}
     # glBegin/glEnd blocks take the current edge flag (array draws do not)
     edge_flags = None if state.current.edge_flag[0] else np.zeros(n, dtype=bool)
     state.light.begin(state.color, True)

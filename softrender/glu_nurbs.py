@@ -693,9 +693,10 @@ def _is_vertex_sampled(nurb, quilt):
     return quilt.type in _VERTEX_MAPS and nurb.sampling_method in (_PATH, _PARAM, _OBJ_PARAM, _OBJ_PATH)
 
 
-def _transform(nurb, quilt, points):
-    """xformSampling: control points (..., ncoords) to homogeneous sampling space, in float."""
-    m = nurb.sampling_matrix
+def _transform(nurb, quilt, points, matrix=None):
+    """xformSampling (xformCulling with the culling matrix): control points (..., ncoords) to
+    homogeneous sampling (culling) space, in float."""
+    m = nurb.sampling_matrix if matrix is None else matrix
     pts = points.astype(F)
     out = np.zeros(pts.shape[:-1] + (4,), dtype=F)
     inh = quilt.inhcoords
@@ -711,6 +712,22 @@ def _transform(nurb, quilt, points):
             acc = acc + m[inh, c]
         out[..., c] = acc
     return out
+
+
+def _culled(nurb, quilt, points):
+    """Mapdesc::cullCheck's trivial reject, for the vertex maps while GLU_CULLING is on: every
+    control point outside one plane of the culling space (-w <= x, y, z <= w; w == 0 counts as
+    inside all). Each point's bits say which planes it is inside."""
+    if not nurb.culling or quilt.type not in _VERTEX_MAPS:
+        return False
+    cpts = _transform(nurb, quilt, points, nurb.culling_matrix).reshape(-1, 4)
+    inh = quilt.inhcoords
+    w = cpts[:, inh:inh + 1]
+    coords = cpts[:, :inh]
+    sign = np.where(w > 0, F(1), F(-1))
+    inside = np.concatenate([coords * sign <= w * sign, coords * sign >= -w * sign], axis=1)
+    inside[w[:, 0] == 0] = True
+    return not inside.any(axis=0).all()
 
 
 def _project(spts, inh):
@@ -1232,12 +1249,13 @@ def _draw_curve(nurb, quilts):
 
 def _sample_curve(nurb, output, quilts, low, high, subdivisions):
     """Subdivider::samplingSplit for curves: Curvelist::getstepsize (the smallest step, stopping
-    at the first curve that needs subdividing), halved while one does."""
+    at the first curve that needs subdividing), halved while one does; nothing where one curve
+    is culled."""
+    if any(_culled(nurb, quilt, _curve_piece(quilt, low, high)) for quilt in quilts):
+        return
     step, needs = F(high - low), False
     for quilt in quilts:
-        (index,) = quilt.segment_at((low,), (high,))
-        bounds = quilt.dirs[0].breaks[index], quilt.dirs[0].breaks[index + 1]
-        segment = _restrict(quilt.segments[index], 0, bounds[0], bounds[1], low, high)
+        segment = _curve_piece(quilt, low, high)
         own, minimum = _curve_step(nurb, quilt, segment, low, high)
         if own < minimum:
             own = F(0.0)                      # Curve::clamp with libGLU's clamp factor, 0
@@ -1257,6 +1275,13 @@ def _sample_curve(nurb, output, quilts, low, high, subdivisions):
     output.mesh1(0, nu)
 
 
+def _curve_piece(quilt, low, high):
+    """The quilt's Bezier segment over [low, high] (de Casteljau), as libGLU's Curve splits it."""
+    (index,) = quilt.segment_at((low,), (high,))
+    bounds = quilt.dirs[0].breaks[index], quilt.dirs[0].breaks[index + 1]
+    return _restrict(quilt.segments[index], 0, bounds[0], bounds[1], low, high)
+
+
 def _common_breaks(lists):
     """Quilt::getRange: every quilt's breakpoints, sorted and unique, within the common range."""
     low = max(b[0] for b in lists)
@@ -1273,6 +1298,8 @@ def _draw_surface(nurb, surface):
     t_breaks = _common_breaks([q.dirs[1].breaks for q in quilts])
     output = _TessOutput(nurb) if nurb.tessellator else _GLOutput()
     trims = _trim_polygons(nurb, surface.trims) if surface.trims else None
+    if any(_culled(nurb, q, np.asarray(q.segments)) for q in quilts):
+        return                                # Quilt::isCulled: the whole surface is outside
     line_mode = nurb.display != C.GLU_FILL
     optimise = nurb.domain_distance and nurb.display != C.GLU_OUTLINE_PATCH and trims is None
     with _gl_calls():
@@ -1327,6 +1354,8 @@ def _sample_patch(nurb, output, quilts, sides, trims, subdivisions, param, first
     direction needs more than GLU_U/V_STEP samples (alternating directions, as libGLU's flags
     make it; the halves keep the sampled sides, cut at the split line), then slice it."""
     pta, ptb = sides[0].points[0], sides[2].points[0]
+    if any(_culled(nurb, q, _sub_patch(q, *q.segment_at(pta, ptb), pta, ptb)) for q in quilts):
+        return                                # Patchlist::cullCheck: nothing drawn
     specs, subdivide = _patchlist_steps(nurb, quilts, pta, ptb)
     s, t = specs
     _tessellate(sides, s, t)

@@ -86,6 +86,14 @@ SURFACE_CASES = {
               "GLU.gluNurbsProperty(n, GLU.GLU_SAMPLING_TOLERANCE, 5.0)\n"
               "GLU.gluBeginCurve(n); GLU.gluNurbsCurve(n, K2, hill(5, 4)[:, 1], GL.GL_MAP1_VERTEX_3)\n"
               "GLU.gluEndCurve(n)",
+    "culling": "GLU.gluNurbsProperty(n, GLU.GLU_CULLING, 1.0); GL.glTranslatef(6.0, 0, 0)\n"
+               "GLU.gluBeginSurface(n); GLU.gluNurbsSurface(n, K2, K2, hill(5, 5), GL.GL_MAP2_VERTEX_3)\n"
+               "GLU.gluEndSurface(n)\n"
+               "GLU.gluBeginCurve(n); GLU.gluNurbsCurve(n, K2, hill(5, 4)[:, 1], GL.GL_MAP1_VERTEX_3)\n"
+               "GLU.gluEndCurve(n)\n"
+               "GL.glTranslatef(20.0, 0, 0)\n"
+               "GLU.gluBeginSurface(n); GLU.gluNurbsSurface(n, K2, K2, hill(5, 5), GL.GL_MAP2_VERTEX_3)\n"
+               "GLU.gluEndSurface(n)",
 }
 
 # Bad input: the GLU_ERROR codes libGLU reports for each.
@@ -173,7 +181,7 @@ def _run_cases(GL, GLU, kind):
 
 
 CALL_CASES = ("hill", "two_patches", "rational", "parametric", "domain", "object_path", "coarse", "normal_map",
-              "outline_polygon", "outline_patch", "curves", "steps_subdivide")
+              "outline_polygon", "outline_patch", "curves", "steps_subdivide", "culling")
 
 LIBGLU_PROBE = """
 import ctypes, json, os, sys

@@ -201,6 +201,41 @@ def nurbs_curve_colors(gl, glu, glut):
     glu.gluEndCurve(tess)
 
 
+def _gl_matrix(m):
+    """A matrix in GL's column-major order, as glGetFloatv returns it."""
+    return [float(x) for x in np.asarray(m, dtype=np.float32).T.reshape(-1)]
+
+
+def _perspective(fovy, near, far):
+    f = 1.0 / np.tan(np.radians(fovy) / 2.0)
+    return np.array([[f, 0, 0, 0], [0, f, 0, 0], [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)],
+                     [0, 0, -1, 0]])
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def nurbs_culling(gl, glu, glut):
+    """GLU_CULLING with GLU_AUTO_LOAD_MATRIX off: gluLoadSamplingMatrices hands libGLU a projection narrower (20 degrees) than GL's (45), so the patches of a 4x4-patch hill that lie outside the narrow frustum are culled (never drawn) though GL would show them; a curve across the view loses its outer segments the same way."""
+    _lit_view(gl, glu)
+    gl.glScalef(0.7, 0.7, 0.7)
+    c, s = np.cos(np.radians(330.0)), np.sin(np.radians(330.0))
+    model = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -5.0], [0, 0, 0, 1]]) \
+        @ np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]]) @ np.diag([0.35, 0.35, 0.35, 1.0])
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_CULLING, 1.0)
+    glu.gluNurbsProperty(nurb, glu.GLU_AUTO_LOAD_MATRIX, 0.0)
+    glu.gluLoadSamplingMatrices(nurb, _gl_matrix(model), _gl_matrix(_perspective(20.0, 3.0, 8.0)), [0, 0, SIZE, SIZE])
+    knots = [0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4]
+    glu.gluBeginSurface(nurb)
+    glu.gluNurbsSurface(nurb, knots, knots, _hill(7, 7), gl.GL_MAP2_VERTEX_3)
+    glu.gluEndSurface(nurb)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glColor3f(1.0, 0.3, 0.2)
+    glu.gluBeginCurve(nurb)
+    front = np.array([[2.0 * (u - 3), -2.0 + (u % 2), 3.0] for u in range(7)], dtype=np.float32)
+    glu.gluNurbsCurve(nurb, knots, front, gl.GL_MAP1_VERTEX_3)
+    glu.gluEndCurve(nurb)
+
+
 _TRIM_EDGE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]], dtype=np.float32)
 _TRIM_CURVE = np.array([[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]], dtype=np.float32)
 _TRIM_PWL = np.array([[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], dtype=np.float32)

@@ -9,6 +9,7 @@ contours, split into monotone regions each marked inside or outside by the windi
 Every tie-break, test and mesh operation follows libGLU's order: they decide the output.
 """
 import math
+from bisect import bisect_left
 
 from numpy import float32
 
@@ -36,11 +37,12 @@ def is_winding_inside(rule, n):
 
 
 class DictNode:
-    __slots__ = ("key", "next", "prev")
+    __slots__ = ("key", "next", "prev", "rank")
 
     def __init__(self, key):
         self.key = key
         self.next = self.prev = self
+        self.rank = 0.0
 
 
 class ActiveRegion:
@@ -81,9 +83,14 @@ class Sweep:
         self.fatal_error = False
         self.event = None
         self.dict_head = DictNode(None)
+        self.dict_nodes = []                 # the list's nodes bottom to top, for bisection
+        self.dict_ranks = []                 # their ranks, increasing: a node's place in O(log n)
         self.pq = None
 
     # -- the edge dictionary (dict.c, a sorted linked list) --------------------------------------
+    # libGLU walks the list; the same list is also kept as an array ordered bottom to top, so
+    # that dict_search bisects it: the dictionary is sorted at every event (the sweep's
+    # invariant), so the first node at or above a key is the one the walk finds.
 
     def edge_leq(self, reg1, reg2):
         """Whether reg1's upper edge is at or below reg2's at the sweep event (both edges directed
@@ -143,40 +150,70 @@ class Sweep:
         node.next.prev = new
         new.prev = node
         node.next = new
+        self._rank_after(node, new)
         return new
 
+    def _rank_after(self, node, new):
+        """Place `new` in the array just above `node` (the head: at the bottom), ranked between
+        its neighbours; the ranks are renumbered when halving runs out of precision."""
+        ranks = self.dict_ranks
+        at = 0 if node is self.dict_head else bisect_left(ranks, node.rank) + 1
+        low = ranks[at - 1] if at > 0 else None
+        high = ranks[at] if at < len(ranks) else None
+        if low is None:
+            rank = 0.0 if high is None else high - 1.0
+        elif high is None:
+            rank = low + 1.0
+        else:
+            rank = (low + high) * 0.5
+            if not low < rank < high:
+                for index, other in enumerate(self.dict_nodes):
+                    other.rank = ranks[index] = float(index)
+                rank = at - 0.5
+        new.rank = rank
+        ranks.insert(at, rank)
+        self.dict_nodes.insert(at, new)
+
     def dict_search(self, key):
-        """The first node from the bottom whose region is at or above `key`'s. The key's edge
-        ends at the event (connect_left_vertex's probe): edge_leq's branch for that is inlined
-        for the edges that do not, the loop being the sweep's hottest."""
+        """The first node from the bottom whose region is at or above `key`'s (the head when
+        none is), found by bisection. The key's edge ends at the event (connect_left_vertex's
+        probe): edge_leq's branch for that is inlined for the edges that do not."""
         event = self.event
-        node = self.dict_head.next
+        nodes = self.dict_nodes
+        low, high = 0, len(nodes)
         if key.e_up.sym.org is not event:
-            while node.key is not None and not self.edge_leq(key, node.key):
-                node = node.next
-            return node
+            while low < high:
+                mid = (low + high) // 2
+                if self.edge_leq(key, nodes[mid].key):
+                    high = mid
+                else:
+                    low = mid + 1
+            return nodes[low] if low < len(nodes) else self.dict_head
         s, t = event.s, event.t
-        while True:
-            reg = node.key
-            if reg is None:
-                return node
+        while low < high:
+            mid = (low + high) // 2
+            reg = nodes[mid].key
             e2 = reg.e_up
             e2_dst = e2.sym.org
             if e2_dst is event:
-                if self.edge_leq(key, reg):
-                    return node
+                at_or_above = self.edge_leq(key, reg)
             else:
                 o2 = e2.org
                 gap_l = s - e2_dst.s
                 gap_r = o2.s - s
-                if gap_l + gap_r <= 0 or (t - o2.t) * gap_l + (t - e2_dst.t) * gap_r <= 0:
-                    return node
-            node = node.next
+                at_or_above = gap_l + gap_r <= 0 or (t - o2.t) * gap_l + (t - e2_dst.t) * gap_r <= 0
+            if at_or_above:
+                high = mid
+            else:
+                low = mid + 1
+        return nodes[low] if low < len(nodes) else self.dict_head
 
-    @staticmethod
-    def dict_delete(node):
+    def dict_delete(self, node):
         node.next.prev = node.prev
         node.prev.next = node.next
+        at = bisect_left(self.dict_ranks, node.rank)
+        del self.dict_ranks[at]
+        del self.dict_nodes[at]
 
     # -- regions ----------------------------------------------------------------------------------
 

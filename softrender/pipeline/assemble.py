@@ -168,6 +168,16 @@ class Primitives:
             masks &= flags[:, 0] | (flags[:, 1] << 1) | (flags[:, 2] << 2)
         return masks
 
+    def through(self, table: np.ndarray):
+        """The primitives of a draw whose vertex i is vertex table[i] of a smaller batch (each
+        distinct vertex transformed and lit once: glEvalMesh's grid points). Only for modes with
+        no quad split to decide (points, lines, triangles, strips and fans)."""
+        assert not (self.quad_blocks or self.strip_blocks)
+        table = np.asarray(table, dtype=np.int32)
+        for parts in (self.points, self.lines, self.lines_provoking, self.tris, self.tris_provoking):
+            parts[:] = [table[part] for part in parts]
+        return self
+
     def arrays(self):
         return (self._join(self.points, (0,)),
                 self._join(self.lines, (0, 2)), self._join(self.lines_provoking, (0,)),
