@@ -85,6 +85,20 @@ def setup_window(gl, w, h, background, depth_test=False, depth_func=None, flat=F
     reset_point_line_size(gl)
 
 
+def unit_view(gl, w, h, background, depth_test=False):
+    """Full w x h viewport cleared to `background`, glOrtho(-1, 1, -1, 1, -1, 1), smooth shading,
+    depth test LESS or off."""
+    gl.glViewport(0, 0, w, h)
+    clear(gl, background)
+    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    if depth_test:
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_LESS)
+    else:
+        gl.glDisable(gl.GL_DEPTH_TEST)
+
+
 def enable_fog(gl, mode, colour, start=None, end=None, density=None):
     """glEnable(GL_FOG) with glFogi(GL_FOG_MODE, mode), the fog colour, and start/end/density if given."""
     gl.glEnable(gl.GL_FOG)

@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
-from .common import PALETTE, clear, frustum_matrix, load_frustum, load_ortho, palette_colour
+from .common import (PALETTE, clear, load_frustum, load_ortho, palette_colour, unit_view,
+                     vertex_colour_arrays)
 
 FEATURE = "hard_cases"
 BACKGROUND = (0.1, 0.1, 0.15, 1.0)
@@ -23,17 +24,9 @@ DENORMAL = 1e-40            # below float32's smallest normal (1.2e-38)
 HUGE = 3e38                 # finite in float32, infinite once transformed
 
 
-def _start(gl, w=64, h=64, depth_test=True):
-    """Full viewport, cleared, identity matrices, smooth shading, depth test LESS (or off)."""
-    gl.glViewport(0, 0, w, h)
-    clear(gl, BACKGROUND)
-    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
-    gl.glShadeModel(gl.GL_SMOOTH)
-    if depth_test:
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glDepthFunc(gl.GL_LESS)
-    else:
-        gl.glDisable(gl.GL_DEPTH_TEST)
+def _start(gl, depth_test=True):
+    """The 64x64 window cleared, identity matrices, smooth shading, depth test LESS (or off)."""
+    unit_view(gl, 64, 64, BACKGROUND, depth_test)
 
 
 def _triangles(gl, vertices, first_colour=0, form="3f"):
@@ -77,6 +70,33 @@ def hard_near_1e4_ratio_intersecting(gl, glu, glut):
     gl.glFrustum(-1e-4, 1e-4, -1e-4, 1e-4, 1e-4, 1e4)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     _intersecting_planes(gl, -0.5, -5000.0)
+
+
+@scene(feature=FEATURE)
+def hard_near_1e4_ratio_shallow_crossing(gl, glu, glut):
+    """The same 1e-4/1e4 frustum: two quads 600 to 1400 units away crossing at a shallow angle
+    (their depths differ by under a unit per pixel, a handful of 24-bit steps), the second drawn
+    with LESS, then a third coplanar with the first drawn again with LEQUAL: which surface wins
+    each pixel is decided by one or two 24-bit steps of depth computed from w near 1000."""
+    _start(gl)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1e-4, 1e-4, -1e-4, 1e-4, 1e-4, 1e4)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    for k, (za, zb) in enumerate(((-600.0, -1400.0), (-640.0, -1360.0))):
+        gl.glBegin(gl.GL_QUADS)
+        for x, y, z in ((-1.0, -1.0, za), (1.0, -1.0, zb), (1.0, 1.0, zb), (-1.0, 1.0, za)):
+            palette_colour(gl, 3 * k + (y > 0))
+            gl.glVertex3f(x * -z, y * -z * 0.9, z)
+        gl.glEnd()
+    gl.glDepthFunc(gl.GL_LEQUAL)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-1.0, -0.3), (1.0, -0.3), (1.0, 0.3), (-1.0, 0.3)):
+        z = -600.0 if x < 0 else -1400.0
+        palette_colour(gl, 9)
+        gl.glVertex3f(x * -z, y * -z * 0.9, z)
+    gl.glEnd()
+    gl.glDepthFunc(gl.GL_LESS)
 
 
 @scene(feature=FEATURE)
@@ -469,13 +489,10 @@ def hard_bad_w_and_z(gl, glu, glut):
                           [-0.5, -0.5, -3.0], [0.5, -0.5, INF], [0.0, 0.5, -3.0],
                           [-0.2, -0.2, -1.5], [0.2, -0.2, -1.5], [0.0, 0.2, -1.5]], dtype=np.float32)
     colours = np.array([PALETTE[k % len(PALETTE)] for k in range(9)], dtype=np.float32)
-    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
-    gl.glColorPointer(3, gl.GL_FLOAT, 0, colours)
-    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 9)
-    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
-    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    with vertex_colour_arrays(gl):
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+        gl.glColorPointer(3, gl.GL_FLOAT, 0, colours)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 9)
 
 
 @scene(feature=FEATURE)
@@ -516,6 +533,24 @@ def hard_denormal_and_huge_scales(gl, glu, glut):
             gl.glScalef(s, s, 1.0)
         _triangles(gl, [(-coord, -coord, 0.0), (coord, -coord, 0.2), (0.0, coord, -0.2)], 3 * k)
     gl.glLoadIdentity()
+
+
+@scene(feature=FEATURE)
+def hard_homogeneous_w_scaled(gl, glu, glut):
+    """The same triangles given with their homogeneous coordinates multiplied by 1e-30, 1e-19,
+    1e19 and 1e30 (glVertex4f: the same points in space), under a perspective frustum: clip
+    coordinates near float32's range ends, 1/w near 1e30, and perspective-correct colour
+    interpolation from 1/w values far from 1 (w = 1e30 times the usual)."""
+    _start(gl)
+    load_frustum(gl, -1.0, 1.0, -1.0, 1.0, 1.0, 10.0)
+    tri = ((-0.9, -0.9, -2.0), (0.0, -0.9, -4.0), (-0.9, 0.3, -3.0))
+    for k, scale in enumerate((1e-30, 1e-19, 1e19, 1e30)):
+        dx, dy = 0.9 * (k % 2), 1.0 * (k // 2)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for j, (x, y, z) in enumerate(tri):
+            palette_colour(gl, k + j)
+            gl.glVertex4f((x + dx * -z / 2.0) * scale, (y + dy * -z / 2.0) * scale, z * scale, scale)
+        gl.glEnd()
 
 
 # -- viewports and textures ----------------------------------------------------------------------

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import scene
-from .common import clear, load_frustum, load_ortho
+from .common import load_frustum, unit_view
 
 FEATURE = "robustness"
 
@@ -19,15 +19,7 @@ BACKGROUND = (0.1, 0.1, 0.15, 1.0)
 
 def _start(gl, depth_test=False):
     """Clear to the background, identity matrices, smooth shading, depth test as asked."""
-    gl.glViewport(0, 0, 32, 32)
-    clear(gl, BACKGROUND)
-    load_ortho(gl, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
-    gl.glShadeModel(gl.GL_SMOOTH)
-    if depth_test:
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glDepthFunc(gl.GL_LESS)
-    else:
-        gl.glDisable(gl.GL_DEPTH_TEST)
+    unit_view(gl, 32, 32, BACKGROUND, depth_test)
 
 
 def _triangle(gl, a, b, c, colour=None):
