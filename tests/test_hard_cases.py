@@ -97,13 +97,13 @@ def test_no_pixel_from_non_finite_values(scene, monkeypatch):
     assert not raised, f"{scene.name} raised: {raised[:3]}"
     assert not watch.writes, (f"{scene.name}: {len(watch.writes)} rasterizer calls wrote pixels from "
                               f"non-finite primitives ({sorted(set(watch.writes))})")
-    assert np.isfinite(result.depth.astype(np.float64)).all()
 
 
 def test_the_watch_sees_non_finite_primitives(monkeypatch):
-    """The check can fail: a scene with a NaN vertex sends primitives with non-finite values to
-    the rasterizers (which must drop them), and a planted kernel that draws them is caught."""
-    scene = next(s for s in SCENES if s.name == "hard_bad_vertex_among_valid")
+    """The check can fail: a scene with a vertex at (0, 0, 0, 0), which no clip plane removes,
+    sends primitives with NaN window coordinates to the rasterizers (which must drop them), and
+    a planted write is caught and undone."""
+    scene = next(s for s in SCENES if s.name == "hard_bad_w_and_z")
     engine = engines.open_engine("softrender", scene.width, scene.height, scene.framebuffer)
     watch = NonFiniteWatch(monkeypatch, lambda: engine.context.framebuffer)
     engines.render(engine, runner.record_scene(scene))

@@ -474,7 +474,9 @@ def hard_bad_vertex_among_valid(gl, glu, glut):
 def hard_bad_w_and_z(gl, glu, glut):
     """glVertex4f with one bad w (0, denormal, huge, NaN, +-inf) or z (NaN, inf) among valid
     vertices, under a perspective frustum: a denormal w puts the vertex ~1e40 times out (clipped),
-    a NaN anywhere takes the triangle away; vertex arrays of the same with glDrawArrays."""
+    a NaN anywhere takes the triangle away; vertex arrays of the same with glDrawArrays; then a
+    triangle, a line and a point through (0, 0, 0, 0), inside every clip plane with no window
+    position."""
     _start(gl)
     load_frustum(gl, -1.0, 1.0, -1.0, 1.0, 1.0, 10.0)
     gl.glBegin(gl.GL_TRIANGLES)
@@ -493,6 +495,17 @@ def hard_bad_w_and_z(gl, glu, glut):
         gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
         gl.glColorPointer(3, gl.GL_FLOAT, 0, colours)
         gl.glDrawArrays(gl.GL_TRIANGLES, 0, 9)
+    # (0, 0, 0, 0) passes every clip test (-0 <= 0 <= 0) and has no window position (0/0)
+    _triangles(gl, [(0.0, 0.0, 0.0, 0.0), (0.6, -0.8, -2.0, 1.0), (0.9, 0.0, -2.0, 1.0)], 4)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex4f(0.0, 0.0, 0.0, 0.0)
+    gl.glVertex4f(-0.9, 0.9, -2.0, 1.0)
+    gl.glEnd()
+    gl.glPointSize(3.0)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex4f(0.0, 0.0, 0.0, 0.0)
+    gl.glEnd()
+    gl.glPointSize(1.0)
 
 
 @scene(feature=FEATURE)
