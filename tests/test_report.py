@@ -230,14 +230,15 @@ def test_report_renders_in_chromium(built, tmp_path):
 
     # The page is mostly white text; rendered scene images add strongly coloured pixels. On a
     # loaded machine headless Chromium can take its screenshot before the images are painted
-    # (seen once in a clean-clone run under load: 0.6% coloured pixels): up to three tries.
+    # (seen once in a clean-clone run under load: 0.6% coloured pixels): up to three tries. The
+    # window is tall enough to reach the first scenes' images below the summary tables.
     for attempt in range(3):
         shot = tmp_path / f"shot{attempt}.png"
         run = subprocess.run([browser, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", f"--screenshot={shot}",
-                              "--window-size=1200,900", url], capture_output=True, text=True, timeout=120)
+                              "--window-size=1200,2400", url], capture_output=True, text=True, timeout=120)
         assert run.returncode == 0 and shot.exists(), run.stderr[-2000:]
         pixels = np.asarray(Image.open(shot).convert("RGB")).astype(int)
-        assert pixels.shape[:2] == (900, 1200)
+        assert pixels.shape[:2] == (2400, 1200)
         saturation = pixels.max(axis=-1) - pixels.min(axis=-1)
         if (saturation > 128).mean() > 0.01:
             break
