@@ -80,6 +80,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="shrink up to K sequences of each class, keeping the distinct reductions (default 1)")
     fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                       help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
+    fuzz.add_argument("--jobs", type=int, default=1, metavar="J",
+                      help="worker processes per engine, sequences compared in parallel (default 1)")
 
     sub.add_parser("list", help="list the scenes by feature")
     return parser
@@ -209,18 +211,21 @@ def cmd_fuzz(args) -> int:
 
     if args.n < 0 or args.first < 0:
         raise UsageError("--n and --first must not be negative")
+    if args.jobs < 1:
+        raise UsageError("--jobs must be at least 1")
     budget = fuzz.SHRINK_EVALUATIONS if args.shrink_budget is None else args.shrink_budget
     if budget < 0:
         raise UsageError("--shrink-budget must not be negative")
     test_engine = args.engine or runner.test_engine_from_env()
     if test_engine == runner.REFERENCE:
         raise UsageError(f"the engine under test cannot be the reference ({runner.REFERENCE})")
-    print(f"{args.n} sequences, seed {args.seed}, {test_engine} against {runner.REFERENCE} -> {args.out}/fuzz.json",
-          file=sys.stderr)
-    sequences = [(i, fuzz.generate(args.seed, i)) for i in range(args.first, args.first + args.n)]
-    with EnginePool([test_engine, runner.REFERENCE], timeout_s=fuzz.TEST_TIMEOUT_S) as pool:
+    print(f"{args.n} sequences, seed {args.seed}, {test_engine} against {runner.REFERENCE}, {args.jobs} "
+          f"worker(s) each -> {args.out}/fuzz.json", file=sys.stderr)
+    sequences = ((i, fuzz.generate(args.seed, i)) for i in range(args.first, args.first + args.n))
+    with EnginePool([test_engine, runner.REFERENCE], timeout_s=fuzz.TEST_TIMEOUT_S,
+                    workers_per_engine=args.jobs) as pool:
         summary = fuzz.fuzz(pool, args.out, seed=args.seed, shrink_classes=args.shrink, test_engine=test_engine,
-                            sequences=sequences, shrink_budget=budget, progress=True,
+                            sequences=sequences, total=args.n, shrink_budget=budget, progress=True,
                             examples=max(1, args.examples))
     print(fuzz.table(summary))
     print(f"\nsummary: {Path(args.out) / 'fuzz.json'}")

@@ -43,7 +43,9 @@ from softrender import constants as C
 from . import metrics
 from .scenes import DEFAULT_RULE
 from .runner import engine_run
-from .trace import Trace, decode_arg, encode_arg
+from .fuzz_families import (ENUM_TABLES, INTERLEAVED, INTERLEAVED_LAYOUT, OBJECT_MAKERS, Families, floats,
+                            query_pnames)
+from .trace import CallbackRef, Handle, Trace, decode_arg, encode_arg
 
 SIZE = 32                    # framebuffer side: small keeps a sequence cheap
 FEATURE = "fuzz"
@@ -64,7 +66,8 @@ DRAWN_CAPS = _names("GL_DEPTH_TEST", "GL_LIGHTING", "GL_NORMALIZE", "GL_RESCALE_
 OTHER_CAPS = _names("GL_CULL_FACE", "GL_BLEND", "GL_FOG", "GL_ALPHA_TEST", "GL_SCISSOR_TEST",
                     "GL_STENCIL_TEST", "GL_TEXTURE_2D", "GL_DITHER", "GL_LINE_STIPPLE",
                     "GL_POLYGON_OFFSET_FILL")
-ARRAYS = _names("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY")
+ARRAYS = _names("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY", "GL_TEXTURE_COORD_ARRAY",
+                "GL_SECONDARY_COLOR_ARRAY", "GL_FOG_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY", "GL_INDEX_ARRAY")
 OTHER_ARRAYS = _names("GL_TEXTURE_COORD_ARRAY", "GL_INDEX_ARRAY", "GL_EDGE_FLAG_ARRAY",
                       "GL_FOG_COORD_ARRAY", "GL_SECONDARY_COLOR_ARRAY")
 TYPES = _names("GL_BYTE", "GL_UNSIGNED_BYTE", "GL_SHORT", "GL_UNSIGNED_SHORT", "GL_INT",
@@ -72,14 +75,20 @@ TYPES = _names("GL_BYTE", "GL_UNSIGNED_BYTE", "GL_SHORT", "GL_UNSIGNED_SHORT", "
 DTYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
           C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
           C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64}
-POINTER_RULES = {   # array -> (valid sizes, valid types), as Mesa validates gl*Pointer
-    C.GL_VERTEX_ARRAY: ((2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
-    C.GL_COLOR_ARRAY: ((3, 4), tuple(TYPES)),
-    C.GL_NORMAL_ARRAY: ((3,), (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
+# array -> (its gl*Pointer call, valid sizes (None: the call takes no size), valid types (None: no
+# type argument, GLboolean)), as Mesa validates gl*Pointer
+POINTER_RULES = {
+    C.GL_VERTEX_ARRAY: ("glVertexPointer", (2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
+    C.GL_COLOR_ARRAY: ("glColorPointer", (3, 4), tuple(TYPES)),
+    C.GL_NORMAL_ARRAY: ("glNormalPointer", None, (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
+    C.GL_TEXTURE_COORD_ARRAY: ("glTexCoordPointer", (1, 2, 3, 4), (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
+    C.GL_SECONDARY_COLOR_ARRAY: ("glSecondaryColorPointer", (3,), tuple(TYPES)),
+    C.GL_FOG_COORD_ARRAY: ("glFogCoordPointer", None, (C.GL_FLOAT, C.GL_DOUBLE)),
+    C.GL_EDGE_FLAG_ARRAY: ("glEdgeFlagPointer", None, None),
+    C.GL_INDEX_ARRAY: ("glIndexPointer", None, (C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)),
 }
+IMPLIED_SIZES = {C.GL_NORMAL_ARRAY: 3}      # the others without a size argument hold one value
 MAX_STRIDE = 2048          # Mesa's GL_MAX_VERTEX_ATTRIB_STRIDE: a larger stride is GL_INVALID_VALUE
-POINTER_CALLS = {C.GL_VERTEX_ARRAY: "glVertexPointer", C.GL_COLOR_ARRAY: "glColorPointer",
-                 C.GL_NORMAL_ARRAY: "glNormalPointer"}
 INDEX_TYPES = _names("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT")
 DEPTH_FUNCS = _names("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
                      "GL_GEQUAL", "GL_ALWAYS")
@@ -125,7 +134,23 @@ ENUM_ARGS = {"glBegin": (0,), "glEnable": (0,), "glDisable": (0,), "glIsEnabled"
              "glMaterial": (0, 1), "glGetMaterial": (0, 1), "glLightModel": (0,),
              "glColorMaterial": (0, 1), "glVertexPointer": (1,), "glColorPointer": (1,),
              "glNormalPointer": (0,), "glDrawArrays": (0,), "glDrawElements": (0, 2),
-             "glReadPixels": (4, 5)}
+             "glReadPixels": (4, 5),
+             # the wider families (conformance/fuzz_families.py)
+             "glBlendFunc": (0, 1, 2, 3), "glBlendEquation": (0,), "glAlphaFunc": (0,), "glStencilFunc": (0,),
+             "glStencilOp": (0, 1, 2), "glLogicOp": (0,), "glFog": (0,), "glCullFace": (0,), "glFrontFace": (0,),
+             "glPolygonMode": (0, 1), "glHint": (0, 1), "glTexImage1D": (0, 5, 6), "glTexImage2D": (0, 6, 7),
+             "glTexSubImage2D": (0, 6, 7), "glCopyTexImage2D": (0,), "glCopyTexSubImage2D": (0,),
+             "glBindTexture": (0,), "glTexParameter": (0, 1), "glGetTexParameter": (0, 1),
+             "glGetTexLevelParameter": (0, 2), "glTexEnv": (0, 1), "glGetTexEnv": (0, 1), "glTexGen": (1,),
+             "glGetTexImage": (0, 2, 3), "glActiveTexture": (0,), "glClientActiveTexture": (0,),
+             "glMultiTexCoord": (0,), "glDrawPixels": (2, 3), "glCopyPixels": (4,), "glPixelTransfer": (0,),
+             "glPixelStore": (0,), "glAccum": (0,), "glClipPlane": (0,), "glGetClipPlane": (0,),
+             "glPushAttrib": (0,), "glNewList": (1,), "glCallLists": (1,), "glMap1": (0,), "glMap2": (0,),
+             "glEvalMesh": (0,), "glGetMap": (0, 1), "glFeedbackBuffer": (1,), "glRenderMode": (0,),
+             "glInterleavedArrays": (0,), "glTexCoordPointer": (1,), "glSecondaryColorPointer": (1,),
+             "glFogCoordPointer": (0,), "glIndexPointer": (0,), "gluQuadricDrawStyle": (1,),
+             "gluQuadricNormals": (1,), "gluQuadricOrientation": (1,), "gluTessCallback": (1,),
+             "gluTessProperty": (1, 2)}
 
 Call = tuple[str, tuple]
 
@@ -184,15 +209,18 @@ class _Array:
     capacity: int | None = None      # elements safely addressable; None: no pointer ever set
 
 
-class _Generator:
-    """Writes one random sequence, keeping the model of state it needs to stay within arrays."""
+class _Generator(Families):
+    """Writes one random sequence, keeping the model of state it needs to stay within arrays and
+    images: the client arrays, the unpack alignment, the GLU objects made so far."""
 
     def __init__(self, rng: random.Random):
         self.rng = rng
         self.calls: list[Call] = []
-        self.inside = False
+        self.inside = False          # between a glBegin and its glEnd (executed or compiled)
+        self.compiling = False       # between glNewList and glEndList
         self.arrays = {kind: _Array() for kind in ARRAYS}
-        self.other_arrays: set[int] = set()
+        self.unpack_alignment = 4
+        self.objects = 0             # gluNewQuadric/gluNewTess calls so far (their handles)
 
     # -- values ----------------------------------------------------------------------------------
 
@@ -234,10 +262,14 @@ class _Generator:
         self.emit("glClear", C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT)
         if self.chance(0.3):
             self.lit()
-        table = [(self.lit, 3), (self.immediate, 30), (self.pointer, 8), (self.client_state, 5), (self.draw_arrays, 10),
-                 (self.array_elements, 4), (self.capability, 9), (self.depth, 6), (self.raster, 4),
-                 (self.matrix, 10), (self.stack, 3), (self.lighting, 10), (self.query, 10),
-                 (self.clear, 2), (self.unbalanced, 1)]
+        table = [(self.lit, 3), (self.immediate, 30), (self.pointer, 9), (self.client_state, 5), (self.draw_arrays, 10),
+                 (self.array_elements, 4), (self.capability, 7), (self.depth, 5), (self.raster, 4),
+                 (self.matrix, 9), (self.stack, 3), (self.lighting, 8), (self.query, 10),
+                 (self.clear, 2), (self.unbalanced, 1),
+                 (self.fragment_cap, 6), (self.fragment_state, 10), (self.texture, 9), (self.tex_coord, 2),
+                 (self.pixels, 6), (self.accum, 1), (self.clip_plane, 2), (self.attrib_stack, 2),
+                 (self.display_list, 5), (self.evaluator, 4), (self.select_or_feedback, 3),
+                 (self.quadric, 3), (self.tessellate, 2), (self.glu_matrix, 2), (self.interleaved, 2)]
         actions_, weights = zip(*table)
         for _ in range(actions):
             self.rng.choices(actions_, weights)[0]()
@@ -309,11 +341,27 @@ class _Generator:
                 self.color()
             if self.chance(0.3):
                 self.normal()
+            if self.chance(0.12):
+                self.tex_coord()
+            if self.chance(0.04):
+                self.other_attribute()
             if self.chance(0.03):
-                self.wrong_place()
+                self.wrong_place() if self.chance(0.5) else self.wrong_in_begin()
             self.vertex()
-        if self.chance(0.98):
+        if self.compiling or self.chance(0.98):     # a list leaves no glBegin open behind its calls
             self.emit("glEnd")
+
+    def other_attribute(self) -> None:
+        """glSecondaryColor, glFogCoord, glEdgeFlag or glIndex inside glBegin/glEnd."""
+        roll = self.rng.randrange(4)
+        if roll == 0:
+            self.emit(self.rng.choice(("glSecondaryColor3f", "glSecondaryColor3d")), *(self.f(0, 1) for _ in range(3)))
+        elif roll == 1:
+            self.emit(self.rng.choice(("glFogCoordf", "glFogCoordd")), self.f(-1, 2, special=0.05))
+        elif roll == 2:
+            self.emit("glEdgeFlag", self.rng.choice((0, 1, 1)))
+        else:
+            self.emit("glIndexi", self.rng.randint(0, 5))
 
     def wrong_place(self) -> None:
         """A call that is not allowed between glBegin and glEnd."""
@@ -361,12 +409,16 @@ class _Generator:
 
     def pointer(self) -> None:
         kind = self.rng.choice(list(ARRAYS))
-        sizes, types = POINTER_RULES[kind]
-        size = self.rng.choice(sizes)
-        if kind != C.GL_NORMAL_ARRAY and self.chance(0.05):
+        call, sizes, types = POINTER_RULES[kind]
+        size = self.rng.choice(sizes) if sizes else IMPLIED_SIZES.get(kind, 1)
+        if sizes and self.chance(0.05):
             size = self.rng.choice((0, 1, 2, 5, -1))
-        type_ = self.rng.choice(types) if not self.chance(0.05) else self.rng.choice(
-            (0, 0x1234, C.GL_UNSIGNED_INT, C.GL_BYTE))
+        if types is None:
+            type_ = C.GL_UNSIGNED_BYTE
+        elif self.chance(0.05):
+            type_ = self.rng.choice((0, 0x1234, C.GL_UNSIGNED_INT, C.GL_BYTE))
+        else:
+            type_ = self.rng.choice(types)
         count = self.rng.randint(3, 12)
         itemsize = np.dtype(DTYPES.get(type_, np.float32)).itemsize
         columns = max(size, 1) if size in range(1, 5) else 3
@@ -381,16 +433,45 @@ class _Generator:
         else:
             stride = self.rng.choice((-1, -4, MAX_STRIDE, 1 << 20))
         data = self.array_data(kind, size, type_, count, columns)
-        if kind == C.GL_NORMAL_ARRAY:
-            self.emit("glNormalPointer", type_, stride, data)
-        else:
-            self.emit(POINTER_CALLS[kind], size, type_, stride, data)
-        if not self.inside and size in sizes and type_ in types and 0 <= stride <= MAX_STRIDE:
+        typed = () if types is None else (type_,)
+        self.emit(call, *((size,) if sizes else ()), *typed, stride, data)
+        valid = (not sizes or size in sizes) and (types is None or type_ in types)
+        if not self.inside and valid and 0 <= stride <= MAX_STRIDE:
             element = size * itemsize
             step = stride or element
             self.arrays[kind].capacity = 0 if data.nbytes < element else 1 + (data.nbytes - element) // step
         if self.chance(0.6):
             self.enable_array(kind, True)
+
+    def interleaved(self) -> None:
+        """glInterleavedArrays: sets the format's arrays, enables them and disables the others of
+        its kinds, the edge flag and index arrays (so the model follows it exactly)."""
+        if self.inside:
+            return
+        format_ = self.enum(INTERLEAVED, bad=0.04)
+        count = self.rng.randint(3, 9)
+        layout = INTERLEAVED_LAYOUT.get(format_)
+        if layout is None:
+            self.emit("glInterleavedArrays", format_, 0, np.zeros(16, np.float32))
+            return
+        texcoords, colour, normal, vertex = layout
+        record = bytearray()
+        for _ in range(count):
+            record += floats([self.f(0, 1) for _ in range(texcoords)]).tobytes()
+            if colour and colour[1]:
+                record += bytes(self.rng.choice((0, 255, 128, 64)) for _ in range(4))
+            elif colour:
+                record += floats([self.f(0, 1) for _ in range(colour[0])]).tobytes()
+            if normal:
+                record += floats([self.f(-1, 1) for _ in range(3)]).tobytes()
+            record += floats([self.f(-1.1, 1.1) for _ in range(vertex)]).tobytes()
+        self.emit("glInterleavedArrays", format_, 0, np.frombuffer(bytes(record), np.uint8).copy())
+        held = {C.GL_VERTEX_ARRAY: True, C.GL_COLOR_ARRAY: bool(colour), C.GL_NORMAL_ARRAY: normal,
+                C.GL_TEXTURE_COORD_ARRAY: bool(texcoords), C.GL_EDGE_FLAG_ARRAY: False, C.GL_INDEX_ARRAY: False}
+        for kind, on in held.items():
+            self.arrays[kind].enabled = on
+            if on:
+                self.arrays[kind].capacity = count
 
     def enable_array(self, kind: int, on: bool) -> None:
         self.emit("glEnableClientState" if on else "glDisableClientState", kind)
@@ -411,16 +492,12 @@ class _Generator:
             self.emit(self.rng.choice(("glEnableClientState", "glDisableClientState")),
                       self.rng.choice(BAD_ENUMS + (C.GL_DEPTH_TEST,)))
         else:
-            kind, on = self.rng.choice(list(OTHER_ARRAYS)), self.chance(0.5)
-            self.emit("glEnableClientState" if on else "glDisableClientState", kind)
-            if not self.inside:
-                (self.other_arrays.add if on else self.other_arrays.discard)(kind)
+            self.emit("glClientActiveTexture", self.rng.choice((C.GL_TEXTURE0, C.GL_TEXTURE0 + 8, 0x1234)))
+            self.emit("glClientActiveTexture", C.GL_TEXTURE0)   # the model knows unit 0's arrays only
 
     def readable(self) -> int | None:
         """How many elements every enabled array can give (None: a draw could read out of
         bounds or through a missing pointer, so no draw is generated)."""
-        if self.other_arrays:
-            return None
         enabled = [a for a in self.arrays.values() if a.enabled]
         if any(a.capacity is None for a in enabled):
             return None
@@ -451,7 +528,7 @@ class _Generator:
 
     def array_elements(self) -> None:
         limit = self.readable()
-        null_enabled = any(a.enabled and a.capacity is None for a in self.arrays.values()) or self.other_arrays
+        null_enabled = any(a.enabled and a.capacity is None for a in self.arrays.values())
         if limit is None and not (null_enabled and self.chance(0.12)):
             return          # the rare, deliberate Mesa crash when an enabled array has no pointer
         limit = limit or 3
@@ -633,7 +710,10 @@ class _Generator:
         roll = self.rng.randrange(6)
         if roll <= 1:
             form = self.rng.choice(("glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBooleanv"))
-            self.emit(form, self.enum(GET_PNAMES, bad=0.04))
+            if self.chance(0.5):
+                self.emit(form, self.rng.choice(_query_pnames()))     # any pname of the state table
+            else:
+                self.emit(form, self.enum(GET_PNAMES, bad=0.04))
         elif roll == 2:
             caps = {**DRAWN_CAPS, **OTHER_CAPS, **ARRAYS}
             self.emit("glIsEnabled", self.enum(caps, bad=0.05))
@@ -651,6 +731,15 @@ class _Generator:
             x, y = self.rng.randint(0, SIZE - max(w, 0)), self.rng.randint(0, SIZE - h)
             self.emit("glReadPixels", x, y, w, h, self.enum(READ_FORMATS, bad=0.03),
                       self.enum(READ_TYPES, bad=0.03))
+
+
+_PNAMES: list[int] = []
+
+
+def _query_pnames() -> list[int]:
+    if not _PNAMES:
+        _PNAMES.extend(query_pnames())
+    return _PNAMES
 
 
 def generate(seed: int, index: int) -> list[Call]:
@@ -677,7 +766,8 @@ class Mismatch:
 
 
 def enum_name(value: Any) -> str:
-    for table in (GET_PNAMES, DRAWN_CAPS, OTHER_CAPS, ARRAYS, OTHER_ARRAYS, READ_FORMATS, MODES):
+    for table in (GET_PNAMES, DRAWN_CAPS, OTHER_CAPS, ARRAYS, OTHER_ARRAYS, READ_FORMATS, MODES,
+                  _constant_names()):
         if isinstance(value, int) and value in table:
             return table[value]
     return hex(value) if isinstance(value, int) and not isinstance(value, bool) else repr(value)
@@ -966,6 +1056,14 @@ def _literal(value: Any) -> str:
         return f"[{inner}]" if isinstance(value, list) else f"({inner}{',' if len(value) == 1 else ''})"
     if isinstance(value, np.generic):
         return _literal(value.item())
+    if isinstance(value, Handle):
+        return f"h{value.index}"
+    if isinstance(value, CallbackRef):         # an engine function, or one of conformance/callbacks.py
+        if value.name.startswith("gl"):
+            return f"{'glu' if value.name.startswith('glu') else 'gl'}.{value.name}"
+        return f"CallbackRef({value.name!r})"
+    if isinstance(value, (bytes, bytearray)):
+        return repr(bytes(value))
     return repr(value)
 
 
@@ -975,13 +1073,25 @@ def _enum_literal(name: str, position: int, value: Any) -> str:
             tables = (MODES, DRAWN_CAPS, OTHER_CAPS, ARRAYS, OTHER_ARRAYS, GET_PNAMES, LIGHTS, FACES,
                       LIGHT_VECTORS, LIGHT_SCALARS, MATERIAL_VECTORS, MODEL_PNAMES, DEPTH_FUNCS,
                       MATRIX_MODES, SHADE_MODELS, TYPES, READ_FORMATS, READ_TYPES, COLOR_CONTROLS,
-                      {C.GL_SHININESS: "GL_SHININESS"})
+                      {C.GL_SHININESS: "GL_SHININESS"}, *ENUM_TABLES, _constant_names())
             if name in ("glDrawArrays", "glDrawElements", "glBegin") and position == 0:
                 tables = (MODES,)
             for table in tables:
                 if value in table:
-                    return f"gl.{table[value]}"
+                    return f"{'glu' if table[value].startswith('GLU_') else 'gl'}.{table[value]}"
     return _literal(value)
+
+
+_CONSTANT_NAMES: dict[int, str] = {}
+
+
+def _constant_names() -> dict[int, str]:
+    """Every GL_ constant's value to its name (the shortest of the names a value has)."""
+    if not _CONSTANT_NAMES:
+        for name, value in sorted(vars(C).items(), key=lambda kv: (len(kv[0]), kv[0])):
+            if name.startswith("GL_") and isinstance(value, int) and value > 1:
+                _CONSTANT_NAMES.setdefault(value, name)
+    return _CONSTANT_NAMES
 
 
 def scene_source(function: str, description: str, trace: Trace) -> str:
@@ -993,10 +1103,16 @@ def scene_source(function: str, description: str, trace: Trace) -> str:
              f"@scene(feature={FEATURE!r}, width={trace.width}, height={trace.height})",
              f"def {function}(gl, glu, glut):",
              f'    """{description}"""']
+    objects = 0
     for name, args in trace.calls:
         namespace = "glut" if name.startswith("glut") else "glu" if name.startswith("glu") else "gl"
         rendered = ", ".join(_enum_literal(name, k, a) for k, a in enumerate(args))
-        lines.append(f"    {namespace}.{name}({rendered})")
+        made = ""
+        if name in OBJECT_MAKERS:       # the handle later calls name as h0, h1, ...
+            made, objects = f"h{objects} = ", objects + 1
+        lines.append(f"    {made}{namespace}.{name}({rendered})")
+    if any(isinstance(a, CallbackRef) for _, args in trace.calls for a in args):
+        lines.insert(4, "from conformance.trace import CallbackRef  # noqa: F401  (named callbacks)")
     return "\n".join(lines) + "\n"
 
 
@@ -1020,8 +1136,8 @@ class ClassReport:
 
 def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes: bool = True,
          test_engine: str = "softrender", reference: str = "llvmpipe",
-         sequences: list[tuple[int, list[Call]]] | None = None, shrink_budget: int = SHRINK_EVALUATIONS,
-         progress: bool = False, examples: int = 1) -> dict:
+         sequences: Iterable[tuple[int, list[Call]]] | None = None, shrink_budget: int = SHRINK_EVALUATIONS,
+         progress: bool = False, examples: int = 1, total: int | None = None) -> dict:
     """Generate and compare `n` sequences (or the given ones), group the mismatches by class, shrink
     the first `examples` sequences of each class (a large class such as "image | colour" often
     holds several causes; identical reductions are kept once), write the reproducers and
@@ -1032,7 +1148,8 @@ def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes:
     differ = Differ(pool, work, test_engine, reference)
     started = time.perf_counter()
     todo = sequences if sequences is not None else ((i, generate(seed, i)) for i in range(n))
-    total = len(sequences) if sequences is not None else n
+    if total is None:
+        total = len(sequences) if isinstance(sequences, (list, tuple)) else n
     done = [0]
 
     def tick(outcome):
@@ -1040,7 +1157,9 @@ def fuzz(pool, out_dir: str | Path, seed: int = 0, n: int = 100, shrink_classes:
         if progress and (done[0] % 25 == 0 or done[0] == total):
             print(f"  {done[0]}/{total} sequences", file=sys.stderr)
 
-    outcomes = run_sequences(differ, todo, on_outcome=tick)
+    # each engine's workers kept busy: a few sequences queued per worker
+    window = 8 * getattr(pool, "workers_per_engine", 1)
+    outcomes = run_sequences(differ, todo, window=window, on_outcome=tick)
     compared_s = time.perf_counter() - started
     classes: dict[str, ClassReport] = {}
     for outcome in outcomes:
