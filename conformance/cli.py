@@ -80,6 +80,9 @@ def build_parser() -> argparse.ArgumentParser:
                       help="shrink up to K sequences of each class, keeping the distinct reductions (default 1)")
     fuzz.add_argument("--engine", default=None, choices=ENGINE_CHOICES,
                       help="engine under test (default softrender; softpipe checks the fuzzer with Mesa alone)")
+    fuzz.add_argument("--timeout", type=float, default=None, metavar="S",
+                      help="seconds a softrender replay may take before it counts as a hang (default 300: "
+                           "a cold kernel cache compiles inside the first renders)")
     fuzz.add_argument("--jobs", type=int, default=1, metavar="J",
                       help="worker processes per engine, sequences compared in parallel (default 1)")
 
@@ -213,6 +216,10 @@ def cmd_fuzz(args) -> int:
         raise UsageError("--n and --first must not be negative")
     if args.jobs < 1:
         raise UsageError("--jobs must be at least 1")
+    if args.timeout is not None:
+        if not args.timeout > 0:
+            raise UsageError("--timeout must be positive")
+        fuzz.TEST_TIMEOUT_S = args.timeout
     budget = fuzz.SHRINK_EVALUATIONS if args.shrink_budget is None else args.shrink_budget
     if budget < 0:
         raise UsageError("--shrink-budget must not be negative")

@@ -740,8 +740,12 @@ def _typed_pointer(name, func, array, type_, default_size):
         data = None if pointer is None else _arguments.as_array(pointer, ctype, cast_arrays=True)
         if array in _FIXED_SIZES:
             size = _FIXED_SIZES[array]
+        elif pointer is None:
+            size = default_size
+        elif isinstance(pointer, (str, bytes)):    # ctypes refuses text (a number: IndexError below)
+            raise _arguments.wrong_type(4)
         else:
-            size = default_size if pointer is None else int(np.shape(pointer)[-1])
+            size = int(np.shape(pointer)[-1])
         _set_pointer(array, func, size, type_, 0, data)
     set_pointer.__name__ = name
     return set_pointer

@@ -3,6 +3,7 @@ multiplied into the current matrix as glMultMatrixd does)."""
 import numpy as np
 
 from . import GL
+from . import arguments as _arguments
 from . import constants as C
 from .constants import *  # noqa: F401,F403
 
@@ -496,6 +497,21 @@ def gluCheckExtension(extName, extString):
     as_bytes = lambda s: s.encode() if isinstance(s, str) else bytes(s)     # noqa: E731
     return as_bytes(extName) in as_bytes(extString).split()
 
+
+# Arguments as PyOpenGL's ctypes layer converts them (ctypes.ArgumentError for a wrong type),
+# None where PyOpenGL converts a parameter itself (image data, viewports).
+_D, _E, _I, _S = _arguments.GLdouble, _arguments.GLenum, _arguments.GLint, _arguments.GLsizei
+_arguments.apply_signatures(globals(), {
+    "gluOrtho2D": (_D,) * 4, "gluPerspective": (_D,) * 4, "gluLookAt": (_D,) * 9,
+    "gluPickMatrix": (_D,) * 4 + (None,), "gluErrorString": (_E,), "gluGetString": (_E,),
+    "gluScaleImage": (_E, _S, _S, _E, None, _S, _S, _E, None),
+    "gluBuild1DMipmaps": (_E, _I, _S, _E, _E, None),
+    "gluBuild2DMipmaps": (_E, _I, _S, _S, _E, _E, None),
+    "gluBuild3DMipmaps": (_E, _I, _S, _S, _S, _E, _E, None),
+    "gluBuild1DMipmapLevels": (_E, _I, _S, _E, _E, _I, _I, _I, None),
+    "gluBuild2DMipmapLevels": (_E, _I, _S, _S, _E, _E, _I, _I, _I, None),
+    "gluBuild3DMipmapLevels": (_E, _I, _S, _S, _S, _E, _E, _I, _I, _I, None),
+})
 
 from .glu_nurbs import *  # noqa: E402,F401,F403
 from .glu_quadrics import *  # noqa: F401,F403,E402

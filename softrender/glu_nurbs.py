@@ -31,11 +31,13 @@ GLError before that while softrender.ERROR_CHECKING is on.
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
 from . import GL
+from . import arguments
 from . import constants as C
 from .errors import GLError
 
@@ -1755,6 +1757,24 @@ def _cell(output, u0, u1, v0, v1):
     for u, v in ((u0, v0), (u1, v0), (u1, v1), (u0, v0), (u1, v1), (u0, v1)):
         output.coord2(u, v)
 
+
+def _checks_renderer(function):
+    """The call refuses anything but a GLUnurbs as ctypes refuses it for PyOpenGL (ArgumentError),
+    before libGLU would read through it."""
+    @functools.wraps(function)
+    def checked(nurb, *args, **kwargs):
+        if not isinstance(nurb, GLUnurbs):
+            raise arguments.wrong_type(1)
+        return function(nurb, *args, **kwargs)
+    return checked
+
+
+for _name in ("gluDeleteNurbsRenderer", "gluNurbsProperty", "gluGetNurbsProperty", "gluLoadSamplingMatrices",
+              "gluNurbsCallback", "gluNurbsCallbackData", "gluBeginCurve", "gluEndCurve", "gluBeginSurface",
+              "gluEndSurface", "gluBeginTrim", "gluEndTrim", "gluNurbsCurve", "gluNurbsSurface", "gluPwlCurve"):
+    globals()[_name] = _checks_renderer(globals()[_name])
+gluDeleteNurbsTessellatorEXT = gluDeleteNurbsRenderer
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
 
 __all__ = ["GLUnurbs", "gluNewNurbsRenderer", "gluNewNurbsTessellatorEXT", "gluDeleteNurbsRenderer",
            "gluDeleteNurbsTessellatorEXT", "gluNurbsProperty", "gluGetNurbsProperty",

@@ -15,6 +15,7 @@ import traceback
 
 import numpy as np
 
+from .. import arguments
 from .. import constants as C
 from . import render, tessmono
 from .mesh import Mesh, dismantle, make_edge, splice, split_edge
@@ -286,7 +287,7 @@ def _none_callback(*args):
 
 def _tess(tess):
     if not isinstance(tess, GLUtesselator):
-        raise TypeError(f"expected a tessellator from gluNewTess, got {type(tess).__name__}")
+        raise arguments.wrong_type(1)       # ctypes refuses anything but a GLUtesselator pointer
     return tess
 
 
