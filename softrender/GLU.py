@@ -518,6 +518,10 @@ from .glu_quadrics import *  # noqa: F401,F403,E402
 from .glu_tess import *  # noqa: E402,F401,F403  (the tessellator: softrender/glu_tess/)
 from .glu_tess import ERROR_STRINGS as _TESS_ERROR_STRINGS  # noqa: E402
 _ERROR_STRINGS.update(_TESS_ERROR_STRINGS)
+_arguments.apply_signatures(globals(), {       # the object itself is checked by each call
+    "gluTessNormal": (None, _D, _D, _D), "gluTessProperty": (None, _E, _D), "gluNextContour": (None, _E),
+    "gluNurbsProperty": (None, _E, _arguments.GLfloat),
+})
 
 
 # The rest of PyOpenGL's OpenGL.GLU: its enumerants, and a not-built stand-in for each other call

@@ -111,6 +111,11 @@ def first_wrong(values, ctype: CType = GLdouble, missing=_FIRST):
 # arrays
 
 def _flatten(values, out: list) -> list:
+    """Nested lists' numbers in order. A level that mixes lists and numbers is a TypeError, as
+    PyOpenGL's ctypes array refuses a list where a number goes (or a number where a row goes)."""
+    nested = [isinstance(value, (list, tuple)) for value in values]
+    if any(nested) and not all(nested):
+        raise TypeError("must be real number, not list")
     for value in values:
         if isinstance(value, (list, tuple)):
             _flatten(value, out)

@@ -45,8 +45,9 @@ def _make_texcoord(count: int, ctype, multi: bool, vector: bool):
         def read(*values):
             return tuple(float(v) for v in values)    # converted by the signature below
     if multi and vector:
-        def call(target, v):
-            _texcoord(_unit(target), read(v))
+        def call(target, v):        # PyOpenGL converts the array before the target
+            values = read(v)
+            _texcoord(_unit(_arguments.convert(target, _arguments.GLenum, 1)), values)
     elif multi:
         def call(target, *values):
             _texcoord(_unit(target), read(*values))
@@ -56,8 +57,10 @@ def _make_texcoord(count: int, ctype, multi: bool, vector: bool):
     else:
         def call(*values):
             _texcoord(0, read(*values))
-    if vector or ctype in _F:
-        signature = ((_arguments.GLenum,) if multi else ()) + ((None,) if vector else (None,) * count)
+    if vector:
+        signature = ((None,) if multi else ()) + (None,)
+    elif ctype in _F:
+        signature = ((_arguments.GLenum,) if multi else ()) + (None,) * count
     else:
         signature = ((_arguments.GLenum,) if multi else ()) + (ctype,) * count
     return _arguments.with_signature(call, signature)
