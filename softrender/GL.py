@@ -722,8 +722,14 @@ def glTexCoordPointer(size, type, stride, pointer):
     _set_pointer(C.GL_TEXTURE_COORD_ARRAY, glTexCoordPointer, size, type, stride, data)
 
 
+def _untyped_pointer_data(type_, pointer):
+    """glSecondaryColorPointer's and glFogCoordPointer's data: PyOpenGL hands the pointer on
+    without looking the type up, so a type it does not know is GL's GL_INVALID_ENUM, no KeyError."""
+    return _pointer_data(type_, pointer) if type_ in _POINTER_DATA_TYPES else pointer
+
+
 def glSecondaryColorPointer(size, type, stride, pointer):
-    data = _pointer_data(type, pointer)
+    data = _untyped_pointer_data(type, pointer)
     size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
     _set_pointer(C.GL_SECONDARY_COLOR_ARRAY, glSecondaryColorPointer, size, type, stride, data)
 
@@ -961,7 +967,7 @@ def glFogCoorddv(coord):
 
 
 def glFogCoordPointer(type, stride, pointer):
-    data = _pointer_data(type, pointer)
+    data = _untyped_pointer_data(type, pointer)
     type, stride = _arguments.convert_all((type, stride), _POINTER_C_TYPES[1:])
     _set_pointer(C.GL_FOG_COORD_ARRAY, glFogCoordPointer, 1, type, stride, data)
 

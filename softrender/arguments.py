@@ -203,7 +203,7 @@ def _check_count(given: int, wanted: int):
         raise TypeError(f"this function takes at least {wanted} argument{plural} ({given} given)")
 
 
-def _extra(values, first_position: int):
+def check_extra(values, first_position: int):
     """Arguments past a ctypes function's declared ones go through ctypes' default conversion:
     int, None, bytes and str pass (C ignores them), anything else is an ArgumentError."""
     for position, value in enumerate(values, first_position):
@@ -221,7 +221,7 @@ def with_signature(func, ctypes_: tuple):
     def convert_arguments(args) -> list:
         _check_count(len(args), wanted)
         if len(args) > wanted:
-            _extra(args[wanted:], wanted + 1)
+            check_extra(args[wanted:], wanted + 1)
             args = args[:wanted]
         return [value if ctype is None else convert(value, ctype, position)
                 for position, (value, ctype) in enumerate(zip(args, ctypes_), 1)]

@@ -77,8 +77,11 @@ for _count in (1, 2, 3, 4):
                 globals()[_name].__name__ = _name
 
 
-def glTexCoord2f(s, t):
-    """The common form, spelt out: the hottest texture call of immediate-mode programs."""
+def glTexCoord2f(s, t, *extra):
+    """The common form, spelt out: the hottest texture call of immediate-mode programs. Arguments
+    past two are checked as ctypes checks them (a float is an ArgumentError) and dropped."""
+    if extra:
+        _arguments.check_extra(extra, 3)
     try:
         value = (float(s * 1.0), float(t * 1.0), 0.0, 1.0)
     except (TypeError, OverflowError):

@@ -33,6 +33,12 @@ def _stack_op(names: tuple, op: str, name: int = 0) -> tuple:
     return names[:-1] + (name,) if names else names
 
 
+
+def _length(buffer) -> int:
+    """Room in a client buffer: none before glSelectBuffer/glFeedbackBuffer took one (Mesa enters
+    the mode anyway, with GL_INVALID_OPERATION, and writes nothing)."""
+    return 0 if buffer is None else len(buffer)
+
 class SelectState:
     def __init__(self):
         self.render_mode = C.GL_RENDER
@@ -96,7 +102,7 @@ class SelectState:
 
     def _write_words(self, words):
         """Mesa's write_record: words past the buffer's size are counted, not stored."""
-        room = min(self.selection_size, len(self.select_buffer)) - self.select_count
+        room = min(self.selection_size, _length(self.select_buffer)) - self.select_count
         if room > 0:
             stored = words[:room]
             self.select_buffer[self.select_count:self.select_count + len(stored)] = stored
@@ -132,7 +138,7 @@ class SelectState:
         """Append values (tokens and vertex data) to the feedback buffer; those past its size are
         counted, not stored (Mesa's _mesa_feedback_token)."""
         values = np.asarray(values, dtype=np.float32).reshape(-1)
-        room = min(self.feedback_size, len(self.feedback_buffer)) - self.feedback_count
+        room = min(self.feedback_size, _length(self.feedback_buffer)) - self.feedback_count
         if room > 0:
             stored = values[:room]
             self.feedback_buffer[self.feedback_count:self.feedback_count + len(stored)] = stored
