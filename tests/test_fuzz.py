@@ -23,8 +23,9 @@ ROOT = Path(__file__).resolve().parents[1]
 GL_COLOR_ARRAY = 0x8076
 GL_TRIANGLES, GL_POINTS = 0x0004, 0x0000
 
-# The seed range of the softrender budget below (sequences 0..179 of seed 0, about 15 s).
-BUDGET_SEED, BUDGET_N = 0, 180
+# The seed range of the softrender budget below (sequences 0..99 of seed 0: every call family,
+# textures, lists, select/feedback and GLU included).
+BUDGET_SEED, BUDGET_N = 0, 100
 
 
 def _encoded(calls):

@@ -194,3 +194,50 @@ def test_copy_tex_image_without_a_read_buffer(pool, tmp_path, copy):
     ours = pool.render("softrender", path, tmp_path / "softrender.npz")
     assert ours.get("ok"), ours.get("error")
     assert [o["value"] for o in ours["outputs"] if "value" in o] == [0x0502]
+
+
+def _errors(pool, tmp_path, calls):
+    """The glGetError values of `calls` on softrender and llvmpipe, in order."""
+    missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
+    if missing:
+        pytest.skip(f"the session pool has no {', '.join(missing)} worker")
+    trace = Trace("mesa-deviation", "mesa-deviation", SIZE, SIZE)
+    trace.calls = calls
+    path = tmp_path / "trace.jsonl"
+    trace.save(path)
+    errors = {}
+    for engine in ("softrender", "llvmpipe"):
+        answer = pool.render(engine, path, tmp_path / f"{engine}.npz")
+        assert answer.get("ok"), answer.get("error")
+        errors[engine] = [r.get("value") for r in answer["outputs"] if r.get("call") == "glGetError"]
+    return errors
+
+
+def test_end_list_after_a_compiled_primitive_whose_format_grew(pool, tmp_path):
+    """Found by the fuzzer (seed 1, sequence 9, shrunk): in GL_COMPILE_AND_EXECUTE, a glColor4f
+    after the first vertex of a primitive (the saved vertex format grows) leaves Mesa believing the
+    primitive open after its glEnd, so glEndList is GL_INVALID_OPERATION ("inside glBegin/End").
+    OpenGL: glEnd closed it; glEndList ends the list with no error."""
+    GL_POLYGON, GL_COMPILE_AND_EXECUTE = 0x0009, 0x1301
+    calls = [("glNewList", (1, GL_COMPILE_AND_EXECUTE)), ("glGetError", ()), ("glBegin", (GL_POLYGON,)),
+             ("glVertex3s", (-1, 0, -1)), ("glColor4f", (0.066, 0.986, 0.903, 0.162)), ("glEnd", ()),
+             ("glGetError", ()), ("glEndList", ()), ("glGetError", ())]
+    errors = _errors(pool, tmp_path, calls)
+    assert errors["llvmpipe"] == [0, 0, 0x0502], f"llvmpipe no longer deviates: {errors['llvmpipe']}"
+    assert errors["softrender"] == [0, 0, 0]
+
+
+def test_copy_pixels_of_depth_take_the_current_colour(pool, tmp_path):
+    """Found by the fuzzer (seed 1, sequence 41, shrunk): glCopyPixels(GL_DEPTH) fragments take
+    the current raster colour (OpenGL 2.1 4.3.3, as glDrawPixels of GL_DEPTH_COMPONENT); after a
+    colour given inside glBegin/glEnd (a one-vertex polygon, which draws nothing), llvmpipe gives
+    them that colour. The raster position is never set, so the raster colour is its initial
+    (1, 1, 1, 1) while the current colour is red."""
+    GL_DEPTH, GL_POLYGON = 0x1801, 0x0009
+    calls = [("glBegin", (GL_POLYGON,)), ("glColor3f", (1.0, 0.0, 0.0)), ("glVertex2d", (0.367, 0.558)),
+             ("glEnd", ()), ("glGetError", ()), ("glCopyPixels", (0, 0, 8, 8, GL_DEPTH)), ("glGetError", ())]
+    colours = _draw(pool, tmp_path, calls)
+    for engine, expected in (("llvmpipe", (255, 0, 0)), ("softrender", (255, 255, 255))):
+        drawn = colours[engine][..., :3].reshape(-1, 3)
+        drawn = {tuple(int(c) for c in p) for p in drawn if p.any()}
+        assert drawn == {expected}, f"{engine}: {drawn}"

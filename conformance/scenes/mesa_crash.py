@@ -4,7 +4,9 @@ Mesa's glArrayElement reads every enabled client array without checking that a p
 set: with GL_COLOR_ARRAY (or GL_INDEX_ARRAY) enabled and no glColorPointer, it dereferences NULL
 and the llvmpipe process dies of SIGSEGV. The matrix reports such a scene as "mesa-crash": nothing
 can be compared, so it does not fail the matrix, but softrender must still run it without any
-exception (conformance/runner.py, README "The conformance matrix").
+exception (conformance/runner.py, README "The conformance matrix"). The fuzzer found a second
+crash: glCallList of the list being compiled in GL_COMPILE_AND_EXECUTE after a primitive whose
+vertex format grew.
 """
 from __future__ import annotations
 
@@ -30,4 +32,18 @@ def mesa_crash_color_array_without_pointer(gl, glu, glut):
     gl.glBegin(gl.GL_POINTS)
     gl.glArrayElement(0)
     gl.glEnd()
+    gl.glGetError()
+
+
+@scene(feature=FEATURE, width=SIZE, height=SIZE)
+def mesa_crash_list_called_while_it_compiles(gl, glu, glut):
+    """Found by the fuzzer (seed 1, sequence 11, shrunk): in GL_COMPILE_AND_EXECUTE, a line whose vertex format grows (glNormal3b after its first vertex), then glCallList of the list being compiled: Mesa segfaults; softrender must raise nothing (the list is not yet defined: GL calls nothing)."""
+    setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.2, 1.0))
+    gl.glNewList(2, gl.GL_COMPILE_AND_EXECUTE)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex3dv([0.693, -0.499, -0.781])
+    gl.glNormal3b(0, 0, 3)
+    gl.glEnd()
+    gl.glCallList(2)
+    gl.glEndList()
     gl.glGetError()
