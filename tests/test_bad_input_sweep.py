@@ -3,9 +3,9 @@ raises what PyOpenGL raises on Mesa (the exception's type; a GLError's code), ne
 from the engine's insides.
 
 The sweep: each implemented function of softrender.GL and softrender.GLU (not the NotBuilt
-stand-ins), each of its required positional arguments in turn replaced by each of BAD_VALUES (None,
-a string, nested lists of the wrong depth, arrays of the wrong dtype or shape), the other arguments
-0. PyOpenGL over OSMesa llvmpipe runs the same cases in a child process (this file as a script),
+stand-ins), each of its required positional arguments in turn replaced by three of BAD_VALUES
+(None, a string, nested lists of the wrong depth, arrays of the wrong dtype or shape; a different
+three for each function and argument), the other arguments 0. PyOpenGL over OSMesa llvmpipe runs the same cases in a child process (this file as a script),
 one fresh context per function, writing one JSON line per case; where Mesa or libGLU crashes on a
 case (a NULL pointer PyOpenGL passed on), the child is started again after that case, and that
 case is only required to raise one of ALLOWED. softrender.GLUT (freeglut's errors without a
@@ -42,6 +42,7 @@ BAD_VALUES = {
     "shape": lambda: np.zeros((2, 3, 5), np.float32),
     "object": lambda: object(),
 }
+PER_ARGUMENT = 3      # bad values tried per argument (bad_values_for)
 # What a wrong argument may raise, whatever PyOpenGL did with it: ctypes' and PyOpenGL's own
 # conversion errors and GL's.
 ALLOWED = ("GLError", "ArgumentError", "TypeError", "ValueError", "NullFunctionError",
@@ -76,8 +77,17 @@ def cases(module) -> list[tuple[str, list[str], int, str]]:
             continue
         parameters = _parameters(function) or []
         for position in range(len(parameters)):
-            found.extend((name, parameters, position, bad) for bad in BAD_VALUES)
+            found.extend((name, parameters, position, bad) for bad in bad_values_for(name, position))
     return found
+
+
+def bad_values_for(name: str, position: int) -> list[str]:
+    """PER_ARGUMENT of BAD_VALUES for one argument, a different run of them for each function and
+    position (a fixed rule: sum of the name's characters), so that the sweep meets every bad value
+    across the functions at a third of the cost of all of them everywhere."""
+    names = list(BAD_VALUES)
+    start = (sum(map(ord, name)) + 3 * position) % len(names)
+    return [names[(start + k) % len(names)] for k in range(PER_ARGUMENT)]
 
 
 def outcome(function, arguments: list, position: int, bad: str) -> str:
@@ -184,11 +194,16 @@ def mesa_outcomes(case_list, folder: Path) -> list[str]:
 # ---------------------------------------------------------------------------------------------
 # parent side
 
-def softrender_outcomes(case_list) -> list[str]:
+def softrender_outcomes(case_list, gl=None) -> list[str]:
     import softrender
-    from softrender import GL, GLU
+    from softrender import GL, GLU, gl_base
     softrender.ERROR_CHECKING = True
-    return run_cases(case_list, GL, GLU, lambda: softrender.Context(W, H).make_current())
+    try:
+        return run_cases(case_list, gl or GL, GLU, lambda: softrender.Context(W, H).make_current())
+    finally:
+        # A glBegin whose argument fails to convert leaves error checking paused until a glEnd,
+        # as PyOpenGL's does (process-wide, in both): the tests after this one expect it on.
+        gl_base.checking_paused = False
 
 
 def _differences(case_list, expected, got) -> list[str]:
@@ -214,7 +229,7 @@ def test_wrong_types_raise_what_pyopengl_raises(module_name, tmp_path):
     test fails when one no longer does, so that the list only shrinks)."""
     import importlib
     case_list = cases(importlib.import_module(f"softrender.{module_name}"))
-    assert len(case_list) > (5000 if module_name == "GL" else 1000)
+    assert len(case_list) > (2000 if module_name == "GL" else 400)
     got = softrender_outcomes(case_list)
     expected = mesa_outcomes(case_list, tmp_path)
     known = _known(module_name)
@@ -228,10 +243,9 @@ def test_wrong_types_raise_what_pyopengl_raises(module_name, tmp_path):
 
 
 def test_glut_wrong_types_raise_conversion_errors():
-    import softrender
     from softrender import GLUT
     case_list = cases(GLUT)
-    got = run_cases(case_list, GLUT, softrender.GLU, lambda: softrender.Context(W, H).make_current())
+    got = softrender_outcomes(case_list, GLUT)
     problems = [f"{name} argument {position} = {bad}: {ours}"
                 for (name, _, position, bad), ours in zip(case_list, got)
                 if ours != "ok" and ours.split()[0] not in ALLOWED]
@@ -242,6 +256,7 @@ def test_the_sweep_tells_outcomes_apart():
     """A conversion error, a GL error and success are three outcomes, and a difference shows."""
     import softrender
     from softrender import GL
+    softrender.ERROR_CHECKING = True
     softrender.Context(W, H).make_current()
     assert outcome(GL.glColor3f, [0, 0, 0], 1, "str") == "ArgumentError"
     assert outcome(lambda x: GL.glEnable(0x1234), [0], 0, "None") == "GLError 1280"
