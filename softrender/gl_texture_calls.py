@@ -548,6 +548,9 @@ def _clip_to_framebuffer(ctx, x, y, width, height, offsets):
     return x0, y0, x1 - x0, y1 - y0, offsets
 
 
+LEGACY_COMPONENT_COUNTS = (1, 2, 3, 4)
+
+
 def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, width, height, border):
     ctx = _setter(func, args)
     if ctx is None:
@@ -561,7 +564,9 @@ def _copy_tex_image(func, dims, args, target, level, internal_format, x, y, widt
         return _error(ctx, GL_INVALID_VALUE, func, args)
     if border not in (0, 1):
         return _error(ctx, GL_INVALID_VALUE, func, args)
-    if pixel_unpack.base_format(internal_format) is None:
+    # the component counts 1-4 that glTexImage takes are no internal format of a copy (OpenGL
+    # 2.1 3.8.2; Mesa's copytexture_error_check)
+    if internal_format in LEGACY_COMPONENT_COUNTS or pixel_unpack.base_format(internal_format) is None:
         return _error(ctx, GL_INVALID_ENUM, func, args)
     if reads_no_colour(state):          # glReadBuffer(GL_NONE): no colour to copy
         return _error(ctx, GL_INVALID_OPERATION, func, args)

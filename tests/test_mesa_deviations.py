@@ -216,8 +216,9 @@ def _errors(pool, tmp_path, calls):
 def test_end_list_after_a_compiled_primitive_whose_format_grew(pool, tmp_path):
     """Found by the fuzzer (seed 1, sequence 9, shrunk): in GL_COMPILE_AND_EXECUTE, a glColor4f
     after the first vertex of a primitive (the saved vertex format grows) leaves Mesa believing the
-    primitive open after its glEnd, so glEndList is GL_INVALID_OPERATION ("inside glBegin/End").
-    OpenGL: glEnd closed it; glEndList ends the list with no error."""
+    primitive open after its glEnd, so glEndList is GL_INVALID_OPERATION ("inside glBegin/End"),
+    and so is a glCallList there (sequence 88). OpenGL: glEnd closed it; glEndList ends the list
+    with no error."""
     GL_POLYGON, GL_COMPILE_AND_EXECUTE = 0x0009, 0x1301
     calls = [("glNewList", (1, GL_COMPILE_AND_EXECUTE)), ("glGetError", ()), ("glBegin", (GL_POLYGON,)),
              ("glVertex3s", (-1, 0, -1)), ("glColor4f", (0.066, 0.986, 0.903, 0.162)), ("glEnd", ()),
@@ -227,15 +228,22 @@ def test_end_list_after_a_compiled_primitive_whose_format_grew(pool, tmp_path):
     assert errors["softrender"] == [0, 0, 0]
 
 
-def test_copy_pixels_of_depth_take_the_current_colour(pool, tmp_path):
-    """Found by the fuzzer (seed 1, sequence 41, shrunk): glCopyPixels(GL_DEPTH) fragments take
-    the current raster colour (OpenGL 2.1 4.3.3, as glDrawPixels of GL_DEPTH_COMPONENT); after a
-    colour given inside glBegin/glEnd (a one-vertex polygon, which draws nothing), llvmpipe gives
-    them that colour. The raster position is never set, so the raster colour is its initial
+COPY_DEPTH_TRIGGERS = {      # calls before glCopyPixels(GL_DEPTH) after which llvmpipe uses the current colour
+    "colour_inside_begin_end": [("glBegin", (0x0009,)), ("glColor3f", (1.0, 0.0, 0.0)),
+                                ("glVertex2d", (0.367, 0.558)), ("glEnd", ()), ("glGetError", ())],
+    "compile_and_execute": [("glColor3f", (1.0, 0.0, 0.0)), ("glNewList", (2, 0x1301)), ("glGetError", ())],
+}
+
+
+@pytest.mark.parametrize("trigger", list(COPY_DEPTH_TRIGGERS))
+def test_copy_pixels_of_depth_take_the_current_colour(pool, tmp_path, trigger):
+    """Found by the fuzzer (seed 1, sequences 41, 53, 82, 87, shrunk): glCopyPixels(GL_DEPTH)
+    fragments take the current raster colour (OpenGL 2.1 4.3.3, as glDrawPixels of
+    GL_DEPTH_COMPONENT); after a colour given inside glBegin/glEnd (a one-vertex polygon, which
+    draws nothing), or a glColor then glNewList(GL_COMPILE_AND_EXECUTE), llvmpipe gives them the
+    current colour. The raster position is never set, so the raster colour is its initial
     (1, 1, 1, 1) while the current colour is red."""
-    GL_DEPTH, GL_POLYGON = 0x1801, 0x0009
-    calls = [("glBegin", (GL_POLYGON,)), ("glColor3f", (1.0, 0.0, 0.0)), ("glVertex2d", (0.367, 0.558)),
-             ("glEnd", ()), ("glGetError", ()), ("glCopyPixels", (0, 0, 8, 8, GL_DEPTH)), ("glGetError", ())]
+    calls = COPY_DEPTH_TRIGGERS[trigger] + [("glCopyPixels", (0, 0, 8, 8, 0x1801)), ("glGetError", ())]
     colours = _draw(pool, tmp_path, calls)
     for engine, expected in (("llvmpipe", (255, 0, 0)), ("softrender", (255, 255, 255))):
         drawn = colours[engine][..., :3].reshape(-1, 3)

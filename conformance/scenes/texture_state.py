@@ -375,6 +375,8 @@ def ts_subimage_errors(gl, glu, glut):
              lambda: gl.glCopyTexImage2D(T2, -1, RGBA, 0, 0, 4, 4, 0),
              lambda: gl.glCopyTexImage2D(T2, 0, RGBA, 0, 0, 4, 4, 2),
              lambda: gl.glCopyTexImage2D(T2, 0, 7, 0, 0, 4, 4, 0),
+             lambda: gl.glCopyTexImage2D(T2, 0, 4, 0, 0, 4, 4, 0),     # a component count (fuzz)
+             lambda: gl.glCopyTexImage1D(T1, 0, 1, 0, 0, 8, 0),
              lambda: gl.glCopyTexImage2D(T2, 0, RGBA, 0, 0, -1, 4, 0),
              lambda: gl.glCopyTexImage2D(T2, 0, RGBA, 0, 0, 1, 4, 1),
              lambda: gl.glCopyTexImage2D(T2, 2, gl.GL_LUMINANCE, 0, 0, 6, 5, 0),
