@@ -111,6 +111,24 @@ def test_line_loop_loses_a_segment_when_its_vertex_format_grows_twice(pool, tmp_
     assert np.array_equal(grown["softrender"], whole["llvmpipe"])
 
 
+def test_listed_line_loop_differs_when_its_vertex_format_grows(pool, tmp_path):
+    """Found by the fuzzer (seed 1, sequences 106, 118, 137, 168, 200, 228, shrunk): a two-vertex
+    GL_LINE_LOOP compiled into a display list, its second vertex a glVertex4f after a glVertex3f
+    (the saved vertex format grows), then called: llvmpipe's picture differs from that of the same
+    list given with glVertex4f alone. OpenGL: the w of 1.0 changes nothing, so the two pictures
+    are the same, which softrender draws."""
+    v0, v1 = (-0.517, -0.165, -0.068), (0.32, 0.507, 0.812)
+
+    def listed(first):
+        return [("glNewList", (1, 0x1300)), ("glBegin", (0x0002,)), first, ("glVertex4f", v1 + (1.0,)),
+                ("glEnd", ()), ("glEndList", ()), ("glCallList", (1,))]
+    grown = _draw(pool, tmp_path, listed(("glVertex3f", v0)))
+    (tmp_path / "plain").mkdir()
+    whole = _draw(pool, tmp_path / "plain", listed(("glVertex4f", v0 + (1.0,))))
+    assert not np.array_equal(grown["llvmpipe"], whole["llvmpipe"]), "llvmpipe no longer deviates"
+    assert np.array_equal(grown["softrender"], whole["llvmpipe"])
+
+
 GL_ALL_ATTRIB_BITS, GL_CURRENT_BIT, GL_ENABLE_BIT, GL_HINT_BIT, GL_FOG_BIT = 0xFFFFFFFF, 0x1, 0x2000, 0x8000, 0x80
 
 

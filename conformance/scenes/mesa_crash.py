@@ -5,8 +5,8 @@ set: with GL_COLOR_ARRAY (or GL_INDEX_ARRAY) enabled and no glColorPointer, it d
 and the llvmpipe process dies of SIGSEGV. The matrix reports such a scene as "mesa-crash": nothing
 can be compared, so it does not fail the matrix, but softrender must still run it without any
 exception (conformance/runner.py, README "The conformance matrix"). The fuzzer found a second
-crash: glCallList of the list being compiled in GL_COMPILE_AND_EXECUTE after a primitive whose
-vertex format grew.
+crash: a glCallList (of any list) while a list compiles in GL_COMPILE_AND_EXECUTE, after a
+primitive whose vertex format grew.
 """
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ def mesa_crash_color_array_without_pointer(gl, glu, glut):
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def mesa_crash_list_called_while_it_compiles(gl, glu, glut):
-    """Found by the fuzzer (seed 1, sequence 11, shrunk): in GL_COMPILE_AND_EXECUTE, a line whose vertex format grows (glNormal3b after its first vertex), then glCallList of the list being compiled: Mesa segfaults; softrender must raise nothing (the list is not yet defined: GL calls nothing)."""
+    """Found by the fuzzer (seed 1, sequences 11, 102, 183, 230, 260, shrunk): in GL_COMPILE_AND_EXECUTE, a line whose vertex format grows (glNormal3b after its first vertex), then a glCallList (here of the list being compiled, not yet defined: GL calls nothing): Mesa segfaults; softrender must raise nothing."""
     setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.2, 1.0))
     gl.glNewList(2, gl.GL_COMPILE_AND_EXECUTE)
     gl.glBegin(gl.GL_LINES)
