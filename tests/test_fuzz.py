@@ -189,3 +189,5 @@ def test_fuzz_command_rejects_bad_arguments():
     from conformance import cli
     assert cli.main(["fuzz", "--n", "-1"]) == 2
     assert cli.main(["fuzz", "--engine", "llvmpipe", "--n", "1"]) == 2
+    assert cli.main(["fuzz", "--jobs", "0", "--n", "1"]) == 2
+    assert cli.main(["fuzz", "--timeout", "0", "--n", "1"]) == 2
