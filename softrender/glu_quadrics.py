@@ -151,10 +151,16 @@ def _issue_calls(prim: Primitive):
 # -- libGLU's arithmetic -------------------------------------------------------------------------
 
 def _sincos(angles):
-    """sin and cos in double of float angles (libm's sincos of the float promoted)."""
-    values = [float(a) for a in np.asarray(angles, dtype=np.float32)]
-    return (np.array([math.sin(a) for a in values], dtype=np.float64),
-            np.array([math.cos(a) for a in values], dtype=np.float64))
+    """sin and cos in double of float angles (libm's sincos of the float promoted): NaN of an
+    infinite angle, as libm gives (math.sin raises there)."""
+    with np.errstate(over="ignore"):
+        values = [float(a) for a in np.asarray(angles, dtype=np.float32)]
+    return (np.array([_libm(math.sin, a) for a in values], dtype=np.float64),
+            np.array([_libm(math.cos, a) for a in values], dtype=np.float64))
+
+
+def _libm(function, angle: float) -> float:
+    return function(angle) if math.isfinite(angle) else math.nan
 
 
 def _fraction(k, n):

@@ -214,6 +214,21 @@ def quadrics_partial_disk_sweeps(gl, glu, glut):
         gl.glPopMatrix()
 
 
+@scene(FEATURE, 32, 32)
+def quadrics_partial_disk_infinite_angles(gl, glu, glut):
+    """Found by the fuzzer (seed 1, sequence 448): gluPartialDisk with a start angle of 1e300
+    (inf as a float) and with an infinite sweep: libm's sin and cos of inf are NaN, so libGLU
+    issues NaN vertices and nothing draws, no error; then a quarter disk that draws."""
+    _view(gl, glu, False, w=32, h=32)
+    q = _quadric(glu, glu.GLU_FILL, glu.GLU_NONE)
+    gl.glColor3f(*COLOURS[0])
+    glu.gluPartialDisk(q, 0.058, 0.542, 8, 1, 1e300, 51.346)
+    glu.gluPartialDisk(q, 0.1, 0.8, 8, 1, 10.0, float("inf"))
+    gl.glGetError()
+    gl.glColor3f(*COLOURS[1])
+    glu.gluPartialDisk(q, 0.0, 0.8, 9, 2, 0.0, 90.0)
+
+
 @scene(FEATURE, 96, H)
 def quadrics_degenerate(gl, glu, glut):
     """Degenerate arguments, lit (smooth normals), 3 x 2: a cylinder with base radius 0 (a cone
