@@ -182,6 +182,14 @@ class Families:
         return np.array([self.rng.choice((info.min, info.max, 0, self.rng.randint(info.min, info.max)))
                          for _ in range(count)], dtype=dtype)
 
+    def count(self, lo: int, hi: int) -> int:
+        """A count of steps GL or GLU loops over (slices, loops, grid segments): now and then 0, -1
+        or one past a limit, never 2**31 (libGLU would loop that many times: a hang of its own,
+        not a difference)."""
+        if self.chance(0.08):
+            return self.rng.choice((0, -1, 1, 2, 241, 1000))
+        return self.rng.randint(lo, hi)
+
     def size(self, top: int = 8) -> int:
         if self.chance(0.04):
             return self.rng.choice((0, -1))
@@ -527,14 +535,14 @@ class Families:
                 self.emit("glEnable", target)
         elif roll == 3:
             if self.chance(0.5):
-                self.emit("glMapGrid1f", self.i(1, 12, special=0.05), self.f(-1, 0), self.f(0.5, 2))
+                self.emit("glMapGrid1f", self.count(1, 12), self.f(-1, 0), self.f(0.5, 2))
             else:
-                self.emit("glMapGrid2f", self.i(1, 8, special=0.05), 0.0, 1.0, self.i(1, 8, special=0.05), 0.0, 1.0)
+                self.emit("glMapGrid2f", self.count(1, 8), 0.0, 1.0, self.count(1, 8), 0.0, 1.0)
         elif roll == 4:
             if self.chance(0.5):
-                self.emit("glEvalMesh1", self.enum(_names("GL_POINT", "GL_LINE")), self.i(0, 2), self.i(3, 12))
+                self.emit("glEvalMesh1", self.enum(_names("GL_POINT", "GL_LINE")), self.count(0, 2), self.count(3, 12))
             else:
-                self.emit("glEvalMesh2", self.enum(MESH_MODES), 0, self.i(1, 8), 0, self.i(1, 8))
+                self.emit("glEvalMesh2", self.enum(MESH_MODES), 0, self.count(1, 8), 0, self.count(1, 8))
         else:
             mode = self.rng.choice(list(_names("GL_LINE_STRIP", "GL_POINTS", "GL_TRIANGLE_STRIP")))
             self.emit("glBegin", mode)
@@ -607,7 +615,7 @@ class Families:
             self.emit("gluQuadricOrientation", q, self.enum(QUADRIC_ORIENTATIONS, bad=0.04))
         if self.chance(0.3):
             self.emit("gluQuadricTexture", q, self.rng.choice((0, 1)))
-        slices, stacks = self.i(1, 10, special=0.08), self.i(1, 5, special=0.08)
+        slices, stacks = self.count(1, 10), self.count(1, 5)
         roll = self.rng.randrange(4)
         if roll == 0:
             self.emit("gluSphere", q, self.f(0.2, 0.9, special=0.05), slices, stacks)
