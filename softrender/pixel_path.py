@@ -361,10 +361,12 @@ def bitmap(ctx, bits, xorig, yorig, xmove, ymove) -> None:
     if not raster.valid[0]:
         return
     rx, ry, rz, rw = (F32(v) for v in raster.position)
-    if bits is not None and bits.size:
-        with np.errstate(all="ignore"):
-            x = math.floor(F32(F32(rx + BITMAP_EPSILON) - F32(xorig)))
-            y = math.floor(F32(F32(ry + BITMAP_EPSILON) - F32(yorig)))
+    with np.errstate(all="ignore"):
+        left, bottom = F32(F32(rx + BITMAP_EPSILON) - F32(xorig)), F32(F32(ry + BITMAP_EPSILON) - F32(yorig))
+    # an infinite or NaN corner (an infinite origin): no pixel is drawn, the raster position
+    # still moves (where Mesa's IFLOOR puts such a bitmap is not matched yet)
+    if bits is not None and bits.size and math.isfinite(left) and math.isfinite(bottom):
+        x, y = math.floor(left), math.floor(bottom)
         h, w = bits.shape
         if w > CACHE_W or h > CACHE_H:       # drawn at once, the cache left as it is
             colour = np.broadcast_to(np.asarray(raster.color, dtype=F32), (h, w, 4))
