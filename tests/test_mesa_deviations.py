@@ -112,7 +112,7 @@ def test_line_loop_loses_a_segment_when_its_vertex_format_grows_twice(pool, tmp_
 
 
 def test_listed_line_loop_differs_when_its_vertex_format_grows(pool, tmp_path):
-    """Found by the fuzzer (seed 1, sequences 106, 118, 137, 168, 200, 228, shrunk): a two-vertex
+    """Found by the fuzzer (seed 1, sequence 106 shrunk; 118, 137, 168, 200, 228 of the same class): a two-vertex
     GL_LINE_LOOP compiled into a display list, its second vertex a glVertex4f after a glVertex3f
     (the saved vertex format grows), then called: llvmpipe's picture differs from that of the same
     list given with glVertex4f alone. OpenGL: the w of 1.0 changes nothing, so the two pictures
@@ -255,7 +255,7 @@ COPY_DEPTH_TRIGGERS = {      # calls before glCopyPixels(GL_DEPTH) after which l
 
 @pytest.mark.parametrize("trigger", list(COPY_DEPTH_TRIGGERS))
 def test_copy_pixels_of_depth_take_the_current_colour(pool, tmp_path, trigger):
-    """Found by the fuzzer (seed 1, sequences 41, 53, 82, 87, shrunk): glCopyPixels(GL_DEPTH)
+    """Found by the fuzzer (seed 1, sequences 41 and 53 shrunk; 82, 87 of the same class): glCopyPixels(GL_DEPTH)
     fragments take the current raster colour (OpenGL 2.1 4.3.3, as glDrawPixels of
     GL_DEPTH_COMPONENT); after a colour given inside glBegin/glEnd (a one-vertex polygon, which
     draws nothing), or a glColor then glNewList(GL_COMPILE_AND_EXECUTE), llvmpipe gives them the

@@ -37,7 +37,7 @@ def mesa_crash_color_array_without_pointer(gl, glu, glut):
 
 @scene(feature=FEATURE, width=SIZE, height=SIZE)
 def mesa_crash_list_called_while_it_compiles(gl, glu, glut):
-    """Found by the fuzzer (seed 1, sequences 11, 102, 183, 230, 260, shrunk): in GL_COMPILE_AND_EXECUTE, a line whose vertex format grows (glNormal3b after its first vertex), then a glCallList (here of the list being compiled, not yet defined: GL calls nothing): Mesa segfaults; softrender must raise nothing."""
+    """Found by the fuzzer (seed 1, sequences 11 and 102, shrunk): in GL_COMPILE_AND_EXECUTE, a line whose vertex format grows (glNormal3b after its first vertex), then a glCallList (here of the list being compiled, not yet defined: GL calls nothing): Mesa segfaults; softrender must raise nothing."""
     setup_window(gl, SIZE, SIZE, (0.0, 0.0, 0.2, 1.0))
     gl.glNewList(2, gl.GL_COMPILE_AND_EXECUTE)
     gl.glBegin(gl.GL_LINES)
