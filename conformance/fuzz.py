@@ -257,7 +257,9 @@ class _Generator(Families):
         elif name == "glEnd":
             self.inside = False
 
-    def generate(self, actions: int) -> list[Call]:
+    def generate(self, actions: int, wide: bool = True) -> list[Call]:
+        """`actions` random actions; `wide` False: the core families alone (no textures, pixel
+        path, lists, evaluators, select/feedback, GLU), cheaper for a slow engine under test."""
         self.emit("glClearColor", self.f(0, 0.4), self.f(0, 0.4), self.f(0, 0.4), 1.0)
         self.emit("glClear", C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT)
         if self.chance(0.3):
@@ -265,11 +267,12 @@ class _Generator(Families):
         table = [(self.lit, 3), (self.immediate, 30), (self.pointer, 9), (self.client_state, 5), (self.draw_arrays, 10),
                  (self.array_elements, 4), (self.capability, 7), (self.depth, 5), (self.raster, 4),
                  (self.matrix, 9), (self.stack, 3), (self.lighting, 8), (self.query, 10),
-                 (self.clear, 2), (self.unbalanced, 1),
-                 (self.fragment_cap, 6), (self.fragment_state, 10), (self.texture, 9), (self.tex_coord, 2),
-                 (self.pixels, 6), (self.accum, 1), (self.clip_plane, 2), (self.attrib_stack, 2),
-                 (self.display_list, 5), (self.evaluator, 4), (self.select_or_feedback, 3),
-                 (self.quadric, 3), (self.tessellate, 2), (self.glu_matrix, 2), (self.interleaved, 2)]
+                 (self.clear, 2), (self.unbalanced, 1)]
+        if wide:
+            table += [(self.fragment_cap, 6), (self.fragment_state, 10), (self.texture, 9), (self.tex_coord, 2),
+                      (self.pixels, 6), (self.accum, 1), (self.clip_plane, 2), (self.attrib_stack, 2),
+                      (self.display_list, 5), (self.evaluator, 4), (self.select_or_feedback, 3),
+                      (self.quadric, 3), (self.tessellate, 2), (self.glu_matrix, 2), (self.interleaved, 2)]
         actions_, weights = zip(*table)
         for _ in range(actions):
             self.rng.choices(actions_, weights)[0]()
@@ -742,11 +745,12 @@ def _query_pnames() -> list[int]:
     return _PNAMES
 
 
-def generate(seed: int, index: int) -> list[Call]:
-    """Sequence `index` of run `seed`: the same pair always gives the same calls."""
+def generate(seed: int, index: int, wide: bool = True) -> list[Call]:
+    """Sequence `index` of run `seed`: the same pair always gives the same calls (`wide` False:
+    the core call families alone)."""
     rng = random.Random(f"softrender-fuzz:{seed}:{index}")
     generator = _Generator(rng)
-    return generator.generate(rng.randint(6, 24))
+    return generator.generate(rng.randint(6, 24), wide)
 
 
 # ---------------------------------------------------------------------------------------------

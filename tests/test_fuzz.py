@@ -95,7 +95,9 @@ def test_shrink_keeps_begin_with_its_end():
 
 def test_softpipe_in_softrenders_place_differs_and_shrinks(pool, tmp_path):
     _needs(pool, "softpipe", "llvmpipe")
-    summary = fuzz.fuzz(pool, tmp_path, seed=5, n=20, test_engine="softpipe", shrink_budget=120)
+    # the core call families: softpipe replays textured and listed sequences slowly
+    sequences = [(i, fuzz.generate(5, i, wide=False)) for i in range(20)]
+    summary = fuzz.fuzz(pool, tmp_path, seed=5, sequences=sequences, test_engine="softpipe", shrink_budget=120)
     pictures = [c for c in summary["classes"] if c["kind"] in ("image", "depth")]
     assert pictures, f"softpipe and llvmpipe differ in their fill rule, yet no picture differed: {summary}"
     found = pictures[0]
