@@ -722,8 +722,14 @@ def glTexCoordPointer(size, type, stride, pointer):
     _set_pointer(C.GL_TEXTURE_COORD_ARRAY, glTexCoordPointer, size, type, stride, data)
 
 
+def _untyped_pointer_data(type_, pointer):
+    """glSecondaryColorPointer's and glFogCoordPointer's data: PyOpenGL hands the pointer on
+    without looking the type up, so a type it does not know is GL's GL_INVALID_ENUM, no KeyError."""
+    return _pointer_data(type_, pointer) if type_ in _POINTER_DATA_TYPES else pointer
+
+
 def glSecondaryColorPointer(size, type, stride, pointer):
-    data = _pointer_data(type, pointer)
+    data = _untyped_pointer_data(type, pointer)
     size, type, stride = _arguments.convert_all((size, type, stride), _POINTER_C_TYPES)
     _set_pointer(C.GL_SECONDARY_COLOR_ARRAY, glSecondaryColorPointer, size, type, stride, data)
 
@@ -740,8 +746,12 @@ def _typed_pointer(name, func, array, type_, default_size):
         data = None if pointer is None else _arguments.as_array(pointer, ctype, cast_arrays=True)
         if array in _FIXED_SIZES:
             size = _FIXED_SIZES[array]
+        elif pointer is None:
+            size = default_size
+        elif isinstance(pointer, (str, bytes)):    # ctypes refuses text (a number: IndexError below)
+            raise _arguments.wrong_type(4)
         else:
-            size = default_size if pointer is None else int(np.shape(pointer)[-1])
+            size = int(np.shape(pointer)[-1])
         _set_pointer(array, func, size, type_, 0, data)
     set_pointer.__name__ = name
     return set_pointer
@@ -957,7 +967,7 @@ def glFogCoorddv(coord):
 
 
 def glFogCoordPointer(type, stride, pointer):
-    data = _pointer_data(type, pointer)
+    data = _untyped_pointer_data(type, pointer)
     type, stride = _arguments.convert_all((type, stride), _POINTER_C_TYPES[1:])
     _set_pointer(C.GL_FOG_COORD_ARRAY, glFogCoordPointer, 1, type, stride, data)
 

@@ -111,6 +111,11 @@ def first_wrong(values, ctype: CType = GLdouble, missing=_FIRST):
 # arrays
 
 def _flatten(values, out: list) -> list:
+    """Nested lists' numbers in order. A level that mixes lists and numbers is a TypeError, as
+    PyOpenGL's ctypes array refuses a list where a number goes (or a number where a row goes)."""
+    nested = [isinstance(value, (list, tuple)) for value in values]
+    if any(nested) and not all(nested):
+        raise TypeError("must be real number, not list")
     for value in values:
         if isinstance(value, (list, tuple)):
             _flatten(value, out)
@@ -198,7 +203,7 @@ def _check_count(given: int, wanted: int):
         raise TypeError(f"this function takes at least {wanted} argument{plural} ({given} given)")
 
 
-def _extra(values, first_position: int):
+def check_extra(values, first_position: int):
     """Arguments past a ctypes function's declared ones go through ctypes' default conversion:
     int, None, bytes and str pass (C ignores them), anything else is an ArgumentError."""
     for position, value in enumerate(values, first_position):
@@ -216,7 +221,7 @@ def with_signature(func, ctypes_: tuple):
     def convert_arguments(args) -> list:
         _check_count(len(args), wanted)
         if len(args) > wanted:
-            _extra(args[wanted:], wanted + 1)
+            check_extra(args[wanted:], wanted + 1)
             args = args[:wanted]
         return [value if ctype is None else convert(value, ctype, position)
                 for position, (value, ctype) in enumerate(zip(args, ctypes_), 1)]

@@ -45,8 +45,9 @@ def _make_texcoord(count: int, ctype, multi: bool, vector: bool):
         def read(*values):
             return tuple(float(v) for v in values)    # converted by the signature below
     if multi and vector:
-        def call(target, v):
-            _texcoord(_unit(target), read(v))
+        def call(target, v):        # PyOpenGL converts the array before the target
+            values = read(v)
+            _texcoord(_unit(_arguments.convert(target, _arguments.GLenum, 1)), values)
     elif multi:
         def call(target, *values):
             _texcoord(_unit(target), read(*values))
@@ -56,8 +57,10 @@ def _make_texcoord(count: int, ctype, multi: bool, vector: bool):
     else:
         def call(*values):
             _texcoord(0, read(*values))
-    if vector or ctype in _F:
-        signature = ((_arguments.GLenum,) if multi else ()) + ((None,) if vector else (None,) * count)
+    if vector:
+        signature = ((None,) if multi else ()) + (None,)
+    elif ctype in _F:
+        signature = ((_arguments.GLenum,) if multi else ()) + (None,) * count
     else:
         signature = ((_arguments.GLenum,) if multi else ()) + (ctype,) * count
     return _arguments.with_signature(call, signature)
@@ -74,8 +77,11 @@ for _count in (1, 2, 3, 4):
                 globals()[_name].__name__ = _name
 
 
-def glTexCoord2f(s, t):
-    """The common form, spelt out: the hottest texture call of immediate-mode programs."""
+def glTexCoord2f(s, t, *extra):
+    """The common form, spelt out: the hottest texture call of immediate-mode programs. Arguments
+    past two are checked as ctypes checks them (a float is an ArgumentError) and dropped."""
+    if extra:
+        _arguments.check_extra(extra, 3)
     try:
         value = (float(s * 1.0), float(t * 1.0), 0.0, 1.0)
     except (TypeError, OverflowError):

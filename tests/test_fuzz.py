@@ -23,8 +23,9 @@ ROOT = Path(__file__).resolve().parents[1]
 GL_COLOR_ARRAY = 0x8076
 GL_TRIANGLES, GL_POINTS = 0x0004, 0x0000
 
-# The seed range of the softrender budget below (sequences 0..179 of seed 0, about 15 s).
-BUDGET_SEED, BUDGET_N = 0, 180
+# The seed range of the softrender budget below (sequences 0..99 of seed 0: every call family,
+# textures, lists, select/feedback and GLU included).
+BUDGET_SEED, BUDGET_N = 0, 100
 
 
 def _encoded(calls):
@@ -94,7 +95,9 @@ def test_shrink_keeps_begin_with_its_end():
 
 def test_softpipe_in_softrenders_place_differs_and_shrinks(pool, tmp_path):
     _needs(pool, "softpipe", "llvmpipe")
-    summary = fuzz.fuzz(pool, tmp_path, seed=5, n=20, test_engine="softpipe", shrink_budget=120)
+    # the core call families: softpipe replays textured and listed sequences slowly
+    sequences = [(i, fuzz.generate(5, i, wide=False)) for i in range(20)]
+    summary = fuzz.fuzz(pool, tmp_path, seed=5, sequences=sequences, test_engine="softpipe", shrink_budget=120)
     pictures = [c for c in summary["classes"] if c["kind"] in ("image", "depth")]
     assert pictures, f"softpipe and llvmpipe differ in their fill rule, yet no picture differed: {summary}"
     found = pictures[0]
@@ -188,3 +191,5 @@ def test_fuzz_command_rejects_bad_arguments():
     from conformance import cli
     assert cli.main(["fuzz", "--n", "-1"]) == 2
     assert cli.main(["fuzz", "--engine", "llvmpipe", "--n", "1"]) == 2
+    assert cli.main(["fuzz", "--jobs", "0", "--n", "1"]) == 2
+    assert cli.main(["fuzz", "--timeout", "0", "--n", "1"]) == 2

@@ -111,6 +111,24 @@ def test_line_loop_loses_a_segment_when_its_vertex_format_grows_twice(pool, tmp_
     assert np.array_equal(grown["softrender"], whole["llvmpipe"])
 
 
+def test_listed_line_loop_differs_when_its_vertex_format_grows(pool, tmp_path):
+    """Found by the fuzzer (seed 1, sequence 106 shrunk; 118, 137, 168, 200, 228 of the same class): a two-vertex
+    GL_LINE_LOOP compiled into a display list, its second vertex a glVertex4f after a glVertex3f
+    (the saved vertex format grows), then called: llvmpipe's picture differs from that of the same
+    list given with glVertex4f alone. OpenGL: the w of 1.0 changes nothing, so the two pictures
+    are the same, which softrender draws."""
+    v0, v1 = (-0.517, -0.165, -0.068), (0.32, 0.507, 0.812)
+
+    def listed(first):
+        return [("glNewList", (1, 0x1300)), ("glBegin", (0x0002,)), first, ("glVertex4f", v1 + (1.0,)),
+                ("glEnd", ()), ("glEndList", ()), ("glCallList", (1,))]
+    grown = _draw(pool, tmp_path, listed(("glVertex3f", v0)))
+    (tmp_path / "plain").mkdir()
+    whole = _draw(pool, tmp_path / "plain", listed(("glVertex4f", v0 + (1.0,))))
+    assert not np.array_equal(grown["llvmpipe"], whole["llvmpipe"]), "llvmpipe no longer deviates"
+    assert np.array_equal(grown["softrender"], whole["llvmpipe"])
+
+
 GL_ALL_ATTRIB_BITS, GL_CURRENT_BIT, GL_ENABLE_BIT, GL_HINT_BIT, GL_FOG_BIT = 0xFFFFFFFF, 0x1, 0x2000, 0x8000, 0x80
 
 
@@ -194,3 +212,58 @@ def test_copy_tex_image_without_a_read_buffer(pool, tmp_path, copy):
     ours = pool.render("softrender", path, tmp_path / "softrender.npz")
     assert ours.get("ok"), ours.get("error")
     assert [o["value"] for o in ours["outputs"] if "value" in o] == [0x0502]
+
+
+def _errors(pool, tmp_path, calls):
+    """The glGetError values of `calls` on softrender and llvmpipe, in order."""
+    missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
+    if missing:
+        pytest.skip(f"the session pool has no {', '.join(missing)} worker")
+    trace = Trace("mesa-deviation", "mesa-deviation", SIZE, SIZE)
+    trace.calls = calls
+    path = tmp_path / "trace.jsonl"
+    trace.save(path)
+    errors = {}
+    for engine in ("softrender", "llvmpipe"):
+        answer = pool.render(engine, path, tmp_path / f"{engine}.npz")
+        assert answer.get("ok"), answer.get("error")
+        errors[engine] = [r.get("value") for r in answer["outputs"] if r.get("call") == "glGetError"]
+    return errors
+
+
+def test_end_list_after_a_compiled_primitive_whose_format_grew(pool, tmp_path):
+    """Found by the fuzzer (seed 1, sequence 9, shrunk): in GL_COMPILE_AND_EXECUTE, a glColor4f
+    after the first vertex of a primitive (the saved vertex format grows) leaves Mesa believing the
+    primitive open after its glEnd, so glEndList is GL_INVALID_OPERATION ("inside glBegin/End"),
+    and so is a glCallList there (sequence 88). OpenGL: glEnd closed it; glEndList ends the list
+    with no error."""
+    GL_POLYGON, GL_COMPILE_AND_EXECUTE = 0x0009, 0x1301
+    calls = [("glNewList", (1, GL_COMPILE_AND_EXECUTE)), ("glGetError", ()), ("glBegin", (GL_POLYGON,)),
+             ("glVertex3s", (-1, 0, -1)), ("glColor4f", (0.066, 0.986, 0.903, 0.162)), ("glEnd", ()),
+             ("glGetError", ()), ("glEndList", ()), ("glGetError", ())]
+    errors = _errors(pool, tmp_path, calls)
+    assert errors["llvmpipe"] == [0, 0, 0x0502], f"llvmpipe no longer deviates: {errors['llvmpipe']}"
+    assert errors["softrender"] == [0, 0, 0]
+
+
+COPY_DEPTH_TRIGGERS = {      # calls before glCopyPixels(GL_DEPTH) after which llvmpipe uses the current colour
+    "colour_inside_begin_end": [("glBegin", (0x0009,)), ("glColor3f", (1.0, 0.0, 0.0)),
+                                ("glVertex2d", (0.367, 0.558)), ("glEnd", ()), ("glGetError", ())],
+    "compile_and_execute": [("glColor3f", (1.0, 0.0, 0.0)), ("glNewList", (2, 0x1301)), ("glGetError", ())],
+}
+
+
+@pytest.mark.parametrize("trigger", list(COPY_DEPTH_TRIGGERS))
+def test_copy_pixels_of_depth_take_the_current_colour(pool, tmp_path, trigger):
+    """Found by the fuzzer (seed 1, sequences 41 and 53 shrunk; 82, 87 of the same class): glCopyPixels(GL_DEPTH)
+    fragments take the current raster colour (OpenGL 2.1 4.3.3, as glDrawPixels of
+    GL_DEPTH_COMPONENT); after a colour given inside glBegin/glEnd (a one-vertex polygon, which
+    draws nothing), or a glColor then glNewList(GL_COMPILE_AND_EXECUTE), llvmpipe gives them the
+    current colour. The raster position is never set, so the raster colour is its initial
+    (1, 1, 1, 1) while the current colour is red."""
+    calls = COPY_DEPTH_TRIGGERS[trigger] + [("glCopyPixels", (0, 0, 8, 8, 0x1801)), ("glGetError", ())]
+    colours = _draw(pool, tmp_path, calls)
+    for engine, expected in (("llvmpipe", (255, 0, 0)), ("softrender", (255, 255, 255))):
+        drawn = colours[engine][..., :3].reshape(-1, 3)
+        drawn = {tuple(int(c) for c in p) for p in drawn if p.any()}
+        assert drawn == {expected}, f"{engine}: {drawn}"
