@@ -19,8 +19,9 @@ from softrender.state import attrib
 # its capabilities) with their mirrors, the derived-state cache, LightingState's bookkeeping of
 # Mesa's current values (state/lighting.py), and the texture objects and units, whose grouped
 # parts the groups name as the TextureState's `enables`, `attrib` and `client_active`; the evaluator
-# maps (their control points, orders and domains: GL_EVAL_BIT saves only enables and grids).
-OUTSIDE_ALL_GROUPS = {
+# maps (their control points, orders and domains: GL_EVAL_BIT saves only enables and grids); the
+# context's speed/accuracy settings (state/accuracy.py: options of the Context, not GL state).
+OUTSIDE_ALL_GROUPS = {"accuracy",
     "stacks", "textures", "attrib_stack", "client_attrib_stack", "_derived", "lighting", "depth_test", "visual",
     "enabled", "select", "lists.mode", "lists.index", "pixel_transfer.map_sizes", "pixel_transfer.maps",
     "light.model", "light.color_material_on", "light.pending", "light.slots", "light.current_color",
