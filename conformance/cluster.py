@@ -39,14 +39,16 @@ def _pool_for(engine: str, timeout_s: float):
         return pool
 
 
-def render_unit(engine: str, trace_name: str, trace_text: str, repeat: int, timeout_s: float) -> dict:
+def render_unit(engine: str, trace_name: str, trace_data: bytes, repeat: int, timeout_s: float,
+                profile: bool = False) -> dict:
     """One work unit, run on a Dask worker: the pool's answer with its colour and depth arrays, or
-    ok:false with the pool's failure kind."""
+    ok:false with the pool's failure kind. `trace_data`: the trace file's bytes (plain or gzip)."""
     folder = tempfile.mkdtemp(prefix="conformance-unit-")
     try:
         trace = Path(folder) / trace_name
-        trace.write_text(trace_text)
-        answer = _pool_for(engine, timeout_s).render(engine, trace, Path(folder) / "out.npz", repeat, timeout_s)
+        trace.write_bytes(trace_data)
+        answer = _pool_for(engine, timeout_s).render(engine, trace, Path(folder) / "out.npz", repeat, timeout_s,
+                                                     profile=profile)
     finally:
         shutil.rmtree(folder, ignore_errors=True)
     answer.pop("out", None)
@@ -85,7 +87,7 @@ class ClusterPool:
         return len(self._client.scheduler_info().get("workers", {}))
 
     def render(self, engine: str, trace_path, out_npz, repeat: int = 0, timeout_s: float | None = None,
-               checkpoints=None, options: dict | None = None) -> dict:
+               checkpoints=None, options: dict | None = None, profile: bool = False) -> dict:
         """As EnginePool.render: the answer with `color` and `depth`, both saved to `out_npz`
         (checkpoints and options are the local pool's alone: refused here)."""
         if checkpoints or options:
@@ -95,12 +97,12 @@ class ClusterPool:
         trace_path, out_npz = os.path.abspath(trace_path), os.path.abspath(out_npz)
         timeout = self.timeout_s if timeout_s is None else timeout_s
         try:
-            text = Path(trace_path).read_text()
-        except (OSError, UnicodeDecodeError) as exc:
+            data = Path(trace_path).read_bytes()
+        except OSError as exc:
             return {"ok": False, "engine": engine, "trace": trace_path, "failure": "exception",
                     "error": f"{trace_path}: cannot read trace: {exc}"}
-        future = self._client.submit(render_unit, engine, Path(trace_path).name, text, int(repeat), timeout,
-                                     pure=False)
+        future = self._client.submit(render_unit, engine, Path(trace_path).name, data, int(repeat), timeout,
+                                     bool(profile), pure=False)
         try:
             answer = future.result()
         except Exception as exc:            # the Dask worker itself died or the cluster went away

@@ -22,7 +22,7 @@ def test_matrix_on_a_local_dask_cluster(tmp_path):
                       silence_logs=40) as cluster:
         with runner.open_pool(engines, 300, cluster=cluster.scheduler_address) as pool:
             assert pool.workers() == 3
-            results = runner.run_matrix(scenes, tmp_path, pool, repeat=0, progress=False)
+            results = runner.run_matrix(scenes, tmp_path, pool, repeat=0, progress=False, keep_arrays=True)
     data = report.write_report(results, tmp_path)
     assert {s["scene"]: s["verdict"] for s in data["scenes"]} == {name: "pass" for name in SCENES}
     # The units were spread over the cluster's worker processes and came back into the report.
