@@ -229,7 +229,7 @@ def test_run_refuses_a_damaged_trace_file_in_one_line(tmp_path, capsys):
     bad.write_text('{"format": "softrender-trace", "version": 1, "width": 8, "height": 8}\n{"call": \n')
     assert cli.main(["run", "--trace", str(bad), "--out", str(tmp_path / "report")]) == 2
     message = capsys.readouterr().err.strip()
-    assert message == f"error: {bad}:2: not JSON: Expecting value"
+    assert message == f"error: {bad}:2: not JSON: Expecting value (call 0; a truncated file?)"
 
 
 def test_null_data_pointer_is_none():
