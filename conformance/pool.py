@@ -232,11 +232,12 @@ def mesa_engine_for(engine: str, framebuffer: dict) -> str:
 
 def _trace_framebuffer(trace_path: str) -> dict:
     """The framebuffer of a trace's header ({} when it has none or cannot be read: the worker
-    reports a damaged trace itself)."""
+    reports a damaged trace itself). A plain or a gzip trace."""
+    from .trace import DAMAGED_GZIP, open_text
     try:
-        with open(trace_path) as f:
+        with open_text(trace_path) as f:
             header = json.loads(f.readline())
-    except (OSError, ValueError):
+    except (OSError, ValueError, *DAMAGED_GZIP):
         return {}
     framebuffer = header.get("framebuffer") if isinstance(header, dict) else None
     return framebuffer if isinstance(framebuffer, dict) else {}
