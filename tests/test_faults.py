@@ -115,7 +115,9 @@ def test_a_failing_stage_drops_its_batch_and_later_draws_match_mesa(ctx, pool, t
 
 
 def test_a_partly_written_triangle_run_is_put_back(ctx, monkeypatch):
-    """raster_triangles writes its triangles, then fails: the pixels of its box come back."""
+    """raster_triangles writes its triangles, then fails, in a batch that writes in two steps
+    (triangles, then lines): the pixels of its box come back. (A batch of one rasterizer call
+    keeps none: its kernels write after every step of it that can raise.)"""
     _play(_before())
     before = _pixels()
     original = draw.raster_triangles
@@ -124,7 +126,7 @@ def test_a_partly_written_triangle_run_is_put_back(ctx, monkeypatch):
         original(*args, **kwargs)
         raise RuntimeError("after writing")
     monkeypatch.setattr(draw, "raster_triangles", writes_then_fails)
-    _play(_failing_batch()[:6])
+    _play(_failing_batch())
     with pytest.raises(softrender.EngineError):
         GL.glFinish()
     after = _pixels()
