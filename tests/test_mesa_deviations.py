@@ -132,8 +132,8 @@ def test_listed_line_loop_differs_when_its_vertex_format_grows(pool, tmp_path):
 GL_ALL_ATTRIB_BITS, GL_CURRENT_BIT, GL_ENABLE_BIT, GL_HINT_BIT, GL_FOG_BIT = 0xFFFFFFFF, 0x1, 0x2000, 0x8000, 0x80
 
 
-def _query(pool, tmp_path, calls):
-    """The value of the last query of `calls` on softrender and on llvmpipe."""
+def _outputs(pool, tmp_path, calls):
+    """The outputs (query results, errors) of replaying `calls` on softrender and on llvmpipe."""
     missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
     if missing:
         pytest.skip(f"the session pool has no {', '.join(missing)} worker")
@@ -141,12 +141,18 @@ def _query(pool, tmp_path, calls):
     trace.calls = calls
     path = tmp_path / "trace.jsonl"
     trace.save(path)
-    values = {}
+    outputs = {}
     for engine in ("softrender", "llvmpipe"):
         answer = pool.render(engine, path, tmp_path / f"{engine}.npz")
         assert answer.get("ok"), answer.get("error")
-        values[engine] = [o["value"] for o in answer["outputs"] if "value" in o][-1]
-    return values
+        outputs[engine] = answer["outputs"]
+    return outputs
+
+
+def _query(pool, tmp_path, calls):
+    """The value of the last query of `calls` on softrender and on llvmpipe."""
+    return {engine: [o["value"] for o in out if "value" in o][-1]
+            for engine, out in _outputs(pool, tmp_path, calls).items()}
 
 
 @pytest.mark.parametrize("calls, query, spec, mesa", [
@@ -216,19 +222,8 @@ def test_copy_tex_image_without_a_read_buffer(pool, tmp_path, copy):
 
 def _errors(pool, tmp_path, calls):
     """The glGetError values of `calls` on softrender and llvmpipe, in order."""
-    missing = [e for e in ("softrender", "llvmpipe") if e not in pool.engines]
-    if missing:
-        pytest.skip(f"the session pool has no {', '.join(missing)} worker")
-    trace = Trace("mesa-deviation", "mesa-deviation", SIZE, SIZE)
-    trace.calls = calls
-    path = tmp_path / "trace.jsonl"
-    trace.save(path)
-    errors = {}
-    for engine in ("softrender", "llvmpipe"):
-        answer = pool.render(engine, path, tmp_path / f"{engine}.npz")
-        assert answer.get("ok"), answer.get("error")
-        errors[engine] = [r.get("value") for r in answer["outputs"] if r.get("call") == "glGetError"]
-    return errors
+    return {engine: [r.get("value") for r in out if r.get("call") == "glGetError"]
+            for engine, out in _outputs(pool, tmp_path, calls).items()}
 
 
 def test_end_list_after_a_compiled_primitive_whose_format_grew(pool, tmp_path):
